@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(toptrace VERSION 0.1.0 DESCRIPTION "Heavy top with a fixed point: simulation and headless rendering"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TOPTRACE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(TOPTRACE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TOPTRACE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Every target of ours links this for one set of warnings.
+add_library(toptrace_warnings INTERFACE)
+target_compile_options(toptrace_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${TOPTRACE_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+configure_file(src/util/version.hpp.in ${CMAKE_BINARY_DIR}/generated/toptrace/version.hpp @ONLY)
+
+add_subdirectory(src/util)
+add_subdirectory(src/physics)
+add_subdirectory(src/scene)
+add_subdirectory(src/viz)
+add_subdirectory(src/render)
+add_subdirectory(src/media)
+add_subdirectory(src/app)
+
+if(TOPTRACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TOPTRACE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

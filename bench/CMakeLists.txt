@@ -1,0 +1,15 @@
+find_package(benchmark REQUIRED)
+
+# toptrace_add_bench(NAME SOURCES... LIBS ...)
+function(toptrace_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark toptrace_warnings)
+  target_compile_definitions(${name} PRIVATE TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+foreach(layer physics render media app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

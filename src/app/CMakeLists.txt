@@ -1,0 +1,1 @@
+# Owned by the app layer; see ../../CMakeLists.txt.

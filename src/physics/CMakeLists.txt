@@ -1,0 +1,15 @@
+# Physics: Eigen (and Boost.Odeint/Boost.Math inside .cpp files only). No GL, no I/O.
+add_library(toptrace_physics STATIC
+  body.cpp
+  euler_poisson.cpp
+  invariants.cpp
+  euler_angles.cpp
+  integrator.cpp
+  adaptive_integrator.cpp
+  geometric_integrator.cpp
+  rk4_integrator.cpp
+  sampling.cpp
+  closed_forms.cpp
+  table1.cpp
+)
+target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen PRIVATE Boost::headers)

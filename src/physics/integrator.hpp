@@ -1,0 +1,49 @@
+#pragma once
+// Integrators of (hb8, hb9) behind one interface: step, dense output, evaluation count.
+#include <cstdint>
+#include <memory>
+#include <string_view>
+
+#include "physics/body.hpp"
+#include "physics/state.hpp"
+
+namespace toptrace::physics {
+
+enum class Method {
+  Adaptive,   // Boost.Odeint Bulirsch–Stoer with dense output: high order, error-controlled
+  Dopri5,     // Boost.Odeint Dormand–Prince 5(4) with dense output
+  Geometric,  // splitting: exact free-rotation sub-flows and gravity kicks on SO(3)
+  RK4,        // classical fixed-step Runge–Kutta, the reference for benchmarks
+};
+
+// "adaptive", "dopri5", "geometric", "rk4"; throws std::invalid_argument for anything else.
+Method method_from_name(std::string_view name);
+std::string_view method_name(Method m);
+
+struct IntegratorOptions {
+  Method method = Method::Adaptive;
+  double tolerance = 1e-10;  // adaptive methods: absolute and relative error per step
+  double step = 1e-4;        // fixed-step methods: step size, s; adaptive: first trial step
+  double max_step = 0.05;    // adaptive: cap on the step, s (keeps dense output well sampled)
+  int order = 2;             // geometric: 2 (Strang) or 4 (Yoshida triple jump)
+};
+
+// Advances one step at a time; between steps, any state in [t_begin, t_end] can be read.
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual void step() = 0;
+  virtual double t_begin() const = 0;
+  virtual double t_end() const = 0;
+  virtual State state() const = 0;  // at t_end()
+  // Dense output; t must lie in [t_begin(), t_end()].
+  virtual State state_at(double t) const = 0;
+  virtual std::int64_t rhs_evaluations() const = 0;
+  virtual std::int64_t steps() const = 0;
+};
+
+// Starts at t = 0 in `initial`.
+std::unique_ptr<Integrator> make_integrator(const Model& model, const State& initial,
+                                            const IntegratorOptions& options);
+
+}  // namespace toptrace::physics

@@ -1,0 +1,45 @@
+#pragma once
+// Integrals of motion and constraint checks, reported for every run.
+#include <string>
+
+#include "physics/body.hpp"
+#include "physics/state.hpp"
+
+namespace toptrace::physics {
+
+struct Invariants {
+  double energy = 0;         // E = ½ Ωᵀ I Ω + b (K, z(0)) (hb13), J
+  double k_dot_m = 0;        // (k, m) = (K, IΩ) (hb13), J s
+  double K_norm = 0;         // |K| = |Rᵀk|, 1 in exact arithmetic (hb13)
+  double orthogonality = 0;  // ‖RᵀR − 1‖ (Frobenius), 0 in exact arithmetic
+  double omega3 = 0;         // Ω3, constant for the Lagrange top (hb16), rad/s
+};
+
+Invariants invariants(const Model& model, const State& s);
+
+// Largest deviations from the initial invariants seen over a run.
+struct InvariantDrift {
+  double energy_rel = 0;     // max |E − E0| / max(|E0|, scale), where scale = ½ Ω0ᵀIΩ0 + |b|
+  double k_dot_m_abs = 0;    // max |(k,m) − (k,m)0|, J s
+  double K_norm_abs = 0;     // max ||K| − 1|
+  double orthogonality = 0;  // max ‖RᵀR − 1‖
+  double omega3_abs = 0;     // max |Ω3 − Ω3(0)|, rad/s
+};
+
+class InvariantTracker {
+ public:
+  InvariantTracker(const Model& model, const State& initial);
+  void add(const State& s);
+  const InvariantDrift& drift() const { return drift_; }
+  const Invariants& initial() const { return initial_; }
+  // One line per invariant, for stderr.
+  std::string summary() const;
+
+ private:
+  Model model_;
+  Invariants initial_;
+  double energy_scale_ = 1;
+  InvariantDrift drift_;
+};
+
+}  // namespace toptrace::physics

@@ -1,0 +1,51 @@
+#pragma once
+// Drivers over an Integrator: samples at given times, events, a dense trajectory for pictures.
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "physics/integrator.hpp"
+
+namespace toptrace::physics {
+
+// States at the given non-decreasing times ≥ the integrator's current t_begin, from the dense
+// output (the step size is never shortened to hit a sample time).
+std::vector<State> sample_at(Integrator& integrator, std::span<const double> times);
+
+// The first time in (t_begin, t_max] where g(state) crosses zero going up (g < 0 before,
+// g ≥ 0 after), located on the dense output by bisection to |Δt| ≤ 1e-13 s (and Brent's
+// method for speed). Returns nullopt when none. Leaves the integrator past the event.
+struct Event {
+  double t = 0;
+  State state;
+};
+using EventFunction = std::function<double(const State&)>;
+std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g,
+                                       double t_max);
+
+// d/dt (R3, k) = (k, R (Ω × e3)): zero at turning points of the nutation angle. It rises through
+// zero at a maximum of the angle between R3 and k.
+double axis_height_rate(const Model& model, const State& s);
+
+// Samples on a grid fine enough to interpolate anywhere to ~1e-9 rad: the spacing keeps
+// |Ω| Δt ≤ max_angle_per_sample. `at(t)` is cubic Hermite in R and Ω, re-orthonormalised.
+class Trajectory {
+ public:
+  Trajectory(const Model& model, const State& initial, const IntegratorOptions& options,
+             double duration, double max_angle_per_sample = 0.02);
+  double duration() const { return duration_; }
+  const std::vector<double>& times() const { return times_; }
+  const std::vector<State>& states() const { return states_; }
+  State at(double t) const;  // t clamped to [0, duration]
+  const Model& model() const { return model_; }
+
+ private:
+  Model model_;
+  double duration_ = 0;
+  std::vector<double> times_;
+  std::vector<State> states_;
+  std::vector<Eigen::Vector3d> omega_dots_;
+};
+
+}  // namespace toptrace::physics

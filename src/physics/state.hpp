@@ -1,0 +1,15 @@
+#pragma once
+// The state of the body: rotation R (body axes R_i as columns, (fp6)) and body angular velocity Ω.
+#include <Eigen/Core>
+
+namespace toptrace::physics {
+
+struct State {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // columns R1, R2, R3 in lab axes; R(0) = 1
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // Ω, angular velocity in the body, rad/s
+};
+
+// The symmetry axis R3 (third column): what the trace draws.
+inline Eigen::Vector3d axis3(const State& s) { return s.R.col(2); }
+
+}  // namespace toptrace::physics

@@ -1,0 +1,1 @@
+# Owned by the render layer; see ../../CMakeLists.txt.

@@ -1,0 +1,1 @@
+# Owned by the scene layer; see ../../CMakeLists.txt.

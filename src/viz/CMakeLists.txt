@@ -1,0 +1,1 @@
+# Owned by the viz layer; see ../../CMakeLists.txt.
