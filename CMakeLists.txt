@@ -25,13 +25,11 @@ find_package(PkgConfig REQUIRED)
 
 configure_file(src/util/version.hpp.in ${CMAKE_BINARY_DIR}/generated/toptrace/version.hpp @ONLY)
 
-add_subdirectory(src/util)
-add_subdirectory(src/physics)
-add_subdirectory(src/scene)
-add_subdirectory(src/viz)
-add_subdirectory(src/render)
-add_subdirectory(src/media)
-add_subdirectory(src/app)
+# A developer may build a subset while other layers are in flux, e.g. -DTOPTRACE_LAYERS="util;physics".
+set(TOPTRACE_LAYERS "util;physics;scene;viz;render;media;app" CACHE STRING "Layers to build, in dependency order")
+foreach(layer IN LISTS TOPTRACE_LAYERS)
+  add_subdirectory(src/${layer})
+endforeach()
 
 if(TOPTRACE_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@ function(toptrace_add_bench name)
 endfunction()
 
 foreach(layer physics render media app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(layer IN_LIST TOPTRACE_LAYERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
 endforeach()

@@ -11,7 +11,7 @@ function(toptrace_add_test name)
 endfunction()
 
 foreach(layer physics scene render media app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(layer IN_LIST TOPTRACE_LAYERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
 endforeach()

@@ -1,1 +1,108 @@
-// Being written.
+#include "physics/sampling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <boost/math/tools/roots.hpp>
+
+#include "physics/euler_poisson.hpp"
+
+namespace toptrace::physics {
+namespace {
+
+// The state at t ∈ [t_begin, t_end]; before the first step only t = 0 is available.
+State read(const Integrator& integrator, double t) {
+  if (t >= integrator.t_end() || integrator.steps() == 0) return integrator.state();
+  return integrator.state_at(t);
+}
+
+void advance_to(Integrator& integrator, double t) {
+  while (integrator.t_end() < t) integrator.step();
+}
+
+}  // namespace
+
+std::vector<State> sample_at(Integrator& integrator, std::span<const double> times) {
+  std::vector<State> out;
+  out.reserve(times.size());
+  double last = integrator.t_begin();
+  for (double t : times) {
+    if (t < last) throw std::invalid_argument("sample_at: times must be non-decreasing");
+    last = t;
+    advance_to(integrator, t);
+    out.push_back(read(integrator, t));
+  }
+  return out;
+}
+
+double axis_height_rate(const Model& model, const State& s) {
+  // d/dt (R3, k) = (k, Ṙ e3) = (k, R (Ω × e3)) by (hb9).
+  const Eigen::Vector3d w_cross_e3(s.omega.y(), -s.omega.x(), 0);
+  return model.k.dot(s.R * w_cross_e3);
+}
+
+std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g, double t_max) {
+  double g_prev = g(integrator.state());
+  while (integrator.t_end() < t_max) {
+    integrator.step();
+    const double g_end = g(integrator.state());
+    if (g_prev < 0 && g_end >= 0) {
+      const auto f = [&](double t) { return g(integrator.state_at(t)); };
+      boost::math::tools::eps_tolerance<double> tol(50);
+      std::uintmax_t iterations = 200;
+      const auto [lo, hi] = boost::math::tools::toms748_solve(
+          f, integrator.t_begin(), integrator.t_end(), g_prev, g_end, tol, iterations);
+      const double t = 0.5 * (lo + hi);
+      if (t > t_max) return std::nullopt;
+      return Event{t, integrator.state_at(t)};
+    }
+    g_prev = g_end;
+  }
+  return std::nullopt;
+}
+
+Trajectory::Trajectory(const Model& model, const State& initial, const IntegratorOptions& options,
+                       double duration, double max_angle_per_sample)
+    : model_(model), duration_(duration) {
+  if (!(duration >= 0)) throw std::invalid_argument("Trajectory: duration must be ≥ 0");
+  if (!(max_angle_per_sample > 0)) throw std::invalid_argument("Trajectory: bad sample angle");
+  auto integrator = make_integrator(model, initial, options);
+  State s = initial;
+  double t = 0;
+  const double max_dt = std::max(duration / 8, 1e-6);
+  while (true) {
+    times_.push_back(t);
+    states_.push_back(s);
+    omega_dots_.push_back(omega_dot(model_, s.R, s.omega));
+    if (t >= duration) break;
+    const double rate = std::max(s.omega.norm(), 1e-9);
+    t = std::min(duration, t + std::clamp(max_angle_per_sample / rate, 1e-6, max_dt));
+    advance_to(*integrator, t);
+    s = read(*integrator, t);
+  }
+}
+
+State Trajectory::at(double t) const {
+  t = std::clamp(t, 0.0, duration_);
+  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+  if (it == times_.begin()) return states_.front();
+  if (it == times_.end()) return states_.back();
+  const std::size_t i = static_cast<std::size_t>(it - times_.begin()) - 1;
+  const double h = times_[i + 1] - times_[i];
+  const double s = (t - times_[i]) / h;
+  // Cubic Hermite basis on [0, 1].
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+  const State& a = states_[i];
+  const State& b = states_[i + 1];
+  const Eigen::Matrix3d R = h00 * a.R + h10 * h * rotation_dot(a.R, a.omega) + h01 * b.R +
+                            h11 * h * rotation_dot(b.R, b.omega);
+  State out;
+  out.R = Eigen::Quaterniond(R).normalized().toRotationMatrix();  // back onto SO(3)
+  out.omega = h00 * a.omega + h10 * h * omega_dots_[i] + h01 * b.omega + h11 * h * omega_dots_[i + 1];
+  return out;
+}
+
+}  // namespace toptrace::physics

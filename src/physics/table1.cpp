@@ -1,1 +1,107 @@
-// Being written.
+#include "physics/table1.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "physics/closed_forms.hpp"
+#include "physics/euler_poisson.hpp"
+#include "physics/sampling.hpp"
+
+namespace toptrace::physics {
+namespace {
+
+struct Printed {
+  int n;
+  double theta_max_deg;
+  int theta_decimals;
+  double phi_dot0;
+  int phi_dot0_decimals;
+  double phi_dot_max;
+  int phi_dot_max_decimals;
+};
+
+// Table 1 of the paper as printed ("0,0625" → 0.0625 with 4 decimals; "1, 95" → 1.95).
+constexpr std::array<Printed, 8> kPrinted{{
+    {1, 175, 0, 0.0625, 4, 39, 0},
+    {10, 131, 0, 0.625, 3, 3.9, 1},
+    {13, 117, 0, 0.8, 1, 3.0, 1},
+    {16, 103, 0, 1, 0, 2.44, 2},
+    {20, 74, 0, 1.25, 2, 1.95, 2},
+    {23, 46, 0, 1.43, 2, 1.7, 1},
+    {25, 11, 0, 1.56, 2, 1.58, 2},
+    {26, 4, 0, 1.62, 2, 1.62, 2},
+}};
+
+Table1Entry entry(double closed, double integrated, double printed, int decimals) {
+  Table1Entry e{closed, integrated, printed, decimals, false};
+  e.flagged = std::abs(printed - closed) > 0.5 * std::pow(10.0, -decimals) * (1 + 1e-9);
+  return e;
+}
+
+Eigen::Vector3d axis_rate(const State& s) {  // Ṙ3 = R (Ω × e3) (hb9)
+  return s.R * Eigen::Vector3d(s.omega.y(), -s.omega.x(), 0);
+}
+
+}  // namespace
+
+double precession_rate(const Model& model, const State& s) {
+  const Eigen::Vector3d r3 = s.R.col(2);
+  const double c = r3.dot(model.k);
+  return r3.cross(axis_rate(s)).dot(model.k) / (1 - c * c);
+}
+
+double precession_rate_at_pole(const Model& model, const State& s) {
+  const Eigen::Vector3d w = s.omega;
+  const Eigen::Vector3d w_dot = omega_dot(model, s.R, w);  // (hb8)
+  const Eigen::Vector3d e3 = Eigen::Vector3d::UnitZ();
+  // R̈3 = d/dt [R (Ω × e3)] = R (Ω × (Ω × e3) + Ω̇ × e3) by (hb9).
+  const Eigen::Vector3d r3_dot = s.R * w.cross(e3);
+  const Eigen::Vector3d r3_ddot = s.R * (w.cross(w.cross(e3)) + w_dot.cross(e3));
+  return r3_dot.cross(r3_ddot).dot(model.k) / (2 * r3_dot.squaredNorm());
+}
+
+std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
+  const Model model = make_model(cone_body(setup.mass, setup.height, setup.radius),
+                                 Gravity{setup.a, Eigen::Vector3d::UnitZ()});
+  const LagrangeParams p = lagrange_params(model);
+  const double to_rev = 1 / (2 * std::numbers::pi);
+  const double to_deg = 180 / std::numbers::pi;
+
+  std::vector<Table1Row> rows;
+  for (const Printed& printed : kPrinted) {
+    const AwakenedTop top{p, setup.theta_dot0, 2 * std::numbers::pi * printed.n};
+    const State initial = top.initial();
+    const double theta_max = top.theta_max();
+    const double t_closed = top.time_to_theta_max();
+
+    // Integrate to the first maximum of the angle between R3 and k: d/dt (R3, k) rises through 0.
+    auto integrator = make_integrator(model, initial, setup.integrator);
+    const auto event = find_first_rising(
+        *integrator, [&](const State& s) { return axis_height_rate(model, s); }, 4 * t_closed + 1);
+    double theta_int = NAN, phi_dot_int = NAN, t_int = NAN;
+    if (event) {
+      const Eigen::Vector3d r3 = event->state.R.col(2);
+      theta_int = std::atan2(r3.cross(model.k).norm(), r3.dot(model.k));
+      phi_dot_int = precession_rate(model, event->state);
+      t_int = event->t;
+    }
+
+    Table1Row row;
+    row.n = printed.n;
+    row.theta_max_deg = entry(theta_max * to_deg, theta_int * to_deg, printed.theta_max_deg,
+                              printed.theta_decimals);
+    row.phi_dot0_rev_s = entry(top.phi_dot0() * to_rev, precession_rate_at_pole(model, initial) * to_rev,
+                               printed.phi_dot0, printed.phi_dot0_decimals);
+    row.phi_dot_at_theta_max_rev_s = entry(top.phi_dot(theta_max) * to_rev, phi_dot_int * to_rev,
+                                           printed.phi_dot_max, printed.phi_dot_max_decimals);
+    row.t_max_closed_form = t_closed;
+    row.t_max_integrated = t_int;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace toptrace::physics
