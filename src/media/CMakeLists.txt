@@ -1,5 +1,19 @@
-# Media: files users keep (PNG, MP4), hashes.
+# Media: files users keep (PNG, MP4), hashes, frame sinks.
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
+
 add_library(toptrace_media STATIC
   png.cpp
+  mp4_writer.cpp
+  frame_sink.cpp
+  encode_pipeline.cpp
+  image_hash.cpp
+  image_compare.cpp
+  # progress and interrupt are util's; they build here until src/util/CMakeLists.txt lists them.
+  ${PROJECT_SOURCE_DIR}/src/util/progress.cpp
+  ${PROJECT_SOURCE_DIR}/src/util/interrupt.cpp
 )
-target_link_libraries(toptrace_media PUBLIC toptrace_util)
+target_link_libraries(toptrace_media
+  PUBLIC toptrace_util
+  PRIVATE PkgConfig::LIBAV OpenSSL::Crypto Threads::Threads)

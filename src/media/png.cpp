@@ -16,7 +16,8 @@
 namespace toptrace::media {
 
 void write_png(const std::filesystem::path& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0) throw RuntimeError("cannot write an empty image to " + path.string());
+  if (image.width <= 0 || image.height <= 0)
+    throw RuntimeError("cannot write an empty image to " + path.string());
   AtomicFile file(path);
   const int ok = stbi_write_png(file.temp_path().c_str(), image.width, image.height, 4,
                                 image.rgba.data(), image.width * 4);

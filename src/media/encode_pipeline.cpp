@@ -1,0 +1,103 @@
+#include "media/encode_pipeline.hpp"
+
+#include <utility>
+
+#include "util/error.hpp"
+
+namespace toptrace::media {
+
+AsyncSink::AsyncSink(std::unique_ptr<FrameSink> inner, std::size_t capacity)
+    : inner_(std::move(inner)), capacity_(capacity == 0 ? 1 : capacity) {
+  worker_ = std::jthread([this] { run(); });
+}
+
+AsyncSink::~AsyncSink() {
+  abort();
+}
+
+void AsyncSink::run() {
+  for (;;) {
+    Image frame;
+    {
+      std::unique_lock lock(mutex_);
+      not_empty_.wait(lock, [this] { return !queue_.empty() || closed_ || dropping_; });
+      if (dropping_ || queue_.empty()) return;  // aborted, or closed and drained
+      frame = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    not_full_.notify_one();
+    try {
+      inner_->write(std::move(frame));
+      written_.fetch_add(1, std::memory_order_relaxed);
+    } catch (...) {
+      inner_->abort();
+      {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+        queue_.clear();
+      }
+      not_full_.notify_all();
+      return;
+    }
+  }
+}
+
+void AsyncSink::rethrow_if_failed() {
+  // Called with the producer's view; error_ is only set, never cleared.
+  std::exception_ptr error;
+  {
+    std::lock_guard lock(mutex_);
+    error = error_;
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+void AsyncSink::write(Image frame) {
+  std::unique_lock lock(mutex_);
+  if (done_ || closed_) throw RuntimeError("frame sink is already finished or aborted");
+  not_full_.wait(lock, [this] { return queue_.size() < capacity_ || error_; });
+  if (error_) std::rethrow_exception(error_);
+  queue_.push_back(std::move(frame));
+  lock.unlock();
+  not_empty_.notify_one();
+}
+
+void AsyncSink::stop_worker(bool drop_queue) noexcept {
+  {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    if (drop_queue) {
+      dropping_ = true;
+      queue_.clear();
+    }
+  }
+  not_empty_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void AsyncSink::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    if (done_) throw RuntimeError("frame sink is already finished or aborted");
+  }
+  stop_worker(false);
+  rethrow_if_failed();
+  done_ = true;
+  inner_->finish();
+}
+
+void AsyncSink::abort() noexcept {
+  stop_worker(true);
+  if (!done_) inner_->abort();
+  done_ = true;
+}
+
+std::int64_t AsyncSink::frames_written() const {
+  return written_.load(std::memory_order_relaxed);
+}
+
+std::string AsyncSink::summary() const {
+  return inner_->summary();
+}
+
+}  // namespace toptrace::media

@@ -1,0 +1,61 @@
+#include "media/image_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "media/image_hash.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::media {
+
+PixelDiff compare(const Image& a, const Image& b, int threshold) {
+  require_input(a.width == b.width && a.height == b.height,
+                "cannot compare images of different sizes: " + std::to_string(a.width) + "x" +
+                    std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+                    std::to_string(b.height));
+  require_input(threshold >= 0 && threshold <= 255,
+                "difference threshold must be in 0..255, got " + std::to_string(threshold));
+  PixelDiff out;
+  out.threshold = threshold;
+  out.pixels = static_cast<std::int64_t>(a.width) * a.height;
+  out.diff = Image(a.width, a.height);
+  double sum_sq = 0;
+  for (std::int64_t i = 0; i < out.pixels; ++i) {
+    const std::uint8_t* pa = a.rgba.data() + 4 * i;
+    const std::uint8_t* pb = b.rgba.data() + 4 * i;
+    int pixel_max = 0;
+    for (int c = 0; c < 4; ++c) {
+      const int d = std::abs(static_cast<int>(pa[c]) - static_cast<int>(pb[c]));
+      pixel_max = std::max(pixel_max, d);
+      sum_sq += static_cast<double>(d) * d;
+    }
+    out.max_abs_diff = std::max(out.max_abs_diff, pixel_max);
+    std::uint8_t* pd = out.diff.rgba.data() + 4 * i;
+    if (pixel_max > threshold) {
+      ++out.pixels_over;
+      pd[0] = 255, pd[1] = 0, pd[2] = 0;
+    } else {
+      const double alpha = pa[3] / 255.0;
+      const double grey =
+          (0.299 * pa[0] + 0.587 * pa[1] + 0.114 * pa[2]) * alpha + 255 * (1 - alpha);
+      const auto faded = static_cast<std::uint8_t>(std::lround(127.5 + grey / 2));
+      pd[0] = pd[1] = pd[2] = faded;
+    }
+    pd[3] = 255;
+  }
+  out.rms = out.pixels > 0 ? std::sqrt(sum_sq / (4.0 * static_cast<double>(out.pixels))) : 0.0;
+  return out;
+}
+
+HashDistance hash_distance(const Image& a, const Image& b) {
+  const ImageHashes ha = hash_image(a), hb = hash_image(b);
+  return HashDistance{hamming_distance(ha.phash, hb.phash), hamming_distance(ha.dhash, hb.dhash)};
+}
+
+bool perceptually_equal(const Image& a, const Image& b, int max_hamming) {
+  const HashDistance d = hash_distance(a, b);
+  return d.phash <= max_hamming && d.dhash <= max_hamming;
+}
+
+}  // namespace toptrace::media

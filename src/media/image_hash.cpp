@@ -1,0 +1,202 @@
+#include "media/image_hash.hpp"
+
+#include <openssl/evp.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "util/error.hpp"
+
+namespace toptrace::media {
+namespace {
+
+void require_valid(const Image& image) {
+  require_input(image.width > 0 && image.height > 0, "cannot hash an empty image (" +
+                                                         std::to_string(image.width) + "x" +
+                                                         std::to_string(image.height) + ")");
+  require_input(image.rgba.size() == static_cast<std::size_t>(image.width) * image.height * 4,
+                "image buffer holds " + std::to_string(image.rgba.size()) + " bytes, expected " +
+                    std::to_string(static_cast<std::size_t>(image.width) * image.height * 4));
+}
+
+// The input pixels [first, last] an output cell covers, with the weights of the two partial
+// end pixels; interior pixels weigh `inner`. Weights of one cell sum to 1 (a mean).
+struct Span {
+  int first = 0;
+  int last = 0;
+  float first_weight = 1;
+  float last_weight = 0;
+  float inner = 0;
+};
+
+// Exact area averaging of `in` samples to `out` cells. In units of 1/out input pixels, cell
+// j covers [j*in, (j+1)*in) and pixel i covers [i*out, (i+1)*out).
+std::vector<Span> area_spans(int in, int out) {
+  std::vector<Span> spans(out);
+  for (int j = 0; j < out; ++j) {
+    const long long begin = static_cast<long long>(j) * in, end = begin + in;
+    Span& s = spans[j];
+    s.first = static_cast<int>(begin / out);
+    s.last = static_cast<int>((end - 1) / out);
+    if (s.first == s.last) continue;  // the cell lies inside one pixel: weight 1
+    s.first_weight = static_cast<float>((static_cast<long long>(s.first + 1) * out - begin)) / in;
+    s.last_weight = static_cast<float>((end - static_cast<long long>(s.last) * out)) / in;
+    s.inner = static_cast<float>(out) / in;
+  }
+  return spans;
+}
+
+float apply(const Span& s, const float* v, std::ptrdiff_t stride) {
+  if (s.first == s.last) return v[s.first * stride];
+  float inner = 0;
+  for (int i = s.first + 1; i < s.last; ++i) inner += v[i * stride];
+  return s.first_weight * v[s.first * stride] + s.inner * inner +
+         s.last_weight * v[s.last * stride];
+}
+
+// Grey (see the header) of one image row into `grey`.
+void grey_row(const Image& image, int y, std::vector<float>& grey) {
+  const std::uint8_t* p = image.pixel(0, y);
+  for (int x = 0; x < image.width; ++x, p += 4) {
+    const float luma = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+    const float alpha = p[3] * (1.0f / 255.0f);
+    grey[x] = luma * alpha + 255.0f * (1.0f - alpha);
+  }
+}
+
+// The grey image area-averaged to 32x32 (for pHash) and 9x8 (for dHash) in one pass.
+struct SmallGreys {
+  std::array<float, 32 * 32> p{};  // row-major, 32 wide
+  std::array<float, 9 * 8> d{};    // row-major, 9 wide
+};
+
+SmallGreys small_greys(const Image& image) {
+  const int w = image.width, h = image.height;
+  const auto x32 = area_spans(w, 32), x9 = area_spans(w, 9);
+  // Horizontally reduced rows: h x 32 and h x 9.
+  std::vector<float> rows32(static_cast<std::size_t>(h) * 32),
+      rows9(static_cast<std::size_t>(h) * 9);
+  std::vector<float> grey(w);
+  for (int y = 0; y < h; ++y) {
+    grey_row(image, y, grey);
+    for (int j = 0; j < 32; ++j) rows32[y * 32 + j] = apply(x32[j], grey.data(), 1);
+    for (int j = 0; j < 9; ++j) rows9[y * 9 + j] = apply(x9[j], grey.data(), 1);
+  }
+  SmallGreys out;
+  const auto y32 = area_spans(h, 32), y8 = area_spans(h, 8);
+  for (int r = 0; r < 32; ++r)
+    for (int c = 0; c < 32; ++c) out.p[r * 32 + c] = apply(y32[r], rows32.data() + c, 32);
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 9; ++c) out.d[r * 9 + c] = apply(y8[r], rows9.data() + c, 9);
+  return out;
+}
+
+std::uint64_t phash_of(const std::array<float, 32 * 32>& g) {
+  // cos(pi u (2n+1) / 64) for the 8 lowest frequencies u.
+  double basis[8][32];
+  for (int u = 0; u < 8; ++u)
+    for (int n = 0; n < 32; ++n) basis[u][n] = std::cos(std::numbers::pi * u * (2 * n + 1) / 64.0);
+  double rows[32][8];  // DCT along each row (horizontal frequency u)
+  for (int r = 0; r < 32; ++r)
+    for (int u = 0; u < 8; ++u) {
+      double sum = 0;
+      for (int n = 0; n < 32; ++n) sum += basis[u][n] * g[r * 32 + n];
+      rows[r][u] = sum;
+    }
+  std::array<double, 64> d{};  // D[v][u], v vertical frequency
+  for (int v = 0; v < 8; ++v)
+    for (int u = 0; u < 8; ++u) {
+      double sum = 0;
+      for (int r = 0; r < 32; ++r) sum += basis[v][r] * rows[r][u];
+      d[v * 8 + u] = sum;
+    }
+  std::array<double, 64> sorted = d;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = 0.5 * (sorted[31] + sorted[32]);
+  std::uint64_t hash = 0;
+  for (double value : d) hash = (hash << 1) | (value > median ? 1u : 0u);
+  return hash;
+}
+
+std::uint64_t dhash_of(const std::array<float, 9 * 8>& g) {
+  std::uint64_t hash = 0;
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 8; ++c) hash = (hash << 1) | (g[r * 9 + c + 1] > g[r * 9 + c] ? 1u : 0u);
+  return hash;
+}
+
+struct EvpDeleter {
+  void operator()(EVP_MD_CTX* c) const noexcept { EVP_MD_CTX_free(c); }
+};
+
+}  // namespace
+
+std::string pixel_sha256(const Image& image) {
+  require_valid(image);
+  std::unique_ptr<EVP_MD_CTX, EvpDeleter> ctx(EVP_MD_CTX_new());
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1 ||
+      EVP_DigestUpdate(ctx.get(), image.rgba.data(), image.rgba.size()) != 1 ||
+      EVP_DigestFinal_ex(ctx.get(), digest, &length) != 1) {
+    throw RuntimeError("OpenSSL SHA-256 failed");
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string text;
+  for (unsigned i = 0; i < length; ++i) {
+    text += kHex[digest[i] >> 4];
+    text += kHex[digest[i] & 15];
+  }
+  return text;
+}
+
+std::uint64_t phash(const Image& image) {
+  require_valid(image);
+  return phash_of(small_greys(image).p);
+}
+
+std::uint64_t dhash(const Image& image) {
+  require_valid(image);
+  return dhash_of(small_greys(image).d);
+}
+
+ImageHashes hash_image(const Image& image) {
+  require_valid(image);
+  const SmallGreys greys = small_greys(image);
+  return ImageHashes{pixel_sha256(image), phash_of(greys.p), dhash_of(greys.d)};
+}
+
+std::string hash_hex(std::uint64_t hash) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string text(16, '0');
+  for (int i = 15; i >= 0; --i, hash >>= 4) text[i] = kHex[hash & 15];
+  return text;
+}
+
+std::uint64_t parse_hash_hex(std::string_view text) {
+  require_input(text.size() == 16, "perceptual hash '" + std::string(text) +
+                                       "' must be 16 hex digits, found " +
+                                       std::to_string(text.size()) + " characters");
+  std::uint64_t hash = 0;
+  for (char c : text) {
+    int digit = -1;
+    if (c >= '0' && c <= '9') digit = c - '0';
+    if (c >= 'a' && c <= 'f') digit = c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') digit = c - 'A' + 10;
+    require_input(digit >= 0, "perceptual hash '" + std::string(text) + "' has a non-hex digit '" +
+                                  std::string(1, c) + "'");
+    hash = (hash << 4) | static_cast<std::uint64_t>(digit);
+  }
+  return hash;
+}
+
+int hamming_distance(std::uint64_t a, std::uint64_t b) {
+  return std::popcount(a ^ b);
+}
+
+}  // namespace toptrace::media

@@ -1,0 +1,249 @@
+#include "media/mp4_writer.hpp"
+
+extern "C" {
+#include <libavutil/opt.h>
+}
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "media/libav_raii.hpp"
+#include "toptrace/version.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::media {
+namespace {
+
+constexpr std::array<std::string_view, 10> kPresets = {
+    "ultrafast", "superfast", "veryfast", "faster",   "fast",
+    "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
+void validate(const std::filesystem::path& path, const Mp4Options& o) {
+  const std::string where = path.string() + ": ";
+  require_input(o.width > 0 && o.height > 0, where + "MP4 frame size must be positive, got " +
+                                                 std::to_string(o.width) + "x" +
+                                                 std::to_string(o.height));
+  require_input(o.width % 2 == 0 && o.height % 2 == 0,
+                where + "MP4 (H.264 yuv420p) needs an even width and height, got " +
+                    std::to_string(o.width) + "x" + std::to_string(o.height) +
+                    "; choose an even size such as " + std::to_string(o.width + o.width % 2) + "x" +
+                    std::to_string(o.height + o.height % 2));
+  require_input(o.fps.num > 0 && o.fps.den > 0, where + "frame rate must be positive, got " +
+                                                    std::to_string(o.fps.num) + "/" +
+                                                    std::to_string(o.fps.den));
+  require_input(o.crf >= 0 && o.crf <= 51,
+                where + "crf must be in 0..51, got " + std::to_string(o.crf));
+  require_input(std::find(kPresets.begin(), kPresets.end(), o.preset) != kPresets.end(),
+                where + "unknown x264 preset '" + o.preset +
+                    "', expected one of ultrafast, superfast, veryfast, faster, fast, medium, "
+                    "slow, slower, veryslow, placebo");
+  require_input(o.threads >= 0, where + "threads must be >= 0, got " + std::to_string(o.threads));
+  const auto parent = path.parent_path();
+  require_input(parent.empty() || std::filesystem::is_directory(parent),
+                where + "cannot write MP4: folder " + parent.string() + " does not exist");
+}
+
+}  // namespace
+
+struct Mp4Writer::Impl {
+  // Declared first so it is destroyed last, after the muxer has closed the file.
+  std::optional<AtomicFile> file;
+  Mp4Options options;
+  av::CodecContextPtr codec;
+  av::OutputFormatPtr format;
+  AVStream* stream = nullptr;  // owned by `format`
+  av::SwsPtr sws;
+  av::FramePtr frame;
+  av::PacketPtr packet;
+  std::int64_t frames = 0;
+  bool open = false;       // accepting frames
+  bool committed = false;  // renamed into place by finish()
+
+  Impl(const std::filesystem::path& path, const Mp4Options& o);
+  std::string name() const { return file->final_path().string(); }
+  void open_encoder();
+  void open_muxer();
+  void open_converter();
+  void drain(bool until_eof);
+};
+
+Mp4Writer::Impl::Impl(const std::filesystem::path& path, const Mp4Options& o) : options(o) {
+  validate(path, o);
+  file.emplace(path);
+  open_encoder();
+  open_muxer();
+  open_converter();
+  open = true;
+}
+
+void Mp4Writer::Impl::open_encoder() {
+  const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
+  if (!h264) throw RuntimeError(name() + ": libavcodec was built without the libx264 encoder");
+  codec.reset(avcodec_alloc_context3(h264));
+  if (!codec) throw RuntimeError(name() + ": cannot allocate the H.264 encoder");
+  AVCodecContext& c = *codec;
+  c.width = options.width;
+  c.height = options.height;
+  c.pix_fmt = AV_PIX_FMT_YUV420P;
+  c.time_base = AVRational{options.fps.den, options.fps.num};  // one tick per frame
+  c.framerate = AVRational{options.fps.num, options.fps.den};
+  // A keyframe every ~2 s keeps seeking in browsers and players quick.
+  c.gop_size = std::max(1, static_cast<int>(std::lround(2.0 * options.fps.num / options.fps.den)));
+  c.thread_count = options.threads;
+  c.color_range = AVCOL_RANGE_MPEG;  // limited (16..235): what browsers assume
+  c.color_primaries = AVCOL_PRI_BT709;
+  c.color_trc = AVCOL_TRC_BT709;
+  c.colorspace = AVCOL_SPC_BT709;
+  c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;  // MP4 keeps SPS/PPS in avcC, not in-band
+  av::check(av_opt_set(c.priv_data, "preset", options.preset.c_str(), 0),
+            name() + ": setting x264 preset '" + options.preset + "'");
+  av::check(av_opt_set_double(c.priv_data, "crf", options.crf, 0), name() + ": setting x264 crf");
+  av::check(avcodec_open2(&c, h264, nullptr), name() + ": opening the libx264 encoder");
+}
+
+void Mp4Writer::Impl::open_muxer() {
+  const std::string temp = file->temp_path().string();
+  AVFormatContext* raw = nullptr;
+  // The format is named: the temporary name has no .mp4 extension to guess from. The muxer's
+  // url is the temporary path, which +faststart re-opens for its second pass at trailer time.
+  av::check(avformat_alloc_output_context2(&raw, nullptr, "mp4", temp.c_str()),
+            name() + ": creating the MP4 muxer");
+  format.reset(raw);
+  stream = avformat_new_stream(format.get(), nullptr);
+  if (!stream) throw RuntimeError(name() + ": cannot add a video stream");
+  stream->time_base = codec->time_base;
+  stream->avg_frame_rate = codec->framerate;
+  av::check(avcodec_parameters_from_context(stream->codecpar, codec.get()),
+            name() + ": copying encoder parameters to the MP4 stream");
+  if (!options.title.empty()) av_dict_set(&format->metadata, "title", options.title.c_str(), 0);
+  const std::string made_by = std::string("toptrace ") + kVersion;
+  av_dict_set(&format->metadata, "comment", made_by.c_str(), 0);
+  av::check(avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE),
+            name() + ": cannot open temporary file " + temp + " for writing");
+  AVDictionary* muxer_options = nullptr;
+  av_dict_set(&muxer_options, "movflags", "+faststart", 0);
+  // The muxer would otherwise stamp its own "Lavf..." encoder tag over ours.
+  format->flags |= AVFMT_FLAG_BITEXACT;
+  const int header = avformat_write_header(format.get(), &muxer_options);
+  av_dict_free(&muxer_options);
+  av::check(header, name() + ": writing the MP4 header");
+  av_dict_set(&format->metadata, "encoder", made_by.c_str(), 0);
+}
+
+void Mp4Writer::Impl::open_converter() {
+  const int w = options.width, h = options.height;
+  sws.reset(sws_getContext(w, h, AV_PIX_FMT_RGBA, w, h, AV_PIX_FMT_YUV420P,
+                           SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr, nullptr,
+                           nullptr));
+  if (!sws) throw RuntimeError(name() + ": cannot create the RGBA to YUV420P converter");
+  // Full-range RGB in, BT.709 limited-range YUV out, matching the stream's colour tags.
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  av::check(sws_setColorspaceDetails(sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16),
+            name() + ": setting BT.709 limited range conversion");
+  frame.reset(av_frame_alloc());
+  packet.reset(av_packet_alloc());
+  if (!frame || !packet) throw RuntimeError(name() + ": out of memory for frame buffers");
+  frame->format = AV_PIX_FMT_YUV420P;
+  frame->width = w;
+  frame->height = h;
+  frame->color_range = AVCOL_RANGE_MPEG;
+  frame->color_primaries = AVCOL_PRI_BT709;
+  frame->color_trc = AVCOL_TRC_BT709;
+  frame->colorspace = AVCOL_SPC_BT709;
+  av::check(av_frame_get_buffer(frame.get(), 0), name() + ": allocating a YUV frame");
+}
+
+// Moves every packet the encoder has ready into the file.
+void Mp4Writer::Impl::drain(bool until_eof) {
+  for (;;) {
+    const int got = avcodec_receive_packet(codec.get(), packet.get());
+    if (got == AVERROR(EAGAIN) && !until_eof) return;
+    if (got == AVERROR_EOF) return;
+    av::check(got, name() + ": encoding H.264");
+    packet->duration = 1;  // every frame shows for exactly 1/fps
+    av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
+    packet->stream_index = stream->index;
+    av::check(av_interleaved_write_frame(format.get(), packet.get()),
+              name() + ": writing video data to " + file->temp_path().string());
+  }
+}
+
+Mp4Writer::Mp4Writer(const std::filesystem::path& path, const Mp4Options& options)
+    : impl_(std::make_unique<Impl>(path, options)) {}
+
+Mp4Writer::~Mp4Writer() {
+  abort();
+}
+Mp4Writer::Mp4Writer(Mp4Writer&&) noexcept = default;
+Mp4Writer& Mp4Writer::operator=(Mp4Writer&& other) noexcept {
+  if (this != &other) {
+    abort();
+    impl_ = std::move(other.impl_);
+  }
+  return *this;
+}
+
+void Mp4Writer::write(const Image& image) {
+  Impl& m = *impl_;
+  if (!m.open) throw RuntimeError(m.name() + ": MP4 writer is already finished or aborted");
+  if (image.width != m.options.width || image.height != m.options.height) {
+    throw InputError(m.name() + ": frame " + std::to_string(m.frames) + " is " +
+                     std::to_string(image.width) + "x" + std::to_string(image.height) +
+                     ", expected " + std::to_string(m.options.width) + "x" +
+                     std::to_string(m.options.height));
+  }
+  try {
+    av::check(av_frame_make_writable(m.frame.get()), m.name() + ": reusing the YUV frame");
+    const std::uint8_t* src[1] = {image.rgba.data()};
+    const int src_stride[1] = {image.width * 4};
+    sws_scale(m.sws.get(), src, src_stride, 0, image.height, m.frame->data, m.frame->linesize);
+    m.frame->pts = m.frames;
+    av::check(avcodec_send_frame(m.codec.get(), m.frame.get()),
+              m.name() + ": sending frame " + std::to_string(m.frames) + " to the encoder");
+    m.drain(false);
+    ++m.frames;
+  } catch (...) {
+    abort();
+    throw;
+  }
+}
+
+void Mp4Writer::finish() {
+  Impl& m = *impl_;
+  if (!m.open) throw RuntimeError(m.name() + ": MP4 writer is already finished or aborted");
+  try {
+    av::check(avcodec_send_frame(m.codec.get(), nullptr), m.name() + ": flushing the encoder");
+    m.drain(true);
+    // With +faststart the muxer re-reads the temporary file here and rewrites it moov-first.
+    av::check(av_write_trailer(m.format.get()), m.name() + ": writing the MP4 trailer (moov)");
+    if (m.format->pb->error < 0) av::check(m.format->pb->error, m.name() + ": writing the MP4");
+    av::check(avio_closep(&m.format->pb), m.name() + ": closing the MP4 file");
+    m.format.reset();
+    m.file->commit();
+    m.committed = true;
+    m.open = false;
+  } catch (...) {
+    abort();
+    throw;
+  }
+}
+
+void Mp4Writer::abort() noexcept {
+  if (!impl_ || impl_->committed) return;
+  impl_->open = false;
+  impl_->format.reset();  // closes the file before it is removed
+  if (impl_->file) impl_->file->discard();
+}
+
+std::int64_t Mp4Writer::frames_written() const {
+  return impl_->frames;
+}
+const std::filesystem::path& Mp4Writer::path() const {
+  return impl_->file->final_path();
+}
+
+}  // namespace toptrace::media

@@ -1,0 +1,66 @@
+#pragma once
+// H.264 (libx264) in MP4, written in-process with libavformat/libavcodec/libswscale.
+//
+// Guarantees: yuv420p, BT.709 limited range (signalled in the stream and the container),
+// moov before mdat (+faststart), time base 1/fps with pts = frame index, so N frames at F fps
+// last exactly N/F s; the encoder is drained on finish(). The file is written under a
+// temporary name beside the final path and renamed only after the trailer is written: the
+// final path holds a complete, playable MP4 or nothing.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "util/image.hpp"
+
+namespace toptrace::media {
+
+// A frame rate as a fraction, e.g. {30000, 1001} for NTSC 29.97.
+struct FrameRate {
+  int num = 30;  // frames ...
+  int den = 1;   // ... per this many seconds
+};
+
+struct Mp4Options {
+  int width = 0;    // pixels, must be even (yuv420p has 2x2 chroma blocks)
+  int height = 0;   // pixels, must be even
+  FrameRate fps{};  // frames per second
+  int crf = 18;     // x264 constant rate factor, 0 (lossless) .. 51; 18 ≈ visually lossless
+  std::string preset = "veryfast";  // x264 preset: ultrafast .. placebo
+  // x264 worker threads. Fixed (not 0 = "auto") so the same frames give the same bytes on
+  // any machine; x264 is deterministic for a given thread count.
+  int threads = 2;
+  std::string title;  // MP4 ©nam, e.g. the scene's title; empty = none
+};
+
+// Encodes RGBA frames of exactly options.width x options.height into `path`.
+// Odd sizes are refused (InputError) rather than padded, so the video never shows a row or
+// column the renderer did not draw.
+class Mp4Writer {
+ public:
+  // Opens the encoder and the temporary file. Throws InputError for bad options (odd or
+  // non-positive size, bad fps/crf/preset, missing output folder), RuntimeError when libav fails.
+  Mp4Writer(const std::filesystem::path& path, const Mp4Options& options);
+  ~Mp4Writer();  // without finish(): same as abort()
+  Mp4Writer(const Mp4Writer&) = delete;
+  Mp4Writer& operator=(const Mp4Writer&) = delete;
+  Mp4Writer(Mp4Writer&&) noexcept;
+  Mp4Writer& operator=(Mp4Writer&&) noexcept;
+
+  // Appends one frame (pts = number of frames written so far). Throws InputError on a size
+  // mismatch, RuntimeError when encoding or writing fails (the writer is then aborted).
+  void write(const Image& frame);
+  // Drains the encoder, writes the trailer (moving moov to the front), renames into place.
+  void finish();
+  // Removes the temporary file; nothing appears at the final path. Idempotent, never throws.
+  void abort() noexcept;
+
+  std::int64_t frames_written() const;
+  const std::filesystem::path& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace toptrace::media

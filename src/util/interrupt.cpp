@@ -1,0 +1,75 @@
+#include "util/interrupt.hpp"
+
+#include <signal.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include "util/error.hpp"
+
+namespace toptrace {
+namespace {
+
+// The process-wide flag (see the header): the signal number, or 0.
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free,
+              "the handler may only touch lock-free atomics");
+
+constexpr int kSignals[2] = {SIGINT, SIGTERM};
+
+extern "C" void on_interrupt(int signal_number) {
+  int expected = 0;
+  if (!g_signal.compare_exchange_strong(expected, signal_number)) {
+    // Second signal: the user insists. Default action (terminate), re-raised.
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+  }
+}
+
+}  // namespace
+
+struct InterruptGuard::Saved {
+  struct sigaction previous[2];
+};
+
+InterruptGuard::InterruptGuard() : saved_(std::make_unique<Saved>()) {
+  g_signal.store(0);
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // a write() in progress continues instead of failing with EINTR
+  for (int i = 0; i < 2; ++i) {
+    if (::sigaction(kSignals[i], &action, &saved_->previous[i]) != 0) {
+      const std::string why = std::strerror(errno);
+      for (int j = 0; j < i; ++j) ::sigaction(kSignals[j], &saved_->previous[j], nullptr);
+      throw RuntimeError("cannot install the interrupt handler: " + why);
+    }
+  }
+}
+
+InterruptGuard::~InterruptGuard() {
+  for (int i = 0; i < 2; ++i) ::sigaction(kSignals[i], &saved_->previous[i], nullptr);
+}
+
+bool interrupted() noexcept {
+  return g_signal.load() != 0;
+}
+
+int interrupt_signal() noexcept {
+  return g_signal.load();
+}
+
+const char* interrupt_signal_name() noexcept {
+  switch (g_signal.load()) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return "";
+  }
+}
+
+}  // namespace toptrace

@@ -1,0 +1,35 @@
+#pragma once
+// SIGINT/SIGTERM during long renders: the first signal only raises a flag, which the frame
+// loop polls so it can finish the MP4 with the frames so far; a second signal restores the
+// default action and re-raises it (terminates at once, possibly leaving a temporary file).
+//
+// The flag is the one piece of process-wide mutable state in toptrace: a signal handler
+// cannot reach anything else. It is a lock-free std::atomic<int>, set only by the handler
+// and cleared when a guard is installed.
+#include <memory>
+
+namespace toptrace {
+
+// Installs the handlers for its lifetime and restores the previous ones when destroyed.
+// Guards nest (the inner one restores the outer one's handlers). Not for use from several
+// threads at once: create it on the main thread around the frame loop.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  struct Saved;  // the previous struct sigaction for each signal
+  std::unique_ptr<Saved> saved_;
+};
+
+// True once SIGINT or SIGTERM arrived while a guard was installed.
+bool interrupted() noexcept;
+// The signal that set the flag (SIGINT = 2, SIGTERM = 15), 0 if none.
+int interrupt_signal() noexcept;
+// "SIGINT", "SIGTERM" or "" for messages.
+const char* interrupt_signal_name() noexcept;
+
+}  // namespace toptrace
