@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -27,7 +28,7 @@ void advance_to(Integrator& integrator, double t) {
 std::vector<State> sample_at(Integrator& integrator, std::span<const double> times) {
   std::vector<State> out;
   out.reserve(times.size());
-  double last = integrator.t_begin();
+  double last = -std::numeric_limits<double>::infinity();
   for (double t : times) {
     if (t < last) throw std::invalid_argument("sample_at: times must be non-decreasing");
     last = t;
