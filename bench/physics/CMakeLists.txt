@@ -1,0 +1,1 @@
+toptrace_add_bench(bench_physics SOURCES bench_physics.cpp LIBS toptrace_physics)
