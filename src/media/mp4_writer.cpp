@@ -47,6 +47,13 @@ void validate(const std::filesystem::path& path, const Mp4Options& o) {
                 where + "cannot write MP4: folder " + parent.string() + " does not exist");
 }
 
+// fps.num * 2^k >= 10000: the same timescale the mp4 muxer picks for the track.
+std::int64_t movie_timescale(FrameRate fps) {
+  std::int64_t scale = fps.num;
+  while (scale < 10000) scale *= 2;
+  return scale;
+}
+
 }  // namespace
 
 struct Mp4Writer::Impl {
@@ -120,18 +127,19 @@ void Mp4Writer::Impl::open_muxer() {
   av::check(avcodec_parameters_from_context(stream->codecpar, codec.get()),
             name() + ": copying encoder parameters to the MP4 stream");
   if (!options.title.empty()) av_dict_set(&format->metadata, "title", options.title.c_str(), 0);
+  // ©cmt names us; ©too stays the muxer's own "Lavf<version>" (movenc writes it itself).
   const std::string made_by = std::string("toptrace ") + kVersion;
   av_dict_set(&format->metadata, "comment", made_by.c_str(), 0);
   av::check(avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE),
             name() + ": cannot open temporary file " + temp + " for writing");
   AVDictionary* muxer_options = nullptr;
   av_dict_set(&muxer_options, "movflags", "+faststart", 0);
-  // The muxer would otherwise stamp its own "Lavf..." encoder tag over ours.
-  format->flags |= AVFMT_FLAG_BITEXACT;
+  // mvhd and the edit list count in the movie timescale (default 1000): a multiple of the
+  // fps numerator makes N/F seconds exact there too (29.97 fps: 1000 would round).
+  av_dict_set_int(&muxer_options, "movie_timescale", movie_timescale(options.fps), 0);
   const int header = avformat_write_header(format.get(), &muxer_options);
   av_dict_free(&muxer_options);
   av::check(header, name() + ": writing the MP4 header");
-  av_dict_set(&format->metadata, "encoder", made_by.c_str(), 0);
 }
 
 void Mp4Writer::Impl::open_converter() {
@@ -237,6 +245,10 @@ void Mp4Writer::abort() noexcept {
   impl_->open = false;
   impl_->format.reset();  // closes the file before it is removed
   if (impl_->file) impl_->file->discard();
+}
+
+void quiet_libav_log() {
+  av_log_set_level(AV_LOG_WARNING);
 }
 
 std::int64_t Mp4Writer::frames_written() const {

@@ -63,4 +63,9 @@ class Mp4Writer {
   std::unique_ptr<Impl> impl_;
 };
 
+// libav logs to stderr at level "info" (x264 prints its settings and statistics per file),
+// which would break up the progress bar. Call once from main to keep warnings and errors
+// only; it sets libav's own process-wide log level.
+void quiet_libav_log();
+
 }  // namespace toptrace::media
