@@ -10,6 +10,7 @@ add_library(toptrace_physics STATIC
   rk4_integrator.cpp
   sampling.cpp
   closed_forms.cpp
+  observables.cpp
   table1.cpp
 )
 target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen PRIVATE Boost::headers)

@@ -41,27 +41,7 @@ Table1Entry entry(double closed, double integrated, double printed, int decimals
   return e;
 }
 
-Eigen::Vector3d axis_rate(const State& s) {  // Ṙ3 = R (Ω × e3) (hb9)
-  return s.R * Eigen::Vector3d(s.omega.y(), -s.omega.x(), 0);
-}
-
 }  // namespace
-
-double precession_rate(const Model& model, const State& s) {
-  const Eigen::Vector3d r3 = s.R.col(2);
-  const double c = r3.dot(model.k);
-  return r3.cross(axis_rate(s)).dot(model.k) / (1 - c * c);
-}
-
-double precession_rate_at_pole(const Model& model, const State& s) {
-  const Eigen::Vector3d w = s.omega;
-  const Eigen::Vector3d w_dot = omega_dot(model, s.R, w);  // (hb8)
-  const Eigen::Vector3d e3 = Eigen::Vector3d::UnitZ();
-  // R̈3 = d/dt [R (Ω × e3)] = R (Ω × (Ω × e3) + Ω̇ × e3) by (hb9).
-  const Eigen::Vector3d r3_dot = s.R * w.cross(e3);
-  const Eigen::Vector3d r3_ddot = s.R * (w.cross(w.cross(e3)) + w_dot.cross(e3));
-  return r3_dot.cross(r3_ddot).dot(model.k) / (2 * r3_dot.squaredNorm());
-}
 
 std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
   const Model model = make_model(cone_body(setup.mass, setup.height, setup.radius),
@@ -83,8 +63,7 @@ std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
         *integrator, [&](const State& s) { return axis_height_rate(model, s); }, 4 * t_closed + 1);
     double theta_int = NAN, phi_dot_int = NAN, t_int = NAN;
     if (event) {
-      const Eigen::Vector3d r3 = event->state.R.col(2);
-      theta_int = std::atan2(r3.cross(model.k).norm(), r3.dot(model.k));
+      theta_int = nutation_angle(model, event->state);
       phi_dot_int = precession_rate(model, event->state);
       t_int = event->t;
     }

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "physics/integrator.hpp"
+#include "physics/observables.hpp"
 
 namespace toptrace::physics {
 
@@ -34,10 +35,5 @@ struct Table1Setup {
 
 std::vector<Table1Row> compute_table1(const Table1Setup& setup = {});
 
-// The precession rate of the azimuth plane, φ̇ = ((R3 × Ṙ3), k) / (1 − (R3, k)²), for R3 ≠ ±k.
-double precession_rate(const Model& model, const State& s);
-// Its limit where R3 = k, from second derivatives: φ̇ = ((Ṙ3 × R̈3), k) / (2 |Ṙ3|²), with Ṙ3 and
-// R̈3 from (hb8, hb9). For the awakened top at t = 0.
-double precession_rate_at_pole(const Model& model, const State& s);
 
 }  // namespace toptrace::physics

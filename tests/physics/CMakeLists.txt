@@ -9,5 +9,6 @@ toptrace_add_test(physics_tests
     test_kinematics.cpp
     test_euler_forms.cpp
     test_sampling.cpp
+    test_observables.cpp
     test_table1.cpp
   LIBS toptrace_physics Boost::headers)
