@@ -1,0 +1,210 @@
+// [initial]: Ω(0), given directly or by one of the paper's motions; R(0) = 1 always.
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "physics/body.hpp"
+#include "scene/edit_distance.hpp"
+#include "scene/sections.hpp"
+
+namespace toptrace::scene {
+namespace {
+
+constexpr std::array<std::string_view, 7> kInitialKeys = {
+    "omega", "motion", "omega3", "psi_dot", "theta_dot", "gamma", "inclination"};
+constexpr std::array<std::string_view, 4> kMotionNames = {"sleeping", "awakened", "horizontal",
+                                                          "inclined"};
+// How close k must be to what a preset needs (it is typed as exact numbers, or set by us).
+constexpr double kDirectionTolerance = 1e-9;
+
+struct PresetSpec {
+  Motion motion;
+  std::string_view name;
+  std::array<std::string_view, 2> parameters;  // keys of [initial] it reads ("" = unused)
+  std::string_view parameter_list;             // for messages
+};
+
+constexpr std::array<PresetSpec, 4> kPresets = {
+    PresetSpec{Motion::Sleeping, "sleeping", {"omega3", ""}, "omega3"},
+    PresetSpec{Motion::Awakened, "awakened", {"psi_dot", "theta_dot"}, "psi_dot, theta_dot"},
+    PresetSpec{Motion::Horizontal, "horizontal", {"psi_dot", ""}, "psi_dot"},
+    PresetSpec{Motion::Inclined, "inclined", {"gamma", "inclination"}, "gamma, inclination"},
+};
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  std::string out(1, '[');  // appended: GCC 12 warns falsely on "[" + string&& (bug 105329)
+  out += format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+  return out;
+}
+
+// Refuses preset parameters that the chosen way of giving Ω(0) does not read.
+void refuse_foreign_parameters(const TableReader& t, const PresetSpec* spec) {
+  for (std::string_view key : kInitialKeys) {
+    if (key == "omega" || key == "motion" || !t.has(key)) continue;
+    if (spec && (spec->parameters[0] == key || spec->parameters[1] == key)) continue;
+    if (!spec)
+      t.fail(key, "found '" + std::string(key) +
+                      "' with omega = [..], expected no preset parameters (they belong to "
+                      "motion = \"...\")");
+    t.fail(key, "found '" + std::string(key) + "', which is not a parameter of motion \"" +
+                    std::string(spec->name) + "\" (expected: " + std::string(spec->parameter_list) +
+                    ")");
+  }
+}
+
+// The Lagrange top the presets need: I = diag(I2, I2, I3), z(0) = e3.
+physics::LagrangeParams lagrange_or_fail(const TableReader& t, const Scene& scene,
+                                         std::string_view motion) {
+  const physics::Model model = physics::make_model(scene.body, scene.gravity);
+  if (!physics::is_lagrange_top(model))
+    t.fail("motion", "motion \"" + std::string(motion) +
+                         "\" needs a Lagrange top, expected inertia diag(I2, I2, I3) about the "
+                         "fixed point and the centre of mass on the +e3 axis (com = [0, 0, L]); "
+                         "found principal moments " +
+                         vector_text(model.principal_moments) + " and com " +
+                         vector_text(scene.body.com) + " (a cone = {..} is one)");
+  return physics::lagrange_params(model);
+}
+
+// Sets k to what the preset needs, or refuses a k written in [gravity] that contradicts it.
+void require_k(const GravityInput& gravity, Scene& scene, const Eigen::Vector3d& needed,
+               std::string_view motion, std::string_view why) {
+  if (gravity.k_given && (scene.gravity.k - needed).norm() > kDirectionTolerance)
+    gravity.table->fail("k", "found k = " + vector_text(scene.gravity.k) + ", but motion \"" +
+                                 std::string(motion) + "\" needs k = " + vector_text(needed) +
+                                 " (" + std::string(why) +
+                                 "); expected k = " + vector_text(needed) + " or no k");
+  scene.gravity.k = needed;
+}
+
+double nonzero(const TableReader& t, std::string_view key, std::string_view why) {
+  const double x = t.required_number(key, Quantity::AngularVelocity);
+  if (x == 0)
+    t.fail(key, "found 0, expected a non-zero angular velocity (" + std::string(why) + ")");
+  return x;
+}
+
+void read_sleeping(const TableReader& t, const GravityInput& g, Scene& scene) {
+  require_k(g, scene, Eigen::Vector3d::UnitZ(), "sleeping", "the axis starts along k: z(0) = k");
+  lagrange_or_fail(t, scene, "sleeping");
+  physics::SleepingTop top;
+  top.omega0 = t.required_number("omega3", Quantity::AngularVelocity);
+  scene.closed_form = top;
+  scene.initial = top.initial();
+}
+
+void read_awakened(const TableReader& t, const GravityInput& g, Scene& scene) {
+  require_k(g, scene, Eigen::Vector3d::UnitZ(), "awakened", "the axis starts along k: z(0) = k");
+  physics::AwakenedTop top;
+  top.p = lagrange_or_fail(t, scene, "awakened");
+  if (!(2 * top.p.I2 - top.p.I3 > 1e-9 * top.p.I2))
+    t.fail("motion",
+           "motion \"awakened\" needs 2 I2 > I3 ((an10) divides by 2 I2 - I3), found "
+           "a flat disc with I2 = " +
+               format_number(top.p.I2) + ", I3 = " + format_number(top.p.I3));
+  top.psi_dot0 = t.required_number("psi_dot", Quantity::AngularVelocity);
+  top.theta_dot0 = t.required_number("theta_dot", Quantity::AngularVelocity);
+  scene.closed_form = top;
+  scene.initial = top.initial();
+}
+
+void read_horizontal(const TableReader& t, const GravityInput& g, Scene& scene) {
+  require_k(g, scene, Eigen::Vector3d::UnitY(), "horizontal",
+            "the axis starts horizontal, k = e2 as in (an20)");
+  physics::HorizontalTop top;
+  top.p = lagrange_or_fail(t, scene, "horizontal");
+  top.psi_dot0 = nonzero(t, "psi_dot", "(an24) divides by it");
+  scene.closed_form = top;
+  scene.initial = top.initial();
+}
+
+void read_inclined(const TableReader& t, const GravityInput& g, Scene& scene) {
+  if (t.has("inclination") && g.k_given)
+    t.fail("inclination", "found both 'inclination' and [gravity].k, expected one of them");
+  if (const std::optional<double> beta = t.optional_number("inclination", Quantity::Angle)) {
+    constexpr double kPi = 3.14159265358979323846;
+    if (!(*beta > 1e-6 && *beta < kPi - 1e-6))
+      t.fail("inclination", "found " + format_number(*beta) +
+                                " rad, expected an angle strictly between 0 and 180 deg (the "
+                                "angle from k to the top's axis)");
+    scene.gravity.k = Eigen::Vector3d(0, std::sin(*beta), std::cos(*beta));
+  } else if (!g.k_given) {
+    t.fail("motion",
+           "motion \"inclined\" needs the inclination, expected [initial].inclination "
+           "= \"30 deg\" or [gravity].k = [0, k2, k3]");
+  } else {
+    const Eigen::Vector3d& k = scene.gravity.k;
+    if (std::abs(k.x()) > kDirectionTolerance)
+      g.table->fail("k", "found k = " + vector_text(k) +
+                             ", but motion \"inclined\" needs k in "
+                             "the e2-e3 plane, expected k = [0, k2, k3] (Fig. 5 of the paper)");
+    if (std::abs(k.y()) <= kDirectionTolerance)
+      g.table->fail("k", "found k = " + vector_text(k) +
+                             ", which is along the top's axis; "
+                             "motion \"inclined\" expects k2 != 0 (use motion = \"sleeping\")");
+    scene.gravity.k = Eigen::Vector3d(0, k.y(), k.z()).normalized();
+  }
+  physics::InclinedTop top;
+  top.p = lagrange_or_fail(t, scene, "inclined");
+  top.k2 = scene.gravity.k.y();
+  top.k3 = scene.gravity.k.z();
+  top.gamma = nonzero(t, "gamma", "the precession frequency; (an32) divides by it");
+  scene.closed_form = top;
+  scene.initial = top.initial();
+}
+
+}  // namespace
+
+void read_initial(const TableReader& root, const GravityInput& gravity, Scene& scene) {
+  const TableReader t =
+      root.required_table("initial", "omega = [..] or motion = \"...\" with its parameters");
+  t.refuse_unknown_keys(kInitialKeys);
+  scene.initial = physics::State{};  // R(0) = 1
+
+  if (t.has("omega") && t.has("motion"))
+    t.fail("motion", "found both 'omega' and 'motion', expected one of them");
+  if (t.has("omega")) {
+    refuse_foreign_parameters(t, nullptr);
+    const Vector3 w = *t.optional_vector3("omega", Quantity::AngularVelocity);
+    scene.motion = Motion::Custom;
+    scene.initial.omega = Eigen::Vector3d(w[0], w[1], w[2]);
+    return;
+  }
+  if (!t.has("motion"))
+    t.fail_missing("omega",
+                   "omega = [Ω1, Ω2, Ω3] (rad/s, body axes) or motion = \"sleeping\", "
+                   "\"awakened\", \"horizontal\" or \"inclined\"");
+
+  const std::string name = t.required_string("motion");
+  const PresetSpec* spec = nullptr;
+  for (const PresetSpec& p : kPresets)
+    if (p.name == name) spec = &p;
+  if (!spec) {
+    std::string message = "found \"" + name +
+                          "\", expected one of: sleeping, awakened, "
+                          "horizontal, inclined";
+    const std::string_view near = nearest_name(name, kMotionNames);
+    if (!near.empty()) message += " (did you mean \"" + std::string(near) + "\"?)";
+    t.fail("motion", message);
+  }
+  refuse_foreign_parameters(t, spec);
+  scene.motion = spec->motion;
+  switch (spec->motion) {
+    case Motion::Sleeping:
+      read_sleeping(t, gravity, scene);
+      break;
+    case Motion::Awakened:
+      read_awakened(t, gravity, scene);
+      break;
+    case Motion::Horizontal:
+      read_horizontal(t, gravity, scene);
+      break;
+    case Motion::Inclined:
+      read_inclined(t, gravity, scene);
+      break;
+    case Motion::Custom:
+      break;
+  }
+}
+
+}  // namespace toptrace::scene

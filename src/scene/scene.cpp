@@ -1,0 +1,61 @@
+#include "scene/scene.hpp"
+
+#include <array>
+#include <fstream>
+#include <sstream>
+
+#include "scene/sections.hpp"
+#include "scene/toml_reader.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::scene {
+namespace {
+
+// Every top-level key a scene file may hold. Later sections ([camera], [style], [[output]])
+// are added here and read by their own read_<section>().
+constexpr std::array<std::string_view, 5> kRootKeys = {"title", "body", "gravity", "initial",
+                                                       "simulation"};
+
+}  // namespace
+
+std::string_view motion_name(Motion m) {
+  switch (m) {
+    case Motion::Custom:
+      return "custom";
+    case Motion::Sleeping:
+      return "sleeping";
+    case Motion::Awakened:
+      return "awakened";
+    case Motion::Horizontal:
+      return "horizontal";
+    case Motion::Inclined:
+      return "inclined";
+  }
+  return "custom";
+}
+
+Scene parse_scene(std::string_view text, std::string_view source_name) {
+  const toml::table document = parse_toml(text, source_name);
+  const TableReader root(document, "", std::string(source_name));
+  root.refuse_unknown_keys(kRootKeys);
+
+  Scene scene;
+  scene.source = std::filesystem::path(source_name);
+  scene.title = root.optional_string("title").value_or(scene.source.stem().string());
+  read_body(root, scene);
+  const GravityInput gravity = read_gravity(root, scene);
+  read_initial(root, gravity, scene);
+  read_simulation(root, scene);
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path.string() + ": cannot read the scene file");
+  return parse_scene(text.str(), path.string());
+}
+
+}  // namespace toptrace::scene

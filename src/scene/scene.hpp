@@ -1,0 +1,62 @@
+#pragma once
+// A scene file, parsed and validated: the body, gravity, initial state and how to integrate.
+// Plain data; nothing downstream re-validates. toml++ stays in the .cpp files.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "physics/body.hpp"
+#include "physics/closed_forms.hpp"
+#include "physics/integrator.hpp"
+#include "physics/state.hpp"
+
+namespace toptrace::scene {
+
+// [initial]: how Ω(0) was given.
+enum class Motion {
+  Custom,      // omega = [..] given directly
+  Sleeping,    // motion = "sleeping"   (an1–an4)
+  Awakened,    // motion = "awakened"   (an5–an19)
+  Horizontal,  // motion = "horizontal" (an20–an24)
+  Inclined,    // motion = "inclined"   (an26–an39)
+};
+std::string_view motion_name(Motion m);  // "custom", "sleeping", ...
+
+// The paper's closed form behind a preset, with its parameters in SI (empty for Custom).
+using ClosedForm = std::variant<std::monostate, physics::SleepingTop, physics::AwakenedTop,
+                                physics::HorizontalTop, physics::InclinedTop>;
+
+// [simulation].
+struct Simulation {
+  double duration = 0;                    // s, in (0, kMaxDuration]
+  physics::IntegratorOptions integrator;  // method, tolerance, step, max_step, order
+  std::optional<double> dt;               // s, sample interval for `toptrace simulate`
+};
+
+// Documented limits (docs/scenes.md); the parser refuses values beyond them.
+inline constexpr double kMaxDuration = 3600;        // s
+inline constexpr double kMinSampleInterval = 1e-6;  // s
+inline constexpr double kMaxSamples = 1e7;          // duration / dt + 1
+inline constexpr double kUnitTolerance = 1e-6;  // |‖k‖ − 1| accepted (then k is normalised)
+inline constexpr double kDefaultSampleInterval = 0.01;  // s, when neither dt nor --dt is given
+
+struct Scene {
+  std::filesystem::path source;  // the file it came from (or the name given to parse_scene)
+  std::string title;             // `title`, default: the file's stem
+  physics::BodyDef body;         // inertia about the fixed point, mass, centre of mass (lab, t = 0)
+  physics::Gravity gravity;      // a and the unit vector k
+  physics::State initial;        // R(0) = 1 and Ω(0)
+  Motion motion = Motion::Custom;
+  ClosedForm closed_form;  // the preset's closed form and parameters, when motion ≠ Custom
+  Simulation simulation;
+};
+
+// Reads and validates a scene file. Throws InputError naming file:line:column, key, found and
+// expected; an unreadable file is an InputError too.
+Scene load_scene(const std::filesystem::path& path);
+// The same for text already in memory; `source_name` stands for the file in messages.
+Scene parse_scene(std::string_view text, std::string_view source_name);
+
+}  // namespace toptrace::scene

@@ -1,0 +1,28 @@
+#pragma once
+// The parsers of a scene file's top-level tables, one per file, called in order by parse_scene.
+// To add a section ([camera], [[output]], ...): add its key to kRootKeys in scene.cpp, write a
+// read_<section>() beside these, and call it from parse_scene.
+#include <optional>
+
+#include "scene/scene.hpp"
+#include "scene/toml_reader.hpp"
+
+namespace toptrace::scene {
+
+// [body]: cone = {..} or inertia/inertia_tensor with mass and com; validated physically.
+void read_body(const TableReader& root, Scene& scene);
+
+// [gravity]: g and k. The motion presets need to know whether k was written, and where.
+struct GravityInput {
+  std::optional<TableReader> table;  // [gravity], when present
+  bool k_given = false;
+};
+GravityInput read_gravity(const TableReader& root, Scene& scene);
+
+// [initial]: omega, or a motion preset; may set scene.gravity.k as the preset needs.
+void read_initial(const TableReader& root, const GravityInput& gravity, Scene& scene);
+
+// [simulation]: duration, integrator and its options, sample interval.
+void read_simulation(const TableReader& root, Scene& scene);
+
+}  // namespace toptrace::scene

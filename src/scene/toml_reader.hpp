@@ -1,0 +1,80 @@
+#pragma once
+// Typed, located reads from a parsed TOML document. Every refusal is an InputError reading
+// "file:line:column: key.path: found X, expected Y", and unknown keys get a nearest-name
+// suggestion. Shared by every section parser ([body], [camera], [[output]], ...); included by
+// .cpp files only, because toml++ is heavy.
+#include <toml++/toml.h>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "scene/units.hpp"
+
+namespace toptrace::scene {
+
+using Vector3 = std::array<double, 3>;
+using Matrix3 = std::array<Vector3, 3>;  // rows
+
+// Parses a whole document. A syntax error becomes "file:line:column: TOML syntax error: ...".
+toml::table parse_toml(std::string_view text, std::string_view file);
+
+// "the string \"abc\"", "the integer 3", "an array of 2 elements", "a table": for "found ...".
+std::string describe_node(const toml::node& node);
+// A number for a message: up to 10 significant digits.
+std::string format_number(double x);
+
+// "file:line:column: path: message" as an InputError. Line 0 (unknown) is written as line 1.
+[[noreturn]] void fail_at(std::string_view file, const toml::source_position& where,
+                          std::string_view path, std::string_view message);
+
+// One table of the document, with its dotted key path ("body.cone") and the file name.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string path, std::string file);
+
+  const toml::table& table() const { return *table_; }
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  std::string key_path(std::string_view key) const;  // "body.cone" + "mass" → "body.cone.mass"
+  bool has(std::string_view key) const { return table_->contains(key); }
+  const toml::node* node(std::string_view key) const { return table_->get(key); }
+  // Where the table starts; for an implicit table (only [a.b] written), where its first key is.
+  toml::source_position position() const;
+
+  // Refuses the first key not in `known`, suggesting the nearest known one.
+  void refuse_unknown_keys(std::span<const std::string_view> known) const;
+
+  // A number (integer or float, finite) or, unless q is Dimensionless, a unit string.
+  std::optional<double> optional_number(std::string_view key, Quantity q) const;
+  double required_number(std::string_view key, Quantity q) const;
+  std::optional<std::int64_t> optional_integer(std::string_view key) const;
+  std::optional<bool> optional_bool(std::string_view key) const;
+  std::optional<std::string> optional_string(std::string_view key) const;
+  std::string required_string(std::string_view key) const;
+  // Arrays of exactly 3 numbers, or 3 arrays of 3 numbers; each element as optional_number.
+  std::optional<Vector3> optional_vector3(std::string_view key, Quantity q) const;
+  std::optional<Matrix3> optional_matrix3(std::string_view key, Quantity q) const;
+  // Subtables (a [a.b] header or an inline { ... }).
+  std::optional<TableReader> optional_table(std::string_view key) const;
+  TableReader required_table(std::string_view key, std::string_view what_it_holds) const;
+
+  // Refusals at `key` (at the table itself when the key is absent).
+  [[noreturn]] void fail(std::string_view key, std::string_view message) const;
+  [[noreturn]] void fail_found(std::string_view key, std::string_view expected) const;
+  [[noreturn]] void fail_missing(std::string_view key, std::string_view expected) const;
+  // A refusal about the table as a whole.
+  [[noreturn]] void fail_table(std::string_view message) const;
+
+ private:
+  double number_from(const toml::node& node, const std::string& path, Quantity q) const;
+
+  const toml::table* table_;
+  std::string path_;
+  std::string file_;
+};
+
+}  // namespace toptrace::scene
