@@ -1,0 +1,72 @@
+#version 330 core
+// Blinn–Phong with an ambient floor, optional sector colours (anti-aliased across sector
+// boundaries: MSAA alone would leave them jagged) and a soft cone shadow for the ground.
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_local;
+
+uniform vec4 u_color;
+uniform int u_sectors;         // 0: plain u_color
+uniform int u_palette_size;    // 1..8
+uniform vec4 u_palette[8];
+uniform bool u_lit;
+uniform vec3 u_light;          // world, unit, toward the light
+uniform vec4 u_eye;            // w = 1: eye position; w = 0: direction toward the viewer
+uniform vec4 u_material;       // ambient, diffuse, specular, shininess
+uniform bool u_shadowed;
+uniform vec3 u_shadow_apex;    // on the ground plane
+uniform vec3 u_shadow_base;    // on the ground plane
+uniform vec2 u_shadow;         // base radius, strength
+
+out vec4 o_color;
+
+vec4 palette(int i) {
+  int n = max(u_palette_size, 1);
+  return u_palette[((i % n) + n) % n];
+}
+
+vec4 sector_color() {
+  float r2 = dot(v_local.xy, v_local.xy);
+  if (r2 < 1e-10) return palette(0);
+  float per_radian = float(u_sectors) / 6.28318530718;
+  float s = atan(v_local.y, v_local.x) * per_radian;
+  if (s < 0.0) s += float(u_sectors);
+  // Screen-space width of a pixel in sector units, from the angle's analytic derivative
+  // (fwidth of atan would spike at its ±π seam).
+  vec2 dx = dFdx(v_local.xy);
+  vec2 dy = dFdy(v_local.xy);
+  float w = per_radian * (abs(v_local.x * dx.y - v_local.y * dx.x) +
+                          abs(v_local.x * dy.y - v_local.y * dy.x)) / r2 + 1e-6;
+  float i = floor(s);
+  float f = s - i;
+  int k = int(i);
+  vec4 c = palette(k);
+  if (f < 0.5) return mix(palette(k - 1), c, clamp(f / w + 0.5, 0.0, 1.0));
+  return mix(palette(k + 1), c, clamp((1.0 - f) / w + 0.5, 0.0, 1.0));
+}
+
+float shadow_factor() {
+  vec3 ab = u_shadow_base - u_shadow_apex;
+  float len2 = dot(ab, ab);
+  float t = len2 > 1e-8 ? clamp(dot(v_world - u_shadow_apex, ab) / len2, 0.0, 1.0) : 1.0;
+  float radius = u_shadow.x * t;
+  float d = length(v_world - (u_shadow_apex + t * ab));
+  float blur = 0.06 + 0.15 * t;
+  return 1.0 - u_shadow.y * (1.0 - smoothstep(radius - blur, radius + blur, d));
+}
+
+void main() {
+  vec4 base = u_sectors > 0 ? sector_color() : u_color;
+  vec3 rgb = base.rgb;
+  if (u_lit) {
+    vec3 n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(u_eye.xyz - v_world * u_eye.w);
+    float diffuse = max(dot(n, u_light), 0.0);
+    vec3 h = normalize(u_light + v);
+    float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_material.w) : 0.0;
+    rgb = base.rgb * (u_material.x + u_material.y * diffuse) + u_material.z * specular;
+  }
+  if (u_shadowed) rgb *= shadow_factor();
+  o_color = vec4(rgb, base.a);
+}

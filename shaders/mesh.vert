@@ -1,0 +1,21 @@
+#version 330 core
+// Lit meshes: unit shapes placed by a model matrix. The local position goes on to the fragment
+// shader, which colours the cone's sectors by the local angle (so they turn with the body).
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;  // inverse transpose of the model's upper 3x3
+uniform mat4 u_view_projection;
+
+out vec3 v_world;
+out vec3 v_normal;
+out vec3 v_local;
+
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_world = world.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  v_local = a_position;
+  gl_Position = u_view_projection * world;
+}

@@ -1,0 +1,35 @@
+#pragma once
+// Text labels drawn with Cairo (fontconfig → DejaVu Sans by default) over the read-back image.
+// Each distinct (text, size, family) is rasterised once into a coverage mask with a halo and
+// cached, so per frame a label costs one small alpha blend.
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "util/image.hpp"
+#include "viz/frame_scene.hpp"
+
+namespace toptrace::render {
+
+class LabelOverlay {
+ public:
+  // Draws scene.labels at their projected anchors; a halo in the background colour keeps them
+  // legible over lines. Labels whose anchor is behind the camera are skipped.
+  void draw(Image& image, const viz::FrameScene& scene);
+
+ private:
+  struct Mask {
+    int width = 0;
+    int height = 0;
+    double centre_x = 0;  // text's ink centre in mask pixels
+    double centre_y = 0;
+    std::vector<std::uint8_t> text;  // coverage, width × height
+    std::vector<std::uint8_t> halo;
+  };
+  const Mask& mask(const std::string& text, float size_px, const std::string& family);
+
+  std::map<std::tuple<std::string, float, std::string>, Mask> cache_;
+};
+
+}  // namespace toptrace::render

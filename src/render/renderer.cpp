@@ -1,0 +1,331 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "render/gl_context.hpp"
+#include "render/gl_objects.hpp"
+#include "render/label_overlay.hpp"
+#include "render/line_packing.hpp"
+#include "render/render_targets.hpp"
+#include "render/shader_source.hpp"
+#include "render/unit_meshes.hpp"
+#include "util/error.hpp"
+#include "viz/placement.hpp"
+
+namespace toptrace::render {
+
+namespace {
+
+constexpr int kMaxPalette = 8;  // u_palette[8] in mesh.frag
+
+struct MeshUniforms {
+  GLint model, normal_matrix, view_projection, color, sectors, palette_size, palette, lit, light,
+      eye, material, shadowed, shadow_apex, shadow_base, shadow;
+};
+struct LineUniforms {
+  GLint view_projection, viewport, half_width, dim_back, back_alpha, eye;
+};
+
+GLint uniform(const GlApi& gl, const GlProgram& p, const char* name) {
+  return gl.GetUniformLocation(p.get(), name);
+}
+
+const void* byte_offset(std::size_t bytes) {
+  return reinterpret_cast<const void*>(bytes);
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options;
+  std::unique_ptr<GlContext> context;  // first member: destroyed last
+  GlApi gl;
+  GlProgram mesh_program, line_program;
+  MeshUniforms mu{};
+  LineUniforms lu{};
+  UnitMeshes meshes;
+  GlVertexArray mesh_vao, line_vao;
+  GlBuffer mesh_vertices, mesh_indices, line_vertices;
+  std::size_t line_capacity = 0;  // records the line buffer holds
+  std::unique_ptr<RenderTargets> targets;
+  std::vector<std::uint8_t> bottom_up;  // read-back staging
+  std::vector<LineVertex> line_records;
+  std::vector<viz::MeshInstance> opaque, translucent;
+  LabelOverlay labels;
+
+  explicit Impl(const RenderOptions& o) : options(o) {
+    validate(o);
+    context = make_context(o.backend);
+    gl = GlApi::load([this](const char* name) { return context->get_proc(name); });
+    build_programs();
+    upload_meshes();
+    setup_lines();
+    targets = std::make_unique<RenderTargets>(gl, o.width, o.height, o.msaa);
+  }
+
+  ~Impl() {
+    // GL names belong to this context: make it current before they are deleted.
+    try {
+      context->make_current();
+    } catch (const std::exception&) {
+    }
+    targets.reset();
+  }
+
+  void build_programs() {
+    const auto& dir = options.shader_dir;
+    mesh_program = link_program(gl, "mesh.vert", shader_source("mesh.vert", dir), "mesh.frag",
+                                shader_source("mesh.frag", dir));
+    line_program = link_program(gl, "line.vert", shader_source("line.vert", dir), "line.frag",
+                                shader_source("line.frag", dir));
+    const auto& m = mesh_program;
+    mu = {uniform(gl, m, "u_model"),           uniform(gl, m, "u_normal_matrix"),
+          uniform(gl, m, "u_view_projection"), uniform(gl, m, "u_color"),
+          uniform(gl, m, "u_sectors"),         uniform(gl, m, "u_palette_size"),
+          uniform(gl, m, "u_palette"),         uniform(gl, m, "u_lit"),
+          uniform(gl, m, "u_light"),           uniform(gl, m, "u_eye"),
+          uniform(gl, m, "u_material"),        uniform(gl, m, "u_shadowed"),
+          uniform(gl, m, "u_shadow_apex"),     uniform(gl, m, "u_shadow_base"),
+          uniform(gl, m, "u_shadow")};
+    const auto& l = line_program;
+    lu = {uniform(gl, l, "u_view_projection"), uniform(gl, l, "u_viewport"),
+          uniform(gl, l, "u_half_width"),      uniform(gl, l, "u_dim_back"),
+          uniform(gl, l, "u_back_alpha"),      uniform(gl, l, "u_eye")};
+  }
+
+  void upload_meshes() {
+    meshes = build_unit_meshes();
+    mesh_vao = GlVertexArray(gl);
+    mesh_vertices = GlBuffer(gl);
+    mesh_indices = GlBuffer(gl);
+    gl.BindVertexArray(mesh_vao.get());
+    gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vertices.get());
+    gl.BufferData(GL_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(meshes.vertices.size() * sizeof(MeshVertex)),
+                  meshes.vertices.data(), GL_STATIC_DRAW);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_indices.get());
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(meshes.indices.size() * sizeof(std::uint32_t)),
+                  meshes.indices.data(), GL_STATIC_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                           byte_offset(offsetof(MeshVertex, position)));
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                           byte_offset(offsetof(MeshVertex, normal)));
+    gl.BindVertexArray(0);
+  }
+
+  void setup_lines() {
+    line_vao = GlVertexArray(gl);
+    line_vertices = GlBuffer(gl);
+    gl.BindVertexArray(line_vao.get());
+    gl.BindBuffer(GL_ARRAY_BUFFER, line_vertices.get());
+    line_capacity = 4096;
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_capacity * sizeof(LineVertex)),
+                  nullptr, GL_STREAM_DRAW);
+    // prev = r[i], cur = r[i + 2], next = r[i + 4] (see line_packing.hpp).
+    constexpr std::size_t s = sizeof(LineVertex);
+    const auto position = [&](GLuint location, std::size_t record) {
+      gl.EnableVertexAttribArray(location);
+      gl.VertexAttribPointer(location, 3, GL_FLOAT, GL_FALSE, s,
+                             byte_offset(record * s + offsetof(LineVertex, position)));
+    };
+    position(0, 0);
+    position(1, 2);
+    position(2, 4);
+    gl.EnableVertexAttribArray(3);
+    gl.VertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, s,
+                           byte_offset(2 * s + offsetof(LineVertex, color)));
+    gl.EnableVertexAttribArray(4);
+    gl.VertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, s,
+                           byte_offset(2 * s + offsetof(LineVertex, side)));
+    gl.BindVertexArray(0);
+  }
+
+  void draw_mesh(const viz::MeshInstance& m) {
+    const glm::mat4 model(m.transform);
+    const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(m.transform))));
+    gl.UniformMatrix4fv(mu.model, 1, GL_FALSE, glm::value_ptr(model));
+    gl.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    gl.Uniform4f(mu.color, m.color.r, m.color.g, m.color.b, m.color.a);
+    const int palette_size = std::min<int>(kMaxPalette, static_cast<int>(m.sector_colors.size()));
+    gl.Uniform1i(mu.sectors, palette_size > 0 ? m.sectors : 0);
+    if (palette_size > 0 && m.sectors > 0) {
+      gl.Uniform1i(mu.palette_size, palette_size);
+      gl.Uniform4fv(mu.palette, palette_size, glm::value_ptr(m.sector_colors.front()));
+    }
+    gl.Uniform1i(mu.lit, m.lit ? 1 : 0);
+    gl.Uniform1i(mu.shadowed, m.receives_shadow ? 1 : 0);
+    const MeshRange& r = meshes.range(m.shape);
+    gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
+                    byte_offset(r.first_index * sizeof(std::uint32_t)));
+  }
+
+  void draw_meshes(const viz::FrameScene& scene, const glm::mat4& view_projection,
+                   const glm::vec4& eye) {
+    opaque.clear();
+    translucent.clear();
+    const auto sort = [&](const viz::MeshInstance& m) {
+      (m.color.a < 1.0f ? translucent : opaque).push_back(m);
+    };
+    for (const auto& m : scene.meshes) sort(m);
+    for (const auto& a : scene.arrows)
+      for (auto& m : viz::arrow_meshes(a)) sort(m);
+
+    const glm::dmat3 view_rotation(scene.camera.view());
+    const glm::vec3 light(glm::normalize(glm::transpose(view_rotation) * scene.light.direction));
+    gl.UseProgram(mesh_program.get());
+    gl.UniformMatrix4fv(mu.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+    gl.Uniform3f(mu.light, light.x, light.y, light.z);
+    gl.Uniform4f(mu.eye, eye.x, eye.y, eye.z, eye.w);
+    gl.Uniform4f(mu.material, static_cast<float>(scene.light.ambient),
+                 static_cast<float>(scene.light.diffuse), static_cast<float>(scene.light.specular),
+                 static_cast<float>(scene.light.shininess));
+    const auto& sh = scene.shadow;
+    gl.Uniform3f(mu.shadow_apex, static_cast<float>(sh.apex.x), static_cast<float>(sh.apex.y),
+                 static_cast<float>(sh.apex.z));
+    gl.Uniform3f(mu.shadow_base, static_cast<float>(sh.base.x), static_cast<float>(sh.base.y),
+                 static_cast<float>(sh.base.z));
+    gl.Uniform2f(mu.shadow, static_cast<float>(sh.base_radius),
+                 sh.enabled ? static_cast<float>(sh.strength) : 0.0f);
+    gl.BindVertexArray(mesh_vao.get());
+
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+    for (const auto& m : opaque) {
+      // The disk is single-sided geometry seen from either side; closed shapes cull back faces.
+      if (m.shape == viz::Shape::Disk)
+        gl.Disable(GL_CULL_FACE);
+      else
+        gl.Enable(GL_CULL_FACE);
+      draw_mesh(m);
+    }
+    if (!translucent.empty()) {
+      gl.Enable(GL_BLEND);
+      gl.DepthMask(GL_FALSE);
+      gl.Enable(GL_CULL_FACE);
+      for (const auto& m : translucent) {
+        gl.CullFace(GL_FRONT);  // inside first, then the near side over it
+        draw_mesh(m);
+        gl.CullFace(GL_BACK);
+        draw_mesh(m);
+      }
+      gl.DepthMask(GL_TRUE);
+    }
+    gl.Disable(GL_CULL_FACE);
+  }
+
+  void draw_lines(const viz::FrameScene& scene, const glm::mat4& view_projection,
+                  const glm::vec4& eye) {
+    const auto draws = pack_lines(scene.lines, line_records);
+    if (draws.empty()) return;
+    gl.BindVertexArray(line_vao.get());
+    gl.BindBuffer(GL_ARRAY_BUFFER, line_vertices.get());
+    if (line_records.size() > line_capacity) {
+      while (line_capacity < line_records.size()) line_capacity *= 2;
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_capacity * sizeof(LineVertex)),
+                    nullptr, GL_STREAM_DRAW);
+    }
+    gl.BufferSubData(GL_ARRAY_BUFFER, 0,
+                     static_cast<GLsizeiptr>(line_records.size() * sizeof(LineVertex)),
+                     line_records.data());
+    gl.UseProgram(line_program.get());
+    gl.UniformMatrix4fv(lu.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+    gl.Uniform2f(lu.viewport, static_cast<float>(options.width),
+                 static_cast<float>(options.height));
+    gl.Uniform1f(lu.back_alpha, scene.back_alpha);
+    gl.Uniform4f(lu.eye, eye.x, eye.y, eye.z, eye.w);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LEQUAL);
+    gl.DepthMask(GL_FALSE);
+    gl.Enable(GL_BLEND);
+    for (const auto& d : draws) {
+      gl.Uniform1f(lu.half_width, d.half_width_px);
+      gl.Uniform1i(lu.dim_back, d.dim_back ? 1 : 0);
+      gl.DrawArrays(GL_TRIANGLE_STRIP, d.first, d.vertex_count);
+    }
+    gl.DepthMask(GL_TRUE);
+  }
+
+  void render_into(const viz::FrameScene& scene, Image& image) {
+    context->make_current();
+    targets->bind_for_drawing();
+    const viz::Color bg = scene.background;
+    gl.ClearColor(bg.r, bg.g, bg.b, options.transparent ? 0.0f : 1.0f);
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // Colour blends straight alpha; destination alpha accumulates coverage ("over"), so with a
+    // transparent clear the buffer holds premultiplied colour (undone on read-back).
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+    const glm::mat4 view_projection(scene.camera.view_projection(options.width, options.height));
+    const auto& cam = scene.camera;
+    const glm::vec4 eye = cam.orthographic
+                              ? glm::vec4(glm::vec3(glm::normalize(cam.eye - cam.target)), 0.0f)
+                              : glm::vec4(glm::vec3(cam.eye), 1.0f);
+    draw_meshes(scene, view_projection, eye);
+    draw_lines(scene, view_projection, eye);
+    gl.BindVertexArray(0);
+
+    targets->read_back(bottom_up);
+    copy_top_down(image);
+    if (options.labels) labels.draw(image, scene);
+    if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
+      throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");
+  }
+
+  void copy_top_down(Image& image) const {
+    const int w = options.width, h = options.height;
+    if (image.width != w || image.height != h) image = Image(w, h);
+    const std::size_t row = static_cast<std::size_t>(w) * 4;
+    for (int y = 0; y < h; ++y)
+      std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row,
+                  bottom_up.data() + static_cast<std::size_t>(h - 1 - y) * row, row);
+    if (!options.transparent) return;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+      std::uint8_t* p = image.rgba.data() + i;
+      const unsigned a = p[3];
+      if (a == 0 || a == 255) continue;
+      for (int c = 0; c < 3; ++c)
+        p[c] = static_cast<std::uint8_t>(std::min(255u, (p[c] * 255u + a / 2) / a));
+    }
+  }
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+Image Renderer::render(const viz::FrameScene& scene) {
+  Image image;
+  impl_->render_into(scene, image);
+  return image;
+}
+
+void Renderer::render_into(const viz::FrameScene& scene, Image& image) {
+  impl_->render_into(scene, image);
+}
+
+const RenderOptions& Renderer::options() const {
+  return impl_->options;
+}
+
+std::string Renderer::description() const {
+  impl_->context->make_current();
+  const auto text = [&](GLenum what) {
+    const GLubyte* s = impl_->gl.GetString(what);
+    return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+  };
+  return impl_->context->description() + ": " + text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
+}
+
+}  // namespace toptrace::render

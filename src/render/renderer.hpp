@@ -1,0 +1,37 @@
+#pragma once
+// Draws a viz::FrameScene off-screen with OpenGL 3.3 core and returns the picture.
+// Made once per animation: contexts, shaders, meshes and framebuffers are created in the
+// constructor and reused; per frame only the line vertices are streamed into a buffer that
+// grows when it must. Not thread-safe; one renderer per thread.
+#include <memory>
+#include <string>
+
+#include "render/render_options.hpp"
+#include "util/image.hpp"
+#include "viz/frame_scene.hpp"
+
+namespace toptrace::render {
+
+class Renderer {
+ public:
+  // Throws InputError for bad options (odd size, msaa not 1/2/4/8) and RuntimeError when the
+  // backend cannot give a GL 3.3 core context or a shader does not build.
+  explicit Renderer(const RenderOptions& options);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  Image render(const viz::FrameScene& scene);
+  // The same into `image` (resized if needed), so an animation reuses one allocation.
+  void render_into(const viz::FrameScene& scene, Image& image);
+
+  const RenderOptions& options() const;
+  // GL_RENDERER and GL_VERSION of the context, and the backend's description.
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace toptrace::render

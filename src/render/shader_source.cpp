@@ -1,0 +1,45 @@
+#include "render/shader_source.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "render/embedded_shaders.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::render {
+
+namespace {
+
+bool read_text(const std::filesystem::path& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream text;
+  text << in.rdbuf();
+  out = text.str();
+  return true;
+}
+
+std::filesystem::path executable_folder() {
+  std::error_code error;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::path() : exe.parent_path();
+}
+
+}  // namespace
+
+std::string shader_source(std::string_view name, const std::filesystem::path& folder) {
+  std::string text;
+  if (!folder.empty()) {
+    if (read_text(folder / name, text)) return text;
+    throw RuntimeError("shader " + std::string(name) + ": not found in " + folder.string());
+  }
+  if (const auto beside = executable_folder(); !beside.empty()) {
+    if (read_text(beside / "shaders" / name, text)) return text;
+  }
+  const std::string_view built_in = embedded_shader(name);
+  if (built_in.empty()) throw RuntimeError("shader " + std::string(name) + ": not built in");
+  return std::string(built_in);
+}
+
+}  // namespace toptrace::render

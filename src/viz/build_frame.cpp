@@ -1,0 +1,156 @@
+#include "viz/build_frame.hpp"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+#include "viz/placement.hpp"
+#include "viz/sphere_grid.hpp"
+
+namespace toptrace::viz {
+
+namespace {
+
+constexpr int kCircleSegments = 120;  // 3° per segment: smooth at any size we render
+constexpr double kLabelGap = 0.1;     // world units beyond an arrow tip
+
+void add_arrow(FrameScene& f, const ViewOptions& o, const glm::dvec3& origin,
+               const glm::dvec3& vector, const Color& color, const char* label,
+               glm::dvec2 label_offset_px = glm::dvec2(0.0)) {
+  const auto& g = o.geometry;
+  f.arrows.push_back({origin, vector, color, g.shaft_radius, g.head_length, g.head_radius});
+  if (o.show.labels && label && glm::length(vector) > 0.0) {
+    const glm::dvec3 tip = origin + vector;
+    f.labels.push_back({tip + kLabelGap * glm::normalize(vector), label_offset_px, label,
+                        o.style.label, o.style.label_size_px});
+  }
+}
+
+// A lab axis that k runs along (the usual k = e3) gets its label moved left of the k shaft.
+glm::dvec2 axis_label_offset(const glm::dvec3& axis, const glm::dvec3& k, const ViewOptions& o) {
+  const bool along_k = o.show.k_vector && glm::dot(axis, k) > 0.996;  // within 5°
+  return along_k ? glm::dvec2(-0.9 * o.style.label_size_px, 0.0) : glm::dvec2(0.0);
+}
+
+void add_cone(FrameScene& f, const glm::dmat3& R, const ViewOptions& o) {
+  const auto& g = o.geometry;
+  MeshInstance cone;
+  cone.shape = Shape::Cone;
+  // Local x, y, z → R1·r, R2·r, R3·h: the sectors turn with the body about R3.
+  cone.transform =
+      glm::dmat4(R) * glm::dmat4(glm::dvec4(g.cone_radius, 0, 0, 0),
+                                 glm::dvec4(0, g.cone_radius, 0, 0),
+                                 glm::dvec4(0, 0, g.cone_height, 0), glm::dvec4(0, 0, 0, 1));
+  cone.color = o.style.cone_colors.empty() ? rgb(0xe07b39) : o.style.cone_colors.front();
+  cone.sectors = o.style.cone_colors.size() > 1 ? o.style.cone_sectors : 0;
+  cone.sector_colors = o.style.cone_colors;
+  f.meshes.push_back(std::move(cone));
+}
+
+void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const ViewOptions& o) {
+  const auto& g = o.geometry;
+  MeshInstance rod;
+  rod.shape = Shape::Cylinder;
+  rod.color = o.style.trace;
+  rod.transform = placed_along(glm::dvec3(0.0), r3, 0.7 * g.shaft_radius);
+  f.meshes.push_back(rod);
+  MeshInstance tip;
+  tip.shape = Shape::Sphere;
+  tip.color = o.style.trace;
+  tip.transform = placed_ball(r3, g.tip_radius);
+  f.meshes.push_back(tip);
+}
+
+void add_ground(FrameScene& f, const glm::dmat3& R, const glm::dvec3& k, const ViewOptions& o) {
+  const auto& g = o.geometry;
+  MeshInstance disk;
+  disk.shape = Shape::Disk;
+  disk.color = o.style.ground;
+  disk.receives_shadow = true;
+  disk.lit = false;  // a pale, even floor; the shadow gives the depth cue
+  // Slightly below the fixed point so the equator circle about k does not fight it for depth.
+  disk.transform = placed_along(-0.003 * k, k, g.ground_radius);
+  f.meshes.push_back(disk);
+  if (o.show.cone) {
+    const glm::dvec3 base = g.cone_height * R[2];
+    f.shadow = {true, glm::dvec3(0.0), base - glm::dot(base, k) * k, g.cone_radius, 0.3};
+  }
+}
+
+// Right of the unit sphere on screen, its middle level with the fixed point.
+glm::dvec3 default_gravity_anchor(const Camera& camera, const glm::dvec3& k) {
+  const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
+  glm::dvec3 right = glm::cross(forward, camera.up);
+  right = glm::length(right) > 1e-9 ? glm::normalize(right) : glm::dvec3(1, 0, 0);
+  return 1.35 * right + 0.8 * k;
+}
+
+}  // namespace
+
+FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
+                       std::span<const glm::dvec3> trace, const ViewOptions& o,
+                       std::span<const double> trace_times) {
+  const glm::dvec3 k = glm::normalize(k_in);
+  const auto& g = o.geometry;
+  const auto& s = o.style;
+  FrameScene f;
+  f.camera = Camera::from_options(o.camera);
+  f.light = {o.light.direction, o.light.ambient, o.light.diffuse, o.light.specular,
+             o.light.shininess};
+  f.background = s.background;
+  f.back_alpha = o.trace.dim_back ? o.trace.back_alpha : 1.0f;
+  f.font_family = s.font_family;
+
+  if (o.show.ground) add_ground(f, R, k, o);
+  if (o.show.cone) add_cone(f, R, o);
+  if (o.show.r3_axis) add_r3_axis(f, R[2], o);
+  if (o.show.fixed_point) {
+    MeshInstance ball;
+    ball.shape = Shape::Sphere;
+    ball.color = s.fixed_point;
+    ball.transform = placed_ball(glm::dvec3(0.0), 1.3 * g.tip_radius);
+    f.meshes.push_back(ball);
+  }
+  if (o.show.sphere == SphereStyle::Shell) {
+    MeshInstance shell;
+    shell.shape = Shape::Sphere;
+    shell.color = s.sphere_shell;
+    shell.transform = placed_ball(glm::dvec3(0.0), 1.0);
+    f.meshes.push_back(shell);
+  }
+
+  if (o.show.lab_axes) {
+    const char* names[3] = {"e₁", "e₂", "e₃"};
+    for (int i = 0; i < 3; ++i) {
+      glm::dvec3 e(0.0);
+      e[i] = 1.0;
+      add_arrow(f, o, glm::dvec3(0.0), g.lab_axis_length * e, s.lab_axes, names[i],
+                axis_label_offset(e, k, o));
+    }
+  }
+  if (o.show.k_vector) add_arrow(f, o, glm::dvec3(0.0), g.k_length * k, s.k_vector, "k");
+  if (o.show.gravity_vector) {
+    // Drawn at the centre of mass it would hide inside the cone: it stands beside the sphere,
+    // to the right as seen from the camera, unless the options place it.
+    const glm::dvec3 anchor = g.gravity_anchor.value_or(default_gravity_anchor(f.camera, k));
+    add_arrow(f, o, anchor, -g.gravity_length * k, s.gravity, "−k");
+  }
+  if (o.show.body_axes) {
+    const char* names[3] = {"R₁", "R₂", "R₃"};
+    for (int i = 0; i < 3; ++i)
+      add_arrow(f, o, glm::dvec3(0.0), g.body_axis_length * R[i], s.body_axes, names[i]);
+  }
+
+  if (o.show.sphere == SphereStyle::Grid) {
+    auto circles = sphere_grid(k, g.grid_step_deg, kCircleSegments, s.sphere_grid, s.sphere_equator,
+                               s.grid_width_px);
+    for (auto& c : circles) c.dim_back = o.trace.dim_back;
+    std::move(circles.begin(), circles.end(), std::back_inserter(f.lines));
+  }
+  if (o.show.trace) {
+    Polyline line = trace_polyline(trace, trace_times, s, o.trace);
+    if (!line.points.empty()) f.lines.push_back(std::move(line));
+  }
+  return f;
+}
+
+}  // namespace toptrace::viz

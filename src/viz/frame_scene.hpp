@@ -1,0 +1,92 @@
+#pragma once
+// The abstract content of one frame: a decoration list that a renderer walks (MuJoCo's mjvScene
+// split). No GL here, so what a frame contains is testable without a context.
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+#include "viz/camera.hpp"
+#include "viz/color.hpp"
+
+namespace toptrace::viz {
+
+// Unit shapes in their local coordinates; a MeshInstance's transform places them.
+enum class Shape {
+  Cone,      // vertex at the origin, axis +z, base disk at z = 1 of radius 1 (closed)
+  Cylinder,  // axis +z from z = 0 to z = 1, radius 1 (closed)
+  Sphere,    // radius 1 about the origin
+  Disk,      // z = 0, radius 1, facing +z
+};
+
+struct MeshInstance {
+  Shape shape = Shape::Sphere;
+  glm::dmat4 transform{1.0};         // local → world
+  Color color{1.0f};                 // base colour (alpha < 1: translucent, drawn after opaque)
+  int sectors = 0;                   // > 0: colour by sector of the local angle atan2(y, x)
+  std::vector<Color> sector_colors;  // cycled over the sectors (at most 8 used)
+  bool lit = true;                   // Blinn–Phong; false: flat base colour
+  bool receives_shadow = false;      // darkened by FrameScene::shadow (the ground)
+};
+
+// An arrow from `origin` to `origin + vector`: shaft cylinder plus head cone, drawn lit.
+struct Arrow {
+  glm::dvec3 origin{0.0};
+  glm::dvec3 vector{0.0, 0.0, 1.0};
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};
+  double shaft_radius = 0.01;  // world units
+  double head_length = 0.08;   // world units (shortened for arrows shorter than twice this)
+  double head_radius = 0.03;   // world units
+};
+
+// A screen-space polyline: constant width in pixels, anti-aliased, mitred joins.
+struct Polyline {
+  std::vector<glm::vec3> points;  // world
+  std::vector<Color> colors;      // one per point, or a single colour for all
+  float width_px = 1.0f;
+  bool closed = false;
+  bool dim_back = false;  // fainter where the point is on the far side of the unit sphere
+};
+
+// Text centred on the projection of `anchor`, moved by `offset_px` (x right, y down).
+struct Label {
+  glm::dvec3 anchor{0.0};
+  glm::dvec2 offset_px{0.0};
+  std::string text;  // UTF-8
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};
+  float size_px = 20.0f;
+};
+
+struct Lighting {
+  glm::dvec3 direction{0.0, 0.0, 1.0};  // toward the light, camera axes
+  double ambient = 0.35;
+  double diffuse = 0.65;
+  double specular = 0.2;
+  double shininess = 32.0;
+};
+
+// A soft shadow of the cone cast along −k onto the ground: the segment apex → base centre with
+// the cone's radius growing linearly along it, all already projected onto the ground plane.
+struct ConeShadow {
+  bool enabled = false;
+  glm::dvec3 apex{0.0};
+  glm::dvec3 base{0.0};
+  double base_radius = 0.0;
+  double strength = 0.3;  // darkening at the centre of the shadow
+};
+
+struct FrameScene {
+  Camera camera;
+  Lighting light;
+  Color background{1.0f};
+  std::vector<MeshInstance> meshes;  // opaque ones are drawn first, then translucent ones
+  std::vector<Arrow> arrows;
+  std::vector<Polyline> lines;  // drawn after meshes, in order, depth-tested, blended
+  std::vector<Label> labels;    // drawn over the finished image
+  ConeShadow shadow;
+  float back_alpha = 0.35f;  // alpha factor for Polyline::dim_back on the far side
+  std::string font_family = "DejaVu Sans";
+};
+
+}  // namespace toptrace::viz

@@ -1,0 +1,83 @@
+// Test helper: renders the synthetic top at time T to a PNG or raw RGBA file.
+// render_still OUT [--backend osmesa|egl] [--size WxH] [--msaa N] [--t T] [--no-trace]
+//              [--raw] [--ortho] [--ground] [--shell] [--body-axes] [--transparent]
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+#include "render/renderer.hpp"
+#include "synthetic_motion.hpp"
+#include "viz/build_frame.hpp"
+
+using namespace toptrace;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: render_still OUT [options]\n");
+    return 2;
+  }
+  const std::string out = argv[1];
+  render::RenderOptions ro;
+  viz::ViewOptions vo;
+  double t = 6.0;
+  bool raw = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
+    if (a == "--backend")
+      ro.backend = render::backend_from_name(next());
+    else if (a == "--size")
+      std::sscanf(next().c_str(), "%dx%d", &ro.width, &ro.height);
+    else if (a == "--msaa")
+      ro.msaa = std::stoi(next());
+    else if (a == "--t")
+      t = std::stod(next());
+    else if (a == "--no-trace")
+      vo.show.trace = false;
+    else if (a == "--raw")
+      raw = true;
+    else if (a == "--ortho")
+      vo.camera.orthographic = true;
+    else if (a == "--ground")
+      vo.show.ground = true;
+    else if (a == "--shell")
+      vo.show.sphere = viz::SphereStyle::Shell;
+    else if (a == "--body-axes")
+      vo.show.body_axes = true;
+    else if (a == "--transparent")
+      ro.transparent = true;
+    else {
+      std::fprintf(stderr, "render_still: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  try {
+    const render::testing::SyntheticTop top;
+    std::vector<double> times;
+    const auto trace = top.trace(t, 3000, &times);
+    const auto frame = viz::build_frame(top.rotation(t), glm::dvec3(0, 0, 1), trace, vo, times);
+    render::Renderer renderer(ro);
+    const Image image = renderer.render(frame);
+    if (raw) {
+      std::ofstream file(out, std::ios::binary);
+      file.write(reinterpret_cast<const char*>(image.rgba.data()),
+                 static_cast<std::streamsize>(image.rgba.size()));
+      if (!file) return 1;
+    } else {
+      // stb directly rather than media::write_png: this helper must not depend on the media
+      // layer's build (it only writes test pictures to /tmp).
+      if (!stbi_write_png(out.c_str(), image.width, image.height, 4, image.rgba.data(),
+                          image.width * 4))
+        return 1;
+    }
+    std::printf("%s\n", renderer.description().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render_still: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
