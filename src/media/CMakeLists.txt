@@ -8,6 +8,7 @@ add_library(toptrace_media STATIC
   mp4_writer.cpp
   frame_sink.cpp
   encode_pipeline.cpp
+  area_resize.cpp
   image_hash.cpp
   image_compare.cpp
   # progress and interrupt are util's; they build here until src/util/CMakeLists.txt lists them.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "media/area_resize.hpp"
 #include "media/image_hash.hpp"
 #include "util/error.hpp"
 
@@ -56,6 +57,58 @@ HashDistance hash_distance(const Image& a, const Image& b) {
 bool perceptually_equal(const Image& a, const Image& b, int max_hamming) {
   const HashDistance d = hash_distance(a, b);
   return d.phash <= max_hamming && d.dhash <= max_hamming;
+}
+
+Image thumbnail(const Image& image, int max_side) {
+  require_input(image.width > 0 && image.height > 0, "cannot make a thumbnail of an empty image");
+  const int longer = std::max(image.width, image.height);
+  if (longer <= max_side) return image;
+  const double scale = static_cast<double>(max_side) / longer;
+  const int w = std::max(1, static_cast<int>(std::lround(image.width * scale)));
+  const int h = std::max(1, static_cast<int>(std::lround(image.height * scale)));
+  return detail::area_resize(image, w, h);
+}
+
+GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
+                           std::uint64_t baseline_dhash, const Image& baseline_thumbnail,
+                           const GoldenTolerance& tolerance) {
+  GoldenVerdict verdict;
+  const ImageHashes hashes = hash_image(result);
+  verdict.hashes = {hamming_distance(hashes.phash, baseline_phash),
+                    hamming_distance(hashes.dhash, baseline_dhash)};
+  const Image small = thumbnail(result, tolerance.thumbnail_side);
+  if (small.width != baseline_thumbnail.width || small.height != baseline_thumbnail.height) {
+    verdict.reason = "thumbnail is " + std::to_string(small.width) + "x" +
+                     std::to_string(small.height) + ", baseline thumbnail " +
+                     std::to_string(baseline_thumbnail.width) + "x" +
+                     std::to_string(baseline_thumbnail.height);
+    return verdict;
+  }
+  const PixelDiff diff = compare(small, baseline_thumbnail, tolerance.thumbnail_threshold);
+  verdict.thumbnail_pixels_over = diff.pixels_over;
+  verdict.thumbnail_pixels = diff.pixels;
+  auto fail = [&](const std::string& why) {
+    verdict.reason += (verdict.reason.empty() ? "" : "; ") + why;
+  };
+  if (verdict.hashes.phash > tolerance.max_hamming)
+    fail("pHash distance " + std::to_string(verdict.hashes.phash) + " > " +
+         std::to_string(tolerance.max_hamming));
+  if (verdict.hashes.dhash > tolerance.max_hamming)
+    fail("dHash distance " + std::to_string(verdict.hashes.dhash) + " > " +
+         std::to_string(tolerance.max_hamming));
+  if (static_cast<double>(diff.pixels_over) > tolerance.max_fraction_over * diff.pixels)
+    fail(std::to_string(diff.pixels_over) + " of " + std::to_string(diff.pixels) +
+         " thumbnail pixels differ by more than " + std::to_string(tolerance.thumbnail_threshold) +
+         " levels");
+  verdict.pass = verdict.reason.empty();
+  return verdict;
+}
+
+bool looks_same(const Image& result, const Image& baseline, const GoldenTolerance& tolerance) {
+  const ImageHashes base = hash_image(baseline);
+  return check_golden(result, base.phash, base.dhash, thumbnail(baseline, tolerance.thumbnail_side),
+                      tolerance)
+      .pass;
 }
 
 }  // namespace toptrace::media

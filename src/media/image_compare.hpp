@@ -29,14 +29,44 @@ struct HashDistance {
 };
 HashDistance hash_distance(const Image& a, const Image& b);
 
-// What golden tests ask: the pictures look the same.
-// `max_hamming` bounds both the pHash and the dHash distance; see kGoldenMaxHamming.
+// Hashes only: both pHash and dHash distances <= max_hamming.
 bool perceptually_equal(const Image& a, const Image& b, int max_hamming);
 
-// The recommended bound for perceptually_equal (evidence in tests/media/image_hash_test.cpp
-// and the media README section): ±1 level noise on every pixel moves the hashes by 0-2
-// bits, while a shift of 2 % of the width, a mirror image or a recolouring moves them by
-// well over 8.
-inline constexpr int kGoldenMaxHamming = 6;
+// A small copy for committed baselines and for per-pixel checks across machines: area
+// averaged (box filter, each RGBA channel) so the longer side is `max_side` (never enlarged).
+Image thumbnail(const Image& image, int max_side = 160);
+
+// What golden tests should ask. 64-bit hashes alone are too coarse for some changes a reader
+// notices. Measured on a synthetic 640x480 figure with a thin trace (golden_check_test.cpp):
+// the trace recoloured or a 1-2 degree camera turn move pHash/dHash by only 2/0, the top's
+// sectors gone by 4/0, while ±1 level noise moves them by up to 2. Thumbnails (160 px) compared
+// pixel by pixel separate all of these: ±1 noise and ±3 (even ±8) levels of jitter on every
+// edge pixel (llvmpipe builds differ by 1-3) leave 0 of 19200 thumbnail pixels over 8 levels;
+// the changes above, a missing trace or a 1 pixel shift put 371-838 (1.9-4.4 %) over.
+// The recommended hash bound: noise moves the hashes by <= 2, so 4 leaves a margin of 2.
+inline constexpr int kGoldenMaxHamming = 4;
+
+struct GoldenTolerance {
+  int max_hamming = kGoldenMaxHamming;  // pHash and dHash distance each
+  int thumbnail_threshold = 8;  // levels; a thumbnail pixel differs when any channel exceeds it
+  double max_fraction_over = 0.001;  // of thumbnail pixels
+  int thumbnail_side = 160;          // see thumbnail()
+};
+
+struct GoldenVerdict {
+  bool pass = false;
+  HashDistance hashes;
+  std::int64_t thumbnail_pixels_over = 0;
+  std::int64_t thumbnail_pixels = 0;
+  std::string reason;  // empty on pass, else e.g. "pHash distance 9 > 4"
+};
+
+// Compares `result` with a baseline known by its hashes and its thumbnail (see thumbnail()).
+GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
+                           std::uint64_t baseline_dhash, const Image& baseline_thumbnail,
+                           const GoldenTolerance& tolerance = {});
+
+// check_golden with `baseline` at hand: the two look the same.
+bool looks_same(const Image& result, const Image& baseline, const GoldenTolerance& tolerance = {});
 
 }  // namespace toptrace::media

@@ -10,10 +10,14 @@
 #include <numbers>
 #include <vector>
 
+#include "media/area_resize.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::media {
 namespace {
+
+using detail::apply;
+using detail::area_spans;
 
 void require_valid(const Image& image) {
   require_input(image.width > 0 && image.height > 0, "cannot hash an empty image (" +
@@ -24,64 +28,33 @@ void require_valid(const Image& image) {
                     std::to_string(static_cast<std::size_t>(image.width) * image.height * 4));
 }
 
-// The input pixels [first, last] an output cell covers, with the weights of the two partial
-// end pixels; interior pixels weigh `inner`. Weights of one cell sum to 1 (a mean).
-struct Span {
-  int first = 0;
-  int last = 0;
-  float first_weight = 1;
-  float last_weight = 0;
-  float inner = 0;
-};
+// Values closer than this (in grey levels) count as equal, so uniform areas give 0 bits
+// whatever the rounding of the weights (which is ~1e-10 levels in double precision).
+constexpr double kTie = 1e-6;
 
-// Exact area averaging of `in` samples to `out` cells. In units of 1/out input pixels, cell
-// j covers [j*in, (j+1)*in) and pixel i covers [i*out, (i+1)*out).
-std::vector<Span> area_spans(int in, int out) {
-  std::vector<Span> spans(out);
-  for (int j = 0; j < out; ++j) {
-    const long long begin = static_cast<long long>(j) * in, end = begin + in;
-    Span& s = spans[j];
-    s.first = static_cast<int>(begin / out);
-    s.last = static_cast<int>((end - 1) / out);
-    if (s.first == s.last) continue;  // the cell lies inside one pixel: weight 1
-    s.first_weight = static_cast<float>((static_cast<long long>(s.first + 1) * out - begin)) / in;
-    s.last_weight = static_cast<float>((end - static_cast<long long>(s.last) * out)) / in;
-    s.inner = static_cast<float>(out) / in;
-  }
-  return spans;
-}
-
-float apply(const Span& s, const float* v, std::ptrdiff_t stride) {
-  if (s.first == s.last) return v[s.first * stride];
-  float inner = 0;
-  for (int i = s.first + 1; i < s.last; ++i) inner += v[i * stride];
-  return s.first_weight * v[s.first * stride] + s.inner * inner +
-         s.last_weight * v[s.last * stride];
-}
-
-// Grey (see the header) of one image row into `grey`.
-void grey_row(const Image& image, int y, std::vector<float>& grey) {
+// Grey (see the header) of one image row into `grey`. Integer weights first, so equal pixels
+// give exactly equal values: ((299 R + 587 G + 114 B) a + 255000 (255 - a)) / 255000.
+void grey_row(const Image& image, int y, std::vector<double>& grey) {
   const std::uint8_t* p = image.pixel(0, y);
   for (int x = 0; x < image.width; ++x, p += 4) {
-    const float luma = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
-    const float alpha = p[3] * (1.0f / 255.0f);
-    grey[x] = luma * alpha + 255.0f * (1.0f - alpha);
+    const int luma = 299 * p[0] + 587 * p[1] + 114 * p[2];
+    grey[x] = (luma * p[3] + 255000 * (255 - p[3])) * (1.0 / 255000.0);
   }
 }
 
 // The grey image area-averaged to 32x32 (for pHash) and 9x8 (for dHash) in one pass.
 struct SmallGreys {
-  std::array<float, 32 * 32> p{};  // row-major, 32 wide
-  std::array<float, 9 * 8> d{};    // row-major, 9 wide
+  std::array<double, 32 * 32> p{};  // row-major, 32 wide
+  std::array<double, 9 * 8> d{};    // row-major, 9 wide
 };
 
 SmallGreys small_greys(const Image& image) {
   const int w = image.width, h = image.height;
   const auto x32 = area_spans(w, 32), x9 = area_spans(w, 9);
   // Horizontally reduced rows: h x 32 and h x 9.
-  std::vector<float> rows32(static_cast<std::size_t>(h) * 32),
+  std::vector<double> rows32(static_cast<std::size_t>(h) * 32),
       rows9(static_cast<std::size_t>(h) * 9);
-  std::vector<float> grey(w);
+  std::vector<double> grey(w);
   for (int y = 0; y < h; ++y) {
     grey_row(image, y, grey);
     for (int j = 0; j < 32; ++j) rows32[y * 32 + j] = apply(x32[j], grey.data(), 1);
@@ -96,7 +69,7 @@ SmallGreys small_greys(const Image& image) {
   return out;
 }
 
-std::uint64_t phash_of(const std::array<float, 32 * 32>& g) {
+std::uint64_t phash_of(const std::array<double, 32 * 32>& g) {
   // cos(pi u (2n+1) / 64) for the 8 lowest frequencies u.
   double basis[8][32];
   for (int u = 0; u < 8; ++u)
@@ -113,20 +86,21 @@ std::uint64_t phash_of(const std::array<float, 32 * 32>& g) {
     for (int u = 0; u < 8; ++u) {
       double sum = 0;
       for (int r = 0; r < 32; ++r) sum += basis[v][r] * rows[r][u];
-      d[v * 8 + u] = sum;
+      d[v * 8 + u] = sum / 1024;  // scaled so D[0][0] is the mean grey
     }
   std::array<double, 64> sorted = d;
   std::sort(sorted.begin(), sorted.end());
   const double median = 0.5 * (sorted[31] + sorted[32]);
   std::uint64_t hash = 0;
-  for (double value : d) hash = (hash << 1) | (value > median ? 1u : 0u);
+  for (double value : d) hash = (hash << 1) | (value > median + kTie ? 1u : 0u);
   return hash;
 }
 
-std::uint64_t dhash_of(const std::array<float, 9 * 8>& g) {
+std::uint64_t dhash_of(const std::array<double, 9 * 8>& g) {
   std::uint64_t hash = 0;
   for (int r = 0; r < 8; ++r)
-    for (int c = 0; c < 8; ++c) hash = (hash << 1) | (g[r * 9 + c + 1] > g[r * 9 + c] ? 1u : 0u);
+    for (int c = 0; c < 8; ++c)
+      hash = (hash << 1) | (g[r * 9 + c + 1] > g[r * 9 + c] + kTie ? 1u : 0u);
   return hash;
 }
 

@@ -8,14 +8,15 @@
 // Both perceptual hashes start from the same grey image:
 //   grey    composite over white with straight (non-premultiplied) alpha, then Rec. 601
 //           luma on the 0..255 values, no gamma:  c' = c*a/255 + 255*(1 - a/255),
-//           Y = 0.299 R' + 0.587 G' + 0.114 B'.
+//           Y = 0.299 R' + 0.587 G' + 0.114 B' (computed in integers, then double).
 //   resize  box filter = exact area averaging: each output pixel is the mean of the input
 //           area it covers, fractional edge pixels weighted by the covered fraction.
-// phash   grey resized to 32x32; 2-D DCT-II (X_u = sum_n x_n cos(pi u (2n+1) / 64), unscaled);
-//         the 8x8 lowest frequencies D[v][u], v, u = 0..7, DC included; median m of those 64
-//         values (mean of the 32nd and 33rd smallest); bit = D[v][u] > m.
-// dhash   grey resized to 9 wide x 8 high; bit = G[r][c+1] > G[r][c] (right brighter than
-//         left), r, c = 0..7.
+// phash   grey resized to 32x32; 2-D DCT-II, X_u = (1/32) sum_n x_n cos(pi u (2n+1) / 64) per
+//         axis; the 8x8 lowest frequencies D[v][u], v, u = 0..7, DC included; median m of
+//         those 64 values (mean of the 32nd and 33rd smallest); bit = D[v][u] > m + 1e-6.
+// dhash   grey resized to 9 wide x 8 high; bit = G[r][c+1] > G[r][c] + 1e-6 (right brighter
+//         than left), r, c = 0..7.
+// The 1e-6 (grey levels) makes ties exact: a uniform area gives 0 bits, not rounding noise.
 // Bit order (both): row-major (v or r outer), the first bit is the most significant, printed
 // as 16 lowercase hex digits. This follows Python imagehash's phash/dhash except for the
 // resize filter (imagehash uses Lanczos) and the white background, so values differ from it.

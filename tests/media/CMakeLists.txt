@@ -1,6 +1,16 @@
 # Media tests: MP4s decoded back with libav, frame sinks, hashes, progress and interrupts.
+find_package(OpenSSL REQUIRED)  # imported targets are per directory
+find_package(CLI11 REQUIRED)
+
 add_library(toptrace_media_testing STATIC synthetic_frames.cpp mp4_probe.cpp)
 target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LIBAV GTest::gtest toptrace_warnings)
 
 toptrace_add_test(media_mp4_tests SOURCES mp4_writer_test.cpp LIBS toptrace_media_testing)
 toptrace_add_test(media_pipeline_tests SOURCES encode_pipeline_test.cpp LIBS toptrace_media_testing)
+toptrace_add_test(media_hash_tests SOURCES image_hash_test.cpp image_compare_test.cpp golden_check_test.cpp
+                  LIBS toptrace_media_testing OpenSSL::Crypto)
+toptrace_add_test(media_util_tests SOURCES progress_test.cpp interrupt_test.cpp LIBS toptrace_media)
+# The hash command's source is compiled in directly: toptrace_app pulls in every other layer.
+toptrace_add_test(media_hash_command_tests
+                  SOURCES hash_command_test.cpp ${PROJECT_SOURCE_DIR}/src/app/hash_command.cpp
+                  LIBS toptrace_media_testing CLI11::CLI11)

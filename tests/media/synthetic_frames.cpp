@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 namespace toptrace::media::testing {
@@ -25,6 +26,57 @@ Image moving_disc_frame(int w, int h, int k) {
     }
   }
   return image;
+}
+
+Image trace_figure(int w, int h, const FigureOptions& o) {
+  Image image(w, h);
+  std::fill(image.rgba.begin(), image.rgba.end(), std::uint8_t{255});
+  const double turn = o.camera_turn_deg * std::numbers::pi / 180;
+  // A disc of radius r at (x, y) before the camera turn, blended with coverage.
+  auto disc = [&](double x, double y, const std::uint8_t* rgb, double r) {
+    const double u = x - w / 2.0, v = y - h / 2.0;
+    const double cx = u * std::cos(turn) - v * std::sin(turn) + w / 2.0;
+    const double cy = u * std::sin(turn) + v * std::cos(turn) + h / 2.0;
+    for (int py = static_cast<int>(cy - r - 1); py <= static_cast<int>(cy + r + 1); ++py) {
+      for (int px = static_cast<int>(cx - r - 1); px <= static_cast<int>(cx + r + 1); ++px) {
+        if (px < 0 || py < 0 || px >= w || py >= h) continue;
+        const double a = std::clamp(r - std::hypot(px + 0.5 - cx, py + 0.5 - cy) + 0.5, 0.0, 1.0);
+        std::uint8_t* p = image.pixel(px, py);
+        for (int c = 0; c < 3; ++c)
+          p[c] = static_cast<std::uint8_t>(std::lround(p[c] * (1 - a) + rgb[c] * a));
+      }
+    }
+  };
+  if (o.draw_trace) {
+    for (int i = 0; i < 4000; ++i) {
+      const double t = i * 0.005, wobble = 1 + 0.1 * std::cos(7 * t);
+      disc(w / 2.0 + 0.3 * w * std::cos(t) * wobble, h / 2.0 + 0.3 * h * std::sin(t) * wobble,
+           o.trace_rgb, 1.5);
+    }
+  }
+  const std::uint8_t red[3] = {200, 40, 40}, yellow[3] = {240, 240, 60};
+  for (int s = 0; s < 6; ++s) {
+    const std::uint8_t* colour = (o.sectors && s % 2) ? yellow : red;
+    disc(w / 2.0 + 0.05 * w * std::cos(s), h / 2.0 + 0.05 * w * std::sin(s), colour, 0.04 * w);
+  }
+  return image;
+}
+
+Image with_edge_jitter(const Image& image, int levels, std::uint32_t seed) {
+  Image out = image;
+  std::mt19937 random(seed);
+  for (int y = 0; y + 1 < image.height; ++y) {
+    for (int x = 0; x + 1 < image.width; ++x) {
+      const std::uint8_t *p = image.pixel(x, y), *right = image.pixel(x + 1, y),
+                         *down = image.pixel(x, y + 1);
+      if (std::equal(p, p + 3, right) && std::equal(p, p + 3, down)) continue;
+      for (int c = 0; c < 3; ++c) {
+        const int v = p[c] + static_cast<int>(random() % (2 * levels + 1)) - levels;
+        out.pixel(x, y)[c] = static_cast<std::uint8_t>(std::clamp(v, 0, 255));
+      }
+    }
+  }
+  return out;
 }
 
 Image with_unit_noise(const Image& image, std::uint32_t seed) {

@@ -10,6 +10,21 @@ namespace toptrace::media::testing {
 // right by w/40 per frame and changes colour.
 Image moving_disc_frame(int w, int h, int k);
 
+// A figure like a rendered top: white background, a thin closed trace curve (3 px wide) and
+// a small top of six discs in alternating colours, all anti-aliased; the camera may be
+// turned about the image centre.
+struct FigureOptions {
+  double camera_turn_deg = 0;                 // rotation of the whole drawing
+  std::uint8_t trace_rgb[3] = {30, 60, 200};  // the trace colour
+  bool draw_trace = true;
+  bool sectors = true;  // alternate the top's colours (else one colour)
+};
+Image trace_figure(int w, int h, const FigureOptions& options = {});
+
+// Every edge pixel (one that differs from its right or lower neighbour) moved by a random
+// -levels..+levels per colour channel: how llvmpipe builds differ across CPUs.
+Image with_edge_jitter(const Image& image, int levels, std::uint32_t seed);
+
 // Every colour channel of every pixel moved by exactly one level, up or down at random (seeded).
 Image with_unit_noise(const Image& image, std::uint32_t seed);
 

@@ -1,0 +1,142 @@
+#include "app/hash_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <ostream>
+
+#include "media/image_compare.hpp"
+#include "media/image_hash.hpp"
+#include "media/png.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::app {
+namespace {
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+void print_hashes(const HashOptions& options, std::ostream& out) {
+  const bool json = options.format == "json";
+  if (json) out << "[\n";
+  for (std::size_t i = 0; i < options.images.size(); ++i) {
+    const std::string& path = options.images[i];
+    const Image image = media::read_png(path);
+    const media::ImageHashes h = media::hash_image(image);
+    const std::string size = std::to_string(image.width) + "x" + std::to_string(image.height);
+    if (json) {
+      out << "  {\"file\": " << json_string(path) << ", \"width\": " << image.width
+          << ", \"height\": " << image.height << ", \"sha256\": \"" << h.sha256
+          << "\", \"phash\": \"" << media::hash_hex(h.phash) << "\", \"dhash\": \""
+          << media::hash_hex(h.dhash) << "\"}" << (i + 1 < options.images.size() ? ",\n" : "\n");
+    } else {
+      out << "sha256:" << h.sha256 << " phash:" << media::hash_hex(h.phash)
+          << " dhash:" << media::hash_hex(h.dhash) << " size:" << size << "  " << path << "\n";
+    }
+  }
+  if (json) out << "]\n";
+}
+
+void print_comparison(const HashOptions& options, std::ostream& out) {
+  require_input(options.images.size() == 2, "hash --compare needs exactly two images, got " +
+                                                std::to_string(options.images.size()));
+  const std::string &path_a = options.images[0], &path_b = options.images[1];
+  const Image a = media::read_png(path_a), b = media::read_png(path_b);
+  require_input(a.width == b.width && a.height == b.height,
+                "cannot compare " + path_a + " (" + std::to_string(a.width) + "x" +
+                    std::to_string(a.height) + ") with " + path_b + " (" + std::to_string(b.width) +
+                    "x" + std::to_string(b.height) + "): sizes differ");
+  const media::ImageHashes ha = media::hash_image(a), hb = media::hash_image(b);
+  const int dp = media::hamming_distance(ha.phash, hb.phash);
+  const int dd = media::hamming_distance(ha.dhash, hb.dhash);
+  const media::PixelDiff diff = media::compare(a, b, options.threshold);
+  const media::GoldenVerdict golden =
+      media::check_golden(b, ha.phash, ha.dhash, media::thumbnail(a));
+  if (!options.diff_png.empty()) media::write_png(options.diff_png, diff.diff);
+  const double percent = 100.0 * static_cast<double>(diff.pixels_over) / diff.pixels;
+  if (options.format == "json") {
+    out << "{\"a\": " << json_string(path_a) << ", \"b\": " << json_string(path_b)
+        << ", \"width\": " << a.width << ", \"height\": " << a.height
+        << ", \"identical\": " << (ha.sha256 == hb.sha256 ? "true" : "false")
+        << ", \"phash_distance\": " << dp << ", \"dhash_distance\": " << dd
+        << ", \"max_abs_diff\": " << diff.max_abs_diff << ", \"rms\": " << fixed(diff.rms, 4)
+        << ", \"threshold\": " << diff.threshold << ", \"pixels_over\": " << diff.pixels_over
+        << ", \"pixels\": " << diff.pixels
+        << ", \"golden_pass\": " << (golden.pass ? "true" : "false")
+        << ", \"golden_reason\": " << json_string(golden.reason) << "}\n";
+    return;
+  }
+  out << path_a << " vs " << path_b << " (" << a.width << "x" << a.height << ")\n"
+      << "identical pixels: " << (ha.sha256 == hb.sha256 ? "yes" : "no") << "\n"
+      << "phash distance: " << dp << " of 64 (" << media::hash_hex(ha.phash) << " vs "
+      << media::hash_hex(hb.phash) << ")\n"
+      << "dhash distance: " << dd << " of 64 (" << media::hash_hex(ha.dhash) << " vs "
+      << media::hash_hex(hb.dhash) << ")\n"
+      << "max channel difference: " << diff.max_abs_diff << " levels\n"
+      << "rms difference: " << fixed(diff.rms, 4) << " levels\n"
+      << "pixels over threshold " << diff.threshold << ": " << diff.pixels_over << " of "
+      << diff.pixels << " (" << fixed(percent, 3) << "%)\n"
+      << "golden check: " << (golden.pass ? "pass" : "fail: " + golden.reason) << "\n";
+  if (!options.diff_png.empty()) out << "diff image: " << options.diff_png << "\n";
+}
+
+}  // namespace
+
+void run_hash(const HashOptions& options, std::ostream& out) {
+  require_input(!options.images.empty(), "hash needs at least one PNG file");
+  require_input(options.format == "text" || options.format == "json",
+                "--format must be text or json, got '" + options.format + "'");
+  require_input(options.diff_png.empty() || options.compare, "--diff needs --compare");
+  if (options.compare) {
+    print_comparison(options, out);
+  } else {
+    print_hashes(options, out);
+  }
+}
+
+void add_hash_command(CLI::App& root) {
+  auto options = std::make_shared<HashOptions>();
+  CLI::App* cmd = root.add_subcommand("hash", "Exact and perceptual hashes of PNG images");
+  cmd->add_option("images", options->images, "PNG files")->required();
+  cmd->add_option("--format", options->format, "Output format")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_flag("--compare", options->compare,
+                "Compare two images: hash distances and per-pixel differences");
+  cmd->add_option("--threshold", options->threshold,
+                  "With --compare: a pixel differs when a channel differs by more than this")
+      ->check(CLI::Range(0, 255))
+      ->capture_default_str();
+  cmd->add_option("--diff", options->diff_png,
+                  "With --compare: write a diff PNG (grey, red where over the threshold)");
+  cmd->footer(
+      "sha256 hashes the decoded RGBA8 pixels (rows top-down), not the PNG bytes; phash (DCT)\n"
+      "and dhash (gradient) are 64-bit perceptual hashes; see the README for the algorithms.\n"
+      "Examples:\n"
+      "  toptrace hash out/*.png --format json\n"
+      "  toptrace hash --compare baseline.png result.png --threshold 8 --diff diff.png");
+  cmd->callback([options] { run_hash(*options, std::cout); });
+}
+
+}  // namespace toptrace::app

@@ -1,0 +1,92 @@
+// The golden comparison must fail for changes a reader notices and pass for ±1 level noise
+// (issue 6, "the tests of the tests"), here on a synthetic figure standing in for a render.
+#include <gtest/gtest.h>
+
+#include "media/image_compare.hpp"
+#include "media/image_hash.hpp"
+#include "synthetic_frames.hpp"
+
+namespace toptrace::media {
+namespace {
+
+using namespace toptrace::media::testing;
+
+constexpr int kW = 640, kH = 480;
+
+GoldenVerdict against(const Image& baseline, const Image& result) {
+  const ImageHashes h = hash_image(baseline);
+  const GoldenVerdict v = check_golden(result, h.phash, h.dhash, thumbnail(baseline));
+  std::printf("pHash %2d dHash %2d, thumbnail pixels over 8: %4lld of %lld  %s\n", v.hashes.phash,
+              v.hashes.dhash, static_cast<long long>(v.thumbnail_pixels_over),
+              static_cast<long long>(v.thumbnail_pixels), v.reason.c_str());
+  return v;
+}
+
+TEST(GoldenCheck, PassesForUnitNoiseOnEveryPixel) {
+  const Image baseline = trace_figure(kW, kH);
+  for (std::uint32_t seed = 0; seed < 5; ++seed) {
+    const GoldenVerdict v = against(baseline, with_unit_noise(baseline, seed));
+    EXPECT_TRUE(v.pass) << v.reason;
+    EXPECT_EQ(v.thumbnail_pixels_over, 0);
+  }
+}
+
+TEST(GoldenCheck, PassesForLlvmpipeLikeEdgeJitter) {
+  const Image baseline = trace_figure(kW, kH);
+  const GoldenVerdict v = against(baseline, with_edge_jitter(baseline, 3, 1));
+  EXPECT_TRUE(v.pass) << v.reason;
+}
+
+TEST(GoldenCheck, FailsForChangesAReaderNotices) {
+  const Image baseline = trace_figure(kW, kH);
+  struct Case {
+    const char* name;
+    FigureOptions options;
+  };
+  const Case cases[] = {
+      {"trace drawn red", {.trace_rgb = {200, 30, 30}}},
+      {"trace drawn grey", {.trace_rgb = {120, 120, 120}}},
+      {"camera turned 2 degrees", {.camera_turn_deg = 2}},
+      {"camera turned 1 degree", {.camera_turn_deg = 1}},
+      {"trace missing", {.draw_trace = false}},
+      {"top's sectors gone", {.sectors = false}},
+  };
+  for (const Case& c : cases) {
+    std::printf("%-26s", c.name);
+    const GoldenVerdict v = against(baseline, trace_figure(kW, kH, c.options));
+    EXPECT_FALSE(v.pass) << c.name;
+    EXPECT_FALSE(v.reason.empty()) << c.name;
+    EXPECT_FALSE(looks_same(trace_figure(kW, kH, c.options), baseline)) << c.name;
+  }
+  std::printf("%-26s", "shifted by 1 pixel");
+  EXPECT_FALSE(against(baseline, shifted(baseline, 1)).pass);
+}
+
+TEST(GoldenCheck, ThumbnailOfAnotherSizeFailsWithAReason) {
+  const Image baseline = trace_figure(kW, kH);
+  const ImageHashes h = hash_image(baseline);
+  const GoldenVerdict v =
+      check_golden(trace_figure(kW, kH + 40), h.phash, h.dhash, thumbnail(baseline));
+  EXPECT_FALSE(v.pass);
+  EXPECT_EQ(v.reason, "thumbnail is 160x130, baseline thumbnail 160x120");
+}
+
+TEST(Thumbnail, AreaAveragesToTheLongerSide) {
+  EXPECT_EQ(thumbnail(Image(1920, 1080)).width, 160);
+  EXPECT_EQ(thumbnail(Image(1920, 1080)).height, 90);
+  EXPECT_EQ(thumbnail(Image(100, 50)).width, 100);  // never enlarged
+  Image four(4, 2);
+  // Left 2x2 block: values 0, 10, 20, 30 -> mean 15; right block: all 200.
+  const std::uint8_t left[4] = {0, 10, 20, 30};
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x)
+      for (int c = 0; c < 4; ++c) four.pixel(x, y)[c] = x < 2 ? left[y * 2 + x] : 200;
+  const Image small = thumbnail(four, 2);
+  ASSERT_EQ(small.width, 2);
+  ASSERT_EQ(small.height, 1);
+  EXPECT_EQ(small.pixel(0, 0)[0], 15);
+  EXPECT_EQ(small.pixel(1, 0)[3], 200);
+}
+
+}  // namespace
+}  // namespace toptrace::media

@@ -1,0 +1,215 @@
+// Image hashes against independent computations (OpenSSL one-shot, a naive reference
+// implementation of the documented algorithms, closed-form dHash patterns).
+#include "media/image_hash.hpp"
+
+#include <gtest/gtest.h>
+#include <openssl/sha.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "media/image_compare.hpp"
+#include "synthetic_frames.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::media {
+namespace {
+
+using namespace toptrace::media::testing;
+
+// --- The documented algorithms, written the slow, obvious way in double precision. ---
+
+double ref_grey(const Image& image, int x, int y) {
+  const std::uint8_t* p = image.pixel(x, y);
+  const double a = p[3] / 255.0;
+  double rgb[3];
+  for (int c = 0; c < 3; ++c) rgb[c] = p[c] * a + 255.0 * (1 - a);  // over white
+  return 0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2];          // Rec. 601
+}
+
+// Length of [a0, a1) ∩ [b0, b1).
+double overlap(double a0, double a1, double b0, double b1) {
+  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
+
+// Mean of the grey image over each cell of a cols x rows grid (exact box filter).
+std::vector<double> ref_resize(const Image& image, int cols, int rows) {
+  std::vector<double> out(static_cast<std::size_t>(cols) * rows, 0.0);
+  const double cw = static_cast<double>(image.width) / cols,
+               ch = static_cast<double>(image.height) / rows;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      double sum = 0;
+      for (int y = static_cast<int>(r * ch);
+           y < std::min(image.height, static_cast<int>(std::ceil((r + 1) * ch)) + 1); ++y) {
+        const double wy = overlap(y, y + 1, r * ch, (r + 1) * ch);
+        if (wy == 0) continue;
+        for (int x = static_cast<int>(c * cw);
+             x < std::min(image.width, static_cast<int>(std::ceil((c + 1) * cw)) + 1); ++x)
+          sum += wy * overlap(x, x + 1, c * cw, (c + 1) * cw) * ref_grey(image, x, y);
+      }
+      out[r * cols + c] = sum / (cw * ch);
+    }
+  return out;
+}
+
+std::uint64_t ref_phash(const Image& image) {
+  const auto g = ref_resize(image, 32, 32);
+  std::vector<double> low;
+  for (int v = 0; v < 8; ++v)
+    for (int u = 0; u < 8; ++u) {
+      double sum = 0;  // full 2-D DCT-II term, both sums at once
+      for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+          sum += g[y * 32 + x] * std::cos(std::numbers::pi * v * (2 * y + 1) / 64) *
+                 std::cos(std::numbers::pi * u * (2 * x + 1) / 64);
+      low.push_back(sum / 1024);
+    }
+  auto sorted = low;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = (sorted[31] + sorted[32]) / 2;
+  std::uint64_t hash = 0;
+  for (int i = 0; i < 64; ++i)
+    if (low[i] > median + 1e-6) hash |= std::uint64_t{1} << (63 - i);  // first coefficient = MSB
+  return hash;
+}
+
+std::uint64_t ref_dhash(const Image& image) {
+  const auto g = ref_resize(image, 9, 8);
+  std::uint64_t hash = 0;
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 8; ++c)
+      if (g[r * 9 + c + 1] > g[r * 9 + c] + 1e-6) hash |= std::uint64_t{1} << (63 - (r * 8 + c));
+  return hash;
+}
+
+Image filled(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a) {
+  Image image(w, h);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    image.rgba[i] = r, image.rgba[i + 1] = g, image.rgba[i + 2] = b, image.rgba[i + 3] = a;
+  }
+  return image;
+}
+
+// --- SHA-256 ---
+
+TEST(PixelSha256, MatchesOpenSslOneShotOverTheRgbaBytes) {
+  const Image image = moving_disc_frame(97, 61, 3);
+  unsigned char digest[SHA256_DIGEST_LENGTH];
+  SHA256(image.rgba.data(), image.rgba.size(), digest);
+  char hex[2 * SHA256_DIGEST_LENGTH + 1];
+  for (int i = 0; i < SHA256_DIGEST_LENGTH; ++i) std::snprintf(hex + 2 * i, 3, "%02x", digest[i]);
+  EXPECT_EQ(pixel_sha256(image), hex);
+}
+
+TEST(PixelSha256, KnownDigestsOfTinyImages) {
+  // Python: hashlib.sha256(bytes(4)) and hashlib.sha256(bytes([1,2,3,4,5,6,7,8])).
+  EXPECT_EQ(pixel_sha256(filled(1, 1, 0, 0, 0, 0)),
+            "df3f619804a92fdb4057192dc43dd748ea778adc52bc498ce80524c014b81119");
+  Image two(2, 1);
+  two.rgba = {1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_EQ(pixel_sha256(two), "66840dda154e8a113c31dd0ad32f7f3a366a80e8136979d8f5a101d3d29d6f72");
+}
+
+TEST(PixelSha256, EmptyOrInconsistentImageIsAnInputError) {
+  EXPECT_THROW(pixel_sha256(Image{}), InputError);
+  Image bad(4, 4);
+  bad.rgba.pop_back();
+  EXPECT_THROW(hash_image(bad), InputError);
+}
+
+// --- perceptual hashes ---
+
+TEST(PerceptualHash, EqualsTheNaiveReferenceImplementation) {
+  const Image images[] = {moving_disc_frame(320, 240, 0), moving_disc_frame(97, 61, 5),
+                          trace_figure(640, 480), trace_figure(333, 250, {.camera_turn_deg = 10}),
+                          moving_disc_frame(20, 10, 2)};  // smaller than 32x32: cells inside pixels
+  for (const Image& image : images) {
+    SCOPED_TRACE(std::to_string(image.width) + "x" + std::to_string(image.height));
+    EXPECT_EQ(hash_hex(phash(image)), hash_hex(ref_phash(image)));
+    EXPECT_EQ(hash_hex(dhash(image)), hash_hex(ref_dhash(image)));
+    const ImageHashes all = hash_image(image);
+    EXPECT_EQ(all.phash, phash(image));
+    EXPECT_EQ(all.dhash, dhash(image));
+    EXPECT_EQ(all.sha256, pixel_sha256(image));
+  }
+}
+
+TEST(PerceptualHash, DhashOfRampsHasTheDocumentedBitOrder) {
+  Image ramp(90, 80), split(90, 80);
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 90; ++x) {
+      const auto up = static_cast<std::uint8_t>(2 * x + 10),
+                 down = static_cast<std::uint8_t>(200 - 2 * x);
+      std::uint8_t* p = ramp.pixel(x, y);
+      p[0] = p[1] = p[2] = up, p[3] = 255;
+      std::uint8_t* q = split.pixel(x, y);
+      q[0] = q[1] = q[2] = y < 40 ? up : down, q[3] = 255;  // rows 0-3 brighten, 4-7 darken
+    }
+  EXPECT_EQ(hash_hex(dhash(ramp)), "ffffffffffffffff");
+  EXPECT_EQ(hash_hex(dhash(split)), "ffffffff00000000");
+}
+
+TEST(PerceptualHash, TransparentPixelsCountAsWhite) {
+  Image clear = moving_disc_frame(64, 48, 1);
+  for (std::size_t i = 3; i < clear.rgba.size(); i += 4) clear.rgba[i] = 0;
+  const Image white = filled(64, 48, 255, 255, 255, 255);
+  EXPECT_EQ(phash(clear), phash(white));
+  EXPECT_EQ(dhash(clear), dhash(white));
+  EXPECT_NE(pixel_sha256(clear), pixel_sha256(white));  // the exact hash still sees the bytes
+}
+
+TEST(PerceptualHash, HexRoundTripAndParseErrors) {
+  EXPECT_EQ(hash_hex(0x0123456789abcdefULL), "0123456789abcdef");
+  EXPECT_EQ(hash_hex(0), "0000000000000000");
+  EXPECT_EQ(parse_hash_hex("0123456789ABCDEF"), 0x0123456789abcdefULL);
+  try {
+    parse_hash_hex("0123456789abcdeg");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-hex digit 'g'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_hash_hex("abc"), InputError);
+  EXPECT_EQ(hamming_distance(0, ~std::uint64_t{0}), 64);
+  EXPECT_EQ(hamming_distance(0xf0, 0x0f), 8);
+}
+
+TEST(PerceptualHash, UnitNoiseOnEveryPixelMovesEachHashByAtMostTwoBits) {
+  int worst = 0;
+  for (const Image& image : {moving_disc_frame(640, 480, 3), trace_figure(640, 480)}) {
+    for (std::uint32_t seed = 0; seed < 20; ++seed) {
+      const Image noisy = with_unit_noise(image, seed);
+      ASSERT_NE(pixel_sha256(noisy), pixel_sha256(image));
+      const HashDistance d = hash_distance(image, noisy);
+      worst = std::max({worst, d.phash, d.dhash});
+      EXPECT_TRUE(perceptually_equal(image, noisy, 4)) << "seed " << seed;
+    }
+  }
+  EXPECT_LE(worst, 2);
+  RecordProperty("worst_noise_distance", worst);
+}
+
+TEST(PerceptualHash, MirroredRecolouredShiftedOrMissingContentIsFar) {
+  const Image disc = moving_disc_frame(640, 480, 3), figure = trace_figure(640, 480);
+  struct Case {
+    const char* name;
+    Image a, b;
+  };
+  const Case cases[] = {
+      {"disc mirrored", disc, mirrored(disc)},
+      {"disc R<->B", disc, recoloured(disc)},
+      {"figure mirrored", figure, mirrored(figure)},
+      {"figure shifted 5% of the width", figure, shifted(figure, 32)},
+      {"figure without trace", figure, trace_figure(640, 480, {.draw_trace = false})},
+  };
+  for (const Case& c : cases) {
+    const HashDistance d = hash_distance(c.a, c.b);
+    std::printf("%-32s pHash %2d  dHash %2d\n", c.name, d.phash, d.dhash);
+    EXPECT_GT(std::max(d.phash, d.dhash), 8) << c.name;
+    EXPECT_FALSE(perceptually_equal(c.a, c.b, kGoldenMaxHamming)) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace toptrace::media

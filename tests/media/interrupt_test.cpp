@@ -1,0 +1,87 @@
+// InterruptGuard: SIGINT/SIGTERM raised in-process set the flag and nothing else; the previous
+// handlers come back when the guard goes.
+#include "util/interrupt.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <atomic>
+
+namespace toptrace {
+namespace {
+
+std::atomic<int> g_previous_handler_calls{0};
+extern "C" void count_signal(int) {
+  ++g_previous_handler_calls;
+}
+
+// Installs count_signal for `signal_number` for the scope of the test.
+class CountingHandler {
+ public:
+  explicit CountingHandler(int signal_number) : signal_(signal_number) {
+    struct sigaction action {};
+    action.sa_handler = count_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(signal_, &action, &saved_);
+    g_previous_handler_calls = 0;
+  }
+  ~CountingHandler() { sigaction(signal_, &saved_, nullptr); }
+
+ private:
+  int signal_;
+  struct sigaction saved_ {};
+};
+
+TEST(InterruptGuard, SigintSetsTheFlagAndTheOldHandlerReturnsAfterwards) {
+  CountingHandler previous(SIGINT);
+  {
+    InterruptGuard guard;
+    EXPECT_FALSE(interrupted());
+    ::raise(SIGINT);
+    EXPECT_TRUE(interrupted());
+    EXPECT_EQ(interrupt_signal(), SIGINT);
+    EXPECT_STREQ(interrupt_signal_name(), "SIGINT");
+    EXPECT_EQ(g_previous_handler_calls, 0);  // the guard's handler ran, not the old one
+  }
+  EXPECT_TRUE(interrupted());  // still readable after the loop ends
+  ::raise(SIGINT);
+  EXPECT_EQ(g_previous_handler_calls, 1);  // restored
+}
+
+TEST(InterruptGuard, SigtermToo) {
+  CountingHandler previous(SIGTERM);
+  {
+    InterruptGuard guard;
+    ::raise(SIGTERM);
+    EXPECT_TRUE(interrupted());
+    EXPECT_STREQ(interrupt_signal_name(), "SIGTERM");
+  }
+  ::raise(SIGTERM);
+  EXPECT_EQ(g_previous_handler_calls, 1);
+}
+
+TEST(InterruptGuard, ANewGuardStartsClear) {
+  CountingHandler previous(SIGINT);
+  {
+    InterruptGuard guard;
+    ::raise(SIGINT);
+  }
+  InterruptGuard next;
+  EXPECT_FALSE(interrupted());
+  EXPECT_EQ(interrupt_signal(), 0);
+  EXPECT_STREQ(interrupt_signal_name(), "");
+}
+
+TEST(InterruptGuardDeathTest, SecondSignalTerminates) {
+  EXPECT_EXIT(
+      {
+        InterruptGuard guard;
+        ::raise(SIGINT);
+        ::raise(SIGINT);  // the user insists
+        std::exit(0);
+      },
+      ::testing::KilledBySignal(SIGINT), "");
+}
+
+}  // namespace
+}  // namespace toptrace
