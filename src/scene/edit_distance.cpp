@@ -23,6 +23,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string_view nearest_name(std::string_view word, std::span<const std::string_view> candidates) {
+  if (word.size() >= 3)
+    for (std::string_view c : candidates)
+      if (c.size() > word.size() && c.substr(0, word.size()) == word) return c;
   std::string_view best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (std::string_view c : candidates) {

@@ -1,0 +1,45 @@
+#include "app/cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "app/exit_codes.hpp"
+#include "toptrace/version.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::app {
+
+void configure_root(CLI::App& root) {
+  root.description(
+      "toptrace: the heavy top with a fixed point (the Lagrange top and any rigid body), "
+      "simulated from scene files.");
+  root.set_version_flag("--version", std::string("toptrace ") + kVersion);
+  root.require_subcommand(1);
+  root.footer(
+      "Examples:\n"
+      "  toptrace check scenes/*.toml\n"
+      "  toptrace simulate scenes/awakened_n10.toml --dt 0.01 -o awakened.csv\n"
+      "  toptrace table1\n"
+      "Exit codes: 0 success, 2 bad input (scene file or arguments), 1 anything else.\n"
+      "Scene format: docs/scenes.md. Help on a command: toptrace COMMAND --help");
+}
+
+int run_cli(CLI::App& root, int argc, const char* const* argv) {
+  try {
+    root.parse(argc, argv);
+    return kExitSuccess;
+  } catch (const CLI::ParseError& e) {
+    // --help and --version arrive here too, with exit code 0; CLI11 prints them.
+    const int code = root.exit(e);
+    return code == 0 ? kExitSuccess : kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "toptrace: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "toptrace: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace toptrace::app

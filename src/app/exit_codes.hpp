@@ -1,0 +1,9 @@
+#pragma once
+// The exit codes of `toptrace` (documented in docs/scenes.md and the README).
+namespace toptrace::app {
+
+inline constexpr int kExitSuccess = 0;
+inline constexpr int kExitFailure = 1;   // anything the input did not cause: I/O, GL, a bug
+inline constexpr int kExitBadInput = 2;  // a bad scene file or command-line argument (InputError)
+
+}  // namespace toptrace::app

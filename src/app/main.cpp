@@ -1,0 +1,16 @@
+// The `toptrace` executable: one add_<name>_command() per subcommand, then run.
+#include <CLI/CLI.hpp>
+
+#include "app/check_command.hpp"
+#include "app/cli.hpp"
+#include "app/simulate_command.hpp"
+#include "app/table1_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App root;
+  toptrace::app::configure_root(root);
+  toptrace::app::add_check_command(root);
+  toptrace::app::add_simulate_command(root);
+  toptrace::app::add_table1_command(root);
+  return toptrace::app::run_cli(root, argc, argv);
+}

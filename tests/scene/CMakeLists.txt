@@ -1,0 +1,9 @@
+toptrace_add_test(scene_tests
+  SOURCES
+    test_units.cpp
+    test_edit_distance.cpp
+    test_output_path.cpp
+    test_scene_accept.cpp
+    test_scene_refuse.cpp
+    test_shipped_scenes.cpp
+  LIBS toptrace_scene)
