@@ -11,10 +11,15 @@ add_library(toptrace_media STATIC
   area_resize.cpp
   image_hash.cpp
   image_compare.cpp
-  # progress and interrupt are util's; they build here until src/util/CMakeLists.txt lists them.
-  ${PROJECT_SOURCE_DIR}/src/util/progress.cpp
-  ${PROJECT_SOURCE_DIR}/src/util/interrupt.cpp
 )
+# util/progress.cpp and util/interrupt.cpp belong to toptrace_util; until src/util/CMakeLists.txt
+# lists them they are built here, so nothing is compiled twice either way.
+get_target_property(_util_sources toptrace_util SOURCES)
+foreach(_file progress.cpp interrupt.cpp)
+  if(NOT _file IN_LIST _util_sources)
+    target_sources(toptrace_media PRIVATE ${PROJECT_SOURCE_DIR}/src/util/${_file})
+  endif()
+endforeach()
 target_link_libraries(toptrace_media
   PUBLIC toptrace_util
   PRIVATE PkgConfig::LIBAV OpenSSL::Crypto Threads::Threads)
