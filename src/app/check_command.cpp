@@ -44,7 +44,7 @@ void add_check_command(CLI::App& root) {
       "for each bad one; exits 2 when any file is refused.\n"
       "Examples:\n"
       "  toptrace check scenes/sleeping.toml\n"
-      "  toptrace check scenes/*.toml");
+      "  toptrace check scenes/*.toml\n");
   cmd->callback([options] { run_check(*options); });
 }
 

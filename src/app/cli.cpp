@@ -22,7 +22,7 @@ void configure_root(CLI::App& root) {
       "  toptrace simulate scenes/awakened_n10.toml --dt 0.01 -o awakened.csv\n"
       "  toptrace table1\n"
       "Exit codes: 0 success, 2 bad input (scene file or arguments), 1 anything else.\n"
-      "Scene format: docs/scenes.md. Help on a command: toptrace COMMAND --help");
+      "Scene format: docs/scenes.md. Help on a command: toptrace COMMAND --help\n");
 }
 
 int run_cli(CLI::App& root, int argc, const char* const* argv) {

@@ -146,7 +146,7 @@ void add_simulate_command(CLI::App& root) {
       "The drift of the invariants (energy, (k, m), |K|, R^T R - 1, Omega3) goes to stderr.\n"
       "Examples:\n"
       "  toptrace simulate scenes/sleeping.toml --dt 0.1 --duration 2\n"
-      "  toptrace simulate scenes/awakened_n10.toml --format json -o awakened_n10.json");
+      "  toptrace simulate scenes/awakened_n10.toml --format json -o awakened_n10.json\n");
   cmd->callback([o] { run_simulate(*o); });
 }
 

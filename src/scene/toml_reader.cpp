@@ -102,8 +102,8 @@ void TableReader::refuse_unknown_keys(std::span<const std::string_view> known) c
     std::string message = "unknown key '" + std::string(key.str()) + "'";
     const std::string_view near = nearest_name(key.str(), known);
     if (!near.empty()) message += " (did you mean '" + std::string(near) + "'?)";
-    message += "; expected one of:";
-    for (std::string_view k : known) (message += ' ') += k;
+    message += "; expected one of: ";
+    for (std::size_t i = 0; i < known.size(); ++i) (message += i > 0 ? ", " : "") += known[i];
     toml::source_position pos = key.source().begin;
     if (pos.line == 0) pos = value.source().begin;
     fail_at(file_, pos, key_path(key.str()), message);

@@ -50,7 +50,9 @@ std::string num(double x) {
 }
 
 std::string vec(const Eigen::Vector3d& v) {
-  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+  std::string out = "[";  // appended: GCC 12 warns falsely on "[" + string&& (bug 105329)
+  out += num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+  return out;
 }
 
 std::string scene_text(const Body& b, const std::string& integrator) {
