@@ -5,8 +5,9 @@ toptrace_add_test(app_tests
     test_cli.cpp
     test_simulate_output.cpp
     test_simulate_independent.cpp
+    test_sample_writer.cpp
     subprocess.cpp
     mini_json.cpp
-  LIBS toptrace_util Eigen3::Eigen)
+  LIBS toptrace_app toptrace_util Eigen3::Eigen)
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
 add_dependencies(app_tests toptrace)
