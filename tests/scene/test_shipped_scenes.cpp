@@ -60,5 +60,33 @@ TEST(ShippedScenes, AwakenedScenesMatchTable1) {
   }
 }
 
+// Each inclined_X scene is in the paper's case X (an34)-(an39), and says what its comment says.
+TEST(ShippedScenes, InclinedScenesAreInTheirCases) {
+  const auto top = [](const std::string& stem) {
+    return std::get<physics::InclinedTop>(load_scene(kScenes / (stem + ".toml")).closed_form);
+  };
+  for (const char letter : {'A', 'B', 'C', 'D', 'E'}) {
+    SCOPED_TRACE(letter);
+    const physics::InclinedTop t = top(std::string("inclined_") + letter);
+    EXPECT_EQ(physics::analyse_inclined(t.p, t.k3).case_letter, letter);
+  }
+  // A2: precession at γcrit, no rotation about the axis (α = 0), to the 12 digits written.
+  const physics::InclinedTop a = top("inclined_A");
+  EXPECT_NEAR(a.alpha(), 0.0, 1e-9 * a.A() / a.gamma);
+  // C3: the slow and fast scenes share one α above αcrit, with the two roots of (an37).
+  const physics::InclinedTop slow = top("inclined_C"), fast = top("inclined_C_fast");
+  EXPECT_NEAR(slow.alpha(), fast.alpha(), 1e-8 * slow.alpha());
+  EXPECT_GT(slow.alpha(), *physics::analyse_inclined(slow.p, slow.k3).alpha_crit);
+  const physics::GammaRoots roots = physics::gammas_for_alpha(slow.p, slow.k3, slow.alpha());
+  ASSERT_EQ(roots.count, 2);
+  EXPECT_NEAR(roots.minus, slow.gamma, 1e-9 * slow.gamma);
+  EXPECT_NEAR(roots.plus, fast.gamma, 1e-9 * fast.gamma);
+}
+
+TEST(ShippedScenes, HorizontalSceneUsesE2) {
+  const Scene s = load_scene(kScenes / "horizontal.toml");
+  EXPECT_EQ(s.gravity.k, Eigen::Vector3d::UnitY());  // (an20)
+}
+
 }  // namespace
 }  // namespace toptrace::scene
