@@ -27,6 +27,7 @@ add_library(toptrace_render STATIC
   egl_context.cpp
   gl_program.cpp
   render_targets.cpp
+  screen_rects.cpp
   shader_source.cpp
   unit_meshes.cpp
   line_packing.cpp

@@ -23,6 +23,7 @@ namespace toptrace::render {
   X(CLEAR, Clear)                                                   \
   X(CLEARCOLOR, ClearColor)                                         \
   X(CLEARDEPTH, ClearDepth)                                         \
+  X(COLORMASK, ColorMask)                                           \
   X(COMPILESHADER, CompileShader)                                   \
   X(CREATEPROGRAM, CreateProgram)                                   \
   X(CREATESHADER, CreateShader)                                     \
@@ -61,6 +62,7 @@ namespace toptrace::render {
   X(READPIXELS, ReadPixels)                                         \
   X(RENDERBUFFERSTORAGE, RenderbufferStorage)                       \
   X(RENDERBUFFERSTORAGEMULTISAMPLE, RenderbufferStorageMultisample) \
+  X(SCISSOR, Scissor)                                               \
   X(SHADERSOURCE, ShaderSource)                                     \
   X(UNIFORM1F, Uniform1f)                                           \
   X(UNIFORM1I, Uniform1i)                                           \

@@ -6,6 +6,7 @@
 // point before and after (the point itself for open ends, the wrapped neighbour for closed
 // lines), and it is drawn as a triangle strip of `vertex_count` vertices from `first`.
 #include <cstdint>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <span>
 #include <vector>
@@ -28,7 +29,22 @@ struct LineDraw {
   bool dim_back = false;
 };
 
-// Appends every polyline with ≥ 2 points to `records` (cleared first) and returns their draws.
+// Screen-space thinning: a point closer than `min_px` pixels on screen to the last point kept is
+// dropped (ends are always kept). Fewer, longer segments draw much faster on llvmpipe, whose
+// cost is per triangle here, and a deviation under a pixel or two is invisible under a line a
+// few pixels wide. Without a Thinning every point is kept.
+struct Thinning {
+  glm::dmat4 view_projection{1.0};
+  int width = 0;   // pixels
+  int height = 0;  // pixels
+  double min_px = 1.5;
+};
+
+// Appends every polyline with ≥ 2 points (after thinning) to `records` and its draw to `draws`.
+void append_lines(std::span<const viz::Polyline> lines, std::vector<LineVertex>& records,
+                  std::vector<LineDraw>& draws, const Thinning* thinning = nullptr);
+
+// The same into a cleared `records`, returning the draws.
 std::vector<LineDraw> pack_lines(std::span<const viz::Polyline> lines,
                                  std::vector<LineVertex>& records);
 

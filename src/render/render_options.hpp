@@ -21,6 +21,7 @@ struct RenderOptions {
   Backend backend = Backend::OSMesa;
   bool transparent = false;          // clear to alpha 0: PNGs with a see-through background
   bool labels = true;                // draw FrameScene::labels with Cairo over the image
+  bool measure_phases = false;       // fill Renderer::last_timings() (waits after each phase)
   std::filesystem::path shader_dir;  // empty: shaders/ next to the executable, else built in
 };
 

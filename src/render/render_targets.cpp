@@ -18,57 +18,59 @@ void check_complete(const GlApi& gl, const char* what) {
 }  // namespace
 
 RenderTargets::RenderTargets(const GlApi& gl, int width, int height, int samples)
-    : gl_(gl),
-      width_(width),
-      height_(height),
-      samples_(samples),
-      color_(gl),
-      depth_(gl),
-      draw_fbo_(gl) {
+    : gl_(gl), width_(width), height_(height), samples_(samples) {
   GLint max_samples = 1;
   gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (samples > max_samples)
     throw RuntimeError("OpenGL: " + std::to_string(samples) + "x MSAA asked, the context allows " +
                        std::to_string(max_samples));
-  const auto storage = [&](const GlRenderbuffer& rb, GLenum format, int n) {
+  const auto make = [&](GLenum format, int n) {
+    GlRenderbuffer rb(gl);
     gl.BindRenderbuffer(GL_RENDERBUFFER, rb.get());
     if (n > 1)
       gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, width, height);
     else
       gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    return rb;
   };
-  storage(color_, GL_RGBA8, samples);
-  storage(depth_, GL_DEPTH_COMPONENT24, samples);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.get());
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.get());
-  check_complete(gl, "drawing");
+  const auto attach = [&](const GlFramebuffer& fbo, const GlRenderbuffer& color,
+                          const GlRenderbuffer& depth, const char* what) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
+    check_complete(gl, what);
+  };
+  color_ = make(GL_RGBA8, 1);
+  depth_ = make(GL_DEPTH_COMPONENT24, 1);
+  single_fbo_ = GlFramebuffer(gl);
+  attach(single_fbo_, color_, depth_, "single-sample");
   if (samples > 1) {
-    resolved_ = GlRenderbuffer(gl);
-    resolve_fbo_ = GlFramebuffer(gl);
-    storage(resolved_, GL_RGBA8, 1);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                               resolved_.get());
-    check_complete(gl, "resolve");
+    ms_color_ = make(GL_RGBA8, samples);
+    ms_depth_ = make(GL_DEPTH_COMPONENT24, samples);
+    ms_fbo_ = GlFramebuffer(gl);
+    attach(ms_fbo_, ms_color_, ms_depth_, "multisampled");
   }
 }
 
-void RenderTargets::bind_for_drawing() const {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.get());
+void RenderTargets::bind_single() const {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, single_fbo_.get());
   gl_.Viewport(0, 0, width_, height_);
 }
 
+void RenderTargets::bind_multisampled() const {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, ms_fbo_.get());
+  gl_.Viewport(0, 0, width_, height_);
+}
+
+void RenderTargets::resolve(const PixelRect& r) const {
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_.get());
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, single_fbo_.get());
+  gl_.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+}
+
 void RenderTargets::read_back(std::vector<std::uint8_t>& rgba) const {
-  GLuint source = draw_fbo_.get();
-  if (samples_ > 1) {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.get());
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
-    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                        GL_NEAREST);
-    source = resolve_fbo_.get();
-  }
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, source);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, single_fbo_.get());
   gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
   rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);

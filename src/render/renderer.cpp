@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
@@ -12,6 +13,7 @@
 #include "render/label_overlay.hpp"
 #include "render/line_packing.hpp"
 #include "render/render_targets.hpp"
+#include "render/screen_rects.hpp"
 #include "render/shader_source.hpp"
 #include "render/unit_meshes.hpp"
 #include "util/error.hpp"
@@ -22,6 +24,9 @@ namespace toptrace::render {
 namespace {
 
 constexpr int kMaxPalette = 8;  // u_palette[8] in mesh.frag
+using Clock = std::chrono::steady_clock;
+constexpr double kCoarseBelowPx = 64.0;  // meshes smaller on screen use the coarse tessellation
+constexpr double kThinningPx = 1.5;      // line points closer on screen than this are dropped
 
 struct MeshUniforms {
   GLint model, normal_matrix, view_projection, color, sectors, palette_size, palette, lit, light,
@@ -56,7 +61,11 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> bottom_up;  // read-back staging
   std::vector<LineVertex> line_records;
   std::vector<viz::MeshInstance> opaque, translucent;
+  std::vector<Detail> opaque_detail;
+  std::vector<viz::Polyline> shafts;
+  std::vector<LineDraw> line_draws;
   LabelOverlay labels;
+  FrameTimings timings;
 
   explicit Impl(const RenderOptions& o) : options(o) {
     validate(o);
@@ -148,7 +157,7 @@ struct Renderer::Impl {
     gl.BindVertexArray(0);
   }
 
-  void draw_mesh(const viz::MeshInstance& m) {
+  void draw_mesh(const viz::MeshInstance& m, Detail detail) {
     const glm::mat4 model(m.transform);
     const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(m.transform))));
     gl.UniformMatrix4fv(mu.model, 1, GL_FALSE, glm::value_ptr(model));
@@ -162,22 +171,14 @@ struct Renderer::Impl {
     }
     gl.Uniform1i(mu.lit, m.lit ? 1 : 0);
     gl.Uniform1i(mu.shadowed, m.receives_shadow ? 1 : 0);
-    const MeshRange& r = meshes.range(m.shape);
+    const MeshRange& r = meshes.range(m.shape, detail);
     gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
                     byte_offset(r.first_index * sizeof(std::uint32_t)));
   }
 
-  void draw_meshes(const viz::FrameScene& scene, const glm::mat4& view_projection,
-                   const glm::vec4& eye) {
-    opaque.clear();
-    translucent.clear();
-    const auto sort = [&](const viz::MeshInstance& m) {
-      (m.color.a < 1.0f ? translucent : opaque).push_back(m);
-    };
-    for (const auto& m : scene.meshes) sort(m);
-    for (const auto& a : scene.arrows)
-      for (auto& m : viz::arrow_meshes(a)) sort(m);
-
+  // Program, per-frame uniforms and vertex array for the mesh passes.
+  void begin_meshes(const viz::FrameScene& scene, const glm::mat4& view_projection,
+                    const glm::vec4& eye) {
     const glm::dmat3 view_rotation(scene.camera.view());
     const glm::vec3 light(glm::normalize(glm::transpose(view_rotation) * scene.light.direction));
     gl.UseProgram(mesh_program.get());
@@ -195,38 +196,100 @@ struct Renderer::Impl {
     gl.Uniform2f(mu.shadow, static_cast<float>(sh.base_radius),
                  sh.enabled ? static_cast<float>(sh.strength) : 0.0f);
     gl.BindVertexArray(mesh_vao.get());
+  }
 
+  // The opaque meshes, or only those owned by rectangle `only` (−1: all).
+  void draw_opaque(const std::vector<int>* owner = nullptr, int only = -1) {
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
-    for (const auto& m : opaque) {
+    for (std::size_t i = 0; i < opaque.size(); ++i) {
+      if (owner && (*owner)[i] != only) continue;
+      const auto& m = opaque[i];
       // The disk is single-sided geometry seen from either side; closed shapes cull back faces.
       if (m.shape == viz::Shape::Disk)
         gl.Disable(GL_CULL_FACE);
       else
         gl.Enable(GL_CULL_FACE);
-      draw_mesh(m);
-    }
-    if (!translucent.empty()) {
-      gl.Enable(GL_BLEND);
-      gl.DepthMask(GL_FALSE);
-      gl.Enable(GL_CULL_FACE);
-      for (const auto& m : translucent) {
-        gl.CullFace(GL_FRONT);  // inside first, then the near side over it
-        draw_mesh(m);
-        gl.CullFace(GL_BACK);
-        draw_mesh(m);
-      }
-      gl.DepthMask(GL_TRUE);
+      draw_mesh(m, opaque_detail[i]);
     }
     gl.Disable(GL_CULL_FACE);
   }
 
-  void draw_lines(const viz::FrameScene& scene, const glm::mat4& view_projection,
-                  const glm::vec4& eye) {
-    const auto draws = pack_lines(scene.lines, line_records);
-    if (draws.empty()) return;
+  // Opaque meshes. With MSAA they are drawn multisampled only inside their screen rectangles and
+  // resolved into the single-sample buffer, then drawn once more there into depth alone, so the
+  // lines drawn later are hidden behind them. Everything else is single-sample: lines carry
+  // their own coverage anti-aliasing, and clearing and resolving a whole multisampled image is
+  // what made llvmpipe slow (see bench/render).
+  void draw_opaque_meshes(const glm::dmat4& view_projection) {
+    if (opaque.empty()) return;
+    if (!targets->multisampled()) {
+      draw_opaque();
+      return;
+    }
+    const auto [rects, owner] = mesh_rects(opaque, view_projection, options.width, options.height);
+    targets->bind_multisampled();
+    gl.Enable(GL_SCISSOR_TEST);
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+      const auto& r = rects[i];
+      gl.Scissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      draw_opaque(&owner, static_cast<int>(i));
+    }
+    gl.Disable(GL_SCISSOR_TEST);
+    for (const auto& r : rects) targets->resolve(r);
+    targets->bind_single();
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    draw_opaque();
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
+
+  void draw_translucent_meshes() {
+    if (translucent.empty()) return;
+    gl.Enable(GL_DEPTH_TEST);
+    gl.Enable(GL_BLEND);
+    gl.DepthMask(GL_FALSE);
+    gl.Enable(GL_CULL_FACE);
+    for (const auto& m : translucent) {
+      gl.CullFace(GL_FRONT);  // inside first, then the near side over it
+      draw_mesh(m, Detail::Fine);
+      gl.CullFace(GL_BACK);
+      draw_mesh(m, Detail::Fine);
+    }
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_CULL_FACE);
+  }
+
+  void sort_meshes(const viz::FrameScene& scene, const glm::dmat4& view_projection) {
+    opaque.clear();
+    opaque_detail.clear();
+    translucent.clear();
+    shafts.clear();
+    const auto sort = [&](const viz::MeshInstance& m) {
+      (m.color.a < 1.0f ? translucent : opaque).push_back(m);
+    };
+    for (const auto& m : scene.meshes) sort(m);
+    for (const auto& a : scene.arrows) {
+      for (auto& m : viz::arrow_meshes(a)) sort(m);
+      if (auto shaft = viz::arrow_shaft(a); !shaft.points.empty())
+        shafts.push_back(std::move(shaft));
+    }
+    for (const auto& m : opaque) {
+      const double extent = screen_extent_px(m, view_projection, options.width, options.height);
+      opaque_detail.push_back(extent < kCoarseBelowPx ? Detail::Coarse : Detail::Fine);
+    }
+  }
+
+  void draw_lines(const viz::FrameScene& scene, const glm::dmat4& vp_d, const glm::vec4& eye) {
+    // Arrow shafts first: the grid and the trace, the subject of the figure, go over them.
+    line_records.clear();
+    line_draws.clear();
+    append_lines(shafts, line_records, line_draws);
+    const Thinning thinning{vp_d, options.width, options.height, kThinningPx};
+    append_lines(scene.lines, line_records, line_draws, &thinning);
+    const glm::mat4 view_projection(vp_d);
+    if (line_draws.empty()) return;
     gl.BindVertexArray(line_vao.get());
     gl.BindBuffer(GL_ARRAY_BUFFER, line_vertices.get());
     if (line_records.size() > line_capacity) {
@@ -247,7 +310,7 @@ struct Renderer::Impl {
     gl.DepthFunc(GL_LEQUAL);
     gl.DepthMask(GL_FALSE);
     gl.Enable(GL_BLEND);
-    for (const auto& d : draws) {
+    for (const auto& d : line_draws) {
       gl.Uniform1f(lu.half_width, d.half_width_px);
       gl.Uniform1i(lu.dim_back, d.dim_back ? 1 : 0);
       gl.DrawArrays(GL_TRIANGLE_STRIP, d.first, d.vertex_count);
@@ -255,9 +318,22 @@ struct Renderer::Impl {
     gl.DepthMask(GL_TRUE);
   }
 
+  // Seconds since the last mark into `slot` (ms); waits for the GL work when measuring phases.
+  void mark(double& slot, Clock::time_point& since) {
+    if (!options.measure_phases) return;
+    gl.Finish();
+    const auto now = Clock::now();
+    slot = std::chrono::duration<double, std::milli>(now - since).count();
+    since = now;
+  }
+
   void render_into(const viz::FrameScene& scene, Image& image) {
+    auto since = Clock::now();
+    timings = {};
     context->make_current();
-    targets->bind_for_drawing();
+    const glm::dmat4 vp_d = scene.camera.view_projection(options.width, options.height);
+    sort_meshes(scene, vp_d);
+    targets->bind_single();
     const viz::Color bg = scene.background;
     gl.ClearColor(bg.r, bg.g, bg.b, options.transparent ? 0.0f : 1.0f);
     gl.ClearDepth(1.0);
@@ -265,19 +341,27 @@ struct Renderer::Impl {
     // Colour blends straight alpha; destination alpha accumulates coverage ("over"), so with a
     // transparent clear the buffer holds premultiplied colour (undone on read-back).
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    mark(timings.clear_ms, since);
 
-    const glm::mat4 view_projection(scene.camera.view_projection(options.width, options.height));
+    const glm::mat4 view_projection(vp_d);
     const auto& cam = scene.camera;
     const glm::vec4 eye = cam.orthographic
                               ? glm::vec4(glm::vec3(glm::normalize(cam.eye - cam.target)), 0.0f)
                               : glm::vec4(glm::vec3(cam.eye), 1.0f);
-    draw_meshes(scene, view_projection, eye);
-    draw_lines(scene, view_projection, eye);
+    begin_meshes(scene, view_projection, eye);
+    draw_opaque_meshes(vp_d);
+    draw_translucent_meshes();
+    mark(timings.meshes_ms, since);
+    draw_lines(scene, vp_d, eye);
     gl.BindVertexArray(0);
+    mark(timings.lines_ms, since);
 
     targets->read_back(bottom_up);
+    mark(timings.read_ms, since);
     copy_top_down(image);
+    mark(timings.copy_ms, since);
     if (options.labels) labels.draw(image, scene);
+    mark(timings.labels_ms, since);
     if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
       throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");
   }
@@ -317,6 +401,10 @@ void Renderer::render_into(const viz::FrameScene& scene, Image& image) {
 
 const RenderOptions& Renderer::options() const {
   return impl_->options;
+}
+
+const FrameTimings& Renderer::last_timings() const {
+  return impl_->timings;
 }
 
 std::string Renderer::description() const {

@@ -12,6 +12,17 @@
 
 namespace toptrace::render {
 
+// Where the last frame's time went, ms (zeros unless RenderOptions::measure_phases, which waits
+// for the GL work after each phase and so costs a little itself).
+struct FrameTimings {
+  double clear_ms = 0;   // clear of the single-sample buffer
+  double meshes_ms = 0;  // opaque meshes (multisampled rectangles, resolve) and translucent ones
+  double lines_ms = 0;   // arrow shafts, sphere circles, trace
+  double read_ms = 0;    // glReadPixels
+  double copy_ms = 0;    // row flip (and un-premultiply when transparent)
+  double labels_ms = 0;  // Cairo labels over the image
+};
+
 class Renderer {
  public:
   // Throws InputError for bad options (odd size, msaa not 1/2/4/8) and RuntimeError when the
@@ -26,6 +37,7 @@ class Renderer {
   void render_into(const viz::FrameScene& scene, Image& image);
 
   const RenderOptions& options() const;
+  const FrameTimings& last_timings() const;
   // GL_RENDERER and GL_VERSION of the context, and the backend's description.
   std::string description() const;
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <utility>
 
 namespace toptrace::render {
 
@@ -23,18 +24,17 @@ class MeshBuilder {
     if (glm::dot(face, n) < 0.0f) std::swap(b, c);
     m_.indices.insert(m_.indices.end(), {a, b, c});
   }
-  void begin(viz::Shape s) {
-    current_ = static_cast<std::size_t>(s);
-    m_.ranges[current_].first_index = static_cast<std::uint32_t>(m_.indices.size());
+  void begin(viz::Shape s, Detail d) {
+    current_ = &m_.ranges[static_cast<std::size_t>(d)][static_cast<std::size_t>(s)];
+    current_->first_index = static_cast<std::uint32_t>(m_.indices.size());
   }
   void end() {
-    auto& r = m_.ranges[current_];
-    r.index_count = static_cast<std::uint32_t>(m_.indices.size()) - r.first_index;
+    current_->index_count = static_cast<std::uint32_t>(m_.indices.size()) - current_->first_index;
   }
 
  private:
   UnitMeshes& m_;
-  std::size_t current_ = 0;
+  MeshRange* current_ = nullptr;
 };
 
 glm::vec3 ring(float angle, float radius, float z) {
@@ -108,21 +108,24 @@ void sphere(MeshBuilder& b, int n) {
 
 }  // namespace
 
-UnitMeshes build_unit_meshes(int segments) {
+UnitMeshes build_unit_meshes(int fine, int coarse) {
   UnitMeshes m;
   MeshBuilder b(m);
-  b.begin(viz::Shape::Cone);
-  cone(b, segments);
-  b.end();
-  b.begin(viz::Shape::Cylinder);
-  cylinder(b, segments / 2);
-  b.end();
-  b.begin(viz::Shape::Sphere);
-  sphere(b, segments / 2);
-  b.end();
-  b.begin(viz::Shape::Disk);
-  disk(b, segments, 0.0f, 1.0f);
-  b.end();
+  for (const auto [detail, n] :
+       {std::pair{Detail::Fine, fine}, std::pair{Detail::Coarse, coarse}}) {
+    b.begin(viz::Shape::Cone, detail);
+    cone(b, n);
+    b.end();
+    b.begin(viz::Shape::Cylinder, detail);
+    cylinder(b, n / 2);
+    b.end();
+    b.begin(viz::Shape::Sphere, detail);
+    sphere(b, n / 2);
+    b.end();
+    b.begin(viz::Shape::Disk, detail);
+    disk(b, n, 0.0f, 1.0f);
+    b.end();
+  }
   return m;
 }
 

@@ -19,14 +19,20 @@ struct MeshRange {
   std::uint32_t index_count = 0;
 };
 
+// Two levels of detail: fine for shapes large on screen, coarse for small ones (arrow heads,
+// balls), since llvmpipe's cost for small meshes is per triangle, not per pixel.
+enum class Detail { Fine = 0, Coarse = 1 };
+
 struct UnitMeshes {
   std::vector<MeshVertex> vertices;
-  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
-  std::array<MeshRange, 4> ranges;     // by viz::Shape
-  const MeshRange& range(viz::Shape s) const { return ranges[static_cast<std::size_t>(s)]; }
+  std::vector<std::uint32_t> indices;              // triangles, counter-clockwise seen from outside
+  std::array<std::array<MeshRange, 4>, 2> ranges;  // [detail][viz::Shape]
+  const MeshRange& range(viz::Shape s, Detail d = Detail::Fine) const {
+    return ranges[static_cast<std::size_t>(d)][static_cast<std::size_t>(s)];
+  }
 };
 
-// `segments` around each axis of revolution (the sphere gets segments/2 rings).
-UnitMeshes build_unit_meshes(int segments = 96);
+// `fine` and `coarse` segments around each axis of revolution (spheres get half as many rings).
+UnitMeshes build_unit_meshes(int fine = 96, int coarse = 24);
 
 }  // namespace toptrace::render

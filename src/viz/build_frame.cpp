@@ -17,7 +17,8 @@ void add_arrow(FrameScene& f, const ViewOptions& o, const glm::dvec3& origin,
                const glm::dvec3& vector, const Color& color, const char* label,
                glm::dvec2 label_offset_px = glm::dvec2(0.0)) {
   const auto& g = o.geometry;
-  f.arrows.push_back({origin, vector, color, g.shaft_radius, g.head_length, g.head_radius});
+  f.arrows.push_back({origin, vector, color, g.shaft_radius, g.head_length, g.head_radius,
+                      o.style.arrow_width_px});
   if (o.show.labels && label && glm::length(vector) > 0.0) {
     const glm::dvec3 tip = origin + vector;
     f.labels.push_back({tip + kLabelGap * glm::normalize(vector), label_offset_px, label,

@@ -30,14 +30,17 @@ struct MeshInstance {
   bool receives_shadow = false;      // darkened by FrameScene::shadow (the ground)
 };
 
-// An arrow from `origin` to `origin + vector`: shaft cylinder plus head cone, drawn lit.
+// An arrow from `origin` to `origin + vector`: a lit head cone and a shaft that is either a
+// screen-space line (shaft_width_px > 0: crisp at any size, no multisampling needed) or a lit
+// cylinder of shaft_radius.
 struct Arrow {
   glm::dvec3 origin{0.0};
   glm::dvec3 vector{0.0, 0.0, 1.0};
   Color color{0.0f, 0.0f, 0.0f, 1.0f};
-  double shaft_radius = 0.01;  // world units
-  double head_length = 0.08;   // world units (shortened for arrows shorter than twice this)
-  double head_radius = 0.03;   // world units
+  double shaft_radius = 0.01;   // world units (cylinder shaft)
+  double head_length = 0.08;    // world units (shortened for arrows shorter than twice this)
+  double head_radius = 0.03;    // world units
+  float shaft_width_px = 0.0f;  // > 0: shaft drawn as a line this wide
 };
 
 // A screen-space polyline: constant width in pixels, anti-aliased, mitred joins.

@@ -15,8 +15,13 @@ glm::dmat4 placed_along(const glm::dvec3& origin, const glm::dvec3& axis, double
 // A ball of `radius` at `centre`.
 glm::dmat4 placed_ball(const glm::dvec3& centre, double radius);
 
-// The shaft (Cylinder) and head (Cone, vertex at the arrow's tip) of an arrow. Empty for a
-// zero-length arrow. The head shrinks for arrows shorter than twice its length.
+// The head (Cone, vertex at the arrow's tip) and, for a cylinder shaft, the shaft (Cylinder) of
+// an arrow. Empty for a zero-length arrow. The head shrinks for arrows shorter than twice its
+// length.
 std::vector<MeshInstance> arrow_meshes(const Arrow& arrow);
+
+// The line shaft of an arrow with shaft_width_px > 0, from the origin to the middle of the head
+// (so the line's end hides inside it); no points otherwise.
+Polyline arrow_shaft(const Arrow& arrow);
 
 }  // namespace toptrace::viz

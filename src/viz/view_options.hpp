@@ -54,8 +54,9 @@ struct StyleOptions {
   Color label = rgb(0x111111);                 // label text
   float trace_width_px = 3.0f;                 // trace line width, px
   float grid_width_px = 1.2f;                  // sphere circles, px
-  float label_size_px = 22.0f;                 // label font size, px
-  std::string font_family = "DejaVu Sans";     // any fontconfig family
+  float arrow_width_px = 2.5f;  // arrow shafts as lines, px; 0: lit cylinders (geometry radius)
+  float label_size_px = 22.0f;  // label font size, px
+  std::string font_family = "DejaVu Sans";  // any fontconfig family
 };
 
 enum class SphereStyle {

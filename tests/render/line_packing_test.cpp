@@ -53,3 +53,33 @@ TEST(LinePacking, ClosedLineWrapsAroundAndSecondLineFollows) {
 
 }  // namespace
 }  // namespace toptrace::render
+
+namespace toptrace::render {
+namespace {
+
+TEST(LinePacking, ThinningDropsPointsCloserThanTheLimitAndKeepsEnds) {
+  // Points 0.1 px apart on screen with an identity projection over a 20 × 20 image
+  // (clip x ∈ [−1, 1] ↦ ±10 px): 0.01 in clip units is 0.1 px.
+  viz::Polyline l;
+  for (int i = 0; i <= 100; ++i) l.points.emplace_back(-0.5f + 0.01f * i, 0.0f, 0.0f);
+  l.colors = {viz::Color(1.0f)};
+  const std::vector<viz::Polyline> lines{l};
+  const Thinning thinning{glm::dmat4(1.0), 20, 20, 1.5};
+  std::vector<LineVertex> r;
+  std::vector<LineDraw> draws;
+  append_lines(lines, r, draws, &thinning);
+  ASSERT_EQ(draws.size(), 1u);
+  const int kept = draws[0].vertex_count / 2;
+  // 10 px of line at ≥ 1.5 px spacing: ⌊10 / 1.5⌋ interior steps plus both ends.
+  EXPECT_GE(kept, 7);
+  EXPECT_LE(kept, 9);
+  EXPECT_FLOAT_EQ(r[2].position.x, -0.5f);                     // first point kept
+  EXPECT_FLOAT_EQ(r[draws[0].vertex_count].position.x, 0.5f);  // last point kept
+  for (int i = 0; i + 2 < kept; ++i) {
+    const float gap = r[2 + 2 * (i + 1)].position.x - r[2 + 2 * i].position.x;
+    EXPECT_GE(gap, 0.15f - 1e-5f) << i;  // ≥ 1.5 px apart, except possibly before the end
+  }
+}
+
+}  // namespace
+}  // namespace toptrace::render

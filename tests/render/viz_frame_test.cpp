@@ -148,6 +148,22 @@ TEST(Placement, ArrowHeadVertexAtTheTip) {
   EXPECT_TRUE(arrow_meshes(Arrow{{0, 0, 0}, {0, 0, 0}}).empty());
 }
 
+TEST(Placement, LineShaftArrowHasOnlyItsHeadAsAMesh) {
+  Arrow a;
+  a.vector = {0, 0, 1};
+  a.head_length = 0.2;
+  a.shaft_width_px = 2.5f;
+  const auto meshes = arrow_meshes(a);
+  ASSERT_EQ(meshes.size(), 1u);
+  EXPECT_EQ(meshes[0].shape, Shape::Cone);
+  const Polyline shaft = arrow_shaft(a);
+  ASSERT_EQ(shaft.points.size(), 2u);
+  EXPECT_FLOAT_EQ(shaft.points[1].z, 0.9f);  // into the middle of the head
+  EXPECT_FLOAT_EQ(shaft.width_px, 2.5f);
+  a.shaft_width_px = 0.0f;
+  EXPECT_TRUE(arrow_shaft(a).points.empty());
+}
+
 TEST(Placement, PlacedAlongIsRightHanded) {
   for (const glm::dvec3 axis : {glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0), glm::dvec3(0.3, -2, 1)}) {
     const glm::dmat4 m = placed_along({0, 0, 0}, axis, 0.5);

@@ -1,0 +1,1 @@
+toptrace_add_bench(render_bench SOURCES render_bench.cpp LIBS toptrace_render)
