@@ -111,7 +111,7 @@ void sphere(MeshBuilder& b, int n) {
 UnitMeshes build_unit_meshes(int fine, int coarse) {
   UnitMeshes m;
   MeshBuilder b(m);
-  for (const auto [detail, n] :
+  for (const auto& [detail, n] :
        {std::pair{Detail::Fine, fine}, std::pair{Detail::Coarse, coarse}}) {
     b.begin(viz::Shape::Cone, detail);
     cone(b, n);
