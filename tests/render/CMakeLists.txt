@@ -1,11 +1,11 @@
 # Render-layer tests (viz and render). The helper renders one still per process, for the
 # determinism test and for looking at pictures.
 add_executable(render_still render_still.cpp)
-target_link_libraries(render_still PRIVATE toptrace_render toptrace_warnings)
+target_link_libraries(render_still PRIVATE toptrace_render toptrace_physics toptrace_warnings)
 
 toptrace_add_test(viz_test
-  SOURCES viz_camera_test.cpp viz_frame_test.cpp
-  LIBS toptrace_viz)
+  SOURCES viz_camera_test.cpp viz_frame_test.cpp viz_trajectory_test.cpp
+  LIBS toptrace_viz toptrace_physics)
 target_include_directories(viz_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 toptrace_add_test(render_test

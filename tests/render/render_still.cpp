@@ -1,6 +1,8 @@
 // Test helper: renders the synthetic top at time T to a PNG or raw RGBA file.
 // render_still OUT [--backend osmesa|egl] [--size WxH] [--msaa N] [--t T] [--no-trace]
 //              [--raw] [--ortho] [--ground] [--shell] [--body-axes] [--transparent]
+//              [--physics]   (a real physics::Trajectory instead of the synthetic motion)
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -9,9 +11,12 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
+#include "physics/body.hpp"
+#include "physics/sampling.hpp"
 #include "render/renderer.hpp"
 #include "synthetic_motion.hpp"
 #include "viz/build_frame.hpp"
+#include "viz/trajectory_trace.hpp"
 
 using namespace toptrace;
 
@@ -25,6 +30,7 @@ int main(int argc, char** argv) {
   viz::ViewOptions vo;
   double t = 6.0;
   bool raw = false;
+  bool physics = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
@@ -40,6 +46,8 @@ int main(int argc, char** argv) {
       vo.show.trace = false;
     else if (a == "--raw")
       raw = true;
+    else if (a == "--physics")
+      physics = true;
     else if (a == "--ortho")
       vo.camera.orthographic = true;
     else if (a == "--ground")
@@ -56,10 +64,23 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const render::testing::SyntheticTop top;
-    std::vector<double> times;
-    const auto trace = top.trace(t, 3000, &times);
-    const auto frame = viz::build_frame(top.rotation(t), glm::dvec3(0, 0, 1), trace, vo, times);
+    viz::FrameScene frame;
+    if (physics) {
+      // A heavy cone (an17) tilted 0.5 rad, fast spin plus a sideways kick: nutation loops.
+      const auto model = physics::make_model(physics::cone_body(1.0, 0.1, 0.03), {});
+      physics::State s0;
+      s0.R << 1, 0, 0, 0, std::cos(0.5), -std::sin(0.5), 0, std::sin(0.5), std::cos(0.5);
+      s0.omega << 4.0, 0.0, 60.0;
+      const physics::Trajectory trajectory(model, s0, {}, t);
+      const auto trace = viz::trace_points(trajectory, 0.0, t);
+      frame =
+          viz::build_frame(trajectory.at(t), glm::dvec3(0, 0, 1), trace.points, vo, trace.times);
+    } else {
+      const render::testing::SyntheticTop top;
+      std::vector<double> times;
+      const auto trace = top.trace(t, 3000, &times);
+      frame = viz::build_frame(top.rotation(t), glm::dvec3(0, 0, 1), trace, vo, times);
+    }
     render::Renderer renderer(ro);
     const Image image = renderer.render(frame);
     if (raw) {

@@ -1,0 +1,24 @@
+#pragma once
+// The trace of R3 sampled from a physics::Trajectory finely enough to stay smooth at any zoom.
+#include <glm/vec3.hpp>
+#include <vector>
+
+namespace toptrace::physics {
+class Trajectory;
+}
+
+namespace toptrace::viz {
+
+struct TracePoints {
+  std::vector<glm::dvec3> points;  // R3(t), unit vectors, oldest first
+  std::vector<double> times;       // s, same size
+};
+
+// Samples R3 on [t0, t1] (clamped to the trajectory) so consecutive points are at most
+// `max_step_deg` apart on the unit sphere: the step follows the axis's angular speed
+// |dR3/dt| = |Ω × e3| (R3' = R (Ω × e3)) and is halved where the chord still comes out longer.
+// Both ends are included. Empty when t1 < t0.
+TracePoints trace_points(const physics::Trajectory& trajectory, double t0, double t1,
+                         double max_step_deg = 0.5);
+
+}  // namespace toptrace::viz
