@@ -1,25 +1,29 @@
 #version 330 core
-// Blinn–Phong with an ambient floor, optional sector colours (anti-aliased across sector
-// boundaries: MSAA alone would leave them jagged) and a soft cone shadow for the ground.
+// Meshes, in variants chosen by defines the renderer puts after the #version line (llvmpipe runs
+// both sides of a branch, so unused features must not be in the program at all):
+//   TOPTRACE_LIT      Blinn–Phong with an ambient floor; else the flat base colour
+//   TOPTRACE_SECTORS  colour by sector of the local angle about local z (anti-aliased across
+//                     sector boundaries, which MSAA alone would leave jagged)
+//   TOPTRACE_SHADOW   darkened by the soft shadow of the cone (the ground)
+//   TOPTRACE_RIM      alpha rising toward the silhouette (a translucent shell drawn once)
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_local;
 
 uniform vec4 u_color;
-uniform int u_sectors;         // 0: plain u_color
+uniform int u_sectors;         // number of sectors
 uniform int u_palette_size;    // 1..8
 uniform vec4 u_palette[8];
-uniform bool u_lit;
 uniform vec3 u_light;          // world, unit, toward the light
 uniform vec4 u_eye;            // w = 1: eye position; w = 0: direction toward the viewer
 uniform vec4 u_material;       // ambient, diffuse, specular, shininess
-uniform bool u_shadowed;
 uniform vec3 u_shadow_apex;    // on the ground plane
 uniform vec3 u_shadow_base;    // on the ground plane
 uniform vec2 u_shadow;         // base radius, strength
 
 out vec4 o_color;
 
+#ifdef TOPTRACE_SECTORS
 vec4 palette(int i) {
   int n = max(u_palette_size, 1);
   return u_palette[((i % n) + n) % n];
@@ -44,7 +48,9 @@ vec4 sector_color() {
   if (f < 0.5) return mix(palette(k - 1), c, clamp(f / w + 0.5, 0.0, 1.0));
   return mix(palette(k + 1), c, clamp((1.0 - f) / w + 0.5, 0.0, 1.0));
 }
+#endif
 
+#ifdef TOPTRACE_SHADOW
 float shadow_factor() {
   vec3 ab = u_shadow_base - u_shadow_apex;
   float len2 = dot(ab, ab);
@@ -54,19 +60,32 @@ float shadow_factor() {
   float blur = 0.06 + 0.15 * t;
   return 1.0 - u_shadow.y * (1.0 - smoothstep(radius - blur, radius + blur, d));
 }
+#endif
 
 void main() {
-  vec4 base = u_sectors > 0 ? sector_color() : u_color;
+#ifdef TOPTRACE_SECTORS
+  vec4 base = sector_color();
+#else
+  vec4 base = u_color;
+#endif
   vec3 rgb = base.rgb;
-  if (u_lit) {
-    vec3 n = normalize(v_normal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = normalize(u_eye.xyz - v_world * u_eye.w);
-    float diffuse = max(dot(n, u_light), 0.0);
-    vec3 h = normalize(u_light + v);
-    float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_material.w) : 0.0;
-    rgb = base.rgb * (u_material.x + u_material.y * diffuse) + u_material.z * specular;
-  }
-  if (u_shadowed) rgb *= shadow_factor();
+#if defined(TOPTRACE_LIT) || defined(TOPTRACE_RIM)
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(u_eye.xyz - v_world * u_eye.w);
+#endif
+#ifdef TOPTRACE_LIT
+  float diffuse = max(dot(n, u_light), 0.0);
+  vec3 h = normalize(u_light + v);
+  float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_material.w) : 0.0;
+  rgb = base.rgb * (u_material.x + u_material.y * diffuse) + u_material.z * specular;
+#endif
+#ifdef TOPTRACE_SHADOW
+  rgb *= shadow_factor();
+#endif
+#ifdef TOPTRACE_RIM
+  float edge = 1.0 - abs(dot(n, v));
+  base.a *= 0.25 + 0.75 * edge * edge * edge;
+#endif
   o_color = vec4(rgb, base.a);
 }

@@ -31,6 +31,7 @@ add_library(toptrace_render STATIC
   shader_source.cpp
   unit_meshes.cpp
   line_packing.cpp
+  mesh_programs.cpp
   label_overlay.cpp
   renderer.cpp
   ${embedded}

@@ -12,6 +12,7 @@
 #include "render/gl_objects.hpp"
 #include "render/label_overlay.hpp"
 #include "render/line_packing.hpp"
+#include "render/mesh_programs.hpp"
 #include "render/render_targets.hpp"
 #include "render/screen_rects.hpp"
 #include "render/shader_source.hpp"
@@ -28,10 +29,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kCoarseBelowPx = 64.0;  // meshes smaller on screen use the coarse tessellation
 constexpr double kThinningPx = 1.5;      // line points closer on screen than this are dropped
 
-struct MeshUniforms {
-  GLint model, normal_matrix, view_projection, color, sectors, palette_size, palette, lit, light,
-      eye, material, shadowed, shadow_apex, shadow_base, shadow;
-};
 struct LineUniforms {
   GLint view_projection, viewport, half_width, dim_back, back_alpha, eye;
 };
@@ -50,8 +47,8 @@ struct Renderer::Impl {
   RenderOptions options;
   std::unique_ptr<GlContext> context;  // first member: destroyed last
   GlApi gl;
-  GlProgram mesh_program, line_program;
-  MeshUniforms mu{};
+  std::unique_ptr<MeshPrograms> mesh_programs;
+  GlProgram line_program;
   LineUniforms lu{};
   UnitMeshes meshes;
   GlVertexArray mesh_vao, line_vao;
@@ -88,19 +85,12 @@ struct Renderer::Impl {
 
   void build_programs() {
     const auto& dir = options.shader_dir;
-    mesh_program = link_program(gl, "mesh.vert", shader_source("mesh.vert", dir), "mesh.frag",
-                                shader_source("mesh.frag", dir));
+    mesh_programs = std::make_unique<MeshPrograms>(gl, shader_source("mesh.vert", dir),
+                                                   shader_source("mesh.frag", dir));
+    // The variants every default figure uses, built now rather than in the first frame.
+    for (unsigned f : {0u + kLit, kLit | kSectors}) mesh_programs->use(f);
     line_program = link_program(gl, "line.vert", shader_source("line.vert", dir), "line.frag",
                                 shader_source("line.frag", dir));
-    const auto& m = mesh_program;
-    mu = {uniform(gl, m, "u_model"),           uniform(gl, m, "u_normal_matrix"),
-          uniform(gl, m, "u_view_projection"), uniform(gl, m, "u_color"),
-          uniform(gl, m, "u_sectors"),         uniform(gl, m, "u_palette_size"),
-          uniform(gl, m, "u_palette"),         uniform(gl, m, "u_lit"),
-          uniform(gl, m, "u_light"),           uniform(gl, m, "u_eye"),
-          uniform(gl, m, "u_material"),        uniform(gl, m, "u_shadowed"),
-          uniform(gl, m, "u_shadow_apex"),     uniform(gl, m, "u_shadow_base"),
-          uniform(gl, m, "u_shadow")};
     const auto& l = line_program;
     lu = {uniform(gl, l, "u_view_projection"), uniform(gl, l, "u_viewport"),
           uniform(gl, l, "u_half_width"),      uniform(gl, l, "u_dim_back"),
@@ -157,44 +147,48 @@ struct Renderer::Impl {
     gl.BindVertexArray(0);
   }
 
-  void draw_mesh(const viz::MeshInstance& m, Detail detail) {
+  static unsigned features_of(const viz::MeshInstance& m, bool translucent) {
+    unsigned f = 0;
+    if (m.lit) f |= kLit;
+    if (m.sectors > 0 && !m.sector_colors.empty()) f |= kSectors;
+    if (m.receives_shadow) f |= kShadow;
+    if (translucent) f |= kRim;
+    return f;
+  }
+
+  void draw_mesh(const viz::MeshInstance& m, Detail detail, bool translucent = false) {
+    const MeshUniforms& u = mesh_programs->use(features_of(m, translucent));
     const glm::mat4 model(m.transform);
     const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(m.transform))));
-    gl.UniformMatrix4fv(mu.model, 1, GL_FALSE, glm::value_ptr(model));
-    gl.UniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    gl.Uniform4f(mu.color, m.color.r, m.color.g, m.color.b, m.color.a);
-    const int palette_size = std::min<int>(kMaxPalette, static_cast<int>(m.sector_colors.size()));
-    gl.Uniform1i(mu.sectors, palette_size > 0 ? m.sectors : 0);
-    if (palette_size > 0 && m.sectors > 0) {
-      gl.Uniform1i(mu.palette_size, palette_size);
-      gl.Uniform4fv(mu.palette, palette_size, glm::value_ptr(m.sector_colors.front()));
+    gl.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
+    gl.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    gl.Uniform4f(u.color, m.color.r, m.color.g, m.color.b, m.color.a);
+    if (m.sectors > 0 && !m.sector_colors.empty()) {
+      const int palette_size = std::min<int>(kMaxPalette, static_cast<int>(m.sector_colors.size()));
+      gl.Uniform1i(u.sectors, m.sectors);
+      gl.Uniform1i(u.palette_size, palette_size);
+      gl.Uniform4fv(u.palette, palette_size, glm::value_ptr(m.sector_colors.front()));
     }
-    gl.Uniform1i(mu.lit, m.lit ? 1 : 0);
-    gl.Uniform1i(mu.shadowed, m.receives_shadow ? 1 : 0);
     const MeshRange& r = meshes.range(m.shape, detail);
     gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
                     byte_offset(r.first_index * sizeof(std::uint32_t)));
   }
 
-  // Program, per-frame uniforms and vertex array for the mesh passes.
+  // Per-frame uniforms and vertex array for the mesh passes.
   void begin_meshes(const viz::FrameScene& scene, const glm::mat4& view_projection,
                     const glm::vec4& eye) {
     const glm::dmat3 view_rotation(scene.camera.view());
-    const glm::vec3 light(glm::normalize(glm::transpose(view_rotation) * scene.light.direction));
-    gl.UseProgram(mesh_program.get());
-    gl.UniformMatrix4fv(mu.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
-    gl.Uniform3f(mu.light, light.x, light.y, light.z);
-    gl.Uniform4f(mu.eye, eye.x, eye.y, eye.z, eye.w);
-    gl.Uniform4f(mu.material, static_cast<float>(scene.light.ambient),
-                 static_cast<float>(scene.light.diffuse), static_cast<float>(scene.light.specular),
-                 static_cast<float>(scene.light.shininess));
     const auto& sh = scene.shadow;
-    gl.Uniform3f(mu.shadow_apex, static_cast<float>(sh.apex.x), static_cast<float>(sh.apex.y),
-                 static_cast<float>(sh.apex.z));
-    gl.Uniform3f(mu.shadow_base, static_cast<float>(sh.base.x), static_cast<float>(sh.base.y),
-                 static_cast<float>(sh.base.z));
-    gl.Uniform2f(mu.shadow, static_cast<float>(sh.base_radius),
-                 sh.enabled ? static_cast<float>(sh.strength) : 0.0f);
+    MeshFrameUniforms f;
+    f.view_projection = view_projection;
+    f.light = glm::vec3(glm::normalize(glm::transpose(view_rotation) * scene.light.direction));
+    f.eye = eye;
+    f.material = glm::vec4(scene.light.ambient, scene.light.diffuse, scene.light.specular,
+                           scene.light.shininess);
+    f.shadow_apex = glm::vec3(sh.apex);
+    f.shadow_base = glm::vec3(sh.base);
+    f.shadow = glm::vec2(sh.base_radius, sh.enabled ? sh.strength : 0.0);
+    mesh_programs->begin_frame(f);
     gl.BindVertexArray(mesh_vao.get());
   }
 
@@ -251,12 +245,10 @@ struct Renderer::Impl {
     gl.Enable(GL_BLEND);
     gl.DepthMask(GL_FALSE);
     gl.Enable(GL_CULL_FACE);
-    for (const auto& m : translucent) {
-      gl.CullFace(GL_FRONT);  // inside first, then the near side over it
-      draw_mesh(m, Detail::Fine);
-      gl.CullFace(GL_BACK);
-      draw_mesh(m, Detail::Fine);
-    }
+    // Front faces once, alpha rising toward the silhouette: the shell's shape at half the cost
+    // of drawing its inside too (blending is what llvmpipe pays most for here).
+    gl.CullFace(GL_BACK);
+    for (const auto& m : translucent) draw_mesh(m, Detail::Fine, true);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_CULL_FACE);
   }

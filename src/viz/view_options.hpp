@@ -49,7 +49,7 @@ struct StyleOptions {
   Color trace_old = rgb(0x9fb8e8);             // trace at its oldest point (by time)
   Color sphere_grid = rgb(0x8c96a3, 0.55f);    // latitude/longitude circles
   Color sphere_equator = rgb(0x6b7684, 0.8f);  // the circle at latitude 0 about k
-  Color sphere_shell = rgb(0xb0bccb, 0.1f);    // translucent shell
+  Color sphere_shell = rgb(0xb0bccb, 0.3f);    // translucent shell
   Color ground = rgb(0xf0ede6);                // ground disk (unlit)
   Color label = rgb(0x111111);                 // label text
   float trace_width_px = 3.0f;                 // trace line width, px
