@@ -6,6 +6,8 @@
 //                     sector boundaries, which MSAA alone would leave jagged)
 //   TOPTRACE_SHADOW   darkened by the soft shadow of the cone (the ground)
 //   TOPTRACE_RIM      alpha rising toward the silhouette (a translucent shell drawn once)
+//   TOPTRACE_EDGE     coverage falling to 0 at local radius 1 (the ground disk's rim, smooth
+//                     without multisampling)
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_local;
@@ -86,6 +88,10 @@ void main() {
 #ifdef TOPTRACE_RIM
   float edge = 1.0 - abs(dot(n, v));
   base.a *= 0.25 + 0.75 * edge * edge * edge;
+#endif
+#ifdef TOPTRACE_EDGE
+  float r = length(v_local.xy);
+  base.a *= clamp((1.0 - r) / max(fwidth(r), 1e-6), 0.0, 1.0);
 #endif
   o_color = vec4(rgb, base.a);
 }

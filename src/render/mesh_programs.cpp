@@ -14,6 +14,7 @@ std::string with_defines(const std::string& text, unsigned features) {
   if (features & kSectors) defines += "#define TOPTRACE_SECTORS 1\n";
   if (features & kShadow) defines += "#define TOPTRACE_SHADOW 1\n";
   if (features & kRim) defines += "#define TOPTRACE_RIM 1\n";
+  if (features & kEdge) defines += "#define TOPTRACE_EDGE 1\n";
   const auto eol = text.find('\n');
   if (eol == std::string::npos) return text + "\n" + defines;
   return text.substr(0, eol + 1) + defines + text.substr(eol + 1);
@@ -31,7 +32,7 @@ void MeshPrograms::begin_frame(const MeshFrameUniforms& frame) {
 }
 
 const MeshUniforms& MeshPrograms::use(unsigned features) {
-  auto& v = variants_[features & 15u];
+  auto& v = variants_[features & 31u];
   if (!v) {
     v = std::make_unique<Variant>();
     v->program =

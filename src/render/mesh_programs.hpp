@@ -19,6 +19,7 @@ enum MeshFeature : unsigned {
   kSectors = 2,  // TOPTRACE_SECTORS
   kShadow = 4,   // TOPTRACE_SHADOW
   kRim = 8,      // TOPTRACE_RIM
+  kEdge = 16,    // TOPTRACE_EDGE
 };
 
 struct MeshUniforms {
@@ -54,7 +55,7 @@ class MeshPrograms {
   };
   const GlApi& gl_;
   std::string vertex_, fragment_;
-  std::array<std::unique_ptr<Variant>, 16> variants_;
+  std::array<std::unique_ptr<Variant>, 32> variants_;
   MeshFrameUniforms frame_;
   std::uint64_t frame_number_ = 0;
   int bound_ = -1;

@@ -57,7 +57,7 @@ struct Renderer::Impl {
   std::unique_ptr<RenderTargets> targets;
   std::vector<std::uint8_t> bottom_up;  // read-back staging
   std::vector<LineVertex> line_records;
-  std::vector<viz::MeshInstance> opaque, translucent;
+  std::vector<viz::MeshInstance> opaque, translucent, backdrops;
   std::vector<Detail> opaque_detail;
   std::vector<viz::Polyline> shafts;
   std::vector<LineDraw> line_draws;
@@ -147,8 +147,8 @@ struct Renderer::Impl {
     gl.BindVertexArray(0);
   }
 
-  static unsigned features_of(const viz::MeshInstance& m, bool translucent) {
-    unsigned f = 0;
+  static unsigned features_of(const viz::MeshInstance& m, bool translucent, bool edge) {
+    unsigned f = edge ? kEdge : 0u;
     if (m.lit) f |= kLit;
     if (m.sectors > 0 && !m.sector_colors.empty()) f |= kSectors;
     if (m.receives_shadow) f |= kShadow;
@@ -156,8 +156,9 @@ struct Renderer::Impl {
     return f;
   }
 
-  void draw_mesh(const viz::MeshInstance& m, Detail detail, bool translucent = false) {
-    const MeshUniforms& u = mesh_programs->use(features_of(m, translucent));
+  void draw_mesh(const viz::MeshInstance& m, Detail detail, bool translucent = false,
+                 bool edge = false) {
+    const MeshUniforms& u = mesh_programs->use(features_of(m, translucent, edge));
     const glm::mat4 model(m.transform);
     const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(m.transform))));
     gl.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(model));
@@ -216,7 +217,21 @@ struct Renderer::Impl {
   // lines drawn later are hidden behind them. Everything else is single-sample: lines carry
   // their own coverage anti-aliasing, and clearing and resolving a whole multisampled image is
   // what made llvmpipe slow (see bench/render).
+  // Opaque disks (the ground): their rim is anti-aliased in the shader, so they need no
+  // multisampling of their own, which would cover a large part of the image.
+  void draw_backdrops() {
+    if (backdrops.empty()) return;
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Enable(GL_BLEND);
+    gl.Disable(GL_CULL_FACE);
+    for (const auto& m : backdrops) draw_mesh(m, Detail::Fine, false, true);
+    gl.Disable(GL_BLEND);
+  }
+
   void draw_opaque_meshes(const glm::dmat4& view_projection) {
+    draw_backdrops();
     if (opaque.empty()) return;
     if (!targets->multisampled()) {
       draw_opaque();
@@ -229,6 +244,7 @@ struct Renderer::Impl {
       const auto& r = rects[i];
       gl.Scissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      draw_backdrops();  // the resolve replaces the rectangle: it must hold them too
       draw_opaque(&owner, static_cast<int>(i));
     }
     gl.Disable(GL_SCISSOR_TEST);
@@ -256,10 +272,16 @@ struct Renderer::Impl {
   void sort_meshes(const viz::FrameScene& scene, const glm::dmat4& view_projection) {
     opaque.clear();
     opaque_detail.clear();
+    backdrops.clear();
     translucent.clear();
     shafts.clear();
     const auto sort = [&](const viz::MeshInstance& m) {
-      (m.color.a < 1.0f ? translucent : opaque).push_back(m);
+      if (m.color.a < 1.0f)
+        translucent.push_back(m);
+      else if (m.shape == viz::Shape::Disk)
+        backdrops.push_back(m);
+      else
+        opaque.push_back(m);
     };
     for (const auto& m : scene.meshes) sort(m);
     for (const auto& a : scene.arrows) {
