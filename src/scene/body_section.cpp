@@ -45,7 +45,7 @@ std::string triangle_problem(const Eigen::Vector3d& m) {
   return {};
 }
 
-physics::BodyDef read_cone(const TableReader& body) {
+physics::BodyDef read_cone(const TableReader& body, Scene& scene) {
   const TableReader cone = *body.optional_table("cone");
   cone.refuse_unknown_keys(kConeKeys);
   for (std::string_view other : {"inertia", "inertia_tensor", "mass", "com"})
@@ -56,6 +56,7 @@ physics::BodyDef read_cone(const TableReader& body) {
   const double mass = positive(cone, "mass", Quantity::Mass, "mass in kg");
   const double height = positive(cone, "height", Quantity::Length, "height in m");
   const double radius = positive(cone, "radius", Quantity::Length, "radius in m");
+  scene.cone = ConeShape{mass, height, radius};
   return physics::cone_body(mass, height, radius);  // (an17)
 }
 
@@ -142,7 +143,8 @@ void read_body(const TableReader& root, Scene& scene) {
   const TableReader body =
       root.required_table("body", "the rigid body: cone or inertia, mass, com");
   body.refuse_unknown_keys(kBodyKeys);
-  scene.body = body.has("cone") ? read_cone(body) : read_general(body);
+  scene.cone.reset();
+  scene.body = body.has("cone") ? read_cone(body, scene) : read_general(body);
 }
 
 }  // namespace toptrace::scene

@@ -11,10 +11,9 @@
 namespace toptrace::scene {
 namespace {
 
-// Every top-level key a scene file may hold. Later sections ([camera], [style], [[output]])
-// are added here and read by their own read_<section>().
-constexpr std::array<std::string_view, 5> kRootKeys = {"title", "body", "gravity", "initial",
-                                                       "simulation"};
+// Every top-level key a scene file may hold, each read by its own read_<section>().
+constexpr std::array<std::string_view, 9> kRootKeys = {
+    "title", "body", "gravity", "initial", "simulation", "view", "render", "animation", "output"};
 
 }  // namespace
 
@@ -46,6 +45,10 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
   const GravityInput gravity = read_gravity(root, scene);
   read_initial(root, gravity, scene);
   read_simulation(root, scene);
+  read_view(root, scene);
+  read_render(root, scene);
+  read_animation(root, scene);
+  read_outputs(root, scene);
   return scene;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// A scene file, parsed and validated: the body, gravity, initial state and how to integrate.
-// Plain data; nothing downstream re-validates. toml++ stays in the .cpp files.
+// A scene file, parsed and validated: the body, gravity, initial state, how to integrate, and how
+// to draw it and what to write. Plain data; nothing downstream re-validates. toml++ stays in the
+// .cpp files.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "physics/closed_forms.hpp"
 #include "physics/integrator.hpp"
 #include "physics/state.hpp"
+#include "scene/render_settings.hpp"
 
 namespace toptrace::scene {
 
@@ -42,6 +44,13 @@ inline constexpr double kMaxSamples = 1e7;          // duration / dt + 1
 inline constexpr double kUnitTolerance = 1e-6;  // |‖k‖ − 1| accepted (then k is normalised)
 inline constexpr double kDefaultSampleInterval = 0.01;  // s, when neither dt nor --dt is given
 
+// [body].cone as written, SI: pictures draw the cone with these proportions.
+struct ConeShape {
+  double mass = 0;    // kg
+  double height = 0;  // m, vertex to base
+  double radius = 0;  // m, base radius
+};
+
 struct Scene {
   std::filesystem::path source;  // the file it came from (or the name given to parse_scene)
   std::string title;             // `title`, default: the file's stem
@@ -51,6 +60,8 @@ struct Scene {
   Motion motion = Motion::Custom;
   ClosedForm closed_form;  // the preset's closed form and parameters, when motion ≠ Custom
   Simulation simulation;
+  std::optional<ConeShape> cone;  // when the body was given as cone = {..}
+  RenderSettings rendering;       // [view.*], [render], [animation], [[output]]
 };
 
 // Reads and validates a scene file. Throws InputError naming file:line:column, key, found and

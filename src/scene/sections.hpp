@@ -25,4 +25,16 @@ void read_initial(const TableReader& root, const GravityInput& gravity, Scene& s
 // [simulation]: duration, integrator and its options, sample interval.
 void read_simulation(const TableReader& root, Scene& scene);
 
+// [view] and its subtables (view_sections.hpp); needs scene.cone for the default cone geometry.
+void read_view(const TableReader& root, Scene& scene);
+
+// [render]: size, msaa, backend, transparent, labels.
+void read_render(const TableReader& root, Scene& scene);
+
+// [animation]: fps, speed, duration, orbit, HUD, x264 settings; needs scene.simulation.
+void read_animation(const TableReader& root, Scene& scene);
+
+// [[output]]: the files to write, in order; needs scene.simulation for `at`.
+void read_outputs(const TableReader& root, Scene& scene);
+
 }  // namespace toptrace::scene

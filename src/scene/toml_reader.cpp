@@ -66,14 +66,19 @@ std::string describe_node(const toml::node& node) {
   return "nothing";
 }
 
-void fail_at(std::string_view file, const toml::source_position& where, std::string_view path,
-             std::string_view message) {
+std::string location(std::string_view file, const toml::source_position& where,
+                     std::string_view path) {
   const unsigned line = where.line > 0 ? where.line : 1;
   const unsigned column = where.column > 0 ? where.column : 1;
-  std::string text =
-      std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
-  if (!path.empty()) text += std::string(path) + ": ";
-  text += message;
+  std::string text = std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(column);
+  if (!path.empty()) (text += ": ") += path;
+  return text;
+}
+
+void fail_at(std::string_view file, const toml::source_position& where, std::string_view path,
+             std::string_view message) {
+  std::string text = location(file, where, path);
+  (text += ": ") += message;
   throw InputError(text);
 }
 
@@ -119,7 +124,11 @@ double TableReader::number_from(const toml::node& node, const std::string& path,
               "found " + describe_node(node) + ", expected a finite number");
     return x;
   }
-  if (node.is_string() && q != Quantity::Dimensionless) {
+  if (node.is_string() && q == Quantity::Dimensionless)
+    fail_at(
+        file_, node.source().begin, path,
+        "found " + describe_node(node) + " (this value takes no unit), expected a plain number");
+  if (node.is_string()) {
     const std::string_view text = *node.value<std::string_view>();
     const QuantityParse parsed = parse_quantity(text, q);
     if (parsed.value) return *parsed.value;
@@ -214,6 +223,11 @@ TableReader TableReader::required_table(std::string_view key,
     fail_at(file_, position(), key_path(key),
             "missing required table [" + key_path(key) + "] (" + std::string(what_it_holds) + ")");
   return *t;
+}
+
+std::string TableReader::where(std::string_view key) const {
+  const toml::node* n = node(key);
+  return location(file_, n ? n->source().begin : position(), key_path(key));
 }
 
 void TableReader::fail(std::string_view key, std::string_view message) const {

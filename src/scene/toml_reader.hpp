@@ -27,7 +27,10 @@ std::string describe_node(const toml::node& node);
 // A number for a message: up to 10 significant digits.
 std::string format_number(double x);
 
-// "file:line:column: path: message" as an InputError. Line 0 (unknown) is written as line 1.
+// "file:line:column: path" (no path: "file:line:column"). Line 0 (unknown) is written as line 1.
+std::string location(std::string_view file, const toml::source_position& where,
+                     std::string_view path);
+// "file:line:column: path: message" as an InputError.
 [[noreturn]] void fail_at(std::string_view file, const toml::source_position& where,
                           std::string_view path, std::string_view message);
 
@@ -61,6 +64,10 @@ class TableReader {
   // Subtables (a [a.b] header or an inline { ... }).
   std::optional<TableReader> optional_table(std::string_view key) const;
   TableReader required_table(std::string_view key, std::string_view what_it_holds) const;
+
+  // "file:line:column: key.path" of `key` (of the table when the key is absent), to open
+  // messages built elsewhere (resolve_output_path).
+  std::string where(std::string_view key) const;
 
   // Refusals at `key` (at the table itself when the key is absent).
   [[noreturn]] void fail(std::string_view key, std::string_view message) const;

@@ -6,4 +6,6 @@ toptrace_add_test(scene_tests
     test_scene_accept.cpp
     test_scene_refuse.cpp
     test_shipped_scenes.cpp
+    test_render_accept.cpp
+    test_render_refuse.cpp
   LIBS toptrace_scene)

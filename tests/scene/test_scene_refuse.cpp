@@ -4,8 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene.hpp"
-#include "util/error.hpp"
+#include "refusal_case.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -16,49 +15,10 @@ const std::string kSim = "[simulation]\nduration = 5.0\n";
 const std::string kAsym =
     "[body]\ninertia = [2e-3, 3e-3, 4e-3]\nmass = 0.1\ncom = [0.01, 0, 0.05]\n";
 
-struct Refusal {
-  std::string name;
-  std::string text;
-  std::string at;                 // text on the line the error must name ("" = line 1)
-  std::string key;                // key path the error must name ("" = none, e.g. syntax errors)
-  std::vector<std::string> says;  // further pieces of the message
-};
-
-void PrintTo(const Refusal& r, std::ostream* os) {
-  *os << r.name;
-}
-
-int line_of(const std::string& text, const std::string& at) {
-  if (at.empty()) return 1;
-  const std::size_t pos = text.find(at);
-  if (pos == std::string::npos) return -1;
-  int line = 1;
-  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
-  return line;
-}
-
 class SceneRefuse : public testing::TestWithParam<Refusal> {};
 
 TEST_P(SceneRefuse, NamesFileLineKeyAndExpectation) {
-  const Refusal& c = GetParam();
-  const int line = line_of(c.text, c.at);
-  ASSERT_GT(line, 0) << "marker not in the test text: " << c.at;
-  std::string message;
-  try {
-    parse_scene(c.text, "bad.toml");
-    FAIL() << "accepted:\n" << c.text;
-  } catch (const InputError& e) {
-    message = e.what();
-  }
-  const std::string head = "bad.toml:" + std::to_string(line) + ":";
-  EXPECT_EQ(message.rfind(head, 0), 0u) << "expected it to start with " << head << "\n" << message;
-  if (!c.key.empty()) {
-    EXPECT_NE(message.find(": " + c.key + ": "), std::string::npos)
-        << "key path " << c.key << " missing:\n"
-        << message;
-  }
-  for (const std::string& piece : c.says)
-    EXPECT_NE(message.find(piece), std::string::npos) << "'" << piece << "' missing:\n" << message;
+  expect_refused(GetParam());
 }
 
 std::vector<Refusal> refusals() {

@@ -1,0 +1,47 @@
+// [view.show]: which parts a frame draws, and how the trace sphere looks.
+#include <array>
+
+#include "scene/value_readers.hpp"
+#include "scene/view_sections.hpp"
+
+namespace toptrace::scene {
+namespace {
+
+struct SwitchKey {
+  std::string_view key;
+  bool viz::ShowOptions::*field;
+};
+constexpr std::array kSwitches = {
+    SwitchKey{"cone", &viz::ShowOptions::cone},
+    SwitchKey{"fixed_point", &viz::ShowOptions::fixed_point},
+    SwitchKey{"ground", &viz::ShowOptions::ground},
+    SwitchKey{"lab_axes", &viz::ShowOptions::lab_axes},
+    SwitchKey{"k_vector", &viz::ShowOptions::k_vector},
+    SwitchKey{"gravity_vector", &viz::ShowOptions::gravity_vector},
+    SwitchKey{"body_axes", &viz::ShowOptions::body_axes},
+    SwitchKey{"r3_axis", &viz::ShowOptions::r3_axis},
+    SwitchKey{"trace", &viz::ShowOptions::trace},
+    SwitchKey{"labels", &viz::ShowOptions::labels},
+};
+
+constexpr auto kShowKeys = [] {
+  std::array<std::string_view, kSwitches.size() + 1> keys{};
+  for (std::size_t i = 0; i < kSwitches.size(); ++i) keys[i] = kSwitches[i].key;
+  keys.back() = "sphere";
+  return keys;
+}();
+
+constexpr std::array<std::string_view, 3> kSphereNames = {"grid", "shell", "none"};
+constexpr std::array kSphereStyles = {viz::SphereStyle::Grid, viz::SphereStyle::Shell,
+                                      viz::SphereStyle::None};
+
+}  // namespace
+
+void read_view_show(const TableReader& t, viz::ShowOptions& show) {
+  t.refuse_unknown_keys(kShowKeys);
+  for (const SwitchKey& s : kSwitches)
+    if (auto on = t.optional_bool(s.key)) show.*s.field = *on;
+  if (auto i = optional_choice(t, "sphere", kSphereNames)) show.sphere = kSphereStyles[*i];
+}
+
+}  // namespace toptrace::scene
