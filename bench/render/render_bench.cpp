@@ -3,6 +3,7 @@
 // time goes: an empty scene (clear + resolve + read-back only), no labels, each MSAA level.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -34,7 +35,9 @@ struct Figure {
   }
 };
 
-enum Content { kFull = 0, kNoLabels = 1, kEmpty = 2 };
+enum Content { kFull = 0, kNoLabels = 1, kEmpty = 2, kGround = 3, kShell = 4, kCylinders = 5 };
+const char* const kContentNames[] = {"full",   "no-labels", "empty",
+                                     "ground", "shell",     "cylinder-shafts"};
 
 // Args: width, height, msaa, content, backend (0 osmesa, 1 egl), measure phases (0/1).
 void BM_RenderFrame(benchmark::State& state) {
@@ -44,9 +47,12 @@ void BM_RenderFrame(benchmark::State& state) {
   ro.msaa = static_cast<int>(state.range(2));
   const auto content = static_cast<Content>(state.range(3));
   ro.backend = state.range(4) ? render::Backend::EGL : render::Backend::OSMesa;
-  ro.labels = content == kFull;
+  ro.labels = content != kNoLabels && content != kEmpty;
   ro.measure_phases = state.range(5) != 0;
   viz::ViewOptions vo;
+  if (content == kGround) vo.show.ground = true;
+  if (content == kShell) vo.show.sphere = viz::SphereStyle::Shell;
+  if (content == kCylinders) vo.style.arrow_width_px = 0.0f;  // lit cylinder shafts
   if (content == kEmpty) {
     vo.show = {};
     vo.show.cone = vo.show.fixed_point = vo.show.lab_axes = vo.show.k_vector = false;
@@ -82,10 +88,8 @@ void BM_RenderFrame(benchmark::State& state) {
       state.counters[names[i]] = phases[i] / static_cast<double>(state.iterations());
   }
   state.SetLabel(std::string(render::backend_name(ro.backend)) + " " + std::to_string(ro.width) +
-                 "x" + std::to_string(ro.height) + " msaa " + std::to_string(ro.msaa) +
-                 (content == kFull       ? " full"
-                  : content == kNoLabels ? " no-labels"
-                                         : " empty"));
+                 "x" + std::to_string(ro.height) + " msaa " + std::to_string(ro.msaa) + " " +
+                 kContentNames[content]);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
@@ -94,11 +98,21 @@ void sizes(benchmark::internal::Benchmark* b) {
     for (int msaa : {1, 4}) b->Args({w, h, msaa, kNoLabels, 0, 0});
     for (int msaa : {1, 4}) b->Args({w, h, msaa, kEmpty, 0, 0});
     for (int msaa : {1, 4}) b->Args({w, h, msaa, kFull, 1, 0});
+    for (int content : {kGround, kShell, kCylinders}) b->Args({w, h, 4, content, 0, 0});
     // The same with a wait after each phase, to see where the time goes (ms per phase).
     for (int msaa : {1, 4}) b->Args({w, h, msaa, kFull, 0, 1});
   }
 }
-BENCHMARK(BM_RenderFrame)->Apply(sizes)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Other engineers compile on the same 2 cores: the minimum over repetitions is the number that
+// measures the renderer (run with --benchmark_repetitions=5).
+double minimum(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+BENCHMARK(BM_RenderFrame)
+    ->Apply(sizes)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", minimum);
 
 void BM_BuildFrame(benchmark::State& state) {
   const Figure figure(static_cast<int>(state.range(0)));

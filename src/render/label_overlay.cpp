@@ -107,7 +107,7 @@ const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size
   return cache_.emplace(key, std::move(m)).first->second;
 }
 
-void LabelOverlay::draw(Image& image, const viz::FrameScene& scene) {
+void LabelOverlay::draw(Image& image, const viz::FrameScene& scene, bool halo) {
   for (const auto& label : scene.labels) {
     if (label.text.empty()) continue;
     double depth = 0.0;
@@ -117,7 +117,7 @@ void LabelOverlay::draw(Image& image, const viz::FrameScene& scene) {
     const Mask& m = mask(label.text, label.size_px, scene.font_family);
     const int x0 = static_cast<int>(std::lround(at.x - m.centre_x));
     const int y0 = static_cast<int>(std::lround(at.y - m.centre_y));
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = halo ? 0 : 1; pass < 2; ++pass) {
       const auto& coverage = pass == 0 ? m.halo : m.text;
       const viz::Color colour = pass == 0 ? scene.background : label.color;
       const float alpha_scale = colour.a;

@@ -14,9 +14,10 @@ namespace toptrace::render {
 
 class LabelOverlay {
  public:
-  // Draws scene.labels at their projected anchors; a halo in the background colour keeps them
-  // legible over lines. Labels whose anchor is behind the camera are skipped.
-  void draw(Image& image, const viz::FrameScene& scene);
+  // Draws scene.labels at their projected anchors; a halo in the background colour (when
+  // `halo`: not over a see-through background) keeps them legible over lines. Labels whose
+  // anchor is behind the camera are skipped.
+  void draw(Image& image, const viz::FrameScene& scene, bool halo = true);
 
  private:
   struct Mask {

@@ -374,7 +374,7 @@ struct Renderer::Impl {
     mark(timings.read_ms, since);
     copy_top_down(image);
     mark(timings.copy_ms, since);
-    if (options.labels) labels.draw(image, scene);
+    if (options.labels) labels.draw(image, scene, !options.transparent);
     mark(timings.labels_ms, since);
     if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
       throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");

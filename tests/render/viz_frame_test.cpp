@@ -59,6 +59,27 @@ TEST(BuildFrame, ArrowsForLabAxesKAndGravityWithLabels) {
   }
 }
 
+TEST(BuildFrame, GravityArrowStandsRightOfTheSphereOnScreen) {
+  ViewOptions o;
+  const FrameScene f = build_frame(glm::dmat3(1.0), {0, 0, 1}, {}, o);
+  const Arrow& gravity = f.arrows[4];
+  const int w = 1280, h = 720;
+  const glm::dvec2 tail = f.camera.project(gravity.origin, w, h);
+  const glm::dvec2 tip = f.camera.project(gravity.origin + gravity.vector, w, h);
+  const glm::dvec2 centre = f.camera.project(glm::dvec3(0.0), w, h);
+  double sphere_right = 0.0;  // rightmost projected point of the equator and meridians
+  for (int i = 0; i < 360; ++i) {
+    const double a = i * M_PI / 180.0;
+    for (const glm::dvec3 p :
+         {glm::dvec3(std::cos(a), std::sin(a), 0), glm::dvec3(std::cos(a), 0, std::sin(a)),
+          glm::dvec3(0, std::cos(a), std::sin(a))})
+      sphere_right = std::max(sphere_right, f.camera.project(p, w, h).x);
+  }
+  EXPECT_GT(std::min(tail.x, tip.x), sphere_right);
+  EXPECT_GT(tip.y, tail.y);  // pointing down the screen
+  EXPECT_GT(tail.x, centre.x);
+}
+
 TEST(BuildFrame, ShowFlagsRemoveTheirParts) {
   ViewOptions o;
   o.show = {};

@@ -50,6 +50,13 @@ TEST(TracePoints, ClampsToTheTrajectoryAndEmptyForAReversedRange) {
   EXPECT_DOUBLE_EQ(all.times.front(), 0.0);
   EXPECT_DOUBLE_EQ(all.times.back(), 0.5);
   EXPECT_TRUE(trace_points(trajectory, 0.4, 0.2).points.empty());
+  EXPECT_EQ(points_up_to(all, -1.0), 0u);
+  EXPECT_EQ(points_up_to(all, 0.5), all.points.size());
+  const std::size_t half = points_up_to(all, 0.25);
+  ASSERT_GT(half, 0u);
+  EXPECT_LE(all.times[half - 1], 0.25);
+  ASSERT_LT(half, all.times.size());
+  EXPECT_GT(all.times[half], 0.25);
 }
 
 }  // namespace
