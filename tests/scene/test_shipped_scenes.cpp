@@ -1,6 +1,7 @@
 // Every scene in scenes/ parses, says what it shows, and the paper's motions are all there.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -81,6 +82,84 @@ TEST(ShippedScenes, InclinedScenesAreInTheirCases) {
   ASSERT_EQ(roots.count, 2);
   EXPECT_NEAR(roots.minus, slow.gamma, 1e-9 * slow.gamma);
   EXPECT_NEAR(roots.plus, fast.gamma, 1e-9 * fast.gamma);
+}
+
+// Every scene writes a still named after itself, inside its simulated time.
+TEST(ShippedScenes, EachHasAStillNamedAfterIt) {
+  for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
+    if (entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scene s = load_scene(entry.path());
+    ASSERT_FALSE(s.rendering.outputs.empty());
+    const OutputDef& still = s.rendering.outputs.front();
+    EXPECT_EQ(still.kind, OutputDef::Kind::Png);
+    EXPECT_EQ(still.path, std::filesystem::path(entry.path().stem().string() + ".png"));
+    EXPECT_GT(still.at, 0);
+    EXPECT_LE(still.at, s.simulation.duration);
+  }
+}
+
+// Awakened stills are at the first maximum of θ: Table 1's t(θmax) (an16), written to 4 digits.
+TEST(ShippedScenes, AwakenedStillsAtTheFirstMaximum) {
+  for (int n : {1, 10, 13, 16, 20, 23, 25, 26}) {
+    SCOPED_TRACE(n);
+    const Scene s = load_scene(kScenes / ("awakened_n" + std::to_string(n) + ".toml"));
+    const auto& top = std::get<physics::AwakenedTop>(s.closed_form);
+    EXPECT_NEAR(s.rendering.outputs.front().at, top.time_to_theta_max(), 0.5e-4);
+  }
+}
+
+// Precession stills show between half a turn and one turn of the axis about k.
+TEST(ShippedScenes, PrecessionStillsShowMostOfATurn) {
+  constexpr double kTwoPi = 2 * 3.14159265358979323846;
+  for (const char* stem :
+       {"inclined_A", "inclined_B", "inclined_C", "inclined_C_fast", "inclined_D", "inclined_E"}) {
+    SCOPED_TRACE(stem);
+    const Scene s = load_scene(kScenes / (std::string(stem) + ".toml"));
+    const double turns = s.rendering.outputs.front().at *
+                         std::abs(std::get<physics::InclinedTop>(s.closed_form).gamma) / kTwoPi;
+    EXPECT_GE(turns, 0.5);
+    EXPECT_LE(turns, 1.0);
+  }
+  const Scene h = load_scene(kScenes / "horizontal.toml");
+  const double turns = h.rendering.outputs.front().at *
+                       std::get<physics::HorizontalTop>(h.closed_form).theta_dot0() / kTwoPi;
+  EXPECT_GE(turns, 0.5);
+  EXPECT_LE(turns, 1.0);
+}
+
+// The four animated scenes: one mp4 each, 2 to 4 s of video, in slow motion.
+TEST(ShippedScenes, AnimatedScenesHaveShortSlowMotionVideos) {
+  for (const char* stem : {"awakened_n10", "horizontal", "inclined_C", "fast_top"}) {
+    SCOPED_TRACE(stem);
+    const Scene s = load_scene(kScenes / (std::string(stem) + ".toml"));
+    ASSERT_EQ(s.rendering.outputs.size(), 2u);
+    EXPECT_EQ(s.rendering.outputs[1].kind, OutputDef::Kind::Mp4);
+    EXPECT_EQ(s.rendering.outputs[1].path, std::filesystem::path(std::string(stem) + ".mp4"));
+    const AnimationSettings& a = s.rendering.animation;
+    ASSERT_TRUE(a.duration.has_value());
+    const double video_seconds = *a.duration / a.speed;
+    EXPECT_GE(video_seconds, 2.0);
+    EXPECT_LE(video_seconds, 4.0);
+    EXPECT_LT(a.speed, 1.0);
+  }
+  // The awakened video shows one whole nutation: down to θmax and back up.
+  const Scene s = load_scene(kScenes / "awakened_n10.toml");
+  EXPECT_GE(*s.rendering.animation.duration,
+            2 * std::get<physics::AwakenedTop>(s.closed_form).time_to_theta_max());
+}
+
+// Scenes whose k is not e3 look with k up on screen, so that gravity points down.
+TEST(ShippedScenes, TiltedGravityScenesShowKUp) {
+  for (const char* stem : {"horizontal", "inclined_A", "inclined_B", "inclined_C",
+                           "inclined_C_fast", "inclined_D", "inclined_E", "fast_top", "slow_top"}) {
+    SCOPED_TRACE(stem);
+    const Scene s = load_scene(kScenes / (std::string(stem) + ".toml"));
+    const glm::dvec3 up = s.rendering.view.camera.up;
+    EXPECT_NEAR(up.x, s.gravity.k.x(), 1e-6);
+    EXPECT_NEAR(up.y, s.gravity.k.y(), 1e-6);
+    EXPECT_NEAR(up.z, s.gravity.k.z(), 1e-6);
+  }
 }
 
 TEST(ShippedScenes, HorizontalSceneUsesE2) {
