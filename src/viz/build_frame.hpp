@@ -9,7 +9,8 @@
 
 namespace toptrace::physics {
 struct State;
-}
+struct Model;
+}  // namespace toptrace::physics
 
 namespace toptrace::viz {
 
@@ -21,6 +22,11 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k, std::span<const
 
 // The same from a physics::State (R's columns are the body axes in lab axes).
 FrameScene build_frame(const physics::State& state, const glm::dvec3& k,
+                       std::span<const glm::dvec3> trace, const ViewOptions& options,
+                       std::span<const double> trace_times = {});
+
+// The same with k taken from the model (Model::k, the unit vector against gravity).
+FrameScene build_frame(const physics::State& state, const physics::Model& model,
                        std::span<const glm::dvec3> trace, const ViewOptions& options,
                        std::span<const double> trace_times = {});
 

@@ -7,6 +7,7 @@
 
 #include "physics/body.hpp"
 #include "physics/sampling.hpp"
+#include "viz/build_frame.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::viz {
@@ -42,6 +43,22 @@ TEST(TracePoints, StepsAreAtMostTheAngleAndPointsAreOnTheTrajectory) {
   }
   // Not wastefully dense either: on average more than half the allowed step.
   EXPECT_GT(glm::degrees(total) / static_cast<double>(trace.points.size() - 1), 0.25);
+}
+
+TEST(BuildFrame, FromStateAndModelTakesRAndK) {
+  physics::Gravity gravity;
+  gravity.k = Eigen::Vector3d(0.6, 0.0, 0.8);
+  const physics::Model model = physics::make_model(physics::cone_body(1.0, 0.1, 0.03), gravity);
+  const physics::Trajectory trajectory = nutating_top(0.2);
+  const physics::State s = trajectory.at(0.2);
+  const ViewOptions o;
+  const FrameScene f = build_frame(s, model, {}, o);
+  ASSERT_GE(f.arrows.size(), 4u);
+  const glm::dvec3 k = f.arrows[3].vector / o.geometry.k_length;  // e1, e2, e3, then k
+  EXPECT_NEAR(glm::length(k - glm::dvec3(0.6, 0.0, 0.8)), 0.0, 1e-12);
+  const glm::dmat3 R = rotation_of(s);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_DOUBLE_EQ(R[c][r], s.R(r, c));
 }
 
 TEST(TracePoints, ClampsToTheTrajectoryAndEmptyForAReversedRange) {
