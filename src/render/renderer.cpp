@@ -348,7 +348,8 @@ struct Renderer::Impl {
     const glm::dmat4 vp_d = scene.camera.view_projection(options.width, options.height);
     sort_meshes(scene, vp_d);
     targets->bind_single();
-    const viz::Color bg = scene.background;
+    // See-through: clear to (0, 0, 0, 0) so that blending leaves premultiplied colour.
+    const viz::Color bg = options.transparent ? viz::Color(0.0f) : scene.background;
     gl.ClearColor(bg.r, bg.g, bg.b, options.transparent ? 0.0f : 1.0f);
     gl.ClearDepth(1.0);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

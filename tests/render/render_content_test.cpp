@@ -82,6 +82,34 @@ TEST(RenderContent, TransparentBackgroundHasZeroAlphaAndOpaqueCone) {
             255);
 }
 
+TEST(RenderContent, TransparentImageOverTheBackgroundIsTheOpaqueImage) {
+  // Composited over white (the background), a see-through render must give the opaque render:
+  // straight (un-premultiplied) colour and coverage alpha on every pixel, lines included.
+  Scene s;
+  viz::ViewOptions o;
+  o.show.labels = false;  // labels lose their halo over a see-through background
+  const viz::FrameScene f = s.build(o);
+  RenderOptions ro;
+  ro.width = kW;
+  ro.height = kH;
+  Renderer opaque_renderer(ro);
+  ro.transparent = true;
+  Renderer clear_renderer(ro);
+  const Image opaque = opaque_renderer.render(f);
+  const Image clear = clear_renderer.render(f);
+  int worst = 0, partial = 0;
+  for (std::size_t i = 0; i < opaque.rgba.size(); i += 4) {
+    const int a = clear.rgba[i + 3];
+    if (a > 0 && a < 255) ++partial;
+    for (int c = 0; c < 3; ++c) {
+      const int over_white = (clear.rgba[i + c] * a + 255 * (255 - a) + 127) / 255;
+      worst = std::max(worst, std::abs(over_white - opaque.rgba[i + c]));
+    }
+  }
+  EXPECT_LE(worst, 4);
+  EXPECT_GT(partial, 1000) << "anti-aliased and translucent pixels keep partial alpha";
+}
+
 // Sector i (of n) covers local angles [2πi/n, 2π(i+1)/n) about R3, starting at R1.
 glm::dvec3 cone_point(const glm::dmat3& R, const viz::ViewOptions& o, double angle, double z) {
   const auto& g = o.geometry;
