@@ -176,6 +176,8 @@ std::vector<Refusal> refusals() {
          "output[0].path", {"expected a file name ending in .mp4"}),
       in("frames_named_png", "[[output]]\nkind = \"frames\"\npath = \"frames.png\"\n", "path",
          "output[0].path", {"expected a folder name inside the output folder"}),
+      in("frames_into_output_folder", "[[output]]\nkind = \"frames\"\npath = \"./\"\n", "path",
+         "output[0].path", {"expected a folder name inside the output folder"}),
       in("at_beyond_duration", "[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = \"2.5 s\"\n",
          "at =", "output[0].at", {"found 2.5 s, expected 0 <= at <= [simulation].duration (2 s)"}),
       in("at_negative", "[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = -0.1\n",
