@@ -9,6 +9,39 @@
 #include "util/error.hpp"
 
 namespace toptrace::media {
+namespace {
+
+bool has_transparency(const Image& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4)
+    if (image.rgba[i] != 255) return true;
+  return false;
+}
+
+// Colour times alpha: what a pixel adds over any background. The colour under alpha 0 (which
+// renderers leave as they like) becomes 0, so it cannot count as a difference.
+Image premultiplied(const Image& image) {
+  Image out = image;
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+    const unsigned a = out.rgba[i + 3];
+    for (int c = 0; c < 3; ++c)
+      out.rgba[i + c] = static_cast<std::uint8_t>((out.rgba[i + c] * a + 127) / 255);
+  }
+  return out;
+}
+
+void unpremultiply(Image& image) {
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const unsigned a = image.rgba[i + 3];
+    if (a == 255) continue;
+    for (int c = 0; c < 3; ++c)
+      image.rgba[i + c] =
+          a == 0
+              ? 0
+              : static_cast<std::uint8_t>(std::min(255u, (image.rgba[i + c] * 255u + a / 2) / a));
+  }
+}
+
+}  // namespace
 
 PixelDiff compare(const Image& a, const Image& b, int threshold) {
   require_input(a.width == b.width && a.height == b.height,
@@ -66,7 +99,11 @@ Image thumbnail(const Image& image, int max_side) {
   const double scale = static_cast<double>(max_side) / longer;
   const int w = std::max(1, static_cast<int>(std::lround(image.width * scale)));
   const int h = std::max(1, static_cast<int>(std::lround(image.height * scale)));
-  return detail::area_resize(image, w, h);
+  if (!has_transparency(image)) return detail::area_resize(image, w, h);
+  // Averaged premultiplied, so the colour of invisible pixels does not bleed into the edges.
+  Image small = detail::area_resize(premultiplied(image), w, h);
+  unpremultiply(small);
+  return small;
 }
 
 GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
@@ -84,7 +121,12 @@ GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
                      std::to_string(baseline_thumbnail.height);
     return verdict;
   }
-  const PixelDiff diff = compare(small, baseline_thumbnail, tolerance.thumbnail_threshold);
+  // Premultiplied, so only what shows counts (for opaque images this changes nothing).
+  const bool see_through = has_transparency(small) || has_transparency(baseline_thumbnail);
+  const PixelDiff diff = see_through
+                             ? compare(premultiplied(small), premultiplied(baseline_thumbnail),
+                                       tolerance.thumbnail_threshold)
+                             : compare(small, baseline_thumbnail, tolerance.thumbnail_threshold);
   verdict.thumbnail_pixels_over = diff.pixels_over;
   verdict.thumbnail_pixels = diff.pixels;
   auto fail = [&](const std::string& why) {

@@ -34,6 +34,8 @@ bool perceptually_equal(const Image& a, const Image& b, int max_hamming);
 
 // A small copy for committed baselines and for per-pixel checks across machines: area
 // averaged (box filter, each RGBA channel) so the longer side is `max_side` (never enlarged).
+// Images with any alpha < 255 are averaged premultiplied and un-premultiplied after (colour 0
+// where alpha is 0), so the colour a renderer leaves under alpha 0 does not matter.
 Image thumbnail(const Image& image, int max_side = 160);
 
 // What golden tests should ask. 64-bit hashes alone are too coarse for some changes a reader
@@ -62,6 +64,7 @@ struct GoldenVerdict {
 };
 
 // Compares `result` with a baseline known by its hashes and its thumbnail (see thumbnail()).
+// Thumbnails with transparency are compared premultiplied (colour × alpha): only what shows.
 GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
                            std::uint64_t baseline_dhash, const Image& baseline_thumbnail,
                            const GoldenTolerance& tolerance = {});

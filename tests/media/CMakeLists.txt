@@ -3,6 +3,7 @@ find_package(OpenSSL REQUIRED)  # imported targets are per directory
 find_package(CLI11 REQUIRED)
 
 add_library(toptrace_media_testing STATIC synthetic_frames.cpp mp4_probe.cpp)
+target_include_directories(toptrace_media_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LIBAV GTest::gtest toptrace_warnings)
 
 toptrace_add_test(media_mp4_tests SOURCES mp4_writer_test.cpp LIBS toptrace_media_testing)

@@ -2,6 +2,8 @@
 // (issue 6, "the tests of the tests"), here on a synthetic figure standing in for a render.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "media/image_compare.hpp"
 #include "media/image_hash.hpp"
 #include "synthetic_frames.hpp"
@@ -80,12 +82,51 @@ TEST(Thumbnail, AreaAveragesToTheLongerSide) {
   const std::uint8_t left[4] = {0, 10, 20, 30};
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x)
-      for (int c = 0; c < 4; ++c) four.pixel(x, y)[c] = x < 2 ? left[y * 2 + x] : 200;
+      for (int c = 0; c < 4; ++c)
+        four.pixel(x, y)[c] = c == 3 ? 255 : x < 2 ? left[y * 2 + x] : 200;
   const Image small = thumbnail(four, 2);
   ASSERT_EQ(small.width, 2);
   ASSERT_EQ(small.height, 1);
   EXPECT_EQ(small.pixel(0, 0)[0], 15);
-  EXPECT_EQ(small.pixel(1, 0)[3], 200);
+  EXPECT_EQ(small.pixel(1, 0)[0], 200);
+  EXPECT_EQ(small.pixel(1, 0)[3], 255);
+}
+
+// A see-through 2x1 block: one opaque orange pixel beside one with alpha 0. Averaged
+// premultiplied, the thumbnail pixel is orange at alpha 128 whatever colour hides under alpha 0.
+TEST(Thumbnail, IgnoresTheColourUnderAlphaZero) {
+  for (const std::uint8_t hidden : {0, 255}) {
+    Image two(2, 1);
+    const std::uint8_t orange[4] = {240, 120, 60, 255};
+    std::copy(orange, orange + 4, two.pixel(0, 0));
+    std::fill(two.pixel(1, 0), two.pixel(1, 0) + 3, hidden);
+    two.pixel(1, 0)[3] = 0;
+    const Image small = thumbnail(two, 1);
+    ASSERT_EQ(small.width, 1);
+    EXPECT_EQ(small.pixel(0, 0)[3], 128);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(small.pixel(0, 0)[c], orange[c], 1) << "hidden " << +hidden;
+  }
+}
+
+// Transparent backgrounds: white or black under alpha 0 look the same (renderers differ in what
+// they leave there); a visible change still fails.
+TEST(GoldenCheck, TransparentBackgroundComparesOnlyWhatShows) {
+  Image white_under = trace_figure(kW, kH);
+  for (std::size_t i = 0; i < white_under.rgba.size(); i += 4)
+    if (white_under.rgba[i] == 255 && white_under.rgba[i + 1] == 255 &&
+        white_under.rgba[i + 2] == 255)
+      white_under.rgba[i + 3] = 0;
+  Image black_under = white_under;
+  for (std::size_t i = 0; i < black_under.rgba.size(); i += 4)
+    if (black_under.rgba[i + 3] == 0) std::fill_n(black_under.rgba.begin() + i, 3, 0);
+  const ImageHashes h = hash_image(white_under);
+  const GoldenVerdict same = check_golden(black_under, h.phash, h.dhash, thumbnail(white_under));
+  EXPECT_TRUE(same.pass) << same.reason;
+  EXPECT_EQ(same.thumbnail_pixels_over, 0);
+  const GoldenVerdict changed =
+      check_golden(recoloured(black_under), h.phash, h.dhash, thumbnail(white_under));
+  EXPECT_FALSE(changed.pass);
 }
 
 }  // namespace

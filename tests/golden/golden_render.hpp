@@ -1,0 +1,67 @@
+#pragma once
+// Renders golden entries: a scene simulated once, its frames built with viz::build_frame and
+// drawn by render::Renderer at the golden size — the same stages app::SceneRenderer runs, with
+// no file written.
+#include <cstdint>
+#include <memory>
+
+#include "golden_entries.hpp"
+#include "golden_library.hpp"
+#include "physics/sampling.hpp"
+#include "render/render_options.hpp"
+#include "scene/scene.hpp"
+#include "util/image.hpp"
+#include "viz/frame_scene.hpp"
+
+namespace toptrace::render {
+class Renderer;
+}
+
+namespace toptrace::golden {
+
+// Golden pictures are small so the suite stays fast: 320x240, 4 samples, OSMesa (llvmpipe).
+inline constexpr int kGoldenWidth = 320;
+inline constexpr int kGoldenHeight = 240;
+inline constexpr int kGoldenMsaa = 4;
+
+// The scene's [render] options (background, labels) at the golden size, msaa and backend.
+render::RenderOptions golden_render_options(const scene::Scene& scene);
+
+// One scene, simulated up to its duration.
+class SceneFrames {
+ public:
+  explicit SceneFrames(scene::Scene scene);
+
+  const scene::Scene& scene() const { return scene_; }
+  // The still at time t: the trace from 0 to t (as SceneRenderer::still).
+  viz::FrameScene still(double t) const;
+  // Animation frame k at time t: as still(t) with the camera turned by the orbit rate
+  // ([animation].orbit · k / fps). No HUD: viz has no add_hud yet (see the README).
+  viz::FrameScene frame(std::int64_t k, double t) const;
+  viz::FrameScene frame_of(const EntrySpec& entry) const;
+
+ private:
+  viz::FrameScene build(const viz::ViewOptions& view, double t) const;
+  scene::Scene scene_;
+  physics::Trajectory trajectory_;
+};
+
+// A renderer at golden_render_options(scene) plus the environment it runs in.
+class GoldenRenderer {
+ public:
+  explicit GoldenRenderer(const scene::Scene& scene);
+  ~GoldenRenderer();
+  Image render(const viz::FrameScene& frame);
+  const Environment& environment() const { return environment_; }
+
+ private:
+  std::unique_ptr<render::Renderer> renderer_;
+  Environment environment_;
+};
+
+// Parses Renderer::description() ("<backend>: <GL_RENDERER>, OpenGL <GL_VERSION>") and reads
+// the CPU vendor from /proc/cpuinfo.
+Environment environment_of(const std::string& renderer_description, render::Backend backend);
+std::string cpu_vendor();
+
+}  // namespace toptrace::golden

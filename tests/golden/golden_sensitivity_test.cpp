@@ -1,0 +1,149 @@
+// The tests of the tests (issue 6): with real renders of a shipped scene at the golden size, the
+// golden comparison must fail for changes a reader notices and pass for noise no reader sees.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "golden_check.hpp"
+#include "golden_render.hpp"
+#include "media/image_compare.hpp"
+#include "media/image_hash.hpp"
+#include "synthetic_frames.hpp"
+#include "viz/build_frame.hpp"
+
+namespace toptrace::golden {
+namespace {
+
+const std::filesystem::path kScene =
+    std::filesystem::path(TOPTRACE_SOURCE_DIR) / "scenes/inclined_C.toml";
+
+class GoldenSensitivity : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    frames_ = std::make_unique<SceneFrames>(scene::load_scene(kScene));
+    renderer_ = std::make_unique<GoldenRenderer>(frames_->scene());
+    baseline_ = std::make_unique<Image>(renderer_->render(still()));
+  }
+  static void TearDownTestSuite() {
+    baseline_.reset();
+    renderer_.reset();
+    frames_.reset();
+  }
+
+  static double t() { return frames_->scene().simulation.duration; }
+  static viz::FrameScene still() { return frames_->still(t()); }
+  // The still with different view options.
+  static Image render_with(const viz::ViewOptions& view) {
+    const scene::Scene& s = frames_->scene();
+    scene::Scene changed = s;
+    changed.rendering.view = view;
+    return renderer_->render(SceneFrames(changed).still(t()));
+  }
+  static viz::ViewOptions view() { return frames_->scene().rendering.view; }
+
+  // The verdict of the golden suite for `result` against the baseline render, printed.
+  static media::GoldenVerdict verdict(const Image& result, const char* what) {
+    const media::ImageHashes h = media::hash_image(*baseline_);
+    const media::GoldenVerdict v = media::check_golden(
+        result, h.phash, h.dhash, media::thumbnail(*baseline_), golden_tolerance());
+    std::printf("%-28s pHash %2d dHash %2d, thumbnail pixels over: %4lld of %lld  %s\n", what,
+                v.hashes.phash, v.hashes.dhash, static_cast<long long>(v.thumbnail_pixels_over),
+                static_cast<long long>(v.thumbnail_pixels), v.pass ? "pass" : "FAIL");
+    return v;
+  }
+
+  static std::unique_ptr<SceneFrames> frames_;
+  static std::unique_ptr<GoldenRenderer> renderer_;
+  static std::unique_ptr<Image> baseline_;
+};
+
+std::unique_ptr<SceneFrames> GoldenSensitivity::frames_;
+std::unique_ptr<GoldenRenderer> GoldenSensitivity::renderer_;
+std::unique_ptr<Image> GoldenSensitivity::baseline_;
+
+TEST_F(GoldenSensitivity, TheSameRenderPassesExactly) {
+  const Image again = renderer_->render(still());
+  EXPECT_EQ(media::pixel_sha256(again), media::pixel_sha256(*baseline_));
+  const media::GoldenVerdict v = verdict(again, "same render");
+  EXPECT_TRUE(v.pass) << v.reason;
+  EXPECT_EQ(v.thumbnail_pixels_over, 0);
+}
+
+TEST_F(GoldenSensitivity, PassesForUnitNoiseOnEveryPixel) {
+  for (std::uint32_t seed = 0; seed < 5; ++seed) {
+    const media::GoldenVerdict v =
+        verdict(media::testing::with_unit_noise(*baseline_, seed), "±1 noise");
+    EXPECT_TRUE(v.pass) << "seed " << seed << ": " << v.reason;
+  }
+}
+
+TEST_F(GoldenSensitivity, PassesForLlvmpipeLikeEdgeJitter) {
+  for (int levels = 1; levels <= 3; ++levels) {
+    const media::GoldenVerdict v =
+        verdict(media::testing::with_edge_jitter(*baseline_, levels, 7), "edge jitter ±1..3");
+    EXPECT_TRUE(v.pass) << "±" << levels << ": " << v.reason;
+  }
+}
+
+TEST_F(GoldenSensitivity, FailsForTheTraceInAnotherColour) {
+  viz::ViewOptions v = view();
+  v.style.trace = viz::rgb(0xc62828);
+  v.style.trace_old = viz::rgb(0xf2a7a7);
+  EXPECT_FALSE(verdict(render_with(v), "trace in red").pass);
+}
+
+// The camera turned about its up direction through the target: the orbit azimuth, or an
+// explicit eye position rotated (Rodrigues) about `up`.
+void turn_camera(viz::CameraOptions& camera, double deg) {
+  if (!camera.position) {
+    camera.azimuth_deg += deg;
+    return;
+  }
+  const double a = glm::radians(deg);
+  const glm::dvec3 u = glm::normalize(camera.up);
+  const glm::dvec3 r = *camera.position - camera.target;
+  const glm::dvec3 turned =
+      r * std::cos(a) + glm::cross(u, r) * std::sin(a) + u * glm::dot(u, r) * (1 - std::cos(a));
+  camera.position = camera.target + turned;
+}
+
+TEST_F(GoldenSensitivity, FailsForTheCameraTurnedTwoDegrees) {
+  for (const double turn : {2.0, -2.0}) {
+    viz::ViewOptions v = view();
+    turn_camera(v.camera, turn);
+    EXPECT_FALSE(verdict(render_with(v), turn > 0 ? "azimuth +2 deg" : "azimuth -2 deg").pass);
+  }
+}
+
+TEST_F(GoldenSensitivity, FailsForTheTraceMissing) {
+  viz::ViewOptions v = view();
+  v.show.trace = false;
+  EXPECT_FALSE(verdict(render_with(v), "no trace").pass);
+}
+
+TEST_F(GoldenSensitivity, FailsForTheSectorsGone) {
+  viz::ViewOptions plain = view();
+  plain.style.cone_sectors = 0;
+  EXPECT_FALSE(verdict(render_with(plain), "cone_sectors = 0").pass);
+  viz::ViewOptions one = view();
+  one.style.cone_colors = {one.style.cone_colors.front()};
+  EXPECT_FALSE(verdict(render_with(one), "one sector colour").pass);
+}
+
+TEST_F(GoldenSensitivity, FailsForALabelTextChanged) {
+  viz::FrameScene frame = still();
+  int changed = 0;
+  for (viz::Label& label : frame.labels)
+    if (label.text == "e₁") {
+      label.text = "x₁";
+      ++changed;
+    }
+  ASSERT_EQ(changed, 1) << "the still has one label e₁";
+  EXPECT_FALSE(verdict(renderer_->render(frame), "label e1 -> x1").pass);
+}
+
+}  // namespace
+}  // namespace toptrace::golden
