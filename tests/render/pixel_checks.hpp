@@ -2,6 +2,7 @@
 // Reading and comparing pixels of rendered images in tests.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -30,9 +31,11 @@ inline int color_error(const Image& image, glm::dvec2 at, const viz::Color& expe
 inline std::string pixel_text(const Image& image, glm::dvec2 at) {
   const std::uint8_t* p =
       image.pixel(static_cast<int>(std::floor(at.x)), static_cast<int>(std::floor(at.y)));
-  return "(" + std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) +
-         "," + std::to_string(p[3]) + ") at (" + std::to_string(at.x) + "," + std::to_string(at.y) +
-         ")";
+  // snprintf rather than string concatenation, which trips GCC 12's -Wrestrict at -O2.
+  char text[96];
+  std::snprintf(text, sizeof text, "(%d,%d,%d,%d) at (%.1f,%.1f)", p[0], p[1], p[2], p[3], at.x,
+                at.y);
+  return text;
 }
 
 // Distance in pixels from `p` to the polyline through the projected points.
