@@ -80,8 +80,8 @@ std::optional<double> optional_bounded(const TableReader& t, std::string_view ke
   if (above && below) return x;
   std::string message = "found " + with_unit(x, shown) + ", expected " + interval(key, b, shown);
   if (shown.per_si != 1 && !t.node(key)->is_string())
-    message += " (a plain number is in " + std::string(si_unit(q)) + "; write e.g. \"" +
-               std::string(unit_example(q)) + "\")";
+    message += " (a plain number is in " + std::string(si_unit(q)) + "; for " +
+               std::string(shown.unit) + " write \"" + with_unit(*si, shown) + "\")";
   t.fail(key, message);
 }
 
