@@ -8,6 +8,7 @@ add_library(toptrace_golden STATIC
   golden_render.cpp
   golden_check.cpp
   failure_report.cpp
+  golden_reconcile.cpp
   ${PROJECT_SOURCE_DIR}/tests/app/mini_json.cpp  # the strict JSON reader the app tests use
 )
 target_include_directories(toptrace_golden
@@ -27,3 +28,6 @@ toptrace_add_test(golden_sensitivity_tests SOURCES golden_sensitivity_test.cpp
 
 add_executable(golden_update golden_update.cpp)
 target_link_libraries(golden_update PRIVATE toptrace_golden toptrace_warnings)
+
+toptrace_add_test(golden_library_tests SOURCES golden_library_test.cpp
+                  LIBS toptrace_golden toptrace_media_testing)

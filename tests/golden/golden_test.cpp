@@ -14,6 +14,7 @@
 #include "golden_check.hpp"
 #include "golden_entries.hpp"
 #include "golden_library.hpp"
+#include "golden_reconcile.hpp"
 #include "golden_render.hpp"
 #include "media/png.hpp"
 
@@ -23,20 +24,6 @@ namespace {
 const std::filesystem::path kSource = TOPTRACE_SOURCE_DIR;
 const std::filesystem::path kGoldenDir = kSource / "tests/golden";
 const std::filesystem::path kLibraryFile = kGoldenDir / "golden.json";
-const char* const kUpdateHint =
-    "run scripts/update-golden.sh, look at what it says changed, and commit tests/golden/";
-
-struct Case {
-  std::string id;
-  std::optional<EntrySpec> spec;  // what the scenes ask for now
-  std::optional<Entry> baseline;  // what the library holds
-};
-
-// gtest prints parameters in failure lines and ctest names: the id, not the bytes.
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.id;
-}
-
 struct Cases {
   std::vector<Case> cases;
   std::string library_error;
@@ -51,13 +38,7 @@ const Cases& all_cases() {
     } catch (const std::exception& e) {
       c.library_error = e.what();
     }
-    std::map<std::string, Case> by_id;
-    for (const auto& [id, entry] : library.images) by_id[id].baseline = entry;
-    for (const EntrySpec& spec : all_entries(kSource)) by_id[spec.id].spec = spec;
-    for (auto& [id, one] : by_id) {
-      one.id = id;
-      c.cases.push_back(std::move(one));
-    }
+    c.cases = reconcile(library, all_entries(kSource));
     return c;
   }();
   return cached;
@@ -98,48 +79,27 @@ TEST_P(GoldenImage, LooksAsRecorded) {
   const Case& c = GetParam();
   ASSERT_TRUE(all_cases().library_error.empty())
       << all_cases().library_error << "; " << kUpdateHint;
-  if (!c.spec) {
-    const bool scene_exists = std::filesystem::exists(kSource / c.baseline->scene);
-    fail(c,
-         "the library has this entry but " +
-             (scene_exists ? "scene " + c.baseline->scene + " no longer produces it"
-                           : "scene file " + c.baseline->scene + " no longer exists") +
-             ": " + kUpdateHint,
-         std::nullopt, baseline_thumbnail(*c.baseline));
+  if (const std::string problem = bookkeeping_problem(c, kSource, kGoldenDir); !problem.empty()) {
+    // Show what there is: the stale baseline, or the picture that has no entry yet.
+    std::optional<Image> result;
+    if (c.spec && c.spec->error.empty()) {
+      SceneFrames frames(scene::load_scene(kSource / c.spec->scene));
+      result = GoldenRenderer(frames.scene()).render(frames.frame_of(*c.spec));
+    }
+    fail(c, problem, std::move(result),
+         c.baseline ? baseline_thumbnail(*c.baseline) : std::nullopt);
     return;
   }
   const EntrySpec& spec = *c.spec;
-  ASSERT_TRUE(spec.error.empty()) << spec.scene << " does not load: " << spec.error;
-
+  const Entry& baseline = *c.baseline;
   SceneFrames frames(scene::load_scene(kSource / spec.scene));
   GoldenRenderer renderer(frames.scene());
   const Image result = renderer.render(frames.frame_of(spec));
-
-  if (!c.baseline) {
-    fail(c, "no golden entry for this picture of " + spec.scene + ": " + kUpdateHint, result,
-         std::nullopt);
-    return;
-  }
-  const Entry& baseline = *c.baseline;
-  std::optional<Image> thumb = baseline_thumbnail(baseline);
-  if (!thumb) {
-    fail(c, "thumbnail " + baseline.thumbnail + " is missing: " + kUpdateHint, result,
-         std::nullopt);
-    return;
-  }
-  if (baseline.scene != spec.scene || baseline.t != spec.t || baseline.frame != spec.frame) {
-    fail(c,
-         fmt::format("the entry shows {} at t = {} s (frame {}), the scene now asks for {} at "
-                     "t = {} s (frame {}): {}",
-                     baseline.scene, baseline.t, baseline.frame, spec.scene, spec.t, spec.frame,
-                     kUpdateHint),
-         result, thumb);
-    return;
-  }
+  const Image thumb = media::read_png(kGoldenDir / baseline.thumbnail);
 
   Library library = read_library(kLibraryFile);
   const bool same_environment = renderer.environment() == library.environment;
-  const EntryCheck check = check_entry(baseline, *thumb, result, same_environment);
+  const EntryCheck check = check_entry(baseline, thumb, result, same_environment);
   std::cout << c.id << ": " << check.message << "\n";
   if (!same_environment)
     std::cout << "  environment: " << describe(renderer.environment()) << "; recorded with "
