@@ -10,9 +10,12 @@ add_library(toptrace_app STATIC
   simulate_command.cpp
   sample_writer.cpp
   table1_command.cpp
+  hash_command.cpp
+  render_job.cpp
+  render_command.cpp
 )
 target_link_libraries(toptrace_app
-  PUBLIC toptrace_scene toptrace_physics toptrace_util CLI11::CLI11
+  PUBLIC toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_util CLI11::CLI11
   PRIVATE fmt::fmt toptrace_warnings)
 
 add_executable(toptrace main.cpp)

@@ -21,7 +21,8 @@ void configure_root(CLI::App& root) {
       "  toptrace check scenes/*.toml\n"
       "  toptrace simulate scenes/awakened_n10.toml --dt 0.01 -o awakened.csv\n"
       "  toptrace table1\n"
-      "Exit codes: 0 success, 2 bad input (scene file or arguments), 1 anything else.\n"
+      "Exit codes: 0 success, 2 bad input (scene file or arguments), 1 anything else,\n"
+      "130 an animation stopped by SIGINT/SIGTERM (what was rendered is kept, complete).\n"
       "Scene format: docs/scenes.md. Help on a command: toptrace COMMAND --help\n");
 }
 
@@ -29,6 +30,9 @@ int run_cli(CLI::App& root, int argc, const char* const* argv) {
   try {
     root.parse(argc, argv);
     return kExitSuccess;
+  } catch (const CLI::RuntimeError& e) {
+    // A command that finished but wants another exit code (e.g. 130 after an interrupt).
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     // --help and --version arrive here too, with exit code 0; CLI11 prints them.
     const int code = root.exit(e);

@@ -35,6 +35,10 @@ void InvariantTracker::add(const State& s) {
   drift_.omega3_abs = std::max(drift_.omega3_abs, std::abs(inv.omega3 - initial_.omega3));
 }
 
+double InvariantTracker::relative_energy_error(const State& s) const {
+  return std::abs(invariants(model_, s).energy - initial_.energy) / energy_scale_;
+}
+
 std::string InvariantTracker::summary() const {
   char buf[512];
   std::snprintf(buf, sizeof buf,

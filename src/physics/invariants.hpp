@@ -32,6 +32,8 @@ class InvariantTracker {
   void add(const State& s);
   const InvariantDrift& drift() const { return drift_; }
   const Invariants& initial() const { return initial_; }
+  // |E(s) − E0| / E_scale for one state, with the scale of InvariantDrift::energy_rel.
+  double relative_energy_error(const State& s) const;
   // One line per invariant, for stderr.
   std::string summary() const;
 
