@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -95,6 +97,21 @@ void FailureReport::clear(const std::string& id) const {
   std::error_code ec;
   for (const char* suffix : kEntryFiles) std::filesystem::remove(folder_ / (id + suffix), ec);
   if (std::filesystem::is_directory(folder_)) rebuild_index();
+}
+
+void FailureReport::keep_only(const std::vector<std::string>& ids) const {
+  if (!std::filesystem::is_directory(folder_)) return;
+  const std::set<std::string> keep(ids.begin(), ids.end());
+  std::vector<std::filesystem::path> stale;
+  for (const auto& e : std::filesystem::directory_iterator(folder_)) {
+    const std::string name = e.path().filename().string();
+    for (const char* suffix : kEntryFiles)
+      if (name.ends_with(suffix) && !keep.count(name.substr(0, name.size() - std::strlen(suffix))))
+        stale.push_back(e.path());
+  }
+  std::error_code ec;
+  for (const auto& p : stale) std::filesystem::remove(p, ec);
+  if (!stale.empty()) rebuild_index();
 }
 
 void FailureReport::rebuild_index() const {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "media/image_compare.hpp"
 #include "util/image.hpp"
@@ -30,6 +31,8 @@ class FailureReport {
   std::filesystem::path add(const Failure& failure) const;
   // Removes the entry's files (it passes now) and rebuilds index.html.
   void clear(const std::string& id) const;
+  // Removes the files of entries not in `ids` (left by a test that no longer exists).
+  void keep_only(const std::vector<std::string>& ids) const;
   const std::filesystem::path& folder() const { return folder_; }
 
  private:

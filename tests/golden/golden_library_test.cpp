@@ -243,6 +243,12 @@ TEST(GoldenFailureReport, WritesPicturesAndOneSummaryForEveryFailure) {
   EXPECT_NE(html.find("no golden &lt;entry&gt;"), std::string::npos);
   EXPECT_NE(html.find("<img src=\"one.still.diff.png\""), std::string::npos);
 
+  report.keep_only({"one.still"});  // two.still's test is gone
+  EXPECT_FALSE(std::filesystem::exists(dir / "golden-failures/two.still.result.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "golden-failures/one.still.result.png"));
+  EXPECT_NE(read_text(index).find("Golden image failures: 1"), std::string::npos);
+  report.add({"two.still", "scenes/two.toml", "again", result, std::nullopt, 8});
+
   report.clear("one.still");  // it passes now
   EXPECT_FALSE(std::filesystem::exists(dir / "golden-failures/one.still.result.png"));
   html = read_text(index);

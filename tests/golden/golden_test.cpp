@@ -61,6 +61,12 @@ class GoldenImage : public testing::TestWithParam<Case> {
  protected:
   const FailureReport report_{TOPTRACE_GOLDEN_FAILURES};
 
+  void SetUp() override {
+    std::vector<std::string> ids;
+    for (const Case& c : all_cases().cases) ids.push_back(c.id);
+    report_.keep_only(ids);
+  }
+
   void fail(const Case& c, const std::string& message, std::optional<Image> result,
             std::optional<Image> thumb) {
     Failure f;
