@@ -121,6 +121,24 @@ void BM_LooksSame1080p(benchmark::State& state) {
 }
 BENCHMARK(BM_LooksSame1080p)->Unit(benchmark::kMillisecond);
 
+// What one golden entry's comparison costs at the golden size (tests/golden: 320x240).
+void BM_CheckGolden320x240(benchmark::State& state) {
+  const Image result = frame(320, 240, 3);
+  const media::ImageHashes base = media::hash_image(frame(320, 240, 4));
+  const Image base_thumb = media::thumbnail(frame(320, 240, 4));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(media::check_golden(result, base.phash, base.dhash, base_thumb));
+}
+BENCHMARK(BM_CheckGolden320x240)->Unit(benchmark::kMicrosecond);
+
+// Thumbnails of see-through images are averaged premultiplied (an extra pass each way).
+void BM_ThumbnailTransparent1080p(benchmark::State& state) {
+  Image see_through = hd();
+  for (std::size_t i = 3; i < see_through.rgba.size(); i += 8) see_through.rgba[i] = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(media::thumbnail(see_through));
+}
+BENCHMARK(BM_ThumbnailTransparent1080p)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
