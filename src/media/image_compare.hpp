@@ -45,6 +45,9 @@ Image thumbnail(const Image& image, int max_side = 160);
 // pixel by pixel separate all of these: ±1 noise and ±3 (even ±8) levels of jitter on every
 // edge pixel (llvmpipe builds differ by 1-3) leave 0 of 19200 thumbnail pixels over 8 levels;
 // the changes above, a missing trace or a 1 pixel shift put 371-838 (1.9-4.4 %) over.
+// Real renders at the golden size (320x240, tests/golden/golden_sensitivity_test.cpp) agree:
+// ±1 noise and ±1-3 edge jitter leave 0 of 19200 over; recoloured trace 197, 2 degree turn
+// ~1400, no trace 191, plain sectors 302, label e1 -> x1 59 (limit 19), hashes moving 0-4.
 // The recommended hash bound: noise moves the hashes by <= 2, so 4 leaves a margin of 2.
 inline constexpr int kGoldenMaxHamming = 4;
 
