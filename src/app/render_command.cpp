@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/exit_codes.hpp"
 #include "app/render_job.hpp"
@@ -22,7 +23,7 @@ namespace toptrace::app {
 namespace {
 
 struct RenderFlags {
-  std::string scene;
+  std::vector<std::string> scenes;
   std::string output_dir = "output";
   std::string png;
   std::string at;  // "0.6", "0.6 s", "600 ms"
@@ -152,8 +153,8 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
   return plan;
 }
 
-int run(const RenderFlags& f) {
-  scene::Scene s = scene::load_scene(f.scene);
+int run_one(const RenderFlags& f, const std::string& file) {
+  scene::Scene s = scene::load_scene(file);
   apply_overrides(f, s);
   const Plan plan = make_plan(f, s);
   const SceneRenderer renderer(s, plan.t_end);
@@ -170,12 +171,25 @@ int run(const RenderFlags& f) {
   return kExitSuccess;
 }
 
+int run(const RenderFlags& f) {
+  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
+  require_input(!single || f.scenes.size() == 1,
+                fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));
+  for (const std::string& file : f.scenes) {
+    const int code = run_one(f, file);
+    if (code != kExitSuccess) return code;
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& root) {
   auto f = std::make_shared<RenderFlags>();
   CLI::App* cmd = root.add_subcommand("render", "Render a scene: stills (PNG) and animations (MP4, PNG frames)");
-  cmd->add_option("scene", f->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenes", f->scenes, "Scene files (TOML); each renders its [[output]] list")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output-dir", f->output_dir, "Folder for the scene's [[output]] list")->capture_default_str();
   cmd->add_option("--png", f->png, "Render one still to FILE instead of the scene's outputs");
   cmd->add_option("--at", f->at, "Simulated time of the --png still (s, or with a unit: \"600 ms\"); default: the scene's duration");
@@ -191,6 +205,7 @@ void add_render_command(CLI::App& root) {
   cmd->footer(
       "Examples:\n"
       "  toptrace render scenes/awakened_n10.toml                 # the scene's [[output]] list into output/\n"
+      "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"
       "Ctrl-C during an animation finishes the MP4 with the frames so far (exit code 130).");
