@@ -15,7 +15,7 @@ target_include_directories(toptrace_golden
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
 target_link_libraries(toptrace_golden
-  PUBLIC toptrace_scene toptrace_physics toptrace_viz toptrace_render toptrace_media toptrace_util fmt::fmt
+  PUBLIC toptrace_app toptrace_scene toptrace_physics toptrace_viz toptrace_render toptrace_media toptrace_util fmt::fmt
   PRIVATE toptrace_warnings)
 target_compile_definitions(toptrace_golden PUBLIC TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -30,4 +30,8 @@ add_executable(golden_update golden_update.cpp)
 target_link_libraries(golden_update PRIVATE toptrace_golden toptrace_warnings)
 
 toptrace_add_test(golden_library_tests SOURCES golden_library_test.cpp
+                  LIBS toptrace_golden toptrace_media_testing)
+
+# Golden renders are the app's pictures (same pixels as app::SceneRenderer writes).
+toptrace_add_test(golden_matches_app_tests SOURCES golden_matches_app_test.cpp
                   LIBS toptrace_golden toptrace_media_testing)

@@ -94,6 +94,18 @@ std::vector<EntrySpec> all_entries(const std::filesystem::path& source_dir) {
   return all;
 }
 
+double simulated_until(const scene::Scene& s) {
+  double t_end = 0;
+  for (const EntrySpec& e : entries_of(s, "")) t_end = std::max(t_end, e.t);
+  for (const scene::OutputDef& o : s.rendering.outputs) {
+    if (o.kind == scene::OutputDef::Kind::Png)
+      t_end = std::max(t_end, o.at);
+    else
+      t_end = std::max(t_end, animation_duration(s));
+  }
+  return t_end;
+}
+
 std::string thumbnail_name(const std::string& id) {
   return "thumbs/" + id + ".png";
 }

@@ -36,6 +36,10 @@ std::vector<EntrySpec> all_entries(const std::filesystem::path& source_dir);
 std::int64_t animation_frame_count(const scene::Scene& scene);
 double animation_frame_time(const scene::Scene& scene, std::int64_t k);
 
+// How far a scene is simulated: the latest time any of its outputs (or entries) shows, as
+// `toptrace render` plans it (app::SceneRenderer(scene, t_end)).
+double simulated_until(const scene::Scene& scene);
+
 // Thumbnail path of an entry, relative to tests/golden/.
 std::string thumbnail_name(const std::string& id);
 

@@ -35,8 +35,9 @@ class SceneFrames {
   const scene::Scene& scene() const { return scene_; }
   // The still at time t: the trace from 0 to t (as SceneRenderer::still).
   viz::FrameScene still(double t) const;
-  // Animation frame k at time t: as still(t) with the camera turned by the orbit rate
-  // ([animation].orbit · k / fps). No HUD: viz has no add_hud yet (see the README).
+  // Animation frame k at time t as app::SceneRenderer::animate draws it: the trace grown frame
+  // by frame up to t, the camera turned by [animation].orbit · k / fps, the HUD when
+  // [animation].hud (golden_matches_app_test.cpp checks that the pixels are the app's).
   viz::FrameScene frame(std::int64_t k, double t) const;
   viz::FrameScene frame_of(const EntrySpec& entry) const;
 
@@ -44,6 +45,7 @@ class SceneFrames {
   viz::FrameScene build(const viz::ViewOptions& view, double t) const;
   scene::Scene scene_;
   physics::Trajectory trajectory_;
+  physics::Model model_;
 };
 
 // A renderer at golden_render_options(scene) plus the environment it runs in.
