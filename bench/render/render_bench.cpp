@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
+#include "render/label_overlay.hpp"
 #include "render/renderer.hpp"
 #include "viz/build_frame.hpp"
 
@@ -123,6 +125,42 @@ void BM_BuildFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildFrame)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
+
+// The HUD alone (LabelOverlay over a finished image): a text that changes every frame, as in an
+// animation, or stays (cached). Args: width, height, size_px, text changes (0/1). The cost is
+// the panel's size (rasterised at the text size only), not the image's.
+void BM_Hud(benchmark::State& state) {
+  Image image(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  std::fill(image.rgba.begin(), image.rgba.end(), std::uint8_t{255});
+  viz::ViewOptions vo;
+  vo.style.hud_size_px = static_cast<float>(state.range(2));
+  const bool changes = state.range(3) != 0;
+  render::LabelOverlay overlay;
+  viz::FrameScene frame;
+  double t = 0;
+  for (auto _ : state) {
+    frame.screen_texts.clear();
+    char text[160];  // the layout of app::hud_text
+    std::snprintf(text, sizeof text,
+                  "t      = %8.3f s\nθ      = %7.2f°\nφ̇      = %8.3f rev/s\n"
+                  "ψ̇      = %8.3f rev/s\n|ΔE|/E = %8.1e",
+                  t, 20 + 10 * std::sin(t), 0.4 + 0.1 * t, 12.0 - t, 1e-9 * (1 + t));
+    viz::add_hud(frame, text, vo);
+    if (changes) t += 1.0 / 60.0;
+    overlay.draw(image, frame);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  state.SetLabel(std::to_string(image.width) + "x" + std::to_string(image.height) + " " +
+                 std::to_string(state.range(2)) + " px " + (changes ? "changing" : "same text"));
+}
+BENCHMARK(BM_Hud)
+    ->Args({1280, 720, 15, 1})
+    ->Args({1920, 1080, 15, 1})
+    ->Args({1920, 1080, 22, 1})
+    ->Args({1920, 1080, 15, 0})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", minimum);
 
 }  // namespace
 

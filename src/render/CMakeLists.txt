@@ -32,6 +32,8 @@ add_library(toptrace_render STATIC
   unit_meshes.cpp
   line_packing.cpp
   mesh_programs.cpp
+  cairo_text.cpp
+  text_panel.cpp
   label_overlay.cpp
   renderer.cpp
   ${embedded}

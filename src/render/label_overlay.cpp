@@ -1,53 +1,17 @@
 #include "render/label_overlay.hpp"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "render/cairo_text.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::render {
 
 namespace {
 
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct CairoDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-struct FontOptionsDeleter {
-  void operator()(cairo_font_options_t* o) const { cairo_font_options_destroy(o); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using CairoPtr = std::unique_ptr<cairo_t, CairoDeleter>;
-using FontOptionsPtr = std::unique_ptr<cairo_font_options_t, FontOptionsDeleter>;
-
 constexpr double kHaloPx = 2.5;  // halo line width each side of the glyph outlines
-
-// Unhinted, greyscale: the same pixels on every machine with the same font.
-void set_font(cairo_t* cr, const std::string& family, float size_px) {
-  cairo_select_font_face(cr, family.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size_px);
-  FontOptionsPtr options(cairo_font_options_create());
-  cairo_font_options_set_antialias(options.get(), CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options.get(), CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options.get(), CAIRO_HINT_METRICS_OFF);
-  cairo_set_font_options(cr, options.get());
-}
-
-std::vector<std::uint8_t> coverage_of(cairo_surface_t* surface, int width, int height) {
-  cairo_surface_flush(surface);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(width) * height);
-  for (int y = 0; y < height; ++y)
-    std::copy_n(data + static_cast<std::ptrdiff_t>(y) * stride, width,
-                out.begin() + static_cast<std::ptrdiff_t>(y) * width);
-  return out;
-}
 
 // Straight-alpha "over" of colour `c` with coverage `a` onto pixel `p`.
 void blend(std::uint8_t* p, const viz::Color& c, float a) {
@@ -62,6 +26,29 @@ void blend(std::uint8_t* p, const viz::Color& c, float a) {
   p[3] = static_cast<std::uint8_t>(std::lround(out_a * 255.0f));
 }
 
+// "Over" onto an opaque pixel in 8-bit fixed point (the result stays opaque): with coverage
+// 0…255 and alpha 0…255 the weight is their product over 255².
+class OpaqueOver {
+ public:
+  explicit OpaqueOver(const viz::Color& c) : alpha_(to_byte(c.a)) {
+    for (int i = 0; i < 3; ++i) rgb_[i] = to_byte(c[i]);
+  }
+  void over_opaque(std::uint8_t* p, std::uint8_t coverage) const {
+    if (coverage == 0 || alpha_ == 0) return;
+    constexpr std::uint32_t kOne = 255u * 255u;
+    const std::uint32_t w = alpha_ * coverage;
+    for (int i = 0; i < 3; ++i)
+      p[i] = static_cast<std::uint8_t>((rgb_[i] * w + p[i] * (kOne - w) + kOne / 2) / kOne);
+  }
+
+ private:
+  static std::uint32_t to_byte(float v) {
+    return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  }
+  std::uint32_t rgb_[3] = {};
+  std::uint32_t alpha_ = 0;
+};
+
 }  // namespace
 
 const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size_px,
@@ -70,7 +57,7 @@ const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size
   if (auto it = cache_.find(key); it != cache_.end()) return it->second;
 
   // Measure on a scratch surface, then draw into one just big enough.
-  SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
+  CairoSurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
   CairoPtr measure(cairo_create(scratch.get()));
   set_font(measure.get(), family, size_px);
   cairo_text_extents_t extents;
@@ -85,7 +72,7 @@ const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size
   m.centre_y = pad + 0.5 * extents.height;
 
   const auto render = [&](bool halo) {
-    SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_A8, m.width, m.height));
+    CairoSurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_A8, m.width, m.height));
     CairoPtr cr(cairo_create(surface.get()));
     if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
       throw RuntimeError("Cairo: cannot draw label '" + text + "'");
@@ -108,6 +95,41 @@ const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size
 }
 
 void LabelOverlay::draw(Image& image, const viz::FrameScene& scene, bool halo) {
+  draw_labels(image, scene, halo);
+  draw_screen_texts(image, scene);
+}
+
+void LabelOverlay::draw_screen_texts(Image& image, const viz::FrameScene& scene) {
+  panels_.resize(scene.screen_texts.size());
+  for (std::size_t i = 0; i < scene.screen_texts.size(); ++i) {
+    const viz::ScreenText& t = scene.screen_texts[i];
+    auto key = std::make_tuple(t.text, t.size_px, t.padding_px, t.font_family);
+    CachedPanel& cached = panels_[i];
+    if (cached.key != key || cached.panel.width == 0) {
+      cached.panel = rasterise_text_panel(t.text, t.size_px, t.padding_px, t.font_family);
+      cached.key = std::move(key);
+    }
+    const TextPanel& p = cached.panel;
+    if (p.width == 0) continue;
+    const glm::ivec2 o = panel_origin(t, p.width, p.height, image.width, image.height);
+    const OpaqueOver box(t.box), text(t.color);
+    for (int y = std::max(0, -o.y); y < p.height && o.y + y < image.height; ++y) {
+      for (int x = std::max(0, -o.x); x < p.width && o.x + x < image.width; ++x) {
+        const std::size_t k = static_cast<std::size_t>(y) * p.width + x;
+        std::uint8_t* pixel = image.pixel(o.x + x, o.y + y);
+        if (pixel[3] == 255) {  // opaque: the panel is most pixels, so 8-bit fixed point
+          box.over_opaque(pixel, p.box[k]);
+          text.over_opaque(pixel, p.text[k]);
+          continue;
+        }
+        if (p.box[k]) blend(pixel, t.box, t.box.a * p.box[k] / 255.0f);
+        if (p.text[k]) blend(pixel, t.color, t.color.a * p.text[k] / 255.0f);
+      }
+    }
+  }
+}
+
+void LabelOverlay::draw_labels(Image& image, const viz::FrameScene& scene, bool halo) {
   for (const auto& label : scene.labels) {
     if (label.text.empty()) continue;
     double depth = 0.0;

@@ -1,12 +1,14 @@
 #pragma once
 // Text labels drawn with Cairo (fontconfig → DejaVu Sans by default) over the read-back image.
 // Each distinct (text, size, family) is rasterised once into a coverage mask with a halo and
-// cached, so per frame a label costs one small alpha blend.
+// cached, so per frame a label costs one small alpha blend. Screen texts (the HUD) change every
+// frame, so each is rasterised at its panel's size only, and reused while its text stays.
 #include <map>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "render/text_panel.hpp"
 #include "util/image.hpp"
 #include "viz/frame_scene.hpp"
 
@@ -17,6 +19,7 @@ class LabelOverlay {
   // Draws scene.labels at their projected anchors; a halo in the background colour (when
   // `halo`: not over a see-through background) keeps them legible over lines. Labels whose
   // anchor is behind the camera are skipped.
+  // Then scene.screen_texts: the panel in `box` colour, the text over it.
   void draw(Image& image, const viz::FrameScene& scene, bool halo = true);
 
  private:
@@ -30,7 +33,17 @@ class LabelOverlay {
   };
   const Mask& mask(const std::string& text, float size_px, const std::string& family);
 
+  void draw_labels(Image& image, const viz::FrameScene& scene, bool halo);
+  void draw_screen_texts(Image& image, const viz::FrameScene& scene);
+
   std::map<std::tuple<std::string, float, std::string>, Mask> cache_;
+  // The last panel of each screen text by its index: a HUD's text changes each frame, so a
+  // cache by text would only grow.
+  struct CachedPanel {
+    std::tuple<std::string, float, float, std::string> key;
+    TextPanel panel;
+  };
+  std::vector<CachedPanel> panels_;
 };
 
 }  // namespace toptrace::render

@@ -7,6 +7,7 @@ add_library(toptrace_viz STATIC
   build_frame.cpp
   build_frame_state.cpp
   trajectory_trace.cpp
+  hud.cpp
 )
 # Physics only for the State/Trajectory adapters (build_frame_state.cpp, trajectory_trace.cpp).
 target_link_libraries(toptrace_viz PUBLIC toptrace_util glm::glm PRIVATE toptrace_physics Eigen3::Eigen)

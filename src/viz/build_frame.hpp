@@ -5,6 +5,7 @@
 #include <span>
 
 #include "viz/frame_scene.hpp"
+#include "viz/hud.hpp"  // add_hud, for the callers that build animation frames
 #include "viz/view_options.hpp"
 
 namespace toptrace::physics {

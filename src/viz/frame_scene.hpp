@@ -61,6 +61,21 @@ struct Label {
   float size_px = 20.0f;
 };
 
+// Text fixed to the image rather than to the world (a HUD): lines in a (monospaced) font on a
+// translucent panel. The panel's corner named by `anchor` sits `position_px` inward from the
+// image's corner of the same name (x and y both measured away from that corner).
+struct ScreenText {
+  enum class Anchor { TopLeft, TopRight, BottomLeft, BottomRight };
+  glm::dvec2 position_px{0.0};
+  Anchor anchor = Anchor::TopLeft;
+  std::string text;  // UTF-8, lines separated by '\n'; combining marks (φ̇) sit on their base
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};
+  Color box{1.0f, 1.0f, 1.0f, 0.8f};  // panel behind the text (alpha 0: none)
+  float size_px = 15.0f;
+  float padding_px = 7.0f;                       // panel edge to the text's line boxes
+  std::string font_family = "DejaVu Sans Mono";  // fixed advances: tabular numbers
+};
+
 struct Lighting {
   glm::dvec3 direction{0.0, 0.0, 1.0};  // toward the light, camera axes
   double ambient = 0.35;
@@ -85,8 +100,9 @@ struct FrameScene {
   Color background{1.0f};
   std::vector<MeshInstance> meshes;  // opaque ones are drawn first, then translucent ones
   std::vector<Arrow> arrows;
-  std::vector<Polyline> lines;  // drawn after meshes, in order, depth-tested, blended
-  std::vector<Label> labels;    // drawn over the finished image
+  std::vector<Polyline> lines;           // drawn after meshes, in order, depth-tested, blended
+  std::vector<Label> labels;             // drawn over the finished image
+  std::vector<ScreenText> screen_texts;  // drawn over the labels, in order
   ConeShadow shadow;
   float back_alpha = 0.35f;  // alpha factor for Polyline::dim_back on the far side
   std::string font_family = "DejaVu Sans";

@@ -57,6 +57,11 @@ struct StyleOptions {
   float arrow_width_px = 2.5f;  // arrow shafts as lines, px; 0: lit cylinders (geometry radius)
   float label_size_px = 22.0f;  // label font size, px
   std::string font_family = "DejaVu Sans";  // any fontconfig family
+  float hud_size_px = 15.0f;                // HUD font size, px (~2/3 of the labels)
+  float hud_margin_px = 12.0f;              // image edge to the HUD panel, px
+  Color hud_text = rgb(0x111111);           // HUD text
+  Color hud_box = rgb(0xf7f7f7, 0.82f);     // HUD panel (alpha < 1: the figure shows through)
+  std::string hud_font_family = "DejaVu Sans Mono";  // monospaced: the digits stay put
 };
 
 enum class SphereStyle {
