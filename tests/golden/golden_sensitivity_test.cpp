@@ -17,78 +17,69 @@
 namespace toptrace::golden {
 namespace {
 
-const std::filesystem::path kScene =
-    std::filesystem::path(TOPTRACE_SOURCE_DIR) / "scenes/inclined_C.toml";
+// A shipped scene (k-up camera at an explicit position) and a test scene (orthographic orbit).
+const char* const kScenes[] = {"scenes/inclined_C.toml", "tests/golden/scenes/orthographic.toml"};
 
-class GoldenSensitivity : public testing::Test {
+class GoldenSensitivity : public testing::TestWithParam<const char*> {
  protected:
-  static void SetUpTestSuite() {
-    frames_ = std::make_unique<SceneFrames>(scene::load_scene(kScene));
+  void SetUp() override {
+    frames_ = std::make_unique<SceneFrames>(
+        scene::load_scene(std::filesystem::path(TOPTRACE_SOURCE_DIR) / GetParam()));
     renderer_ = std::make_unique<GoldenRenderer>(frames_->scene());
-    baseline_ = std::make_unique<Image>(renderer_->render(still()));
-  }
-  static void TearDownTestSuite() {
-    baseline_.reset();
-    renderer_.reset();
-    frames_.reset();
+    baseline_ = renderer_->render(still());
   }
 
-  static double t() { return frames_->scene().simulation.duration; }
-  static viz::FrameScene still() { return frames_->still(t()); }
+  double t() const { return frames_->scene().simulation.duration; }
+  viz::FrameScene still() const { return frames_->still(t()); }
   // The still with different view options.
-  static Image render_with(const viz::ViewOptions& view) {
-    const scene::Scene& s = frames_->scene();
-    scene::Scene changed = s;
+  Image render_with(const viz::ViewOptions& view) const {
+    scene::Scene changed = frames_->scene();
     changed.rendering.view = view;
     return renderer_->render(SceneFrames(changed).still(t()));
   }
-  static viz::ViewOptions view() { return frames_->scene().rendering.view; }
+  viz::ViewOptions view() const { return frames_->scene().rendering.view; }
 
   // The verdict of the golden suite for `result` against the baseline render, printed.
-  static media::GoldenVerdict verdict(const Image& result, const char* what) {
-    const media::ImageHashes h = media::hash_image(*baseline_);
+  media::GoldenVerdict verdict(const Image& result, const char* what) const {
+    const media::ImageHashes h = media::hash_image(baseline_);
     const media::GoldenVerdict v = media::check_golden(
-        result, h.phash, h.dhash, media::thumbnail(*baseline_), golden_tolerance());
-    std::printf("%-28s pHash %2d dHash %2d, thumbnail pixels over: %4lld of %lld  %s\n", what,
+        result, h.phash, h.dhash, media::thumbnail(baseline_), golden_tolerance());
+    std::printf("%-20s pHash %2d dHash %2d, thumbnail pixels over: %4lld of %lld  %s\n", what,
                 v.hashes.phash, v.hashes.dhash, static_cast<long long>(v.thumbnail_pixels_over),
                 static_cast<long long>(v.thumbnail_pixels), v.pass ? "pass" : "FAIL");
     return v;
   }
 
-  static std::unique_ptr<SceneFrames> frames_;
-  static std::unique_ptr<GoldenRenderer> renderer_;
-  static std::unique_ptr<Image> baseline_;
+  std::unique_ptr<SceneFrames> frames_;
+  std::unique_ptr<GoldenRenderer> renderer_;
+  Image baseline_;
 };
 
-std::unique_ptr<SceneFrames> GoldenSensitivity::frames_;
-std::unique_ptr<GoldenRenderer> GoldenSensitivity::renderer_;
-std::unique_ptr<Image> GoldenSensitivity::baseline_;
-
-TEST_F(GoldenSensitivity, TheSameRenderPassesExactly) {
+TEST_P(GoldenSensitivity, TheSameRenderPassesExactly) {
   const Image again = renderer_->render(still());
-  EXPECT_EQ(media::pixel_sha256(again), media::pixel_sha256(*baseline_));
+  EXPECT_EQ(media::pixel_sha256(again), media::pixel_sha256(baseline_));
   const media::GoldenVerdict v = verdict(again, "same render");
   EXPECT_TRUE(v.pass) << v.reason;
   EXPECT_EQ(v.thumbnail_pixels_over, 0);
 }
 
-TEST_F(GoldenSensitivity, PassesForUnitNoiseOnEveryPixel) {
+TEST_P(GoldenSensitivity, PassesForUnitNoiseOnEveryPixel) {
   for (std::uint32_t seed = 0; seed < 5; ++seed) {
     const media::GoldenVerdict v =
-        verdict(media::testing::with_unit_noise(*baseline_, seed), "±1 noise");
+        verdict(media::testing::with_unit_noise(baseline_, seed), "±1 noise");
     EXPECT_TRUE(v.pass) << "seed " << seed << ": " << v.reason;
   }
 }
 
-TEST_F(GoldenSensitivity, PassesForLlvmpipeLikeEdgeJitter) {
+TEST_P(GoldenSensitivity, PassesForLlvmpipeLikeEdgeJitter) {
   for (int levels = 1; levels <= 3; ++levels) {
     const media::GoldenVerdict v =
-        verdict(media::testing::with_edge_jitter(*baseline_, levels, 7), "edge jitter ±1..3");
+        verdict(media::testing::with_edge_jitter(baseline_, levels, 7), "edge jitter ±1..3");
     EXPECT_TRUE(v.pass) << "±" << levels << ": " << v.reason;
   }
 }
 
-TEST_F(GoldenSensitivity, FailsForTheTraceInAnotherColour) {
+TEST_P(GoldenSensitivity, FailsForTheTraceInAnotherColour) {
   viz::ViewOptions v = view();
   v.style.trace = viz::rgb(0xc62828);
   v.style.trace_old = viz::rgb(0xf2a7a7);
@@ -110,7 +101,7 @@ void turn_camera(viz::CameraOptions& camera, double deg) {
   camera.position = camera.target + turned;
 }
 
-TEST_F(GoldenSensitivity, FailsForTheCameraTurnedTwoDegrees) {
+TEST_P(GoldenSensitivity, FailsForTheCameraTurnedTwoDegrees) {
   for (const double turn : {2.0, -2.0}) {
     viz::ViewOptions v = view();
     turn_camera(v.camera, turn);
@@ -118,13 +109,13 @@ TEST_F(GoldenSensitivity, FailsForTheCameraTurnedTwoDegrees) {
   }
 }
 
-TEST_F(GoldenSensitivity, FailsForTheTraceMissing) {
+TEST_P(GoldenSensitivity, FailsForTheTraceMissing) {
   viz::ViewOptions v = view();
   v.show.trace = false;
   EXPECT_FALSE(verdict(render_with(v), "no trace").pass);
 }
 
-TEST_F(GoldenSensitivity, FailsForTheSectorsGone) {
+TEST_P(GoldenSensitivity, FailsForTheSectorsGone) {
   viz::ViewOptions plain = view();
   plain.style.cone_sectors = 0;
   EXPECT_FALSE(verdict(render_with(plain), "cone_sectors = 0").pass);
@@ -133,7 +124,7 @@ TEST_F(GoldenSensitivity, FailsForTheSectorsGone) {
   EXPECT_FALSE(verdict(render_with(one), "one sector colour").pass);
 }
 
-TEST_F(GoldenSensitivity, FailsForALabelTextChanged) {
+TEST_P(GoldenSensitivity, FailsForALabelTextChanged) {
   viz::FrameScene frame = still();
   int changed = 0;
   for (viz::Label& label : frame.labels)
@@ -144,6 +135,12 @@ TEST_F(GoldenSensitivity, FailsForALabelTextChanged) {
   ASSERT_EQ(changed, 1) << "the still has one label e₁";
   EXPECT_FALSE(verdict(renderer_->render(frame), "label e1 -> x1").pass);
 }
+
+std::string scene_name(const testing::TestParamInfo<const char*>& info) {
+  return std::filesystem::path(info.param).stem().string();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GoldenSensitivity, testing::ValuesIn(kScenes), scene_name);
 
 }  // namespace
 }  // namespace toptrace::golden
