@@ -25,19 +25,12 @@ namespace {
 
 constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
 
-physics::Model model_of(const scene::Scene& s) { return physics::make_model(s.body, s.gravity); }
-
 glm::dvec3 k_of(const scene::Scene& s) { return {s.gravity.k.x(), s.gravity.k.y(), s.gravity.k.z()}; }
 
-render::RenderOptions render_options(const scene::Scene& s, int width, int height) {
-  render::RenderOptions o = s.rendering.render;
-  if (width > 0) o.width = width;
-  if (height > 0) o.height = height;
-  return o;
-}
+}  // namespace
 
 // A trace that grows frame by frame: each frame appends the samples since the previous one.
-class GrowingTrace {
+class SceneRenderer::GrowingTrace {
  public:
   explicit GrowingTrace(const physics::Trajectory& trajectory) : trajectory_(trajectory) {}
   void extend_to(double t) {
@@ -57,8 +50,6 @@ class GrowingTrace {
   double end_ = 0;
 };
 
-}  // namespace
-
 double animation_duration(const scene::Scene& scene) {
   return scene.rendering.animation.duration.value_or(scene.simulation.duration);
 }
@@ -70,27 +61,57 @@ std::string hud_text(const physics::Model& model, const physics::State& state, d
   const double phi_dot = near_pole ? physics::precession_rate_at_pole(model, state)
                                    : physics::precession_rate(model, state);
   const double psi_dot = physics::spin_rate(model, state);
+  // For the monospaced HUD font: names padded to 6 cells, numbers right-aligned at the
+  // decimal point. φ̇, ψ̇ are φ, ψ + U+0307 (combining dot above), centred by the overlay.
   return fmt::format(
-      "t = {:.3f} s\ntheta = {:.2f} deg\nphi_dot = {:.3f} rev/s\npsi_dot = {:.3f} rev/s\n"
-      "|dE|/E = {:.1e}",
+      "t      = {:7.3f} s\nθ      = {:6.2f}°\nφ̇      = {:7.3f} rev/s\nψ̇      = {:7.3f} rev/s\n"
+      "|ΔE|/E = {:7.1e}",
       t, theta * 180 / std::numbers::pi, std::isfinite(phi_dot) ? phi_dot * kRevPerRad : 0.0,
       psi_dot * kRevPerRad, relative_energy_error);
 }
 
 SceneRenderer::SceneRenderer(const scene::Scene& scene, double t_end)
     : scene_(scene),
-      trajectory_(model_of(scene), scene.initial, scene.simulation.integrator,
-                  std::clamp(t_end, 0.0, scene.simulation.duration)) {}
+      model_(physics::make_model(scene.body, scene.gravity)),
+      trajectory_(model_, scene.initial, scene.simulation.integrator,
+                  std::clamp(t_end, 0.0, scene.simulation.duration)),
+      energy_(model_, scene.initial) {}
 
 SceneRenderer::~SceneRenderer() = default;
 
+render::RenderOptions SceneRenderer::render_options(int width, int height) const {
+  render::RenderOptions o = scene_.rendering.render;
+  if (width > 0) o.width = width;
+  if (height > 0) o.height = height;
+  return o;
+}
+
+viz::FrameScene SceneRenderer::still_frame(double t) const {
+  const viz::TracePoints trace = viz::trace_points(trajectory_, 0, t);
+  return viz::build_frame(trajectory_.at(t), k_of(scene_), trace.points, scene_.rendering.view,
+                          trace.times);
+}
+
+viz::FrameScene SceneRenderer::compose(std::int64_t k, const viz::TracePoints& trace) const {
+  const scene::AnimationSettings& a = scene_.rendering.animation;
+  const double t = frame_time(k);
+  const physics::State state = trajectory_.at(t);
+  viz::ViewOptions view = scene_.rendering.view;
+  view.camera.azimuth_deg += a.orbit_deg_per_s * static_cast<double>(k) / a.fps;
+  viz::FrameScene frame = viz::build_frame(state, k_of(scene_), trace.points, view, trace.times);
+  if (a.hud) viz::add_hud(frame, hud_text(model_, state, t, energy_.relative_energy_error(state)), view);
+  return frame;
+}
+
+viz::FrameScene SceneRenderer::animation_frame(std::int64_t k) const {
+  GrowingTrace trace(trajectory_);
+  for (std::int64_t j = 0; j <= k; ++j) trace.extend_to(frame_time(j));
+  return compose(k, trace.points());
+}
+
 std::string SceneRenderer::still(const StillJob& job) const {
-  render::Renderer renderer(render_options(scene_, job.width, job.height));
-  const viz::TracePoints trace = viz::trace_points(trajectory_, 0, job.t);
-  const physics::State state = trajectory_.at(job.t);
-  const viz::FrameScene frame =
-      viz::build_frame(state, k_of(scene_), trace.points, scene_.rendering.view, trace.times);
-  const Image image = renderer.render(frame);
+  render::Renderer renderer(render_options(job.width, job.height));
+  const Image image = renderer.render(still_frame(job.t));
   media::write_png(job.path, image);
   return fmt::format("wrote {} ({}x{}, t = {:.4g} s)", job.path.string(), image.width, image.height, job.t);
 }
@@ -107,7 +128,7 @@ double SceneRenderer::frame_time(std::int64_t k) const {
 
 AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   const scene::AnimationSettings& a = scene_.rendering.animation;
-  const render::RenderOptions options = render_options(scene_, job.width, job.height);
+  const render::RenderOptions options = render_options(job.width, job.height);
   render::Renderer renderer(options);
 
   std::vector<std::unique_ptr<media::FrameSink>> sinks;
@@ -130,13 +151,9 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
       sinks.size() == 1 ? std::move(sinks.front()) : std::make_unique<media::TeeSink>(std::move(sinks));
   media::AsyncSink sink(std::move(tee), 4);
 
-  const physics::Model model = model_of(scene_);
-  const physics::InvariantTracker energy(model, scene_.initial);
   AnimationResult result;
   result.frames_planned = frame_count();
   GrowingTrace trace(trajectory_);
-  viz::ViewOptions view = scene_.rendering.view;
-  const double azimuth0 = view.camera.azimuth_deg;
 
   InterruptGuard guard;
   Progress progress(result.frames_planned, "render", job.quiet);
@@ -145,14 +162,8 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
       result.interrupted = true;
       break;
     }
-    const double t = frame_time(k);
-    trace.extend_to(t);
-    const physics::State state = trajectory_.at(t);
-    view.camera.azimuth_deg = azimuth0 + a.orbit_deg_per_s * static_cast<double>(k) / a.fps;
-    viz::FrameScene frame =
-        viz::build_frame(state, k_of(scene_), trace.points().points, view, trace.points().times);
-    (void)energy;  // HUD: pending screen-space text in the overlay
-    sink.write(renderer.render(frame));
+    trace.extend_to(frame_time(k));
+    sink.write(renderer.render(compose(k, trace.points())));
     progress.update(k + 1);
   }
   sink.finish();

@@ -6,8 +6,12 @@
 #include <memory>
 #include <string>
 
+#include "physics/invariants.hpp"
 #include "physics/sampling.hpp"
+#include "render/render_options.hpp"
 #include "scene/scene.hpp"
+#include "viz/frame_scene.hpp"
+#include "viz/trajectory_trace.hpp"
 
 namespace toptrace::app {
 
@@ -52,11 +56,24 @@ class SceneRenderer {
   // The simulated time of frame k.
   double frame_time(std::int64_t k) const;
 
+  // What still() draws at time t: the trace from 0 to t, the scene's view, no HUD.
+  viz::FrameScene still_frame(double t) const;
+  // Exactly what animate() draws as frame k: the trace grown frame by frame up to t_k, the
+  // camera turned by [animation].orbit · k / fps, the HUD when [animation].hud.
+  viz::FrameScene animation_frame(std::int64_t k) const;
+  // The scene's [render] options, with width/height replaced where > 0.
+  render::RenderOptions render_options(int width, int height) const;
+
   const physics::Trajectory& trajectory() const { return trajectory_; }
 
  private:
+  class GrowingTrace;
+  viz::FrameScene compose(std::int64_t k, const viz::TracePoints& trace) const;
+
   const scene::Scene& scene_;
+  physics::Model model_;
   physics::Trajectory trajectory_;
+  physics::InvariantTracker energy_;  // for the HUD's |ΔE|/E
 };
 
 // The simulated time span an animation of `scene` shows, s.

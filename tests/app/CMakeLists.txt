@@ -7,6 +7,7 @@ toptrace_add_test(app_tests
     test_simulate_independent.cpp
     test_sample_writer.cpp
     test_render_command.cpp
+    test_render_job.cpp
     subprocess.cpp
     mini_json.cpp
   LIBS toptrace_app toptrace_util toptrace_media_testing Eigen3::Eigen)
