@@ -113,16 +113,7 @@ void run_simulate(const SimulateOptions& o) {
     if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
     return;
   }
-  AtomicFile file(o.output);
-  std::ofstream out(file.temp_path(), std::ios::binary);
-  if (!out)
-    throw InputError("-o: cannot create " + o.output +
-                     " (does its folder exist and is it "
-                     "writable?)");
-  simulate(s, dt, format, out);
-  out.close();
-  if (!out) throw RuntimeError("cannot write " + file.temp_path().string());
-  file.commit();
+  write_file_atomically(o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
 }
 
 }  // namespace

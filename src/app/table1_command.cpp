@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -94,13 +93,7 @@ void run(const Table1Options& o) {
     std::cout << text;
     return;
   }
-  AtomicFile file(o.output);
-  {
-    std::ofstream out(file.temp_path(), std::ios::binary);
-    out << text;
-    if (!out.flush()) throw RuntimeError("cannot write " + o.output);
-  }
-  file.commit();
+  write_file_atomically(o.output, [&](std::ostream& out) { out << text; }, "-o");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -41,6 +42,21 @@ void AtomicFile::discard() noexcept {
   std::error_code ec;
   std::filesystem::remove(temp_, ec);
   done_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write,
+                           const std::string& where) {
+  const std::string prefix = where.empty() ? "" : where + ": ";
+  AtomicFile file(path);
+  std::ofstream out(file.temp_path(), std::ios::binary);
+  if (!out)
+    throw InputError(prefix + "cannot create " + path.string() +
+                     " (does its folder exist and is it writable?)");
+  write(out);
+  out.close();
+  if (!out) throw RuntimeError(prefix + "cannot write " + path.string());
+  file.commit();
 }
 
 }  // namespace toptrace

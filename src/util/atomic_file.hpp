@@ -1,6 +1,9 @@
 #pragma once
 // Write-then-rename: a final path holds a complete file or nothing.
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
 
 namespace toptrace {
 
@@ -25,5 +28,13 @@ class AtomicFile {
   std::filesystem::path temp_;
   bool done_ = false;
 };
+
+// Writes a text or binary file through an AtomicFile: `write` fills the stream, then the file is
+// renamed into place. InputError when the file cannot be created (its folder is missing or not
+// writable), RuntimeError when writing fails; either way nothing is left at `path`. `where`
+// (e.g. "-o") opens the messages.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(std::ostream&)>& write,
+                           const std::string& where = "");
 
 }  // namespace toptrace
