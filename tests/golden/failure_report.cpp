@@ -1,6 +1,8 @@
 #include "failure_report.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -38,6 +40,24 @@ std::string image_cell(const std::filesystem::path& folder, const std::string& f
                      html_escape(file), html_escape(caption));
 }
 
+// ctest runs entries in parallel processes: one at a time may change the folder, so that every
+// rebuilt index.html lists every row written before it.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& folder)
+      : fd_(::open((folder / ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 }  // namespace
 
 std::string html_escape(const std::string& text) {
@@ -67,7 +87,8 @@ FailureReport::FailureReport(std::filesystem::path folder) : folder_(std::move(f
 
 std::filesystem::path FailureReport::add(const Failure& f) const {
   std::filesystem::create_directories(folder_);
-  clear(f.id);
+  const FolderLock lock(folder_);
+  remove_files(f.id);
   const std::string base = f.id;
   if (f.result) media::write_png(folder_ / (base + ".result.png"), *f.result);
   if (f.baseline_thumbnail)
@@ -93,14 +114,21 @@ std::filesystem::path FailureReport::add(const Failure& f) const {
   return folder_ / "index.html";
 }
 
-void FailureReport::clear(const std::string& id) const {
+void FailureReport::remove_files(const std::string& id) const {
   std::error_code ec;
   for (const char* suffix : kEntryFiles) std::filesystem::remove(folder_ / (id + suffix), ec);
-  if (std::filesystem::is_directory(folder_)) rebuild_index();
+}
+
+void FailureReport::clear(const std::string& id) const {
+  if (!std::filesystem::is_directory(folder_)) return;
+  const FolderLock lock(folder_);
+  remove_files(id);
+  rebuild_index();
 }
 
 void FailureReport::keep_only(const std::vector<std::string>& ids) const {
   if (!std::filesystem::is_directory(folder_)) return;
+  const FolderLock lock(folder_);
   const std::set<std::string> keep(ids.begin(), ids.end());
   std::vector<std::filesystem::path> stale;
   for (const auto& e : std::filesystem::directory_iterator(folder_)) {

@@ -36,7 +36,8 @@ class FailureReport {
   const std::filesystem::path& folder() const { return folder_; }
 
  private:
-  void rebuild_index() const;
+  void remove_files(const std::string& id) const;
+  void rebuild_index() const;  // with the folder locked
   std::filesystem::path folder_;
 };
 

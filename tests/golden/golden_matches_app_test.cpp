@@ -1,6 +1,6 @@
 // Golden renders must be the pictures `toptrace render` writes: the still and the animation
-// frames of a scene, rendered by app::SceneRenderer into files and by the golden code in
-// memory, have the same pixels (same SHA-256), HUD and orbit included.
+// frames of a scene, written to files by app::SceneRenderer and rendered in memory by the golden
+// code, have the same pixels (same SHA-256), HUD and orbit included, at the same times.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -54,6 +54,11 @@ TEST(GoldenMatchesApp, StillAndAnimationFramesHaveTheAppsPixels) {
   job.height = kGoldenHeight;
   job.quiet = true;
   ASSERT_EQ(app.animate(job).frames, 9);
+
+  // The entry list's frame count and times are the app's.
+  ASSERT_EQ(app.frame_count(), animation_frame_count(s));
+  for (std::int64_t k = 0; k < app.frame_count(); ++k)
+    EXPECT_EQ(app.frame_time(k), animation_frame_time(s, k)) << k;
 
   const SceneFrames frames(s);
   GoldenRenderer renderer(s);

@@ -7,7 +7,6 @@
 
 #include "golden_entries.hpp"
 #include "golden_library.hpp"
-#include "physics/sampling.hpp"
 #include "render/render_options.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
@@ -15,6 +14,9 @@
 
 namespace toptrace::render {
 class Renderer;
+}
+namespace toptrace::app {
+class SceneRenderer;
 }
 
 namespace toptrace::golden {
@@ -27,25 +29,25 @@ inline constexpr int kGoldenMsaa = 4;
 // The scene's [render] options (background, labels) at the golden size, msaa and backend.
 render::RenderOptions golden_render_options(const scene::Scene& scene);
 
-// One scene, simulated up to its duration.
+// One scene, simulated as `toptrace render` does (up to simulated_until(scene)); its frames are
+// app::SceneRenderer's, so golden pictures are the app's pictures.
 class SceneFrames {
  public:
   explicit SceneFrames(scene::Scene scene);
+  ~SceneFrames();
+  SceneFrames(SceneFrames&&) noexcept;
+  SceneFrames& operator=(SceneFrames&&) noexcept;
 
-  const scene::Scene& scene() const { return scene_; }
-  // The still at time t: the trace from 0 to t (as SceneRenderer::still).
+  const scene::Scene& scene() const { return *scene_; }
+  // What SceneRenderer::still draws at time t (the trace from 0 to t, no HUD).
   viz::FrameScene still(double t) const;
-  // Animation frame k at time t as app::SceneRenderer::animate draws it: the trace grown frame
-  // by frame up to t, the camera turned by [animation].orbit · k / fps, the HUD when
-  // [animation].hud (golden_matches_app_test.cpp checks that the pixels are the app's).
-  viz::FrameScene frame(std::int64_t k, double t) const;
+  // What SceneRenderer::animate draws as frame k (trace grown frame by frame, orbit, HUD).
+  viz::FrameScene frame(std::int64_t k) const;
   viz::FrameScene frame_of(const EntrySpec& entry) const;
 
  private:
-  viz::FrameScene build(const viz::ViewOptions& view, double t) const;
-  scene::Scene scene_;
-  physics::Trajectory trajectory_;
-  physics::Model model_;
+  std::unique_ptr<scene::Scene> scene_;  // SceneRenderer keeps a reference: a stable address
+  std::unique_ptr<app::SceneRenderer> app_;
 };
 
 // A renderer at golden_render_options(scene) plus the environment it runs in.
