@@ -1,7 +1,6 @@
 #pragma once
-// Renders golden entries: a scene simulated once, its frames built with viz::build_frame and
-// drawn by render::Renderer at the golden size — the same stages app::SceneRenderer runs, with
-// no file written.
+// Renders golden entries: the app's own frames (app::SceneRenderer) drawn by render::Renderer at
+// the golden size into memory, and the environment they were drawn in.
 #include <cstdint>
 #include <memory>
 
