@@ -1,5 +1,6 @@
 #include "render/render_targets.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "util/error.hpp"
@@ -8,11 +9,30 @@ namespace toptrace::render {
 
 namespace {
 
+constexpr int kFirstTilePx = 64;  // multisampled buffer before the first frame asks for more
+
 void check_complete(const GlApi& gl, const char* what) {
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE)
     throw RuntimeError(std::string("OpenGL: ") + what + " framebuffer incomplete (status " +
                        std::to_string(status) + ")");
+}
+
+void allocate(const GlApi& gl, const GlRenderbuffer& rb, GLenum format, int samples, int width,
+              int height) {
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb.get());
+  if (samples > 1)
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  else
+    gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+}
+
+void attach(const GlApi& gl, const GlFramebuffer& fbo, const GlRenderbuffer& color,
+            const GlRenderbuffer& depth, const char* what) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
+  check_complete(gl, what);
 }
 
 }  // namespace
@@ -24,32 +44,27 @@ RenderTargets::RenderTargets(const GlApi& gl, int width, int height, int samples
   if (samples > max_samples)
     throw RuntimeError("OpenGL: " + std::to_string(samples) + "x MSAA asked, the context allows " +
                        std::to_string(max_samples));
-  const auto make = [&](GLenum format, int n) {
-    GlRenderbuffer rb(gl);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, rb.get());
-    if (n > 1)
-      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, width, height);
-    else
-      gl.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-    return rb;
-  };
-  const auto attach = [&](const GlFramebuffer& fbo, const GlRenderbuffer& color,
-                          const GlRenderbuffer& depth, const char* what) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
-    check_complete(gl, what);
-  };
-  color_ = make(GL_RGBA8, 1);
-  depth_ = make(GL_DEPTH_COMPONENT24, 1);
+  color_ = GlRenderbuffer(gl);
+  depth_ = GlRenderbuffer(gl);
+  allocate(gl, color_, GL_RGBA8, 1, width, height);
+  allocate(gl, depth_, GL_DEPTH_COMPONENT24, 1, width, height);
   single_fbo_ = GlFramebuffer(gl);
-  attach(single_fbo_, color_, depth_, "single-sample");
+  attach(gl, single_fbo_, color_, depth_, "single-sample");
   if (samples > 1) {
-    ms_color_ = make(GL_RGBA8, samples);
-    ms_depth_ = make(GL_DEPTH_COMPONENT24, samples);
+    ms_color_ = GlRenderbuffer(gl);
+    ms_depth_ = GlRenderbuffer(gl);
     ms_fbo_ = GlFramebuffer(gl);
-    attach(ms_fbo_, ms_color_, ms_depth_, "multisampled");
+    reserve_tile(std::min(width, kFirstTilePx), std::min(height, kFirstTilePx));
   }
+}
+
+void RenderTargets::reserve_tile(int w, int h) {
+  if (w <= tile_width_ && h <= tile_height_) return;
+  tile_width_ = std::max(w, tile_width_);
+  tile_height_ = std::max(h, tile_height_);
+  allocate(gl_, ms_color_, GL_RGBA8, samples_, tile_width_, tile_height_);
+  allocate(gl_, ms_depth_, GL_DEPTH_COMPONENT24, samples_, tile_width_, tile_height_);
+  attach(gl_, ms_fbo_, ms_color_, ms_depth_, "multisampled");
 }
 
 void RenderTargets::bind_single() const {
@@ -57,24 +72,28 @@ void RenderTargets::bind_single() const {
   gl_.Viewport(0, 0, width_, height_);
 }
 
-void RenderTargets::bind_multisampled() const {
+void RenderTargets::begin_tile(const PixelRect& t) const {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, ms_fbo_.get());
-  gl_.Viewport(0, 0, width_, height_);
+  // Whole-image viewport moved by whole pixels: the tile's pixels land at (0, 0).
+  gl_.Viewport(-t.x0, -t.y0, width_, height_);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(0, 0, t.x1 - t.x0, t.y1 - t.y0);
 }
 
-void RenderTargets::resolve(const PixelRect& r) const {
+void RenderTargets::resolve_tile(const PixelRect& t) const {
+  gl_.Disable(GL_SCISSOR_TEST);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_.get());
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, single_fbo_.get());
-  gl_.BlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+  gl_.BlitFramebuffer(0, 0, t.x1 - t.x0, t.y1 - t.y0, t.x0, t.y0, t.x1, t.y1, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
 }
 
-void RenderTargets::read_back(std::vector<std::uint8_t>& rgba) const {
+void RenderTargets::read_back(Image& image) const {
+  if (image.width != width_ || image.height != height_) image = Image(width_, height_);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, single_fbo_.get());
   gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
-  gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
 }
 
 }  // namespace toptrace::render

@@ -1,12 +1,14 @@
 #pragma once
 // The framebuffers of a frame: a single-sample colour + depth buffer that receives everything
 // and is read back, and (with MSAA) a multisampled colour + depth buffer in which the meshes are
-// drawn inside their screen rectangles and resolved into the first by blits.
+// drawn one tile of their screen rectangles at a time, each tile resolved to its place by a blit.
+// The multisampled buffer is only as large as the largest tile (a full-size one is ~66 MB at
+// 1080p 4×, which llvmpipe fills at allocation).
 #include <cstdint>
-#include <vector>
 
 #include "render/gl_objects.hpp"
 #include "render/screen_rects.hpp"
+#include "util/image.hpp"
 
 namespace toptrace::render {
 
@@ -16,18 +18,25 @@ class RenderTargets {
   RenderTargets(const GlApi& gl, int width, int height, int samples);
   bool multisampled() const { return samples_ > 1; }
   void bind_single() const;
-  void bind_multisampled() const;  // only when multisampled()
-  // Resolves the multisampled colour inside `rect` into the single-sample buffer. The scissor
-  // test must be off (it applies to blits).
-  void resolve(const PixelRect& rect) const;
-  // Reads the single-sample colour, RGBA8 rows bottom-up, into `rgba`.
-  void read_back(std::vector<std::uint8_t>& rgba) const;
+  // Grows the multisampled buffer to hold a w × h tile (never shrinks). Only when multisampled().
+  void reserve_tile(int w, int h);
+  // Binds the multisampled buffer with the image's `tile` drawn at its lower-left corner (the
+  // viewport shifted by the tile's origin) and the scissor test on, limited to the tile.
+  void begin_tile(const PixelRect& tile) const;
+  // Turns the scissor test off (it applies to blits) and resolves the tile's multisampled colour
+  // into its place in the single-sample buffer.
+  void resolve_tile(const PixelRect& tile) const;
+  // Reads the single-sample colour into `image` (resized if needed) as GL gives it: RGBA8 rows
+  // bottom-up; the caller flips them.
+  void read_back(Image& image) const;
 
  private:
   const GlApi& gl_;
   int width_;
   int height_;
   int samples_;
+  int tile_width_ = 0;  // size of the multisampled buffer
+  int tile_height_ = 0;
   GlRenderbuffer color_, depth_, ms_color_, ms_depth_;
   GlFramebuffer single_fbo_, ms_fbo_;
 };

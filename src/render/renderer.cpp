@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -28,6 +27,9 @@ constexpr int kMaxPalette = 8;  // u_palette[8] in mesh.frag
 using Clock = std::chrono::steady_clock;
 constexpr double kCoarseBelowPx = 64.0;  // meshes smaller on screen use the coarse tessellation
 constexpr double kThinningPx = 1.5;      // line points closer on screen than this are dropped
+// Largest multisampled tile: bounds that buffer to 512² × 4 samples × 8 bytes = 8 MB at 4×,
+// while the default figure's rectangles at 1080p need at most a few tiles each.
+constexpr int kMaxTilePx = 512;
 
 struct LineUniforms {
   GLint view_projection, viewport, half_width, dim_back, back_alpha, eye;
@@ -55,7 +57,8 @@ struct Renderer::Impl {
   GlBuffer mesh_vertices, mesh_indices, line_vertices;
   std::size_t line_capacity = 0;  // records the line buffer holds
   std::unique_ptr<RenderTargets> targets;
-  std::vector<std::uint8_t> bottom_up;  // read-back staging
+  std::vector<PixelRect> tiles;  // the multisampled tiles of this frame
+  std::vector<int> tile_owner;   // the mesh rectangle each tile belongs to
   std::vector<LineVertex> line_records;
   std::vector<viz::MeshInstance> opaque, translucent, backdrops;
   std::vector<Detail> opaque_detail;
@@ -238,17 +241,24 @@ struct Renderer::Impl {
       return;
     }
     const auto [rects, owner] = mesh_rects(opaque, view_projection, options.width, options.height);
-    targets->bind_multisampled();
-    gl.Enable(GL_SCISSOR_TEST);
-    for (std::size_t i = 0; i < rects.size(); ++i) {
-      const auto& r = rects[i];
-      gl.Scissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    tiles.clear();
+    tile_owner.clear();
+    int tile_w = 0, tile_h = 0;
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      for (const auto& t : split_rect(rects[i], kMaxTilePx, kMaxTilePx)) {
+        tiles.push_back(t);
+        tile_owner.push_back(static_cast<int>(i));
+        tile_w = std::max(tile_w, t.x1 - t.x0);
+        tile_h = std::max(tile_h, t.y1 - t.y0);
+      }
+    targets->reserve_tile(tile_w, tile_h);
+    for (std::size_t k = 0; k < tiles.size(); ++k) {
+      targets->begin_tile(tiles[k]);
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      draw_backdrops();  // the resolve replaces the rectangle: it must hold them too
-      draw_opaque(&owner, static_cast<int>(i));
+      draw_backdrops();  // the resolve replaces the tile: it must hold them too
+      draw_opaque(&owner, tile_owner[k]);
+      targets->resolve_tile(tiles[k]);
     }
-    gl.Disable(GL_SCISSOR_TEST);
-    for (const auto& r : rects) targets->resolve(r);
     targets->bind_single();
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     draw_opaque();
@@ -371,9 +381,9 @@ struct Renderer::Impl {
     gl.BindVertexArray(0);
     mark(timings.lines_ms, since);
 
-    targets->read_back(bottom_up);
+    targets->read_back(image);
     mark(timings.read_ms, since);
-    copy_top_down(image);
+    flip_and_unpremultiply(image);
     mark(timings.copy_ms, since);
     if (options.labels) labels.draw(image, scene, !options.transparent);
     mark(timings.labels_ms, since);
@@ -381,13 +391,14 @@ struct Renderer::Impl {
       throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");
   }
 
-  void copy_top_down(Image& image) const {
-    const int w = options.width, h = options.height;
-    if (image.width != w || image.height != h) image = Image(w, h);
-    const std::size_t row = static_cast<std::size_t>(w) * 4;
-    for (int y = 0; y < h; ++y)
-      std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row,
-                  bottom_up.data() + static_cast<std::size_t>(h - 1 - y) * row, row);
+  // GL's rows are bottom-up: swapped in place, so no second full-size buffer is needed.
+  void flip_and_unpremultiply(Image& image) const {
+    const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+    std::uint8_t* const data = image.rgba.data();
+    for (int y = 0, z = image.height - 1; y < z; ++y, --z)
+      std::swap_ranges(data + static_cast<std::size_t>(y) * row,
+                       data + static_cast<std::size_t>(y + 1) * row,
+                       data + static_cast<std::size_t>(z) * row);
     if (!options.transparent) return;
     for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
       std::uint8_t* p = image.rgba.data() + i;

@@ -100,4 +100,19 @@ MeshRects mesh_rects(std::span<const viz::MeshInstance> meshes, const glm::dmat4
   return {std::move(rects), std::move(owner)};
 }
 
+std::vector<PixelRect> split_rect(const PixelRect& rect, int max_w, int max_h) {
+  const int w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
+  if (w <= 0 || h <= 0) return {};
+  const int nx = (w + max_w - 1) / max_w, ny = (h + max_h - 1) / max_h;
+  // Tile i spans [i * w / n, (i + 1) * w / n): sizes differ by at most one pixel.
+  const auto edge = [](int lo, int size, int n, int i) { return lo + size * i / n; };
+  std::vector<PixelRect> tiles;
+  tiles.reserve(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      tiles.push_back({edge(rect.x0, w, nx, i), edge(rect.y0, h, ny, j),
+                       edge(rect.x0, w, nx, i + 1), edge(rect.y0, h, ny, j + 1)});
+  return tiles;
+}
+
 }  // namespace toptrace::render

@@ -33,4 +33,8 @@ struct MeshRects {
 MeshRects mesh_rects(std::span<const viz::MeshInstance> meshes, const glm::dmat4& view_projection,
                      int width, int height, int pad = 3);
 
+// `rect` cut into a grid of equal-as-possible tiles no larger than max_w × max_h, row by row:
+// the multisampled buffer needs to be only one tile large.
+std::vector<PixelRect> split_rect(const PixelRect& rect, int max_w, int max_h);
+
 }  // namespace toptrace::render

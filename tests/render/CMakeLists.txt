@@ -10,7 +10,7 @@ target_include_directories(viz_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 toptrace_add_test(render_test
   SOURCES line_packing_test.cpp screen_rects_test.cpp render_content_test.cpp render_backends_test.cpp
-          render_trajectory_test.cpp render_hud_test.cpp
+          render_trajectory_test.cpp render_hud_test.cpp render_tiles_test.cpp
   LIBS toptrace_render toptrace_physics)
 target_include_directories(render_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(render_test PRIVATE RENDER_STILL_PATH="$<TARGET_FILE:render_still>")

@@ -1,0 +1,115 @@
+// The multisampled buffer is one tile large: rectangles are cut into tiles (split_rect), each
+// drawn with a shifted viewport and resolved to its place. A sphere spanning several tiles must
+// come out where the single-sample render puts it, with no seams, and the buffer's growth must
+// not change what smaller frames look like.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/renderer.hpp"
+#include "render/screen_rects.hpp"
+#include "viz/build_frame.hpp"
+
+namespace toptrace::render {
+namespace {
+
+constexpr int kW = 1280, kH = 720;
+
+TEST(SplitRect, TilesCoverTheRectangleExactlyAndRespectTheLimit) {
+  const PixelRect r{37, 11, 37 + 1100, 11 + 513};
+  const auto tiles = split_rect(r, 512, 512);
+  ASSERT_EQ(tiles.size(), 3u * 2u);  // ceil(1100 / 512) × ceil(513 / 512)
+  long area = 0;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const auto& t = tiles[i];
+    EXPECT_LE(t.x1 - t.x0, 512);
+    EXPECT_LE(t.y1 - t.y0, 512);
+    EXPECT_GE(t.x0, r.x0);
+    EXPECT_LE(t.x1, r.x1);
+    EXPECT_GE(t.y0, r.y0);
+    EXPECT_LE(t.y1, r.y1);
+    area += t.area();
+    for (std::size_t j = i + 1; j < tiles.size(); ++j) {
+      const auto& u = tiles[j];
+      EXPECT_FALSE(t.x0 < u.x1 && u.x0 < t.x1 && t.y0 < u.y1 && u.y0 < t.y1) << i << " " << j;
+    }
+  }
+  EXPECT_EQ(area, r.area());  // disjoint and inside, so they cover it
+  EXPECT_EQ(split_rect({5, 5, 5, 9}, 512, 512).size(), 0u);
+  EXPECT_EQ(split_rect({0, 0, 512, 512}, 512, 512).size(), 1u);
+}
+
+// A sphere of four flat sector colours filling most of the image height: its rectangle is
+// larger than one tile, and sector edges cross the tile seams.
+viz::FrameScene big_sphere() {
+  viz::FrameScene f;
+  viz::MeshInstance m;
+  m.shape = viz::Shape::Sphere;
+  m.transform = glm::scale(glm::dmat4(1.0), glm::dvec3(1.2));
+  m.lit = false;
+  m.sectors = 4;
+  m.sector_colors = {{0.8f, 0.1f, 0.1f, 1.0f},
+                     {0.1f, 0.6f, 0.1f, 1.0f},
+                     {0.1f, 0.2f, 0.8f, 1.0f},
+                     {0.9f, 0.8f, 0.1f, 1.0f}};
+  m.transform = glm::rotate(m.transform, 1.0, glm::dvec3(1, 0, 0));  // sector edges slant
+  f.meshes.push_back(m);
+  return f;
+}
+
+Image render(const viz::FrameScene& f, int msaa) {
+  RenderOptions ro;
+  ro.width = kW;
+  ro.height = kH;
+  ro.msaa = msaa;
+  ro.labels = false;
+  return Renderer(ro).render(f);
+}
+
+int max_channel_difference(const Image& a, const Image& b, int x, int y) {
+  int d = 0;
+  for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]));
+  return d;
+}
+
+TEST(RenderTiles, SphereSpanningSeveralTilesMatchesTheSingleSampleRenderAwayFromEdges) {
+  const viz::FrameScene f = big_sphere();
+  const auto [rects, owner] = mesh_rects(f.meshes, f.camera.view_projection(kW, kH), kW, kH);
+  ASSERT_EQ(rects.size(), 1u);
+  ASSERT_GT(split_rect(rects[0], 512, 512).size(), 1u) << "the test needs several tiles";
+  const Image single = render(f, 1), multi = render(f, 4);
+  // Fully covered pixels are shaded once at their centre either way: the same colour. Only
+  // pixels on the silhouette or on a sector edge (partly covered, or split between sectors)
+  // may differ; a tile drawn or resolved at the wrong place would differ over a large area.
+  long differing = 0, changed_colour = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const int d = max_channel_difference(single, multi, x, y);
+      differing += d > 2;
+      changed_colour += d > 200;
+    }
+  const double radius_px = 0.5 * (rects[0].x1 - rects[0].x0);
+  EXPECT_LT(differing, static_cast<long>(2 * 3.2 * radius_px + 4 * 2 * radius_px)) << differing;
+  EXPECT_LT(changed_colour, 50) << "an edge moves by a fraction of a pixel, not a whole one";
+}
+
+TEST(RenderTiles, GrowingTheTileBufferLeavesSmallerFramesUnchanged) {
+  RenderOptions ro;
+  ro.width = kW;
+  ro.height = kH;
+  ro.labels = false;  // as render() below
+  Renderer r(ro);
+  const viz::FrameScene small = viz::build_frame(glm::dmat3(1.0), {0, 0, 1}, {}, {});
+  const Image before = r.render(small);
+  const Image big = r.render(big_sphere());
+  EXPECT_NE(before.rgba, big.rgba);
+  const Image after = r.render(small);
+  EXPECT_EQ(before.rgba, after.rgba);
+  // And a fresh renderer, whose buffer has not grown yet, draws the same picture.
+  EXPECT_EQ(before.rgba, render(small, 4).rgba);
+}
+
+}  // namespace
+}  // namespace toptrace::render
