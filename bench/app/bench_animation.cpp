@@ -33,7 +33,8 @@ double peak_rss_mb() {
 int main(int argc, char** argv) {
   using namespace toptrace;
   media::quiet_libav_log();
-  const std::string file = argc > 1 ? argv[1] : std::string(TOPTRACE_SOURCE_DIR) + "/scenes/awakened_n10.toml";
+  const std::string file =
+      argc > 1 ? argv[1] : std::string(TOPTRACE_SOURCE_DIR) + "/scenes/awakened_n10.toml";
   scene::Scene s = scene::load_scene(file);
   s.simulation.duration = 10;
   s.rendering.animation.duration = 10;
@@ -60,8 +61,8 @@ int main(int argc, char** argv) {
     for (std::int64_t k = 0; k < n; ++k) {
       const double t = scene_renderer.frame_time(k);
       const std::size_t m = viz::points_up_to(trace, t);
-      renderer.render_into(viz::build_frame(traj.at(t), model, std::span(trace.points.data(), m), s.rendering.view,
-                                            std::span(trace.times.data(), m)),
+      renderer.render_into(viz::build_frame(traj.at(t), model, std::span(trace.points.data(), m),
+                                            s.rendering.view, std::span(trace.times.data(), m)),
                            image);
     }
     const double render_s = seconds_since(t0);
@@ -70,10 +71,11 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     const app::AnimationResult r = scene_renderer.animate({out, {}, 0, 0, true});
     const double total_s = seconds_since(t0);
-    std::printf("%dx%d, %lld frames: render only %.2f s (%.1f ms/frame); simulate+render+encode %.2f s "
-                "(%.1f fps); peak RSS %.0f MB; %s\n",
-                w, h, static_cast<long long>(n), render_s, 1e3 * render_s / static_cast<double>(n), total_s,
-                static_cast<double>(r.frames) / total_s, peak_rss_mb(), r.summary.c_str());
+    std::printf(
+        "%dx%d, %lld frames: render only %.2f s (%.1f ms/frame); simulate+render+encode %.2f s "
+        "(%.1f fps); peak RSS %.0f MB; %s\n",
+        w, h, static_cast<long long>(n), render_s, 1e3 * render_s / static_cast<double>(n), total_s,
+        static_cast<double>(r.frames) / total_s, peak_rss_mb(), r.summary.c_str());
     std::filesystem::remove(out);
   }
   return 0;

@@ -68,12 +68,18 @@ BENCHMARK(BM_Rk4)->RangeMultiplier(4)->Range(1000, 256000)->Unit(benchmark::kMil
 void BM_GeometricStrang(benchmark::State& st) {
   run_to_end(st, {Method::Geometric, 0, 1.0 / static_cast<double>(st.range(0)), 0, 2});
 }
-BENCHMARK(BM_GeometricStrang)->RangeMultiplier(4)->Range(1000, 256000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeometricStrang)
+    ->RangeMultiplier(4)
+    ->Range(1000, 256000)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_GeometricYoshida4(benchmark::State& st) {
   run_to_end(st, {Method::Geometric, 0, 1.0 / static_cast<double>(st.range(0)), 0, 4});
 }
-BENCHMARK(BM_GeometricYoshida4)->RangeMultiplier(4)->Range(1000, 64000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeometricYoshida4)
+    ->RangeMultiplier(4)
+    ->Range(1000, 64000)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace toptrace::physics

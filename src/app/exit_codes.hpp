@@ -5,6 +5,7 @@ namespace toptrace::app {
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1;   // anything the input did not cause: I/O, GL, a bug
 inline constexpr int kExitBadInput = 2;  // a bad scene file or command-line argument (InputError)
-inline constexpr int kExitInterrupted = 130;  // SIGINT/SIGTERM stopped an animation; outputs are complete
+inline constexpr int kExitInterrupted =
+    130;  // SIGINT/SIGTERM stopped an animation; outputs are complete
 
 }  // namespace toptrace::app

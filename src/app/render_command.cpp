@@ -39,10 +39,12 @@ struct RenderFlags {
 };
 
 double parse_time(const std::string& text, const char* flag) {
-  const std::string with_unit = text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " s" : text;
+  const std::string with_unit =
+      text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " s" : text;
   const scene::QuantityParse q = scene::parse_quantity(with_unit, scene::Quantity::Time);
-  require_input(q.value.has_value(), fmt::format("{}: found \"{}\", expected a time such as 0.6 or \"600 ms\" ({})",
-                                                 flag, text, q.problem));
+  require_input(q.value.has_value(),
+                fmt::format("{}: found \"{}\", expected a time such as 0.6 or \"600 ms\" ({})",
+                            flag, text, q.problem));
   return *q.value;
 }
 
@@ -51,8 +53,11 @@ void parse_size(const std::string& text, int& width, int& height) {
   char x = 0;
   char rest = 0;
   const int n = std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest);
-  require_input(n == 3 && (x == 'x' || x == 'X') && w > 0 && h > 0 && w % 2 == 0 && h % 2 == 0 && w <= 8192 && h <= 8192,
-                fmt::format("--size: found \"{}\", expected WxH with even W and H in 2..8192, e.g. 1280x720", text));
+  require_input(
+      n == 3 && (x == 'x' || x == 'X') && w > 0 && h > 0 && w % 2 == 0 && h % 2 == 0 && w <= 8192 &&
+          h <= 8192,
+      fmt::format("--size: found \"{}\", expected WxH with even W and H in 2..8192, e.g. 1280x720",
+                  text));
   width = w;
   height = h;
 }
@@ -62,17 +67,20 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
   scene::RenderSettings& r = s.rendering;
   if (!f.size.empty()) parse_size(f.size, r.render.width, r.render.height);
   if (f.fps != 0) {
-    require_input(f.fps > 0 && f.fps <= 240, fmt::format("--fps: found {}, expected 0 < fps <= 240", f.fps));
+    require_input(f.fps > 0 && f.fps <= 240,
+                  fmt::format("--fps: found {}, expected 0 < fps <= 240", f.fps));
     r.animation.fps = f.fps;
   }
   if (f.speed != 0) {
-    require_input(f.speed > 0 && f.speed <= 1000, fmt::format("--speed: found {}, expected 0 < speed <= 1000", f.speed));
+    require_input(f.speed > 0 && f.speed <= 1000,
+                  fmt::format("--speed: found {}, expected 0 < speed <= 1000", f.speed));
     r.animation.speed = f.speed;
   }
   if (!f.duration.empty()) {
     const double d = parse_time(f.duration, "--duration");
     require_input(d > 0 && d <= scene::kMaxDuration,
-                  fmt::format("--duration: found {} s, expected 0 < duration <= {} s", d, scene::kMaxDuration));
+                  fmt::format("--duration: found {} s, expected 0 < duration <= {} s", d,
+                              scene::kMaxDuration));
     r.animation.duration = d;
     s.simulation.duration = std::max(s.simulation.duration, d);
   }
@@ -100,7 +108,9 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
   Plan plan;
   const double end = s.simulation.duration;
   auto add_still = [&](double t, std::filesystem::path path, int w, int h) {
-    require_input(t >= 0 && t <= end, fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
+    require_input(
+        t >= 0 && t <= end,
+        fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
     plan.stills.push_back({t, std::move(path), w, h});
     plan.t_end = std::max(plan.t_end, t);
   };
@@ -129,7 +139,9 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
     const bool size_flag = !f.size.empty();  // --size wins over a per-output size
     const int w = size_flag ? 0 : o.width.value_or(0), h = size_flag ? 0 : o.height.value_or(0);
     switch (o.kind) {
-      case scene::OutputDef::Kind::Png: add_still(o.at, path, w, h); break;
+      case scene::OutputDef::Kind::Png:
+        add_still(o.at, path, w, h);
+        break;
       case scene::OutputDef::Kind::Mp4: {
         AnimationJob& job = animation();
         require_input(job.mp4.empty(), where + ": expected at most one mp4 output per scene");
@@ -140,7 +152,8 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
       }
       case scene::OutputDef::Kind::Frames: {
         AnimationJob& job = animation();
-        require_input(job.frames_dir.empty(), where + ": expected at most one frames output per scene");
+        require_input(job.frames_dir.empty(),
+                      where + ": expected at most one frames output per scene");
         job.frames_dir = path;
         if (job.mp4.empty()) {
           job.width = w;
@@ -186,13 +199,17 @@ int run(const RenderFlags& f) {
 
 void add_render_command(CLI::App& root) {
   auto f = std::make_shared<RenderFlags>();
-  CLI::App* cmd = root.add_subcommand("render", "Render a scene: stills (PNG) and animations (MP4, PNG frames)");
+  CLI::App* cmd = root.add_subcommand(
+      "render", "Render a scene: stills (PNG) and animations (MP4, PNG frames)");
   cmd->add_option("scenes", f->scenes, "Scene files (TOML); each renders its [[output]] list")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output-dir", f->output_dir, "Folder for the scene's [[output]] list")->capture_default_str();
+  cmd->add_option("-o,--output-dir", f->output_dir, "Folder for the scene's [[output]] list")
+      ->capture_default_str();
   cmd->add_option("--png", f->png, "Render one still to FILE instead of the scene's outputs");
-  cmd->add_option("--at", f->at, "Simulated time of the --png still (s, or with a unit: \"600 ms\"); default: the scene's duration");
+  cmd->add_option("--at", f->at,
+                  "Simulated time of the --png still (s, or with a unit: \"600 ms\"); default: the "
+                  "scene's duration");
   cmd->add_option("--mp4", f->mp4, "Render the animation to FILE (H.264 MP4)");
   cmd->add_option("--frames", f->frames, "Render the animation as frame_00000.png ... into DIR");
   cmd->add_option("--size", f->size, "Image size WxH (even), e.g. 1920x1080");
@@ -204,7 +221,8 @@ void add_render_command(CLI::App& root) {
   cmd->add_flag("-q,--quiet", f->quiet, "No progress output");
   cmd->footer(
       "Examples:\n"
-      "  toptrace render scenes/awakened_n10.toml                 # the scene's [[output]] list into output/\n"
+      "  toptrace render scenes/awakened_n10.toml                 # the scene's [[output]] list "
+      "into output/\n"
       "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"

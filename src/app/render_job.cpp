@@ -25,7 +25,9 @@ namespace {
 
 constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
 
-glm::dvec3 k_of(const scene::Scene& s) { return {s.gravity.k.x(), s.gravity.k.y(), s.gravity.k.z()}; }
+glm::dvec3 k_of(const scene::Scene& s) {
+  return {s.gravity.k.x(), s.gravity.k.y(), s.gravity.k.z()};
+}
 
 }  // namespace
 
@@ -99,7 +101,8 @@ viz::FrameScene SceneRenderer::compose(std::int64_t k, const viz::TracePoints& t
   viz::ViewOptions view = scene_.rendering.view;
   view.camera.azimuth_deg += a.orbit_deg_per_s * static_cast<double>(k) / a.fps;
   viz::FrameScene frame = viz::build_frame(state, k_of(scene_), trace.points, view, trace.times);
-  if (a.hud) viz::add_hud(frame, hud_text(model_, state, t, energy_.relative_energy_error(state)), view);
+  if (a.hud)
+    viz::add_hud(frame, hud_text(model_, state, t, energy_.relative_energy_error(state)), view);
   return frame;
 }
 
@@ -113,7 +116,8 @@ std::string SceneRenderer::still(const StillJob& job) const {
   render::Renderer renderer(render_options(job.width, job.height));
   const Image image = renderer.render(still_frame(job.t));
   media::write_png(job.path, image);
-  return fmt::format("wrote {} ({}x{}, t = {:.4g} s)", job.path.string(), image.width, image.height, job.t);
+  return fmt::format("wrote {} ({}x{}, t = {:.4g} s)", job.path.string(), image.width, image.height,
+                     job.t);
 }
 
 std::int64_t SceneRenderer::frame_count() const {
@@ -145,10 +149,13 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
     mp4.title = scene_.title;
     sinks.push_back(std::make_unique<media::Mp4Sink>(job.mp4, mp4));
   }
-  if (!job.frames_dir.empty()) sinks.push_back(std::make_unique<media::PngSequenceSink>(job.frames_dir));
-  if (sinks.empty()) throw InputError("render: nothing to write (no MP4 and no frame folder given)");
-  std::unique_ptr<media::FrameSink> tee =
-      sinks.size() == 1 ? std::move(sinks.front()) : std::make_unique<media::TeeSink>(std::move(sinks));
+  if (!job.frames_dir.empty())
+    sinks.push_back(std::make_unique<media::PngSequenceSink>(job.frames_dir));
+  if (sinks.empty())
+    throw InputError("render: nothing to write (no MP4 and no frame folder given)");
+  std::unique_ptr<media::FrameSink> tee = sinks.size() == 1
+                                              ? std::move(sinks.front())
+                                              : std::make_unique<media::TeeSink>(std::move(sinks));
   media::AsyncSink sink(std::move(tee), 4);
 
   AnimationResult result;

@@ -27,14 +27,14 @@ struct AnimationJob {
   std::filesystem::path frames_dir;  // empty: no PNG sequence
   int width = 0;                     // px (0: the scene's [render].size)
   int height = 0;
-  bool quiet = false;                // no progress on stderr
+  bool quiet = false;  // no progress on stderr
 };
 
 struct AnimationResult {
-  std::int64_t frames = 0;         // frames written
+  std::int64_t frames = 0;  // frames written
   std::int64_t frames_planned = 0;
-  bool interrupted = false;        // SIGINT/SIGTERM stopped it early (outputs hold what was done)
-  std::string summary;             // what was written, for the user
+  bool interrupted = false;  // SIGINT/SIGTERM stopped it early (outputs hold what was done)
+  std::string summary;       // what was written, for the user
 };
 
 // Simulates the scene once, up to the latest time any job needs, and renders from that.

@@ -113,7 +113,8 @@ void run_simulate(const SimulateOptions& o) {
     if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
     return;
   }
-  write_file_atomically(o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
+  write_file_atomically(
+      o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ struct System {
 template <class DenseStepper>
 class OdeintIntegrator final : public Integrator {
  public:
-  OdeintIntegrator(const Model& model, const State& initial, DenseStepper stepper, double first_step)
+  OdeintIntegrator(const Model& model, const State& initial, DenseStepper stepper,
+                   double first_step)
       : model_(model), stepper_(std::move(stepper)) {
     stepper_.initialize(pack(initial), 0.0, first_step);
   }
@@ -62,7 +63,8 @@ std::unique_ptr<Integrator> make_adaptive_integrator(const Model& model, const S
                                                      const IntegratorOptions& o) {
   const double tol = o.tolerance;
   if (o.method == Method::Dopri5) {
-    auto stepper = odeint::make_dense_output(tol, tol, o.max_step, odeint::runge_kutta_dopri5<Packed>());
+    auto stepper =
+        odeint::make_dense_output(tol, tol, o.max_step, odeint::runge_kutta_dopri5<Packed>());
     return std::make_unique<OdeintIntegrator<decltype(stepper)>>(model, initial, std::move(stepper),
                                                                  o.step);
   }

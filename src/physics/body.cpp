@@ -1,16 +1,15 @@
 #include "physics/body.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/Eigenvalues>
 
 namespace toptrace::physics {
 
 BodyDef cone_body(double mass, double height, double radius) {
   BodyDef body;
   const double I12 = 0.6 * mass * (radius * radius / 4 + height * height);  // (an17)
-  const double I3 = 0.3 * mass * radius * radius;                             // (an17)
+  const double I3 = 0.3 * mass * radius * radius;                           // (an17)
   body.inertia = Eigen::Vector3d(I12, I12, I3).asDiagonal();
   body.mass = mass;
   body.com = Eigen::Vector3d(0, 0, 0.75 * height);  // L = 3h/4 (an17)
@@ -46,7 +45,8 @@ bool is_lagrange_top(const Model& model) {
   const Eigen::Matrix3d& I = model.inertia;
   const double scale = I.norm();
   const double tol = 1e-12 * scale;
-  const bool diagonal = std::abs(I(0, 1)) <= tol && std::abs(I(0, 2)) <= tol && std::abs(I(1, 2)) <= tol;
+  const bool diagonal =
+      std::abs(I(0, 1)) <= tol && std::abs(I(0, 2)) <= tol && std::abs(I(1, 2)) <= tol;
   const bool symmetric = std::abs(I(0, 0) - I(1, 1)) <= tol;
   const bool on_axis = (model.z0 - Eigen::Vector3d::UnitZ()).norm() <= 1e-12;
   return diagonal && symmetric && on_axis;

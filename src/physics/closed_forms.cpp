@@ -1,9 +1,8 @@
 #include "physics/closed_forms.hpp"
 
+#include <boost/math/special_functions/ellint_1.hpp>
 #include <cmath>
 #include <stdexcept>
-
-#include <boost/math/special_functions/ellint_1.hpp>
 
 namespace toptrace::physics {
 namespace {
@@ -20,16 +19,32 @@ Eigen::Matrix3d rot_z(double a) {
 }  // namespace
 
 // ---------------------------------------------------------------- sleeping top
-State SleepingTop::initial() const { return {Eigen::Matrix3d::Identity(), {0, 0, omega0}}; }
-Eigen::Matrix3d SleepingTop::R(double t) const { return rot_z(omega0 * t); }  // (an4)
-Eigen::Vector3d SleepingTop::omega(double) const { return {0, 0, omega0}; }
+State SleepingTop::initial() const {
+  return {Eigen::Matrix3d::Identity(), {0, 0, omega0}};
+}
+Eigen::Matrix3d SleepingTop::R(double t) const {
+  return rot_z(omega0 * t);
+}  // (an4)
+Eigen::Vector3d SleepingTop::omega(double) const {
+  return {0, 0, omega0};
+}
 
 // ---------------------------------------------------------------- awakened top
-double AwakenedTop::phi_dot0() const { return p.I3 / (2 * p.I2 - p.I3) * psi_dot0; }  // (an10)
-double AwakenedTop::m_psi() const { return 2 * p.I2 * p.I3 / (2 * p.I2 - p.I3) * psi_dot0; }  // (an10)
-double AwakenedTop::gamma() const { return m_psi() * m_psi() / p.I2; }  // (an15)
-double AwakenedTop::delta() const { return p.I2 * theta_dot0 * theta_dot0; }  // (an19)
-double AwakenedTop::energy() const { return 0.5 * (delta() + gamma()) + p.b; }  // (an14)
+double AwakenedTop::phi_dot0() const {
+  return p.I3 / (2 * p.I2 - p.I3) * psi_dot0;
+}  // (an10)
+double AwakenedTop::m_psi() const {
+  return 2 * p.I2 * p.I3 / (2 * p.I2 - p.I3) * psi_dot0;
+}  // (an10)
+double AwakenedTop::gamma() const {
+  return m_psi() * m_psi() / p.I2;
+}  // (an15)
+double AwakenedTop::delta() const {
+  return p.I2 * theta_dot0 * theta_dot0;
+}  // (an19)
+double AwakenedTop::energy() const {
+  return 0.5 * (delta() + gamma()) + p.b;
+}  // (an14)
 
 double AwakenedTop::U_eff(double theta) const {
   return gamma() / (1 + std::cos(theta)) + p.b * std::cos(theta);  // (an18)
@@ -55,7 +70,9 @@ double AwakenedTop::cos_theta_max() const {
   return s - std::sqrt((1 + s) * (1 + s) - gamma() / p.b);  // (an19)
 }
 
-double AwakenedTop::theta_max() const { return std::acos(cos_theta_max()); }
+double AwakenedTop::theta_max() const {
+  return std::acos(cos_theta_max());
+}
 
 double AwakenedTop::time_to_theta_max() const {
   // (an16) with x = 1 − cosθ: ∫₀^{x_max} dx / √(x f(x)) = √(2/I2) t, where
@@ -75,7 +92,9 @@ State AwakenedTop::initial() const {
 }
 
 // ---------------------------------------------------------------- horizontal precession
-double HorizontalTop::theta_dot0() const { return p.b / (p.I3 * psi_dot0); }  // (an24)
+double HorizontalTop::theta_dot0() const {
+  return p.b / (p.I3 * psi_dot0);
+}  // (an24)
 
 Eigen::Matrix3d HorizontalTop::R(double t) const {
   return rot_y(theta_dot0() * t) * rot_z(psi_dot0 * t);  // (an23)
@@ -86,13 +105,23 @@ Eigen::Vector3d HorizontalTop::omega(double t) const {
   return {w * std::sin(psi_dot0 * t), w * std::cos(psi_dot0 * t), psi_dot0};
 }
 
-State HorizontalTop::initial() const { return {Eigen::Matrix3d::Identity(), omega(0)}; }
+State HorizontalTop::initial() const {
+  return {Eigen::Matrix3d::Identity(), omega(0)};
+}
 
 // ---------------------------------------------------------------- inclined precession
-double InclinedTop::A() const { return p.b / p.I3; }                // (an33)
-double InclinedTop::C() const { return (p.I2 - p.I3) / p.I3; }      // (an33)
-double InclinedTop::alpha() const { return A() / gamma + C() * k3 * gamma; }  // (an33)
-double InclinedTop::c() const { return k2 * gamma; }                // (an32)
+double InclinedTop::A() const {
+  return p.b / p.I3;
+}  // (an33)
+double InclinedTop::C() const {
+  return (p.I2 - p.I3) / p.I3;
+}  // (an33)
+double InclinedTop::alpha() const {
+  return A() / gamma + C() * k3 * gamma;
+}  // (an33)
+double InclinedTop::c() const {
+  return k2 * gamma;
+}  // (an32)
 double InclinedTop::omega3() const {
   return p.b / (p.I3 * gamma) + p.I2 * k3 * gamma / p.I3;  // (an32)
 }
@@ -101,7 +130,7 @@ Eigen::Matrix3d InclinedTop::R(double t) const {
   const double cg = std::cos(gamma * t), sg = std::sin(gamma * t);
   const double ca = std::cos(alpha() * t), sa = std::sin(alpha() * t);
   const double q = k2 * k2 + k3 * k3 * cg, w = k2 * k3 * (1 - cg);
-  Eigen::Matrix3d R;  // (an28)
+  Eigen::Matrix3d R;                                              // (an28)
   R << cg * ca - k3 * sg * sa, -cg * sa - k3 * sg * ca, k2 * sg,  //
       k3 * sg * ca + q * sa, -k3 * sg * sa + q * ca, w,           //
       -k2 * sg * ca + w * sa, k2 * sg * sa + w * ca, k3 * k3 + k2 * k2 * cg;
@@ -112,7 +141,9 @@ Eigen::Vector3d InclinedTop::omega(double t) const {
   return {c() * std::sin(alpha() * t), c() * std::cos(alpha() * t), omega3()};  // (an31)
 }
 
-State InclinedTop::initial() const { return {Eigen::Matrix3d::Identity(), omega(0)}; }
+State InclinedTop::initial() const {
+  return {Eigen::Matrix3d::Identity(), omega(0)};
+}
 
 InclinedAnalysis analyse_inclined(const LagrangeParams& p, double k3) {
   InclinedAnalysis out;
@@ -131,13 +162,15 @@ InclinedAnalysis analyse_inclined(const LagrangeParams& p, double k3) {
   const double Ck3 = C * k3;
   if (Ck3 < 0) {
     out.case_letter = C < 0 ? 'A' : 'B';
-    out.description = C < 0 ? "A: low top above the horizon (an34)" : "B: high top below the horizon (an35)";
+    out.description =
+        C < 0 ? "A: low top above the horizon (an34)" : "B: high top below the horizon (an35)";
     out.gamma_crit = std::sqrt(-A / Ck3);  // α(γcrit) = 0: precession without rotation (A2)
   } else {
     out.case_letter = C > 0 ? 'C' : 'D';
-    out.description = C > 0 ? "C: high top above the horizon (an36)" : "D: low top below the horizon (an38)";
-    out.gamma_crit = std::sqrt(A / Ck3);        // the extreme of α(γ) (C2)
-    out.alpha_crit = 2 * std::sqrt(A * Ck3);    // α(γcrit) = 2 √((I2 − I3) b k3)/I3 (C1)
+    out.description =
+        C > 0 ? "C: high top above the horizon (an36)" : "D: low top below the horizon (an38)";
+    out.gamma_crit = std::sqrt(A / Ck3);      // the extreme of α(γ) (C2)
+    out.alpha_crit = 2 * std::sqrt(A * Ck3);  // α(γcrit) = 2 √((I2 − I3) b k3)/I3 (C1)
   }
   return out;
 }

@@ -1,9 +1,9 @@
 #pragma once
-// The paper's closed-form motions of the Lagrange top, with the Ω(0) that starts each from R(0) = 1.
+// The paper's closed-form motions of the Lagrange top, with the Ω(0) that starts each from R(0)
+// = 1.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "physics/body.hpp"
 #include "physics/state.hpp"
@@ -14,7 +14,7 @@ namespace toptrace::physics {
 struct SleepingTop {
   double omega0 = 0;  // Ω0, rad/s
 
-  State initial() const;            // R = 1, Ω = (0, 0, Ω0)
+  State initial() const;              // R = 1, Ω = (0, 0, Ω0)
   Eigen::Matrix3d R(double t) const;  // (an4)
   Eigen::Vector3d omega(double t) const;
 };
@@ -26,18 +26,18 @@ struct AwakenedTop {
   double theta_dot0 = 0;  // θ̇0, rad/s
   double psi_dot0 = 0;    // ψ̇0, rad/s
 
-  double phi_dot0() const;        // (an10): φ̇0 = I3/(2I2 − I3) ψ̇0
-  double m_psi() const;           // (an10): m_ψ = 2 I2 I3/(2I2 − I3) ψ̇0 = I3 (ψ̇0 + φ̇0) (an6)
-  double gamma() const;           // (an15): γ = m_ψ²/I2
-  double delta() const;           // (an19): δ = I2 θ̇0²
-  double energy() const;          // (an14): E = ½ (I2 θ̇0² + m_ψ²/I2) + b
-  double U_eff(double theta) const;      // (an18): γ/(1 + cosθ) + b cosθ
-  double phi_dot(double theta) const;    // (an9): m_ψ / (I2 (1 + cosθ))
-  double theta_ddot(double theta) const; // (an12) solved for θ̈
-  double theta_dot(double theta) const;  // (an15), the non-negative root
-  double cos_theta_max() const;          // (an19)
-  double theta_max() const;              // acos of (an19), rad
-  double time_to_theta_max() const;      // (an16) integrated from x = 0 to x_max = 1 − cosθmax, s
+  double phi_dot0() const;  // (an10): φ̇0 = I3/(2I2 − I3) ψ̇0
+  double m_psi() const;     // (an10): m_ψ = 2 I2 I3/(2I2 − I3) ψ̇0 = I3 (ψ̇0 + φ̇0) (an6)
+  double gamma() const;     // (an15): γ = m_ψ²/I2
+  double delta() const;     // (an19): δ = I2 θ̇0²
+  double energy() const;    // (an14): E = ½ (I2 θ̇0² + m_ψ²/I2) + b
+  double U_eff(double theta) const;       // (an18): γ/(1 + cosθ) + b cosθ
+  double phi_dot(double theta) const;     // (an9): m_ψ / (I2 (1 + cosθ))
+  double theta_ddot(double theta) const;  // (an12) solved for θ̈
+  double theta_dot(double theta) const;   // (an15), the non-negative root
+  double cos_theta_max() const;           // (an19)
+  double theta_max() const;               // acos of (an19), rad
+  double time_to_theta_max() const;  // (an16) integrated from x = 0 to x_max = 1 − cosθmax, s
   State initial() const;
 };
 
@@ -46,8 +46,8 @@ struct HorizontalTop {
   LagrangeParams p;
   double psi_dot0 = 0;  // ψ̇0, rad/s
 
-  double theta_dot0() const;          // (an24)
-  Eigen::Matrix3d R(double t) const;  // (an23): Ry(θ̇0 t) Rz(ψ̇0 t)
+  double theta_dot0() const;              // (an24)
+  Eigen::Matrix3d R(double t) const;      // (an23): Ry(θ̇0 t) Rz(ψ̇0 t)
   Eigen::Vector3d omega(double t) const;  // Ω = (θ̇0 sin ψ̇0t, θ̇0 cos ψ̇0t, ψ̇0)
   State initial() const;
 };
@@ -56,15 +56,15 @@ struct HorizontalTop {
 // R(t) = R_k(γt) Rz(αt) (an28), Ω = (c sin αt, c cos αt, Ω3) (an31), Ω(0) = (0, k2 γ, Ω3).
 struct InclinedTop {
   LagrangeParams p;
-  double k2 = 0;     // k = (0, k2, k3), unit
+  double k2 = 0;  // k = (0, k2, k3), unit
   double k3 = 0;
   double gamma = 0;  // γ, precession frequency, rad/s (≠ 0)
 
-  double A() const;       // (an33): b/I3
-  double C() const;       // (an33): (I2 − I3)/I3
-  double alpha() const;   // (an33): A/γ + C k3 γ, equal to (an30) with (an32)
-  double c() const;       // (an32): k2 γ
-  double omega3() const;  // (an32): b/(I3 γ) + I2 k3 γ / I3
+  double A() const;                       // (an33): b/I3
+  double C() const;                       // (an33): (I2 − I3)/I3
+  double alpha() const;                   // (an33): A/γ + C k3 γ, equal to (an30) with (an32)
+  double c() const;                       // (an32): k2 γ
+  double omega3() const;                  // (an32): b/(I3 γ) + I2 k3 γ / I3
   Eigen::Matrix3d R(double t) const;      // (an28), written out as in the paper
   Eigen::Vector3d omega(double t) const;  // (an31)
   State initial() const;
@@ -72,8 +72,8 @@ struct InclinedTop {
 
 // The α(γ) relation of a given top and inclination, its critical points and cases A–E.
 struct InclinedAnalysis {
-  char case_letter = 'E';         // 'A'..'E' per (an34)–(an39); 'H' for horizontal (k3 = 0)
-  std::string description;        // one line, e.g. "C: high top above the horizon"
+  char case_letter = 'E';            // 'A'..'E' per (an34)–(an39); 'H' for horizontal (k3 = 0)
+  std::string description;           // one line, e.g. "C: high top above the horizon"
   std::optional<double> gamma_crit;  // A: α(γcrit) = 0; C, D: the γ of the extreme α; rad/s
   std::optional<double> alpha_crit;  // C, D: α(γcrit) = 2 sqrt(A C k3) (C1–C3), rad/s
 };

@@ -9,7 +9,7 @@ Eigen::Matrix3d rotation_from_euler(const EulerAngles& e) {
   const double cf = std::cos(e.phi), sf = std::sin(e.phi);
   const double ct = std::cos(e.theta), st = std::sin(e.theta);
   const double cp = std::cos(e.psi), sp = std::sin(e.psi);
-  Eigen::Matrix3d R;  // (6.3)
+  Eigen::Matrix3d R;                                              // (6.3)
   R << cp * cf - sp * ct * sf, -sp * cf - cp * ct * sf, st * sf,  //
       cp * sf + sp * ct * cf, -sp * sf + cp * ct * cf, -st * cf,  //
       sp * st, cp * st, ct;
@@ -54,7 +54,7 @@ EulerRates euler_rates_from_omega(const EulerAngles& e, const Eigen::Vector3d& w
 
 EulerPacked euler_pack(const LagrangeEulerTop& top, const EulerAngles& e, const EulerRates& r) {
   const double ct = std::cos(e.theta), st = std::sin(e.theta);
-  const double m_psi = top.I3 * (r.psi_dot + r.phi_dot * ct);     // (ss6.1)
+  const double m_psi = top.I3 * (r.psi_dot + r.phi_dot * ct);      // (ss6.1)
   const double p_phi = top.I2 * r.phi_dot * st * st + m_psi * ct;  // bracket of (ss6.2)
   return {e.phi, e.theta, e.psi, p_phi, r.theta_dot, m_psi};
 }
@@ -66,7 +66,8 @@ double phi_dot_of(const LagrangeEulerTop& top, const EulerPacked& y) {
 }
 }  // namespace
 
-void euler_unpack(const LagrangeEulerTop& top, const EulerPacked& y, EulerAngles& e, EulerRates& r) {
+void euler_unpack(const LagrangeEulerTop& top, const EulerPacked& y, EulerAngles& e,
+                  EulerRates& r) {
   e = {y[0], y[1], y[2]};
   r.phi_dot = phi_dot_of(top, y);
   r.theta_dot = y[4];

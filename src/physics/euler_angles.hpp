@@ -1,8 +1,7 @@
 #pragma once
 // Euler angles of (6.3): R = Rz(φ) Rx(θ) Rz(ψ); the Lagrange top's Euler-angle equations.
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 namespace toptrace::physics {
 

@@ -4,7 +4,8 @@
 
 namespace toptrace::physics {
 
-Eigen::Vector3d omega_dot(const Model& model, const Eigen::Matrix3d& R, const Eigen::Vector3d& omega) {
+Eigen::Vector3d omega_dot(const Model& model, const Eigen::Matrix3d& R,
+                          const Eigen::Vector3d& omega) {
   const Eigen::Vector3d K = R.transpose() * model.k;  // K = Rᵀk (hb10.1)
   const Eigen::Vector3d torque = (model.inertia * omega).cross(omega) + model.b * K.cross(model.z0);
   return model.inertia_inv * torque;  // (hb8)
@@ -36,8 +37,8 @@ State unpack(const Packed& y) {
 void euler_poisson_rhs(const Model& model, const Packed& y, Packed& dydt) {
   const Eigen::Map<const Eigen::Matrix3d> R(y.data());
   const Eigen::Map<const Eigen::Vector3d> w(y.data() + 9);
-  Eigen::Map<Eigen::Matrix3d>(dydt.data()) = rotation_dot(R, w);              // (hb9)
-  Eigen::Map<Eigen::Vector3d>(dydt.data() + 9) = omega_dot(model, R, w);      // (hb8)
+  Eigen::Map<Eigen::Matrix3d>(dydt.data()) = rotation_dot(R, w);          // (hb9)
+  Eigen::Map<Eigen::Vector3d>(dydt.data() + 9) = omega_dot(model, R, w);  // (hb8)
 }
 
 void reduced_rhs(const Model& model, const ReducedPacked& y, ReducedPacked& dydt) {

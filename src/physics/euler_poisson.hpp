@@ -8,7 +8,8 @@
 namespace toptrace::physics {
 
 // (hb8): I Ω̇ = [IΩ, Ω] + b [Rᵀk, z(0)], for a general symmetric inertia tensor.
-Eigen::Vector3d omega_dot(const Model& model, const Eigen::Matrix3d& R, const Eigen::Vector3d& omega);
+Eigen::Vector3d omega_dot(const Model& model, const Eigen::Matrix3d& R,
+                          const Eigen::Vector3d& omega);
 
 // (hb9): Ṙ_ij = −ε_jkm Ω_k R_im, i.e. Ṙ = R [Ω]×.
 Eigen::Matrix3d rotation_dot(const Eigen::Matrix3d& R, const Eigen::Vector3d& omega);

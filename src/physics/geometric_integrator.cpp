@@ -10,9 +10,8 @@
 // Strang composition gives order 2; Yoshida's triple jump order 4. The attitude is a unit
 // quaternion renormalised every step, so ‖RᵀR − 1‖ stays at round-off for any run length, and
 // the energy error stays bounded (no secular drift): the method is symplectic.
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "physics/euler_poisson.hpp"
 #include "physics/integrator_impl.hpp"
@@ -28,7 +27,9 @@ struct Phase {
 class SplittingFlow {
  public:
   explicit SplittingFlow(const Model& model)
-      : P_(model.principal_axes), I_(model.principal_moments), k_(model.k),
+      : P_(model.principal_axes),
+        I_(model.principal_moments),
+        k_(model.k),
         bz_(model.b * (model.principal_axes.transpose() * model.z0)) {
     for (int s = 0; s < 3; ++s) {
       const int i = (s + 1) % 3, j = (s + 2) % 3;
@@ -99,7 +100,8 @@ class GeometricIntegrator final : public Integrator {
   GeometricIntegrator(const Model& model, const State& initial, const IntegratorOptions& o)
       : flow_(model), h_(o.step), order_(o.order), begin_(flow_.to_phase(initial)), end_(begin_) {
     if (!(h_ > 0)) throw std::invalid_argument("geometric integrator: step must be positive");
-    if (order_ != 2 && order_ != 4) throw std::invalid_argument("geometric integrator: order 2 or 4");
+    if (order_ != 2 && order_ != 4)
+      throw std::invalid_argument("geometric integrator: order 2 or 4");
   }
   void step() override {
     begin_ = end_;

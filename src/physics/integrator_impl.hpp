@@ -6,8 +6,11 @@
 
 namespace toptrace::physics {
 
-std::unique_ptr<Integrator> make_adaptive_integrator(const Model&, const State&, const IntegratorOptions&);
-std::unique_ptr<Integrator> make_geometric_integrator(const Model&, const State&, const IntegratorOptions&);
-std::unique_ptr<Integrator> make_rk4_integrator(const Model&, const State&, const IntegratorOptions&);
+std::unique_ptr<Integrator> make_adaptive_integrator(const Model&, const State&,
+                                                     const IntegratorOptions&);
+std::unique_ptr<Integrator> make_geometric_integrator(const Model&, const State&,
+                                                      const IntegratorOptions&);
+std::unique_ptr<Integrator> make_rk4_integrator(const Model&, const State&,
+                                                const IntegratorOptions&);
 
 }  // namespace toptrace::physics

@@ -11,8 +11,8 @@ Invariants invariants(const Model& model, const State& s) {
   const Eigen::Vector3d K = s.R.transpose() * model.k;
   const Eigen::Vector3d M = model.inertia * s.omega;
   inv.energy = 0.5 * s.omega.dot(M) + model.b * K.dot(model.z0);  // (hb13)
-  inv.k_dot_m = K.dot(M);                                          // (hb13)
-  inv.K_norm = K.norm();                                           // (hb13)
+  inv.k_dot_m = K.dot(M);                                         // (hb13)
+  inv.K_norm = K.norm();                                          // (hb13)
   inv.orthogonality = (s.R.transpose() * s.R - Eigen::Matrix3d::Identity()).norm();
   inv.omega3 = s.omega.z();  // (hb16): Ω̇3 = 0 for the Lagrange top
   return inv;
@@ -28,7 +28,8 @@ InvariantTracker::InvariantTracker(const Model& model, const State& initial)
 
 void InvariantTracker::add(const State& s) {
   const Invariants inv = invariants(model_, s);
-  drift_.energy_rel = std::max(drift_.energy_rel, std::abs(inv.energy - initial_.energy) / energy_scale_);
+  drift_.energy_rel =
+      std::max(drift_.energy_rel, std::abs(inv.energy - initial_.energy) / energy_scale_);
   drift_.k_dot_m_abs = std::max(drift_.k_dot_m_abs, std::abs(inv.k_dot_m - initial_.k_dot_m));
   drift_.K_norm_abs = std::max(drift_.K_norm_abs, std::abs(inv.K_norm - 1));
   drift_.orthogonality = std::max(drift_.orthogonality, inv.orthogonality);

@@ -1,8 +1,7 @@
 #include "physics/observables.hpp"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "physics/euler_poisson.hpp"
 

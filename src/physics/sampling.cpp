@@ -1,12 +1,11 @@
 #include "physics/sampling.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <Eigen/Geometry>
-#include <boost/math/tools/roots.hpp>
 
 #include "physics/euler_poisson.hpp"
 
@@ -44,7 +43,8 @@ double axis_height_rate(const Model& model, const State& s) {
   return model.k.dot(s.R * w_cross_e3);
 }
 
-std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g, double t_max) {
+std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g,
+                                       double t_max) {
   double g_prev = g(integrator.state());
   while (integrator.t_end() < t_max) {
     integrator.step();
@@ -102,7 +102,8 @@ State Trajectory::at(double t) const {
                             h11 * h * rotation_dot(b.R, b.omega);
   State out;
   out.R = Eigen::Quaterniond(R).normalized().toRotationMatrix();  // back onto SO(3)
-  out.omega = h00 * a.omega + h10 * h * omega_dots_[i] + h01 * b.omega + h11 * h * omega_dots_[i + 1];
+  out.omega =
+      h00 * a.omega + h10 * h * omega_dots_[i] + h01 * b.omega + h11 * h * omega_dots_[i + 1];
   return out;
 }
 

@@ -10,6 +10,8 @@ struct State {
 };
 
 // The symmetry axis R3 (third column): what the trace draws.
-inline Eigen::Vector3d axis3(const State& s) { return s.R.col(2); }
+inline Eigen::Vector3d axis3(const State& s) {
+  return s.R.col(2);
+}
 
 }  // namespace toptrace::physics

@@ -1,10 +1,9 @@
 #include "physics/table1.hpp"
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 #include "physics/closed_forms.hpp"
 #include "physics/euler_poisson.hpp"
@@ -72,8 +71,9 @@ std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
     row.n = printed.n;
     row.theta_max_deg = entry(theta_max * to_deg, theta_int * to_deg, printed.theta_max_deg,
                               printed.theta_decimals);
-    row.phi_dot0_rev_s = entry(top.phi_dot0() * to_rev, precession_rate_at_pole(model, initial) * to_rev,
-                               printed.phi_dot0, printed.phi_dot0_decimals);
+    row.phi_dot0_rev_s =
+        entry(top.phi_dot0() * to_rev, precession_rate_at_pole(model, initial) * to_rev,
+              printed.phi_dot0, printed.phi_dot0_decimals);
     row.phi_dot_at_theta_max_rev_s = entry(top.phi_dot(theta_max) * to_rev, phi_dot_int * to_rev,
                                            printed.phi_dot_max, printed.phi_dot_max_decimals);
     row.t_max_closed_form = t_closed;

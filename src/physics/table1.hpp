@@ -25,15 +25,14 @@ struct Table1Row {
 };
 
 struct Table1Setup {
-  double mass = 0.1;         // μ, kg (an17)
-  double height = 0.12;      // h, m
-  double radius = 0.06;      // r, m
-  double a = 9.8;            // m/s²
-  double theta_dot0 = 0.2;   // θ̇0, rad/s
+  double mass = 0.1;        // μ, kg (an17)
+  double height = 0.12;     // h, m
+  double radius = 0.06;     // r, m
+  double a = 9.8;           // m/s²
+  double theta_dot0 = 0.2;  // θ̇0, rad/s
   IntegratorOptions integrator{Method::Adaptive, 1e-12};
 };
 
 std::vector<Table1Row> compute_table1(const Table1Setup& setup = {});
-
 
 }  // namespace toptrace::physics

@@ -24,7 +24,8 @@ std::string scene_text(const std::string& outputs, const std::string& animation 
          "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\ntheta_dot = \"0.2 rad/s\"\n"
          "[simulation]\nduration = 2.0\n"
          "[render]\nsize = \"160x120\"\nmsaa = 4\n"
-         "[animation]\nfps = 10\nspeed = 0.5\nduration = 1.0\n" + animation + outputs;
+         "[animation]\nfps = 10\nspeed = 0.5\nduration = 1.0\n" +
+         animation + outputs;
 }
 
 bool has_temp_files(const fs::path& dir) {
@@ -39,7 +40,8 @@ TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
   TempDir dir("render_still");
   const fs::path scene = dir.write("s.toml", scene_text(""));
   const fs::path png = dir.path() / "still.png";
-  const RunResult r = run_toptrace("render " + scene.string() + " --png " + png.string() + " --at 0.6 --size 200x100");
+  const RunResult r = run_toptrace("render " + scene.string() + " --png " + png.string() +
+                                   " --at 0.6 --size 200x100");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("wrote " + png.string()), std::string::npos) << r.err;
   const Image image = media::read_png(png);
@@ -54,17 +56,20 @@ TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
   }
   // Another time shows another picture (the top has moved).
   const fs::path png2 = dir.path() / "still2.png";
-  ASSERT_EQ(run_toptrace("render " + scene.string() + " --png " + png2.string() + " --at 0.1 --size 200x100").exit_code, 0);
+  ASSERT_EQ(run_toptrace("render " + scene.string() + " --png " + png2.string() +
+                         " --at 0.1 --size 200x100")
+                .exit_code,
+            0);
   EXPECT_NE(media::read_png(png2).rgba, image.rgba);
   EXPECT_FALSE(has_temp_files(dir.path()));
 }
 
 TEST(RenderCommand, SceneOutputsGoIntoTheOutputFolder) {
   TempDir dir("render_outputs");
-  const fs::path scene = dir.write(
-      "s.toml", scene_text("[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = 0.5\n"
-                           "[[output]]\nkind = \"mp4\"\npath = \"a.mp4\"\n"
-                           "[[output]]\nkind = \"frames\"\npath = \"frames\"\n"));
+  const fs::path scene =
+      dir.write("s.toml", scene_text("[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = 0.5\n"
+                                     "[[output]]\nkind = \"mp4\"\npath = \"a.mp4\"\n"
+                                     "[[output]]\nkind = \"frames\"\npath = \"frames\"\n"));
   const fs::path out = dir.path() / "out";
   const RunResult r = run_toptrace("render " + scene.string() + " -o " + out.string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -80,7 +85,8 @@ TEST(RenderCommand, SceneOutputsGoIntoTheOutputFolder) {
   EXPECT_EQ(mp4.format_duration_us, 2'100'000);
   EXPECT_EQ(mp4.title, "render test");
   const auto atoms = media::testing::top_level_atoms(out / "a.mp4");
-  const auto moov = std::find(atoms.begin(), atoms.end(), "moov"), mdat = std::find(atoms.begin(), atoms.end(), "mdat");
+  const auto moov = std::find(atoms.begin(), atoms.end(), "moov"),
+             mdat = std::find(atoms.begin(), atoms.end(), "mdat");
   ASSERT_NE(moov, atoms.end());
   EXPECT_LT(moov, mdat);
   // The PNG frames are the same pictures the MP4 encodes: frame 10 decoded is close to its PNG.
@@ -107,11 +113,11 @@ TEST(RenderCommand, BadArgumentsExitWith2AndSayWhatIsExpected) {
     std::string args;
     std::string message;
   };
-  for (const Case& c : {Case{" --size 201x100", "expected WxH with even W and H"},
-                        Case{" --at 5", "expected 0 <= t <= the scene's duration"},
-                        Case{" --backend vulkan", "expected osmesa or egl"},
-                        Case{" --msaa 3", "expected 1, 2, 4 or 8"},
-                        Case{" --at 0.5furlongs", "--at"}}) {
+  for (const Case& c :
+       {Case{" --size 201x100", "expected WxH with even W and H"},
+        Case{" --at 5", "expected 0 <= t <= the scene's duration"},
+        Case{" --backend vulkan", "expected osmesa or egl"},
+        Case{" --msaa 3", "expected 1, 2, 4 or 8"}, Case{" --at 0.5furlongs", "--at"}}) {
     const RunResult r = run_toptrace(base + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
@@ -125,10 +131,11 @@ TEST(RenderCommand, InterruptKeepsACompleteMp4OfTheFramesSoFar) {
   for (const char* signal : {"INT", "TERM"}) {
     TempDir dir(std::string("render_interrupt_") + signal);
     // 60 s of simulated time at 30 fps: 1801 frames, far more than renders before the signal.
-    const fs::path scene = dir.write("s.toml", "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
-                                               "[initial]\nmotion = \"sleeping\"\nomega3 = \"5 rev/s\"\n"
-                                               "[simulation]\nduration = 60.0\n[render]\nsize = \"320x240\"\n"
-                                               "[animation]\nfps = 30\n");
+    const fs::path scene = dir.write("s.toml",
+                                     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+                                     "[initial]\nmotion = \"sleeping\"\nomega3 = \"5 rev/s\"\n"
+                                     "[simulation]\nduration = 60.0\n[render]\nsize = \"320x240\"\n"
+                                     "[animation]\nfps = 30\n");
     const fs::path mp4 = dir.path() / "long.mp4";
     const fs::path code = dir.path() / "code";
     // Built by appending: GCC 12 warns falsely (-Wrestrict, bug 105329) on "literal" + string&&.

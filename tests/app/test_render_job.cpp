@@ -14,14 +14,15 @@ namespace toptrace::test {
 namespace {
 
 scene::Scene small_scene(bool hud) {
-  return scene::parse_scene(std::string("[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
-                                        "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\n"
-                                        "theta_dot = \"0.2 rad/s\"\n[simulation]\nduration = 1.0\n"
-                                        "[render]\nsize = \"160x120\"\n"
-                                        "[animation]\nfps = 12\nspeed = 0.5\nduration = 0.5\n"
-                                        "orbit = \"40 deg/s\"\nhud = ") +
-                                (hud ? "true" : "false") + "\n",
-                            "job.toml");
+  return scene::parse_scene(
+      std::string("[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+                  "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\n"
+                  "theta_dot = \"0.2 rad/s\"\n[simulation]\nduration = 1.0\n"
+                  "[render]\nsize = \"160x120\"\n"
+                  "[animation]\nfps = 12\nspeed = 0.5\nduration = 0.5\n"
+                  "orbit = \"40 deg/s\"\nhud = ") +
+          (hud ? "true" : "false") + "\n",
+      "job.toml");
 }
 
 }  // namespace
@@ -57,13 +58,15 @@ TEST(RenderJob, ComposedFramesAreTheWrittenFrames) {
   render::Renderer renderer(r.render_options(0, 0));
   for (std::int64_t k : {0, 6, 12}) {
     const Image expected = renderer.render(r.animation_frame(k));
-    const Image written = media::read_png(dir.path() / "frames" / media::PngSequenceSink::frame_name(k));
+    const Image written =
+        media::read_png(dir.path() / "frames" / media::PngSequenceSink::frame_name(k));
     EXPECT_EQ(written.rgba, expected.rgba) << "frame " << k;
   }
   // The HUD is there: the top-left corner of a HUD frame differs from the same frame without it.
   const scene::Scene plain = small_scene(false);
   const app::SceneRenderer r2(plain, 1.0);
-  EXPECT_NE(renderer.render(r2.animation_frame(6)).rgba, renderer.render(r.animation_frame(6)).rgba);
+  EXPECT_NE(renderer.render(r2.animation_frame(6)).rgba,
+            renderer.render(r.animation_frame(6)).rgba);
 }
 
 }  // namespace toptrace::test

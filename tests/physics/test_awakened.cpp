@@ -1,9 +1,8 @@
 // The awakened top (an5–an19): its closed forms against each other and against integration.
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include <boost/math/quadrature/tanh_sinh.hpp>
+#include <numbers>
 
 #include "physics/euler_angles.hpp"
 #include "physics/table1.hpp"
@@ -41,7 +40,8 @@ TEST(Awakened, ThetaMaxIsATurningPointOfTheEffectiveEnergy) {
 TEST(Awakened, InitialOmegaIsTheEulerRatesAtTheVertical) {
   const AwakenedTop top = top_n(10);
   // Ω(0) from (6.3) at θ = φ = ψ = 0 with θ̇0, φ̇0, ψ̇0.
-  const Eigen::Vector3d w = omega_from_euler_rates({0, 0, 0}, {top.phi_dot0(), top.theta_dot0, top.psi_dot0});
+  const Eigen::Vector3d w =
+      omega_from_euler_rates({0, 0, 0}, {top.phi_dot0(), top.theta_dot0, top.psi_dot0});
   EXPECT_LT((w - top.initial().omega).norm(), 1e-14);
   EXPECT_NEAR(top.m_psi(), top.p.I3 * w.z(), 1e-15);  // (an6)
 }

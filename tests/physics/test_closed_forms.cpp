@@ -2,9 +2,8 @@
 // over 5 s.
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include <Eigen/Geometry>
+#include <numbers>
 
 #include "physics_test_util.hpp"
 
@@ -29,14 +28,18 @@ Eigen::Vector3d k_inclined(double deg_from_vertical) {
 TEST(ClosedForms, SleepingTopAn4) {
   const Model m = cone_model();
   const SleepingTop top{2 * kPi * 30};
-  EXPECT_LT(max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }), kRTol);
+  EXPECT_LT(
+      max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }),
+      kRTol);
 }
 
 TEST(ClosedForms, HorizontalPrecessionAn23) {
   const Model m = cone_model(Eigen::Vector3d::UnitY());  // k = e2 (an20)
   const HorizontalTop top{lagrange_params(m), 2 * kPi * 20};
   EXPECT_NEAR(top.theta_dot0(), m.b / (m.inertia(2, 2) * 2 * kPi * 20), 1e-15);  // (an24)
-  EXPECT_LT(max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }), kRTol);
+  EXPECT_LT(
+      max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }),
+      kRTol);
 }
 
 // (an28) is R_k(γt) Rz(αt): the explicit matrix equals the product of the two rotations.
@@ -44,8 +47,9 @@ TEST(ClosedForms, InclinedMatrixAn28IsARotationAboutKTimesOneAboutE3) {
   const Model m = cone_model(k_inclined(35));
   const InclinedTop top{lagrange_params(m), m.k.y(), m.k.z(), 3.0};
   for (double t : {0.0, 0.1, 0.77, 2.5}) {
-    const Eigen::Matrix3d product = Eigen::AngleAxisd(top.gamma * t, m.k).toRotationMatrix() *
-                                    Eigen::AngleAxisd(top.alpha() * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d product =
+        Eigen::AngleAxisd(top.gamma * t, m.k).toRotationMatrix() *
+        Eigen::AngleAxisd(top.alpha() * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     EXPECT_LT((top.R(t) - product).cwiseAbs().maxCoeff(), 1e-14) << "t = " << t;
   }
   // (an30) with c and Ω3 of (an32) is (an33).
@@ -63,9 +67,9 @@ TEST(ClosedForms, InclinedMatrixAn28IsARotationAboutKTimesOneAboutE3) {
 struct InclinedCase {
   const char* name;
   char letter;
-  double h, r;        // cone height and radius, m
-  double tilt_deg;    // angle between R3(0) = e3 and k
-  double gamma;       // precession frequency, rad/s
+  double h, r;      // cone height and radius, m
+  double tilt_deg;  // angle between R3(0) = e3 and k
+  double gamma;     // precession frequency, rad/s
 };
 
 class InclinedCases : public ::testing::TestWithParam<InclinedCase> {};
@@ -76,19 +80,20 @@ TEST_P(InclinedCases, MatchIntegration) {
   const LagrangeParams p = lagrange_params(m);
   EXPECT_EQ(analyse_inclined(p, m.k.z()).case_letter, c.letter);
   const InclinedTop top{p, m.k.y(), m.k.z(), c.gamma};
-  EXPECT_LT(max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }), kRTol);
+  EXPECT_LT(
+      max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }),
+      kRTol);
 }
 
 // Low top 2h < r, high top 2h > r, symmetric 2h = r; k3 > 0 above the horizon, < 0 below.
-INSTANTIATE_TEST_SUITE_P(
-    CasesAtoE, InclinedCases,
-    ::testing::Values(InclinedCase{"A_slow", 'A', 0.02, 0.06, 30, 2.0},
-                      InclinedCase{"A_fast", 'A', 0.02, 0.06, 30, 40.0},
-                      InclinedCase{"B", 'B', 0.12, 0.06, 120, 5.0},
-                      InclinedCase{"C", 'C', 0.12, 0.06, 30, 5.0},
-                      InclinedCase{"D", 'D', 0.02, 0.06, 120, 5.0},
-                      InclinedCase{"E", 'E', 0.03, 0.06, 40, 5.0}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(CasesAtoE, InclinedCases,
+                         ::testing::Values(InclinedCase{"A_slow", 'A', 0.02, 0.06, 30, 2.0},
+                                           InclinedCase{"A_fast", 'A', 0.02, 0.06, 30, 40.0},
+                                           InclinedCase{"B", 'B', 0.12, 0.06, 120, 5.0},
+                                           InclinedCase{"C", 'C', 0.12, 0.06, 30, 5.0},
+                                           InclinedCase{"D", 'D', 0.02, 0.06, 120, 5.0},
+                                           InclinedCase{"E", 'E', 0.03, 0.06, 40, 5.0}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 // Case A2: at γ = γcrit the top precesses without rotating about R3 (α = 0).
 TEST(ClosedForms, CaseA2PrecessesWithoutRotation) {
@@ -100,7 +105,9 @@ TEST(ClosedForms, CaseA2PrecessesWithoutRotation) {
   EXPECT_NEAR(*a.gamma_crit, std::sqrt(-m.b / ((I2 - I3) * m.k.z())), 1e-12);
   const InclinedTop top{p, m.k.y(), m.k.z(), *a.gamma_crit};
   EXPECT_NEAR(top.alpha(), 0, 1e-12);
-  EXPECT_LT(max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }), kRTol);
+  EXPECT_LT(
+      max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }),
+      kRTol);
 }
 
 // Case C3: for α > α(γcrit) the two precession frequencies of (an37) both move without nutation.

@@ -2,9 +2,8 @@
 // the frame-free equations (hb8, hb9) on the same motion, on a window where θ stays away from 0.
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include <boost/numeric/odeint.hpp>
+#include <numbers>
 
 #include "physics/euler_angles.hpp"
 #include "physics_test_util.hpp"
@@ -54,8 +53,10 @@ double max_difference(const Model& m, const State& s0, EulerForm form, double* w
   double t = w.t0;
   for (std::size_t i = i0 + 1; i <= i1; ++i) {
     const double t_next = static_cast<double>(i) * dt;
-    odeint::integrate_adaptive(stepper, [&](const EulerPacked& x, EulerPacked& dx, double) { euler_rhs(top, form, x, dx); },
-                               y, t, t_next, 1e-5);
+    odeint::integrate_adaptive(
+        stepper,
+        [&](const EulerPacked& x, EulerPacked& dx, double) { euler_rhs(top, form, x, dx); }, y, t,
+        t_next, 1e-5);
     t = t_next;
     EulerAngles e;
     EulerRates r;

@@ -7,7 +7,9 @@
 
 namespace toptrace::physics {
 namespace {
-EulerAngles path(double t) { return {0.3 + 1.1 * t, 0.7 + 0.4 * t, -0.2 + 5.0 * t}; }
+EulerAngles path(double t) {
+  return {0.3 + 1.1 * t, 0.7 + 0.4 * t, -0.2 + 5.0 * t};
+}
 const EulerRates kRates{1.1, 0.4, 5.0};
 }  // namespace
 
@@ -15,7 +17,8 @@ TEST(Kinematics, OmegaFromEulerRatesMatchesFiniteDifferencesOf63) {
   for (double t : {0.0, 0.5, 1.3, 4.0}) {
     const double h = 1e-5;
     const Eigen::Matrix3d R = rotation_from_euler(path(t));
-    const Eigen::Matrix3d R_dot = (rotation_from_euler(path(t + h)) - rotation_from_euler(path(t - h))) / (2 * h);
+    const Eigen::Matrix3d R_dot =
+        (rotation_from_euler(path(t + h)) - rotation_from_euler(path(t - h))) / (2 * h);
     const Eigen::Matrix3d W = R.transpose() * R_dot;  // [Ω]×, from Ω_i = −½ ε_ijk (RᵀṘ)_jk
     const Eigen::Vector3d w_fd(W(2, 1), W(0, 2), W(1, 0));
     const Eigen::Vector3d w = omega_from_euler_rates(path(t), kRates);
@@ -34,7 +37,8 @@ TEST(Kinematics, EulerRatesFromOmegaInvertsTheMap) {
 }
 
 TEST(Kinematics, AnglesFromRotationInvert63) {
-  for (const EulerAngles e : {EulerAngles{0.3, 0.7, -0.2}, EulerAngles{-2.0, 2.9, 3.0}, EulerAngles{1.0, 1e-3, 0.5}}) {
+  for (const EulerAngles e :
+       {EulerAngles{0.3, 0.7, -0.2}, EulerAngles{-2.0, 2.9, 3.0}, EulerAngles{1.0, 1e-3, 0.5}}) {
     const EulerAngles back = euler_from_rotation(rotation_from_euler(e));
     EXPECT_NEAR(back.phi, e.phi, 1e-10);
     EXPECT_NEAR(back.theta, e.theta, 1e-12);
@@ -45,9 +49,10 @@ TEST(Kinematics, AnglesFromRotationInvert63) {
   EXPECT_LT((rotation_from_euler(euler_from_rotation(R0)) - R0).norm(), 1e-14);
   // (6.3) is Rz(φ) Rx(θ) Rz(ψ) and its third column is R3 = (sinθ sinφ, −sinθ cosφ, cosθ).
   const EulerAngles e{0.3, 0.7, -0.2};
-  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(e.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                             Eigen::AngleAxisd(e.theta, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-                             Eigen::AngleAxisd(e.psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d Rz =
+      Eigen::AngleAxisd(e.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      Eigen::AngleAxisd(e.theta, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+      Eigen::AngleAxisd(e.psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_LT((rotation_from_euler(e) - Rz).norm(), 1e-15);
 }
 

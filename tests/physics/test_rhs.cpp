@@ -25,9 +25,12 @@ TEST(Rhs, ReducedSystemMatchesComponentFormHb14Hb15) {
   ReducedPacked y{W.x(), W.y(), W.z(), K.x(), K.y(), K.z()}, dy{};
   reduced_rhs(m, y, dy);
   const double b = m.b;
-  EXPECT_NEAR(dy[0], (I2 - I3) / I1 * W.y() * W.z() + b / I1 * (K.y() * z.z() - K.z() * z.y()), 1e-12);
-  EXPECT_NEAR(dy[1], (I3 - I1) / I2 * W.x() * W.z() + b / I2 * (K.z() * z.x() - K.x() * z.z()), 1e-12);
-  EXPECT_NEAR(dy[2], (I1 - I2) / I3 * W.x() * W.y() + b / I3 * (K.x() * z.y() - K.y() * z.x()), 1e-12);
+  EXPECT_NEAR(dy[0], (I2 - I3) / I1 * W.y() * W.z() + b / I1 * (K.y() * z.z() - K.z() * z.y()),
+              1e-12);
+  EXPECT_NEAR(dy[1], (I3 - I1) / I2 * W.x() * W.z() + b / I2 * (K.z() * z.x() - K.x() * z.z()),
+              1e-12);
+  EXPECT_NEAR(dy[2], (I1 - I2) / I3 * W.x() * W.y() + b / I3 * (K.x() * z.y() - K.y() * z.x()),
+              1e-12);
   EXPECT_NEAR(dy[3], W.z() * K.y() - W.y() * K.z(), 1e-14);
   EXPECT_NEAR(dy[4], -W.z() * K.x() + W.x() * K.z(), 1e-14);
   EXPECT_NEAR(dy[5], W.y() * K.x() - W.x() * K.y(), 1e-14);
@@ -54,7 +57,8 @@ TEST(Rhs, FullAndReducedSystemsAgree) {
 
 // (hb9) in index form: Ṙ_ij = −ε_jkm Ω_k R_im.
 TEST(Rhs, PoissonEquationIndexForm) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 0.5, 2).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 0.5, 2).normalized()).toRotationMatrix();
   const Eigen::Vector3d w(0.3, -4.0, 2.5);
   const Eigen::Matrix3d R_dot = rotation_dot(R, w);
   auto eps = [](int i, int j, int k) { return 0.5 * (i - j) * (j - k) * (k - i); };

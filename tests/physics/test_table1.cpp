@@ -11,7 +11,8 @@ TEST(Table1, ClosedFormAndIntegrationAgreeInEveryEntry) {
   const auto rows = compute_table1();
   ASSERT_EQ(rows.size(), 8u);
   for (const Table1Row& r : rows) {
-    for (const Table1Entry* e : {&r.theta_max_deg, &r.phi_dot0_rev_s, &r.phi_dot_at_theta_max_rev_s}) {
+    for (const Table1Entry* e :
+         {&r.theta_max_deg, &r.phi_dot0_rev_s, &r.phi_dot_at_theta_max_rev_s}) {
       ASSERT_TRUE(std::isfinite(e->integrated)) << "n = " << r.n;
       EXPECT_NEAR(e->closed_form, e->integrated, 1e-8) << "n = " << r.n;
     }
@@ -32,9 +33,11 @@ TEST(Table1, RowsAreThePapersNAndPhiDot0IsNOver16) {
 TEST(Table1, FlagsExactlyTheValuesBeyondTheirPrintedRounding) {
   int flagged = 0;
   for (const Table1Row& r : compute_table1())
-    for (const Table1Entry* e : {&r.theta_max_deg, &r.phi_dot0_rev_s, &r.phi_dot_at_theta_max_rev_s}) {
+    for (const Table1Entry* e :
+         {&r.theta_max_deg, &r.phi_dot0_rev_s, &r.phi_dot_at_theta_max_rev_s}) {
       const double half_unit = 0.5 * std::pow(10.0, -e->printed_decimals);
-      EXPECT_EQ(e->flagged, std::abs(e->printed - e->closed_form) > half_unit * (1 + 1e-9)) << "n = " << r.n;
+      EXPECT_EQ(e->flagged, std::abs(e->printed - e->closed_form) > half_unit * (1 + 1e-9))
+          << "n = " << r.n;
       flagged += e->flagged;
     }
   EXPECT_GT(flagged, 0);  // the paper's table has rounding slips (see README)
