@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <numeric>
 #include <vector>
@@ -24,6 +25,13 @@ namespace toptrace::app {
 namespace {
 
 constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
+
+// v turned by `deg` degrees about the axis `axis` (Rodrigues' formula).
+glm::dvec3 turned_about(const glm::dvec3& v, const glm::dvec3& axis, double deg) {
+  const glm::dvec3 u = glm::normalize(axis);
+  const double a = deg * std::numbers::pi / 180, c = std::cos(a), s = std::sin(a);
+  return v * c + glm::cross(u, v) * s + u * glm::dot(u, v) * (1 - c);
+}
 
 glm::dvec3 k_of(const scene::Scene& s) {
   return {s.gravity.k.x(), s.gravity.k.y(), s.gravity.k.z()};
@@ -94,22 +102,33 @@ viz::FrameScene SceneRenderer::still_frame(double t) const {
                           trace.times);
 }
 
-viz::FrameScene SceneRenderer::compose(std::int64_t k, const viz::TracePoints& trace) const {
+viz::FrameScene SceneRenderer::compose(std::int64_t k, const viz::TracePoints& trace,
+                                       int height) const {
   const scene::AnimationSettings& a = scene_.rendering.animation;
   const double t = frame_time(k);
   const physics::State state = trajectory_.at(t);
   viz::ViewOptions view = scene_.rendering.view;
-  view.camera.azimuth_deg += a.orbit_deg_per_s * static_cast<double>(k) / a.fps;
+  const double turn_deg = a.orbit_deg_per_s * static_cast<double>(k) / a.fps;
+  if (view.camera.position) {
+    *view.camera.position =
+        view.camera.target +
+        turned_about(*view.camera.position - view.camera.target, view.camera.up, turn_deg);
+  } else {
+    view.camera.azimuth_deg += turn_deg;
+  }
+  // The HUD's size is given for 720 px; it follows the image so it covers the same share of it.
+  const int h = height > 0 ? height : scene_.rendering.render.height;
+  view.style.hud_size_px = std::max(9.0f, view.style.hud_size_px * static_cast<float>(h) / 720.0f);
   viz::FrameScene frame = viz::build_frame(state, k_of(scene_), trace.points, view, trace.times);
   if (a.hud)
     viz::add_hud(frame, hud_text(model_, state, t, energy_.relative_energy_error(state)), view);
   return frame;
 }
 
-viz::FrameScene SceneRenderer::animation_frame(std::int64_t k) const {
+viz::FrameScene SceneRenderer::animation_frame(std::int64_t k, int height) const {
   GrowingTrace trace(trajectory_);
   for (std::int64_t j = 0; j <= k; ++j) trace.extend_to(frame_time(j));
-  return compose(k, trace.points());
+  return compose(k, trace.points(), height);
 }
 
 std::string SceneRenderer::still(const StillJob& job) const {
@@ -170,7 +189,7 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
       break;
     }
     trace.extend_to(frame_time(k));
-    sink.write(renderer.render(compose(k, trace.points())));
+    sink.write(renderer.render(compose(k, trace.points(), options.height)));
     progress.update(k + 1);
   }
   sink.finish();

@@ -58,9 +58,10 @@ class SceneRenderer {
 
   // What still() draws at time t: the trace from 0 to t, the scene's view, no HUD.
   viz::FrameScene still_frame(double t) const;
-  // Exactly what animate() draws as frame k: the trace grown frame by frame up to t_k, the
-  // camera turned by [animation].orbit · k / fps, the HUD when [animation].hud.
-  viz::FrameScene animation_frame(std::int64_t k) const;
+  // Exactly what animate() draws as frame k of an image `height` px high (0: the scene's
+  // [render] height): the trace grown frame by frame up to t_k, the camera turned about its up
+  // axis by [animation].orbit · k / fps, the HUD when [animation].hud, sized for the height.
+  viz::FrameScene animation_frame(std::int64_t k, int height = 0) const;
   // The scene's [render] options, with width/height replaced where > 0.
   render::RenderOptions render_options(int width, int height) const;
 
@@ -68,7 +69,7 @@ class SceneRenderer {
 
  private:
   class GrowingTrace;
-  viz::FrameScene compose(std::int64_t k, const viz::TracePoints& trace) const;
+  viz::FrameScene compose(std::int64_t k, const viz::TracePoints& trace, int height) const;
 
   const scene::Scene& scene_;
   physics::Model model_;

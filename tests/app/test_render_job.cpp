@@ -2,7 +2,9 @@
 // the frames the animation writes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "app/render_job.hpp"
 #include "media/frame_sink.hpp"
@@ -67,6 +69,34 @@ TEST(RenderJob, ComposedFramesAreTheWrittenFrames) {
   const app::SceneRenderer r2(plain, 1.0);
   EXPECT_NE(renderer.render(r2.animation_frame(6)).rgba,
             renderer.render(r.animation_frame(6)).rgba);
+}
+
+// [animation].orbit turns an explicit camera position about the camera's up axis too, keeping
+// its distance to the target: after 0.25 video seconds at 40 deg/s it has turned 10 deg.
+TEST(RenderJob, OrbitTurnsAnExplicitCameraPositionAboutUp) {
+  scene::Scene s = small_scene(false);
+  s.rendering.view.camera.position = glm::dvec3(4.0, 1.0, 2.0);
+  s.rendering.view.camera.target = glm::dvec3(0.0, 0.0, 0.2);
+  const app::SceneRenderer r(s, 1.0);
+  const glm::dvec3 target = s.rendering.view.camera.target;
+  const glm::dvec3 e0 = r.animation_frame(0).camera.eye - target;
+  const glm::dvec3 e3 = r.animation_frame(3).camera.eye - target;  // k = 3 at 12 fps: 0.25 s
+  EXPECT_NEAR(glm::length(e3), glm::length(e0), 1e-12);
+  EXPECT_NEAR(e3.z, e0.z, 1e-12);  // up = e3: the height above the target is kept
+  const double turned =
+      std::atan2(e0.x * e3.y - e0.y * e3.x, e0.x * e3.x + e0.y * e3.y) * 180 / std::numbers::pi;
+  EXPECT_NEAR(turned, 10.0, 1e-9);
+}
+
+// The HUD is sized for 720 px and follows the image height (never below 9 px).
+TEST(RenderJob, HudSizeFollowsTheImageHeight) {
+  const scene::Scene s = small_scene(true);
+  const app::SceneRenderer r(s, 1.0);
+  const float base = s.rendering.view.style.hud_size_px;
+  ASSERT_EQ(r.animation_frame(0, 1440).screen_texts.size(), 1u);
+  EXPECT_FLOAT_EQ(r.animation_frame(0, 1440).screen_texts[0].size_px, 2 * base);
+  EXPECT_FLOAT_EQ(r.animation_frame(0, 720).screen_texts[0].size_px, base);
+  EXPECT_FLOAT_EQ(r.animation_frame(0, 120).screen_texts[0].size_px, 9.0f);
 }
 
 }  // namespace toptrace::test

@@ -40,7 +40,7 @@ viz::FrameScene SceneFrames::still(double t) const {
 }
 
 viz::FrameScene SceneFrames::frame(std::int64_t k) const {
-  return app_->animation_frame(k);
+  return app_->animation_frame(k, kGoldenHeight);
 }
 
 viz::FrameScene SceneFrames::frame_of(const EntrySpec& entry) const {
