@@ -143,7 +143,11 @@ TEST(RenderCommand, InterruptKeepsACompleteMp4OfTheFramesSoFar) {
     cmd += TOPTRACE_BIN;
     cmd += " render " + scene.string() + " --mp4 " + mp4.string() + " --quiet 2>";
     cmd += (dir.path() / "err").string();
-    cmd += " & pid=$!; sleep 2; kill -";
+    // Signal once encoded data reaches the temporary file (the frame loop is running), at most
+    // after 60 s, so a slow or loaded machine does not signal before the handlers are in place.
+    cmd += " & pid=$!; for i in $(seq 600); do [ -n \"$(find ";
+    cmd += dir.path().string();
+    cmd += " -name 'long.mp4.tmp-*' -size +0c)\" ] && break; sleep 0.1; done; kill -";
     cmd += signal;
     cmd += " $pid; wait $pid; echo $? > " + code.string() + ")";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
