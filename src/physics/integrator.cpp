@@ -8,10 +8,8 @@
 namespace toptrace::physics {
 
 Method method_from_name(std::string_view name) {
-  if (name == "adaptive") return Method::Adaptive;
-  if (name == "dopri5") return Method::Dopri5;
-  if (name == "geometric") return Method::Geometric;
-  if (name == "rk4") return Method::RK4;
+  for (Method m : kAllMethods)
+    if (method_name(m) == name) return m;
   throw std::invalid_argument("unknown integrator \"" + std::string(name) +
                               "\" (expected adaptive, dopri5, geometric or rk4)");
 }

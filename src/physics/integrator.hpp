@@ -16,6 +16,10 @@ enum class Method {
   RK4,        // classical fixed-step Runge–Kutta, the reference for benchmarks
 };
 
+// Every method, in the order names are listed to users.
+inline constexpr Method kAllMethods[] = {Method::Adaptive, Method::Dopri5, Method::Geometric,
+                                         Method::RK4};
+
 // "adaptive", "dopri5", "geometric", "rk4"; throws std::invalid_argument for anything else.
 Method method_from_name(std::string_view name);
 std::string_view method_name(Method m);

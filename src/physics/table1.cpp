@@ -1,12 +1,10 @@
 #include "physics/table1.hpp"
 
-#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <numbers>
 
 #include "physics/closed_forms.hpp"
-#include "physics/euler_poisson.hpp"
 #include "physics/sampling.hpp"
 
 namespace toptrace::physics {

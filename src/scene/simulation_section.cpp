@@ -12,17 +12,6 @@ namespace {
 constexpr std::array<std::string_view, 7> kSimulationKeys = {
     "duration", "integrator", "tolerance", "step", "max_step", "order", "dt"};
 
-struct MethodName {
-  std::string_view name;
-  physics::Method method;
-};
-constexpr std::array kMethods = {
-    MethodName{"adaptive", physics::Method::Adaptive},
-    MethodName{"dopri5", physics::Method::Dopri5},
-    MethodName{"geometric", physics::Method::Geometric},
-    MethodName{"rk4", physics::Method::RK4},
-};
-
 // Documented limits (docs/scenes.md).
 constexpr double kMinTolerance = 1e-14, kMaxTolerance = 1e-3;
 constexpr double kMinStep = 1e-7, kMaxStep = 1.0;         // s
@@ -40,10 +29,10 @@ double in_range(const TableReader& t, std::string_view key, Quantity q, double l
 
 physics::Method read_method(const TableReader& t) {
   const std::string name = *t.optional_string("integrator");
-  std::array<std::string_view, kMethods.size()> names{};
-  for (std::size_t i = 0; i < kMethods.size(); ++i) {
-    if (kMethods[i].name == name) return kMethods[i].method;
-    names[i] = kMethods[i].name;
+  std::array<std::string_view, std::size(physics::kAllMethods)> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    names[i] = physics::method_name(physics::kAllMethods[i]);
+    if (names[i] == name) return physics::kAllMethods[i];
   }
   std::string message = "found \"" + name + "\", expected one of: adaptive, dopri5, geometric, rk4";
   const std::string_view near = nearest_name(name, names);

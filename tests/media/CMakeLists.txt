@@ -11,7 +11,8 @@ toptrace_add_test(media_pipeline_tests SOURCES encode_pipeline_test.cpp LIBS top
 toptrace_add_test(media_hash_tests SOURCES image_hash_test.cpp image_compare_test.cpp golden_check_test.cpp
                   LIBS toptrace_media_testing OpenSSL::Crypto)
 toptrace_add_test(media_util_tests SOURCES progress_test.cpp interrupt_test.cpp LIBS toptrace_media)
-# The hash command's source is compiled in directly: toptrace_app pulls in every other layer.
-toptrace_add_test(media_hash_command_tests
-                  SOURCES hash_command_test.cpp ${PROJECT_SOURCE_DIR}/src/app/hash_command.cpp
-                  LIBS toptrace_media_testing CLI11::CLI11)
+# The hash command lives in toptrace_app (built only with the app layer).
+if(TARGET toptrace_app)
+  toptrace_add_test(media_hash_command_tests SOURCES hash_command_test.cpp
+                    LIBS toptrace_app toptrace_media_testing)
+endif()
