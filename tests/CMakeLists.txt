@@ -1,27 +1,41 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests mirror src/: tests/<layer>/ holds the tests of src/<layer>/, one GoogleTest binary per
+# folder (<layer>_tests), each TEST a ctest test. Test files are <subject>_test.cpp, in namespace
+# toptrace::<layer>; their helpers live in toptrace::<layer>::testing, and helpers every layer
+# shares in tests/testing/ (toptrace::testing).
+
 # toptrace_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, each TEST a ctest test.
 function(toptrace_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main toptrace_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                              ${PROJECT_SOURCE_DIR}/tests/testing)
   target_compile_definitions(${name} PRIVATE TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(layer physics scene render media app golden)
-  set(_needs ${layer})
-  if(layer STREQUAL "golden")  # renders every scene through every layer
-    set(_needs util physics scene viz render media app)
-  endif()
+# A folder is built when every layer it needs is.
+set(_needs_util util)
+set(_needs_options util options)
+set(_needs_physics util physics)
+set(_needs_viz util options physics viz)
+set(_needs_scene util options physics scene)
+set(_needs_render util options physics viz render)
+set(_needs_media util media)
+set(_needs_app util options physics viz scene render media app)
+set(_needs_golden util options physics viz scene render media)
+set(_needs_architecture util)
+foreach(folder util options physics viz scene render media golden app architecture)
   set(_have TRUE)
-  foreach(_need IN LISTS _needs)
+  foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)
       set(_have FALSE)
     endif()
   endforeach()
-  if(_have AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
+  if(_have AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
   endif()
 endforeach()

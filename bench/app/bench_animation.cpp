@@ -13,8 +13,7 @@
 #include "media/mp4_writer.hpp"
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
-#include "viz/build_frame.hpp"
-#include "viz/trajectory_trace.hpp"
+#include "viz/animation_frames.hpp"
 
 namespace {
 
@@ -51,20 +50,14 @@ int main(int argc, char** argv) {
     s.rendering.render.width = w;
     s.rendering.render.height = h;
     const app::SceneRenderer scene_renderer(s, 10);
-    const std::int64_t n = scene_renderer.frame_count();
 
-    // Rendering alone: the same frames, no encoder.
+    // Frame building and rendering alone: the same frames, no encoder.
     render::Renderer renderer(s.rendering.render);
+    viz::AnimationFrames frames(traj, s.rendering.view, s.rendering.animation, 10, h);
+    const std::int64_t n = frames.count();
     Image image;
     t0 = Clock::now();
-    const viz::TracePoints trace = viz::trace_points(traj, 0, 10);
-    for (std::int64_t k = 0; k < n; ++k) {
-      const double t = scene_renderer.frame_time(k);
-      const std::size_t m = viz::points_up_to(trace, t);
-      renderer.render_into(viz::build_frame(traj.at(t), model, std::span(trace.points.data(), m),
-                                            s.rendering.view, std::span(trace.times.data(), m)),
-                           image);
-    }
+    for (std::int64_t k = 0; k < n; ++k) renderer.render_into(frames.frame(k), image);
     const double render_s = seconds_since(t0);
 
     const std::filesystem::path out = std::filesystem::temp_directory_path() / "toptrace_bench.mp4";

@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <vector>
 
+#include "options/names.hpp"
 #include "render/label_overlay.hpp"
 #include "render/renderer.hpp"
 #include "viz/build_frame.hpp"
+#include "viz/hud.hpp"
 
 namespace {
 
@@ -43,23 +45,23 @@ const char* const kContentNames[] = {"full",   "no-labels", "empty",
 
 // Args: width, height, msaa, content, backend (0 osmesa, 1 egl), measure phases (0/1).
 void BM_RenderFrame(benchmark::State& state) {
-  render::RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = static_cast<int>(state.range(0));
   ro.height = static_cast<int>(state.range(1));
   ro.msaa = static_cast<int>(state.range(2));
   const auto content = static_cast<Content>(state.range(3));
-  ro.backend = state.range(4) ? render::Backend::EGL : render::Backend::OSMesa;
+  ro.backend = state.range(4) ? options::Backend::EGL : options::Backend::OSMesa;
   ro.labels = content != kNoLabels && content != kEmpty;
   ro.measure_phases = state.range(5) != 0;
-  viz::ViewOptions vo;
+  options::ViewOptions vo;
   if (content == kGround) vo.show.ground = true;
-  if (content == kShell) vo.show.sphere = viz::SphereStyle::Shell;
+  if (content == kShell) vo.show.sphere = options::SphereStyle::Shell;
   if (content == kCylinders) vo.style.arrow_width_px = 0.0f;  // lit cylinder shafts
   if (content == kEmpty) {
     vo.show = {};
     vo.show.cone = vo.show.fixed_point = vo.show.lab_axes = vo.show.k_vector = false;
     vo.show.gravity_vector = vo.show.r3_axis = vo.show.trace = vo.show.labels = false;
-    vo.show.sphere = viz::SphereStyle::None;
+    vo.show.sphere = options::SphereStyle::None;
   }
   const Figure figure(3000);
   render::Renderer renderer(ro);
@@ -89,7 +91,7 @@ void BM_RenderFrame(benchmark::State& state) {
     for (int i = 0; i < 6; ++i)
       state.counters[names[i]] = phases[i] / static_cast<double>(state.iterations());
   }
-  state.SetLabel(std::string(render::backend_name(ro.backend)) + " " + std::to_string(ro.width) +
+  state.SetLabel(std::string(options::backend_name(ro.backend)) + " " + std::to_string(ro.width) +
                  "x" + std::to_string(ro.height) + " msaa " + std::to_string(ro.msaa) + " " +
                  kContentNames[content]);
 }
@@ -118,7 +120,7 @@ BENCHMARK(BM_RenderFrame)
 
 void BM_BuildFrame(benchmark::State& state) {
   const Figure figure(static_cast<int>(state.range(0)));
-  const viz::ViewOptions vo;
+  const options::ViewOptions vo;
   for (auto _ : state) {
     auto frame = viz::build_frame(rotation(4.2), {0, 0, 1}, figure.trace, vo, figure.times);
     benchmark::DoNotOptimize(frame.lines.data());
@@ -132,7 +134,7 @@ BENCHMARK(BM_BuildFrame)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
 void BM_Hud(benchmark::State& state) {
   Image image(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   std::fill(image.rgba.begin(), image.rgba.end(), std::uint8_t{255});
-  viz::ViewOptions vo;
+  options::ViewOptions vo;
   vo.style.hud_size_px = static_cast<float>(state.range(2));
   const bool changes = state.range(3) != 0;
   render::LabelOverlay overlay;

@@ -3,6 +3,7 @@
 # listed here and called from main.cpp.
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(toptrace_app STATIC
   cli.cpp
@@ -15,8 +16,8 @@ add_library(toptrace_app STATIC
   render_command.cpp
 )
 target_link_libraries(toptrace_app
-  PUBLIC toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_util CLI11::CLI11
-  PRIVATE fmt::fmt toptrace_warnings)
+  PUBLIC toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
 
 add_executable(toptrace main.cpp)
 target_link_libraries(toptrace PRIVATE toptrace_app toptrace_warnings)

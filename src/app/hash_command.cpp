@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "media/image_compare.hpp"
@@ -14,22 +15,7 @@
 namespace toptrace::app {
 namespace {
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+using Json = nlohmann::ordered_json;  // keys in the order written
 
 std::string fixed(double value, int digits) {
   char text[64];
@@ -39,23 +25,24 @@ std::string fixed(double value, int digits) {
 
 void print_hashes(const HashOptions& options, std::ostream& out) {
   const bool json = options.format == "json";
-  if (json) out << "[\n";
-  for (std::size_t i = 0; i < options.images.size(); ++i) {
-    const std::string& path = options.images[i];
+  Json all = Json::array();
+  for (const std::string& path : options.images) {
     const Image image = media::read_png(path);
     const media::ImageHashes h = media::hash_image(image);
-    const std::string size = std::to_string(image.width) + "x" + std::to_string(image.height);
     if (json) {
-      out << "  {\"file\": " << json_string(path) << ", \"width\": " << image.width
-          << ", \"height\": " << image.height << ", \"sha256\": \"" << h.sha256
-          << "\", \"phash\": \"" << media::hash_hex(h.phash) << "\", \"dhash\": \""
-          << media::hash_hex(h.dhash) << "\"}" << (i + 1 < options.images.size() ? ",\n" : "\n");
+      all.push_back({{"file", path},
+                     {"width", image.width},
+                     {"height", image.height},
+                     {"sha256", h.sha256},
+                     {"phash", media::hash_hex(h.phash)},
+                     {"dhash", media::hash_hex(h.dhash)}});
     } else {
       out << "sha256:" << h.sha256 << " phash:" << media::hash_hex(h.phash)
-          << " dhash:" << media::hash_hex(h.dhash) << " size:" << size << "  " << path << "\n";
+          << " dhash:" << media::hash_hex(h.dhash) << " size:" << image.width << "x" << image.height
+          << "  " << path << "\n";
     }
   }
-  if (json) out << "]\n";
+  if (json) out << all.dump(2) << "\n";
 }
 
 void print_comparison(const HashOptions& options, std::ostream& out) {
@@ -76,15 +63,21 @@ void print_comparison(const HashOptions& options, std::ostream& out) {
   if (!options.diff_png.empty()) media::write_png(options.diff_png, diff.diff);
   const double percent = 100.0 * static_cast<double>(diff.pixels_over) / diff.pixels;
   if (options.format == "json") {
-    out << "{\"a\": " << json_string(path_a) << ", \"b\": " << json_string(path_b)
-        << ", \"width\": " << a.width << ", \"height\": " << a.height
-        << ", \"identical\": " << (ha.sha256 == hb.sha256 ? "true" : "false")
-        << ", \"phash_distance\": " << dp << ", \"dhash_distance\": " << dd
-        << ", \"max_abs_diff\": " << diff.max_abs_diff << ", \"rms\": " << fixed(diff.rms, 4)
-        << ", \"threshold\": " << diff.threshold << ", \"pixels_over\": " << diff.pixels_over
-        << ", \"pixels\": " << diff.pixels
-        << ", \"golden_pass\": " << (golden.pass ? "true" : "false")
-        << ", \"golden_reason\": " << json_string(golden.reason) << "}\n";
+    const Json result = {{"a", path_a},
+                         {"b", path_b},
+                         {"width", a.width},
+                         {"height", a.height},
+                         {"identical", ha.sha256 == hb.sha256},
+                         {"phash_distance", dp},
+                         {"dhash_distance", dd},
+                         {"max_abs_diff", diff.max_abs_diff},
+                         {"rms", diff.rms},
+                         {"threshold", diff.threshold},
+                         {"pixels_over", diff.pixels_over},
+                         {"pixels", diff.pixels},
+                         {"golden_pass", golden.pass},
+                         {"golden_reason", golden.reason}};
+    out << result.dump(2) << "\n";
     return;
   }
   out << path_a << " vs " << path_b << " (" << a.width << "x" << a.height << ")\n"

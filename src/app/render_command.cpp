@@ -13,8 +13,12 @@
 
 #include "app/exit_codes.hpp"
 #include "app/render_job.hpp"
+#include "options/checks.hpp"
+#include "options/names.hpp"
+#include "physics/integrator.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_motion.hpp"
 #include "scene/units.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -25,18 +29,25 @@ namespace {
 struct RenderFlags {
   std::vector<std::string> scenes;
   std::string output_dir = "output";
+  CLI::Option* output_dir_option = nullptr;  // given: --png/--mp4/--frames paths go inside it
   std::string png;
   std::string at;  // "0.6", "0.6 s", "600 ms"
   std::string mp4;
   std::string frames;
   std::string size;  // "1280x720"
-  double fps = 0;
+  std::optional<double> fps;
   std::string duration;
-  double speed = 0;
+  std::optional<double> speed;
   std::string backend;
-  int msaa = 0;
+  std::optional<int> msaa;
   bool quiet = false;
 };
+
+// A refusal of a flag's value: "--fps: found 300, expected 0 < fps <= 240", the same words the
+// scene reader puts after "file:line:column: animation.fps: ".
+void refuse(std::string_view flag, const options::Problem& problem) {
+  if (problem) throw InputError(std::string(flag) + ": " + *problem);
+}
 
 double parse_time(const std::string& text, const char* flag) {
   const std::string with_unit =
@@ -49,50 +60,58 @@ double parse_time(const std::string& text, const char* flag) {
 }
 
 void parse_size(const std::string& text, int& width, int& height) {
-  int w = 0, h = 0;
+  long long w = 0, h = 0;
   char x = 0;
   char rest = 0;
-  const int n = std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest);
-  require_input(
-      n == 3 && (x == 'x' || x == 'X') && w > 0 && h > 0 && w % 2 == 0 && h % 2 == 0 && w <= 8192 &&
-          h <= 8192,
-      fmt::format("--size: found \"{}\", expected WxH with even W and H in 2..8192, e.g. 1280x720",
-                  text));
-  width = w;
-  height = h;
+  const int n = std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &rest);
+  require_input(n == 3 && (x == 'x' || x == 'X'),
+                fmt::format("--size: found \"{}\", expected an image size WIDTHxHEIGHT such as "
+                            "1280x720",
+                            text));
+  refuse("--size", options::check_image_size(w, h));
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
 }
 
-// Applies the flags that change the scene's own settings.
+// The flags that change the scene's own settings, each through the validator its scene key
+// passes, then the cross-checks the scene reader makes, on the result.
 void apply_overrides(const RenderFlags& f, scene::Scene& s) {
   scene::RenderSettings& r = s.rendering;
   if (!f.size.empty()) parse_size(f.size, r.render.width, r.render.height);
-  if (f.fps != 0) {
-    require_input(f.fps > 0 && f.fps <= 240,
-                  fmt::format("--fps: found {}, expected 0 < fps <= 240", f.fps));
-    r.animation.fps = f.fps;
+  if (f.fps) {
+    refuse("--fps", options::check_range("fps", *f.fps, options::kFps));
+    r.animation.fps = *f.fps;
   }
-  if (f.speed != 0) {
-    require_input(f.speed > 0 && f.speed <= 1000,
-                  fmt::format("--speed: found {}, expected 0 < speed <= 1000", f.speed));
-    r.animation.speed = f.speed;
+  if (f.speed) {
+    refuse("--speed", options::check_range("speed", *f.speed, options::kSpeed));
+    r.animation.speed = *f.speed;
   }
   if (!f.duration.empty()) {
     const double d = parse_time(f.duration, "--duration");
-    require_input(d > 0 && d <= scene::kMaxDuration,
-                  fmt::format("--duration: found {} s, expected 0 < duration <= {} s", d,
-                              scene::kMaxDuration));
+    refuse("--duration", options::check_range("duration", d, options::kDuration));
     r.animation.duration = d;
     s.simulation.duration = std::max(s.simulation.duration, d);
+    if (physics::is_fixed_step(s.simulation.integrator.method))
+      refuse("--duration",
+             options::check_fixed_steps(s.simulation.duration, s.simulation.integrator.step));
   }
   if (!f.backend.empty()) {
-    require_input(f.backend == "osmesa" || f.backend == "egl",
-                  fmt::format("--backend: found \"{}\", expected osmesa or egl", f.backend));
-    r.render.backend = f.backend == "egl" ? render::Backend::EGL : render::Backend::OSMesa;
+    const std::optional<options::Backend> backend = options::backend_named(f.backend);
+    require_input(backend.has_value(),
+                  fmt::format("--backend: found \"{}\", expected one of: {}", f.backend,
+                              options::quoted_list(options::kBackendNames)));
+    r.render.backend = *backend;
   }
-  if (f.msaa != 0) {
-    require_input(f.msaa == 1 || f.msaa == 2 || f.msaa == 4 || f.msaa == 8,
-                  fmt::format("--msaa: found {}, expected 1, 2, 4 or 8", f.msaa));
-    r.render.msaa = f.msaa;
+  if (f.msaa) {
+    refuse("--msaa", options::check_msaa(*f.msaa));
+    r.render.msaa = *f.msaa;
+  }
+  if (const auto problem = options::check_animation(r.animation, s.simulation.duration)) {
+    // Blame the flag most likely set too far, as the scene reader blames the key.
+    std::string flag = "--" + std::string(problem->field);
+    if (problem->field == "frames")
+      flag = f.speed ? "--speed" : !f.duration.empty() ? "--duration" : "--fps";
+    throw InputError(flag + ": " + problem->message);
   }
 }
 
@@ -117,13 +136,21 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
   auto animation = [&]() -> AnimationJob& {
     if (!plan.animation) plan.animation = AnimationJob{};
     plan.animation->quiet = f.quiet;
-    plan.t_end = std::max(plan.t_end, animation_duration(s));
+    plan.t_end = std::max(plan.t_end, scene::animation_span(s));
     return *plan.animation;
   };
   if (!f.png.empty() || !f.mp4.empty() || !f.frames.empty()) {
-    if (!f.png.empty()) add_still(f.at.empty() ? end : parse_time(f.at, "--at"), f.png, 0, 0);
-    if (!f.mp4.empty()) animation().mp4 = f.mp4;
-    if (!f.frames.empty()) animation().frames_dir = f.frames;
+    // As written, or inside the output folder when -o is given (checked like scene outputs).
+    const bool inside = f.output_dir_option->count() > 0;
+    auto path = [&](const std::string& p, const char* flag) -> std::filesystem::path {
+      if (!inside) return p;
+      std::filesystem::create_directories(f.output_dir);
+      return scene::resolve_output_path(f.output_dir, p, flag);
+    };
+    if (!f.png.empty())
+      add_still(f.at.empty() ? end : parse_time(f.at, "--at"), path(f.png, "--png"), 0, 0);
+    if (!f.mp4.empty()) animation().mp4 = path(f.mp4, "--mp4");
+    if (!f.frames.empty()) animation().frames_dir = path(f.frames, "--frames");
     return plan;
   }
   require_input(f.at.empty(), "--at: only with --png");
@@ -163,6 +190,7 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
       }
     }
   }
+  plan.t_end = scene::latest_output_time(s);  // the rule the golden tests simulate by, too
   return plan;
 }
 
@@ -204,8 +232,11 @@ void add_render_command(CLI::App& root) {
   cmd->add_option("scenes", f->scenes, "Scene files (TOML); each renders its [[output]] list")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output-dir", f->output_dir, "Folder for the scene's [[output]] list")
-      ->capture_default_str();
+  f->output_dir_option =
+      cmd->add_option("-o,--output-dir", f->output_dir,
+                      "Folder for the scene's [[output]] list (and for --png/--mp4/--frames "
+                      "paths, when given)")
+          ->capture_default_str();
   cmd->add_option("--png", f->png, "Render one still to FILE instead of the scene's outputs");
   cmd->add_option("--at", f->at,
                   "Simulated time of the --png still (s, or with a unit: \"600 ms\"); default: the "

@@ -2,49 +2,37 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <iterator>
+#include <nlohmann/json.hpp>
 
 namespace toptrace::app {
 namespace {
 
 constexpr std::size_t kFlushBytes = 1 << 20;
 
-void append_number(std::string& out, double x, SampleFormat format) {
-  if (format == SampleFormat::Json && !std::isfinite(x)) {
-    out += "null";  // JSON has no NaN or infinity
-    return;
+using Json = nlohmann::ordered_json;  // keys in the order written
+
+Json columns() {
+  Json names = Json::array();
+  const std::string_view all = kSampleColumns;
+  for (std::size_t start = 0; start <= all.size();) {
+    const std::size_t comma = std::min(all.find(',', start), all.size());
+    names.push_back(all.substr(start, comma - start));
+    start = comma + 1;
   }
-  fmt::format_to(std::back_inserter(out), "{:.17g}", x);
+  return names;
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-          fmt::format_to(std::back_inserter(out), "\\u{:04x}", static_cast<int>(c));
-        else
-          out += c;
-    }
-  }
-  return out + "\"";
+// The values of one sample in column order.
+std::array<double, 15> row_of(double t, const physics::State& s, const physics::Invariants& inv) {
+  std::array<double, 15> row{};
+  row[0] = t;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) row[static_cast<std::size_t>(1 + 3 * i + j)] = s.R(i, j);
+  for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(10 + i)] = s.omega[i];
+  row[13] = inv.energy;
+  row[14] = inv.k_dot_m;
+  return row;
 }
 
 }  // namespace
@@ -55,61 +43,41 @@ SampleWriter::SampleWriter(std::ostream& out, SampleFormat format, const SampleR
     buffer_ = std::string(kSampleColumns) + "\n";
     return;
   }
-  buffer_ = "{\n  \"scene\": " + json_string(info.scene) +
-            ",\n  \"title\": " + json_string(info.title) +
-            ",\n  \"motion\": " + json_string(info.motion) +
-            ",\n  \"integrator\": " + json_string(info.integrator) + ",\n  \"dt\": ";
-  append_number(buffer_, info.dt, format_);
-  buffer_ += ",\n  \"duration\": ";
-  append_number(buffer_, info.duration, format_);
-  buffer_ += ",\n  \"columns\": [";
-  const std::string columns = kSampleColumns;
-  std::size_t start = 0;
-  while (start <= columns.size()) {
-    const std::size_t comma = std::min(columns.find(',', start), columns.size());
-    if (start > 0) buffer_ += ", ";
-    buffer_ += json_string(columns.substr(start, comma - start));
-    start = comma + 1;
-  }
-  buffer_ += "],\n  \"rows\": [";
+  // The object up to its "rows" array, which add() streams: a run may hold 10⁷ samples.
+  const Json head = {{"scene", info.scene},   {"title", info.title},
+                     {"motion", info.motion}, {"integrator", info.integrator},
+                     {"dt", info.dt},         {"duration", info.duration},
+                     {"columns", columns()}};
+  buffer_ = head.dump(2);
+  buffer_.erase(buffer_.find_last_of('}'));  // reopen the object: "rows" and "drift" follow
+  while (!buffer_.empty() && buffer_.back() == '\n') buffer_.pop_back();
+  buffer_ += ",\n  \"rows\": [";
 }
 
 void SampleWriter::add(double t, const physics::State& s, const physics::Invariants& inv) {
-  const bool json = format_ == SampleFormat::Json;
-  if (json) buffer_ += first_row_ ? "\n    [" : ",\n    [";
-  first_row_ = false;
-  const char* separator = json ? ", " : ",";
-  append_number(buffer_, t, format_);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      buffer_ += separator;
-      append_number(buffer_, s.R(i, j), format_);
+  const std::array<double, 15> row = row_of(t, s, inv);
+  if (format_ == SampleFormat::Json) {
+    buffer_ += first_row_ ? "\n    " : ",\n    ";
+    buffer_ += Json(row).dump();  // non-finite numbers become null: JSON has no NaN
+  } else {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i > 0) buffer_ += ',';
+      fmt::format_to(std::back_inserter(buffer_), "{:.17g}", row[i]);
     }
-  for (int i = 0; i < 3; ++i) {
-    buffer_ += separator;
-    append_number(buffer_, s.omega[i], format_);
+    buffer_ += '\n';
   }
-  buffer_ += separator;
-  append_number(buffer_, inv.energy, format_);
-  buffer_ += separator;
-  append_number(buffer_, inv.k_dot_m, format_);
-  buffer_ += json ? "]" : "\n";
+  first_row_ = false;
   flush_if_full();
 }
 
 void SampleWriter::finish(const physics::InvariantDrift& drift) {
   if (format_ == SampleFormat::Json) {
-    buffer_ += "\n  ],\n  \"drift\": {\"energy_rel\": ";
-    append_number(buffer_, drift.energy_rel, format_);
-    buffer_ += ", \"k_dot_m_abs\": ";
-    append_number(buffer_, drift.k_dot_m_abs, format_);
-    buffer_ += ", \"K_norm_abs\": ";
-    append_number(buffer_, drift.K_norm_abs, format_);
-    buffer_ += ", \"orthogonality\": ";
-    append_number(buffer_, drift.orthogonality, format_);
-    buffer_ += ", \"omega3_abs\": ";
-    append_number(buffer_, drift.omega3_abs, format_);
-    buffer_ += "}\n}\n";
+    const Json d = {{"energy_rel", drift.energy_rel},
+                    {"k_dot_m_abs", drift.k_dot_m_abs},
+                    {"K_norm_abs", drift.K_norm_abs},
+                    {"orthogonality", drift.orthogonality},
+                    {"omega3_abs", drift.omega3_abs}};
+    buffer_ += "\n  ],\n  \"drift\": " + d.dump() + "\n}\n";
   }
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
   buffer_.clear();

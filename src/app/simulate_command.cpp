@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "app/sample_writer.hpp"
+#include "options/checks.hpp"
 #include "physics/body.hpp"
 #include "physics/integrator.hpp"
 #include "physics/invariants.hpp"
@@ -36,38 +36,26 @@ struct SimulateOptions {
 
 constexpr std::size_t kChunk = 4096;  // samples integrated and written at a time
 
-std::string number(double x) {
-  return fmt::format("{:.10g}", x);
-}
-
-// The run's span and sample interval: the scene's, overridden by --duration and --dt.
+// The run's span and sample interval: the scene's, overridden by --duration and --dt, each
+// through the validator its scene key passes ([simulation].duration, .dt, the step count).
 void apply_overrides(const SimulateOptions& o, scene::Scene& s, double& dt) {
+  const auto refuse = [](const std::string& where, const options::Problem& problem) {
+    if (problem) throw InputError(where + ": " + *problem);
+  };
   if (o.duration_option->count() > 0) {
-    require_input(o.duration > 0 && o.duration <= scene::kMaxDuration,
-                  "--duration: found " + number(o.duration) +
-                      ", expected 0 < duration <= " + number(scene::kMaxDuration) + " s");
+    refuse("--duration", options::check_range("duration", o.duration, options::kDuration));
     s.simulation.duration = o.duration;
+    if (physics::is_fixed_step(s.simulation.integrator.method))
+      refuse("--duration",
+             options::check_fixed_steps(s.simulation.duration, s.simulation.integrator.step));
   }
-  dt = s.simulation.dt.value_or(scene::kDefaultSampleInterval);
+  dt = s.simulation.dt.value_or(options::kDefaultSampleInterval);
   std::string where = s.simulation.dt ? s.source.string() + ": simulation.dt" : "default dt";
   if (o.dt_option->count() > 0) {
     dt = o.dt;
     where = "--dt";
   }
-  const double duration = s.simulation.duration;
-  require_input(dt >= scene::kMinSampleInterval && dt <= duration,
-                where + ": found " + number(dt) + " s, expected " +
-                    number(scene::kMinSampleInterval) + " s <= dt <= duration (" +
-                    number(duration) + " s)");
-  require_input(duration / dt + 1 <= scene::kMaxSamples,
-                where + ": found dt = " + number(dt) + " s, which gives " +
-                    number(std::floor(duration / dt) + 1) + " samples, expected at most " +
-                    number(scene::kMaxSamples));
-}
-
-// t = 0, dt, 2dt, ... ≤ duration; the count forgives rounding in duration / dt.
-std::size_t sample_count(double duration, double dt) {
-  return static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1;
+  refuse(where, options::check_sample_interval(dt, s.simulation.duration));
 }
 
 void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostream& out) {
@@ -84,7 +72,7 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostrea
                            dt,
                            duration};
   SampleWriter writer(out, format, info);
-  const std::size_t n = sample_count(duration, dt);
+  const std::size_t n = options::sample_count(duration, dt);
   std::vector<double> times;
   times.reserve(kChunk);
   for (std::size_t begin = 0; begin < n; begin += kChunk) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -70,26 +71,24 @@ std::string csv(const std::vector<Table1Row>& rows) {
   return out;
 }
 
-std::string json_entry(const Table1Entry& e) {
-  return fmt::format(
-      R"({{"closed_form": {:.17g}, "integrated": {:.17g}, "printed": {:.17g}, "flagged": {}}})",
-      e.closed_form, e.integrated, e.printed, e.flagged ? "true" : "false");
+nlohmann::ordered_json json_entry(const Table1Entry& e) {
+  return {{"closed_form", e.closed_form},
+          {"integrated", e.integrated},
+          {"printed", e.printed},
+          {"flagged", e.flagged}};
 }
 
+// Non-finite numbers become null (JSON has no NaN).
 std::string json(const std::vector<Table1Row>& rows) {
-  std::string out = "{\"rows\": [\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Table1Row& r = rows[i];
-    out += fmt::format(
-        "  {{\"n\": {}, \"theta_max_deg\": {}, \"phi_dot0_rev_s\": {}, "
-        "\"phi_dot_at_theta_max_rev_s\": {}, "
-        "\"t_max_s\": {{\"closed_form\": {:.17g}, \"integrated\": {:.17g}}}}}{}\n",
-        r.n, json_entry(r.theta_max_deg), json_entry(r.phi_dot0_rev_s),
-        json_entry(r.phi_dot_at_theta_max_rev_s), r.t_max_closed_form, r.t_max_integrated,
-        i + 1 < rows.size() ? "," : "");
-  }
-  out += "]}\n";
-  return out;
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const Table1Row& r : rows)
+    all.push_back(
+        {{"n", r.n},
+         {"theta_max_deg", json_entry(r.theta_max_deg)},
+         {"phi_dot0_rev_s", json_entry(r.phi_dot0_rev_s)},
+         {"phi_dot_at_theta_max_rev_s", json_entry(r.phi_dot_at_theta_max_rev_s)},
+         {"t_max_s", {{"closed_form", r.t_max_closed_form}, {"integrated", r.t_max_integrated}}}});
+  return nlohmann::ordered_json{{"rows", all}}.dump(2) + "\n";
 }
 
 void run(const Table1Options& o) {

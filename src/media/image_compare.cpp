@@ -87,11 +87,6 @@ HashDistance hash_distance(const Image& a, const Image& b) {
   return HashDistance{hamming_distance(ha.phash, hb.phash), hamming_distance(ha.dhash, hb.dhash)};
 }
 
-bool perceptually_equal(const Image& a, const Image& b, int max_hamming) {
-  const HashDistance d = hash_distance(a, b);
-  return d.phash <= max_hamming && d.dhash <= max_hamming;
-}
-
 Image thumbnail(const Image& image, int max_side) {
   require_input(image.width > 0 && image.height > 0, "cannot make a thumbnail of an empty image");
   const int longer = std::max(image.width, image.height);

@@ -29,9 +29,6 @@ struct HashDistance {
 };
 HashDistance hash_distance(const Image& a, const Image& b);
 
-// Hashes only: both pHash and dHash distances <= max_hamming.
-bool perceptually_equal(const Image& a, const Image& b, int max_hamming);
-
 // A small copy for committed baselines and for per-pixel checks across machines: area
 // averaged (box filter, each RGBA channel) so the longer side is `max_side` (never enlarged).
 // Images with any alpha < 255 are averaged premultiplied and un-premultiplied after (colour 0

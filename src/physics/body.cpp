@@ -41,13 +41,16 @@ Model make_model(const BodyDef& body, const Gravity& gravity) {
   return m;
 }
 
+bool moments_equal(double a, double b, double largest) {
+  return std::abs(a - b) <= kEqualMomentsTolerance * largest;
+}
+
 bool is_lagrange_top(const Model& model) {
   const Eigen::Matrix3d& I = model.inertia;
-  const double scale = I.norm();
-  const double tol = 1e-12 * scale;
-  const bool diagonal =
-      std::abs(I(0, 1)) <= tol && std::abs(I(0, 2)) <= tol && std::abs(I(1, 2)) <= tol;
-  const bool symmetric = std::abs(I(0, 0) - I(1, 1)) <= tol;
+  const double largest = model.principal_moments.maxCoeff();
+  const bool diagonal = moments_equal(I(0, 1), 0, largest) && moments_equal(I(0, 2), 0, largest) &&
+                        moments_equal(I(1, 2), 0, largest);
+  const bool symmetric = moments_equal(I(0, 0), I(1, 1), largest);
   const bool on_axis = (model.z0 - Eigen::Vector3d::UnitZ()).norm() <= 1e-12;
   return diagonal && symmetric && on_axis;
 }

@@ -46,7 +46,13 @@ struct LagrangeParams {
   double b = 0;   // a μ L, J
 };
 
-// True when inertia is diag(I2, I2, I3) and z(0) = e3 to a relative 1e-12.
+// Two moments of inertia count as equal (a symmetric body; case E's I2 = I3) when they differ by
+// at most this fraction of the largest: the one definition of "equal moments".
+inline constexpr double kEqualMomentsTolerance = 1e-12;
+bool moments_equal(double a, double b, double largest);
+
+// True when inertia is diag(I2, I2, I3) (off-diagonal terms and I1 − I2 within
+// kEqualMomentsTolerance of the largest moment) and z(0) = e3 to 1e-12.
 bool is_lagrange_top(const Model& model);
 // Throws std::invalid_argument unless is_lagrange_top(model).
 LagrangeParams lagrange_params(const Model& model);

@@ -1,5 +1,6 @@
 #include "physics/closed_forms.hpp"
 
+#include <algorithm>
 #include <boost/math/special_functions/ellint_1.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -52,11 +53,6 @@ double AwakenedTop::U_eff(double theta) const {
 
 double AwakenedTop::phi_dot(double theta) const {
   return m_psi() / (p.I2 * (1 + std::cos(theta)));  // (an9)
-}
-
-double AwakenedTop::theta_ddot(double theta) const {
-  const double c = 1 + std::cos(theta);
-  return (-gamma() * std::sin(theta) / (c * c) + p.b * std::sin(theta)) / p.I2;  // (an12)
 }
 
 double AwakenedTop::theta_dot(double theta) const {
@@ -148,7 +144,7 @@ State InclinedTop::initial() const {
 InclinedAnalysis analyse_inclined(const LagrangeParams& p, double k3) {
   InclinedAnalysis out;
   const double A = p.b / p.I3, C = (p.I2 - p.I3) / p.I3;
-  const bool symmetric = std::abs(p.I2 - p.I3) <= 1e-12 * p.I2;
+  const bool symmetric = moments_equal(p.I2, p.I3, std::max(p.I2, p.I3));
   if (k3 == 0) {
     out.case_letter = 'H';
     out.description = "horizontal top (k3 = 0): alpha = b/(I3 gamma), as (an24)";

@@ -31,12 +31,11 @@ struct AwakenedTop {
   double gamma() const;     // (an15): γ = m_ψ²/I2
   double delta() const;     // (an19): δ = I2 θ̇0²
   double energy() const;    // (an14): E = ½ (I2 θ̇0² + m_ψ²/I2) + b
-  double U_eff(double theta) const;       // (an18): γ/(1 + cosθ) + b cosθ
-  double phi_dot(double theta) const;     // (an9): m_ψ / (I2 (1 + cosθ))
-  double theta_ddot(double theta) const;  // (an12) solved for θ̈
-  double theta_dot(double theta) const;   // (an15), the non-negative root
-  double cos_theta_max() const;           // (an19)
-  double theta_max() const;               // acos of (an19), rad
+  double U_eff(double theta) const;      // (an18): γ/(1 + cosθ) + b cosθ
+  double phi_dot(double theta) const;    // (an9): m_ψ / (I2 (1 + cosθ))
+  double theta_dot(double theta) const;  // (an15), the non-negative root
+  double cos_theta_max() const;          // (an19)
+  double theta_max() const;              // acos of (an19), rad
   double time_to_theta_max() const;  // (an16) integrated from x = 0 to x_max = 1 − cosθmax, s
   State initial() const;
 };

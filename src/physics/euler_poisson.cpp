@@ -4,11 +4,20 @@
 
 namespace toptrace::physics {
 
+namespace {
+
+// Ω̇ = I⁻¹ ([IΩ, Ω] + b [K, z(0)]): the right-hand side of (hb8) with K = Rᵀk, and of (hb10).
+Eigen::Vector3d euler_rhs(const Model& model, const Eigen::Vector3d& omega,
+                          const Eigen::Vector3d& K) {
+  const Eigen::Vector3d torque = (model.inertia * omega).cross(omega) + model.b * K.cross(model.z0);
+  return model.inertia_inv * torque;
+}
+
+}  // namespace
+
 Eigen::Vector3d omega_dot(const Model& model, const Eigen::Matrix3d& R,
                           const Eigen::Vector3d& omega) {
-  const Eigen::Vector3d K = R.transpose() * model.k;  // K = Rᵀk (hb10.1)
-  const Eigen::Vector3d torque = (model.inertia * omega).cross(omega) + model.b * K.cross(model.z0);
-  return model.inertia_inv * torque;  // (hb8)
+  return euler_rhs(model, omega, R.transpose() * model.k);  // (hb8), K = Rᵀk (hb10.1)
 }
 
 Eigen::Matrix3d rotation_dot(const Eigen::Matrix3d& R, const Eigen::Vector3d& w) {
@@ -44,9 +53,8 @@ void euler_poisson_rhs(const Model& model, const Packed& y, Packed& dydt) {
 void reduced_rhs(const Model& model, const ReducedPacked& y, ReducedPacked& dydt) {
   const Eigen::Map<const Eigen::Vector3d> w(y.data());
   const Eigen::Map<const Eigen::Vector3d> K(y.data() + 3);
-  const Eigen::Vector3d torque = (model.inertia * w).cross(w) + model.b * K.cross(model.z0);
-  Eigen::Map<Eigen::Vector3d>(dydt.data()) = model.inertia_inv * torque;  // (hb10)
-  Eigen::Map<Eigen::Vector3d>(dydt.data() + 3) = -w.cross(K);             // (hb11)
+  Eigen::Map<Eigen::Vector3d>(dydt.data()) = euler_rhs(model, w, K);  // (hb10)
+  Eigen::Map<Eigen::Vector3d>(dydt.data() + 3) = -w.cross(K);         // (hb11)
 }
 
 }  // namespace toptrace::physics

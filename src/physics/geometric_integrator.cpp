@@ -33,7 +33,7 @@ class SplittingFlow {
         bz_(model.b * (model.principal_axes.transpose() * model.z0)) {
     for (int s = 0; s < 3; ++s) {
       const int i = (s + 1) % 3, j = (s + 2) % 3;
-      if (std::abs(I_[i] - I_[j]) <= 1e-12 * I_.maxCoeff()) {
+      if (moments_equal(I_[i], I_[j], I_.maxCoeff())) {
         symmetric_axis_ = s;
         break;
       }

@@ -1,31 +1,17 @@
 #include "physics/integrator.hpp"
 
-#include <stdexcept>
-#include <string>
-
 #include "physics/integrator_impl.hpp"
 
 namespace toptrace::physics {
 
-Method method_from_name(std::string_view name) {
-  for (Method m : kAllMethods)
-    if (method_name(m) == name) return m;
-  throw std::invalid_argument("unknown integrator \"" + std::string(name) +
-                              "\" (expected adaptive, dopri5, geometric or rk4)");
+std::string_view method_name(Method m) {
+  for (std::size_t i = 0; i < kAllMethods.size(); ++i)
+    if (kAllMethods[i] == m) return kMethodNames[i];
+  return "?";
 }
 
-std::string_view method_name(Method m) {
-  switch (m) {
-    case Method::Adaptive:
-      return "adaptive";
-    case Method::Dopri5:
-      return "dopri5";
-    case Method::Geometric:
-      return "geometric";
-    case Method::RK4:
-      return "rk4";
-  }
-  return "?";
+bool is_fixed_step(Method m) {
+  return m == Method::Geometric || m == Method::RK4;
 }
 
 std::unique_ptr<Integrator> make_integrator(const Model& model, const State& initial,

@@ -1,5 +1,6 @@
 #pragma once
 // Integrators of (hb8, hb9) behind one interface: step, dense output, evaluation count.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string_view>
@@ -16,13 +17,15 @@ enum class Method {
   RK4,        // classical fixed-step Runge–Kutta, the reference for benchmarks
 };
 
-// Every method, in the order names are listed to users.
-inline constexpr Method kAllMethods[] = {Method::Adaptive, Method::Dopri5, Method::Geometric,
-                                         Method::RK4};
+// Every method and the name users give it (scene files, messages), in the order they are listed.
+inline constexpr std::array kAllMethods = {Method::Adaptive, Method::Dopri5, Method::Geometric,
+                                           Method::RK4};
+inline constexpr std::array<std::string_view, kAllMethods.size()> kMethodNames = {
+    "adaptive", "dopri5", "geometric", "rk4"};
 
-// "adaptive", "dopri5", "geometric", "rk4"; throws std::invalid_argument for anything else.
-Method method_from_name(std::string_view name);
 std::string_view method_name(Method m);
+// Fixed step size (no error control): the step count is the cost.
+bool is_fixed_step(Method m);
 
 struct IntegratorOptions {
   Method method = Method::Adaptive;

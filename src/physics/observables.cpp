@@ -33,12 +33,17 @@ double precession_rate_at_pole(const Model& model, const State& s) {
   return r3_dot.cross(r3_ddot).dot(model.k) / (2 * r3_dot.squaredNorm());
 }
 
+bool at_pole(const Model& model, const State& s) {
+  return 1 - std::abs(s.R.col(2).dot(model.k)) < kPoleTolerance;
+}
+
+double azimuth_rate(const Model& model, const State& s) {
+  return at_pole(model, s) ? precession_rate_at_pole(model, s) : precession_rate(model, s);
+}
+
 double spin_rate(const Model& model, const State& s) {
-  const double c = s.R.col(2).dot(model.k);
-  const bool at_pole = 1 - std::abs(c) < 1e-9;
-  if (at_pole && axis_rate(s).squaredNorm() == 0) return s.omega.z();  // sleeping: φ̇ undefined
-  const double phi_dot = at_pole ? precession_rate_at_pole(model, s) : precession_rate(model, s);
-  return s.omega.z() - phi_dot * c;
+  if (at_pole(model, s) && axis_rate(s).squaredNorm() == 0) return s.omega.z();  // asleep
+  return s.omega.z() - azimuth_rate(model, s) * s.R.col(2).dot(model.k);
 }
 
 }  // namespace toptrace::physics

@@ -17,7 +17,15 @@ double precession_rate(const Model& model, const State& s);
 // R̈3 from (hb8, hb9).
 double precession_rate_at_pole(const Model& model, const State& s);
 
-// ψ̇ = Ω3 − φ̇ cosθ ((6.3) read about k). Uses the pole limit within 1e-9 of R3 = ±k.
+// R3 counts as ±k (the azimuth of R3 about k is undefined there) when 1 − |(R3, k)| is below this.
+inline constexpr double kPoleTolerance = 1e-9;
+bool at_pole(const Model& model, const State& s);
+
+// φ̇ about k wherever R3 is: precession_rate, or its pole limit precession_rate_at_pole at_pole.
+// NaN for a top asleep at the pole (R3 = ±k and not moving: no azimuth turns).
+double azimuth_rate(const Model& model, const State& s);
+
+// ψ̇ = Ω3 − φ̇ cosθ ((6.3) read about k), with φ̇ = azimuth_rate (Ω3 for a sleeping top).
 double spin_rate(const Model& model, const State& s);
 
 }  // namespace toptrace::physics

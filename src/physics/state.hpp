@@ -9,9 +9,4 @@ struct State {
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // Ω, angular velocity in the body, rad/s
 };
 
-// The symmetry axis R3 (third column): what the trace draws.
-inline Eigen::Vector3d axis3(const State& s) {
-  return s.R.col(2);
-}
-
 }  // namespace toptrace::physics

@@ -21,7 +21,6 @@ add_custom_command(
   VERBATIM)
 
 add_library(toptrace_render STATIC
-  render_options.cpp
   gl_api.cpp
   osmesa_context.cpp
   egl_context.cpp
@@ -40,5 +39,5 @@ add_library(toptrace_render STATIC
 )
 # OSMesa and EGL each bring their own GL dispatch; libGL is deliberately not linked.
 target_link_libraries(toptrace_render
-  PUBLIC toptrace_viz toptrace_util glm::glm
+  PUBLIC toptrace_viz toptrace_options toptrace_util glm::glm
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::CAIRO)

@@ -126,8 +126,8 @@ std::unique_ptr<GlContext> make_egl_context() {
                      (why.empty() ? std::string("no surfaceless or device platform") : why) + ")");
 }
 
-std::unique_ptr<GlContext> make_context(Backend backend) {
-  return backend == Backend::OSMesa ? make_osmesa_context() : make_egl_context();
+std::unique_ptr<GlContext> make_context(options::Backend backend) {
+  return backend == options::Backend::OSMesa ? make_osmesa_context() : make_egl_context();
 }
 
 }  // namespace toptrace::render

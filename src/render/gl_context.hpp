@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "render/render_options.hpp"
+#include "options/render_options.hpp"
 
 namespace toptrace::render {
 
@@ -27,6 +27,6 @@ class GlContext {
 // reason when it cannot (no libOSMesa, no EGL platform, no GL 3.3).
 std::unique_ptr<GlContext> make_osmesa_context();
 std::unique_ptr<GlContext> make_egl_context();
-std::unique_ptr<GlContext> make_context(Backend backend);
+std::unique_ptr<GlContext> make_context(options::Backend backend);
 
 }  // namespace toptrace::render

@@ -14,7 +14,7 @@ namespace {
 constexpr double kHaloPx = 2.5;  // halo line width each side of the glyph outlines
 
 // Straight-alpha "over" of colour `c` with coverage `a` onto pixel `p`.
-void blend(std::uint8_t* p, const viz::Color& c, float a) {
+void blend(std::uint8_t* p, const Color& c, float a) {
   if (a <= 0.0f) return;
   const float da = p[3] / 255.0f;
   const float out_a = a + da * (1.0f - a);
@@ -30,7 +30,7 @@ void blend(std::uint8_t* p, const viz::Color& c, float a) {
 // 0…255 and alpha 0…255 the weight is their product over 255².
 class OpaqueOver {
  public:
-  explicit OpaqueOver(const viz::Color& c) : alpha_(to_byte(c.a)) {
+  explicit OpaqueOver(const Color& c) : alpha_(to_byte(c.a)) {
     for (int i = 0; i < 3; ++i) rgb_[i] = to_byte(c[i]);
   }
   void over_opaque(std::uint8_t* p, std::uint8_t coverage) const {
@@ -141,7 +141,7 @@ void LabelOverlay::draw_labels(Image& image, const viz::FrameScene& scene, bool 
     const int y0 = static_cast<int>(std::lround(at.y - m.centre_y));
     for (int pass = halo ? 0 : 1; pass < 2; ++pass) {
       const auto& coverage = pass == 0 ? m.halo : m.text;
-      const viz::Color colour = pass == 0 ? scene.background : label.color;
+      const Color colour = pass == 0 ? scene.background : label.color;
       const float alpha_scale = colour.a;
       for (int y = std::max(0, -y0); y < m.height && y0 + y < image.height; ++y) {
         for (int x = std::max(0, -x0); x < m.width && x0 + x < image.width; ++x) {

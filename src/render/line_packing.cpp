@@ -10,7 +10,7 @@ namespace toptrace::render {
 
 namespace {
 
-void to_rgba8(const viz::Color& c, std::uint8_t out[4]) {
+void to_rgba8(const Color& c, std::uint8_t out[4]) {
   for (int i = 0; i < 4; ++i)
     out[i] = static_cast<std::uint8_t>(std::lround(std::clamp(c[i], 0.0f, 1.0f) * 255.0f));
 }

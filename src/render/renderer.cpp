@@ -7,6 +7,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "options/checks.hpp"
+#include "options/limits.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_objects.hpp"
 #include "render/label_overlay.hpp"
@@ -23,7 +25,15 @@ namespace toptrace::render {
 
 namespace {
 
+// The renderer's own guard (the scene reader and the command line check the same first).
+void require_valid(const options::RenderOptions& o) {
+  if (const options::Problem p = options::check_image_size(o.width, o.height))
+    throw InputError("image size: " + *p);
+  if (const options::Problem p = options::check_msaa(o.msaa)) throw InputError("msaa: " + *p);
+}
+
 constexpr int kMaxPalette = 8;  // u_palette[8] in mesh.frag
+static_assert(kMaxPalette >= options::kMaxConeColors, "mesh.frag holds every sector colour");
 using Clock = std::chrono::steady_clock;
 constexpr double kCoarseBelowPx = 64.0;  // meshes smaller on screen use the coarse tessellation
 constexpr double kThinningPx = 1.5;      // line points closer on screen than this are dropped
@@ -46,7 +56,7 @@ const void* byte_offset(std::size_t bytes) {
 }  // namespace
 
 struct Renderer::Impl {
-  RenderOptions options;
+  options::RenderOptions options;
   std::unique_ptr<GlContext> context;  // first member: destroyed last
   GlApi gl;
   std::unique_ptr<MeshPrograms> mesh_programs;
@@ -67,8 +77,8 @@ struct Renderer::Impl {
   LabelOverlay labels;
   FrameTimings timings;
 
-  explicit Impl(const RenderOptions& o) : options(o) {
-    validate(o);
+  explicit Impl(const options::RenderOptions& o) : options(o) {
+    require_valid(o);
     context = make_context(o.backend);
     gl = GlApi::load([this](const char* name) { return context->get_proc(name); });
     build_programs();
@@ -359,7 +369,7 @@ struct Renderer::Impl {
     sort_meshes(scene, vp_d);
     targets->bind_single();
     // See-through: clear to (0, 0, 0, 0) so that blending leaves premultiplied colour.
-    const viz::Color bg = options.transparent ? viz::Color(0.0f) : scene.background;
+    const Color bg = options.transparent ? Color(0.0f) : scene.background;
     gl.ClearColor(bg.r, bg.g, bg.b, options.transparent ? 0.0f : 1.0f);
     gl.ClearDepth(1.0);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -410,7 +420,8 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::Renderer(const options::RenderOptions& options)
+    : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
@@ -425,7 +436,7 @@ void Renderer::render_into(const viz::FrameScene& scene, Image& image) {
   impl_->render_into(scene, image);
 }
 
-const RenderOptions& Renderer::options() const {
+const options::RenderOptions& Renderer::options() const {
   return impl_->options;
 }
 

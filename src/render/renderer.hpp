@@ -6,14 +6,14 @@
 #include <memory>
 #include <string>
 
-#include "render/render_options.hpp"
+#include "options/render_options.hpp"
 #include "util/image.hpp"
 #include "viz/frame_scene.hpp"
 
 namespace toptrace::render {
 
-// Where the last frame's time went, ms (zeros unless RenderOptions::measure_phases, which waits
-// for the GL work after each phase and so costs a little itself).
+// Where the last frame's time went, ms (zeros unless options::RenderOptions::measure_phases, which
+// waits for the GL work after each phase and so costs a little itself).
 struct FrameTimings {
   double clear_ms = 0;   // clear of the single-sample buffer
   double meshes_ms = 0;  // opaque meshes (multisampled rectangles, resolve) and translucent ones
@@ -27,7 +27,7 @@ class Renderer {
  public:
   // Throws InputError for bad options (odd size, msaa not 1/2/4/8) and RuntimeError when the
   // backend cannot give a GL 3.3 core context or a shader does not build.
-  explicit Renderer(const RenderOptions& options);
+  explicit Renderer(const options::RenderOptions& options);
   ~Renderer();
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -36,7 +36,7 @@ class Renderer {
   // The same into `image` (resized if needed), so an animation reuses one allocation.
   void render_into(const viz::FrameScene& scene, Image& image);
 
-  const RenderOptions& options() const;
+  const options::RenderOptions& options() const;
   const FrameTimings& last_timings() const;
   // GL_RENDERER and GL_VERSION of the context, and the backend's description.
   std::string description() const;

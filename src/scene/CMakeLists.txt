@@ -1,8 +1,6 @@
 # Scene: TOML scene files (toml++, in .cpp files only) into validated plain structs. The
-# rendering sections fill viz/render option structs from their headers only (GLM, header-only):
-# the scene library does not link the renderer.
+# rendering sections fill the plain option structs of src/options, through its validators.
 find_package(tomlplusplus REQUIRED)
-find_package(glm REQUIRED)
 
 add_library(toptrace_scene STATIC
   scene.cpp
@@ -25,7 +23,8 @@ add_library(toptrace_scene STATIC
   units.cpp
   edit_distance.cpp
   output_path.cpp
+  scene_motion.cpp
 )
 target_link_libraries(toptrace_scene
-  PUBLIC toptrace_physics toptrace_util glm::glm
+  PUBLIC toptrace_options toptrace_physics toptrace_util
   PRIVATE tomlplusplus::tomlplusplus toptrace_warnings)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "options/checks.hpp"
+#include "options/names.hpp"
 #include "scene/sections.hpp"
 #include "scene/value_readers.hpp"
 
@@ -11,9 +13,6 @@ namespace {
 
 constexpr std::array<std::string_view, 7> kAnimationKeys = {"fps", "speed", "duration", "orbit",
                                                             "hud", "crf",   "preset"};
-constexpr std::array<std::string_view, 10> kX264Presets = {
-    "ultrafast", "superfast", "veryfast", "faster",   "fast",
-    "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
 // The key a refusal of the frame count points at: the one the user most likely set too far.
 std::string_view frame_count_key(const TableReader& t) {
@@ -25,39 +24,27 @@ std::string_view frame_count_key(const TableReader& t) {
 }  // namespace
 
 void read_animation(const TableReader& root, Scene& scene) {
-  AnimationSettings& a = scene.rendering.animation;
-  a = AnimationSettings{};
+  options::AnimationOptions& a = scene.rendering.animation;
+  a = options::AnimationOptions{};
   const std::optional<TableReader> t = root.optional_table("animation");
   if (!t) return;
   t->refuse_unknown_keys(kAnimationKeys);
-  const double sim_duration = scene.simulation.duration;
-
-  if (auto fps = optional_bounded(*t, "fps", Quantity::Dimensionless, {0, kMaxFps, true, false}))
-    a.fps = *fps;
-  if (auto speed =
-          optional_bounded(*t, "speed", Quantity::Dimensionless, {0, kMaxSpeed, true, false}))
+  if (auto fps = optional_bounded(*t, "fps", Quantity::Dimensionless, options::kFps)) a.fps = *fps;
+  if (auto speed = optional_bounded(*t, "speed", Quantity::Dimensionless, options::kSpeed))
     a.speed = *speed;
-  if (auto d = t->optional_number("duration", Quantity::Time)) {
-    if (!(*d > 0 && *d <= sim_duration))
-      t->fail("duration", "found " + format_number(*d) +
-                              " s, expected 0 < duration <= [simulation].duration (" +
-                              format_number(sim_duration) + " s)");
-    a.duration = *d;
+  if (auto d = t->optional_number("duration", Quantity::Time)) a.duration = *d;
+  if (const auto problem = options::check_animation(a, scene.simulation.duration)) {
+    const std::string_view key = problem->field == "frames" ? frame_count_key(*t) : problem->field;
+    if (key.empty()) t->fail_table(problem->message);
+    t->fail(key, problem->message);
   }
-  const double frames = std::floor(a.duration.value_or(sim_duration) / a.speed * a.fps) + 1;
-  if (frames > kMaxVideoFrames) {
-    const std::string message = "found fps * duration / speed = " + format_number(frames) +
-                                " frames, expected at most " + format_number(kMaxVideoFrames);
-    const std::string_view key = frame_count_key(*t);
-    if (key.empty()) t->fail_table(message);
-    t->fail(key, message);
-  }
-  if (auto orbit = optional_bounded(*t, "orbit", Quantity::AngularVelocity,
-                                    {-kMaxOrbitDegPerS, kMaxOrbitDegPerS}, kDegreesPerSecond))
+  if (auto orbit = optional_bounded(*t, "orbit", Quantity::AngularVelocity, options::kOrbit))
     a.orbit_deg_per_s = *orbit;
   if (auto hud = t->optional_bool("hud")) a.hud = *hud;
-  if (auto crf = optional_integer_in(*t, "crf", 0, 51)) a.crf = static_cast<int>(*crf);
-  if (auto i = optional_choice(*t, "preset", kX264Presets)) a.preset = kX264Presets[*i];
+  if (auto crf = optional_integer_in(*t, "crf", options::kMinCrf, options::kMaxCrf))
+    a.crf = static_cast<int>(*crf);
+  if (auto i = optional_choice(*t, "preset", options::kX264Presets))
+    a.preset = options::kX264Presets[*i];
 }
 
 }  // namespace toptrace::scene

@@ -17,7 +17,7 @@ constexpr double kMaxDistance = 1000;  // world units (the sphere has radius 1)
 
 }  // namespace
 
-void read_view_camera(const TableReader& t, viz::CameraOptions& c) {
+void read_view_camera(const TableReader& t, options::CameraOptions& c) {
   t.refuse_unknown_keys(kCameraKeys);
   if (t.has("position"))
     for (std::string_view key : kOrbitKeys)
@@ -26,9 +26,9 @@ void read_view_camera(const TableReader& t, viz::CameraOptions& c) {
                         "', expected one of them: position = [x, y, z] places the eye, "
                         "azimuth/elevation/distance orbit the target");
 
-  if (auto a = optional_bounded(t, "azimuth", Quantity::Angle, {-360, 360}, kDegrees))
+  if (auto a = optional_bounded(t, "azimuth", Quantity::Angle, {-360, 360, false, false, "deg"}))
     c.azimuth_deg = *a;
-  if (auto e = optional_bounded(t, "elevation", Quantity::Angle, {-90, 90}, kDegrees))
+  if (auto e = optional_bounded(t, "elevation", Quantity::Angle, {-90, 90, false, false, "deg"}))
     c.elevation_deg = *e;
   if (auto d =
           optional_bounded(t, "distance", Quantity::Dimensionless, {0, kMaxDistance, true, false}))
@@ -40,7 +40,7 @@ void read_view_camera(const TableReader& t, viz::CameraOptions& c) {
     c.position = *eye;
   }
   if (auto up = optional_dvec3(t, "up", true)) c.up = *up;
-  if (auto fov = optional_bounded(t, "fov", Quantity::Angle, {0, 180, true, true}, kDegrees))
+  if (auto fov = optional_bounded(t, "fov", Quantity::Angle, {0, 180, true, true, "deg"}))
     c.fov_deg = *fov;
   if (auto ortho = t.optional_bool("orthographic")) c.orthographic = *ortho;
   if (auto h = optional_bounded(t, "ortho_half_height", Quantity::Dimensionless,

@@ -11,20 +11,20 @@ namespace {
 
 struct LengthKey {
   std::string_view key;
-  double viz::GeometryOptions::*field;
+  double options::GeometryOptions::*field;
 };
 constexpr std::array kLengths = {
-    LengthKey{"cone_height", &viz::GeometryOptions::cone_height},
-    LengthKey{"cone_radius", &viz::GeometryOptions::cone_radius},
-    LengthKey{"lab_axis_length", &viz::GeometryOptions::lab_axis_length},
-    LengthKey{"k_length", &viz::GeometryOptions::k_length},
-    LengthKey{"gravity_length", &viz::GeometryOptions::gravity_length},
-    LengthKey{"body_axis_length", &viz::GeometryOptions::body_axis_length},
-    LengthKey{"shaft_radius", &viz::GeometryOptions::shaft_radius},
-    LengthKey{"head_length", &viz::GeometryOptions::head_length},
-    LengthKey{"head_radius", &viz::GeometryOptions::head_radius},
-    LengthKey{"tip_radius", &viz::GeometryOptions::tip_radius},
-    LengthKey{"ground_radius", &viz::GeometryOptions::ground_radius},
+    LengthKey{"cone_height", &options::GeometryOptions::cone_height},
+    LengthKey{"cone_radius", &options::GeometryOptions::cone_radius},
+    LengthKey{"lab_axis_length", &options::GeometryOptions::lab_axis_length},
+    LengthKey{"k_length", &options::GeometryOptions::k_length},
+    LengthKey{"gravity_length", &options::GeometryOptions::gravity_length},
+    LengthKey{"body_axis_length", &options::GeometryOptions::body_axis_length},
+    LengthKey{"shaft_radius", &options::GeometryOptions::shaft_radius},
+    LengthKey{"head_length", &options::GeometryOptions::head_length},
+    LengthKey{"head_radius", &options::GeometryOptions::head_radius},
+    LengthKey{"tip_radius", &options::GeometryOptions::tip_radius},
+    LengthKey{"ground_radius", &options::GeometryOptions::ground_radius},
 };
 
 constexpr auto kGeometryKeys = [] {
@@ -37,21 +37,21 @@ constexpr auto kGeometryKeys = [] {
 
 }  // namespace
 
-void read_view_geometry(const TableReader& t, viz::GeometryOptions& g) {
+void read_view_geometry(const TableReader& t, options::GeometryOptions& g) {
   t.refuse_unknown_keys(kGeometryKeys);
   for (const LengthKey& l : kLengths)
-    if (auto x =
-            optional_bounded(t, l.key, Quantity::Dimensionless, {0, kMaxViewExtent, true, false}))
+    if (auto x = optional_bounded(t, l.key, Quantity::Dimensionless,
+                                  {0, options::kMaxViewExtent, true, false}))
       g.*l.field = *x;
   if (auto anchor = optional_dvec3(t, "gravity_anchor")) {
-    if (!(glm::length(*anchor) <= kMaxViewExtent))
+    if (!(glm::length(*anchor) <= options::kMaxViewExtent))
       t.fail("gravity_anchor", "found a point " + format_number(glm::length(*anchor)) +
                                    " from the fixed point, expected one within " +
-                                   format_number(kMaxViewExtent) +
+                                   format_number(options::kMaxViewExtent) +
                                    " (world units, sphere radius 1)");
     g.gravity_anchor = *anchor;
   }
-  if (auto step = optional_bounded(t, "grid_step", Quantity::Angle, {0, 90, true, false}, kDegrees))
+  if (auto step = optional_bounded(t, "grid_step", Quantity::Angle, {0, 90, true, false, "deg"}))
     g.grid_step_deg = *step;
 }
 

@@ -3,32 +3,31 @@
 #include <cmath>
 #include <string>
 
+#include "options/names.hpp"
 #include "physics/body.hpp"
-#include "scene/edit_distance.hpp"
 #include "scene/sections.hpp"
+#include "scene/value_readers.hpp"
 
 namespace toptrace::scene {
 namespace {
 
 constexpr std::array<std::string_view, 7> kInitialKeys = {
     "omega", "motion", "omega3", "psi_dot", "theta_dot", "gamma", "inclination"};
-constexpr std::array<std::string_view, 4> kMotionNames = {"sleeping", "awakened", "horizontal",
-                                                          "inclined"};
 // How close k must be to what a preset needs (it is typed as exact numbers, or set by us).
 constexpr double kDirectionTolerance = 1e-9;
 
+// The [initial] keys each preset reads, in the order of kPresetMotions.
 struct PresetSpec {
   Motion motion;
-  std::string_view name;
   std::array<std::string_view, 2> parameters;  // keys of [initial] it reads ("" = unused)
   std::string_view parameter_list;             // for messages
 };
 
-constexpr std::array<PresetSpec, 4> kPresets = {
-    PresetSpec{Motion::Sleeping, "sleeping", {"omega3", ""}, "omega3"},
-    PresetSpec{Motion::Awakened, "awakened", {"psi_dot", "theta_dot"}, "psi_dot, theta_dot"},
-    PresetSpec{Motion::Horizontal, "horizontal", {"psi_dot", ""}, "psi_dot"},
-    PresetSpec{Motion::Inclined, "inclined", {"gamma", "inclination"}, "gamma, inclination"},
+constexpr std::array<PresetSpec, kPresetMotions.size()> kPresets = {
+    PresetSpec{Motion::Sleeping, {"omega3", ""}, "omega3"},
+    PresetSpec{Motion::Awakened, {"psi_dot", "theta_dot"}, "psi_dot, theta_dot"},
+    PresetSpec{Motion::Horizontal, {"psi_dot", ""}, "psi_dot"},
+    PresetSpec{Motion::Inclined, {"gamma", "inclination"}, "gamma, inclination"},
 };
 
 std::string vector_text(const Eigen::Vector3d& v) {
@@ -47,8 +46,8 @@ void refuse_foreign_parameters(const TableReader& t, const PresetSpec* spec) {
                       "' with omega = [..], expected no preset parameters (they belong to "
                       "motion = \"...\")");
     t.fail(key, "found '" + std::string(key) + "', which is not a parameter of motion \"" +
-                    std::string(spec->name) + "\" (expected: " + std::string(spec->parameter_list) +
-                    ")");
+                    std::string(motion_name(spec->motion)) +
+                    "\" (expected: " + std::string(spec->parameter_list) + ")");
   }
 }
 
@@ -171,22 +170,12 @@ void read_initial(const TableReader& root, const GravityInput& gravity, Scene& s
     return;
   }
   if (!t.has("motion"))
-    t.fail_missing("omega",
-                   "omega = [Ω1, Ω2, Ω3] (rad/s, body axes) or motion = \"sleeping\", "
-                   "\"awakened\", \"horizontal\" or \"inclined\"");
+    t.fail_missing("omega", "omega = [Ω1, Ω2, Ω3] (rad/s, body axes) or motion = one of " +
+                                options::quoted_list(kPresetNames));
 
-  const std::string name = t.required_string("motion");
-  const PresetSpec* spec = nullptr;
-  for (const PresetSpec& p : kPresets)
-    if (p.name == name) spec = &p;
-  if (!spec) {
-    std::string message = "found \"" + name +
-                          "\", expected one of: sleeping, awakened, "
-                          "horizontal, inclined";
-    const std::string_view near = nearest_name(name, kMotionNames);
-    if (!near.empty()) message += " (did you mean \"" + std::string(near) + "\"?)";
-    t.fail("motion", message);
-  }
+  if (const toml::node* n = t.node("motion"); n && !n->is_string())
+    t.fail_found("motion", "one of: " + options::quoted_list(kPresetNames));
+  const PresetSpec* spec = &kPresets[*optional_choice(t, "motion", kPresetNames)];
   refuse_foreign_parameters(t, spec);
   scene.motion = spec->motion;
   switch (spec->motion) {

@@ -13,7 +13,7 @@ constexpr double kMaxShininess = 10000;
 
 }  // namespace
 
-void read_view_light(const TableReader& t, viz::LightOptions& light) {
+void read_view_light(const TableReader& t, options::LightOptions& light) {
   t.refuse_unknown_keys(kLightKeys);
   if (auto d = optional_dvec3(t, "direction", true)) light.direction = *d;
   if (auto a = optional_bounded(t, "ambient", Quantity::Dimensionless, {0, 1})) light.ambient = *a;

@@ -6,32 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "render/render_options.hpp"
-#include "viz/view_options.hpp"
+#include "options/animation_options.hpp"
+#include "options/render_options.hpp"
+#include "options/view_options.hpp"
 
 namespace toptrace::scene {
-
-// Documented limits of the rendering sections (docs/scenes.md); the parser refuses values beyond.
-inline constexpr int kMaxImageSide = 8192;       // px, [render].size and [[output]].size
-inline constexpr double kMaxFps = 240;           // [animation].fps
-inline constexpr double kMaxSpeed = 1000;        // [animation].speed, simulated s per video s
-inline constexpr double kMaxVideoFrames = 1e6;   // fps · duration / speed
-inline constexpr double kMaxOrbitDegPerS = 360;  // |[animation].orbit|
-inline constexpr double kMaxViewExtent = 2;      // world units: geometry the camera keeps in view
-inline constexpr int kMaxConeColors = 8;         // [view.style].cone_colors
-inline constexpr int kMaxConeSectors = 64;       // [view.style].cone_sectors
-inline constexpr double kMaxPixelSize = 200;     // px, widths and label size
-
-// [animation]: how simulated time maps to video time, and what a frame adds.
-struct AnimationSettings {
-  double fps = 30;                  // video frames per second
-  double speed = 1;                 // simulated seconds per video second (0.25: 4× slow motion)
-  std::optional<double> duration;   // simulated seconds to show; default [simulation].duration
-  double orbit_deg_per_s = 0;       // camera azimuth turn per video second, deg/s
-  bool hud = true;                  // t, θ, φ̇, ψ̇ and the relative energy error in a corner
-  int crf = 18;                     // x264 constant rate factor, 0..51
-  std::string preset = "veryfast";  // x264 preset
-};
 
 // One [[output]] table.
 struct OutputDef {
@@ -48,10 +27,10 @@ struct OutputDef {
 };
 
 struct RenderSettings {
-  viz::ViewOptions view;           // [view], [view.camera], [view.show], [view.style], [view.trace]
-  render::RenderOptions render;    // [render]: size, msaa, backend, transparent
-  AnimationSettings animation;     // [animation]
-  std::vector<OutputDef> outputs;  // [[output]], in file order
+  options::ViewOptions view;      // [view], [view.camera], [view.show], [view.style], [view.trace]
+  options::RenderOptions render;  // [render]: size, msaa, backend, transparent
+  options::AnimationOptions animation;  // [animation]
+  std::vector<OutputDef> outputs;       // [[output]], in file order
 };
 
 }  // namespace toptrace::scene

@@ -18,18 +18,8 @@ constexpr std::array<std::string_view, 9> kRootKeys = {
 }  // namespace
 
 std::string_view motion_name(Motion m) {
-  switch (m) {
-    case Motion::Custom:
-      return "custom";
-    case Motion::Sleeping:
-      return "sleeping";
-    case Motion::Awakened:
-      return "awakened";
-    case Motion::Horizontal:
-      return "horizontal";
-    case Motion::Inclined:
-      return "inclined";
-  }
+  for (std::size_t i = 0; i < kPresetMotions.size(); ++i)
+    if (kPresetMotions[i] == m) return kPresetNames[i];
   return "custom";
 }
 

@@ -2,6 +2,7 @@
 // A scene file, parsed and validated: the body, gravity, initial state, how to integrate, and how
 // to draw it and what to write. Plain data; nothing downstream re-validates. toml++ stays in the
 // .cpp files.
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,7 +25,12 @@ enum class Motion {
   Horizontal,  // motion = "horizontal" (an20–an24)
   Inclined,    // motion = "inclined"   (an26–an39)
 };
-std::string_view motion_name(Motion m);  // "custom", "sleeping", ...
+// The presets a scene may name (motion = "..."), and their names, in the order users see them.
+inline constexpr std::array kPresetMotions = {Motion::Sleeping, Motion::Awakened,
+                                              Motion::Horizontal, Motion::Inclined};
+inline constexpr std::array<std::string_view, kPresetMotions.size()> kPresetNames = {
+    "sleeping", "awakened", "horizontal", "inclined"};
+std::string_view motion_name(Motion m);  // "custom", or the preset's name
 
 // The paper's closed form behind a preset, with its parameters in SI (empty for Custom).
 using ClosedForm = std::variant<std::monostate, physics::SleepingTop, physics::AwakenedTop,
@@ -32,17 +38,13 @@ using ClosedForm = std::variant<std::monostate, physics::SleepingTop, physics::A
 
 // [simulation].
 struct Simulation {
-  double duration = 0;                    // s, in (0, kMaxDuration]
+  double duration = 0;                    // s, in options::kDuration
   physics::IntegratorOptions integrator;  // method, tolerance, step, max_step, order
   std::optional<double> dt;               // s, sample interval for `toptrace simulate`
 };
 
-// Documented limits (docs/scenes.md); the parser refuses values beyond them.
-inline constexpr double kMaxDuration = 3600;        // s
-inline constexpr double kMinSampleInterval = 1e-6;  // s
-inline constexpr double kMaxSamples = 1e7;          // duration / dt + 1
-inline constexpr double kUnitTolerance = 1e-6;  // |‖k‖ − 1| accepted (then k is normalised)
-inline constexpr double kDefaultSampleInterval = 0.01;  // s, when neither dt nor --dt is given
+// |‖k‖ − 1| accepted in [gravity].k (then k is normalised).
+inline constexpr double kUnitTolerance = 1e-6;
 
 // [body].cone as written, SI: pictures draw the cone with these proportions.
 struct ConeShape {

@@ -9,19 +9,19 @@ namespace {
 
 struct SwitchKey {
   std::string_view key;
-  bool viz::ShowOptions::*field;
+  bool options::ShowOptions::*field;
 };
 constexpr std::array kSwitches = {
-    SwitchKey{"cone", &viz::ShowOptions::cone},
-    SwitchKey{"fixed_point", &viz::ShowOptions::fixed_point},
-    SwitchKey{"ground", &viz::ShowOptions::ground},
-    SwitchKey{"lab_axes", &viz::ShowOptions::lab_axes},
-    SwitchKey{"k_vector", &viz::ShowOptions::k_vector},
-    SwitchKey{"gravity_vector", &viz::ShowOptions::gravity_vector},
-    SwitchKey{"body_axes", &viz::ShowOptions::body_axes},
-    SwitchKey{"r3_axis", &viz::ShowOptions::r3_axis},
-    SwitchKey{"trace", &viz::ShowOptions::trace},
-    SwitchKey{"labels", &viz::ShowOptions::labels},
+    SwitchKey{"cone", &options::ShowOptions::cone},
+    SwitchKey{"fixed_point", &options::ShowOptions::fixed_point},
+    SwitchKey{"ground", &options::ShowOptions::ground},
+    SwitchKey{"lab_axes", &options::ShowOptions::lab_axes},
+    SwitchKey{"k_vector", &options::ShowOptions::k_vector},
+    SwitchKey{"gravity_vector", &options::ShowOptions::gravity_vector},
+    SwitchKey{"body_axes", &options::ShowOptions::body_axes},
+    SwitchKey{"r3_axis", &options::ShowOptions::r3_axis},
+    SwitchKey{"trace", &options::ShowOptions::trace},
+    SwitchKey{"labels", &options::ShowOptions::labels},
 };
 
 constexpr auto kShowKeys = [] {
@@ -32,12 +32,12 @@ constexpr auto kShowKeys = [] {
 }();
 
 constexpr std::array<std::string_view, 3> kSphereNames = {"grid", "shell", "none"};
-constexpr std::array kSphereStyles = {viz::SphereStyle::Grid, viz::SphereStyle::Shell,
-                                      viz::SphereStyle::None};
+constexpr std::array kSphereStyles = {options::SphereStyle::Grid, options::SphereStyle::Shell,
+                                      options::SphereStyle::None};
 
 }  // namespace
 
-void read_view_show(const TableReader& t, viz::ShowOptions& show) {
+void read_view_show(const TableReader& t, options::ShowOptions& show) {
   t.refuse_unknown_keys(kShowKeys);
   for (const SwitchKey& s : kSwitches)
     if (auto on = t.optional_bool(s.key)) show.*s.field = *on;

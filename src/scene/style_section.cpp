@@ -11,34 +11,34 @@ namespace {
 
 struct ColorKey {
   std::string_view key;
-  viz::Color viz::StyleOptions::*field;
+  Color options::StyleOptions::*field;
 };
 constexpr std::array kColorKeys = {
-    ColorKey{"background", &viz::StyleOptions::background},
-    ColorKey{"lab_axes", &viz::StyleOptions::lab_axes},
-    ColorKey{"k_vector", &viz::StyleOptions::k_vector},
-    ColorKey{"gravity", &viz::StyleOptions::gravity},
-    ColorKey{"body_axes", &viz::StyleOptions::body_axes},
-    ColorKey{"fixed_point", &viz::StyleOptions::fixed_point},
-    ColorKey{"trace", &viz::StyleOptions::trace},
-    ColorKey{"trace_old", &viz::StyleOptions::trace_old},
-    ColorKey{"sphere_grid", &viz::StyleOptions::sphere_grid},
-    ColorKey{"sphere_equator", &viz::StyleOptions::sphere_equator},
-    ColorKey{"sphere_shell", &viz::StyleOptions::sphere_shell},
-    ColorKey{"ground", &viz::StyleOptions::ground},
-    ColorKey{"label", &viz::StyleOptions::label},
+    ColorKey{"background", &options::StyleOptions::background},
+    ColorKey{"lab_axes", &options::StyleOptions::lab_axes},
+    ColorKey{"k_vector", &options::StyleOptions::k_vector},
+    ColorKey{"gravity", &options::StyleOptions::gravity},
+    ColorKey{"body_axes", &options::StyleOptions::body_axes},
+    ColorKey{"fixed_point", &options::StyleOptions::fixed_point},
+    ColorKey{"trace", &options::StyleOptions::trace},
+    ColorKey{"trace_old", &options::StyleOptions::trace_old},
+    ColorKey{"sphere_grid", &options::StyleOptions::sphere_grid},
+    ColorKey{"sphere_equator", &options::StyleOptions::sphere_equator},
+    ColorKey{"sphere_shell", &options::StyleOptions::sphere_shell},
+    ColorKey{"ground", &options::StyleOptions::ground},
+    ColorKey{"label", &options::StyleOptions::label},
 };
 
 struct PixelKey {
   std::string_view key;
-  float viz::StyleOptions::*field;
+  float options::StyleOptions::*field;
   bool zero_allowed;  // arrow_width = 0 draws lit cylinders instead of lines
 };
 constexpr std::array kPixelKeys = {
-    PixelKey{"trace_width", &viz::StyleOptions::trace_width_px, false},
-    PixelKey{"grid_width", &viz::StyleOptions::grid_width_px, false},
-    PixelKey{"arrow_width", &viz::StyleOptions::arrow_width_px, true},
-    PixelKey{"label_size", &viz::StyleOptions::label_size_px, false},
+    PixelKey{"trace_width", &options::StyleOptions::trace_width_px, false},
+    PixelKey{"grid_width", &options::StyleOptions::grid_width_px, false},
+    PixelKey{"arrow_width", &options::StyleOptions::arrow_width_px, true},
+    PixelKey{"label_size", &options::StyleOptions::label_size_px, false},
 };
 
 constexpr auto kStyleKeys = [] {
@@ -52,14 +52,14 @@ constexpr auto kStyleKeys = [] {
   return keys;
 }();
 
-std::vector<viz::Color> read_cone_colors(const TableReader& t) {
+std::vector<Color> read_cone_colors(const TableReader& t) {
   const toml::node& n = *t.node("cone_colors");
   const toml::array* a = n.as_array();
-  const std::string expected = "an array of 1 to " + std::to_string(kMaxConeColors) +
+  const std::string expected = "an array of 1 to " + std::to_string(options::kMaxConeColors) +
                                " colours, e.g. [\"#e07b39\", \"#f4e6cc\"]";
-  if (!a || a->empty() || a->size() > static_cast<std::size_t>(kMaxConeColors))
+  if (!a || a->empty() || a->size() > static_cast<std::size_t>(options::kMaxConeColors))
     t.fail_found("cone_colors", expected);
-  std::vector<viz::Color> colors;
+  std::vector<Color> colors;
   for (std::size_t i = 0; i < a->size(); ++i)
     colors.push_back(
         color_from(t, (*a)[i], t.key_path("cone_colors") + "[" + std::to_string(i) + "]"));
@@ -68,16 +68,16 @@ std::vector<viz::Color> read_cone_colors(const TableReader& t) {
 
 }  // namespace
 
-void read_view_style(const TableReader& t, viz::StyleOptions& style) {
+void read_view_style(const TableReader& t, options::StyleOptions& style) {
   t.refuse_unknown_keys(kStyleKeys);
   for (const ColorKey& c : kColorKeys)
     if (auto color = optional_color(t, c.key)) style.*c.field = *color;
   if (t.has("cone_colors")) style.cone_colors = read_cone_colors(t);
-  if (auto n = optional_integer_in(t, "cone_sectors", 0, kMaxConeSectors))
+  if (auto n = optional_integer_in(t, "cone_sectors", 0, options::kMaxConeSectors))
     style.cone_sectors = static_cast<int>(*n);
   for (const PixelKey& p : kPixelKeys)
     if (auto px = optional_bounded(t, p.key, Quantity::Dimensionless,
-                                   {0, kMaxPixelSize, !p.zero_allowed, false}, kPlain))
+                                   {0, options::kMaxPixelSize, !p.zero_allowed, false}))
       style.*p.field = static_cast<float>(*px);
   if (auto font = t.optional_string("font")) {
     if (font->empty()) t.fail("font", "found an empty string, expected a font family name");

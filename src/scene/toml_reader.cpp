@@ -1,7 +1,6 @@
 #include "scene/toml_reader.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "scene/edit_distance.hpp"
@@ -32,12 +31,6 @@ toml::table parse_toml(std::string_view text, std::string_view file) {
   } catch (const toml::parse_error& e) {
     fail_at(file, e.source().begin, "", "TOML syntax error: " + std::string(e.description()));
   }
-}
-
-std::string format_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
 }
 
 std::string describe_node(const toml::node& node) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "options/checks.hpp"
 #include "scene/units.hpp"
 
 namespace toptrace::scene {
@@ -24,8 +25,8 @@ toml::table parse_toml(std::string_view text, std::string_view file);
 
 // "the string \"abc\"", "the integer 3", "an array of 2 elements", "a table": for "found ...".
 std::string describe_node(const toml::node& node);
-// A number for a message: up to 10 significant digits.
-std::string format_number(double x);
+// A number for a message: up to 10 significant digits (one definition for all messages).
+using options::format_number;
 
 // "file:line:column: path" (no path: "file:line:column"). Line 0 (unknown) is written as line 1.
 std::string location(std::string_view file, const toml::source_position& where,

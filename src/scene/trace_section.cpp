@@ -11,15 +11,16 @@ namespace {
 constexpr std::array<std::string_view, 5> kTraceKeys = {"coloring", "tail", "fade_min_alpha",
                                                         "back_alpha", "dim_back"};
 constexpr std::array<std::string_view, 3> kColoringNames = {"solid", "by-time", "fade"};
-constexpr std::array kColorings = {viz::TraceColoring::Solid, viz::TraceColoring::ByTime,
-                                   viz::TraceColoring::Fade};
+constexpr std::array kColorings = {options::TraceColoring::Solid, options::TraceColoring::ByTime,
+                                   options::TraceColoring::Fade};
 
 }  // namespace
 
-void read_view_trace(const TableReader& t, viz::TraceOptions& trace) {
+void read_view_trace(const TableReader& t, options::TraceOptions& trace) {
   t.refuse_unknown_keys(kTraceKeys);
   if (auto i = optional_choice(t, "coloring", kColoringNames)) trace.coloring = kColorings[*i];
-  if (auto tail = optional_bounded(t, "tail", Quantity::Time, {0, kMaxDuration}, kSeconds))
+  if (auto tail = optional_bounded(t, "tail", Quantity::Time,
+                                   {0, options::kDuration.hi, false, false, "s"}))
     trace.tail_seconds = *tail;
   if (auto a = optional_bounded(t, "fade_min_alpha", Quantity::Dimensionless, {0, 1}))
     trace.fade_min_alpha = static_cast<float>(*a);

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "options/checks.hpp"
+#include "options/names.hpp"
 #include "scene/edit_distance.hpp"
-#include "scene/render_settings.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -15,19 +16,9 @@ constexpr std::string_view kColorExpected =
 constexpr std::string_view kSizeExpected =
     "an image size \"WIDTHxHEIGHT\" such as \"1280x720\", or [1280, 720]";
 
-std::string with_unit(double x, Shown shown) {
-  std::string text = format_number(x);
-  if (!shown.unit.empty()) (text += ' ') += shown.unit;
-  return text;
-}
-
-// "0 < fps <= 240", "shininess > 0".
-std::string interval(std::string_view key, Bounds b, Shown shown) {
-  const std::string name(key);
-  const std::string lo = format_number(b.lo) + (b.lo_open ? " < " : " <= ");
-  if (b.hi == std::numeric_limits<double>::infinity())
-    return name + (b.lo_open ? " > " : " >= ") + with_unit(b.lo, shown);
-  return lo + name + (b.hi_open ? " < " : " <= ") + with_unit(b.hi, shown);
+// How many of `unit` make one SI unit: the angles users read in degrees, SI otherwise.
+double per_si(std::string_view unit) {
+  return unit == "deg" || unit == "deg/s" ? kDegPerRad : 1.0;
 }
 
 int hex_digit(char c) {
@@ -38,7 +29,7 @@ int hex_digit(char c) {
 }
 
 // Why `text` is not "#rrggbb" / "#rrggbbaa" (empty when it is one), and its value.
-std::string parse_hex_color(std::string_view text, viz::Color& out) {
+std::string parse_hex_color(std::string_view text, Color& out) {
   if (text.empty() || text.front() != '#')
     return "not starting with '#'; colour names are not known";
   const std::string_view digits = text.substr(1);
@@ -54,7 +45,7 @@ std::string parse_hex_color(std::string_view text, viz::Color& out) {
     }
     channel[i / 2] = static_cast<float>(hi * 16 + lo) / 255.0f;
   }
-  out = viz::Color(channel[0], channel[1], channel[2], channel[3]);
+  out = Color(channel[0], channel[1], channel[2], channel[3]);
   return {};
 }
 
@@ -71,17 +62,18 @@ bool parse_size_text(std::string_view text, std::int64_t& w, std::int64_t& h) {
 }  // namespace
 
 std::optional<double> optional_bounded(const TableReader& t, std::string_view key, Quantity q,
-                                       Bounds b, Shown shown) {
+                                       const options::Range& r) {
   const std::optional<double> si = t.optional_number(key, q);
   if (!si) return std::nullopt;
-  const double x = *si * shown.per_si;
-  const bool above = b.lo_open ? x > b.lo : x >= b.lo;
-  const bool below = b.hi_open ? x < b.hi : x <= b.hi;
-  if (above && below) return x;
-  std::string message = "found " + with_unit(x, shown) + ", expected " + interval(key, b, shown);
-  if (shown.per_si != 1 && !t.node(key)->is_string())
+  const double factor = per_si(r.unit);
+  const double x = *si * factor;
+  const options::Problem problem = options::check_range(key, x, r);
+  if (!problem) return x;
+  std::string message = *problem;
+  if (factor != 1 && !t.node(key)->is_string())
     message += " (a plain number is in " + std::string(si_unit(q)) + "; for " +
-               std::string(shown.unit) + " write \"" + with_unit(*si, shown) + "\")";
+               std::string(r.unit) + " write \"" + format_number(*si) + " " + std::string(r.unit) +
+               "\")";
   t.fail(key, message);
 }
 
@@ -99,11 +91,7 @@ std::optional<std::int64_t> optional_integer_in(const TableReader& t, std::strin
 
 std::optional<std::size_t> optional_choice(const TableReader& t, std::string_view key,
                                            std::span<const std::string_view> names) {
-  std::string list;
-  for (std::string_view name : names) {
-    if (!list.empty()) list += ", ";
-    ((list += '"') += name) += '"';
-  }
+  const std::string list = options::quoted_list(names);
   const toml::node* n = t.node(key);
   if (n && !n->is_string()) t.fail_found(key, "one of: " + list);
   const std::optional<std::string> text = t.optional_string(key);
@@ -116,13 +104,13 @@ std::optional<std::size_t> optional_choice(const TableReader& t, std::string_vie
   t.fail(key, message);
 }
 
-viz::Color color_from(const TableReader& t, const toml::node& node, const std::string& path) {
+Color color_from(const TableReader& t, const toml::node& node, const std::string& path) {
   const auto refuse = [&t](const toml::node& at, const std::string& at_path,
                            const std::string& message) {
     fail_at(t.file(), at.source().begin, at_path, message);
   };
   if (const std::optional<std::string_view> text = node.value<std::string_view>()) {
-    viz::Color c;
+    Color c;
     const std::string problem = parse_hex_color(*text, c);
     if (!problem.empty())
       refuse(node, path,
@@ -147,10 +135,10 @@ viz::Color color_from(const TableReader& t, const toml::node& node, const std::s
                  ", expected 0 <= component <= 1 (for 0..255 values write \"#rrggbb\")");
     channel[i] = static_cast<float>(x);
   }
-  return viz::Color(channel[0], channel[1], channel[2], channel[3]);
+  return Color(channel[0], channel[1], channel[2], channel[3]);
 }
 
-std::optional<viz::Color> optional_color(const TableReader& t, std::string_view key) {
+std::optional<Color> optional_color(const TableReader& t, std::string_view key) {
   const toml::node* n = t.node(key);
   if (!n) return std::nullopt;
   return color_from(t, *n, t.key_path(key));
@@ -170,12 +158,7 @@ std::optional<ImageSize> optional_image_size(const TableReader& t, std::string_v
     ok = true;
   }
   if (!ok) t.fail_found(key, kSizeExpected);
-  const std::string found = "found " + std::to_string(w) + "x" + std::to_string(h) + ", expected ";
-  if (w < 2 || h < 2 || w > kMaxImageSide || h > kMaxImageSide)
-    t.fail(key, found + "width and height in 2.." + std::to_string(kMaxImageSide) + " px");
-  if (w % 2 != 0 || h % 2 != 0)
-    t.fail(key, found + "even width and height (H.264 in yuv420p needs them), e.g. " +
-                    std::to_string(w + w % 2) + "x" + std::to_string(h + h % 2));
+  if (const options::Problem problem = options::check_image_size(w, h)) t.fail(key, *problem);
   return ImageSize{static_cast<int>(w), static_cast<int>(h)};
 }
 

@@ -9,37 +9,20 @@
 #include <string>
 #include <string_view>
 
+#include "options/limits.hpp"
 #include "scene/toml_reader.hpp"
-#include "viz/color.hpp"
+#include "util/color.hpp"
 
 namespace toptrace::scene {
 
 inline constexpr double kDegPerRad = 57.295779513082320876798;  // 180/π
 
-// An interval for a number, in the unit the user reads it in (deg for angles, px, ...).
-struct Bounds {
-  double lo;
-  double hi;
-  bool lo_open = false;  // lo < x instead of lo <= x
-  bool hi_open = false;  // x < hi instead of x <= hi
-};
-
-// How a quantity is shown to the user: SI times `per_si` in `unit` ("deg", 180/π for angles).
-struct Shown {
-  std::string_view unit;  // "" for plain numbers
-  double per_si = 1;
-};
-inline constexpr Shown kPlain{};
-inline constexpr Shown kDegrees{"deg", kDegPerRad};
-inline constexpr Shown kDegreesPerSecond{"deg/s", kDegPerRad};
-inline constexpr Shown kSeconds{"s", 1};
-inline constexpr Shown kPixels{"px", 1};
-
-// The number at `key` in the shown unit, refused outside `b` with "found 2005 deg, expected
-// -360 <= azimuth <= 360 deg"; a plain number where the shown unit is not SI gets the hint that
-// plain numbers are SI.
+// The number at `key` in the unit of `r` (deg for angles, deg/s, s, px, or plain), refused
+// outside r with the message of options::check_range, e.g. "found 2005 deg, expected
+// -360 <= azimuth <= 360 deg"; a plain number where r's unit is not SI gets the hint that plain
+// numbers are SI.
 std::optional<double> optional_bounded(const TableReader& t, std::string_view key, Quantity q,
-                                       Bounds b, Shown shown = kPlain);
+                                       const options::Range& r);
 // An integer in [lo, hi].
 std::optional<std::int64_t> optional_integer_in(const TableReader& t, std::string_view key,
                                                 std::int64_t lo, std::int64_t hi);
@@ -49,9 +32,9 @@ std::optional<std::size_t> optional_choice(const TableReader& t, std::string_vie
                                            std::span<const std::string_view> names);
 
 // "#rrggbb", "#rrggbbaa", [r, g, b] or [r, g, b, a] with components in 0..1.
-std::optional<viz::Color> optional_color(const TableReader& t, std::string_view key);
+std::optional<Color> optional_color(const TableReader& t, std::string_view key);
 // The same for one node (an element of cone_colors), named `path` in messages.
-viz::Color color_from(const TableReader& t, const toml::node& node, const std::string& path);
+Color color_from(const TableReader& t, const toml::node& node, const std::string& path);
 
 // "1280x720" or [1280, 720]: even, 2..kMaxImageSide each.
 struct ImageSize {

@@ -25,8 +25,8 @@ void read_part(const std::optional<TableReader>& view, std::string_view key, Opt
 }  // namespace
 
 void read_view(const TableReader& root, Scene& scene) {
-  viz::ViewOptions& view = scene.rendering.view;
-  view = viz::ViewOptions{};
+  options::ViewOptions& view = scene.rendering.view;
+  view = options::ViewOptions{};
   if (scene.cone) {
     const double longer = std::max(scene.cone->height, scene.cone->radius);
     view.geometry.cone_height = kConeDrawnSize * scene.cone->height / longer;

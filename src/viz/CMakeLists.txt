@@ -1,5 +1,6 @@
 # Viz: from a state and a trace to an abstract frame (decoration list, camera). GLM only, no GL.
 find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
 add_library(toptrace_viz STATIC
   camera.cpp
   placement.cpp
@@ -8,6 +9,8 @@ add_library(toptrace_viz STATIC
   build_frame_state.cpp
   trajectory_trace.cpp
   hud.cpp
+  animation_frames.cpp
 )
-# Physics only for the State/Trajectory adapters (build_frame_state.cpp, trajectory_trace.cpp).
-target_link_libraries(toptrace_viz PUBLIC toptrace_util glm::glm PRIVATE toptrace_physics Eigen3::Eigen)
+# Physics for the State/Trajectory adapters, the HUD's observables and the animation's frames;
+# Eigen stays in those .cpp files.
+target_link_libraries(toptrace_viz PUBLIC toptrace_options toptrace_util glm::glm PRIVATE toptrace_physics Eigen3::Eigen fmt::fmt toptrace_warnings)

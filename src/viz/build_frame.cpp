@@ -13,7 +13,7 @@ namespace {
 constexpr int kCircleSegments = 120;  // 3° per segment: smooth at any size we render
 constexpr double kLabelGap = 0.1;     // world units beyond an arrow tip
 
-void add_arrow(FrameScene& f, const ViewOptions& o, const glm::dvec3& origin,
+void add_arrow(FrameScene& f, const options::ViewOptions& o, const glm::dvec3& origin,
                const glm::dvec3& vector, const Color& color, const char* label,
                glm::dvec2 label_offset_px = glm::dvec2(0.0)) {
   const auto& g = o.geometry;
@@ -27,12 +27,13 @@ void add_arrow(FrameScene& f, const ViewOptions& o, const glm::dvec3& origin,
 }
 
 // A lab axis that k runs along (the usual k = e3) gets its label moved left of the k shaft.
-glm::dvec2 axis_label_offset(const glm::dvec3& axis, const glm::dvec3& k, const ViewOptions& o) {
+glm::dvec2 axis_label_offset(const glm::dvec3& axis, const glm::dvec3& k,
+                             const options::ViewOptions& o) {
   const bool along_k = o.show.k_vector && glm::dot(axis, k) > 0.996;  // within 5°
   return along_k ? glm::dvec2(-0.9 * o.style.label_size_px, 0.0) : glm::dvec2(0.0);
 }
 
-void add_cone(FrameScene& f, const glm::dmat3& R, const ViewOptions& o) {
+void add_cone(FrameScene& f, const glm::dmat3& R, const options::ViewOptions& o) {
   const auto& g = o.geometry;
   MeshInstance cone;
   cone.shape = Shape::Cone;
@@ -47,7 +48,7 @@ void add_cone(FrameScene& f, const glm::dmat3& R, const ViewOptions& o) {
   f.meshes.push_back(std::move(cone));
 }
 
-void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const ViewOptions& o) {
+void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const options::ViewOptions& o) {
   const auto& g = o.geometry;
   MeshInstance rod;
   rod.shape = Shape::Cylinder;
@@ -61,7 +62,8 @@ void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const ViewOptions& o) {
   f.meshes.push_back(tip);
 }
 
-void add_ground(FrameScene& f, const glm::dmat3& R, const glm::dvec3& k, const ViewOptions& o) {
+void add_ground(FrameScene& f, const glm::dmat3& R, const glm::dvec3& k,
+                const options::ViewOptions& o) {
   const auto& g = o.geometry;
   MeshInstance disk;
   disk.shape = Shape::Disk;
@@ -88,7 +90,7 @@ glm::dvec3 default_gravity_anchor(const Camera& camera, const glm::dvec3& k) {
 }  // namespace
 
 FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
-                       std::span<const glm::dvec3> trace, const ViewOptions& o,
+                       std::span<const glm::dvec3> trace, const options::ViewOptions& o,
                        std::span<const double> trace_times) {
   const glm::dvec3 k = glm::normalize(k_in);
   const auto& g = o.geometry;
@@ -111,7 +113,7 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
     ball.transform = placed_ball(glm::dvec3(0.0), 1.3 * g.tip_radius);
     f.meshes.push_back(ball);
   }
-  if (o.show.sphere == SphereStyle::Shell) {
+  if (o.show.sphere == options::SphereStyle::Shell) {
     MeshInstance shell;
     shell.shape = Shape::Sphere;
     shell.color = s.sphere_shell;
@@ -141,7 +143,7 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
       add_arrow(f, o, glm::dvec3(0.0), g.body_axis_length * R[i], s.body_axes, names[i]);
   }
 
-  if (o.show.sphere == SphereStyle::Grid) {
+  if (o.show.sphere == options::SphereStyle::Grid) {
     auto circles = sphere_grid(k, g.grid_step_deg, kCircleSegments, s.sphere_grid, s.sphere_equator,
                                s.grid_width_px);
     for (auto& c : circles) c.dim_back = o.trace.dim_back;

@@ -4,13 +4,11 @@
 #include <glm/vec3.hpp>
 #include <span>
 
+#include "options/view_options.hpp"
 #include "viz/frame_scene.hpp"
-#include "viz/hud.hpp"  // add_hud, for the callers that build animation frames
-#include "viz/view_options.hpp"
 
 namespace toptrace::physics {
 struct State;
-struct Model;
 }  // namespace toptrace::physics
 
 namespace toptrace::viz {
@@ -19,16 +17,12 @@ namespace toptrace::viz {
 // holds their times (same size, non-decreasing), used for tail_seconds and time colouring
 // (without times the points count as evenly spaced). `k` is the unit vector against gravity.
 FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k, std::span<const glm::dvec3> trace,
-                       const ViewOptions& options, std::span<const double> trace_times = {});
+                       const options::ViewOptions& options,
+                       std::span<const double> trace_times = {});
 
 // The same from a physics::State (R's columns are the body axes in lab axes).
 FrameScene build_frame(const physics::State& state, const glm::dvec3& k,
-                       std::span<const glm::dvec3> trace, const ViewOptions& options,
-                       std::span<const double> trace_times = {});
-
-// The same with k taken from the model (Model::k, the unit vector against gravity).
-FrameScene build_frame(const physics::State& state, const physics::Model& model,
-                       std::span<const glm::dvec3> trace, const ViewOptions& options,
+                       std::span<const glm::dvec3> trace, const options::ViewOptions& options,
                        std::span<const double> trace_times = {});
 
 // Columns R1, R2, R3 of a physics::State as a GLM matrix.

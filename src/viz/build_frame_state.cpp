@@ -1,5 +1,4 @@
 // The physics::State overloads: the only viz file that sees Eigen.
-#include "physics/body.hpp"
 #include "physics/state.hpp"
 #include "viz/build_frame.hpp"
 
@@ -13,15 +12,8 @@ glm::dmat3 rotation_of(const physics::State& state) {
 }
 
 FrameScene build_frame(const physics::State& state, const glm::dvec3& k,
-                       std::span<const glm::dvec3> trace, const ViewOptions& options,
+                       std::span<const glm::dvec3> trace, const options::ViewOptions& options,
                        std::span<const double> trace_times) {
-  return build_frame(rotation_of(state), k, trace, options, trace_times);
-}
-
-FrameScene build_frame(const physics::State& state, const physics::Model& model,
-                       std::span<const glm::dvec3> trace, const ViewOptions& options,
-                       std::span<const double> trace_times) {
-  const glm::dvec3 k(model.k.x(), model.k.y(), model.k.z());
   return build_frame(rotation_of(state), k, trace, options, trace_times);
 }
 

@@ -11,7 +11,7 @@ namespace {
 constexpr double kSceneRadius = 2.0;  // everything a frame draws lies within this of the origin
 }
 
-Camera Camera::from_options(const CameraOptions& o) {
+Camera Camera::from_options(const options::CameraOptions& o) {
   Camera c;
   c.target = o.target;
   c.up = o.up;

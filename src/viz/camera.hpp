@@ -6,7 +6,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "viz/view_options.hpp"
+#include "options/view_options.hpp"
 
 namespace toptrace::viz {
 
@@ -21,7 +21,7 @@ struct Camera {
   double far_plane = 20.0;
 
   // Eye from orbit angles (or the explicit position), near/far fitted to a scene of radius 2.
-  static Camera from_options(const CameraOptions& options);
+  static Camera from_options(const options::CameraOptions& options);
 
   glm::dmat4 view() const;
   glm::dmat4 projection(double aspect) const;  // aspect = width / height; GL clip space

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "util/color.hpp"
 #include "viz/camera.hpp"
-#include "viz/color.hpp"
 
 namespace toptrace::viz {
 

@@ -1,9 +1,33 @@
 #include "viz/hud.hpp"
 
-namespace toptrace::viz {
+#include <fmt/format.h>
 
-void add_hud(FrameScene& frame, const std::string& text, const ViewOptions& options) {
-  const StyleOptions& style = options.style;
+#include <cmath>
+#include <numbers>
+
+#include "physics/observables.hpp"
+
+namespace toptrace::viz {
+namespace {
+constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
+}  // namespace
+
+std::string hud_text(const physics::Model& model, const physics::State& state, double t,
+                     double relative_energy_error) {
+  const double theta = physics::nutation_angle(model, state);
+  const double phi_dot = physics::azimuth_rate(model, state);
+  const double psi_dot = physics::spin_rate(model, state);
+  // For the monospaced HUD font: names padded to 6 cells, numbers right-aligned at the
+  // decimal point. φ̇, ψ̇ are φ, ψ + U+0307 (combining dot above), centred by the overlay.
+  return fmt::format(
+      "t      = {:7.3f} s\nθ      = {:6.2f}°\nφ̇      = {:7.3f} rev/s\nψ̇      = {:7.3f} rev/s\n"
+      "|ΔE|/E = {:7.1e}",
+      t, theta * 180 / std::numbers::pi, std::isfinite(phi_dot) ? phi_dot * kRevPerRad : 0.0,
+      psi_dot * kRevPerRad, relative_energy_error);
+}
+
+void add_hud(FrameScene& frame, const std::string& text, const options::ViewOptions& options) {
+  const options::StyleOptions& style = options.style;
   ScreenText hud;
   hud.anchor = ScreenText::Anchor::TopLeft;
   hud.position_px = {style.hud_margin_px, style.hud_margin_px};

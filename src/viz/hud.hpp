@@ -2,14 +2,24 @@
 // The animation's heads-up display: a block of text in the top-left corner of the image.
 #include <string>
 
+#include "options/view_options.hpp"
 #include "viz/frame_scene.hpp"
-#include "viz/view_options.hpp"
+
+namespace toptrace::physics {
+struct Model;
+struct State;
+}  // namespace toptrace::physics
 
 namespace toptrace::viz {
+
+// The HUD text of a frame, one line per quantity: t, θ (about k), φ̇ and ψ̇ (about k, rev/s) and
+// the relative energy error |ΔE|/E, laid out for a monospaced font.
+std::string hud_text(const physics::Model& model, const physics::State& state, double t,
+                     double relative_energy_error);
 
 // Appends one ScreenText holding `text` (lines separated by '\n') to frame.screen_texts, at
 // style.hud_margin_px from the top-left corner, in style.hud_size_px / hud_text / hud_box /
 // hud_font_family. Whether a frame has a HUD is the caller's choice ([animation].hud).
-void add_hud(FrameScene& frame, const std::string& text, const ViewOptions& options);
+void add_hud(FrameScene& frame, const std::string& text, const options::ViewOptions& options);
 
 }  // namespace toptrace::viz

@@ -53,7 +53,7 @@ std::vector<Polyline> sphere_grid(const glm::dvec3& pole_in, double step_deg, in
 }
 
 Polyline trace_polyline(std::span<const glm::dvec3> points, std::span<const double> times,
-                        const StyleOptions& style, const TraceOptions& options) {
+                        const options::StyleOptions& style, const options::TraceOptions& options) {
   Polyline line;
   line.width_px = style.trace_width_px;
   line.dim_back = options.dim_back;
@@ -75,13 +75,13 @@ Polyline trace_polyline(std::span<const glm::dvec3> points, std::span<const doub
     const double age = timed ? times[i] - t0 : static_cast<double>(i - first);
     const float s = span > 0.0 ? static_cast<float>(age / span) : 1.0f;  // 0 oldest, 1 newest
     switch (options.coloring) {
-      case TraceColoring::Solid:
+      case options::TraceColoring::Solid:
         line.colors.push_back(style.trace);
         break;
-      case TraceColoring::ByTime:
+      case options::TraceColoring::ByTime:
         line.colors.push_back(glm::mix(style.trace_old, style.trace, s));
         break;
-      case TraceColoring::Fade: {
+      case options::TraceColoring::Fade: {
         Color c = style.trace;
         c.a *= options.fade_min_alpha + (1.0f - options.fade_min_alpha) * s;
         line.colors.push_back(c);

@@ -4,8 +4,8 @@
 #include <span>
 #include <vector>
 
+#include "options/view_options.hpp"
 #include "viz/frame_scene.hpp"
-#include "viz/view_options.hpp"
 
 namespace toptrace::viz {
 
@@ -19,6 +19,6 @@ std::vector<Polyline> sphere_grid(const glm::dvec3& pole, double step_deg, int s
 
 // The trace polyline with per-point colours, after the tail cut. Empty when fewer than 2 points.
 Polyline trace_polyline(std::span<const glm::dvec3> points, std::span<const double> times,
-                        const StyleOptions& style, const TraceOptions& options);
+                        const options::StyleOptions& style, const options::TraceOptions& options);
 
 }  // namespace toptrace::viz

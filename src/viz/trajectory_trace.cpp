@@ -51,9 +51,4 @@ TracePoints trace_points(const physics::Trajectory& trajectory, double t0, doubl
   return out;
 }
 
-std::size_t points_up_to(const TracePoints& trace, double t) {
-  return static_cast<std::size_t>(std::upper_bound(trace.times.begin(), trace.times.end(), t) -
-                                  trace.times.begin());
-}
-
 }  // namespace toptrace::viz

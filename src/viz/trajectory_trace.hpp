@@ -21,8 +21,4 @@ struct TracePoints {
 TracePoints trace_points(const physics::Trajectory& trajectory, double t0, double t1,
                          double max_step_deg = 0.5);
 
-// How many of `trace`'s points have times ≤ t: for an animation, sample the whole trace once
-// and pass the first points_up_to(trace, t) of it to build_frame for the frame at time t.
-std::size_t points_up_to(const TracePoints& trace, double t);
-
 }  // namespace toptrace::viz

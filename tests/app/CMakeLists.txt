@@ -1,15 +1,18 @@
-# Runs the built `toptrace` as a subprocess: exit codes, output formats, and the samples against an
-# independent integration of (hb8, hb9).
+# App: the `toptrace` commands, run as a subprocess (exit codes, output formats, the samples
+# against an independent integration of (hb8, hb9)) and in-process (render jobs, hash command).
+find_package(nlohmann_json 3 REQUIRED)
 toptrace_add_test(app_tests
   SOURCES
-    test_cli.cpp
-    test_simulate_output.cpp
-    test_simulate_independent.cpp
-    test_sample_writer.cpp
-    test_render_command.cpp
-    test_render_job.cpp
+    cli_test.cpp
+    simulate_output_test.cpp
+    simulate_independent_test.cpp
+    sample_writer_test.cpp
+    render_command_test.cpp
+    render_job_test.cpp
+    hash_command_test.cpp
+    golden_frames_are_app_frames_test.cpp
     subprocess.cpp
-    mini_json.cpp
-  LIBS toptrace_app toptrace_util toptrace_media_testing Eigen3::Eigen)
+  LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
+       nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
 add_dependencies(app_tests toptrace)

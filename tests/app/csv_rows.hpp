@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace toptrace::test {
+namespace toptrace::app::testing {
 
 struct Csv {
   std::string header;
@@ -26,4 +26,9 @@ inline Csv parse_csv(const std::string& text) {
   return csv;
 }
 
-}  // namespace toptrace::test
+}  // namespace toptrace::app::testing
+
+namespace toptrace::app {
+using testing::Csv;
+using testing::parse_csv;
+}  // namespace toptrace::app

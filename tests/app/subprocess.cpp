@@ -1,38 +1,10 @@
 #include "subprocess.hpp"
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
-namespace toptrace::test {
-
-std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-TempDir::TempDir(const std::string& name)
-    : path_(std::filesystem::temp_directory_path() /
-            ("toptrace_" + name + "_" + std::to_string(::getpid()))) {
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
-std::filesystem::path TempDir::write(const std::string& name, const std::string& text) const {
-  const std::filesystem::path p = path_ / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+namespace toptrace::app::testing {
 
 RunResult run_toptrace(const std::string& args, const std::string& stdout_to) {
   const TempDir dir("run");
@@ -49,4 +21,4 @@ RunResult run_toptrace(const std::string& args, const std::string& stdout_to) {
   return r;
 }
 
-}  // namespace toptrace::test
+}  // namespace toptrace::app::testing

@@ -1,9 +1,13 @@
 #pragma once
 // Runs `toptrace` with arguments, capturing exit code, stdout and stderr (test helper).
-#include <filesystem>
 #include <string>
 
-namespace toptrace::test {
+#include "temp_dir.hpp"
+
+namespace toptrace::app::testing {
+
+using toptrace::testing::read_file;
+using toptrace::testing::TempDir;
 
 struct RunResult {
   int exit_code = -1;
@@ -15,21 +19,12 @@ struct RunResult {
 // stdout goes to `stdout_to` when given (e.g. /dev/full), and is then not captured.
 RunResult run_toptrace(const std::string& args, const std::string& stdout_to = "");
 
-// A fresh empty folder under the system temp folder, removed by the destructor.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name);
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  // Writes `text` to path()/name and returns the full path.
-  std::filesystem::path write(const std::string& name, const std::string& text) const;
+}  // namespace toptrace::app::testing
 
- private:
-  std::filesystem::path path_;
-};
-
-std::string read_file(const std::filesystem::path& p);
-
-}  // namespace toptrace::test
+// The app tests use these unqualified.
+namespace toptrace::app {
+using testing::read_file;
+using testing::run_toptrace;
+using testing::RunResult;
+using testing::TempDir;
+}  // namespace toptrace::app

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "media/png.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::golden {
@@ -24,13 +25,7 @@ constexpr const char* kEntryFiles[] = {".result.png", ".baseline.png", ".result-
 
 // Whole files only: written beside the target and renamed.
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw RuntimeError(tmp.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
 std::string image_cell(const std::filesystem::path& folder, const std::string& file,

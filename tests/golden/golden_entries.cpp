@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "scene/scene.hpp"
+#include "scene/scene_motion.hpp"
 
 namespace toptrace::golden {
 namespace {
@@ -17,10 +18,6 @@ std::string id_stem(const std::string& relative) {
   const std::filesystem::path p(relative);
   const bool test_scene = p.parent_path() == "tests/golden/scenes";
   return (test_scene ? kTestScenePrefix : "") + p.stem().string();
-}
-
-double animation_duration(const scene::Scene& s) {
-  return s.rendering.animation.duration.value_or(s.simulation.duration);
 }
 
 }  // namespace
@@ -38,13 +35,13 @@ std::vector<std::filesystem::path> golden_scene_files(const std::filesystem::pat
 }
 
 std::int64_t animation_frame_count(const scene::Scene& s) {
-  const scene::AnimationSettings& a = s.rendering.animation;
-  return static_cast<std::int64_t>(std::llround(animation_duration(s) * a.fps / a.speed)) + 1;
+  const options::AnimationOptions& a = s.rendering.animation;
+  return options::frame_count(scene::animation_span(s), a.fps, a.speed);
 }
 
 double animation_frame_time(const scene::Scene& s, std::int64_t k) {
-  const scene::AnimationSettings& a = s.rendering.animation;
-  return std::min(static_cast<double>(k) * a.speed / a.fps, animation_duration(s));
+  const options::AnimationOptions& a = s.rendering.animation;
+  return options::frame_time(k, scene::animation_span(s), a.fps, a.speed);
 }
 
 std::vector<EntrySpec> entries_of(const scene::Scene& s, const std::string& relative) {
@@ -95,14 +92,8 @@ std::vector<EntrySpec> all_entries(const std::filesystem::path& source_dir) {
 }
 
 double simulated_until(const scene::Scene& s) {
-  double t_end = 0;
+  double t_end = scene::latest_output_time(s);
   for (const EntrySpec& e : entries_of(s, "")) t_end = std::max(t_end, e.t);
-  for (const scene::OutputDef& o : s.rendering.outputs) {
-    if (o.kind == scene::OutputDef::Kind::Png)
-      t_end = std::max(t_end, o.at);
-    else
-      t_end = std::max(t_end, animation_duration(s));
-  }
   return t_end;
 }
 

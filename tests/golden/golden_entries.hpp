@@ -31,13 +31,12 @@ std::vector<EntrySpec> entries_of(const scene::Scene& scene, const std::string& 
 // Every entry of every scene file; a scene that does not load gives one entry with `error` set.
 std::vector<EntrySpec> all_entries(const std::filesystem::path& source_dir);
 
-// The animation's frame count and frame times, as app::SceneRenderer defines them
-// (src/app/render_job.hpp): N = round(duration · fps / speed) + 1, t_k = k · speed / fps.
+// The animation's frame count and frame times (options::frame_count, options::frame_time).
 std::int64_t animation_frame_count(const scene::Scene& scene);
 double animation_frame_time(const scene::Scene& scene, std::int64_t k);
 
-// How far a scene is simulated: the latest time any of its outputs (or entries) shows, as
-// `toptrace render` plans it (app::SceneRenderer(scene, t_end)).
+// How far a scene is simulated: the latest time any of its outputs (scene::latest_output_time,
+// as `toptrace render` plans it) or golden entries shows.
 double simulated_until(const scene::Scene& scene);
 
 // Thumbnail path of an entry, relative to tests/golden/.

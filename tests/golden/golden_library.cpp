@@ -1,58 +1,42 @@
 #include "golden_library.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
-#include <system_error>
 
 #include "media/image_hash.hpp"
-#include "mini_json.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::golden {
 namespace {
 
-using test::Json;
+using Json = nlohmann::ordered_json;  // keys in the order written: the file diffs well
 
-const Json& member(const Json& object, const std::string& key, Json::Type type,
+const Json& member(const Json& object, const std::string& key, Json::value_t type,
                    const std::string& where) {
-  const auto it = object.object.find(key);
-  if (it == object.object.end()) throw RuntimeError(where + ": missing key '" + key + "'");
-  if (it->second.type != type) throw RuntimeError(where + ": key '" + key + "' has the wrong type");
-  return it->second;
+  const auto it = object.find(key);
+  if (it == object.end()) throw RuntimeError(where + ": missing key '" + key + "'");
+  const bool number = type == Json::value_t::number_float && it->is_number();
+  if (it->type() != type && !number)
+    throw RuntimeError(where + ": key '" + key + "' has the wrong type");
+  return *it;
 }
 
 std::string text(const Json& object, const std::string& key, const std::string& where) {
-  return member(object, key, Json::Type::String, where).string;
+  return member(object, key, Json::value_t::string, where).get<std::string>();
 }
 
 double number(const Json& object, const std::string& key, const std::string& where) {
-  return member(object, key, Json::Type::Number, where).number;
+  return member(object, key, Json::value_t::number_float, where).get<double>();
 }
 
-int integer(const Json& object, const std::string& key, const std::string& where) {
-  const double v = number(object, key, where);
-  if (v != std::floor(v)) throw RuntimeError(where + ": key '" + key + "' is not an integer");
-  return static_cast<int>(v);
-}
-
-// JSON string literal; our strings are printable ASCII, but quote and escape anyway.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+std::int64_t integer(const Json& object, const std::string& key, const std::string& where) {
+  const Json& v = member(object, key, Json::value_t::number_float, where);
+  if (!v.is_number_integer()) throw RuntimeError(where + ": key '" + key + "' is not an integer");
+  return v.get<std::int64_t>();
 }
 
 }  // namespace
@@ -64,32 +48,32 @@ Library read_library(const std::filesystem::path& file) {
   buffer << in.rdbuf();
   Json root;
   try {
-    root = test::parse_json(buffer.str());
-  } catch (const std::exception& e) {
+    root = Json::parse(buffer.str());
+  } catch (const Json::parse_error& e) {
     throw RuntimeError(file.string() + ": not valid JSON: " + e.what());
   }
   const std::string where = file.string();
-  if (root.type != Json::Type::Object) throw RuntimeError(where + ": expected a JSON object");
+  if (!root.is_object()) throw RuntimeError(where + ": expected a JSON object");
   Library library;
-  library.version = integer(root, "version", where);
+  library.version = static_cast<int>(integer(root, "version", where));
   if (library.version != kLibraryVersion)
     throw RuntimeError(fmt::format("{}: version {}, this test reads version {}", where,
                                    library.version, kLibraryVersion));
-  const Json& env = member(root, "environment", Json::Type::Object, where);
+  const Json& env = member(root, "environment", Json::value_t::object, where);
   const std::string env_where = where + ": environment";
   library.environment = {text(env, "mesa", env_where), text(env, "gl_renderer", env_where),
                          text(env, "gl_version", env_where), text(env, "cpu_vendor", env_where),
                          text(env, "backend", env_where)};
-  for (const auto& [id, e] : member(root, "images", Json::Type::Object, where).object) {
+  for (const auto& [id, e] : member(root, "images", Json::value_t::object, where).items()) {
     const std::string at = where + ": images." + id;
-    if (e.type != Json::Type::Object) throw RuntimeError(at + ": expected an object");
+    if (!e.is_object()) throw RuntimeError(at + ": expected an object");
     Entry entry;
     entry.scene = text(e, "scene", at);
     entry.kind = text(e, "kind", at);
     entry.t = number(e, "t", at);
-    entry.frame = e.object.count("frame") ? integer(e, "frame", at) : -1;
-    entry.width = integer(e, "width", at);
-    entry.height = integer(e, "height", at);
+    entry.frame = e.contains("frame") ? integer(e, "frame", at) : -1;
+    entry.width = static_cast<int>(integer(e, "width", at));
+    entry.height = static_cast<int>(integer(e, "height", at));
     entry.sha256 = text(e, "sha256", at);
     try {
       entry.phash = media::parse_hash_hex(text(e, "phash", at));
@@ -105,42 +89,31 @@ Library read_library(const std::filesystem::path& file) {
 
 std::string to_json(const Library& library) {
   const Environment& env = library.environment;
-  std::string out = fmt::format(
-      "{{\n  \"version\": {},\n  \"environment\": {{\n    \"mesa\": {},\n    \"gl_renderer\": {},\n"
-      "    \"gl_version\": {},\n    \"cpu_vendor\": {},\n    \"backend\": {}\n  }},\n"
-      "  \"images\": {{",
-      library.version, quoted(env.mesa), quoted(env.gl_renderer), quoted(env.gl_version),
-      quoted(env.cpu_vendor), quoted(env.backend));
-  bool first = true;
+  Json images = Json::object();
   for (const auto& [id, e] : library.images) {
-    out += first ? "\n" : ",\n";
-    first = false;
-    out += fmt::format("    {}: {{\n      \"scene\": {},\n      \"kind\": {},\n      \"t\": {},\n",
-                       quoted(id), quoted(e.scene), quoted(e.kind), e.t);
-    if (e.frame >= 0) out += fmt::format("      \"frame\": {},\n", e.frame);
-    out += fmt::format(
-        "      \"width\": {},\n      \"height\": {},\n      \"sha256\": {},\n      \"phash\": {},\n"
-        "      \"dhash\": {},\n      \"thumbnail\": {}\n    }}",
-        e.width, e.height, quoted(e.sha256), quoted(media::hash_hex(e.phash)),
-        quoted(media::hash_hex(e.dhash)), quoted(e.thumbnail));
+    Json entry = {{"scene", e.scene}, {"kind", e.kind}, {"t", e.t}};
+    if (e.frame >= 0) entry["frame"] = e.frame;
+    entry["width"] = e.width;
+    entry["height"] = e.height;
+    entry["sha256"] = e.sha256;
+    entry["phash"] = media::hash_hex(e.phash);
+    entry["dhash"] = media::hash_hex(e.dhash);
+    entry["thumbnail"] = e.thumbnail;
+    images[id] = std::move(entry);
   }
-  out += library.images.empty() ? "}\n}\n" : "\n  }\n}\n";
-  return out;
+  const Json root = {{"version", library.version},
+                     {"environment",
+                      {{"mesa", env.mesa},
+                       {"gl_renderer", env.gl_renderer},
+                       {"gl_version", env.gl_version},
+                       {"cpu_vendor", env.cpu_vendor},
+                       {"backend", env.backend}}},
+                     {"images", std::move(images)}};
+  return root.dump(2) + "\n";
 }
 
 void write_library(const std::filesystem::path& file, const Library& library) {
-  const std::filesystem::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << to_json(library);
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw RuntimeError(tmp.string() + ": cannot write the golden library");
-    }
-  }
-  std::filesystem::rename(tmp, file);
+  write_file_atomically(file, [&](std::ostream& out) { out << to_json(library); });
 }
 
 std::string describe(const Environment& e) {

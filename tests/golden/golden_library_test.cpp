@@ -20,7 +20,7 @@
 namespace toptrace::golden {
 namespace {
 
-using media::testing::TempDir;
+using toptrace::testing::TempDir;
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -214,14 +214,14 @@ TEST(GoldenReconcile, AsksForAnUpdateForStaleMissingOrMovedEntries) {
 TEST(GoldenEnvironment, ReadsRendererVersionAndMesaFromTheDescription) {
   const Environment e = environment_of(
       "OSMesa 22.3.6: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6",
-      render::Backend::OSMesa);
+      options::Backend::OSMesa);
   EXPECT_EQ(e.gl_renderer, "llvmpipe (LLVM 15.0.6, 256 bits)");
   EXPECT_EQ(e.gl_version, "4.5 (Core Profile) Mesa 22.3.6");
   EXPECT_EQ(e.mesa, "22.3.6");
   EXPECT_EQ(e.backend, "osmesa");
   EXPECT_FALSE(e.cpu_vendor.empty());
   // Unknown layouts are kept whole, so they still have to match exactly.
-  EXPECT_EQ(environment_of("something else", render::Backend::EGL).gl_renderer, "something else");
+  EXPECT_EQ(environment_of("something else", options::Backend::EGL).gl_renderer, "something else");
 }
 
 TEST(GoldenFailureReport, WritesPicturesAndOneSummaryForEveryFailure) {

@@ -3,8 +3,10 @@
 #include <fstream>
 #include <utility>
 
-#include "app/render_job.hpp"
+#include "options/names.hpp"
 #include "render/renderer.hpp"
+#include "scene/scene_motion.hpp"
+#include "viz/animation_frames.hpp"
 
 namespace toptrace::golden {
 namespace {
@@ -17,30 +19,34 @@ std::string trim(std::string s) {
 
 }  // namespace
 
-render::RenderOptions golden_render_options(const scene::Scene& scene) {
-  render::RenderOptions o = scene.rendering.render;
+options::RenderOptions golden_render_options(const scene::Scene& scene) {
+  options::RenderOptions o = scene.rendering.render;
   o.width = kGoldenWidth;
   o.height = kGoldenHeight;
   o.msaa = kGoldenMsaa;
-  o.backend = render::Backend::OSMesa;
+  o.backend = options::Backend::OSMesa;
   o.measure_phases = false;
   return o;
 }
 
 SceneFrames::SceneFrames(scene::Scene scene)
     : scene_(std::make_unique<scene::Scene>(std::move(scene))),
-      app_(std::make_unique<app::SceneRenderer>(*scene_, simulated_until(*scene_))) {}
+      trajectory_(std::make_unique<physics::Trajectory>(
+          scene::trajectory_for_pictures(*scene_, simulated_until(*scene_)))),
+      frames_(std::make_unique<viz::AnimationFrames>(
+          *trajectory_, scene_->rendering.view, scene_->rendering.animation,
+          scene::animation_span(*scene_), kGoldenHeight)) {}
 
 SceneFrames::~SceneFrames() = default;
 SceneFrames::SceneFrames(SceneFrames&&) noexcept = default;
 SceneFrames& SceneFrames::operator=(SceneFrames&&) noexcept = default;
 
 viz::FrameScene SceneFrames::still(double t) const {
-  return app_->still_frame(t);
+  return viz::still_frame(*trajectory_, scene_->rendering.view, t);
 }
 
 viz::FrameScene SceneFrames::frame(std::int64_t k) const {
-  return app_->animation_frame(k, kGoldenHeight);
+  return frames_->frame(k);
 }
 
 viz::FrameScene SceneFrames::frame_of(const EntrySpec& entry) const {
@@ -57,9 +63,9 @@ Image GoldenRenderer::render(const viz::FrameScene& frame) {
   return renderer_->render(frame);
 }
 
-Environment environment_of(const std::string& description, render::Backend backend) {
+Environment environment_of(const std::string& description, options::Backend backend) {
   Environment env;
-  env.backend = std::string(render::backend_name(backend));
+  env.backend = std::string(options::backend_name(backend));
   env.cpu_vendor = cpu_vendor();
   const auto colon = description.find(": ");
   const auto gl = description.rfind(", OpenGL ");

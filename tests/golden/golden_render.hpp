@@ -1,12 +1,13 @@
 #pragma once
-// Renders golden entries: the app's own frames (app::SceneRenderer) drawn by render::Renderer at
-// the golden size into memory, and the environment they were drawn in.
+// Renders golden entries: the frames `toptrace render` draws (viz::still_frame and
+// viz::AnimationFrames of the trajectory scene::trajectory_for_pictures gives) drawn by
+// render::Renderer at the golden size into memory, and the environment they were drawn in.
 #include <cstdint>
 #include <memory>
 
 #include "golden_entries.hpp"
 #include "golden_library.hpp"
-#include "render/render_options.hpp"
+#include "options/render_options.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
 #include "viz/frame_scene.hpp"
@@ -14,8 +15,11 @@
 namespace toptrace::render {
 class Renderer;
 }
-namespace toptrace::app {
-class SceneRenderer;
+namespace toptrace::physics {
+class Trajectory;
+}
+namespace toptrace::viz {
+class AnimationFrames;
 }
 
 namespace toptrace::golden {
@@ -26,10 +30,10 @@ inline constexpr int kGoldenHeight = 240;
 inline constexpr int kGoldenMsaa = 4;
 
 // The scene's [render] options (background, labels) at the golden size, msaa and backend.
-render::RenderOptions golden_render_options(const scene::Scene& scene);
+options::RenderOptions golden_render_options(const scene::Scene& scene);
 
-// One scene, simulated as `toptrace render` does (up to simulated_until(scene)); its frames are
-// app::SceneRenderer's, so golden pictures are the app's pictures.
+// One scene, simulated as `toptrace render` does (up to simulated_until(scene)), and its frames
+// as viz composes them for the app, so golden pictures are the app's pictures.
 class SceneFrames {
  public:
   explicit SceneFrames(scene::Scene scene);
@@ -38,15 +42,16 @@ class SceneFrames {
   SceneFrames& operator=(SceneFrames&&) noexcept;
 
   const scene::Scene& scene() const { return *scene_; }
-  // What SceneRenderer::still draws at time t (the trace from 0 to t, no HUD).
+  // viz::still_frame at time t (the trace from 0 to t, no HUD).
   viz::FrameScene still(double t) const;
-  // What SceneRenderer::animate draws as frame k (trace grown frame by frame, orbit, HUD).
+  // viz::AnimationFrames' frame k at the golden height (trace grown frame by frame, orbit, HUD).
   viz::FrameScene frame(std::int64_t k) const;
   viz::FrameScene frame_of(const EntrySpec& entry) const;
 
  private:
-  std::unique_ptr<scene::Scene> scene_;  // SceneRenderer keeps a reference: a stable address
-  std::unique_ptr<app::SceneRenderer> app_;
+  std::unique_ptr<scene::Scene> scene_;
+  std::unique_ptr<physics::Trajectory> trajectory_;
+  std::unique_ptr<viz::AnimationFrames> frames_;  // grows its trace: frames asked in order are fast
 };
 
 // A renderer at golden_render_options(scene) plus the environment it runs in.
@@ -64,7 +69,7 @@ class GoldenRenderer {
 
 // Parses Renderer::description() ("<backend>: <GL_RENDERER>, OpenGL <GL_VERSION>") and reads
 // the CPU vendor from /proc/cpuinfo.
-Environment environment_of(const std::string& renderer_description, render::Backend backend);
+Environment environment_of(const std::string& renderer_description, options::Backend backend);
 std::string cpu_vendor();
 
 }  // namespace toptrace::golden

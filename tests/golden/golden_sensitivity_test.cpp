@@ -20,7 +20,7 @@ namespace {
 // A shipped scene (k-up camera at an explicit position) and a test scene (orthographic orbit).
 const char* const kScenes[] = {"scenes/inclined_C.toml", "tests/golden/scenes/orthographic.toml"};
 
-class GoldenSensitivity : public testing::TestWithParam<const char*> {
+class GoldenSensitivity : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
     frames_ = std::make_unique<SceneFrames>(
@@ -32,12 +32,12 @@ class GoldenSensitivity : public testing::TestWithParam<const char*> {
   double t() const { return frames_->scene().simulation.duration; }
   viz::FrameScene still() const { return frames_->still(t()); }
   // The still with different view options.
-  Image render_with(const viz::ViewOptions& view) const {
+  Image render_with(const options::ViewOptions& view) const {
     scene::Scene changed = frames_->scene();
     changed.rendering.view = view;
     return renderer_->render(SceneFrames(changed).still(t()));
   }
-  viz::ViewOptions view() const { return frames_->scene().rendering.view; }
+  options::ViewOptions view() const { return frames_->scene().rendering.view; }
 
   // The verdict of the golden suite for `result` against the baseline render, printed.
   media::GoldenVerdict verdict(const Image& result, const char* what) const {
@@ -80,15 +80,15 @@ TEST_P(GoldenSensitivity, PassesForLlvmpipeLikeEdgeJitter) {
 }
 
 TEST_P(GoldenSensitivity, FailsForTheTraceInAnotherColour) {
-  viz::ViewOptions v = view();
-  v.style.trace = viz::rgb(0xc62828);
-  v.style.trace_old = viz::rgb(0xf2a7a7);
+  options::ViewOptions v = view();
+  v.style.trace = rgb(0xc62828);
+  v.style.trace_old = rgb(0xf2a7a7);
   EXPECT_FALSE(verdict(render_with(v), "trace in red").pass);
 }
 
 // The camera turned about its up direction through the target: the orbit azimuth, or an
 // explicit eye position rotated (Rodrigues) about `up`.
-void turn_camera(viz::CameraOptions& camera, double deg) {
+void turn_camera(options::CameraOptions& camera, double deg) {
   if (!camera.position) {
     camera.azimuth_deg += deg;
     return;
@@ -103,23 +103,23 @@ void turn_camera(viz::CameraOptions& camera, double deg) {
 
 TEST_P(GoldenSensitivity, FailsForTheCameraTurnedTwoDegrees) {
   for (const double turn : {2.0, -2.0}) {
-    viz::ViewOptions v = view();
+    options::ViewOptions v = view();
     turn_camera(v.camera, turn);
     EXPECT_FALSE(verdict(render_with(v), turn > 0 ? "azimuth +2 deg" : "azimuth -2 deg").pass);
   }
 }
 
 TEST_P(GoldenSensitivity, FailsForTheTraceMissing) {
-  viz::ViewOptions v = view();
+  options::ViewOptions v = view();
   v.show.trace = false;
   EXPECT_FALSE(verdict(render_with(v), "no trace").pass);
 }
 
 TEST_P(GoldenSensitivity, FailsForTheSectorsGone) {
-  viz::ViewOptions plain = view();
+  options::ViewOptions plain = view();
   plain.style.cone_sectors = 0;
   EXPECT_FALSE(verdict(render_with(plain), "cone_sectors = 0").pass);
-  viz::ViewOptions one = view();
+  options::ViewOptions one = view();
   one.style.cone_colors = {one.style.cone_colors.front()};
   EXPECT_FALSE(verdict(render_with(one), "one sector colour").pass);
 }
@@ -136,11 +136,11 @@ TEST_P(GoldenSensitivity, FailsForALabelTextChanged) {
   EXPECT_FALSE(verdict(renderer_->render(frame), "label e1 -> x1").pass);
 }
 
-std::string scene_name(const testing::TestParamInfo<const char*>& info) {
+std::string scene_name(const ::testing::TestParamInfo<const char*>& info) {
   return std::filesystem::path(info.param).stem().string();
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GoldenSensitivity, testing::ValuesIn(kScenes), scene_name);
+INSTANTIATE_TEST_SUITE_P(Scenes, GoldenSensitivity, ::testing::ValuesIn(kScenes), scene_name);
 
 }  // namespace
 }  // namespace toptrace::golden

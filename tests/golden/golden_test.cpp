@@ -44,7 +44,7 @@ const Cases& all_cases() {
   return cached;
 }
 
-std::string test_name(const testing::TestParamInfo<Case>& info) {
+std::string test_name(const ::testing::TestParamInfo<Case>& info) {
   std::string name;
   for (const char ch : info.param.id)
     name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
@@ -57,7 +57,7 @@ std::optional<Image> baseline_thumbnail(const Entry& baseline) {
   return media::read_png(file);
 }
 
-class GoldenImage : public testing::TestWithParam<Case> {
+class GoldenImage : public ::testing::TestWithParam<Case> {
  protected:
   const FailureReport report_{TOPTRACE_GOLDEN_FAILURES};
 
@@ -119,7 +119,7 @@ TEST_P(GoldenImage, LooksAsRecorded) {
        result, thumb);
 }
 
-INSTANTIATE_TEST_SUITE_P(Library, GoldenImage, testing::ValuesIn(all_cases().cases), test_name);
+INSTANTIATE_TEST_SUITE_P(Library, GoldenImage, ::testing::ValuesIn(all_cases().cases), test_name);
 
 TEST(GoldenLibrary, RecordsItsEnvironmentAndEveryThumbnail) {
   const Library library = read_library(kLibraryFile);

@@ -21,7 +21,7 @@ namespace toptrace::media {
 namespace {
 
 using testing::moving_disc_frame;
-using testing::TempDir;
+using toptrace::testing::TempDir;
 
 constexpr int kW = 320, kH = 240;
 

@@ -183,7 +183,7 @@ TEST(PerceptualHash, UnitNoiseOnEveryPixelMovesEachHashByAtMostTwoBits) {
       ASSERT_NE(pixel_sha256(noisy), pixel_sha256(image));
       const HashDistance d = hash_distance(image, noisy);
       worst = std::max({worst, d.phash, d.dhash});
-      EXPECT_TRUE(perceptually_equal(image, noisy, 4)) << "seed " << seed;
+      EXPECT_LE(std::max(d.phash, d.dhash), 4) << "seed " << seed;
     }
   }
   EXPECT_LE(worst, 2);
@@ -207,7 +207,7 @@ TEST(PerceptualHash, MirroredRecolouredShiftedOrMissingContentIsFar) {
     const HashDistance d = hash_distance(c.a, c.b);
     std::printf("%-32s pHash %2d  dHash %2d\n", c.name, d.phash, d.dhash);
     EXPECT_GT(std::max(d.phash, d.dhash), 8) << c.name;
-    EXPECT_FALSE(perceptually_equal(c.a, c.b, kGoldenMaxHamming)) << c.name;
+    EXPECT_GT(std::max(d.phash, d.dhash), kGoldenMaxHamming) << c.name;
   }
 }
 

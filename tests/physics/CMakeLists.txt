@@ -1,14 +1,15 @@
+# Physics: the equations, integrators and closed forms against each other and against the paper.
 toptrace_add_test(physics_tests
   SOURCES
-    test_model.cpp
-    test_rhs.cpp
-    test_closed_forms.cpp
-    test_awakened.cpp
-    test_invariants.cpp
-    test_convergence.cpp
-    test_kinematics.cpp
-    test_euler_forms.cpp
-    test_sampling.cpp
-    test_observables.cpp
-    test_table1.cpp
+    model_test.cpp
+    rhs_test.cpp
+    closed_forms_test.cpp
+    awakened_test.cpp
+    invariants_test.cpp
+    convergence_test.cpp
+    kinematics_test.cpp
+    euler_forms_test.cpp
+    sampling_test.cpp
+    observables_test.cpp
+    table1_test.cpp
   LIBS toptrace_physics Boost::headers)

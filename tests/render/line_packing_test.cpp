@@ -9,7 +9,7 @@ namespace {
 viz::Polyline line(std::initializer_list<glm::vec3> points, bool closed) {
   viz::Polyline l;
   l.points = points;
-  l.colors = {viz::Color(1.0f, 0.5f, 0.0f, 1.0f)};
+  l.colors = {Color(1.0f, 0.5f, 0.0f, 1.0f)};
   l.closed = closed;
   l.width_px = 3.0f;
   return l;
@@ -62,7 +62,7 @@ TEST(LinePacking, ThinningDropsPointsCloserThanTheLimitAndKeepsEnds) {
   // (clip x ∈ [−1, 1] ↦ ±10 px): 0.01 in clip units is 0.1 px.
   viz::Polyline l;
   for (int i = 0; i <= 100; ++i) l.points.emplace_back(-0.5f + 0.01f * i, 0.0f, 0.0f);
-  l.colors = {viz::Color(1.0f)};
+  l.colors = {Color(1.0f)};
   const std::vector<viz::Polyline> lines{l};
   const Thinning thinning{glm::dmat4(1.0), 20, 20, 1.5};
   std::vector<LineVertex> r;

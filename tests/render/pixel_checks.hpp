@@ -10,14 +10,14 @@
 #include <span>
 #include <string>
 
+#include "util/color.hpp"
 #include "util/image.hpp"
 #include "viz/camera.hpp"
-#include "viz/color.hpp"
 
 namespace toptrace::render::testing {
 
 // Largest channel difference (0..255) between the pixel containing `at` and `expected`.
-inline int color_error(const Image& image, glm::dvec2 at, const viz::Color& expected) {
+inline int color_error(const Image& image, glm::dvec2 at, const Color& expected) {
   const int x = static_cast<int>(std::floor(at.x));
   const int y = static_cast<int>(std::floor(at.y));
   if (x < 0 || y < 0 || x >= image.width || y >= image.height) return 1000;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "options/names.hpp"
 #include "render/embedded_shaders.hpp"
 #include "render/renderer.hpp"
 #include "render/shader_source.hpp"
@@ -42,9 +43,9 @@ int render_in_process(const fs::path& out, const std::string& backend) {
   return std::system(command.c_str());
 }
 
-bool backend_available(Backend b, std::string& why) {
+bool backend_available(options::Backend b, std::string& why) {
   try {
-    RenderOptions ro;
+    options::RenderOptions ro;
     ro.width = ro.height = 16;
     ro.backend = b;
     Renderer r(ro);
@@ -60,7 +61,7 @@ class TwoProcesses : public ::testing::TestWithParam<const char*> {};
 TEST_P(TwoProcesses, GiveIdenticalPixels) {
   const std::string backend = GetParam();
   std::string why;
-  if (!backend_available(backend_from_name(backend), why)) GTEST_SKIP() << why;
+  if (!backend_available(*options::backend_named(backend), why)) GTEST_SKIP() << why;
   const fs::path dir = fs::path(::testing::TempDir()) / ("toptrace_render_" + backend);
   fs::create_directories(dir);
   const fs::path a = dir / "a.rgba", b = dir / "b.rgba";
@@ -77,16 +78,16 @@ INSTANTIATE_TEST_SUITE_P(Backends, TwoProcesses, ::testing::Values("osmesa", "eg
 
 TEST(Backends, OSMesaAndEglAgreeWithinTolerance) {
   std::string why;
-  if (!backend_available(Backend::EGL, why)) GTEST_SKIP() << "EGL: " << why;
-  const testing::SyntheticTop top;
+  if (!backend_available(options::Backend::EGL, why)) GTEST_SKIP() << "EGL: " << why;
+  const toptrace::testing::SyntheticTop top;
   std::vector<double> times;
   const auto trace = top.trace(4.2, 2000, &times);
   const viz::FrameScene f = viz::build_frame(top.rotation(4.2), {0, 0, 1}, trace, {}, times);
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = 640;
   ro.height = 360;
   Renderer osmesa(ro);
-  ro.backend = Backend::EGL;
+  ro.backend = options::Backend::EGL;
   Renderer egl(ro);
   const Image a = osmesa.render(f);
   const Image b = egl.render(f);

@@ -18,18 +18,18 @@ namespace {
 using testing::color_error;
 using testing::distance_to_polyline;
 using testing::pixel_text;
-using testing::SyntheticTop;
+using toptrace::testing::SyntheticTop;
 
 constexpr int kW = 640, kH = 360;
 constexpr double kT = 4.2;  // the top leans sideways as seen from the default camera
 
 // Unlit colours (ambient 1): what a pixel shows is exactly the base colour.
-viz::ViewOptions flat_view() {
-  viz::ViewOptions o;
+options::ViewOptions flat_view() {
+  options::ViewOptions o;
   o.light.ambient = 1.0;
   o.light.diffuse = 0.0;
   o.light.specular = 0.0;
-  o.trace.coloring = viz::TraceColoring::Solid;
+  o.trace.coloring = options::TraceColoring::Solid;
   o.show.labels = false;
   return o;
 }
@@ -38,13 +38,13 @@ struct Scene {
   SyntheticTop top;
   std::vector<double> times;
   std::vector<glm::dvec3> trace = top.trace(kT, 2000, &times);
-  viz::FrameScene build(const viz::ViewOptions& o) const {
+  viz::FrameScene build(const options::ViewOptions& o) const {
     return viz::build_frame(top.rotation(kT), {0, 0, 1}, trace, o, times);
   }
 };
 
-Renderer make_renderer(int msaa = 4, Backend backend = Backend::OSMesa) {
-  RenderOptions ro;
+Renderer make_renderer(int msaa = 4, options::Backend backend = options::Backend::OSMesa) {
+  options::RenderOptions ro;
   ro.width = kW;
   ro.height = kH;
   ro.msaa = msaa;
@@ -55,10 +55,10 @@ Renderer make_renderer(int msaa = 4, Backend backend = Backend::OSMesa) {
 TEST(RenderContent, BackgroundCornersAndImageSize) {
   Scene s;
   auto r = make_renderer();
-  const Image image = r.render(s.build(viz::ViewOptions{}));
+  const Image image = r.render(s.build(options::ViewOptions{}));
   ASSERT_EQ(image.width, kW);
   ASSERT_EQ(image.height, kH);
-  const viz::Color white(1.0f);
+  const Color white(1.0f);
   for (const glm::dvec2 c : {glm::dvec2(0.5, 0.5), glm::dvec2(kW - 0.5, 0.5),
                              glm::dvec2(0.5, kH - 0.5), glm::dvec2(kW - 0.5, kH - 0.5)})
     EXPECT_EQ(color_error(image, c, white), 0) << pixel_text(image, c);
@@ -66,12 +66,12 @@ TEST(RenderContent, BackgroundCornersAndImageSize) {
 
 TEST(RenderContent, TransparentBackgroundHasZeroAlphaAndOpaqueCone) {
   Scene s;
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = kW;
   ro.height = kH;
   ro.transparent = true;
   Renderer r(ro);
-  const viz::ViewOptions o = flat_view();
+  const options::ViewOptions o = flat_view();
   const viz::FrameScene f = s.build(o);
   const Image image = r.render(f);
   EXPECT_EQ(image.pixel(0, 0)[3], 0);
@@ -86,10 +86,10 @@ TEST(RenderContent, TransparentImageOverTheBackgroundIsTheOpaqueImage) {
   // Composited over white (the background), a see-through render must give the opaque render:
   // straight (un-premultiplied) colour and coverage alpha on every pixel, lines included.
   Scene s;
-  viz::ViewOptions o;
+  options::ViewOptions o;
   o.show.labels = false;  // labels lose their halo over a see-through background
   const viz::FrameScene f = s.build(o);
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = kW;
   ro.height = kH;
   Renderer opaque_renderer(ro);
@@ -111,7 +111,7 @@ TEST(RenderContent, TransparentImageOverTheBackgroundIsTheOpaqueImage) {
 }
 
 // Sector i (of n) covers local angles [2πi/n, 2π(i+1)/n) about R3, starting at R1.
-glm::dvec3 cone_point(const glm::dmat3& R, const viz::ViewOptions& o, double angle, double z) {
+glm::dvec3 cone_point(const glm::dmat3& R, const options::ViewOptions& o, double angle, double z) {
   const auto& g = o.geometry;
   return R * glm::dvec3(g.cone_radius * z * std::cos(angle), g.cone_radius * z * std::sin(angle),
                         g.cone_height * z);
@@ -119,8 +119,8 @@ glm::dvec3 cone_point(const glm::dmat3& R, const viz::ViewOptions& o, double ang
 
 TEST(RenderContent, ConeSectorsHaveTheirColoursAndTurnWithTheBody) {
   Scene s;
-  viz::ViewOptions o = flat_view();
-  o.show.sphere = viz::SphereStyle::None;
+  options::ViewOptions o = flat_view();
+  o.show.sphere = options::SphereStyle::None;
   o.show.trace = o.show.lab_axes = o.show.k_vector = o.show.gravity_vector = false;
   o.show.r3_axis = false;
   const int n = o.style.cone_sectors;
@@ -142,11 +142,11 @@ TEST(RenderContent, ConeSectorsHaveTheirColoursAndTurnWithTheBody) {
     const glm::dvec3 normal = glm::normalize(R * glm::dvec3(std::cos(angle), std::sin(angle), -1));
     if (glm::dot(normal, f.camera.toward_viewer(p)) < 0.35) continue;  // far side or grazing
     const glm::dvec2 px = f.camera.project(p, kW, kH);
-    const viz::Color expected = o.style.cone_colors[static_cast<std::size_t>(i) % 2];
+    const Color expected = o.style.cone_colors[static_cast<std::size_t>(i) % 2];
     EXPECT_LE(color_error(image, px, expected), 3)
         << "sector " << i << " " << pixel_text(image, px);
     // Turned by one sector, the sector before this one now sits here.
-    const viz::Color before = o.style.cone_colors[static_cast<std::size_t>(i + n - 1) % 2];
+    const Color before = o.style.cone_colors[static_cast<std::size_t>(i + n - 1) % 2];
     EXPECT_LE(color_error(turned, px, before), 3)
         << "turned " << i << " " << pixel_text(turned, px);
     ++checked;
@@ -156,8 +156,8 @@ TEST(RenderContent, ConeSectorsHaveTheirColoursAndTurnWithTheBody) {
 
 TEST(RenderContent, LitConeIsShadedNotFlat) {
   Scene s;
-  viz::ViewOptions o;                          // default light
-  o.style.cone_colors = {viz::rgb(0xe07b39)};  // one colour: brightness differences are shading
+  options::ViewOptions o;                 // default light
+  o.style.cone_colors = {rgb(0xe07b39)};  // one colour: brightness differences are shading
   o.show.labels = false;
   auto r = make_renderer();
   const glm::dmat3 R = s.top.rotation(kT);
@@ -181,7 +181,7 @@ TEST(RenderContent, LitConeIsShadedNotFlat) {
 TEST(RenderContent, TipOfR3AndTracePointsHaveTheTraceColour) {
   Scene s;
   for (int msaa : {1, 4}) {
-    viz::ViewOptions o = flat_view();
+    options::ViewOptions o = flat_view();
     auto r = make_renderer(msaa);
     const viz::FrameScene f = s.build(o);
     const Image image = r.render(f);
@@ -193,7 +193,7 @@ TEST(RenderContent, TipOfR3AndTracePointsHaveTheTraceColour) {
     o.show = {};
     o.show.cone = o.show.fixed_point = o.show.lab_axes = o.show.k_vector = false;
     o.show.gravity_vector = o.show.r3_axis = o.show.labels = false;
-    o.show.sphere = viz::SphereStyle::None;
+    o.show.sphere = options::SphereStyle::None;
     const viz::FrameScene g = s.build(o);
     const Image trace_only = r.render(g);
     int front = 0;
@@ -224,9 +224,9 @@ std::vector<glm::ivec2> changed_pixels(const Image& a, const Image& b) {
   return out;
 }
 
-void expect_trace_owns_its_pixels(const viz::ViewOptions& with, bool nothing_hides_trace) {
+void expect_trace_owns_its_pixels(const options::ViewOptions& with, bool nothing_hides_trace) {
   Scene s;
-  viz::ViewOptions without = with;
+  options::ViewOptions without = with;
   without.show.trace = false;
   auto r = make_renderer();
   const viz::FrameScene f = s.build(with);
@@ -256,19 +256,19 @@ void expect_trace_owns_its_pixels(const viz::ViewOptions& with, bool nothing_hid
 
 TEST(RenderContent, SwitchingTheTraceOffChangesExactlyItsPixels) {
   // Lines only (the grid and the trace): nothing opaque can hide the trace.
-  viz::ViewOptions lines_only;
+  options::ViewOptions lines_only;
   lines_only.show.cone = lines_only.show.fixed_point = lines_only.show.lab_axes = false;
   lines_only.show.k_vector = lines_only.show.gravity_vector = lines_only.show.r3_axis = false;
   lines_only.show.labels = false;
   expect_trace_owns_its_pixels(lines_only, true);
   // The full default figure, labels included: still only pixels near the trace change.
-  expect_trace_owns_its_pixels(viz::ViewOptions{}, false);
+  expect_trace_owns_its_pixels(options::ViewOptions{}, false);
 }
 
 TEST(RenderContent, LabelsAreDrawnAtTheirAnchors) {
   Scene s;
-  viz::ViewOptions o;
-  viz::ViewOptions no_labels = o;
+  options::ViewOptions o;
+  options::ViewOptions no_labels = o;
   no_labels.show.labels = false;
   auto r = make_renderer();
   const viz::FrameScene f = s.build(o);
@@ -302,7 +302,7 @@ TEST(RenderContent, LabelsAreDrawnAtTheirAnchors) {
 TEST(RenderContent, SameRendererSameSceneSamePixelsAndLongTracesGrowTheBuffer) {
   Scene s;
   auto r = make_renderer();
-  const viz::FrameScene f = s.build(viz::ViewOptions{});
+  const viz::FrameScene f = s.build(options::ViewOptions{});
   const Image a = r.render(f);
   SyntheticTop top;
   const auto long_trace = top.trace(30.0, 40000);
@@ -313,7 +313,7 @@ TEST(RenderContent, SameRendererSameSceneSamePixelsAndLongTracesGrowTheBuffer) {
 }
 
 TEST(RenderOptionsCheck, BadSizesAndSampleCountsAreInputErrors) {
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = 641;
   try {
     Renderer r(ro);
@@ -325,14 +325,6 @@ TEST(RenderOptionsCheck, BadSizesAndSampleCountsAreInputErrors) {
   ro.width = 640;
   ro.msaa = 3;
   EXPECT_THROW(Renderer{ro}, InputError);
-  try {
-    backend_from_name("vulkan");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'vulkan'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("'osmesa' or 'egl'"), std::string::npos);
-  }
-  EXPECT_EQ(backend_from_name("egl"), Backend::EGL);
 }
 
 }  // namespace

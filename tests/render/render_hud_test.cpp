@@ -10,6 +10,7 @@
 #include "render/renderer.hpp"
 #include "synthetic_motion.hpp"
 #include "viz/build_frame.hpp"
+#include "viz/hud.hpp"
 
 namespace toptrace::render {
 namespace {
@@ -64,8 +65,8 @@ Box ink(const Image& image, const Box& within, int level) {
   return box;
 }
 
-RenderOptions options(bool labels = true) {
-  RenderOptions o;
+options::RenderOptions options(bool labels = true) {
+  options::RenderOptions o;
   o.width = kW;
   o.height = kH;
   o.labels = labels;
@@ -73,12 +74,12 @@ RenderOptions options(bool labels = true) {
 }
 
 struct Fixture {
-  viz::ViewOptions view;
+  options::ViewOptions view;
   viz::FrameScene plain;
   Renderer renderer{options()};
   Fixture() {
-    view.style.hud_box = viz::rgb(0xc8d8f0, 0.8f);  // visibly not the white background
-    const testing::SyntheticTop top;
+    view.style.hud_box = rgb(0xc8d8f0, 0.8f);  // visibly not the white background
+    const toptrace::testing::SyntheticTop top;
     std::vector<double> times;
     const auto trace = top.trace(4.2, 2000, &times);
     plain = viz::build_frame(top.rotation(4.2), {0, 0, 1}, trace, view, times);
@@ -86,7 +87,7 @@ struct Fixture {
   Image with(const std::string& text, float size_px = 15.0f,
              viz::ScreenText::Anchor anchor = viz::ScreenText::Anchor::TopLeft) {
     viz::FrameScene f = plain;
-    viz::ViewOptions v = view;
+    options::ViewOptions v = view;
     v.style.hud_size_px = size_px;
     viz::add_hud(f, text, v);
     f.screen_texts.back().anchor = anchor;
@@ -124,7 +125,7 @@ TEST(RenderHud, DarkTextOnThePanelColour) {
   const Box d = difference(fx.renderer.render(fx.plain), image);
   ASSERT_FALSE(d.empty());
   // A pixel in the top padding: panel over white, no ink.
-  const viz::Color box = fx.view.style.hud_box;
+  const Color box = fx.view.style.hud_box;
   const std::uint8_t* p = image.pixel((d.x0 + d.x1) / 2, d.y0 + 2);
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(p[c], std::lround((box[c] * box.a + (1 - box.a)) * 255.0f), 2) << "channel " << c;

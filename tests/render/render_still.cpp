@@ -11,6 +11,7 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
+#include "options/names.hpp"
 #include "physics/body.hpp"
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string out = argv[1];
-  render::RenderOptions ro;
-  viz::ViewOptions vo;
+  options::RenderOptions ro;
+  options::ViewOptions vo;
   double t = 6.0;
   bool raw = false;
   bool physics = false;
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     const auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
     if (a == "--backend")
-      ro.backend = render::backend_from_name(next());
+      ro.backend = options::backend_named(next()).value_or(options::Backend::OSMesa);
     else if (a == "--size")
       std::sscanf(next().c_str(), "%dx%d", &ro.width, &ro.height);
     else if (a == "--msaa")
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
     else if (a == "--ground")
       vo.show.ground = true;
     else if (a == "--shell")
-      vo.show.sphere = viz::SphereStyle::Shell;
+      vo.show.sphere = options::SphereStyle::Shell;
     else if (a == "--body-axes")
       vo.show.body_axes = true;
     else if (a == "--transparent")
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
       frame =
           viz::build_frame(trajectory.at(t), glm::dvec3(0, 0, 1), trace.points, vo, trace.times);
     } else {
-      const render::testing::SyntheticTop top;
+      const toptrace::testing::SyntheticTop top;
       std::vector<double> times;
       const auto trace = top.trace(t, 3000, &times);
       frame = viz::build_frame(top.rotation(t), glm::dvec3(0, 0, 1), trace, vo, times);

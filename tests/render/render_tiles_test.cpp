@@ -60,7 +60,7 @@ viz::FrameScene big_sphere() {
 }
 
 Image render(const viz::FrameScene& f, int msaa) {
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = kW;
   ro.height = kH;
   ro.msaa = msaa;
@@ -96,7 +96,7 @@ TEST(RenderTiles, SphereSpanningSeveralTilesMatchesTheSingleSampleRenderAwayFrom
 }
 
 TEST(RenderTiles, GrowingTheTileBufferLeavesSmallerFramesUnchanged) {
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = kW;
   ro.height = kH;
   ro.labels = false;  // as render() below

@@ -9,7 +9,7 @@
 #include "physics/sampling.hpp"
 #include "pixel_checks.hpp"
 #include "render/renderer.hpp"
-#include "viz/build_frame.hpp"
+#include "viz/animation_frames.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::render {
@@ -22,24 +22,21 @@ TEST(RenderTrajectory, TipOfR3IsDrawnAtItsProjectionInEveryFrame) {
   s0.omega << 3.0, 0.0, 80.0;
   const double T = 1.0;
   const physics::Trajectory trajectory(model, s0, {}, T);
-  const viz::TracePoints trace = viz::trace_points(trajectory, 0.0, T);
 
-  viz::ViewOptions view;  // flat colours: the tip ball shows exactly the trace colour
+  options::ViewOptions view;  // flat colours: the tip ball shows exactly the trace colour
   view.light.ambient = 1.0;
   view.light.diffuse = view.light.specular = 0.0;
-  view.trace.coloring = viz::TraceColoring::Solid;
+  view.trace.coloring = options::TraceColoring::Solid;
   view.show.labels = false;
-  RenderOptions ro;
+  options::RenderOptions ro;
   ro.width = 480;
   ro.height = 270;
   Renderer renderer(ro);
   Image image;
   int visible = 0;
   for (double t : {0.25, 0.5, 0.75, 1.0}) {
-    const std::size_t n = viz::points_up_to(trace, t);
     const physics::State s = trajectory.at(t);
-    const viz::FrameScene f = viz::build_frame(s, model, std::span(trace.points).first(n), view,
-                                               std::span(trace.times).first(n));
+    const viz::FrameScene f = viz::still_frame(trajectory, view, t);
     renderer.render_into(f, image);
     const glm::dvec3 r3(s.R(0, 2), s.R(1, 2), s.R(2, 2));
     // The ball may hide behind the cone from this camera; when it faces us it must be there.

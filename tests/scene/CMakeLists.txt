@@ -1,11 +1,12 @@
+# Scene: every key read, every refusal located, every shipped scene loads.
 toptrace_add_test(scene_tests
   SOURCES
-    test_units.cpp
-    test_edit_distance.cpp
-    test_output_path.cpp
-    test_scene_accept.cpp
-    test_scene_refuse.cpp
-    test_shipped_scenes.cpp
-    test_render_accept.cpp
-    test_render_refuse.cpp
+    units_test.cpp
+    edit_distance_test.cpp
+    output_path_test.cpp
+    scene_accept_test.cpp
+    scene_refuse_test.cpp
+    shipped_scenes_test.cpp
+    render_accept_test.cpp
+    render_refuse_test.cpp
   LIBS toptrace_scene)

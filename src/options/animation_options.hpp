@@ -1,0 +1,29 @@
+#pragma once
+// How simulated time becomes video time, and what an animation frame adds to a still
+// ([animation] in a scene file, or the command line's --fps, --speed, --duration).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace toptrace::options {
+
+struct AnimationOptions {
+  double fps = 30;                  // video frames per second, in kFps (limits.hpp)
+  double speed = 1;                 // simulated seconds per video second (0.25: 4× slow motion)
+  std::optional<double> duration;   // simulated seconds to show; default [simulation].duration
+  double orbit_deg_per_s = 0;       // camera azimuth turn per video second, deg/s
+  bool hud = true;                  // t, θ, φ̇, ψ̇ and the relative energy error in a corner
+  int crf = 18;                     // x264 constant rate factor, kMinCrf..kMaxCrf
+  std::string preset = "veryfast";  // x264 preset, one of kX264Presets (names.hpp)
+};
+
+// The simulated span an animation shows: its own duration, else the simulation's, s.
+double shown_duration(const AnimationOptions& a, double simulation_duration);
+
+// Frames at t_k = k · speed / fps, k = 0 … N − 1, with N = round(duration · fps / speed) + 1: the
+// last frame shows the end, and the video lasts N / fps s. The one definition of the count.
+std::int64_t frame_count(double duration, double fps, double speed);
+// The simulated time of frame k, s (never past `duration`).
+double frame_time(std::int64_t k, double duration, double fps, double speed);
+
+}  // namespace toptrace::options

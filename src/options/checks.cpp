@@ -1,0 +1,96 @@
+#include "options/checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+namespace toptrace::options {
+namespace {
+
+std::string with_unit(double x, std::string_view unit) {
+  std::string text = format_number(x);
+  if (!unit.empty()) (text += ' ') += unit;
+  return text;
+}
+
+bool inside(double x, const Range& r) {
+  const bool above = r.lo_open ? x > r.lo : x >= r.lo;
+  const bool below = r.hi_open ? x < r.hi : x <= r.hi;
+  return above && below;
+}
+
+}  // namespace
+
+std::string format_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+
+std::string describe_range(std::string_view name, const Range& r) {
+  const std::string key(name);
+  if (r.hi == std::numeric_limits<double>::infinity())
+    return key + (r.lo_open ? " > " : " >= ") + with_unit(r.lo, r.unit);
+  return format_number(r.lo) + (r.lo_open ? " < " : " <= ") + key + (r.hi_open ? " < " : " <= ") +
+         with_unit(r.hi, r.unit);
+}
+
+Problem check_range(std::string_view name, double x, const Range& r) {
+  if (inside(x, r)) return std::nullopt;
+  return "found " + with_unit(x, r.unit) + ", expected " + describe_range(name, r);
+}
+
+Problem check_image_size(std::int64_t width, std::int64_t height) {
+  const std::string found =
+      "found " + std::to_string(width) + "x" + std::to_string(height) + ", expected ";
+  if (width < 2 || height < 2 || width > kMaxImageSide || height > kMaxImageSide)
+    return found + "width and height in 2.." + std::to_string(kMaxImageSide) + " px";
+  if (width % 2 != 0 || height % 2 != 0)
+    return found + "even width and height (H.264 in yuv420p needs them), e.g. " +
+           std::to_string(width + width % 2) + "x" + std::to_string(height + height % 2);
+  return std::nullopt;
+}
+
+Problem check_msaa(std::int64_t samples) {
+  if (std::find(kMsaaSamples.begin(), kMsaaSamples.end(), samples) != kMsaaSamples.end())
+    return std::nullopt;
+  return "found " + std::to_string(samples) + ", expected 1 (off), 2, 4 or 8 samples per pixel";
+}
+
+std::optional<FieldProblem> check_animation(const AnimationOptions& a, double simulation_duration) {
+  if (a.duration && !(*a.duration > 0 && *a.duration <= simulation_duration))
+    return FieldProblem{"duration", "found " + format_number(*a.duration) +
+                                        " s, expected 0 < duration <= [simulation].duration (" +
+                                        format_number(simulation_duration) + " s)"};
+  // As a double first: a tiny speed would overflow the integer count.
+  const double frames = std::round(shown_duration(a, simulation_duration) * a.fps / a.speed) + 1;
+  if (frames > kMaxVideoFrames)
+    return FieldProblem{"frames", "found fps * duration / speed + 1 = " + format_number(frames) +
+                                      " frames, expected at most " +
+                                      format_number(kMaxVideoFrames)};
+  return std::nullopt;
+}
+
+Problem check_sample_interval(double dt, double duration) {
+  if (!(dt >= kMinSampleInterval && dt <= duration))
+    return "found " + format_number(dt) + " s, expected " + format_number(kMinSampleInterval) +
+           " s <= dt <= duration (" + format_number(duration) + " s)";
+  const double samples = std::floor(duration / dt + 1e-9) + 1;
+  if (samples > kMaxSamples)
+    return "found dt = " + format_number(dt) + " s, which gives " + format_number(samples) +
+           " samples, expected at most " + format_number(kMaxSamples);
+  return std::nullopt;
+}
+
+std::size_t sample_count(double duration, double dt) {
+  return static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1;
+}
+
+Problem check_fixed_steps(double duration, double step) {
+  if (duration / step <= kMaxFixedSteps) return std::nullopt;
+  return "found duration / step = " + format_number(duration / step) + " steps, expected at most " +
+         format_number(kMaxFixedSteps) + " for a fixed-step integrator";
+}
+
+}  // namespace toptrace::options

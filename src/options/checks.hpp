@@ -1,0 +1,47 @@
+#pragma once
+// The validators every value passes, from a scene file or from the command line: each returns
+// what is wrong as "found X, expected Y" (nothing when the value is fine). Callers put the place
+// in front: "scene.toml:12:3: animation.fps: " for a scene value, "--fps: " for a flag.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "options/animation_options.hpp"
+#include "options/limits.hpp"
+#include "options/render_options.hpp"
+
+namespace toptrace::options {
+
+using Problem = std::optional<std::string>;
+
+// "found 300, expected 0 < fps <= 240"; `x` is in r's unit.
+Problem check_range(std::string_view name, double x, const Range& r);
+// "0 < fps <= 240": r written out for `name`, for messages.
+std::string describe_range(std::string_view name, const Range& r);
+
+// Even width and height in 2..kMaxImageSide.
+Problem check_image_size(std::int64_t width, std::int64_t height);
+// One of kMsaaSamples.
+Problem check_msaa(std::int64_t samples);
+
+// The cross-checks of an animation (each field already in its range): its duration within the
+// simulation's, and at most kMaxVideoFrames frames. `field` names what the problem is about.
+struct FieldProblem {
+  std::string_view field;  // "duration", "fps", "speed"
+  std::string message;
+};
+std::optional<FieldProblem> check_animation(const AnimationOptions& a, double simulation_duration);
+
+// dt of `simulate`: kMinSampleInterval ≤ dt ≤ duration and at most kMaxSamples samples.
+Problem check_sample_interval(double dt, double duration);
+// The samples of `simulate` at t = 0, dt, 2dt, … ≤ duration (forgiving rounding in duration / dt).
+std::size_t sample_count(double duration, double dt);
+// A fixed-step integrator's step count duration / step ≤ kMaxFixedSteps.
+Problem check_fixed_steps(double duration, double step);
+
+// A number for a message: up to 10 significant digits ("0.001", "1e+06").
+std::string format_number(double x);
+
+}  // namespace toptrace::options

@@ -1,0 +1,209 @@
+// `toptrace render`: stills and animations end to end, through the binary.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "media/png.hpp"
+#include "mp4_probe.hpp"
+#include "subprocess.hpp"
+
+namespace toptrace::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A small, fast scene: awakened cone, 2 s, with a still and an animation listed.
+std::string scene_text(const std::string& outputs, const std::string& animation = "") {
+  return "title = \"render test\"\n"
+         "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+         "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\ntheta_dot = \"0.2 rad/s\"\n"
+         "[simulation]\nduration = 2.0\n"
+         "[render]\nsize = \"160x120\"\nmsaa = 4\n"
+         "[animation]\nfps = 10\nspeed = 0.5\nduration = 1.0\n" +
+         animation + outputs;
+}
+
+bool has_temp_files(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
+  TempDir dir("render_still");
+  const fs::path scene = dir.write("s.toml", scene_text(""));
+  const fs::path png = dir.path() / "still.png";
+  const RunResult r = run_toptrace("render " + scene.string() + " --png " + png.string() +
+                                   " --at 0.6 --size 200x100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote " + png.string()), std::string::npos) << r.err;
+  const Image image = media::read_png(png);
+  EXPECT_EQ(image.width, 200);
+  EXPECT_EQ(image.height, 100);
+  for (const auto& [x, y] : {std::pair{0, 0}, {199, 0}, {0, 99}, {199, 99}}) {
+    const std::uint8_t* p = image.pixel(x, y);
+    EXPECT_EQ(p[0], 255);
+    EXPECT_EQ(p[1], 255);
+    EXPECT_EQ(p[2], 255);
+    EXPECT_EQ(p[3], 255);
+  }
+  // Another time shows another picture (the top has moved).
+  const fs::path png2 = dir.path() / "still2.png";
+  ASSERT_EQ(run_toptrace("render " + scene.string() + " --png " + png2.string() +
+                         " --at 0.1 --size 200x100")
+                .exit_code,
+            0);
+  EXPECT_NE(media::read_png(png2).rgba, image.rgba);
+  EXPECT_FALSE(has_temp_files(dir.path()));
+}
+
+TEST(RenderCommand, SceneOutputsGoIntoTheOutputFolder) {
+  TempDir dir("render_outputs");
+  const fs::path scene =
+      dir.write("s.toml", scene_text("[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = 0.5\n"
+                                     "[[output]]\nkind = \"mp4\"\npath = \"a.mp4\"\n"
+                                     "[[output]]\nkind = \"frames\"\npath = \"frames\"\n"));
+  const fs::path out = dir.path() / "out";
+  const RunResult r = run_toptrace("render " + scene.string() + " -o " + out.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "a.png"));
+  // 1 s of simulated time at speed 0.5 and 10 fps: round(1 · 10 / 0.5) + 1 = 21 frames, 2.1 s.
+  const media::testing::DecodedMp4 mp4 = media::testing::decode_mp4(out / "a.mp4");
+  EXPECT_EQ(mp4.codec, "h264");
+  EXPECT_EQ(mp4.pix_fmt, "yuv420p");
+  EXPECT_EQ(mp4.width, 160);
+  EXPECT_EQ(mp4.height, 120);
+  EXPECT_EQ(mp4.stream_nb_frames, 21);
+  EXPECT_EQ(static_cast<std::int64_t>(mp4.rgba.size()), 21);
+  EXPECT_EQ(mp4.format_duration_us, 2'100'000);
+  EXPECT_EQ(mp4.title, "render test");
+  const auto atoms = media::testing::top_level_atoms(out / "a.mp4");
+  const auto moov = std::find(atoms.begin(), atoms.end(), "moov"),
+             mdat = std::find(atoms.begin(), atoms.end(), "mdat");
+  ASSERT_NE(moov, atoms.end());
+  EXPECT_LT(moov, mdat);
+  // The PNG frames are the same pictures the MP4 encodes: frame 10 decoded is close to its PNG.
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_00020.png"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "frame_00021.png"));
+  const Image png10 = media::read_png(out / "frames" / "frame_00010.png");
+  const Image& dec10 = mp4.rgba[10];
+  double se = 0;
+  for (std::size_t i = 0; i < png10.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double d = double(png10.rgba[i]) - double(dec10.rgba[i]);
+    se += d * d;
+  }
+  const double mse = se / (png10.rgba.size() * 3.0 / 4.0);
+  EXPECT_GT(10 * std::log10(255.0 * 255.0 / mse), 30.0);  // PSNR, dB (H.264 at crf 18, tiny frames)
+  EXPECT_FALSE(has_temp_files(dir.path()));
+}
+
+TEST(RenderCommand, BadArgumentsExitWith2AndSayWhatIsExpected) {
+  TempDir dir("render_bad");
+  const fs::path scene = dir.write("s.toml", scene_text(""));
+  const std::string base = "render " + scene.string() + " --png " + (dir.path() / "x.png").string();
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  for (const Case& c :
+       {Case{" --size 201x100", "--size: found 201x100, expected even width and height"},
+        Case{" --size 20000x100", "--size: found 20000x100, expected width and height in 2..8192"},
+        Case{" --size big", "--size: found \"big\", expected an image size"},
+        Case{" --at 5", "expected 0 <= t <= the scene's duration"},
+        Case{" --backend vulkan",
+             "--backend: found \"vulkan\", expected one of: \"osmesa\", \"egl\""},
+        Case{" --msaa 3", "--msaa: found 3, expected 1 (off), 2, 4 or 8"},
+        Case{" --msaa 0", "--msaa: found 0, expected 1 (off), 2, 4 or 8"},
+        Case{" --fps 0", "--fps: found 0, expected 0 < fps <= 240"},
+        Case{" --fps 300", "--fps: found 300, expected 0 < fps <= 240"},
+        Case{" --speed 0", "--speed: found 0, expected 0 < speed <= 1000"},
+        Case{" --duration 7200", "--duration: found 7200 s, expected 0 < duration <= 3600 s"},
+        Case{" --fps 240 --speed 0.001 --duration 3600",
+             "--speed: found fps * duration / speed + 1 = 864000001 frames, expected at most "
+             "1000000"},
+        Case{" --at 0.5furlongs", "--at"}}) {
+    const RunResult r = run_toptrace(base + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
+}
+
+// A flag and the scene key it overrides are refused in the same words: one validation path.
+TEST(RenderCommand, FlagsAreRefusedInTheWordsOfTheirSceneKeys) {
+  TempDir dir("render_same_words");
+  struct Case {
+    std::string flag;       // on the command line
+    std::string scene_key;  // the same value in the scene
+  };
+  for (const Case& c :
+       {Case{"--fps 300", "[animation]\nfps = 300\n"},
+        Case{"--speed 0", "[animation]\nspeed = 0\n"}, Case{"--msaa 3", "[render]\nmsaa = 3\n"},
+        Case{"--size 201x100", "[render]\nsize = \"201x100\"\n"},
+        Case{"--backend vulkan", "[render]\nbackend = \"vulkan\"\n"}}) {
+    const std::string minimal =
+        "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+        "[initial]\nomega = [0, 0, 10]\n[simulation]\nduration = 1.0\n";
+    const fs::path good = dir.write("good.toml", minimal);
+    const fs::path bad = dir.write("bad.toml", minimal + c.scene_key);
+    const RunResult by_flag = run_toptrace("render " + good.string() + " --png " +
+                                           (dir.path() / "x.png").string() + " " + c.flag);
+    const RunResult by_scene = run_toptrace("check " + bad.string());
+    ASSERT_EQ(by_flag.exit_code, 2) << c.flag;
+    ASSERT_EQ(by_scene.exit_code, 2) << c.scene_key;
+    // "--fps: found 300, ..." and "bad.toml:9:7: animation.fps: found 300, ...": the same tail.
+    const std::string flag_words = by_flag.err.substr(by_flag.err.find(": found") + 2);
+    const std::string scene_words = by_scene.err.substr(by_scene.err.find(": found") + 2);
+    EXPECT_EQ(flag_words.substr(0, flag_words.find('\n')),
+              scene_words.substr(0, scene_words.find('\n')))
+        << by_flag.err << by_scene.err;
+  }
+}
+
+// SIGINT or SIGTERM mid-animation: exit 130, a complete playable MP4 with the frames so far at
+// the final path, no temporary file.
+TEST(RenderCommand, InterruptKeepsACompleteMp4OfTheFramesSoFar) {
+  for (const char* signal : {"INT", "TERM"}) {
+    TempDir dir(std::string("render_interrupt_") + signal);
+    // 60 s of simulated time at 30 fps: 1801 frames, far more than renders before the signal.
+    const fs::path scene = dir.write("s.toml",
+                                     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+                                     "[initial]\nmotion = \"sleeping\"\nomega3 = \"5 rev/s\"\n"
+                                     "[simulation]\nduration = 60.0\n[render]\nsize = \"320x240\"\n"
+                                     "[animation]\nfps = 30\n");
+    const fs::path mp4 = dir.path() / "long.mp4";
+    const fs::path code = dir.path() / "code";
+    // Built by appending: GCC 12 warns falsely (-Wrestrict, bug 105329) on "literal" + string&&.
+    std::string cmd = "(";
+    cmd += TOPTRACE_BIN;
+    cmd += " render " + scene.string() + " --mp4 " + mp4.string() + " --quiet 2>";
+    cmd += (dir.path() / "err").string();
+    // Signal once encoded data reaches the temporary file (the frame loop is running), at most
+    // after 60 s, so a slow or loaded machine does not signal before the handlers are in place.
+    cmd += " & pid=$!; for i in $(seq 600); do [ -n \"$(find ";
+    cmd += dir.path().string();
+    cmd += " -name 'long.mp4.tmp-*' -size +0c)\" ] && break; sleep 0.1; done; kill -";
+    cmd += signal;
+    cmd += " $pid; wait $pid; echo $? > " + code.string() + ")";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(read_file(code), "130\n") << signal;
+    const std::string err = read_file(dir.path() / "err");
+    EXPECT_NE(err.find(std::string("interrupted by SIG") + signal), std::string::npos) << err;
+    EXPECT_NE(err.find("kept " + mp4.string()), std::string::npos) << err;
+    const media::testing::DecodedMp4 d = media::testing::decode_mp4(mp4);
+    EXPECT_GT(d.stream_nb_frames, 0);
+    EXPECT_LT(d.stream_nb_frames, 1801);
+    EXPECT_EQ(static_cast<std::int64_t>(d.rgba.size()), d.stream_nb_frames);
+    EXPECT_FALSE(has_temp_files(dir.path()));
+  }
+}
+
+}  // namespace toptrace::app

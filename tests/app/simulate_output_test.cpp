@@ -1,0 +1,134 @@
+// `toptrace simulate`: the CSV header, sample times and count, -o, and the JSON shape.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "csv_rows.hpp"
+#include "subprocess.hpp"
+
+namespace toptrace::app {
+namespace {
+
+using testing::Csv;
+using testing::parse_csv;
+constexpr const char* kHeader =
+    "t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m";
+// The cone of (an17) with the Ω(0).
+constexpr double kI2 = 918e-6, kI3 = 108e-6, kB = 9.8 * 0.1 * 0.09;
+constexpr double kW1 = 0.2, kW3 = 66.76;
+
+std::string scene_text(const std::string& simulation_extra) {
+  return "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n[gravity]\ng = 9.8\n"
+         "[initial]\nomega = [0.2, 0.0, 66.76]\n[simulation]\nduration = 1.0\n"
+         "tolerance = 1e-10\n" +
+         simulation_extra;
+}
+
+class SimulateOutput : public ::testing::Test {
+ protected:
+  TempDir dir{"simulate_output"};
+  std::string scene = dir.write("top.toml", scene_text("")).string();
+};
+
+TEST_F(SimulateOutput, CsvHeaderTimesAndFirstRow) {
+  const RunResult r = run_toptrace("simulate " + scene + " --dt 0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv csv = parse_csv(r.out);
+  EXPECT_EQ(csv.header, kHeader);
+  ASSERT_EQ(csv.rows.size(), 11u);
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    ASSERT_EQ(csv.rows[i].size(), 15u) << i;
+    EXPECT_DOUBLE_EQ(csv.rows[i][0], 0.1 * static_cast<double>(i));
+  }
+  const std::vector<double>& r0 = csv.rows[0];
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(r0[1 + k], k % 4 == 0 ? 1.0 : 0.0) << k;  // R(0) = 1
+  EXPECT_EQ(r0[10], kW1);
+  EXPECT_EQ(r0[11], 0.0);
+  EXPECT_EQ(r0[12], kW3);
+  // (hb13) at t = 0 with K = k = e3 = z(0): E = ½ Ωᵀ I Ω + b, (k, m) = I3 Ω3.
+  EXPECT_NEAR(r0[13], 0.5 * (kI2 * kW1 * kW1 + kI3 * kW3 * kW3) + kB, 1e-15);
+  EXPECT_NEAR(r0[14], kI3 * kW3, 1e-17);
+  // The invariants stay put (adaptive, tolerance 1e-10) and the last row has moved.
+  for (const auto& row : csv.rows) {
+    EXPECT_NEAR(row[13], r0[13], 1e-8 * r0[13]);
+    EXPECT_NEAR(row[14], r0[14], 1e-8 * r0[14]);
+  }
+  EXPECT_GT(std::abs(csv.rows.back()[1] - 1.0), 1e-3);
+  EXPECT_NE(r.err.find("invariant drift over 11 samples"), std::string::npos) << r.err;
+}
+
+TEST_F(SimulateOutput, SampleCountFollowsDtAndDuration) {
+  const auto rows = [&](const std::string& args) {
+    const RunResult r = run_toptrace("simulate " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return parse_csv(r.out).rows;
+  };
+  EXPECT_EQ(rows(scene).size(), 101u);  // default dt = 0.01 s
+  EXPECT_EQ(rows(scene + " --dt 0.1 --duration 0.5").size(), 6u);
+  const auto uneven = rows(scene + " --dt 0.3");  // 0, 0.3, 0.6, 0.9 <= 1
+  ASSERT_EQ(uneven.size(), 4u);
+  EXPECT_DOUBLE_EQ(uneven.back()[0], 0.9);
+  const std::string with_dt = dir.write("dt.toml", scene_text("dt = \"250 ms\"\n")).string();
+  EXPECT_EQ(rows(with_dt).size(), 5u);                // the scene's dt
+  EXPECT_EQ(rows(with_dt + " --dt 0.5").size(), 3u);  // --dt wins
+}
+
+TEST_F(SimulateOutput, OutputFileIsWrittenWholeAndMatchesStdout) {
+  const std::filesystem::path file = dir.path() / "samples.csv";
+  const RunResult to_file = run_toptrace("simulate " + scene + " --dt 0.1 -o " + file.string());
+  ASSERT_EQ(to_file.exit_code, 0) << to_file.err;
+  EXPECT_EQ(to_file.out, "");
+  const RunResult to_stdout = run_toptrace("simulate " + scene + " --dt 0.1");
+  EXPECT_EQ(read_file(file), to_stdout.out);  // same scene, same bytes
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos)
+        << "left behind: " << entry.path();
+}
+
+TEST_F(SimulateOutput, OutputIntoMissingFolderIsBadInput) {
+  const std::filesystem::path file = dir.path() / "no" / "such" / "samples.csv";
+  const RunResult r = run_toptrace("simulate " + scene + " -o " + file.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("-o: cannot create"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file));
+}
+
+TEST_F(SimulateOutput, JsonHasTheDocumentedShapeAndTheCsvNumbers) {
+  const RunResult json_run = run_toptrace("simulate " + scene + " --dt 0.1 --format json");
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.err;
+  const nlohmann::json doc = nlohmann::json::parse(json_run.out);
+  ASSERT_TRUE(doc.is_object());
+  EXPECT_EQ(doc.at("scene"), scene);
+  EXPECT_EQ(doc.at("title"), "top");
+  EXPECT_EQ(doc.at("motion"), "custom");
+  EXPECT_EQ(doc.at("integrator"), "adaptive");
+  EXPECT_EQ(doc.at("dt"), 0.1);
+  EXPECT_EQ(doc.at("duration"), 1.0);
+  std::string columns;
+  for (const nlohmann::json& c : doc.at("columns")) {
+    if (!columns.empty()) columns += ',';
+    columns += c.get<std::string>();
+  }
+  EXPECT_EQ(columns, kHeader);
+
+  const Csv csv = parse_csv(run_toptrace("simulate " + scene + " --dt 0.1").out);
+  const nlohmann::json& rows = doc.at("rows");
+  ASSERT_EQ(rows.size(), csv.rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 15u);
+    for (std::size_t j = 0; j < 15; ++j) EXPECT_EQ(rows[i][j].get<double>(), csv.rows[i][j]);
+  }
+  const nlohmann::json& drift = doc.at("drift");
+  for (const char* key :
+       {"energy_rel", "k_dot_m_abs", "K_norm_abs", "orthogonality", "omega3_abs"}) {
+    ASSERT_TRUE(drift.at(key).is_number()) << key;
+    EXPECT_GE(drift.at(key).get<double>(), 0.0) << key;
+    EXPECT_LT(drift.at(key).get<double>(), 1e-6) << key;
+  }
+}
+
+}  // namespace
+}  // namespace toptrace::app
