@@ -26,7 +26,7 @@ find_package(PkgConfig REQUIRED)
 configure_file(src/util/version.hpp.in ${CMAKE_BINARY_DIR}/generated/toptrace/version.hpp @ONLY)
 
 # A developer may build a subset while other layers are in flux, e.g. -DTOPTRACE_LAYERS="util;physics".
-set(TOPTRACE_LAYERS "util;physics;scene;viz;render;media;app" CACHE STRING "Layers to build, in dependency order")
+set(TOPTRACE_LAYERS "util;physics;scene;viz;render;media;plot;app" CACHE STRING "Layers to build, in dependency order")
 foreach(layer IN LISTS TOPTRACE_LAYERS)
   add_subdirectory(src/${layer})
 endforeach()

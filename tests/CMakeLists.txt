@@ -10,7 +10,7 @@ function(toptrace_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(layer physics scene render media app golden)
+foreach(layer physics scene render media plot app golden)
   set(_needs ${layer})
   if(layer STREQUAL "golden")  # renders every scene through every layer
     set(_needs util physics scene viz render media app)

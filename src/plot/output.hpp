@@ -1,0 +1,45 @@
+#pragma once
+// Figures to files (PNG, PDF, SVG) and to RGBA images.
+//
+//   plot::Figure fig;  fig.panels.push_back(panel);
+//   plot::write_figure(fig, "output/pote");          // pote.png (300 dpi), pote.pdf, pote.svg
+//   toptrace::Image inset = plot::render_rgba(fig, 420, 200, plot::kTransparent);
+//
+// One layout serves every format, so the three files have the same geometry in points. Output
+// is byte-reproducible: the same figure gives the same bytes, in any thread, in any run (the
+// PDF's creation date is fixed, the SVG's object ids are numbered per file).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "util/image.hpp"
+
+namespace toptrace::plot {
+
+enum class Format { Png, Pdf, Svg };
+
+struct WriteOptions {
+  double dpi = 300.0;  // PNG resolution: the PNG is round(points × dpi / 72) pixels
+  std::string pdf_creation_date = "2000-01-01T00:00:00Z";  // ISO 8601, written into the PDF
+};
+
+// Writes STEM.png, STEM.pdf and/or STEM.svg (the extension is appended to the stem), each
+// atomically: a temporary file beside it, renamed when complete. InputError for an invalid
+// figure or when a file cannot be created (the message names the path; nothing is left at it);
+// RuntimeError when writing fails. Returns the paths written, in the order of `formats`.
+std::vector<std::filesystem::path> write_figure(
+    const Figure& figure, const std::filesystem::path& stem,
+    const std::vector<Format>& formats = {Format::Png, Format::Pdf, Format::Svg},
+    const WriteOptions& options = {});
+
+// The figure drawn into a width_px × height_px image over `background` (which replaces the
+// figure's). The figure is scaled by width_px / figure.width_pt and laid out for the height
+// that fills the image at that scale, so nothing is distorted.
+Image render_rgba(const Figure& figure, int width_px, int height_px,
+                  const Color& background = kWhite);
+
+// The same figure as bytes of one format (what write_figure writes), for tests and pipes.
+std::string render_bytes(const Figure& figure, Format format, const WriteOptions& options = {});
+
+}  // namespace toptrace::plot

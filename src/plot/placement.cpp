@@ -1,0 +1,72 @@
+#include "plot/placement.hpp"
+
+#include <cmath>
+
+namespace toptrace::plot {
+namespace {
+
+void add_segment(Obstacles& o, const Rect& clip, double x0, double y0, double x1, double y1,
+                 double spacing) {
+  const double length = std::hypot(x1 - x0, y1 - y0);
+  const int n = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+  for (int k = 0; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    const double x = x0 + s * (x1 - x0), y = y0 + s * (y1 - y0);
+    if (clip.contains(x, y)) o.points.emplace_back(x, y);
+  }
+}
+
+}  // namespace
+
+Rect marker_box(const Marker& m, const PageMap& map, bool xlog, bool ylog) {
+  const double x = map.page_x(to_axis(m.x, xlog)), y = map.page_y(to_axis(m.y, ylog));
+  const double r = 0.5 * m.size_pt;
+  return {x - r, y - r, x + r, y + r};
+}
+
+Obstacles data_obstacles(const Panel& panel, const PageMap& map, double spacing_pt) {
+  Obstacles o;
+  const bool xlog = panel.x.log, ylog = panel.y.log;
+  for (const Curve& c : panel.curves) {
+    bool have = false;
+    double px = 0, py = 0;
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+      const double ax = to_axis(c.x[i], xlog), ay = to_axis(c.y[i], ylog);
+      if (!std::isfinite(ax) || !std::isfinite(ay)) {
+        have = false;
+        continue;
+      }
+      const double x = map.page_x(ax), y = map.page_y(ay);
+      if (have)
+        add_segment(o, map.plot, px, py, x, y, spacing_pt);
+      else if (map.plot.contains(x, y))
+        o.points.emplace_back(x, y);
+      px = x, py = y, have = true;
+    }
+  }
+  for (const RefLine& l : panel.lines) {
+    const bool vertical = l.orientation == RefLine::Orientation::Vertical;
+    const double a = to_axis(l.value, vertical ? xlog : ylog);
+    if (!std::isfinite(a)) continue;
+    const Rect& p = map.plot;
+    if (vertical)
+      add_segment(o, p, map.page_x(a), p.y0, map.page_x(a), p.y1, spacing_pt);
+    else
+      add_segment(o, p, p.x0, map.page_y(a), p.x1, map.page_y(a), spacing_pt);
+  }
+  for (const Marker& m : panel.markers) o.boxes.push_back(marker_box(m, map, xlog, ylog));
+  return o;
+}
+
+double coverage_cost(const Rect& r, const Obstacles& o) {
+  double cost = 0.0;
+  for (const auto& [x, y] : o.points)
+    if (r.contains(x, y)) cost += 1.0;
+  for (const Rect& b : o.boxes) {
+    const double area = b.width() * b.height();
+    if (area > 0 && r.overlaps(b)) cost += 100.0 * (0.5 + 0.5 * r.overlap_area(b) / area);
+  }
+  return cost;
+}
+
+}  // namespace toptrace::plot

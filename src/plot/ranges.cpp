@@ -1,0 +1,94 @@
+#include "plot/ranges.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "util/error.hpp"
+
+namespace toptrace::plot {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Extent {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  bool empty() const { return !(lo <= hi); }
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+};
+
+// Every data value the panel shows along `direction`, in axis space.
+Extent data_extent(const Panel& p, Direction d, bool log) {
+  Extent e;
+  const bool x = d == Direction::X;
+  for (const Curve& c : p.curves)
+    for (std::size_t i = 0; i < c.x.size(); ++i) {
+      // Only points that are drawn count: both coordinates finite.
+      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) continue;
+      e.add(to_axis(x ? c.x[i] : c.y[i], log));
+    }
+  for (const Marker& m : p.markers) e.add(to_axis(x ? m.x : m.y, log));
+  for (const Note& n : p.notes) e.add(to_axis(x ? n.x : n.y, log));
+  const auto along = x ? RefLine::Orientation::Vertical : RefLine::Orientation::Horizontal;
+  for (const RefLine& l : p.lines)
+    if (l.orientation == along) e.add(to_axis(l.value, log));
+  return e;
+}
+
+}  // namespace
+
+double to_axis(double value, bool log) {
+  if (!log) return value;
+  return value > 0 ? std::log10(value) : kNaN;
+}
+
+Range axis_range(const Panel& panel, Direction direction, const std::string& where) {
+  const Axis& axis = direction == Direction::X ? panel.x : panel.y;
+  const bool has_min = axis.min.has_value(), has_max = axis.max.has_value();
+  const double min = has_min ? to_axis(*axis.min, axis.log) : 0.0;
+  const double max = has_max ? to_axis(*axis.max, axis.log) : 0.0;
+  if (has_min && has_max) return {min, max};
+
+  Extent e = data_extent(panel, direction, axis.log);
+  if (e.empty()) {
+    if (axis.log && !has_min && !has_max)
+      throw InputError(where + ": log axis without positive data needs explicit min and max");
+    e = Extent{0.0, 1.0};
+  }
+  // Clip the data to an explicit limit so the automatic one lands on the right side of it.
+  if (has_min) {
+    e.lo = std::max(e.lo, min);
+    e.hi = std::max(e.hi, min);
+  }
+  if (has_max) {
+    e.lo = std::min(e.lo, max);
+    e.hi = std::min(e.hi, max);
+  }
+
+  double lo = e.lo, hi = e.hi;
+  if (axis.log) {
+    // Whole decades are margin enough.
+    lo = std::floor(lo + 1e-9);
+    hi = std::ceil(hi - 1e-9);
+    if (hi <= lo) hi = lo + 1.0;
+  } else {
+    double span = hi - lo;
+    if (span <= 0) {  // one value: a span around it
+      span = lo != 0 ? 0.2 * std::fabs(lo) : 2.0;
+      lo -= span / 2;
+      hi += span / 2;
+    }
+    lo -= axis.margin * span;
+    hi += axis.margin * span;
+  }
+  Range r{has_min ? min : lo, has_max ? max : hi};
+  if (!(r.min < r.max)) r = has_min ? Range{r.min, r.min + 1.0} : Range{r.max - 1.0, r.max};
+  return r;
+}
+
+}  // namespace toptrace::plot

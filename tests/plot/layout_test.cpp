@@ -1,0 +1,133 @@
+// Layout outcomes a reader sees: nothing at the image edges, labels apart from tick labels and
+// from markers, legends off the curves, crowded tick labels thinned.
+#include "plot/layout.hpp"
+
+#include <gtest/gtest.h>
+
+#include "plot/figure_draw.hpp"
+#include "plot/mapping.hpp"
+#include "plot/output.hpp"
+#include "plot/placement.hpp"
+#include "plot_test_util.hpp"
+#include "sample_figures.hpp"
+
+namespace toptrace::plot {
+namespace {
+
+// The outermost pixel ring is background: no text or line reaches the edge (is clipped).
+bool clear_border(const Image& image) {
+  for (int x = 0; x < image.width; ++x)
+    if (!testing::is_white(image, x, 0) || !testing::is_white(image, x, image.height - 1))
+      return false;
+  for (int y = 0; y < image.height; ++y)
+    if (!testing::is_white(image, 0, y) || !testing::is_white(image, image.width - 1, y))
+      return false;
+  return true;
+}
+
+TEST(Layout, NothingTouchesTheImageEdges) {
+  for (const Figure& f : {samples::effective_potential(), samples::frequency(),
+                          samples::frequency_cases(), samples::strip_chart()}) {
+    const Image image = testing::decode_png(render_bytes(f, Format::Png, {.dpi = 150}));
+    EXPECT_TRUE(clear_border(image)) << f.width_pt << " × " << f.height_pt;
+  }
+}
+
+TEST(Layout, YLabelIsSeparatedFromTheTickLabelsByBlankColumns) {
+  const Figure f = samples::effective_potential();
+  const Image image = render_rgba(f, 510, 360);  // 2 px per point
+  const PanelMapping m = pixel_mappings(f, 510, 360).at(0);
+  // Columns left of the frame (and its outward-free ticks) that hold any ink, from the left.
+  std::vector<bool> ink;
+  for (int x = 0; x < static_cast<int>(m.left_px) - 1; ++x) {
+    bool any = false;
+    for (int y = static_cast<int>(m.top_px); y < static_cast<int>(m.bottom_px) && !any; ++y)
+      any = !testing::is_white(image, x, y);
+    ink.push_back(any);
+  }
+  // The first run of ink is the rotated label; then blank columns; then the tick labels (and
+  // the frame). Ink: "........####....###.###..." from the left.
+  std::size_t x = 0;
+  while (x < ink.size() && !ink[x]) ++x;
+  ASSERT_GT(x, 0u) << "the label touches the image edge";
+  const std::size_t label_start = x;
+  while (x < ink.size() && ink[x]) ++x;
+  const std::size_t label_end = x;
+  while (x < ink.size() && !ink[x]) ++x;
+  EXPECT_GT(label_end - label_start, 10u) << "the label's height";
+  EXPECT_GE(x - label_end, 3u) << "blank columns between the label and the tick labels";
+  EXPECT_LT(x, ink.size()) << "tick labels right of the gap";
+}
+
+Layout layout_of(const Figure& f) {
+  return layout_figure(f);
+}
+
+TEST(Layout, MarkerLabelsSitBesideTheirMarkersInsideThePlot) {
+  const Figure f = samples::frequency();
+  const Layout layout = layout_of(f);
+  for (std::size_t i = 0; i < f.panels.size(); ++i) {
+    const PanelLayout& pl = layout.panels[i];
+    const Rect marker = marker_box(f.panels[i].markers.at(0), pl.map, false, false);
+    int labels = 0;
+    for (const PlacedText& t : pl.texts) {
+      EXPECT_FALSE(t.box.overlaps(marker)) << "panel " << i << ": " << t.text;
+      EXPECT_TRUE(t.box.inside(pl.map.plot)) << "panel " << i << ": " << t.text;
+      if (t.text.find("crit") != std::string::npos || t.text.find("α") != std::string::npos)
+        ++labels;
+    }
+    EXPECT_EQ(labels, 2) << "the γ_crit line label and the marker label";
+  }
+}
+
+TEST(Layout, BestLegendCoversNoCurve) {
+  Figure f;
+  f.width_pt = 300, f.height_pt = 200;
+  Panel p;
+  // A rising line through the top right and a falling one through the bottom right corner.
+  p.curves.push_back({{0, 1}, {0, 1}, {}, "rising"});
+  p.curves.push_back({{0.5, 1}, {0.5, 0}, {}, "falling"});
+  f.panels.push_back(p);
+  const Layout layout = layout_of(f);
+  const PanelLayout& pl = layout.panels[0];
+  ASSERT_TRUE(pl.legend.shown);
+  EXPECT_TRUE(pl.legend.rect.inside(pl.map.plot));
+  EXPECT_EQ(coverage_cost(pl.legend.rect, data_obstacles(f.panels[0], pl.map, 1.0)), 0.0);
+  EXPECT_LT(pl.legend.rect.x1, 0.5 * (pl.map.plot.x0 + pl.map.plot.x1)) << "left half";
+  EXPECT_GT(pl.legend.rect.width(), 20.0);
+}
+
+TEST(Layout, OutsideLegendNarrowsThePlotAndStaysOnThePage) {
+  Figure f = samples::effective_potential();
+  f.panels[0].legend.place = LegendPlace::OutsideRight;
+  const Layout layout = layout_of(f);
+  const PanelLayout& pl = layout.panels[0];
+  EXPECT_GT(pl.legend.rect.x0, pl.map.plot.x1);
+  EXPECT_LE(pl.legend.rect.x1, layout.width_pt);
+  EXPECT_LT(pl.map.plot.width(),
+            layout_of(samples::effective_potential()).panels[0].map.plot.width());
+}
+
+TEST(Layout, CrowdedTickLabelsAreThinned) {
+  Figure f;
+  f.width_pt = 90, f.height_pt = 60;  // a small panel
+  Panel p;
+  p.x.min = 0, p.x.max = 1000, p.x.tick_step = 50;  // 21 labels would overlap
+  p.y.min = 0, p.y.max = 1;
+  f.panels.push_back(p);
+  const AxisLayout& x = layout_of(f).panels[0].x;
+  ASSERT_GE(x.ticks.size(), 2u);
+  EXPECT_LE(x.ticks.size(), 6u);
+  EXPECT_GT(x.step, 50.0);
+}
+
+TEST(Layout, PanelsOfAColumnShareTheirLeftEdge) {
+  const Layout layout = layout_of(samples::frequency_cases());
+  // Column 0: panels 0, 2, 4; their y tick labels differ in width ("40" vs "400").
+  EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.x0, layout.panels[2].map.plot.x0);
+  EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.x0, layout.panels[4].map.plot.x0);
+  EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.y0, layout.panels[1].map.plot.y0);
+}
+
+}  // namespace
+}  // namespace toptrace::plot
