@@ -63,9 +63,10 @@ void place_line_label(const RefLine& l, const PanelLayout& layout, const Fonts& 
 // The candidate positions of a marker label, preferred first.
 enum class Side { Right, Left, Above, Below, AboveRight, AboveLeft, BelowRight, BelowLeft };
 
-PlacedText label_at_side(Side side, const Rect& marker, const Marker& m, const Fonts& fonts,
-                         const Color& color, const TextMeasurer& measure) {
-  const double gap = 0.25 * fonts.legend;
+// `farther`: extra distance from the marker, points.
+PlacedText label_at_side(Side side, double farther, const Rect& marker, const Marker& m,
+                         const Fonts& fonts, const Color& color, const TextMeasurer& measure) {
+  const double gap = 0.25 * fonts.legend + farther;
   const double cx = 0.5 * (marker.x0 + marker.x1), cy = 0.5 * (marker.y0 + marker.y1);
   const double r = 0.5 * marker.width(), d = 0.7071 * r;
   const bool right = side == Side::Right || side == Side::AboveRight || side == Side::BelowRight;
@@ -126,12 +127,15 @@ void place_marker_label(const Marker& m, const PanelLayout& layout, const Fonts&
   double best_cost = std::numeric_limits<double>::infinity();
   PlacedText best;
   int rank = 0;
-  for (Side side : sides_for(m.label_side)) {
-    const PlacedText t = label_at_side(side, box, m, fonts, color, measure);
-    double cost = coverage_cost(t.box, obstacles) + 0.01 * rank++;
-    if (!t.box.inside(inside)) cost += 1e6;  // outside the plot only if nothing else fits
-    if (cost < best_cost) best_cost = cost, best = t;
-  }
+  // Beside the marker first; a little farther off where a curve runs close to it.
+  for (double farther : {0.0, 0.8 * fonts.legend})
+    for (Side side : sides_for(m.label_side)) {
+      const PlacedText t = label_at_side(side, farther, box, m, fonts, color, measure);
+      // A margin around the ink, as the curves have a width.
+      double cost = coverage_cost(t.box.grown(1.0), obstacles) + 0.01 * rank++;
+      if (!t.box.inside(inside)) cost += 1e6;  // outside the plot only if nothing else fits
+      if (cost < best_cost) best_cost = cost, best = t;
+    }
   obstacles.boxes.push_back(best.box);
   out.push_back(best);
 }

@@ -1,9 +1,13 @@
 // The same figure gives the same bytes: twice in a row, and from several threads at once.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "plot/output.hpp"
+#include "plot_test_util.hpp"
 #include "sample_figures.hpp"
 
 namespace toptrace::plot {
@@ -50,6 +54,30 @@ TEST(Reproducible, ThreadsPlottingAtOnceNeitherCrashNorChangeTheBytes) {
             << "thread " << t << " figure " << (t + k) % 2 << " format " << i;
     EXPECT_TRUE(inset_same[t]) << "thread " << t;
   }
+}
+
+}  // namespace
+}  // namespace toptrace::plot
+
+namespace toptrace::plot {
+namespace {
+
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(Reproducible, TwoProcessesWriteIdenticalFiles) {
+  testing::TempDir a, b;
+  int status = -1;
+  testing::run(std::string(TOPTRACE_PLOT_DEMO) + " " + a.path().string(), &status);
+  ASSERT_EQ(status, 0);
+  testing::run(std::string(TOPTRACE_PLOT_DEMO) + " " + b.path().string(), &status);
+  ASSERT_EQ(status, 0);
+  ASSERT_EQ(a.entries(), b.entries());
+  ASSERT_GE(a.entries().size(), 10u);
+  for (const std::string& name : a.entries())
+    EXPECT_TRUE(file_bytes(a / name) == file_bytes(b / name)) << name;
 }
 
 }  // namespace

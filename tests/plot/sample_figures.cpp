@@ -190,6 +190,10 @@ Figure strip_chart() {
     if (k == 3) p.x.label = "t (s)";
     p.y.label = labels[k];
     p.y.log = k == 3;
+    // Fixed limits, so that the axes do not move while the chart grows.
+    static constexpr double kLimits[4][2] = {{15, 40}, {0, 2.5}, {62.2, 63.4}, {1e-14, 1e-9}};
+    p.y.min = kLimits[k][0];
+    p.y.max = kLimits[k][1];
     p.legend.place = LegendPlace::None;
     Curve c;
     for (int i = 0; i <= 2000; ++i) {
