@@ -7,6 +7,7 @@
 //   "U_{eff}(θ)"  subscript,  "x^2" / "10^{−6}"  superscript (one character or a {group}),
 //   "\dot{φ}"  a dot above (φ̇; a precomposed "φ̇" works too), "\it{γ}" italic, "\bf{(a)}" bold,
 //   "\_ \^ \{ \} \\"  the characters themselves. Write the minus sign as "−" (U+2212).
+// Script levels add up as PLplot's do: in "e^{x_1}" the 1 is back on the base line.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -15,7 +15,7 @@ toptrace_add_test(plot_unit_tests SOURCES markup_test.cpp tick_format_test.cpp r
                   LIBS toptrace_plot)
 toptrace_add_test(plot_render_tests SOURCES render_pixels_test.cpp layout_test.cpp reveal_test.cpp
                   LIBS toptrace_plot_samples PkgConfig::CAIRO)
-toptrace_add_test(plot_output_tests SOURCES output_files_test.cpp reproducible_test.cpp
+toptrace_add_test(plot_output_tests SOURCES output_files_test.cpp reproducible_test.cpp readme_example_test.cpp
                   LIBS toptrace_plot_samples PkgConfig::CAIRO Threads::Threads)
 # Runs plot_demo twice: the bytes must not depend on the process.
 target_compile_definitions(plot_output_tests PRIVATE TOPTRACE_PLOT_DEMO="$<TARGET_FILE:plot_demo>")
