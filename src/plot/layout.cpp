@@ -213,7 +213,7 @@ Layout compute_layout(const Figure& figure, PlplotSession& session, const PixelG
         fill_tick_labels(session, Direction::X, measure, fonts.tick, pl.x);
         thinned = true;
       }
-      if (crowded(pl.y, plot_h, 0.25 * fonts.tick, false) && thin_ticks(pl.y)) {
+      if (crowded(pl.y, plot_h, 0.4 * fonts.tick, false) && thin_ticks(pl.y)) {
         fill_tick_labels(session, Direction::Y, measure, fonts.tick, pl.y);
         thinned = true;
       }

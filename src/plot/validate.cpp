@@ -9,7 +9,8 @@
 namespace toptrace::plot {
 namespace {
 
-constexpr std::size_t kMaxTextBytes = 300;  // PLplot's cairo driver takes < 500 characters
+constexpr std::size_t kMaxTextBytes = 300;     // PLplot's cairo driver takes < 500 characters
+constexpr std::size_t kMaxLegendEntries = 40;  // each needs its colours at once (ColorTable)
 
 std::string num(double v) {
   char buf[32];
@@ -105,6 +106,13 @@ void check_panel(const Panel& p, const std::string& where) {
     check_text(n.text, w + ".text");
   }
   if (p.legend.background) check_color(*p.legend.background, where + ".legend.background");
+  std::size_t entries = 0;
+  for (const Curve& c : p.curves) entries += !c.legend.empty();
+  for (const Marker& m : p.markers) entries += !m.legend.empty();
+  for (const RefLine& l : p.lines) entries += !l.legend.empty();
+  check_range(
+      entries <= kMaxLegendEntries, where + ".legend",
+      std::to_string(entries) + " entries (at most " + std::to_string(kMaxLegendEntries) + ")");
 }
 
 }  // namespace

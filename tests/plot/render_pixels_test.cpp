@@ -139,3 +139,36 @@ TEST(RenderPixels, TransparentBackgroundLeavesTheMarginTransparent) {
 
 }  // namespace
 }  // namespace toptrace::plot
+
+namespace toptrace::plot {
+namespace {
+
+TEST(RenderPixels, NoteIsWrittenAtItsDataPoint) {
+  Figure f;
+  f.width_pt = 400, f.height_pt = 300;
+  Panel p;
+  p.x.min = 0, p.x.max = 1, p.y.min = 0, p.y.max = 1;
+  Note n;
+  n.x = 0.25, n.y = 0.6;
+  n.text = "HH";  // flat top and bottom, no side bearing to speak of
+  n.size_scale = 2.0;
+  p.notes.push_back(n);
+  f.panels.push_back(p);
+  const Image image = render_rgba(f, 400, 300);
+  const PanelMapping m = pixel_mappings(f, 400, 300).at(0);
+  // The ink's bounding box inside the plot area.
+  int x0 = 400, x1 = -1, y0 = 300, y1 = -1;
+  for (int y = static_cast<int>(m.top_px) + 8; y < static_cast<int>(m.bottom_px) - 8; ++y)
+    for (int x = static_cast<int>(m.left_px) + 8; x < static_cast<int>(m.right_px) - 8; ++x)
+      if (testing::is_dark(image, x, y))
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  ASSERT_GE(x1, x0) << "no ink";
+  // Left-aligned at x (within the glyph's side bearing), vertically centred on y; 18 pt type
+  // has capitals about 13 px high.
+  EXPECT_NEAR(x0, m.x_to_px(0.25), 3.0);
+  EXPECT_NEAR(0.5 * (y0 + y1 + 1), m.y_to_px(0.6), 2.0);
+  EXPECT_NEAR(y1 + 1 - y0, 0.73 * 18, 2.0);
+}
+
+}  // namespace
+}  // namespace toptrace::plot
