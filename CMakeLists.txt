@@ -25,8 +25,14 @@ find_package(PkgConfig REQUIRED)
 
 configure_file(src/util/version.hpp.in ${CMAKE_BINARY_DIR}/generated/toptrace/version.hpp @ONLY)
 
-# A developer may build a subset while other layers are in flux, e.g. -DTOPTRACE_LAYERS="util;physics".
-set(TOPTRACE_LAYERS "util;options;physics;viz;scene;render;media;plot;app" CACHE STRING "Layers to build, in dependency order")
+# Every layer, in dependency order. A developer may build a subset while other layers are in
+# flux, e.g. -DTOPTRACE_LAYERS="util;physics"; empty (the default) builds all, so a build folder
+# made before a layer was added still builds the new one.
+set(TOPTRACE_ALL_LAYERS util options physics viz scene render media plot pipeline figures app)
+set(TOPTRACE_LAYERS "" CACHE STRING "Layers to build (empty: all), in dependency order")
+if(NOT TOPTRACE_LAYERS)
+  set(TOPTRACE_LAYERS ${TOPTRACE_ALL_LAYERS})
+endif()
 foreach(layer IN LISTS TOPTRACE_LAYERS)
   add_subdirectory(src/${layer})
 endforeach()

@@ -6,15 +6,16 @@ include(GoogleTest)
 # toptrace::<layer>; their helpers live in toptrace::<layer>::testing, and helpers every layer
 # shares in tests/testing/ (toptrace::testing).
 
-# toptrace_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, each TEST a ctest test.
+# toptrace_add_test(NAME SOURCES... LIBS ... [PROPERTIES ...]): one GoogleTest binary, each TEST
+# a ctest test (PROPERTIES are added to every one of them, e.g. FIXTURES_REQUIRED).
 function(toptrace_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main toptrace_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${PROJECT_SOURCE_DIR}/tests/testing)
   target_compile_definitions(${name} PRIVATE TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
 # A folder is built when every layer it needs is.
@@ -26,10 +27,12 @@ set(_needs_scene util options physics scene)
 set(_needs_render util options physics viz render)
 set(_needs_media util media)
 set(_needs_plot util plot)
-set(_needs_app util options physics viz scene render media app)
+set(_needs_pipeline util options physics viz scene render media pipeline)
+set(_needs_figures util options physics viz scene render media plot pipeline figures)
+set(_needs_app util options physics viz scene render media plot pipeline figures app)
 set(_needs_golden util options physics viz scene render media)
 set(_needs_architecture util)
-foreach(folder util options physics viz scene render media plot golden app architecture)
+foreach(folder util options physics viz scene render media plot golden pipeline figures app architecture)
   set(_have TRUE)
   foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)

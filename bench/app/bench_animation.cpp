@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <string>
 
-#include "app/render_job.hpp"
 #include "media/mp4_writer.hpp"
 #include "physics/sampling.hpp"
+#include "pipeline/render_job.hpp"
 #include "render/renderer.hpp"
 #include "viz/animation_frames.hpp"
 
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
     s.rendering.render.width = w;
     s.rendering.render.height = h;
-    const app::SceneRenderer scene_renderer(s, 10);
+    const pipeline::SceneRenderer scene_renderer(s, 10);
 
     // Frame building and rendering alone: the same frames, no encoder.
     render::Renderer renderer(s.rendering.render);
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
 
     const std::filesystem::path out = std::filesystem::temp_directory_path() / "toptrace_bench.mp4";
     t0 = Clock::now();
-    const app::AnimationResult r = scene_renderer.animate({out, {}, 0, 0, true});
+    const pipeline::AnimationResult r = scene_renderer.animate({out, {}, 0, 0, true});
     const double total_s = seconds_since(t0);
     std::printf(
         "%dx%d, %lld frames: render only %.2f s (%.1f ms/frame); simulate+render+encode %.2f s "

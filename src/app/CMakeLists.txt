@@ -12,11 +12,11 @@ add_library(toptrace_app STATIC
   sample_writer.cpp
   table1_command.cpp
   hash_command.cpp
-  render_job.cpp
   render_command.cpp
+  figures_command.cpp
 )
 target_link_libraries(toptrace_app
-  PUBLIC toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
+  PUBLIC toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
 
 add_executable(toptrace main.cpp)

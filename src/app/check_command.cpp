@@ -21,8 +21,14 @@ void run_check(const CheckOptions& options) {
   for (const std::string& path : options.scenes) {
     try {
       const scene::Scene s = scene::load_scene(path);
+      const std::size_t variants = scene::load_figure_variants(s).size();  // each validated
       std::cout << "ok: " << path << " (" << s.title << ", motion " << scene::motion_name(s.motion)
-                << ", " << s.simulation.duration << " s)\n";
+                << ", " << s.simulation.duration << " s"
+                << (s.figure && !s.figure->variants.empty()
+                        ? ", figure \"" + s.figure->name + "\" with " + std::to_string(variants) +
+                              " variants"
+                        : "")
+                << ")\n";
     } catch (const InputError& e) {
       std::cerr << "toptrace: error: " << e.what() << "\n";
       ++refused;

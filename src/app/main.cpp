@@ -3,6 +3,7 @@
 
 #include "app/check_command.hpp"
 #include "app/cli.hpp"
+#include "app/figures_command.hpp"
 #include "app/hash_command.hpp"
 #include "app/render_command.hpp"
 #include "app/simulate_command.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   toptrace::app::add_simulate_command(root);
   toptrace::app::add_table1_command(root);
   toptrace::app::add_render_command(root);
+  toptrace::app::add_figures_command(root);
   toptrace::app::add_hash_command(root);
   return toptrace::app::run_cli(root, argc, argv);
 }

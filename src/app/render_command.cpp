@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "app/exit_codes.hpp"
-#include "app/render_job.hpp"
 #include "options/checks.hpp"
 #include "options/names.hpp"
 #include "physics/integrator.hpp"
+#include "pipeline/render_job.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
@@ -116,8 +116,8 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
 }
 
 struct Plan {
-  std::vector<StillJob> stills;
-  std::optional<AnimationJob> animation;
+  std::vector<pipeline::StillJob> stills;
+  std::optional<pipeline::AnimationJob> animation;
   double t_end = 0;
 };
 
@@ -133,8 +133,8 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
     plan.stills.push_back({t, std::move(path), w, h});
     plan.t_end = std::max(plan.t_end, t);
   };
-  auto animation = [&]() -> AnimationJob& {
-    if (!plan.animation) plan.animation = AnimationJob{};
+  auto animation = [&]() -> pipeline::AnimationJob& {
+    if (!plan.animation) plan.animation = pipeline::AnimationJob{};
     plan.animation->quiet = f.quiet;
     plan.t_end = std::max(plan.t_end, scene::animation_span(s));
     return *plan.animation;
@@ -170,7 +170,7 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
         add_still(o.at, path, w, h);
         break;
       case scene::OutputDef::Kind::Mp4: {
-        AnimationJob& job = animation();
+        pipeline::AnimationJob& job = animation();
         require_input(job.mp4.empty(), where + ": expected at most one mp4 output per scene");
         job.mp4 = path;
         job.width = w;
@@ -178,7 +178,7 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
         break;
       }
       case scene::OutputDef::Kind::Frames: {
-        AnimationJob& job = animation();
+        pipeline::AnimationJob& job = animation();
         require_input(job.frames_dir.empty(),
                       where + ": expected at most one frames output per scene");
         job.frames_dir = path;
@@ -198,10 +198,10 @@ int run_one(const RenderFlags& f, const std::string& file) {
   scene::Scene s = scene::load_scene(file);
   apply_overrides(f, s);
   const Plan plan = make_plan(f, s);
-  const SceneRenderer renderer(s, plan.t_end);
-  for (const StillJob& job : plan.stills) std::cerr << renderer.still(job) << "\n";
+  const pipeline::SceneRenderer renderer(s, plan.t_end);
+  for (const pipeline::StillJob& job : plan.stills) std::cerr << renderer.still(job) << "\n";
   if (plan.animation) {
-    const AnimationResult r = renderer.animate(*plan.animation);
+    const pipeline::AnimationResult r = renderer.animate(*plan.animation);
     if (r.interrupted) {
       std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
                                interrupt_signal_name(), r.frames, r.frames_planned, r.summary);

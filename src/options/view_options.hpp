@@ -45,8 +45,11 @@ struct StyleOptions {
   Color k_vector = rgb(0x2e7d32);                                // k, against gravity
   Color gravity = rgb(0xc62828);                                 // −k at the centre of mass
   Color body_axes = rgb(0x1565c0);                               // R1, R2, R3 arrows
-  Color fixed_point = rgb(0x202020);                             // ball at the vertex
-  Color trace = rgb(0x1a3f8f);                                   // trace at the current time
+  std::vector<std::string> body_axis_labels{"R₁", "R₂", "R₃"};   // their labels
+  Color body = rgb(0xa07a48, 0.72f);           // an ellipsoid body (alpha < 1: see inside)
+  Color center_of_mass = rgb(0x202020);        // ball at the centre of mass
+  Color fixed_point = rgb(0x202020);           // ball at the vertex
+  Color trace = rgb(0x1a3f8f);                 // trace at the current time
   Color trace_old = rgb(0x9fb8e8);             // trace at its oldest point (by time)
   Color sphere_grid = rgb(0x8c96a3, 0.55f);    // latitude/longitude circles
   Color sphere_equator = rgb(0x6b7684, 0.8f);  // the circle at latitude 0 about k
@@ -72,16 +75,17 @@ enum class SphereStyle {
 };
 
 struct ShowOptions {
-  bool cone = true;            // the body
-  bool fixed_point = true;     // ball at the vertex
-  bool ground = false;         // disk ⟂ k through the fixed point, with the cone's shadow
-  bool lab_axes = true;        // arrows e1, e2, e3
-  bool k_vector = true;        // arrow k from the fixed point
-  bool gravity_vector = true;  // arrow −k from the centre of mass
-  bool body_axes = false;      // arrows R1, R2, R3
-  bool r3_axis = true;         // rod from the vertex along R3 to the sphere, ball at the tip
-  bool trace = true;           // trace of the tip of R3 on the unit sphere
-  bool labels = true;          // text at arrow tips
+  bool cone = true;             // the body
+  bool fixed_point = true;      // ball at the vertex
+  bool ground = false;          // disk ⟂ k through the fixed point, with the cone's shadow
+  bool lab_axes = true;         // arrows e1, e2, e3
+  bool k_vector = true;         // arrow k from the fixed point
+  bool gravity_vector = true;   // arrow −k from the centre of mass
+  bool body_axes = false;       // arrows R1, R2, R3
+  bool center_of_mass = false;  // ball and label C at the centre of mass, label O at the vertex
+  bool r3_axis = true;          // rod from the vertex along R3 to the sphere, ball at the tip
+  bool trace = true;            // trace of the tip of R3 on the unit sphere
+  bool labels = true;           // text at arrow tips
   SphereStyle sphere = SphereStyle::Grid;
 };
 
@@ -99,7 +103,16 @@ struct TraceOptions {
   float back_alpha = 0.35f;      // alpha factor on the far side
 };
 
+enum class BodyShape {
+  Cone,       // the cone of (an17), vertex at the fixed point, axis R3
+  Ellipsoid,  // any body: an ellipsoid about its centre of mass, axes along R1, R2, R3
+};
+
 struct GeometryOptions {
+  BodyShape body = BodyShape::Cone;              // how the body is drawn (show.cone: whether)
+  glm::dvec3 ellipsoid_radii{0.32, 0.24, 0.16};  // Ellipsoid: semi-axes along R1, R2, R3
+  glm::dvec3 center_of_mass{0.0, 0.0, 0.6};      // body axes, world units: the ellipsoid's
+                                                 // centre and the marker's place
   double cone_height = 0.8;      // vertex to base along R3, world units (sphere radius 1)
   double cone_radius = 0.3;      // base radius, world units
   double lab_axis_length = 1.3;  // e1, e2, e3 arrows

@@ -12,5 +12,6 @@ add_library(toptrace_physics STATIC
   closed_forms.cpp
   observables.cpp
   table1.cpp
+  euler_equivalence.cpp
 )
 target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen PRIVATE Boost::headers)

@@ -51,6 +51,17 @@ double AwakenedTop::U_eff(double theta) const {
   return gamma() / (1 + std::cos(theta)) + p.b * std::cos(theta);  // (an18)
 }
 
+double AwakenedTop::theta_of_least_U_eff() const {
+  // dU_eff/dθ = sinθ [γ/(1 + cosθ)² − b] (an18) vanishes at (1 + cosθ)² = γ/b.
+  const double c = -1 + std::sqrt(gamma() / p.b);
+  return c < 1 ? std::acos(c) : 0.0;
+}
+
+double awakened_least_at_vertical_spin(const LagrangeParams& p) {
+  const double m_psi = 2 * std::sqrt(p.b * p.I2);        // γ = m_ψ²/I2 = 4b
+  return (2 * p.I2 - p.I3) * m_psi / (2 * p.I2 * p.I3);  // (an10) solved for ψ̇0
+}
+
 double AwakenedTop::phi_dot(double theta) const {
   return m_psi() / (p.I2 * (1 + std::cos(theta)));  // (an9)
 }

@@ -31,7 +31,9 @@ struct AwakenedTop {
   double gamma() const;     // (an15): γ = m_ψ²/I2
   double delta() const;     // (an19): δ = I2 θ̇0²
   double energy() const;    // (an14): E = ½ (I2 θ̇0² + m_ψ²/I2) + b
-  double U_eff(double theta) const;      // (an18): γ/(1 + cosθ) + b cosθ
+  double U_eff(double theta) const;  // (an18): γ/(1 + cosθ) + b cosθ
+  // Where U_eff is least: cosθ = −1 + √(γ/b) while γ < 4b, else θ = 0 (a fast top).
+  double theta_of_least_U_eff() const;
   double phi_dot(double theta) const;    // (an9): m_ψ / (I2 (1 + cosθ))
   double theta_dot(double theta) const;  // (an15), the non-negative root
   double cos_theta_max() const;          // (an19)
@@ -39,6 +41,10 @@ struct AwakenedTop {
   double time_to_theta_max() const;  // (an16) integrated from x = 0 to x_max = 1 − cosθmax, s
   State initial() const;
 };
+
+// The spin ψ̇0 from which an awakened top's U_eff is least at θ = 0 (γ = 4b: m_ψ = 2 √(b I2),
+// ψ̇0 = (2I2 − I3) m_ψ / (2 I2 I3) by (an10)), rad/s. The paper: "greater than 24 rev/s".
+double awakened_least_at_vertical_spin(const LagrangeParams& p);
 
 // Horizontal precession (an20–an24): k = e2, z(0) = e3, Ω(0) = (0, θ̇0, ψ̇0) with θ̇0 = b/(I3 ψ̇0).
 struct HorizontalTop {

@@ -38,6 +38,22 @@ Table1Entry entry(double closed, double integrated, double printed, int decimals
   return e;
 }
 
+// φ̇0 from the integrated motion: the limit t → 0+ of the azimuth rate φ̇(t) of R3 about k
+// (precession_rate, which is singular at t = 0 itself), read off the dense output at h, h/2, h/4
+// and Richardson-extrapolated twice in t² (φ̇(t) is even in t: cos θ(t) is). At h = 0.04 s,
+// θ ≈ 0.008 rad: the t⁶ remainder is ≈ 1e-12 relative, the integration error ≈ 1e-10.
+double integrated_phi_dot0(const Model& model, const State& initial,
+                           const IntegratorOptions& options) {
+  constexpr double kH = 0.04;  // s
+  auto integrator = make_integrator(model, initial, options);
+  const std::array<double, 3> times = {kH / 4, kH / 2, kH};
+  const std::vector<State> s = sample_at(*integrator, times);
+  const double f4 = precession_rate(model, s[0]), f2 = precession_rate(model, s[1]),
+               f1 = precession_rate(model, s[2]);
+  const double r2 = (4 * f4 - f2) / 3, r1 = (4 * f2 - f1) / 3;  // t² removed
+  return (16 * r2 - r1) / 15;                                   // t⁴ removed
+}
+
 }  // namespace
 
 std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
@@ -69,9 +85,9 @@ std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
     row.n = printed.n;
     row.theta_max_deg = entry(theta_max * to_deg, theta_int * to_deg, printed.theta_max_deg,
                               printed.theta_decimals);
-    row.phi_dot0_rev_s =
-        entry(top.phi_dot0() * to_rev, precession_rate_at_pole(model, initial) * to_rev,
-              printed.phi_dot0, printed.phi_dot0_decimals);
+    row.phi_dot0_rev_s = entry(top.phi_dot0() * to_rev,
+                               integrated_phi_dot0(model, initial, setup.integrator) * to_rev,
+                               printed.phi_dot0, printed.phi_dot0_decimals);
     row.phi_dot_at_theta_max_rev_s = entry(top.phi_dot(theta_max) * to_rev, phi_dot_int * to_rev,
                                            printed.phi_dot_max, printed.phi_dot_max_decimals);
     row.t_max_closed_form = t_closed;

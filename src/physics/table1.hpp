@@ -8,8 +8,9 @@
 namespace toptrace::physics {
 
 struct Table1Entry {
-  double closed_form = 0;    // from (an9), (an10), (an19)
-  double integrated = 0;     // from integrating (hb8, hb9)
+  double closed_form = 0;  // from (an9), (an10), (an19)
+  double integrated = 0;   // from integrating (hb8, hb9): θmax and φ̇(θmax) at the event of
+                          // the first maximum, φ̇0 as the limit t → 0+ of the integrated φ̇(t)
   double printed = 0;        // as printed in the paper
   int printed_decimals = 0;  // digits after the decimal point in the paper
   bool flagged = false;      // |printed − closed_form| > ½ unit of the last printed digit

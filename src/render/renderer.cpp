@@ -165,7 +165,7 @@ struct Renderer::Impl {
     if (m.lit) f |= kLit;
     if (m.sectors > 0 && !m.sector_colors.empty()) f |= kSectors;
     if (m.receives_shadow) f |= kShadow;
-    if (translucent) f |= kRim;
+    if (translucent && m.rim) f |= kRim;
     return f;
   }
 

@@ -151,6 +151,7 @@ glm::ivec2 panel_origin(const viz::ScreenText& t, int panel_width, int panel_hei
   const bool bottom = t.anchor == Anchor::BottomLeft || t.anchor == Anchor::BottomRight;
   const int dx = static_cast<int>(std::lround(t.position_px.x));
   const int dy = static_cast<int>(std::lround(t.position_px.y));
+  if (t.anchor == Anchor::TopCenter) return {(image_width - panel_width) / 2 + dx, dy};
   return {right ? image_width - dx - panel_width : dx,
           bottom ? image_height - dy - panel_height : dy};
 }

@@ -24,6 +24,8 @@ add_library(toptrace_scene STATIC
   edit_distance.cpp
   output_path.cpp
   scene_motion.cpp
+  scene_variant.cpp
+  figure_section.cpp
 )
 target_link_libraries(toptrace_scene
   PUBLIC toptrace_options toptrace_physics toptrace_util

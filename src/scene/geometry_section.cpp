@@ -27,13 +27,27 @@ constexpr std::array kLengths = {
     LengthKey{"ground_radius", &options::GeometryOptions::ground_radius},
 };
 
+constexpr std::array<std::string_view, 4> kOtherKeys = {"gravity_anchor", "grid_step", "body",
+                                                        "ellipsoid"};
 constexpr auto kGeometryKeys = [] {
-  std::array<std::string_view, kLengths.size() + 2> keys{};
-  for (std::size_t i = 0; i < kLengths.size(); ++i) keys[i] = kLengths[i].key;
-  keys[kLengths.size()] = "gravity_anchor";
-  keys[kLengths.size() + 1] = "grid_step";
+  std::array<std::string_view, kLengths.size() + kOtherKeys.size() + 1> keys{};
+  std::size_t i = 0;
+  for (const LengthKey& l : kLengths) keys[i++] = l.key;
+  for (std::string_view k : kOtherKeys) keys[i++] = k;
+  keys[i] = "center_of_mass";
   return keys;
 }();
+
+constexpr std::array<std::string_view, 2> kBodyShapeNames = {"cone", "ellipsoid"};
+constexpr std::array kBodyShapes = {options::BodyShape::Cone, options::BodyShape::Ellipsoid};
+
+// A point or extents the camera keeps in view: within kMaxViewExtent of the fixed point.
+glm::dvec3 in_view(const TableReader& t, std::string_view key, const glm::dvec3& v) {
+  if (!(glm::length(v) <= options::kMaxViewExtent))
+    t.fail(key, "found a length " + format_number(glm::length(v)) + ", expected at most " +
+                    format_number(options::kMaxViewExtent) + " (world units, sphere radius 1)");
+  return v;
+}
 
 }  // namespace
 
@@ -53,6 +67,15 @@ void read_view_geometry(const TableReader& t, options::GeometryOptions& g) {
   }
   if (auto step = optional_bounded(t, "grid_step", Quantity::Angle, {0, 90, true, false, "deg"}))
     g.grid_step_deg = *step;
+  if (auto i = optional_choice(t, "body", kBodyShapeNames)) g.body = kBodyShapes[*i];
+  if (auto radii = optional_dvec3(t, "ellipsoid")) {
+    if (!(radii->x > 0 && radii->y > 0 && radii->z > 0))
+      t.fail("ellipsoid",
+             "found a semi-axis <= 0, expected three positive semi-axes along R1, R2, R3");
+    g.ellipsoid_radii = in_view(t, "ellipsoid", *radii);
+  }
+  if (auto c = optional_dvec3(t, "center_of_mass"))
+    g.center_of_mass = in_view(t, "center_of_mass", *c);
 }
 
 }  // namespace toptrace::scene

@@ -78,8 +78,9 @@ void read_outputs(const TableReader& root, Scene& scene) {
     const toml::node& entry = (*list)[i];
     const std::string path = "output[" + std::to_string(i) + "]";
     if (!entry.is_table())
-      fail_at(root.file(), entry.source().begin, path,
-              "found " + describe_node(entry) + ", expected a table [[output]] with kind and path");
+      root.fail_node(
+          entry, path,
+          "found " + describe_node(entry) + ", expected a table [[output]] with kind and path");
     const TableReader t(*entry.as_table(), path, root.file());
     OutputDef out = read_output(t, scene.simulation.duration);
     if (!paths.insert(out.path).second)

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene/scene_variant_impl.hpp"
 #include "scene/sections.hpp"
 #include "scene/toml_reader.hpp"
 #include "util/error.hpp"
@@ -12,8 +13,9 @@ namespace toptrace::scene {
 namespace {
 
 // Every top-level key a scene file may hold, each read by its own read_<section>().
-constexpr std::array<std::string_view, 9> kRootKeys = {
-    "title", "body", "gravity", "initial", "simulation", "view", "render", "animation", "output"};
+constexpr std::array<std::string_view, 10> kRootKeys = {
+    "title", "body",   "gravity",   "initial", "simulation",
+    "view",  "render", "animation", "output",  "figure"};
 
 }  // namespace
 
@@ -23,9 +25,11 @@ std::string_view motion_name(Motion m) {
   return "custom";
 }
 
-Scene parse_scene(std::string_view text, std::string_view source_name) {
-  const toml::table document = parse_toml(text, source_name);
-  const TableReader root(document, "", std::string(source_name));
+Scene parse_scene(std::string_view text, std::string_view source_name,
+                  const SceneVariant& variant) {
+  toml::table document = parse_toml(text, source_name);
+  const Origins origins = apply_variant(document, variant);
+  const TableReader root(document, "", std::string(source_name), &origins);
   root.refuse_unknown_keys(kRootKeys);
 
   Scene scene;
@@ -39,16 +43,24 @@ Scene parse_scene(std::string_view text, std::string_view source_name) {
   read_render(root, scene);
   read_animation(root, scene);
   read_outputs(root, scene);
+  read_figure(root, scene);
   return scene;
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open the scene file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path.string() + ": cannot read the scene file");
-  return parse_scene(text.str(), path.string());
+  return parse_scene(text.str(), path.string(), variant);
+}
+
+std::vector<Scene> load_figure_variants(const Scene& scene) {
+  if (!scene.figure || scene.figure->variants.empty()) return {scene};
+  std::vector<Scene> out;
+  for (const SceneVariant& v : scene.figure->variants) out.push_back(load_scene(scene.source, v));
+  return out;
 }
 
 }  // namespace toptrace::scene

@@ -8,12 +8,14 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "physics/body.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/integrator.hpp"
 #include "physics/state.hpp"
 #include "scene/render_settings.hpp"
+#include "scene/scene_variant.hpp"
 
 namespace toptrace::scene {
 
@@ -46,6 +48,27 @@ struct Simulation {
 // |‖k‖ − 1| accepted in [gravity].k (then k is normalised).
 inline constexpr double kUnitTolerance = 1e-6;
 
+// [figure]: what the paper's figure set makes of this scene (`toptrace figures`).
+struct FigureDef {
+  enum class Kind {
+    BodyDiagram,  // 3D stills at t = at of the body with its axes, centre of mass and gravity
+    TracePanels,  // 3D stills of the trace of R3 from t = 0 to `at`, one panel per variant
+    Potential,    // U_eff(θ) of (an18), one curve per variant (an awakened top)
+    Frequency,    // α(γ) of (an33), one panel per variant (an inclined top)
+    Video,        // the animation as <name>.mp4, with [animation] and [render]
+    Equivalence,  // <name>.json: the motion by (hb8, hb9), (ss6) and (ss7.1) in a k frame
+  };
+  Kind kind = Kind::TracePanels;
+  std::string name;                    // the files' stem in the figure set folder: [a-z0-9-]+
+  std::optional<double> at;            // the stills' time, s; none: the duration, or for an
+                                       // awakened top the time of θmax (an16)
+  int columns = 0;                     // panels per row (0: all in one row)
+  std::vector<std::string> titles;     // one per panel, or empty (the figure names them)
+  std::vector<SceneVariant> variants;  // [figure.vary]: one per panel or curve; empty: this scene
+};
+inline constexpr std::array<std::string_view, 6> kFigureKindNames = {
+    "body-diagram", "trace-panels", "potential", "frequency", "video", "equivalence"};
+
 // [body].cone as written, SI: pictures draw the cone with these proportions.
 struct ConeShape {
   double mass = 0;    // kg
@@ -62,14 +85,19 @@ struct Scene {
   Motion motion = Motion::Custom;
   ClosedForm closed_form;  // the preset's closed form and parameters, when motion ≠ Custom
   Simulation simulation;
-  std::optional<ConeShape> cone;  // when the body was given as cone = {..}
-  RenderSettings rendering;       // [view.*], [render], [animation], [[output]]
+  std::optional<ConeShape> cone;    // when the body was given as cone = {..}
+  RenderSettings rendering;         // [view.*], [render], [animation], [[output]]
+  std::optional<FigureDef> figure;  // [figure], for the paper's figure set
 };
 
 // Reads and validates a scene file. Throws InputError naming file:line:column, key, found and
-// expected; an unreadable file is an InputError too.
-Scene load_scene(const std::filesystem::path& path);
+// expected; an unreadable file is an InputError too. With a variant, its keys are set first.
+Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant = {});
 // The same for text already in memory; `source_name` stands for the file in messages.
-Scene parse_scene(std::string_view text, std::string_view source_name);
+Scene parse_scene(std::string_view text, std::string_view source_name,
+                  const SceneVariant& variant = {});
+// Each of scene.figure's variants read from the scene's file (the scene itself when it has
+// none): what a figure draws, every panel validated like a scene of its own.
+std::vector<Scene> load_figure_variants(const Scene& scene);
 
 }  // namespace toptrace::scene

@@ -37,4 +37,7 @@ void read_animation(const TableReader& root, Scene& scene);
 // [[output]]: the files to write, in order; needs scene.simulation for `at`.
 void read_outputs(const TableReader& root, Scene& scene);
 
+// [figure]: the figure set's use of the scene, with [figure.vary]; needs scene.simulation.
+void read_figure(const TableReader& root, Scene& scene);
+
 }  // namespace toptrace::scene

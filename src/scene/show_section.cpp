@@ -19,6 +19,7 @@ constexpr std::array kSwitches = {
     SwitchKey{"k_vector", &options::ShowOptions::k_vector},
     SwitchKey{"gravity_vector", &options::ShowOptions::gravity_vector},
     SwitchKey{"body_axes", &options::ShowOptions::body_axes},
+    SwitchKey{"center_of_mass", &options::ShowOptions::center_of_mass},
     SwitchKey{"r3_axis", &options::ShowOptions::r3_axis},
     SwitchKey{"trace", &options::ShowOptions::trace},
     SwitchKey{"labels", &options::ShowOptions::labels},

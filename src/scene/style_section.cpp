@@ -27,6 +27,8 @@ constexpr std::array kColorKeys = {
     ColorKey{"sphere_shell", &options::StyleOptions::sphere_shell},
     ColorKey{"ground", &options::StyleOptions::ground},
     ColorKey{"label", &options::StyleOptions::label},
+    ColorKey{"body", &options::StyleOptions::body},
+    ColorKey{"center_of_mass", &options::StyleOptions::center_of_mass},
 };
 
 struct PixelKey {
@@ -42,13 +44,14 @@ constexpr std::array kPixelKeys = {
 };
 
 constexpr auto kStyleKeys = [] {
-  std::array<std::string_view, kColorKeys.size() + kPixelKeys.size() + 3> keys{};
+  std::array<std::string_view, kColorKeys.size() + kPixelKeys.size() + 4> keys{};
   std::size_t i = 0;
   for (const ColorKey& c : kColorKeys) keys[i++] = c.key;
   keys[i++] = "cone_colors";
   keys[i++] = "cone_sectors";
   for (const PixelKey& p : kPixelKeys) keys[i++] = p.key;
   keys[i++] = "font";
+  keys[i++] = "body_axis_labels";
   return keys;
 }();
 
@@ -79,6 +82,16 @@ void read_view_style(const TableReader& t, options::StyleOptions& style) {
     if (auto px = optional_bounded(t, p.key, Quantity::Dimensionless,
                                    {0, options::kMaxPixelSize, !p.zero_allowed, false}))
       style.*p.field = static_cast<float>(*px);
+  if (const toml::node* n = t.node("body_axis_labels")) {
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 3 || !a->is_homogeneous(toml::node_type::string))
+      t.fail_found("body_axis_labels",
+                   "3 strings, the labels of R1, R2, R3, e.g. [\"R₁(0)\", "
+                   "\"R₂(0)\", \"R₃(0)\"]");
+    style.body_axis_labels.clear();
+    for (const toml::node& label : *a)
+      style.body_axis_labels.emplace_back(*label.value<std::string_view>());
+  }
   if (auto font = t.optional_string("font")) {
     if (font->empty()) t.fail("font", "found an empty string, expected a font family name");
     style.font_family = *font;

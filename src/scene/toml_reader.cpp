@@ -23,6 +23,8 @@ std::string quoted(std::string_view s) {
   return out + "\"";
 }
 
+// The file a value was written in: the scene's own, or another one for a value set by a figure's
+// or a sweep's variant (scene_variant.hpp), whose nodes keep where they were written.
 }  // namespace
 
 toml::table parse_toml(std::string_view text, std::string_view file) {
@@ -75,8 +77,27 @@ void fail_at(std::string_view file, const toml::source_position& where, std::str
   throw InputError(text);
 }
 
-TableReader::TableReader(const toml::table& table, std::string path, std::string file)
-    : table_(&table), path_(std::move(path)), file_(std::move(file)) {}
+TableReader::TableReader(const toml::table& table, std::string path, std::string file,
+                         const Origins* origins)
+    : table_(&table), path_(std::move(path)), file_(std::move(file)), origins_(origins) {}
+
+Origin TableReader::origin_of(const toml::node& node) const {
+  if (origins_)
+    if (const auto it = origins_->find(&node); it != origins_->end()) return it->second;
+  return {file_, node.source().begin};
+}
+
+Origin TableReader::table_origin() const {
+  if (origins_)
+    if (const auto it = origins_->find(table_); it != origins_->end()) return it->second;
+  return {file_, position()};
+}
+
+void TableReader::fail_node(const toml::node& node, std::string_view path,
+                            std::string_view message) const {
+  const Origin o = origin_of(node);
+  fail_at(o.file, o.begin, path, message);
+}
 
 std::string TableReader::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
@@ -102,9 +123,9 @@ void TableReader::refuse_unknown_keys(std::span<const std::string_view> known) c
     if (!near.empty()) message += " (did you mean '" + std::string(near) + "'?)";
     message += "; expected one of: ";
     for (std::size_t i = 0; i < known.size(); ++i) (message += i > 0 ? ", " : "") += known[i];
-    toml::source_position pos = key.source().begin;
-    if (pos.line == 0) pos = value.source().begin;
-    fail_at(file_, pos, key_path(key.str()), message);
+    Origin o = origin_of(value);
+    if (key.source().begin.line > 0) o.begin = key.source().begin;
+    fail_at(o.file, o.begin, key_path(key.str()), message);
   }
 }
 
@@ -113,24 +134,22 @@ double TableReader::number_from(const toml::node& node, const std::string& path,
   if (node.is_floating_point()) {
     const double x = *node.value<double>();
     if (!std::isfinite(x))
-      fail_at(file_, node.source().begin, path,
-              "found " + describe_node(node) + ", expected a finite number");
+      fail_node(node, path, "found " + describe_node(node) + ", expected a finite number");
     return x;
   }
   if (node.is_string() && q == Quantity::Dimensionless)
-    fail_at(
-        file_, node.source().begin, path,
+    fail_node(
+        node, path,
         "found " + describe_node(node) + " (this value takes no unit), expected a plain number");
   if (node.is_string()) {
     const std::string_view text = *node.value<std::string_view>();
     const QuantityParse parsed = parse_quantity(text, q);
     if (parsed.value) return *parsed.value;
-    fail_at(
-        file_, node.source().begin, path,
+    fail_node(
+        node, path,
         "found " + describe_node(node) + " (" + parsed.problem + "), expected " + expected_for(q));
   }
-  fail_at(file_, node.source().begin, path,
-          "found " + describe_node(node) + ", expected " + expected_for(q));
+  fail_node(node, path, "found " + describe_node(node) + ", expected " + expected_for(q));
 }
 
 std::optional<double> TableReader::optional_number(std::string_view key, Quantity q) const {
@@ -193,8 +212,8 @@ std::optional<Matrix3> TableReader::optional_matrix3(std::string_view key, Quant
     const std::string row_path = key_path(key) + "[" + std::to_string(i) + "]";
     const toml::array* row = (*rows)[i].as_array();
     if (!row || row->size() != 3)
-      fail_at(file_, (*rows)[i].source().begin, row_path,
-              "found " + describe_node((*rows)[i]) + ", expected a row of 3 numbers");
+      fail_node((*rows)[i], row_path,
+                "found " + describe_node((*rows)[i]) + ", expected a row of 3 numbers");
     for (std::size_t j = 0; j < 3; ++j)
       m[i][j] = number_from((*row)[j], row_path + "[" + std::to_string(j) + "]", q);
   }
@@ -206,26 +225,28 @@ std::optional<TableReader> TableReader::optional_table(std::string_view key) con
   if (!n) return std::nullopt;
   const toml::table* t = n->as_table();
   if (!t) fail_found(key, "a table");
-  return TableReader(*t, key_path(key), file_);
+  return TableReader(*t, key_path(key), file_, origins_);
 }
 
 TableReader TableReader::required_table(std::string_view key,
                                         std::string_view what_it_holds) const {
   std::optional<TableReader> t = optional_table(key);
   if (!t)
-    fail_at(file_, position(), key_path(key),
+    fail_at(table_origin().file, table_origin().begin, key_path(key),
             "missing required table [" + key_path(key) + "] (" + std::string(what_it_holds) + ")");
   return *t;
 }
 
 std::string TableReader::where(std::string_view key) const {
   const toml::node* n = node(key);
-  return location(file_, n ? n->source().begin : position(), key_path(key));
+  const Origin o = n ? origin_of(*n) : table_origin();
+  return location(o.file, o.begin, key_path(key));
 }
 
 void TableReader::fail(std::string_view key, std::string_view message) const {
   const toml::node* n = node(key);
-  fail_at(file_, n ? n->source().begin : position(), key_path(key), message);
+  const Origin o = n ? origin_of(*n) : table_origin();
+  fail_at(o.file, o.begin, key_path(key), message);
 }
 
 void TableReader::fail_found(std::string_view key, std::string_view expected) const {
@@ -235,12 +256,12 @@ void TableReader::fail_found(std::string_view key, std::string_view expected) co
 }
 
 void TableReader::fail_missing(std::string_view key, std::string_view expected) const {
-  fail_at(file_, position(), key_path(key),
+  fail_at(table_origin().file, table_origin().begin, key_path(key),
           "missing required key '" + std::string(key) + "', expected " + std::string(expected));
 }
 
 void TableReader::fail_table(std::string_view message) const {
-  fail_at(file_, position(), path_, message);
+  fail_at(table_origin().file, table_origin().begin, path_, message);
 }
 
 }  // namespace toptrace::scene

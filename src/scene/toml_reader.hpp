@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "options/checks.hpp"
 #include "scene/units.hpp"
@@ -28,6 +29,14 @@ std::string describe_node(const toml::node& node);
 // A number for a message: up to 10 significant digits (one definition for all messages).
 using options::format_number;
 
+// Where a value was written. A value a variant set (scene_variant.hpp) is a copy in the
+// document, which toml++ makes without its place: Origins keeps the place it was written at.
+struct Origin {
+  std::string file;
+  toml::source_position begin;
+};
+using Origins = std::unordered_map<const toml::node*, Origin>;
+
 // "file:line:column: path" (no path: "file:line:column"). Line 0 (unknown) is written as line 1.
 std::string location(std::string_view file, const toml::source_position& where,
                      std::string_view path);
@@ -38,7 +47,8 @@ std::string location(std::string_view file, const toml::source_position& where,
 // One table of the document, with its dotted key path ("body.cone") and the file name.
 class TableReader {
  public:
-  TableReader(const toml::table& table, std::string path, std::string file);
+  TableReader(const toml::table& table, std::string path, std::string file,
+              const Origins* origins = nullptr);
 
   const toml::table& table() const { return *table_; }
   const std::string& path() const { return path_; }
@@ -70,6 +80,12 @@ class TableReader {
   // messages built elsewhere (resolve_output_path).
   std::string where(std::string_view key) const;
 
+  // Where `node` (of this document) was written.
+  Origin origin_of(const toml::node& node) const;
+  // A refusal of `node`, named `path` ("body.inertia_tensor[1][2]").
+  [[noreturn]] void fail_node(const toml::node& node, std::string_view path,
+                              std::string_view message) const;
+
   // Refusals at `key` (at the table itself when the key is absent).
   [[noreturn]] void fail(std::string_view key, std::string_view message) const;
   [[noreturn]] void fail_found(std::string_view key, std::string_view expected) const;
@@ -80,9 +96,13 @@ class TableReader {
  private:
   double number_from(const toml::node& node, const std::string& path, Quantity q) const;
 
+  // Where the table itself starts (its origin when a variant set it whole).
+  Origin table_origin() const;
+
   const toml::table* table_;
   std::string path_;
   std::string file_;
+  const Origins* origins_;
 };
 
 }  // namespace toptrace::scene

@@ -106,9 +106,7 @@ std::optional<std::size_t> optional_choice(const TableReader& t, std::string_vie
 
 Color color_from(const TableReader& t, const toml::node& node, const std::string& path) {
   const auto refuse = [&t](const toml::node& at, const std::string& at_path,
-                           const std::string& message) {
-    fail_at(t.file(), at.source().begin, at_path, message);
-  };
+                           const std::string& message) { t.fail_node(at, at_path, message); };
   if (const std::optional<std::string_view> text = node.value<std::string_view>()) {
     Color c;
     const std::string problem = parse_hex_color(*text, c);
@@ -120,8 +118,8 @@ Color color_from(const TableReader& t, const toml::node& node, const std::string
   }
   const toml::array* a = node.as_array();
   if (!a || (a->size() != 3 && a->size() != 4))
-    fail_at(t.file(), node.source().begin, path,
-            "found " + describe_node(node) + ", expected " + std::string(kColorExpected));
+    t.fail_node(node, path,
+                "found " + describe_node(node) + ", expected " + std::string(kColorExpected));
   float channel[4] = {0, 0, 0, 1};
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = (*a)[i];

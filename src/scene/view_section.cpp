@@ -15,6 +15,20 @@ constexpr std::array<std::string_view, 6> kViewKeys = {"camera", "light", "style
 // as viz's default cone height: the R3 rod still shows between the base and the sphere.
 constexpr double kConeDrawnSize = 0.8;
 
+// Any other body as the ellipsoid with its principal moments I1, I2, I3 (a uniform ellipsoid of
+// the same mass has I1 = μ (b² + c²)/5, ...), scaled so its longest semi-axis is drawn 0.4 long,
+// about its centre of mass drawn 0.55 from the fixed point along z(0).
+void default_body_picture(const physics::BodyDef& body, options::GeometryOptions& g) {
+  const Eigen::Vector3d I = body.inertia.diagonal();
+  Eigen::Vector3d r2;
+  for (int i = 0; i < 3; ++i) r2[i] = std::max(1e-9, I[(i + 1) % 3] + I[(i + 2) % 3] - I[i]);
+  const Eigen::Vector3d r = r2.cwiseSqrt() * (0.4 / r2.cwiseSqrt().maxCoeff());
+  g.ellipsoid_radii = {r.x(), r.y(), r.z()};
+  const double L = body.com.norm();
+  const Eigen::Vector3d z0 = L > 0 ? Eigen::Vector3d(body.com / L) : Eigen::Vector3d::UnitZ();
+  g.center_of_mass = {0.55 * z0.x(), 0.55 * z0.y(), 0.55 * z0.z()};
+}
+
 template <typename Options>
 void read_part(const std::optional<TableReader>& view, std::string_view key, Options& options,
                void (*read)(const TableReader&, Options&)) {
@@ -31,6 +45,9 @@ void read_view(const TableReader& root, Scene& scene) {
     const double longer = std::max(scene.cone->height, scene.cone->radius);
     view.geometry.cone_height = kConeDrawnSize * scene.cone->height / longer;
     view.geometry.cone_radius = kConeDrawnSize * scene.cone->radius / longer;
+    view.geometry.center_of_mass = {0.0, 0.0, 0.75 * view.geometry.cone_height};  // L = 3h/4
+  } else {
+    default_body_picture(scene.body, view.geometry);
   }
   const std::optional<TableReader> t = root.optional_table("view");
   if (t) t->refuse_unknown_keys(kViewKeys);

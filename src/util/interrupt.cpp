@@ -35,7 +35,11 @@ struct InterruptGuard::Saved {
 };
 
 InterruptGuard::InterruptGuard() : saved_(std::make_unique<Saved>()) {
-  g_signal.store(0);
+  struct sigaction current {};
+  ::sigaction(SIGINT, nullptr, &current);
+  // An outer guard's signal stays seen (a figure set's video must not forget it); the outermost
+  // guard starts clean.
+  if (current.sa_handler != on_interrupt) g_signal.store(0);
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);

@@ -5,13 +5,14 @@
 //
 // The flag is the one piece of process-wide mutable state in toptrace: a signal handler
 // cannot reach anything else. It is a lock-free std::atomic<int>, set only by the handler
-// and cleared when a guard is installed.
+// and cleared when the outermost guard is installed.
 #include <memory>
 
 namespace toptrace {
 
 // Installs the handlers for its lifetime and restores the previous ones when destroyed.
-// Guards nest (the inner one restores the outer one's handlers). Not for use from several
+// Guards nest (the inner one restores the outer one's handlers, and keeps a signal the outer one
+// saw). Not for use from several
 // threads at once: create it on the main thread around the frame loop.
 class InterruptGuard {
  public:

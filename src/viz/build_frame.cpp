@@ -48,6 +48,37 @@ void add_cone(FrameScene& f, const glm::dmat3& R, const options::ViewOptions& o)
   f.meshes.push_back(std::move(cone));
 }
 
+// Any body as an ellipsoid about its centre of mass, turning with it (axes along R1, R2, R3).
+void add_ellipsoid(FrameScene& f, const glm::dmat3& R, const options::ViewOptions& o) {
+  const auto& g = o.geometry;
+  MeshInstance body;
+  body.shape = Shape::Sphere;
+  const glm::dvec3 centre = R * g.center_of_mass;
+  glm::dmat4 m(R);
+  m[3] = glm::dvec4(centre, 1.0);
+  body.transform = m * glm::dmat4(glm::dvec4(g.ellipsoid_radii.x, 0, 0, 0),
+                                  glm::dvec4(0, g.ellipsoid_radii.y, 0, 0),
+                                  glm::dvec4(0, 0, g.ellipsoid_radii.z, 0), glm::dvec4(0, 0, 0, 1));
+  body.color = o.style.body;
+  f.meshes.push_back(std::move(body));
+}
+
+void add_center_of_mass(FrameScene& f, const glm::dmat3& R, const options::ViewOptions& o) {
+  const glm::dvec3 c = R * o.geometry.center_of_mass;
+  MeshInstance ball;
+  ball.shape = Shape::Sphere;
+  ball.color = o.style.center_of_mass;
+  ball.transform = placed_ball(c, 1.6 * o.geometry.tip_radius);
+  f.meshes.push_back(ball);
+  if (o.show.labels) {  // C, and O at the fixed point: the body diagram's two points
+    f.labels.push_back({c, glm::dvec2(-1.1 * o.style.label_size_px, 0.0), "C", o.style.label,
+                        o.style.label_size_px});
+    f.labels.push_back({glm::dvec3(0.0),
+                        glm::dvec2(-1.0 * o.style.label_size_px, 0.4 * o.style.label_size_px), "O",
+                        o.style.label, o.style.label_size_px});
+  }
+}
+
 void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const options::ViewOptions& o) {
   const auto& g = o.geometry;
   MeshInstance rod;
@@ -73,7 +104,7 @@ void add_ground(FrameScene& f, const glm::dmat3& R, const glm::dvec3& k,
   // Slightly below the fixed point so the equator circle about k does not fight it for depth.
   disk.transform = placed_along(-0.003 * k, k, g.ground_radius);
   f.meshes.push_back(disk);
-  if (o.show.cone) {
+  if (o.show.cone && g.body == options::BodyShape::Cone) {
     const glm::dvec3 base = g.cone_height * R[2];
     f.shadow = {true, glm::dvec3(0.0), base - glm::dot(base, k) * k, g.cone_radius, 0.3};
   }
@@ -104,7 +135,9 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
   f.font_family = s.font_family;
 
   if (o.show.ground) add_ground(f, R, k, o);
-  if (o.show.cone) add_cone(f, R, o);
+  if (o.show.cone && g.body == options::BodyShape::Cone) add_cone(f, R, o);
+  if (o.show.cone && g.body == options::BodyShape::Ellipsoid) add_ellipsoid(f, R, o);
+  if (o.show.center_of_mass) add_center_of_mass(f, R, o);
   if (o.show.r3_axis) add_r3_axis(f, R[2], o);
   if (o.show.fixed_point) {
     MeshInstance ball;
@@ -117,6 +150,7 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
     MeshInstance shell;
     shell.shape = Shape::Sphere;
     shell.color = s.sphere_shell;
+    shell.rim = true;
     shell.transform = placed_ball(glm::dvec3(0.0), 1.0);
     f.meshes.push_back(shell);
   }
@@ -137,11 +171,12 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
     const glm::dvec3 anchor = g.gravity_anchor.value_or(default_gravity_anchor(f.camera, k));
     add_arrow(f, o, anchor, -g.gravity_length * k, s.gravity, "−k");
   }
-  if (o.show.body_axes) {
-    const char* names[3] = {"R₁", "R₂", "R₃"};
-    for (int i = 0; i < 3; ++i)
-      add_arrow(f, o, glm::dvec3(0.0), g.body_axis_length * R[i], s.body_axes, names[i]);
-  }
+  if (o.show.body_axes)
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t n = static_cast<std::size_t>(i);
+      const char* name = n < s.body_axis_labels.size() ? s.body_axis_labels[n].c_str() : "";
+      add_arrow(f, o, glm::dvec3(0.0), g.body_axis_length * R[i], s.body_axes, name);
+    }
 
   if (o.show.sphere == options::SphereStyle::Grid) {
     auto circles = sphere_grid(k, g.grid_step_deg, kCircleSegments, s.sphere_grid, s.sphere_equator,

@@ -28,6 +28,7 @@ struct MeshInstance {
   std::vector<Color> sector_colors;  // cycled over the sectors (at most 8 used)
   bool lit = true;                   // Blinn–Phong; false: flat base colour
   bool receives_shadow = false;      // darkened by FrameScene::shadow (the ground)
+  bool rim = false;  // translucent: alpha rising toward the silhouette (a glass shell), else even
 };
 
 // An arrow from `origin` to `origin + vector`: a lit head cone and a shaft that is either a
@@ -61,11 +62,12 @@ struct Label {
   float size_px = 20.0f;
 };
 
-// Text fixed to the image rather than to the world (a HUD): lines in a (monospaced) font on a
-// translucent panel. The panel's corner named by `anchor` sits `position_px` inward from the
-// image's corner of the same name (x and y both measured away from that corner).
+// Text fixed to the image rather than to the world (a HUD, a panel's title): lines in a font on
+// a translucent panel. The panel's corner named by `anchor` sits `position_px` inward from the
+// image's corner of the same name (x and y both measured away from that corner); TopCenter
+// centres the panel across the image, `position_px.y` below the top.
 struct ScreenText {
-  enum class Anchor { TopLeft, TopRight, BottomLeft, BottomRight };
+  enum class Anchor { TopLeft, TopRight, BottomLeft, BottomRight, TopCenter };
   glm::dvec2 position_px{0.0};
   Anchor anchor = Anchor::TopLeft;
   std::string text;  // UTF-8, lines separated by '\n'; combining marks (φ̇) sit on their base

@@ -8,11 +8,10 @@ toptrace_add_test(app_tests
     simulate_independent_test.cpp
     sample_writer_test.cpp
     render_command_test.cpp
-    render_job_test.cpp
     hash_command_test.cpp
-    golden_frames_are_app_frames_test.cpp
+    figures_command_test.cpp
     subprocess.cpp
-  LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
+  LIBS toptrace_app toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
 add_dependencies(app_tests toptrace)

@@ -28,8 +28,13 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"render", {"util", "options", "viz"}},
       {"media", {"util", "toptrace"}},
       {"plot", {"util"}},
+      {"pipeline", {"util", "options", "physics", "viz", "scene", "render", "media"}},
+      {"figures",
+       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot",
+        "pipeline"}},
       {"app",
-       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot"}},
+       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot",
+        "pipeline", "figures"}},
   };
   return layers;
 }

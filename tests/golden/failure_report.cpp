@@ -15,6 +15,7 @@
 #include "media/png.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/html.hpp"
 
 namespace toptrace::golden {
 namespace {
@@ -54,29 +55,6 @@ class FolderLock {
 };
 
 }  // namespace
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 FailureReport::FailureReport(std::filesystem::path folder) : folder_(std::move(folder)) {}
 

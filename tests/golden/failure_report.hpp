@@ -41,7 +41,4 @@ class FailureReport {
   std::filesystem::path folder_;
 };
 
-// Minimal HTML escaping for text inside elements and attribute values.
-std::string html_escape(const std::string& text);
-
 }  // namespace toptrace::golden

@@ -41,7 +41,7 @@ std::uint64_t read_be(std::istream& in, int bytes) {
 
 }  // namespace
 
-DecodedMp4 decode_mp4(const std::filesystem::path& path) {
+DecodedMp4 decode_mp4(const std::filesystem::path& path, bool keep_pixels) {
   AVFormatContext* raw = nullptr;
   ok(avformat_open_input(&raw, path.c_str(), nullptr, nullptr), "open " + path.string());
   av::InputFormatPtr format(raw);
@@ -89,6 +89,10 @@ DecodedMp4 decode_mp4(const std::filesystem::path& path) {
       if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
       ok(got, "decode");
       out.pts.push_back(frame->best_effort_timestamp);
+      if (!keep_pixels) {
+        av_frame_unref(frame.get());
+        continue;
+      }
       std::vector<std::uint8_t> y(static_cast<std::size_t>(out.width) * out.height);
       for (int row = 0; row < out.height; ++row)
         std::copy_n(frame->data[0] + row * frame->linesize[0], out.width,

@@ -25,8 +25,9 @@ struct DecodedMp4 {
   std::vector<Image> rgba;                      // decoded frames, BT.709 limited -> full RGB
 };
 
-// Throws std::runtime_error when the file cannot be demuxed or decoded.
-DecodedMp4 decode_mp4(const std::filesystem::path& path);
+// Throws std::runtime_error when the file cannot be demuxed or decoded. Without `keep_pixels`
+// every frame is still decoded (and its pts kept) but luma and rgba stay empty: long videos.
+DecodedMp4 decode_mp4(const std::filesystem::path& path, bool keep_pixels = true);
 
 // Top-level atoms in file order: "ftyp", "moov", "mdat", ...
 std::vector<std::string> top_level_atoms(const std::filesystem::path& path);

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "physics/euler_angles.hpp"
+#include "physics/euler_equivalence.hpp"
 #include "physics_test_util.hpp"
 
 namespace toptrace::physics {
@@ -99,4 +100,30 @@ TEST(EulerForms, TextbookFormDepartsFromFrameFreeForAnInclinedK) {
   EXPECT_GT(d, 1e-2);
 }
 
+}  // namespace toptrace::physics
+
+namespace toptrace::physics {
+namespace {
+
+// compare_euler_forms on an inclined top with nutation (k at 60° from R3(0)): the paper's
+// equations and the textbook ones in a frame with e3 = k give the frame-free motion to
+// integration accuracy; the textbook potential in the paper's frame gives another motion.
+TEST(EulerEquivalence, TextbookInTheKFrameIsTheSameMotion) {
+  const double beta = kPi / 3;
+  const Model m = testing::cone_model(Eigen::Vector3d(0, std::sin(beta), std::cos(beta)));
+  const InclinedTop top{lagrange_params(m), std::sin(beta), std::cos(beta), 3.0};
+  const EquivalenceReport r = compare_euler_forms(m, perturbed(top.initial()));
+  std::printf(
+      "window %.3f..%.3f s (%d samples): paper %.2e, textbook in k frame %.2e, textbook "
+      "in the paper's frame %.2e\n",
+      r.t0, r.t1, r.samples, r.paper_vs_frame_free, r.textbook_k_frame_vs_frame_free,
+      r.textbook_paper_frame_vs_frame_free);
+  EXPECT_GT(r.t1 - r.t0, 0.5);
+  EXPECT_GT(r.samples, 500);
+  EXPECT_LT(r.paper_vs_frame_free, 1e-8);
+  EXPECT_LT(r.textbook_k_frame_vs_frame_free, 1e-8);
+  EXPECT_GT(r.textbook_paper_frame_vs_frame_free, 1e-2);
+}
+
+}  // namespace
 }  // namespace toptrace::physics

@@ -9,4 +9,5 @@ toptrace_add_test(scene_tests
     shipped_scenes_test.cpp
     render_accept_test.cpp
     render_refuse_test.cpp
+    scene_variant_test.cpp
   LIBS toptrace_scene)

@@ -1,19 +1,19 @@
 // Golden renders must be the pictures `toptrace render` writes: the still and the animation
-// frames of a scene, written to files by app::SceneRenderer and rendered in memory by the golden
+// frames of a scene, written to files by SceneRenderer and rendered in memory by the golden
 // code (which links no app), have the same pixels (same SHA-256), HUD and orbit included.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "app/render_job.hpp"
 #include "golden_entries.hpp"
 #include "golden_render.hpp"
 #include "media/image_hash.hpp"
 #include "media/png.hpp"
+#include "pipeline/render_job.hpp"
 #include "scene/scene.hpp"
 #include "temp_dir.hpp"
 
-namespace toptrace::app {
+namespace toptrace::pipeline {
 namespace {
 
 // Small and short so the app's animation renders quickly: 2 s at 4 fps, 9 frames, orbiting.
@@ -73,4 +73,4 @@ TEST(GoldenMatchesApp, StillAndAnimationFramesHaveTheAppsPixels) {
 }
 
 }  // namespace
-}  // namespace toptrace::app
+}  // namespace toptrace::pipeline

@@ -1,6 +1,6 @@
 // The render job writes what viz composes: the PNG frames of an animation are, pixel for pixel,
 // viz::AnimationFrames' frames drawn by the renderer (HUD and orbit included).
-#include "app/render_job.hpp"
+#include "pipeline/render_job.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include "temp_dir.hpp"
 #include "viz/animation_frames.hpp"
 
-namespace toptrace::app {
+namespace toptrace::pipeline {
 namespace {
 
 scene::Scene small_scene(bool hud) {
@@ -51,4 +51,4 @@ TEST(RenderJob, WrittenFramesAreTheComposedFrames) {
 }
 
 }  // namespace
-}  // namespace toptrace::app
+}  // namespace toptrace::pipeline

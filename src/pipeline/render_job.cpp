@@ -1,4 +1,4 @@
-#include "app/render_job.hpp"
+#include "pipeline/render_job.hpp"
 
 #include <fmt/format.h>
 
@@ -17,7 +17,7 @@
 #include "util/progress.hpp"
 #include "viz/animation_frames.hpp"
 
-namespace toptrace::app {
+namespace toptrace::pipeline {
 namespace {
 
 // The frame rate as a fraction with millisecond precision (30 → 30/1, 29.97 → 29970/1000).
@@ -93,4 +93,4 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   return result;
 }
 
-}  // namespace toptrace::app
+}  // namespace toptrace::pipeline

@@ -10,7 +10,7 @@
 #include "physics/sampling.hpp"
 #include "scene/scene.hpp"
 
-namespace toptrace::app {
+namespace toptrace::pipeline {
 
 struct StillJob {
   double t = 0;                // simulated time, s
@@ -55,4 +55,4 @@ class SceneRenderer {
   physics::Trajectory trajectory_;
 };
 
-}  // namespace toptrace::app
+}  // namespace toptrace::pipeline

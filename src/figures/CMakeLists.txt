@@ -1,0 +1,22 @@
+# Figures: the paper's figure set (`toptrace figures`) — reads scenes/paper/, asks physics for the
+# numbers, viz + render for the 3D panels, plot for the 2D ones, pipeline for the videos, and
+# writes the files, the manifest and the page. It composes; it computes no physics of its own.
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(toptrace_figures STATIC
+  scene_caption.cpp
+  figure_input.cpp
+  image_sheet.cpp
+  panels_3d.cpp
+  potential_figure.cpp
+  frequency_figure.cpp
+  video_figure.cpp
+  equivalence_file.cpp
+  table1_text.cpp
+  page.cpp
+  figure_set.cpp
+)
+target_link_libraries(toptrace_figures
+  PUBLIC toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz
+         toptrace_physics toptrace_options toptrace_util
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)

@@ -1,0 +1,40 @@
+#pragma once
+// What the figure set made of one scene in scenes/paper/: its files, the runs behind it and the
+// numbers it marks. The page (index.html) and the manifest (figures.json) are written from these.
+#include <string>
+#include <vector>
+
+#include "physics/invariants.hpp"
+#include "scene/scene.hpp"
+
+namespace toptrace::figures {
+
+// One simulated motion behind a figure (a panel, a video).
+struct RunRecord {
+  std::string title;              // "n = 10 rev/s"
+  std::string integrator;         // "adaptive", …
+  double duration = 0;            // simulated, s
+  physics::InvariantDrift drift;  // over the samples drawn
+};
+
+// A number the figure marks or is checked by, e.g. θmax of a panel or γ_crit of a case.
+struct Mark {
+  std::string figure_panel;  // "n = 10", "A", "" for the whole figure
+  std::string name;          // "theta_max_deg", "gamma_crit_rad_s", …
+  double value = 0;
+};
+
+struct FigureRecord {
+  std::string name;     // "fig-awakened": the stem of its files
+  std::string label;    // the paper's label, e.g. "Awak_1"
+  std::string caption;  // the paper's caption
+  std::string shows;    // what it shows and by which equations
+  std::string scene;    // the scene file it came from
+  scene::FigureDef::Kind kind = scene::FigureDef::Kind::TracePanels;
+  std::vector<std::string> files;  // written, relative to the set folder; the first is shown
+  std::vector<RunRecord> runs;
+  std::vector<Mark> marks;
+  std::vector<std::string> notes;  // sentences for the page, beyond `shows`
+};
+
+}  // namespace toptrace::figures

@@ -1,0 +1,32 @@
+#pragma once
+// `toptrace figures`: the paper's figure set from the scene files in scenes/paper/ — every
+// figure and video they name, Table 1, figures.json (the files and the numbers each figure
+// marks) and index.html — written into one folder. It composes; the numbers come from physics.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "figures/figure_record.hpp"
+
+namespace toptrace::figures {
+
+struct FigureSetOptions {
+  std::filesystem::path scenes_dir = "scenes/paper";
+  std::filesystem::path out_dir = "output/paper";
+  bool quiet = false;  // no progress on stderr
+};
+
+struct FigureSetResult {
+  std::vector<FigureRecord> figures;
+  std::vector<std::string> files;  // everything written, relative to out_dir
+  bool interrupted = false;        // SIGINT/SIGTERM: the files so far are complete; no page
+};
+
+// Every scene is read and validated before anything is written (InputError naming each file
+// refused), and the folder is made and checked writable before any work (InputError).
+FigureSetResult make_figure_set(const FigureSetOptions& options);
+
+// The scene files of the set, sorted; InputError when the folder has none.
+std::vector<std::filesystem::path> figure_scene_files(const std::filesystem::path& scenes_dir);
+
+}  // namespace toptrace::figures

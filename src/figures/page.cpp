@@ -1,0 +1,151 @@
+#include "figures/page.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "figures/table1_text.hpp"
+#include "toptrace/version.hpp"
+#include "util/html.hpp"
+
+namespace toptrace::figures {
+namespace {
+
+using Kind = scene::FigureDef::Kind;
+
+constexpr const char* kStyle = R"(
+body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1a1a1a;
+       max-width: 1060px; margin: 2em auto; padding: 0 1em; line-height: 1.5; }
+h1 { font-size: 1.5em; } h2 { font-size: 1.2em; margin-top: 2.2em; border-bottom: 1px solid #ddd; }
+figure { margin: 1em 0; } figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
+figcaption { font-style: italic; margin-top: .4em; }
+video { max-width: 100%; background: #000; }
+table { border-collapse: collapse; font-size: .85em; margin: .6em 0; }
+th, td { border: 1px solid #ccc; padding: .25em .5em; text-align: right; }
+th { background: #f4f4f4; }
+td.flagged { background: #ffd8a8; font-weight: bold; }
+.flag { color: #b35c00; }
+.files a { margin-right: .8em; }
+.note { color: #444; }
+nav a { margin-right: 1em; }
+)";
+
+// The order of the paper: Fig. Heavy, PotE (with Table 1 after it), Awak_1, Horiz, Inclin,
+// frequency; then the equivalence check and the videos.
+int rank(const FigureRecord& f) {
+  static const char* order[] = {"Heavy", "PotE", "Awak_1", "Horiz", "Inclin", "frequency"};
+  for (int i = 0; i < 6; ++i)
+    if (f.label == order[i]) return i;
+  if (f.kind == Kind::Equivalence) return 10;
+  if (f.kind == Kind::Video) return 11;
+  return 9;
+}
+
+std::string drift_table(const std::vector<RunRecord>& runs) {
+  if (runs.empty()) return "";
+  std::string out =
+      "<table class=\"drift\"><thead><tr><th>run</th><th>integrator</th><th>simulated (s)</th>"
+      "<th>|ΔE|/E</th><th>|Δ(k, m)|</th><th>|Δ|K||</th><th>‖RᵀR − 1‖</th><th>|ΔΩ<sub>3</sub>|"
+      "</th></tr></thead><tbody>\n";
+  for (const RunRecord& r : runs)
+    out += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.1e}</td><td>{:.1e}</td><td>{:.1e}</td>"
+        "<td>{:.1e}</td><td>{:.1e}</td></tr>\n",
+        html_escape(r.title), html_escape(r.integrator), r.duration, r.drift.energy_rel,
+        r.drift.k_dot_m_abs, r.drift.K_norm_abs, r.drift.orthogonality, r.drift.omega3_abs);
+  return out + "</tbody></table>\n";
+}
+
+std::string files_line(const FigureRecord& f) {
+  std::string out = "<p class=\"files\">Files: ";
+  for (const std::string& file : f.files)
+    out += fmt::format("<a href=\"{0}\">{0}</a>", html_escape(file));
+  return out + "</p>\n";
+}
+
+std::string heading(const FigureRecord& f) {
+  if (f.kind == Kind::Video) return "Video: " + html_escape(f.name);
+  if (f.kind == Kind::Equivalence) return "The textbook Lagrangian (ss7.1): one motion, three ways";
+  return fmt::format("Fig. “{}” <small>({})</small>", html_escape(f.label), html_escape(f.name));
+}
+
+std::string section(const FigureRecord& f) {
+  std::string out =
+      fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", html_escape(f.name), heading(f));
+  const std::string& first = f.files.front();
+  if (f.kind == Kind::Video) {
+    out += fmt::format(
+        "<figure><video controls preload=\"metadata\" width=\"640\" src=\"{0}\"></video>"
+        "<figcaption>{1}</figcaption></figure>\n",
+        html_escape(first), html_escape(f.caption));
+  } else if (f.kind != Kind::Equivalence) {
+    out += fmt::format(
+        "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>The paper’s "
+        "caption: “{1}”</figcaption></figure>\n",
+        html_escape(first), html_escape(f.caption));
+  }
+  out += "<p>" + html_escape(f.shows) + "</p>\n";
+  for (const std::string& note : f.notes)
+    out += "<p class=\"note\">" + html_escape(note) + "</p>\n";
+  out += files_line(f) + drift_table(f.runs);
+  return out + "</section>\n";
+}
+
+std::string table1_section(const std::vector<physics::Table1Row>& rows) {
+  return "<section id=\"table1\">\n<h2>Table 1 <small>(table1.md, table1.csv, table1.json)"
+         "</small></h2>\n<p>Maximum deviation and precession rates of the awakened cone of (an17) "
+         "with θ̇<sub>0</sub> = 0.2 rad/s, ψ̇<sub>0</sub> = 2πn: the closed forms (an9, an10, an16, "
+         "an19) beside the integration of (hb8, hb9) — θ<sub>max</sub>, φ̇(θ<sub>max</sub>) and "
+         "its time at the first maximum of the angle between R3 and k (an event of the "
+         "integration), φ̇<sub>0</sub> as the limit t → 0+ of the integrated φ̇(t) — and the "
+         "paper’s printed values. <span class=\"flag\">Highlighted</span>: a printed value that "
+         "differs from the computed one by more than half a unit of its last printed digit "
+         "(hover for the numbers).</p>\n" +
+         table1_html(rows) +
+         "<p class=\"files\">Files: <a href=\"table1.md\">table1.md</a><a "
+         "href=\"table1.csv\">table1.csv</a><a href=\"table1.json\">table1.json</a></p>\n"
+         "</section>\n";
+}
+
+}  // namespace
+
+std::string figure_set_page(const std::vector<FigureRecord>& figures,
+                            const std::vector<physics::Table1Row>& table1) {
+  std::vector<const FigureRecord*> order;
+  for (const FigureRecord& f : figures) order.push_back(&f);
+  std::stable_sort(order.begin(), order.end(), [](const FigureRecord* a, const FigureRecord* b) {
+    return rank(*a) != rank(*b) ? rank(*a) < rank(*b) : a->name < b->name;
+  });
+  std::string nav = "<nav>";
+  for (const FigureRecord* f : order)
+    nav += fmt::format("<a href=\"#{0}\">{0}</a>", html_escape(f->name));
+  nav += "<a href=\"#table1\">table1</a></nav>\n";
+
+  std::string body;
+  bool table_done = false;
+  for (const FigureRecord* f : order) {
+    if (!table_done && rank(*f) > 1) {  // Table 1 follows Fig. PotE, as in the paper
+      body += table1_section(table1);
+      table_done = true;
+    }
+    body += section(*f);
+  }
+  if (!table_done) body += table1_section(table1);
+
+  return fmt::format(
+      "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      "<title>The paper's figures — toptrace</title>\n<style>{}</style>\n</head>\n<body>\n"
+      "<h1>The figures of A. A. Deriglazov, “Lagrange top: integrability according to Liouville "
+      "and examples of analytic solutions”</h1>\n"
+      "<p>Regenerated by toptrace {} from the scene files in <code>scenes/paper/</code> with "
+      "<code>toptrace figures</code>. Curves come from the paper’s closed forms, which toptrace’s "
+      "tests check against integration of the Euler–Poisson equations (hb8, hb9); every 3D "
+      "picture and video is drawn from that integration, and the table under each shows how well "
+      "it kept the invariants. Each figure’s data is beside it (CSV); the 2D figures are also "
+      "PDF and SVG.</p>\n{}{}<p class=\"note\">figures.json lists every file and the numbers each "
+      "figure marks.</p>\n</body>\n</html>\n",
+      kStyle, kVersion, nav, body);
+}
+
+}  // namespace toptrace::figures

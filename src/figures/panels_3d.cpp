@@ -1,0 +1,175 @@
+#include "figures/panels_3d.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "figures/image_sheet.hpp"
+#include "media/png.hpp"
+#include "physics/closed_forms.hpp"
+#include "physics/invariants.hpp"
+#include "physics/sampling.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_motion.hpp"
+#include "util/atomic_file.hpp"
+#include "viz/animation_frames.hpp"
+#include "viz/trajectory_trace.hpp"
+
+namespace toptrace::figures {
+namespace {
+
+constexpr double kDeg = 180 / std::numbers::pi;
+constexpr double kRev = 1 / (2 * std::numbers::pi);
+
+const physics::AwakenedTop* awakened(const scene::Scene& s) {
+  return std::get_if<physics::AwakenedTop>(&s.closed_form);
+}
+
+// "n = 10 rev/s, θmax = 132.77°" for an awakened top; the variant's keys otherwise.
+std::string default_title(const FigureInput& in, std::size_t i) {
+  const scene::Scene& v = in.variants[i];
+  if (const physics::AwakenedTop* top = awakened(v))
+    return fmt::format("n = {:g} rev/s,  θₘₐₓ = {:.2f}°", top->psi_dot0 * kRev,
+                       top->theta_max() * kDeg);
+  if (in.variants.size() == 1) return "";
+  return in.def().variants[i].describe();
+}
+
+// The band above a panel: its title centred, its tag (a), (b), … at the left, in the scene's
+// label style, drawn by the renderer like any screen text so the 3D picture stays whole.
+Image title_band(const std::string& title, const std::string& tag,
+                 const options::StyleOptions& style, const options::RenderOptions& ro) {
+  viz::FrameScene band;
+  band.background = style.background;
+  auto text = [&](const std::string& s, viz::ScreenText::Anchor anchor, double x) {
+    viz::ScreenText t;
+    t.anchor = anchor;
+    t.position_px = {x, 0.45 * style.label_size_px};
+    t.text = s;
+    t.color = style.label;
+    t.box = Color(0.0f);
+    t.size_px = 1.05f * style.label_size_px;
+    t.padding_px = 0;
+    t.font_family = style.font_family;
+    band.screen_texts.push_back(std::move(t));
+  };
+  if (!title.empty()) text(title, viz::ScreenText::Anchor::TopCenter, 0);
+  if (!tag.empty()) text(tag, viz::ScreenText::Anchor::TopLeft, 0.8 * style.label_size_px);
+  options::RenderOptions o = ro;
+  o.height = 2 * static_cast<int>(std::lround(1.1 * style.label_size_px));  // even
+  o.msaa = 1;
+  render::Renderer renderer(o);
+  return renderer.render(band);
+}
+
+struct Panel {
+  Image image;
+  RunRecord run;
+  viz::TracePoints trace;
+  glm::dvec3 k{0.0};
+};
+
+Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
+  const scene::Scene& v = in.variants[i];
+  const double t = still_time(in.def(), v);
+  const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
+  Panel p;
+  p.run.title = in.title(i, default_title(in, i));
+  p.run.integrator = std::string(physics::method_name(v.simulation.integrator.method));
+  p.run.duration = t;
+  physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
+  for (const physics::State& s : trajectory.states()) tracker.add(s);
+  p.run.drift = tracker.drift();
+  p.trace = viz::trace_points(trajectory, 0, t);
+  p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
+
+  const std::string tag =
+      in.variants.size() > 1 ? fmt::format("({})", static_cast<char>('a' + i)) : "";
+  options::RenderOptions ro = v.rendering.render;
+  if (width > 0) ro.width = width;
+  if (height > 0) ro.height = height;
+  render::Renderer renderer(ro);
+  const Image picture = renderer.render(viz::still_frame(trajectory, v.rendering.view, t));
+  if (p.run.title.empty() && tag.empty()) {
+    p.image = picture;
+  } else {
+    p.image = stack(title_band(p.run.title, tag, v.rendering.view.style, ro), picture);
+  }
+  return p;
+}
+
+std::vector<Panel> draw_panels(const FigureInput& in, int width, int height) {
+  std::vector<Panel> panels;
+  for (std::size_t i = 0; i < in.variants.size(); ++i)
+    panels.push_back(draw_panel(in, i, width, height));
+  return panels;
+}
+
+Image sheet_of(const FigureInput& in, const std::vector<Panel>& panels) {
+  std::vector<Image> images;
+  for (const Panel& p : panels) images.push_back(p.image);
+  const options::StyleOptions& style = in.variants.front().rendering.view.style;
+  return tile_images(images, in.def().columns,
+                     static_cast<int>(std::lround(0.5 * style.label_size_px)), style.background);
+}
+
+double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kDeg;
+}
+
+}  // namespace
+
+double still_time(const scene::FigureDef& def, const scene::Scene& variant) {
+  if (def.at) return *def.at;
+  if (const physics::AwakenedTop* top = awakened(variant))
+    return std::min(top->time_to_theta_max(), variant.simulation.duration);
+  return def.kind == scene::FigureDef::Kind::BodyDiagram ? 0.0 : variant.simulation.duration;
+}
+
+Image draw_3d_panels(const FigureInput& in, int panel_width, int panel_height) {
+  return sheet_of(in, draw_panels(in, panel_width, panel_height));
+}
+
+FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& dir) {
+  const std::vector<Panel> panels = draw_panels(in, 0, 0);
+  FigureRecord r;
+  r.name = in.def().name;
+  const std::string png = r.name + ".png", csv = r.name + ".csv";
+  media::write_png(dir / png, sheet_of(in, panels));
+  write_file_atomically(dir / csv, [&](std::ostream& out) {
+    out << "panel,t_s,x,y,z,angle_to_k_deg\n";
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      const Panel& p = panels[i];
+      for (std::size_t j = 0; j < p.trace.points.size(); ++j) {
+        const glm::dvec3& x = p.trace.points[j];
+        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", i, p.trace.times[j], x.x,
+                           x.y, x.z, angle_deg(x, p.k));
+      }
+    }
+  });
+  r.files = {png, csv};
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const Panel& p = panels[i];
+    if (p.run.duration > 0) r.runs.push_back(p.run);  // a still at t = 0 integrated nothing
+    r.marks.push_back({p.run.title, "t_s", p.run.duration});
+    if (!p.trace.points.empty()) {
+      double lo = 180, hi = 0;
+      for (const glm::dvec3& x : p.trace.points) {
+        lo = std::min(lo, angle_deg(x, p.k));
+        hi = std::max(hi, angle_deg(x, p.k));
+      }
+      r.marks.push_back({p.run.title, "trace_angle_to_k_min_deg", lo});
+      r.marks.push_back({p.run.title, "trace_angle_to_k_max_deg", hi});
+      r.marks.push_back(
+          {p.run.title, "trace_end_angle_to_k_deg", angle_deg(p.trace.points.back(), p.k)});
+    }
+    if (const physics::AwakenedTop* top = awakened(in.variants[i])) {
+      r.marks.push_back({p.run.title, "theta_max_deg (an19)", top->theta_max() * kDeg});
+      r.marks.push_back({p.run.title, "t_theta_max_s (an16)", top->time_to_theta_max()});
+    }
+  }
+  return r;
+}
+
+}  // namespace toptrace::figures

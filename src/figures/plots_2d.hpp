@@ -1,0 +1,23 @@
+#pragma once
+// The 2D figures, drawn by src/plot from the paper's closed forms (each checked against
+// integration in tests/physics), each written as PNG, PDF and SVG with its data as CSV:
+// - potential: U_eff(θ) of (an18), one curve per variant (awakened tops), each curve's least
+//   value marked, and its energy level E (an14) up to θmax (an19); CSV n,theta_deg,U_eff_J.
+// - frequency: α(γ) of (an33), one panel per variant (inclined tops), γ_crit and α(γ_crit)
+//   marked, and where (an37) has two roots, both branches; CSV gamma_rad_s,alpha_rad_s (one
+//   panel) or case,gamma_rad_s,alpha_rad_s (several).
+#include <filesystem>
+
+#include "figures/figure_input.hpp"
+#include "figures/figure_record.hpp"
+#include "plot/figure.hpp"
+
+namespace toptrace::figures {
+
+plot::Figure potential_plot(const FigureInput& in);
+FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& dir);
+
+plot::Figure frequency_plot(const FigureInput& in);
+FigureRecord make_frequency(const FigureInput& in, const std::filesystem::path& dir);
+
+}  // namespace toptrace::figures

@@ -1,0 +1,46 @@
+#include "figures/video_figure.hpp"
+
+#include <fmt/format.h>
+
+#include "physics/invariants.hpp"
+#include "pipeline/render_job.hpp"
+#include "scene/scene_motion.hpp"
+
+namespace toptrace::figures {
+
+FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir, bool quiet,
+                        bool& interrupted) {
+  const scene::Scene& s = in.variants.front();
+  const double span = scene::animation_span(s);
+  const pipeline::SceneRenderer renderer(s, span);
+  pipeline::AnimationJob job;
+  FigureRecord r;
+  r.name = in.def().name;
+  job.mp4 = dir / (r.name + ".mp4");
+  job.quiet = quiet;
+  const pipeline::AnimationResult result = renderer.animate(job);
+  interrupted = result.interrupted;
+  r.files = {r.name + ".mp4"};
+
+  const physics::Trajectory& trajectory = renderer.trajectory();
+  physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
+  for (const physics::State& state : trajectory.states()) tracker.add(state);
+  RunRecord run;
+  run.title = s.title;
+  run.integrator = std::string(physics::method_name(s.simulation.integrator.method));
+  run.duration = span;
+  run.drift = tracker.drift();
+  r.runs.push_back(run);
+  const options::AnimationOptions& a = s.rendering.animation;
+  r.marks.push_back({"", "frames", static_cast<double>(result.frames)});
+  r.marks.push_back({"", "fps", a.fps});
+  r.marks.push_back({"", "speed", a.speed});
+  r.notes.push_back(
+      fmt::format("{}×{}, {:g} fps, {} frames ({:.1f} s of video) showing {:g} s of motion{}.",
+                  s.rendering.render.width, s.rendering.render.height, a.fps, result.frames,
+                  static_cast<double>(result.frames) / a.fps, span,
+                  a.speed < 1 ? fmt::format(" ({:g}× slow motion)", 1 / a.speed) : ""));
+  return r;
+}
+
+}  // namespace toptrace::figures

@@ -1,0 +1,107 @@
+// index.html in a real browser: headless Chromium (Debian's `chromium`, which the install script
+// installs) opens the page from its folder, and every image must have decoded and every video
+// must play (decode frames) and report its duration. Skips, saying why, only where
+// Chromium is not installed.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <regex>
+#include <string>
+
+#include "figure_set_files.hpp"
+#include "temp_dir.hpp"
+
+namespace toptrace::figures {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string chromium() {
+  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (fs::exists(path)) return path;
+  return "";
+}
+
+// A page of our own that loads index.html in a frame (file:// pages may read each other with
+// --allow-file-access-from-files) and writes what it finds into itself, for --dump-dom.
+std::string probe_page(const fs::path& index) {
+  return R"(<!doctype html><html><body><pre id="result">pending</pre>
+<iframe id="page" src="file://)" +
+         index.string() + R"(" width="1200" height="900"></iframe>
+<script>
+const out = document.getElementById('result');
+document.getElementById('page').addEventListener('load', async () => {
+  const doc = document.getElementById('page').contentDocument;
+  if (!doc) { out.textContent = 'RESULT no access to the page\nEND'; return; }
+  const imgs = [...doc.images];
+  await Promise.all(imgs.map(i => i.complete ? Promise.resolve()
+      : new Promise(r => { i.onload = r; i.onerror = r; })));
+  const vids = [...doc.querySelectorAll('video')];
+  vids.forEach(v => { v.muted = true; v.play().catch(() => {}); });  // playing = decoding
+  await Promise.all(vids.map(v => v.readyState >= 2 ? Promise.resolve()
+      : new Promise(r => { v.onplaying = r; v.onerror = r; })));
+  const lines = imgs.map(i => 'IMG ' + i.getAttribute('src') + ' ' + i.naturalWidth + ' ' + i.naturalHeight);
+  vids.forEach(v => lines.push('VIDEO ' + v.getAttribute('src') + ' ' + v.duration + ' ' +
+      v.readyState + ' ' + (v.error ? v.error.code : 0)));
+  out.textContent = 'RESULT\n' + lines.join('\n') + '\nEND';
+});
+</script></body></html>)";
+}
+
+std::string run(const std::string& command) {
+  std::string output;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe.get())) output += buffer;
+  return output;
+}
+
+TEST(FigurePage, ChromiumDecodesEveryImageAndVideo) {
+  const std::string browser = chromium();
+  if (browser.empty())
+    GTEST_SKIP() << "Chromium is not installed (Debian package chromium, which "
+                    "scripts/install-deps.sh installs); the page was not opened in a browser";
+  const toptrace::testing::TempDir dir("figure-page");
+  const fs::path probe =
+      dir.write("probe.html", probe_page(fs::absolute(testing::set_dir() / "index.html")));
+  const std::string command =
+      "timeout 120 '" + browser +
+      "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync "
+      "--autoplay-policy=no-user-gesture-required "
+      "--user-data-dir='" +
+      (dir.path() / "profile").string() +
+      "' --allow-file-access-from-files --virtual-time-budget=30000 --dump-dom 'file://" +
+      probe.string() + "' 2>/dev/null";
+  const std::string dom = run(command);
+  const auto begin = dom.find("RESULT"), end = dom.find("END", begin);
+  ASSERT_NE(begin, std::string::npos) << command << "\nthe probe did not finish:\n"
+                                      << dom.substr(0, 2000);
+  const std::string result = dom.substr(begin, end - begin);
+  int images = 0, videos = 0;
+  const std::regex image(R"(IMG (\S+) (\d+) (\d+))"), video(R"(VIDEO (\S+) (\S+) (\d) (\d))");
+  for (auto it = std::sregex_iterator(result.begin(), result.end(), image);
+       it != std::sregex_iterator(); ++it) {
+    ++images;
+    EXPECT_GT(std::stoi((*it)[2]), 0) << (*it)[1] << " did not decode";
+    EXPECT_GT(std::stoi((*it)[3]), 0) << (*it)[1] << " did not decode";
+  }
+  for (auto it = std::sregex_iterator(result.begin(), result.end(), video);
+       it != std::sregex_iterator(); ++it) {
+    ++videos;
+    EXPECT_EQ((*it)[4], "0") << (*it)[1] << ": media error";
+    EXPECT_GE(std::stoi((*it)[3]), 2) << (*it)[1] << ": no frame decoded";
+    const double seconds = std::stod((*it)[2]);
+    EXPECT_GT(seconds, 9.0) << (*it)[1];
+    EXPECT_LT(seconds, 11.0) << (*it)[1];
+  }
+  EXPECT_EQ(images, 8) << result;
+  EXPECT_EQ(videos, 4) << result;
+}
+
+}  // namespace
+}  // namespace toptrace::figures

@@ -1,0 +1,336 @@
+// The figure set as `toptrace figures` wrote it (the fixture test figure_set.generate): the
+// files it must write, and the numbers behind every figure against the paper's formulas
+// computed here independently (paper_top.hpp), against Table 1's integration, or against the
+// geometry each motion must keep.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "figure_set_files.hpp"
+#include "mp4_probe.hpp"
+#include "paper_top.hpp"
+
+namespace toptrace::figures {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Awakened;
+using testing::Cone;
+using testing::mark;
+using testing::read_csv;
+using testing::set_dir;
+constexpr double kDeg = 180 / std::numbers::pi;
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
+  const std::set<std::string> named = {"fig-heavy.png",
+                                       "fig-potential.png",
+                                       "fig-potential.pdf",
+                                       "fig-potential.svg",
+                                       "fig-potential.csv",
+                                       "table1.md",
+                                       "table1.csv",
+                                       "table1.json",
+                                       "fig-awakened.png",
+                                       "fig-horizontal.png",
+                                       "fig-inclined.png",
+                                       "fig-frequency-a.png",
+                                       "fig-frequency-a.pdf",
+                                       "fig-frequency-a.svg",
+                                       "fig-frequency-a.csv",
+                                       "fig-frequency-b.png",
+                                       "fig-frequency-b.pdf",
+                                       "fig-frequency-b.svg",
+                                       "fig-frequency-b.csv",
+                                       "fig-frequency-cases.png",
+                                       "fig-frequency-cases.pdf",
+                                       "fig-frequency-cases.svg",
+                                       "awakened.mp4",
+                                       "sleeping.mp4",
+                                       "horizontal.mp4",
+                                       "inclined.mp4",
+                                       "equivalence.json",
+                                       "index.html"};
+  // Beside them: data of the other figures and the manifest, nothing else (no temporaries).
+  const std::set<std::string> data = {"fig-heavy.csv",           "fig-awakened.csv",
+                                      "fig-horizontal.csv",      "fig-inclined.csv",
+                                      "fig-frequency-cases.csv", "figures.json"};
+  std::set<std::string> found;
+  for (const auto& e : fs::directory_iterator(set_dir())) found.insert(e.path().filename());
+  for (const std::string& name : named) EXPECT_TRUE(found.count(name)) << "missing " << name;
+  for (const std::string& name : found)
+    EXPECT_TRUE(named.count(name) || data.count(name)) << "unexpected " << name;
+  for (const std::string& name : found) EXPECT_GT(fs::file_size(set_dir() / name), 80u) << name;
+}
+
+// Fig. PotE: the CSV's U_eff is (an18) on a 0.25° grid over [0°, 180°] for every n of Table 1,
+// each curve least where cos θ = −1 + √(γ/b), or at θ = 0 past the threshold spin.
+TEST(FigurePotential, CsvIsTheEffectivePotentialWithItsLeastValues) {
+  const testing::CsvFile csv = read_csv(set_dir() / "fig-potential.csv");
+  EXPECT_EQ(csv.header, "n,theta_deg,U_eff_J");
+  std::map<double, std::vector<std::pair<double, double>>> curves;
+  for (const auto& row : csv.rows) {
+    ASSERT_EQ(row.size(), 3u);
+    curves[std::stod(row[0])].emplace_back(std::stod(row[1]), std::stod(row[2]));
+  }
+  EXPECT_EQ(curves.size(), 8u);
+  const Cone cone;
+  for (const auto& [n, points] : curves) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    const Awakened top{cone, n};
+    EXPECT_EQ(points.front().first, 0.0);
+    EXPECT_EQ(points.back().first, 180.0);
+    double least = points.front().second, least_at = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const auto [th, u] = points[i];
+      if (i > 0) {
+        EXPECT_LE(th - points[i - 1].first, 0.25 + 1e-12);
+      }
+      if (th < 180) {
+        EXPECT_NEAR(u, top.U(th / kDeg), 1e-12 * std::abs(top.U(th / kDeg)) + 1e-15);
+      }
+      if (u < least) least = u, least_at = th;
+    }
+    EXPECT_TRUE(std::isinf(points.back().second));  // U_eff(π) = ∞
+    EXPECT_NEAR(least_at, top.least_theta() * kDeg, 0.25);
+    if (top.gamma() >= 4 * cone.b()) {
+      EXPECT_EQ(least_at, 0.0);
+    }
+  }
+  // The threshold spin of the page: γ = 4b, i.e. m_ψ = 2√(b I2) (an10, an15).
+  const double m = 2 * std::sqrt(cone.b() * cone.I2());
+  const double n_star =
+      m * (2 * cone.I2() - cone.I3()) / (2 * cone.I2() * cone.I3()) / (2 * std::numbers::pi);
+  const nlohmann::json manifest = testing::read_json(set_dir() / "figures.json");
+  EXPECT_NEAR(
+      mark(testing::figure_entry(manifest, "fig-potential"), "", "least_at_vertical_from_n_rev_s"),
+      n_star, 1e-9);
+  EXPECT_GT(n_star, 23);  // n = 25 and 26 of Table 1 are past it: least at θ = 0
+  EXPECT_LT(n_star, 25);
+}
+
+// θmax marked on each curve is where U_eff meets E (an14) — the root found here by bisection —
+// and is Table 1's closed form.
+TEST(FigurePotential, ThetaMaxIsWhereTheEnergyMeetsUeff) {
+  const nlohmann::json manifest = testing::read_json(set_dir() / "figures.json");
+  const nlohmann::json& fig = testing::figure_entry(manifest, "fig-potential");
+  const testing::CsvFile table = read_csv(set_dir() / "table1.csv");
+  for (const auto& row : table.rows) {
+    const double n = std::stod(row[0]);
+    const std::string panel = "n = " + row[0];
+    const Awakened top{Cone{}, n};
+    EXPECT_NEAR(mark(fig, panel, "theta_max_deg (an19)"), top.theta_max() * kDeg, 1e-7) << panel;
+    EXPECT_NEAR(mark(fig, panel, "energy_J (an14)"), top.energy(), 1e-15) << panel;
+    EXPECT_NEAR(std::stod(row[1]), top.theta_max() * kDeg, 1e-7) << panel;  // theta_max closed
+  }
+}
+
+// Fig. frequency (a): α(γ) = A/γ + C k3 γ (an33) for the low cone, crossing zero at γ_crit.
+TEST(FigureFrequency, LowTopAboveTheHorizonCrossesZeroAtGammaCrit) {
+  const testing::CsvFile csv = read_csv(set_dir() / "fig-frequency-a.csv");
+  EXPECT_EQ(csv.header, "gamma_rad_s,alpha_rad_s");
+  const Cone cone{0.1, 0.02, 0.06};
+  const double k3 = std::cos(30 / kDeg), A = cone.b() / cone.I3(),
+               C = (cone.I2() - cone.I3()) / cone.I3();
+  ASSERT_LT(C, 0);
+  const double gamma_crit = std::sqrt(-cone.b() / ((cone.I2() - cone.I3()) * k3));  // A1–A3
+  double crossing = NAN, previous_g = 0, previous_a = 0;
+  for (const auto& row : csv.rows) {
+    const double g = std::stod(row[0]), a = std::stod(row[1]);
+    EXPECT_NEAR(a, A / g + C * k3 * g, 1e-9 * std::abs(A / g)) << g;
+    if (previous_g > 0 && previous_a > 0 && a <= 0)
+      crossing = g - a * (g - previous_g) / (a - previous_a);
+    previous_g = g;
+    previous_a = a;
+  }
+  EXPECT_NEAR(crossing, gamma_crit, 1e-3 * gamma_crit);
+  const nlohmann::json manifest = testing::read_json(set_dir() / "figures.json");
+  const nlohmann::json& fig = testing::figure_entry(manifest, "fig-frequency-a");
+  EXPECT_NEAR(mark(fig, "A", "gamma_crit_rad_s"), gamma_crit, 1e-12 * gamma_crit);
+  EXPECT_NEAR(mark(fig, "A", "alpha_at_gamma_crit_rad_s"), 0.0, 1e-9);
+}
+
+// Fig. frequency (b): for the high cone α is least at γ_crit, α(γ_crit) = 2√((I2 − I3) b k3)/I3.
+TEST(FigureFrequency, HighTopAboveTheHorizonIsLeastAtGammaCrit) {
+  const testing::CsvFile csv = read_csv(set_dir() / "fig-frequency-b.csv");
+  EXPECT_EQ(csv.header, "gamma_rad_s,alpha_rad_s");
+  const Cone cone;
+  const double k3 = std::cos(30 / kDeg), d = cone.I2() - cone.I3();
+  const double gamma_crit = std::sqrt(cone.b() / (d * k3));                // C2
+  const double alpha_crit = 2 * std::sqrt(d * cone.b() * k3) / cone.I3();  // C1–C3
+  double least = INFINITY, least_at = 0, step = 0, last = 0;
+  for (const auto& row : csv.rows) {
+    const double g = std::stod(row[0]), a = std::stod(row[1]);
+    if (a < least) least = a, least_at = g;
+    step = g - last;
+    last = g;
+  }
+  EXPECT_NEAR(least_at, gamma_crit, step);
+  EXPECT_NEAR(least, alpha_crit, 1e-3 * alpha_crit);
+  const nlohmann::json manifest = testing::read_json(set_dir() / "figures.json");
+  const nlohmann::json& fig = testing::figure_entry(manifest, "fig-frequency-b");
+  EXPECT_NEAR(mark(fig, "C", "alpha_at_gamma_crit_rad_s"), alpha_crit, 1e-12 * alpha_crit);
+  EXPECT_NEAR(mark(fig, "C", "alpha_crit_rad_s (C1-C3)"), alpha_crit, 1e-12 * alpha_crit);
+  EXPECT_NEAR(mark(fig, "C", "gamma_crit_rad_s"), gamma_crit, 1e-12 * gamma_crit);
+}
+
+// The five cases side by side: the sign of C k3 decides A, B (crossing) against C, D (least).
+TEST(FigureFrequency, CasesAToEAreTheFiveOfTheText) {
+  const nlohmann::json manifest = testing::read_json(set_dir() / "figures.json");
+  const nlohmann::json& fig = testing::figure_entry(manifest, "fig-frequency-cases");
+  std::set<std::string> panels;
+  for (const nlohmann::json& m : fig.at("marks")) panels.insert(m.at("panel"));
+  EXPECT_EQ(panels, (std::set<std::string>{"A", "B", "C", "D", "E"}));
+  EXPECT_LT(mark(fig, "A", "C (an33)") * mark(fig, "A", "k3"), 0);
+  EXPECT_LT(mark(fig, "B", "C (an33)") * mark(fig, "B", "k3"), 0);
+  EXPECT_GT(mark(fig, "C", "C (an33)") * mark(fig, "C", "k3"), 0);
+  EXPECT_GT(mark(fig, "D", "C (an33)") * mark(fig, "D", "k3"), 0);
+  EXPECT_NEAR(mark(fig, "E", "C (an33)"), 0.0, 1e-12);
+}
+
+// The 3D figures' traces, from the integration: the geometry each motion must keep.
+std::vector<std::vector<double>> trace_rows(const std::string& name) {
+  const testing::CsvFile csv = read_csv(set_dir() / (name + ".csv"));
+  EXPECT_EQ(csv.header, "panel,t_s,x,y,z,angle_to_k_deg");
+  std::vector<std::vector<double>> rows;
+  for (const auto& row : csv.rows) {
+    std::vector<double> v;
+    for (const std::string& f : row) v.push_back(std::stod(f));
+    rows.push_back(v);
+  }
+  return rows;
+}
+
+TEST(FigureTraces, HorizontalTraceStaysInThePlaneOrthogonalToK) {
+  const auto rows = trace_rows("fig-horizontal");
+  ASSERT_GT(rows.size(), 100u);
+  double worst = 0;
+  for (const auto& r : rows) worst = std::max(worst, std::abs(r[3]));  // k = e2: (R3, k) = y
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(rows.back()[1], 0.4);  // most of half a turn of precession
+}
+
+TEST(FigureTraces, InclinedTraceKeepsItsAngleToK) {
+  const auto rows = trace_rows("fig-inclined");
+  ASSERT_GT(rows.size(), 100u);
+  for (const auto& r : rows) EXPECT_NEAR(r[5], 30.0, 1e-6) << "t = " << r[1];
+}
+
+// Each awakened panel ends at θmax (found here by bisection on U_eff = E) at the time Table 1's
+// integration found for the first maximum, and the angle to k rises all the way there.
+TEST(FigureTraces, AwakenedTracesReachThetaMaxAtTheTimeOfAn16) {
+  const auto rows = trace_rows("fig-awakened");
+  const testing::CsvFile table = read_csv(set_dir() / "table1.csv");
+  std::map<int, double> t_integrated;
+  for (const auto& row : table.rows) t_integrated[std::stoi(row[0])] = std::stod(row.back());
+  const std::vector<int> spins = {1, 10, 20, 26};
+  for (int panel = 0; panel < 4; ++panel) {
+    SCOPED_TRACE("n = " + std::to_string(spins[panel]));
+    std::vector<std::vector<double>> mine;
+    for (const auto& r : rows)
+      if (static_cast<int>(r[0]) == panel) mine.push_back(r);
+    ASSERT_GT(mine.size(), 10u);
+    const Awakened top{Cone{}, static_cast<double>(spins[panel])};
+    EXPECT_NEAR(mine.back()[5], top.theta_max() * kDeg, 1e-6);
+    EXPECT_NEAR(mine.back()[1], t_integrated.at(spins[panel]), 1e-8);
+    EXPECT_NEAR(mine.front()[5], 0.0, 1e-9);
+    for (std::size_t i = 1; i < mine.size(); ++i) EXPECT_GE(mine[i][5], mine[i - 1][5] - 1e-9);
+  }
+}
+
+TEST(FigureSet, Table1FilesAreWhatTable1Prints) {
+  for (const std::string format : {"md", "csv", "json"}) {
+    const fs::path out =
+        fs::path(TOPTRACE_FIGURE_SET_DIR).parent_path() / ("table1-check." + format);
+    const std::string command = std::string("'") + TOPTRACE_BIN + "' table1 --format " + format +
+                                " -o '" + out.string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    EXPECT_EQ(slurp(out), slurp(set_dir() / ("table1." + format))) << format;
+    fs::remove(out);
+  }
+}
+
+TEST(FigureSet, VideosAre720pAt60FpsAboutTenSecondsH264FastStart) {
+  for (const std::string name : {"awakened", "sleeping", "horizontal", "inclined"}) {
+    SCOPED_TRACE(name);
+    const fs::path file = set_dir() / (name + ".mp4");
+    const media::testing::DecodedMp4 v = media::testing::decode_mp4(file, false);
+    EXPECT_EQ(v.codec, "h264");
+    EXPECT_EQ(v.pix_fmt, "yuv420p");
+    EXPECT_EQ(v.width, 1280);
+    EXPECT_EQ(v.height, 720);
+    ASSERT_GE(v.pts.size(), 2u);
+    EXPECT_EQ(static_cast<std::int64_t>(v.pts.size()), v.stream_nb_frames);
+    const double fps =
+        static_cast<double>(v.stream_tb_den) /
+        (static_cast<double>(v.stream_tb_num) * static_cast<double>(v.pts[1] - v.pts[0]));
+    EXPECT_NEAR(fps, 60.0, 1e-9);
+    const double seconds = static_cast<double>(v.pts.size()) / 60.0;
+    EXPECT_GT(seconds, 9.0);
+    EXPECT_LT(seconds, 11.0);
+    const auto atoms = media::testing::top_level_atoms(file);
+    const auto moov = std::find(atoms.begin(), atoms.end(), "moov");
+    const auto mdat = std::find(atoms.begin(), atoms.end(), "mdat");
+    EXPECT_LT(moov, mdat);  // +faststart: browsers play before the whole file is there
+  }
+}
+
+// One motion, three ways: the numbers and what they say.
+TEST(FigureSet, EquivalenceReportsTheMeasuredDifferences) {
+  const nlohmann::json j = testing::read_json(set_dir() / "equivalence.json");
+  const nlohmann::json& d = j.at("max_R3_difference_in_k_frame");
+  EXPECT_LT(d.at("paper_ss6_vs_frame_free_hb8_hb9").get<double>(), 1e-8);
+  EXPECT_LT(d.at("textbook_ss7_1_in_k_frame_vs_frame_free").get<double>(), 1e-8);
+  EXPECT_GT(d.at("textbook_potential_in_paper_frame_vs_frame_free").get<double>(), 1e-2);
+  const auto window = j.at("window_s");
+  EXPECT_GT(window[1].get<double>() - window[0].get<double>(), 0.5);
+  EXPECT_NE(j.at("meaning").get<std::string>().find("same motion"), std::string::npos);
+}
+
+// index.html: every figure, video and table; links relative and present; flagged entries marked.
+TEST(FigureSet, PageLinksEveryFileRelativelyAndMarksTheFlaggedEntries) {
+  const std::string page = slurp(set_dir() / "index.html");
+  const std::regex link(R"re((?:src|href)="([^"]+)")re");
+  std::set<std::string> targets;
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), link); it != std::sregex_iterator();
+       ++it)
+    targets.insert((*it)[1]);
+  for (const std::string& t : targets) {
+    if (t.front() == '#') continue;
+    EXPECT_EQ(t.find("://"), std::string::npos) << t;
+    EXPECT_NE(t.front(), '/') << t;
+    EXPECT_TRUE(fs::exists(set_dir() / t)) << t;
+  }
+  for (const std::string file :
+       {"fig-heavy.png", "fig-potential.png", "fig-awakened.png", "fig-horizontal.png",
+        "fig-inclined.png", "fig-frequency-a.png", "fig-frequency-b.png", "fig-frequency-cases.png",
+        "awakened.mp4", "sleeping.mp4", "horizontal.mp4", "inclined.mp4", "table1.csv",
+        "equivalence.json"})
+    EXPECT_TRUE(targets.count(file)) << file;
+  const nlohmann::json table = testing::read_json(set_dir() / "table1.json");
+  int flagged = 0;
+  for (const nlohmann::json& row : table.at("rows"))
+    for (const char* q : {"theta_max_deg", "phi_dot0_rev_s", "phi_dot_at_theta_max_rev_s"})
+      flagged += row.at(q).at("flagged").get<bool>();
+  std::size_t highlighted = 0;
+  for (std::size_t p = page.find("class=\"flagged\""); p != std::string::npos;
+       p = page.find("class=\"flagged\"", p + 1))
+    ++highlighted;
+  EXPECT_GT(flagged, 0);
+  EXPECT_EQ(highlighted, static_cast<std::size_t>(flagged));
+}
+
+}  // namespace
+}  // namespace toptrace::figures
