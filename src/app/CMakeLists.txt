@@ -12,6 +12,7 @@ add_library(toptrace_app STATIC
   sample_writer.cpp
   table1_command.cpp
   hash_command.cpp
+  hash_library_command.cpp
   render_job.cpp
   render_command.cpp
 )

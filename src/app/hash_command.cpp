@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "app/exit_codes.hpp"
+#include "app/hash_library_command.hpp"
 #include "media/image_compare.hpp"
 #include "media/image_hash.hpp"
 #include "media/png.hpp"
@@ -96,40 +98,87 @@ void print_comparison(const HashOptions& options, std::ostream& out) {
 
 }  // namespace
 
-void run_hash(const HashOptions& options, std::ostream& out) {
-  require_input(!options.images.empty(), "hash needs at least one PNG file");
+int run_hash(const HashOptions& options, std::ostream& out) {
+  const bool record = !options.record.empty(), check = !options.check.empty();
+  require_input(int(options.compare) + int(record) + int(check) <= 1,
+                "--compare, --record and --check are different modes: give one of them");
+  require_input(!options.append || record, "--append needs --record");
+  require_input(!options.exact || check, "--exact needs --check");
+  require_input(options.report.empty() || check, "--report needs --check");
+  require_input(!options.threshold_given || options.compare || check,
+                "--threshold needs --compare or --check");
   require_input(options.format == "text" || options.format == "json",
                 "--format must be text or json, got '" + options.format + "'");
   require_input(options.diff_png.empty() || options.compare, "--diff needs --compare");
+  if (record || check) {
+    require_input(options.format == "text",
+                  "--format json is not available with --record or --check");
+    require_input(!options.images.empty(),
+                  std::string(record ? "--record" : "--check") + " needs at least one folder");
+    return record ? run_hash_record(options, out) : run_hash_check(options, out);
+  }
+  require_input(!options.images.empty(), "hash needs at least one PNG file");
   if (options.compare) {
     print_comparison(options, out);
   } else {
     print_hashes(options, out);
   }
+  return kExitSuccess;
 }
 
 void add_hash_command(CLI::App& root) {
   auto options = std::make_shared<HashOptions>();
-  CLI::App* cmd = root.add_subcommand("hash", "Exact and perceptual hashes of PNG images");
-  cmd->add_option("images", options->images, "PNG files")->required();
+  CLI::App* cmd = root.add_subcommand(
+      "hash", "Exact and perceptual hashes of PNG images; record and check a folder's pictures");
+  cmd->add_option("images", options->images,
+                  "PNG files; with --record or --check the folders to hash");
   cmd->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   cmd->add_flag("--compare", options->compare,
                 "Compare two images: hash distances and per-pixel differences");
-  cmd->add_option("--threshold", options->threshold,
-                  "With --compare: a pixel differs when a channel differs by more than this")
-      ->check(CLI::Range(0, 255))
-      ->capture_default_str();
+  CLI::Option* threshold =
+      cmd->add_option("--threshold", options->threshold,
+                      "With --compare: a pixel differs when a channel differs by more than this; "
+                      "with --check: the same for the pixels of the 160-px thumbnails")
+          ->check(CLI::Range(0, 255))
+          ->capture_default_str();
   cmd->add_option("--diff", options->diff_png,
                   "With --compare: write a diff PNG (grey, red where over the threshold)");
+  cmd->add_option("--record", options->record,
+                  "Hash every PNG (and the first, middle and last frame of every MP4) under the "
+                  "folders into the hash library LIB (JSON), thumbnails in LIB.thumbs/")
+      ->type_name("LIB");
+  cmd->add_flag("--append", options->append,
+                "With --record: keep LIB and add pictures unlike every baseline of their entry "
+                "as further accepted baselines");
+  cmd->add_option("--check", options->check,
+                  "Check the pictures under the folders against the hash library LIB: exit 0 "
+                  "all match, 1 one differs, is missing or is new, 2 bad input")
+      ->type_name("LIB");
+  cmd->add_flag("--exact", options->exact,
+                "With --check: also require equal pixels (SHA-256) where the entry was recorded "
+                "in this environment (toptrace, Mesa, GL renderer, CPU vendor)");
+  cmd->add_option("--report", options->report,
+                  "With --check: write an HTML report (baseline, result, diff) into this folder")
+      ->type_name("OUT");
   cmd->footer(
       "sha256 hashes the decoded RGBA8 pixels (rows top-down), not the PNG bytes; phash (DCT)\n"
       "and dhash (gradient) are 64-bit perceptual hashes; see the README for the algorithms.\n"
       "Examples:\n"
       "  toptrace hash out/*.png --format json\n"
-      "  toptrace hash --compare baseline.png result.png --threshold 8 --diff diff.png");
-  cmd->callback([options] { run_hash(*options, std::cout); });
+      "  toptrace hash --compare baseline.png result.png --threshold 8 --diff diff.png\n"
+      "  toptrace hash --record ci/figures.json output\n"
+      "  toptrace hash --check ci/figures.json output --report hash-report\n"
+      "--check is perceptual (pHash and dHash distance <= 4, at most 0.1 % of thumbnail pixels\n"
+      "more than --threshold levels off); --exact adds equal pixels where the environment is\n"
+      "the recorded one. Accept a change: --record --append (another baseline) or --record.");
+  cmd->callback([options, threshold] {
+    HashOptions o = *options;
+    o.threshold_given = threshold->count() > 0;
+    if (const int code = run_hash(o, std::cout); code != kExitSuccess)
+      throw CLI::RuntimeError(code);
+  });
 }
 
 }  // namespace toptrace::app

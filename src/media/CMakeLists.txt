@@ -2,6 +2,8 @@
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(toptrace_media STATIC
   png.cpp
@@ -11,7 +13,16 @@ add_library(toptrace_media STATIC
   area_resize.cpp
   image_hash.cpp
   image_compare.cpp
+  mp4_reader.cpp
+  hash_environment.cpp
+  hash_library.cpp
+  hash_check.cpp
+  picture_files.cpp
+  parallel.cpp
+  hash_folders.cpp
+  hash_report.cpp
+  check_report.cpp
 )
 target_link_libraries(toptrace_media
   PUBLIC toptrace_util
-  PRIVATE PkgConfig::LIBAV OpenSSL::Crypto Threads::Threads)
+  PRIVATE PkgConfig::LIBAV OpenSSL::Crypto Threads::Threads fmt::fmt nlohmann_json::nlohmann_json)

@@ -104,11 +104,16 @@ Image thumbnail(const Image& image, int max_side) {
 GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
                            std::uint64_t baseline_dhash, const Image& baseline_thumbnail,
                            const GoldenTolerance& tolerance) {
+  return check_golden(hash_image(result), thumbnail(result, tolerance.thumbnail_side),
+                      baseline_phash, baseline_dhash, baseline_thumbnail, tolerance);
+}
+
+GoldenVerdict check_golden(const ImageHashes& hashes, const Image& small,
+                           std::uint64_t baseline_phash, std::uint64_t baseline_dhash,
+                           const Image& baseline_thumbnail, const GoldenTolerance& tolerance) {
   GoldenVerdict verdict;
-  const ImageHashes hashes = hash_image(result);
   verdict.hashes = {hamming_distance(hashes.phash, baseline_phash),
                     hamming_distance(hashes.dhash, baseline_dhash)};
-  const Image small = thumbnail(result, tolerance.thumbnail_side);
   if (small.width != baseline_thumbnail.width || small.height != baseline_thumbnail.height) {
     verdict.reason = "thumbnail is " + std::to_string(small.width) + "x" +
                      std::to_string(small.height) + ", baseline thumbnail " +

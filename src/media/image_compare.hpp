@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "media/image_hash.hpp"
 #include "util/image.hpp"
 
 namespace toptrace::media {
@@ -68,6 +69,12 @@ struct GoldenVerdict {
 GoldenVerdict check_golden(const Image& result, std::uint64_t baseline_phash,
                            std::uint64_t baseline_dhash, const Image& baseline_thumbnail,
                            const GoldenTolerance& tolerance = {});
+
+// The same for a result whose hashes and thumbnail (at tolerance.thumbnail_side) are already
+// known: hashed once, it can be checked against several baselines.
+GoldenVerdict check_golden(const ImageHashes& result_hashes, const Image& result_thumbnail,
+                           std::uint64_t baseline_phash, std::uint64_t baseline_dhash,
+                           const Image& baseline_thumbnail, const GoldenTolerance& tolerance = {});
 
 // check_golden with `baseline` at hand: the two look the same.
 bool looks_same(const Image& result, const Image& baseline, const GoldenTolerance& tolerance = {});

@@ -35,6 +35,7 @@ add_library(toptrace_render STATIC
   text_panel.cpp
   label_overlay.cpp
   renderer.cpp
+  gl_info.cpp
   ${embedded}
 )
 # OSMesa and EGL each bring their own GL dispatch; libGL is deliberately not linked.

@@ -7,8 +7,6 @@ add_library(toptrace_golden STATIC
   golden_library.cpp
   golden_entries.cpp
   golden_render.cpp
-  golden_check.cpp
-  failure_report.cpp
   golden_reconcile.cpp
 )
 target_include_directories(toptrace_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -1,18 +1,17 @@
-// The golden machinery itself: the JSON library round trip and its refusals, which entries a
-// scene gets, the bookkeeping messages that ask for an update, the environment string, and the
-// failure folder's files and HTML summary.
+// The golden machinery itself: which entries a scene gets, how a render becomes an entry, the
+// bookkeeping messages that ask for an update, the committed library read by media, and the
+// environment a golden renderer reports. (The library format, the check and the failure report
+// are media's: tests/media/hash_library_test.cpp, hash_check_test.cpp, hash_report_test.cpp.)
 #include "golden_library.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
-#include "failure_report.hpp"
 #include "golden_entries.hpp"
 #include "golden_reconcile.hpp"
 #include "golden_render.hpp"
-#include "media/png.hpp"
+#include "media/image_hash.hpp"
 #include "scene/scene.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
@@ -22,43 +21,9 @@ namespace {
 
 using toptrace::testing::TempDir;
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void write_text(const std::filesystem::path& p, const std::string& text) {
   std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
-}
-
-Library sample_library() {
-  Library l;
-  l.environment = {"22.3.6", "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6",
-                   "GenuineIntel", "osmesa"};
-  l.images["a.still"] = {"scenes/a.toml",
-                         "still",
-                         0.6095,
-                         -1,
-                         320,
-                         240,
-                         std::string(64, 'a'),
-                         0x0123456789abcdefULL,
-                         0xfedcba9876543210ULL,
-                         "thumbs/a.still.png"};
-  l.images["a.frame00010"] = {"scenes/a.toml",
-                              "frame",
-                              1.0 / 3,
-                              10,
-                              320,
-                              240,
-                              std::string(64, 'b'),
-                              1,
-                              0xffffffffffffffffULL,
-                              "thumbs/a.frame00010.png"};
-  return l;
 }
 
 // A valid scene: an mp4 and a still at 0.5 s when `outputs`.
@@ -87,48 +52,6 @@ kind = "mp4"
 path = "a.mp4"
 )";
   return text;
-}
-
-TEST(GoldenLibraryFile, RoundTripsExactly) {
-  const TempDir dir;
-  const Library l = sample_library();
-  write_library(dir / "golden.json", l);
-  const Library back = read_library(dir / "golden.json");
-  EXPECT_EQ(back.version, kLibraryVersion);
-  EXPECT_EQ(back.environment, l.environment);
-  EXPECT_EQ(back.images, l.images);  // t = 1/3 too: shortest round-trip digits
-  EXPECT_NE(read_text(dir / "golden.json").find("\"phash\": \"0123456789abcdef\""),
-            std::string::npos);
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1)
-      << "no temporary file left";
-}
-
-TEST(GoldenLibraryFile, RefusesAnotherVersionAndMissingKeys) {
-  const TempDir dir;
-  std::string json = to_json(sample_library());
-  std::string v2 = json;
-  v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 2");
-  write_text(dir / "v2.json", v2);
-  try {
-    read_library(dir / "v2.json");
-    ADD_FAILURE() << "version 2 accepted";
-  } catch (const RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("version 2, this test reads version 1"), std::string::npos)
-        << e.what();
-  }
-  std::string no_sha = json;
-  const auto at = no_sha.find("\"sha256\"");
-  no_sha.replace(at, 8, "\"sha_256\"");
-  write_text(dir / "nosha.json", no_sha);
-  try {
-    read_library(dir / "nosha.json");
-    ADD_FAILURE() << "missing sha256 accepted";
-  } catch (const RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("images.a.frame00010: missing key 'sha256'"),
-              std::string::npos)
-        << e.what();
-  }
-  EXPECT_THROW(read_library(dir / "absent.json"), RuntimeError);
 }
 
 TEST(GoldenEntries, StillAtTheFirstPngOutputAndThreeAnimationFrames) {
@@ -168,23 +91,29 @@ TEST(GoldenEntries, ASceneThatDoesNotLoadGivesAnEntryWithItsError) {
   EXPECT_TRUE(e[1].error.empty());
 }
 
+media::LibraryEntry entry(const std::string& scene, const std::string& kind, double t,
+                          std::int64_t frame, const std::string& thumbnail) {
+  return {scene, kind, frame, t, {{320, 240, std::string(64, 'a'), 0, 0, thumbnail, 0}}};
+}
+
 TEST(GoldenReconcile, AsksForAnUpdateForStaleMissingOrMovedEntries) {
   const TempDir dir;
   write_text(dir / "scenes/kept.toml", scene_text(false));
   write_text(dir / "tests/golden/thumbs/kept.still.png", "");
-  Library l;
-  const Entry kept{"scenes/kept.toml",     "still", 2.0, -1, 320, 240, "", 0, 0,
-                   "thumbs/kept.still.png"};
-  l.images["kept.still"] = kept;
-  l.images["gone.still"] = {"scenes/gone.toml", "still", 1, -1, 320, 240, "", 0, 0, "thumbs/x.png"};
-  l.images["kept.frame00003"] = {"scenes/kept.toml", "frame", 0.1, 3, 320, 240, "", 0, 0,
-                                 "thumbs/y.png"};
+  media::HashLibrary l;
+  const media::LibraryEntry kept =
+      entry("scenes/kept.toml", "still", 2.0, -1, "thumbs/kept.still.png");
+  l.entries["kept.still"] = kept;
+  l.entries["gone.still"] = entry("scenes/gone.toml", "still", 1, -1, "thumbs/x.png");
+  l.entries["kept.frame00003"] = entry("scenes/kept.toml", "frame", 0.1, 3, "thumbs/y.png");
   const std::vector<EntrySpec> specs = {
       {"kept.still", "scenes/kept.toml", "still", 2.0, -1, {}},
       {"new.still", "scenes/new.toml", "still", 1.5, -1, {}},
   };
   const std::vector<Case> cases = reconcile(l, specs);
   ASSERT_EQ(cases.size(), 4u);
+  EXPECT_EQ(cases[0].id, "gone.still");  // sorted by id
+  EXPECT_EQ(cases[3].id, "new.still");
   std::map<std::string, std::string> problem;
   for (const Case& c : cases)
     problem[c.id] = bookkeeping_problem(c, dir.path(), dir / "tests/golden");
@@ -206,54 +135,55 @@ TEST(GoldenReconcile, AsksForAnUpdateForStaleMissingOrMovedEntries) {
             std::string::npos);
   Case no_thumb = moved;
   no_thumb.spec->t = 2.0;
-  no_thumb.baseline->thumbnail = "thumbs/none.png";
+  no_thumb.baseline->baselines[0].thumbnail = "thumbs/none.png";
   EXPECT_EQ(bookkeeping_problem(no_thumb, dir.path(), dir / "tests/golden"),
             std::string("thumbnail thumbs/none.png is missing: ") + kUpdateHint);
 }
 
-TEST(GoldenEnvironment, ReadsRendererVersionAndMesaFromTheDescription) {
-  const Environment e = environment_of(
-      "OSMesa 22.3.6: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6",
-      options::Backend::OSMesa);
-  EXPECT_EQ(e.gl_renderer, "llvmpipe (LLVM 15.0.6, 256 bits)");
-  EXPECT_EQ(e.gl_version, "4.5 (Core Profile) Mesa 22.3.6");
-  EXPECT_EQ(e.mesa, "22.3.6");
-  EXPECT_EQ(e.backend, "osmesa");
-  EXPECT_FALSE(e.cpu_vendor.empty());
-  // Unknown layouts are kept whole, so they still have to match exactly.
-  EXPECT_EQ(environment_of("something else", options::Backend::EGL).gl_renderer, "something else");
+// What golden_update writes for a render: the scene, kind, time and frame of the spec, and one
+// baseline with the picture's hashes and the committed thumbnail's name.
+TEST(GoldenEntry, HoldsTheSpecAndOneBaselineOfTheRender) {
+  Image image(64, 48);
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<std::uint8_t>(i);
+  const EntrySpec spec{"a.frame00010", "scenes/a.toml", "frame", 1.0, 10, {}};
+  const media::LibraryEntry e = golden_entry(spec, image);
+  EXPECT_EQ(e.file, "scenes/a.toml");
+  EXPECT_EQ(e.kind, "frame");
+  EXPECT_EQ(e.t, 1.0);
+  EXPECT_EQ(e.frame, 10);
+  ASSERT_EQ(e.baselines.size(), 1u);
+  const media::ImageHashes h = media::hash_image(image);
+  EXPECT_EQ(e.baselines[0].sha256, h.sha256);
+  EXPECT_EQ(e.baselines[0].phash, h.phash);
+  EXPECT_EQ(e.baselines[0].dhash, h.dhash);
+  EXPECT_EQ(e.baselines[0].width, 64);
+  EXPECT_EQ(e.baselines[0].thumbnail, "thumbs/a.frame00010.png");
+  EXPECT_EQ(e.baselines[0].environment, 0);
 }
 
-TEST(GoldenFailureReport, WritesPicturesAndOneSummaryForEveryFailure) {
-  const TempDir dir;
-  const FailureReport report(dir / "golden-failures");
-  Image result(320, 240), thumb(160, 120);
-  std::fill(result.rgba.begin(), result.rgba.end(), 200);
-  std::fill(thumb.rgba.begin(), thumb.rgba.end(), 100);
-  const auto index =
-      report.add({"one.still", "scenes/one.toml", "pHash distance 9 > 4", result, thumb, 8});
-  report.add({"two.still", "scenes/two.toml", "no golden <entry>", result, std::nullopt, 8});
-  for (const char* f : {"one.still.result.png", "one.still.baseline.png", "one.still.diff.png",
-                        "one.still.result-thumb.png", "two.still.result.png"})
-    EXPECT_TRUE(std::filesystem::exists(dir / "golden-failures" / f)) << f;
-  EXPECT_EQ(media::read_png(dir / "golden-failures/one.still.diff.png").width, 160);
-  std::string html = read_text(index);
-  EXPECT_NE(html.find("Golden image failures: 2"), std::string::npos);
-  EXPECT_NE(html.find("pHash distance 9 &gt; 4"), std::string::npos);
-  EXPECT_NE(html.find("no golden &lt;entry&gt;"), std::string::npos);
-  EXPECT_NE(html.find("<img src=\"one.still.diff.png\""), std::string::npos);
+// The committed library reads through media's reader with the golden fields intact: every
+// entry names its scene, has a time, and frames have an index.
+TEST(GoldenLibraryFile, TheCommittedLibraryReadsWithItsGoldenFields) {
+  const media::HashLibrary l = media::read_hash_library(library_file(TOPTRACE_SOURCE_DIR));
+  ASSERT_FALSE(l.entries.empty());
+  for (const auto& [id, e] : l.entries) {
+    EXPECT_EQ(e.file.rfind(".toml"), e.file.size() - 5) << id;
+    EXPECT_TRUE(e.t.has_value()) << id;
+    EXPECT_EQ(e.kind == "frame", e.frame >= 0) << id;
+    EXPECT_NE(id.find(e.kind == "frame" ? ".frame" : ".still"), std::string::npos) << id;
+  }
+}
 
-  report.keep_only({"one.still"});  // two.still's test is gone
-  EXPECT_FALSE(std::filesystem::exists(dir / "golden-failures/two.still.result.png"));
-  EXPECT_TRUE(std::filesystem::exists(dir / "golden-failures/one.still.result.png"));
-  EXPECT_NE(read_text(index).find("Golden image failures: 1"), std::string::npos);
-  report.add({"two.still", "scenes/two.toml", "again", result, std::nullopt, 8});
-
-  report.clear("one.still");  // it passes now
-  EXPECT_FALSE(std::filesystem::exists(dir / "golden-failures/one.still.result.png"));
-  html = read_text(index);
-  EXPECT_NE(html.find("Golden image failures: 1"), std::string::npos);
-  EXPECT_EQ(html.find("one.still"), std::string::npos);
+TEST(GoldenEnvironment, IsTheRenderersGlWithoutAToptraceVersion) {
+  const scene::Scene s = scene::parse_scene(scene_text(false), "b.toml");
+  const GoldenRenderer renderer(s);
+  const media::Environment& e = renderer.environment();
+  EXPECT_EQ(e.backend, "osmesa");
+  EXPECT_EQ(e.toptrace, "");
+  EXPECT_FALSE(e.gl_renderer.empty());
+  EXPECT_FALSE(e.mesa.empty());  // OSMesa
+  EXPECT_NE(e.gl_version.find("Mesa " + e.mesa), std::string::npos) << e.gl_version;
+  EXPECT_EQ(e.cpu_vendor, media::cpu_vendor());
 }
 
 }  // namespace

@@ -2,18 +2,18 @@
 
 #include <fmt/format.h>
 
-#include <map>
-
 namespace toptrace::golden {
 
-std::vector<Case> reconcile(const Library& library, const std::vector<EntrySpec>& specs) {
-  std::map<std::string, Case> by_id;
-  for (const auto& [id, entry] : library.images) by_id[id].baseline = entry;
-  for (const EntrySpec& spec : specs) by_id[spec.id].spec = spec;
+std::vector<Case> reconcile(const media::HashLibrary& library,
+                            const std::vector<EntrySpec>& specs) {
+  std::vector<std::string> ids;
+  for (const EntrySpec& spec : specs) ids.push_back(spec.id);
   std::vector<Case> cases;
-  for (auto& [id, one] : by_id) {
-    one.id = id;
-    cases.push_back(std::move(one));
+  for (const media::IdMatch& m : media::match_ids(library, ids)) {
+    Case c{m.id, std::nullopt, std::nullopt};
+    if (m.current) c.spec = specs[*m.current];
+    if (m.entry) c.baseline = *m.entry;
+    cases.push_back(std::move(c));
   }
   return cases;
 }
@@ -21,7 +21,7 @@ std::vector<Case> reconcile(const Library& library, const std::vector<EntrySpec>
 std::string bookkeeping_problem(const Case& c, const std::filesystem::path& source_dir,
                                 const std::filesystem::path& golden_dir) {
   if (!c.spec) {
-    const std::string& scene = c.baseline->scene;
+    const std::string& scene = c.baseline->file;
     return std::filesystem::exists(source_dir / scene)
                ? fmt::format("the library has this entry but {} no longer asks for it: {}", scene,
                              kUpdateHint)
@@ -35,14 +35,16 @@ std::string bookkeeping_problem(const Case& c, const std::filesystem::path& sour
   if (!c.baseline)
     return fmt::format("no golden entry for this picture of {} (t = {} s): {}", spec.scene, spec.t,
                        kUpdateHint);
-  const Entry& b = *c.baseline;
-  if (b.scene != spec.scene || b.kind != spec.kind || b.t != spec.t || b.frame != spec.frame)
+  const media::LibraryEntry& b = *c.baseline;
+  const double t = b.t.value_or(-1);
+  if (b.file != spec.scene || b.kind != spec.kind || !b.t || t != spec.t || b.frame != spec.frame)
     return fmt::format(
         "the entry shows {} ({}, t = {} s, frame {}), the scene now asks for {} ({}, t = {} s, "
         "frame {}): {}",
-        b.scene, b.kind, b.t, b.frame, spec.scene, spec.kind, spec.t, spec.frame, kUpdateHint);
-  if (!std::filesystem::exists(golden_dir / b.thumbnail))
-    return fmt::format("thumbnail {} is missing: {}", b.thumbnail, kUpdateHint);
+        b.file, b.kind, t, b.frame, spec.scene, spec.kind, spec.t, spec.frame, kUpdateHint);
+  for (const media::Baseline& baseline : b.baselines)
+    if (!std::filesystem::exists(golden_dir / baseline.thumbnail))
+      return fmt::format("thumbnail {} is missing: {}", baseline.thumbnail, kUpdateHint);
   return {};
 }
 

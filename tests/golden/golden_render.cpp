@@ -1,23 +1,13 @@
 #include "golden_render.hpp"
 
-#include <fstream>
 #include <utility>
 
-#include "options/names.hpp"
+#include "render/gl_info.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
 #include "viz/animation_frames.hpp"
 
 namespace toptrace::golden {
-namespace {
-
-std::string trim(std::string s) {
-  const auto first = s.find_first_not_of(" \t");
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
-}
-
-}  // namespace
 
 options::RenderOptions golden_render_options(const scene::Scene& scene) {
   options::RenderOptions o = scene.rendering.render;
@@ -55,7 +45,7 @@ viz::FrameScene SceneFrames::frame_of(const EntrySpec& entry) const {
 
 GoldenRenderer::GoldenRenderer(const scene::Scene& scene)
     : renderer_(std::make_unique<render::Renderer>(golden_render_options(scene))),
-      environment_(environment_of(renderer_->description(), renderer_->options().backend)) {}
+      environment_(golden_environment(*renderer_)) {}
 
 GoldenRenderer::~GoldenRenderer() = default;
 
@@ -63,31 +53,9 @@ Image GoldenRenderer::render(const viz::FrameScene& frame) {
   return renderer_->render(frame);
 }
 
-Environment environment_of(const std::string& description, options::Backend backend) {
-  Environment env;
-  env.backend = std::string(options::backend_name(backend));
-  env.cpu_vendor = cpu_vendor();
-  const auto colon = description.find(": ");
-  const auto gl = description.rfind(", OpenGL ");
-  if (colon == std::string::npos || gl == std::string::npos || gl < colon) {
-    env.gl_renderer = description;  // unknown layout: keep it whole, so it still must match
-    return env;
-  }
-  env.gl_renderer = description.substr(colon + 2, gl - colon - 2);
-  env.gl_version = description.substr(gl + 9);
-  if (const auto mesa = env.gl_version.find("Mesa "); mesa != std::string::npos)
-    env.mesa = trim(env.gl_version.substr(mesa + 5));
-  return env;
-}
-
-std::string cpu_vendor() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("vendor_id", 0) == 0)
-      if (const auto colon = line.find(':'); colon != std::string::npos)
-        return trim(line.substr(colon + 1));
-  return "unknown";
+media::Environment golden_environment(const render::Renderer& renderer) {
+  const render::GlInfo gl = render::gl_info(renderer);
+  return media::environment_from_gl("", gl.backend, gl.renderer, gl.version);
 }
 
 }  // namespace toptrace::golden

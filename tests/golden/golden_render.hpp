@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "golden_entries.hpp"
-#include "golden_library.hpp"
+#include "media/hash_environment.hpp"
 #include "options/render_options.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
@@ -54,22 +54,22 @@ class SceneFrames {
   std::unique_ptr<viz::AnimationFrames> frames_;  // grows its trace: frames asked in order are fast
 };
 
-// A renderer at golden_render_options(scene) plus the environment it runs in.
+// A renderer at golden_render_options(scene) plus the environment it runs in
+// (golden_environment).
 class GoldenRenderer {
  public:
   explicit GoldenRenderer(const scene::Scene& scene);
   ~GoldenRenderer();
   Image render(const viz::FrameScene& frame);
-  const Environment& environment() const { return environment_; }
+  const media::Environment& environment() const { return environment_; }
 
  private:
   std::unique_ptr<render::Renderer> renderer_;
-  Environment environment_;
+  media::Environment environment_;
 };
 
-// Parses Renderer::description() ("<backend>: <GL_RENDERER>, OpenGL <GL_VERSION>") and reads
-// the CPU vendor from /proc/cpuinfo.
-Environment environment_of(const std::string& renderer_description, options::Backend backend);
-std::string cpu_vendor();
+// The environment of a golden renderer: its GL (render::gl_info) and CPU vendor; no toptrace
+// version, since the library belongs to the source tree it sits in.
+media::Environment golden_environment(const render::Renderer& renderer);
 
 }  // namespace toptrace::golden

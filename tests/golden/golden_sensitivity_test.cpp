@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "golden_check.hpp"
+#include "golden_library.hpp"
 #include "golden_render.hpp"
 #include "media/image_compare.hpp"
 #include "media/image_hash.hpp"

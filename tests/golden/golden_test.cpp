@@ -10,20 +10,19 @@
 #include <optional>
 #include <set>
 
-#include "failure_report.hpp"
-#include "golden_check.hpp"
 #include "golden_entries.hpp"
 #include "golden_library.hpp"
 #include "golden_reconcile.hpp"
 #include "golden_render.hpp"
+#include "media/hash_report.hpp"
 #include "media/png.hpp"
 
 namespace toptrace::golden {
 namespace {
 
 const std::filesystem::path kSource = TOPTRACE_SOURCE_DIR;
-const std::filesystem::path kGoldenDir = kSource / "tests/golden";
-const std::filesystem::path kLibraryFile = kGoldenDir / "golden.json";
+const std::filesystem::path kGoldenDir = golden_dir(kSource);
+const std::filesystem::path kLibraryFile = library_file(kSource);
 struct Cases {
   std::vector<Case> cases;
   std::string library_error;
@@ -32,9 +31,9 @@ struct Cases {
 const Cases& all_cases() {
   static const Cases cached = [] {
     Cases c;
-    Library library;
+    media::HashLibrary library;
     try {
-      library = read_library(kLibraryFile);
+      library = media::read_hash_library(kLibraryFile);
     } catch (const std::exception& e) {
       c.library_error = e.what();
     }
@@ -51,15 +50,19 @@ std::string test_name(const ::testing::TestParamInfo<Case>& info) {
   return name;
 }
 
-std::optional<Image> baseline_thumbnail(const Entry& baseline) {
-  const std::filesystem::path file = kGoldenDir / baseline.thumbnail;
+// The first baseline's thumbnail, to show.
+std::optional<Image> baseline_thumbnail(const media::LibraryEntry& baseline) {
+  const std::filesystem::path file = kGoldenDir / baseline.baselines.front().thumbnail;
   if (!std::filesystem::exists(file)) return std::nullopt;
   return media::read_png(file);
 }
 
 class GoldenImage : public ::testing::TestWithParam<Case> {
  protected:
-  const FailureReport report_{TOPTRACE_GOLDEN_FAILURES};
+  const media::FailureReport report_{
+      TOPTRACE_GOLDEN_FAILURES, "Golden image failures",
+      "<p>Baseline thumbnails come from tests/golden/thumbs/. If a change is intended, run "
+      "<code>scripts/update-golden.sh</code> and commit tests/golden/.</p>"};
 
   void SetUp() override {
     std::vector<std::string> ids;
@@ -68,15 +71,12 @@ class GoldenImage : public ::testing::TestWithParam<Case> {
   }
 
   void fail(const Case& c, const std::string& message, std::optional<Image> result,
-            std::optional<Image> thumb) {
-    Failure f;
-    f.id = c.id;
-    f.scene = c.spec ? c.spec->scene : (c.baseline ? c.baseline->scene : "");
-    f.message = message;
-    f.result = std::move(result);
-    f.baseline_thumbnail = std::move(thumb);
-    f.diff_threshold = golden_tolerance().thumbnail_threshold;
-    const std::filesystem::path index = report_.add(f);
+            std::optional<Image> thumb, const std::string& check = "") {
+    const media::ReportRow row{c.id, c.spec ? c.spec->scene : (c.baseline ? c.baseline->file : ""),
+                               "failed", check, message};
+    const std::filesystem::path index =
+        report_.add(row, {std::move(result), std::nullopt, std::move(thumb),
+                          golden_tolerance().thumbnail_threshold});
     ADD_FAILURE() << c.id << ": " << message << "\n  pictures and summary: " << index.string();
   }
 };
@@ -97,40 +97,49 @@ TEST_P(GoldenImage, LooksAsRecorded) {
     return;
   }
   const EntrySpec& spec = *c.spec;
-  const Entry& baseline = *c.baseline;
+  const media::LibraryEntry& baseline = *c.baseline;
   SceneFrames frames(scene::load_scene(kSource / spec.scene));
   GoldenRenderer renderer(frames.scene());
   const Image result = renderer.render(frames.frame_of(spec));
-  const Image thumb = media::read_png(kGoldenDir / baseline.thumbnail);
+  std::vector<Image> thumbs;
+  for (const media::Baseline& b : baseline.baselines)
+    thumbs.push_back(media::read_png(kGoldenDir / b.thumbnail));
 
-  Library library = read_library(kLibraryFile);
-  const bool same_environment = renderer.environment() == library.environment;
-  const EntryCheck check = check_entry(baseline, thumb, result, same_environment);
+  const media::HashLibrary library = media::read_hash_library(kLibraryFile);
+  const media::EntryCheck check = media::check_entry(
+      baseline, thumbs, media::digest(result, golden_tolerance().thumbnail_side), kGoldenCheckMode,
+      renderer.environment(), library.environments, golden_tolerance());
   std::cout << c.id << ": " << check.message << "\n";
-  if (!same_environment)
-    std::cout << "  environment: " << describe(renderer.environment()) << "; recorded with "
-              << describe(library.environment) << ", so the exact hash is not required\n";
+  if (check.best.kind != media::CheckKind::Exact)
+    std::cout << "  environment: " << media::describe(renderer.environment()) << "; recorded with "
+              << media::describe(library.environments.at(
+                     static_cast<std::size_t>(baseline.baselines[check.best.baseline].environment)))
+              << ", so the exact hash is not required\n";
   if (check.pass) {
     report_.clear(c.id);
     return;
   }
   fail(c,
-       check.message + (check.perceptual.pass ? "" : std::string(". If intended: ") + kUpdateHint),
-       result, thumb);
+       check.message +
+           (check.best.perceptual.pass ? "" : std::string(". If intended: ") + kUpdateHint),
+       result, thumbs[check.best.baseline], media::check_kind_name(check.best.kind));
 }
 
 INSTANTIATE_TEST_SUITE_P(Library, GoldenImage, ::testing::ValuesIn(all_cases().cases), test_name);
 
 TEST(GoldenLibrary, RecordsItsEnvironmentAndEveryThumbnail) {
-  const Library library = read_library(kLibraryFile);
-  EXPECT_FALSE(library.environment.gl_renderer.empty());
-  EXPECT_FALSE(library.environment.cpu_vendor.empty());
-  EXPECT_FALSE(library.images.empty());
+  const media::HashLibrary library = media::read_hash_library(kLibraryFile);
+  ASSERT_EQ(library.environments.size(), 1u);
+  EXPECT_FALSE(library.environments[0].gl_renderer.empty());
+  EXPECT_FALSE(library.environments[0].cpu_vendor.empty());
+  EXPECT_FALSE(library.entries.empty());
   std::set<std::string> named;
-  for (const auto& [id, entry] : library.images) {
-    EXPECT_EQ(entry.thumbnail, thumbnail_name(id));
-    EXPECT_TRUE(std::filesystem::exists(kGoldenDir / entry.thumbnail)) << entry.thumbnail;
-    named.insert(entry.thumbnail);
+  for (const auto& [id, entry] : library.entries) {
+    ASSERT_EQ(entry.baselines.size(), 1u) << id;
+    const std::string& thumb = entry.baselines[0].thumbnail;
+    EXPECT_EQ(thumb, thumbnail_name(id));
+    EXPECT_TRUE(std::filesystem::exists(kGoldenDir / thumb)) << thumb;
+    named.insert(thumb);
   }
   for (const auto& f : std::filesystem::directory_iterator(kGoldenDir / "thumbs"))
     EXPECT_TRUE(named.count("thumbs/" + f.path().filename().string()))

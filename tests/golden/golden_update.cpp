@@ -1,8 +1,9 @@
-// golden_update [--source DIR] [--dry-run] [--renders DIR]: renders every golden entry, prints
-// what changed against tests/golden/golden.json (added, removed, changed with their distances)
-// and, unless --dry-run, rewrites golden.json and the thumbnails. --renders DIR also writes each
-// render at the golden size as DIR/<id>.png, to look at. The only program that writes
-// tests/golden/; run it through scripts/update-golden.sh.
+// golden_update [--source DIR] [--dry-run] [--renders DIR] [--convert]: renders every golden
+// entry, prints what changed against tests/golden/golden.json (added, removed, changed with their
+// distances) and, unless --dry-run, rewrites golden.json and the thumbnails. --renders DIR also
+// writes each render at the golden size as DIR/<id>.png, to look at. --convert renders nothing:
+// it rewrites golden.json in the current library version with every hash and thumbnail as they
+// are. The only program that writes tests/golden/; run it through scripts/update-golden.sh.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -11,11 +12,10 @@
 #include <optional>
 #include <set>
 
-#include "golden_check.hpp"
 #include "golden_entries.hpp"
 #include "golden_library.hpp"
 #include "golden_render.hpp"
-#include "media/image_hash.hpp"
+#include "media/hash_check.hpp"
 #include "media/png.hpp"
 
 using namespace toptrace;
@@ -24,7 +24,7 @@ using namespace toptrace::golden;
 namespace {
 
 struct Rendered {
-  Library library;
+  media::HashLibrary library;
   std::map<std::string, Image> images;
   std::map<std::string, Image> thumbnails;
 };
@@ -40,13 +40,10 @@ Rendered render_all(const std::filesystem::path& source, const std::vector<Entry
       renderer.reset();
       frames.emplace(scene::load_scene(source / spec.scene));
       renderer.emplace(frames->scene());
-      out.library.environment = renderer->environment();
+      out.library.environments = {renderer->environment()};
     }
     Image image = renderer->render(frames->frame_of(spec));
-    const media::ImageHashes h = media::hash_image(image);
-    out.library.images[spec.id] = {
-        spec.scene,   spec.kind, spec.t,  spec.frame, image.width,
-        image.height, h.sha256,  h.phash, h.dhash,    thumbnail_name(spec.id)};
+    out.library.entries[spec.id] = golden_entry(spec, image);
     if (!renders_dir.empty()) {
       std::filesystem::create_directories(renders_dir);
       media::write_png(renders_dir / (spec.id + ".png"), image);
@@ -57,89 +54,126 @@ Rendered render_all(const std::filesystem::path& source, const std::vector<Entry
   return out;
 }
 
-std::string change_of(const Entry& before, const std::filesystem::path& golden_dir,
-                      const Image& result, bool same_environment) {
-  const std::filesystem::path thumb_file = golden_dir / before.thumbnail;
-  if (!std::filesystem::exists(thumb_file)) return "its thumbnail is missing";
-  const EntryCheck c = check_entry(before, media::read_png(thumb_file), result, same_environment);
-  return fmt::format("{} [{}]", c.message,
-                     c.perceptual.pass ? "looks the same: exact pixels only" : "VISIBLE change");
+bool thumbnails_exist(const media::LibraryEntry& e, const std::filesystem::path& golden_dir) {
+  for (const media::Baseline& b : e.baselines)
+    if (!std::filesystem::exists(golden_dir / b.thumbnail)) return false;
+  return true;
+}
+
+std::string change_of(const media::LibraryEntry& before, const media::HashLibrary& old,
+                      const std::filesystem::path& golden_dir, const Image& result,
+                      const media::Environment& now) {
+  if (!thumbnails_exist(before, golden_dir)) return "its thumbnail is missing";
+  std::vector<Image> thumbs;
+  for (const media::Baseline& b : before.baselines)
+    thumbs.push_back(media::read_png(golden_dir / b.thumbnail));
+  const media::EntryCheck c =
+      media::check_entry(before, thumbs, media::digest(result, golden_tolerance().thumbnail_side),
+                         kGoldenCheckMode, now, old.environments, golden_tolerance());
+  return fmt::format(
+      "{} [{}]", c.message,
+      c.best.perceptual.pass ? "looks the same: exact pixels only" : "VISIBLE change");
+}
+
+std::string describe_all(const std::vector<media::Environment>& environments) {
+  std::string text;
+  for (const auto& e : environments) text += (text.empty() ? "" : "; ") + media::describe(e);
+  return text;
 }
 
 // Prints every difference; returns how many entries were added, removed or changed.
-int report_changes(const std::optional<Library>& old, const Rendered& now,
+int report_changes(const std::optional<media::HashLibrary>& old, const Rendered& now,
                    const std::filesystem::path& golden_dir) {
   int added = 0, removed = 0, changed = 0, same = 0;
-  const bool same_environment = old && old->environment == now.library.environment;
+  const bool same_environment = old && old->environments == now.library.environments;
   if (old && !same_environment)
-    std::printf("environment: %s -> %s\n", describe(old->environment).c_str(),
-                describe(now.library.environment).c_str());
-  for (const auto& [id, e] : now.library.images) {
-    const auto it = old ? old->images.find(id) : std::map<std::string, Entry>::const_iterator{};
-    if (!old || it == old->images.end()) {
-      std::printf("added    %s (%s, t = %g s)\n", id.c_str(), e.scene.c_str(), e.t);
+    std::printf("environment: %s -> %s\n", describe_all(old->environments).c_str(),
+                describe_all(now.library.environments).c_str());
+  const media::Environment now_env =
+      now.library.environments.empty() ? media::Environment{} : now.library.environments.front();
+  for (const auto& [id, e] : now.library.entries) {
+    const auto it =
+        old ? old->entries.find(id) : std::map<std::string, media::LibraryEntry>::const_iterator{};
+    if (!old || it == old->entries.end()) {
+      std::printf("added    %s (%s, t = %g s)\n", id.c_str(), e.file.c_str(), e.t.value_or(0));
       ++added;
-    } else if (it->second == e && std::filesystem::exists(golden_dir / e.thumbnail)) {
+    } else if (it->second == e && thumbnails_exist(e, golden_dir)) {
       ++same;
     } else {
       std::printf("changed  %s: %s\n", id.c_str(),
-                  change_of(it->second, golden_dir, now.images.at(id), same_environment).c_str());
+                  change_of(it->second, *old, golden_dir, now.images.at(id), now_env).c_str());
       ++changed;
     }
   }
   if (old)
-    for (const auto& [id, e] : old->images)
-      if (!now.library.images.count(id)) {
-        std::printf("removed  %s (%s)\n", id.c_str(), e.scene.c_str());
+    for (const auto& [id, e] : old->entries)
+      if (!now.library.entries.count(id)) {
+        std::printf("removed  %s (%s)\n", id.c_str(), e.file.c_str());
         ++removed;
       }
-  std::printf("%zu entries: %d added, %d removed, %d changed, %d unchanged%s\n",
-              now.library.images.size(), added, removed, changed, same,
-              old && !same_environment ? " (new environment)" : "");
-  return added + removed + changed + (old && same_environment ? 0 : 1);
+  const bool old_format = old && old->version != media::kHashLibraryVersion;
+  std::printf("%zu entries: %d added, %d removed, %d changed, %d unchanged%s%s\n",
+              now.library.entries.size(), added, removed, changed, same,
+              old && !same_environment ? " (new environment)" : "",
+              old_format ? " (library format upgraded)" : "");
+  return added + removed + changed + (old && same_environment && !old_format ? 0 : 1);
 }
 
 // Thumbnails of new and changed entries, stale ones removed, then golden.json.
-void write_files(const std::filesystem::path& golden_dir, const std::optional<Library>& old,
-                 const Rendered& now) {
+void write_files(const std::filesystem::path& golden_dir,
+                 const std::optional<media::HashLibrary>& old, const Rendered& now) {
   std::filesystem::create_directories(golden_dir / "thumbs");
   std::set<std::filesystem::path> named;
-  for (const auto& [id, e] : now.library.images) {
-    named.insert(std::filesystem::path(e.thumbnail).filename());
-    const auto it = old ? old->images.find(id) : std::map<std::string, Entry>::const_iterator{};
-    const bool same = old && it != old->images.end() && it->second == e &&
-                      std::filesystem::exists(golden_dir / e.thumbnail);
-    if (!same) media::write_png(golden_dir / e.thumbnail, now.thumbnails.at(id));
+  for (const auto& [id, e] : now.library.entries) {
+    const std::string& thumb = e.baselines.front().thumbnail;
+    named.insert(std::filesystem::path(thumb).filename());
+    const auto it =
+        old ? old->entries.find(id) : std::map<std::string, media::LibraryEntry>::const_iterator{};
+    const bool same =
+        old && it != old->entries.end() && it->second == e && thumbnails_exist(e, golden_dir);
+    if (!same) media::write_png(golden_dir / thumb, now.thumbnails.at(id));
   }
   // Thumbnails of removed entries, or left by hand or by an interrupted run.
   for (const auto& f : std::filesystem::directory_iterator(golden_dir / "thumbs"))
     if (!named.count(f.path().filename())) std::filesystem::remove(f.path());
-  write_library(golden_dir / "golden.json", now.library);
+  media::write_hash_library(golden_dir / "golden.json", now.library);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::filesystem::path source = TOPTRACE_SOURCE_DIR;
-  bool dry_run = false;
+  bool dry_run = false, convert = false;
   std::filesystem::path renders_dir;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--dry-run") == 0) {
       dry_run = true;
+    } else if (std::strcmp(argv[i], "--convert") == 0) {
+      convert = true;
     } else if (std::strcmp(argv[i], "--source") == 0 && i + 1 < argc) {
       source = argv[++i];
     } else if (std::strcmp(argv[i], "--renders") == 0 && i + 1 < argc) {
       renders_dir = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: golden_update [--source DIR] [--dry-run] [--renders DIR]\n");
+      std::fprintf(stderr,
+                   "usage: golden_update [--source DIR] [--dry-run] [--renders DIR] [--convert]\n");
       return 2;
     }
   }
   try {
-    const std::filesystem::path golden_dir = source / "tests/golden";
-    std::optional<Library> old;
-    if (std::filesystem::exists(golden_dir / "golden.json"))
-      old = read_library(golden_dir / "golden.json");
+    const std::filesystem::path dir = golden_dir(source);
+    std::optional<media::HashLibrary> old;
+    if (std::filesystem::exists(library_file(source)))
+      old = media::read_hash_library(library_file(source));
+
+    if (convert) {
+      if (!old) throw std::runtime_error(library_file(source).string() + " does not exist");
+      std::printf("%s: version %d -> %d, %zu entries; no hash or thumbnail changed\n",
+                  library_file(source).string().c_str(), old->version, media::kHashLibraryVersion,
+                  old->entries.size());
+      if (!dry_run) media::write_hash_library(library_file(source), *old);
+      return 0;
+    }
 
     const std::vector<EntrySpec> specs = all_entries(source);
     for (const EntrySpec& s : specs)
@@ -149,7 +183,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     const Rendered now = render_all(source, specs, renders_dir);
-    const int changes = report_changes(old, now, golden_dir);
+    const int changes = report_changes(old, now, dir);
     if (dry_run) {
       std::printf("dry run: nothing written\n");
       return 0;
@@ -158,9 +192,9 @@ int main(int argc, char** argv) {
       std::printf("nothing to write\n");
       return 0;
     }
-    write_files(golden_dir, old, now);
+    write_files(dir, old, now);
     std::printf("wrote %s and its thumbnails; review with git diff, then commit tests/golden/\n",
-                (golden_dir / "golden.json").string().c_str());
+                library_file(source).string().c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "golden_update: %s\n", e.what());
