@@ -1,2 +1,4 @@
 # Media benchmarks: MP4 encode throughput, hashing and comparison at 1080p.
 toptrace_add_bench(media_bench SOURCES media_bench.cpp LIBS toptrace_media)
+# `toptrace hash --check` on 100 PNGs at 1080p, and what one picture costs.
+toptrace_add_bench(hash_folder_bench SOURCES hash_folder_bench.cpp LIBS toptrace_media)

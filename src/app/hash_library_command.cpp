@@ -9,6 +9,7 @@
 #include "app/exit_codes.hpp"
 #include "media/hash_folders.hpp"
 #include "media/hash_library.hpp"
+#include "media/mp4_writer.hpp"
 #include "render/gl_info.hpp"
 #include "toptrace/version.hpp"
 #include "util/error.hpp"
@@ -43,6 +44,7 @@ media::Environment current_environment() {
 }
 
 int run_hash_record(const HashOptions& options, std::ostream& out) {
+  media::silence_libav_log();  // a corrupt video is reported by name below
   const std::filesystem::path library = options.record;
   media::RecordOptions record;
   record.environment = current_environment();
@@ -65,6 +67,7 @@ int run_hash_record(const HashOptions& options, std::ostream& out) {
 }
 
 int run_hash_check(const HashOptions& options, std::ostream& out) {
+  media::silence_libav_log();  // a corrupt video is reported by name below
   const std::filesystem::path library_file = options.check;
   const media::HashLibrary library = media::read_hash_library(library_file);
   media::CheckOptions check;

@@ -139,9 +139,10 @@ void remove_all_report_files(const std::filesystem::path& folder) {
 std::string row_html(const std::filesystem::path& folder, const ReportRow& row) {
   const std::string stem = report_stem(row.id);
   return fmt::format(
-      "<tr class=\"{}\"><th>{}<br><small>{}</small></th><td>{}{}</td>{}{}{}{}<td "
+      "<tr class=\"{}\"><th>{}{}</th><td>{}{}</td>{}{}{}{}<td "
       "class=\"msg\">{}</td></tr>\n",
-      html_escape(row.status), html_escape(row.id), html_escape(row.source),
+      html_escape(row.status), html_escape(row.id),
+      row.source == row.id ? "" : "<br><small>" + html_escape(row.source) + "</small>",
       html_escape(row.status),
       row.check.empty() ? "" : "<br><small>" + html_escape(row.check) + " check</small>",
       image_cell(folder, stem + ".baseline.png", "baseline (thumbnail)"),

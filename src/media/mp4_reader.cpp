@@ -101,6 +101,10 @@ std::vector<VideoFrame> first_middle_last_frames(const std::filesystem::path& pa
 
   std::vector<VideoFrame> out;
   std::int64_t decoded = 0;
+  auto corrupt = [&](int error) {
+    return InputError(name + ": truncated or corrupt: frame " + std::to_string(decoded) + " of " +
+                      std::to_string(n) + " does not decode: " + av::error_text(error));
+  };
   av::PacketPtr packet(av_packet_alloc());
   av::FramePtr frame(av_frame_alloc());
   // Takes every frame the decoder has ready; true once the last wanted frame is in.
@@ -108,9 +112,7 @@ std::vector<VideoFrame> first_middle_last_frames(const std::filesystem::path& pa
     for (;;) {
       const int got = avcodec_receive_frame(codec.get(), frame.get());
       if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return false;
-      if (got < 0)
-        throw InputError(name + ": cannot decode frame " + std::to_string(decoded) + ": " +
-                         av::error_text(got));
+      if (got < 0) throw corrupt(got);
       if (std::find(wanted.begin(), wanted.end(), decoded) != wanted.end())
         out.push_back({decoded, to_rgba(*frame, name)});
       av_frame_unref(frame.get());
@@ -123,8 +125,7 @@ std::vector<VideoFrame> first_middle_last_frames(const std::filesystem::path& pa
       const int sent = avcodec_send_packet(codec.get(), packet.get());
       if (sent < 0 && sent != AVERROR(EAGAIN)) {
         av_packet_unref(packet.get());
-        throw InputError(name + ": cannot decode frame " + std::to_string(decoded) + ": " +
-                         av::error_text(sent));
+        throw corrupt(sent);
       }
     }
     av_packet_unref(packet.get());

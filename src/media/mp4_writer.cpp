@@ -251,6 +251,10 @@ void quiet_libav_log() {
   av_log_set_level(AV_LOG_WARNING);
 }
 
+void silence_libav_log() {
+  av_log_set_level(AV_LOG_FATAL);
+}
+
 std::int64_t Mp4Writer::frames_written() const {
   return impl_->frames;
 }

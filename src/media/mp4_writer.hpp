@@ -67,5 +67,8 @@ class Mp4Writer {
 // which would break up the progress bar. Call once from main to keep warnings and errors
 // only; it sets libav's own process-wide log level.
 void quiet_libav_log();
+// Only fatal messages: for commands that read users' videos and report a corrupt one themselves,
+// by name (`hash --record/--check`), where libav's own lines would only repeat it.
+void silence_libav_log();
 
 }  // namespace toptrace::media

@@ -10,6 +10,7 @@ toptrace_add_test(app_tests
     render_command_test.cpp
     render_job_test.cpp
     hash_command_test.cpp
+    hash_library_command_test.cpp
     golden_frames_are_app_frames_test.cpp
     subprocess.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen

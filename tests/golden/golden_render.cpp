@@ -1,5 +1,8 @@
 #include "golden_render.hpp"
 
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <utility>
 
 #include "render/gl_info.hpp"
@@ -51,6 +54,19 @@ GoldenRenderer::~GoldenRenderer() = default;
 
 Image GoldenRenderer::render(const viz::FrameScene& frame) {
   return renderer_->render(frame);
+}
+
+void turn_camera(options::CameraOptions& camera, double deg) {
+  if (!camera.position) {
+    camera.azimuth_deg += deg;
+    return;
+  }
+  const double a = glm::radians(deg);
+  const glm::dvec3 u = glm::normalize(camera.up);
+  const glm::dvec3 r = *camera.position - camera.target;
+  const glm::dvec3 turned =
+      r * std::cos(a) + glm::cross(u, r) * std::sin(a) + u * glm::dot(u, r) * (1 - std::cos(a));
+  camera.position = camera.target + turned;
 }
 
 media::Environment golden_environment(const render::Renderer& renderer) {

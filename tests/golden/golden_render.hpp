@@ -8,6 +8,7 @@
 #include "golden_entries.hpp"
 #include "media/hash_environment.hpp"
 #include "options/render_options.hpp"
+#include "options/view_options.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
 #include "viz/frame_scene.hpp"
@@ -67,6 +68,10 @@ class GoldenRenderer {
   std::unique_ptr<render::Renderer> renderer_;
   media::Environment environment_;
 };
+
+// The camera turned by `deg` about its up direction through the target: the orbit azimuth, or
+// an explicit eye position rotated (Rodrigues) about `up`. For the sensitivity tests.
+void turn_camera(options::CameraOptions& camera, double deg);
 
 // The environment of a golden renderer: its GL (render::gl_info) and CPU vendor; no toptrace
 // version, since the library belongs to the source tree it sits in.

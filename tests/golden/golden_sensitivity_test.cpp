@@ -2,10 +2,7 @@
 // golden comparison must fail for changes a reader notices and pass for noise no reader sees.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 
 #include "golden_library.hpp"
 #include "golden_render.hpp"
@@ -84,21 +81,6 @@ TEST_P(GoldenSensitivity, FailsForTheTraceInAnotherColour) {
   v.style.trace = rgb(0xc62828);
   v.style.trace_old = rgb(0xf2a7a7);
   EXPECT_FALSE(verdict(render_with(v), "trace in red").pass);
-}
-
-// The camera turned about its up direction through the target: the orbit azimuth, or an
-// explicit eye position rotated (Rodrigues) about `up`.
-void turn_camera(options::CameraOptions& camera, double deg) {
-  if (!camera.position) {
-    camera.azimuth_deg += deg;
-    return;
-  }
-  const double a = glm::radians(deg);
-  const glm::dvec3 u = glm::normalize(camera.up);
-  const glm::dvec3 r = *camera.position - camera.target;
-  const glm::dvec3 turned =
-      r * std::cos(a) + glm::cross(u, r) * std::sin(a) + u * glm::dot(u, r) * (1 - std::cos(a));
-  camera.position = camera.target + turned;
 }
 
 TEST_P(GoldenSensitivity, FailsForTheCameraTurnedTwoDegrees) {

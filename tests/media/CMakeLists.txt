@@ -7,7 +7,9 @@ target_include_directories(toptrace_media_testing PUBLIC ${CMAKE_CURRENT_SOURCE_
                                                          ${PROJECT_SOURCE_DIR}/tests/testing)
 target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LIBAV GTest::gtest toptrace_warnings)
 
+find_package(nlohmann_json 3 REQUIRED)
 toptrace_add_test(media_tests
   SOURCES mp4_writer_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
-          golden_check_test.cpp
-  LIBS toptrace_media_testing OpenSSL::Crypto)
+          golden_check_test.cpp hash_library_test.cpp hash_check_test.cpp mp4_reader_test.cpp
+          picture_files_test.cpp hash_folders_test.cpp hash_report_test.cpp
+  LIBS toptrace_media_testing OpenSSL::Crypto nlohmann_json::nlohmann_json)
