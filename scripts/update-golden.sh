@@ -4,6 +4,7 @@
 # their hash distances and thumbnail pixel counts. Nothing else writes tests/golden/.
 #   scripts/update-golden.sh              # build golden_update, rewrite the library
 #   scripts/update-golden.sh --dry-run    # only print what would change
+#   scripts/update-golden.sh --convert    # rewrite golden.json in the current format, no render
 #   scripts/update-golden.sh --renders /tmp/golden   # also write every render to look at
 # BUILD_DIR (default: build) is the CMake build folder to use; it is configured if needed.
 set -euo pipefail
