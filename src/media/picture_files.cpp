@@ -33,10 +33,14 @@ std::vector<PictureFile> find_picture_files(const std::vector<std::filesystem::p
   std::vector<std::filesystem::path> skipped;
   for (const auto& s : skip) skipped.push_back(canonical_or_absolute(s));
   std::map<std::string, PictureFile> found;
+  std::vector<std::filesystem::path> searched;  // a folder given twice is searched once
   for (const std::filesystem::path& dir : dirs) {
     std::error_code ec;
     if (!std::filesystem::exists(dir, ec)) throw InputError(dir.string() + ": no such folder");
     if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder");
+    const auto same = canonical_or_absolute(dir);
+    if (std::find(searched.begin(), searched.end(), same) != searched.end()) continue;
+    searched.push_back(same);
     std::filesystem::recursive_directory_iterator it(dir, ec), end;
     if (ec) throw InputError(dir.string() + ": cannot read the folder: " + ec.message());
     for (; it != end; it.increment(ec)) {

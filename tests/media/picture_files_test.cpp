@@ -60,6 +60,8 @@ TEST(PictureFiles, SeveralFoldersShareOneIdSpace) {
   const auto files = find_picture_files({dir / "one", dir / "two"}, {});
   ASSERT_EQ(files.size(), 2u);
   EXPECT_EQ(files[1].relative, "b.png");
+  // The same folder twice (however written) is one folder.
+  EXPECT_EQ(find_picture_files({dir / "one", dir / "two/../one/"}, {}).size(), 1u);
   png(dir / "two/a.png");
   EXPECT_EQ(error_of({dir / "one", dir / "two"}),
             "a.png is under both " + (dir / "one/a.png").string() + " and " +
