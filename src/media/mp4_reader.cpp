@@ -1,44 +1,17 @@
 #include "media/mp4_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "media/libav_raii.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::media {
 namespace {
-
-// An opened file and its best video stream.
-struct Demuxer {
-  av::InputFormatPtr format;
-  int stream = -1;
-};
-
-Demuxer open_video(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  AVFormatContext* raw = nullptr;
-  if (const int e = avformat_open_input(&raw, name.c_str(), nullptr, nullptr); e < 0)
-    throw InputError(name + ": cannot open the video: " + av::error_text(e));
-  Demuxer d{av::InputFormatPtr(raw), -1};
-  if (const int e = avformat_find_stream_info(d.format.get(), nullptr); e < 0)
-    throw InputError(name + ": cannot read the video's streams: " + av::error_text(e));
-  d.stream = av_find_best_stream(d.format.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (d.stream < 0) throw InputError(name + ": holds no video stream");
-  return d;
-}
-
-// The stream's frames as the packets count them (for containers that list none).
-std::int64_t count_packets(const std::filesystem::path& path) {
-  Demuxer d = open_video(path);
-  av::PacketPtr packet(av_packet_alloc());
-  std::int64_t n = 0;
-  while (av_read_frame(d.format.get(), packet.get()) >= 0) {
-    if (packet->stream_index == d.stream) ++n;
-    av_packet_unref(packet.get());
-  }
-  return n;
-}
 
 int sws_colorspace(AVColorSpace space) {
   switch (space) {
@@ -78,66 +51,183 @@ Image to_rgba(const AVFrame& frame, const std::string& name) {
   return image;
 }
 
+// One video file open for reading: its demuxer, best video stream and decoder.
+class Video {
+ public:
+  explicit Video(const std::filesystem::path& path) : name_(path.string()) {
+    AVFormatContext* raw = nullptr;
+    if (const int e = avformat_open_input(&raw, name_.c_str(), nullptr, nullptr); e < 0)
+      throw InputError(name_ + ": cannot open the video: " + av::error_text(e));
+    format_.reset(raw);
+    if (const int e = avformat_find_stream_info(format_.get(), nullptr); e < 0)
+      throw InputError(name_ + ": cannot read the video's streams: " + av::error_text(e));
+    index_ = av_find_best_stream(format_.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    if (index_ < 0) throw InputError(name_ + ": holds no video stream");
+    stream_ = format_->streams[index_];
+    const AVCodec* decoder = avcodec_find_decoder(stream_->codecpar->codec_id);
+    if (!decoder) throw InputError(name_ + ": no decoder for its video codec");
+    codec_.reset(avcodec_alloc_context3(decoder));
+    if (!codec_) throw RuntimeError(name_ + ": cannot allocate a decoder");
+    if (const int e = avcodec_parameters_to_context(codec_.get(), stream_->codecpar); e < 0)
+      throw InputError(name_ + ": bad decoder parameters: " + av::error_text(e));
+    codec_->thread_count = 1;  // files are decoded in parallel, one thread each
+    if (const int e = avcodec_open2(codec_.get(), decoder, nullptr); e < 0)
+      throw InputError(name_ + ": cannot open the decoder: " + av::error_text(e));
+  }
+
+  const std::string& name() const { return name_; }
+  std::int64_t listed_frames() const { return stream_->nb_frames; }
+
+  // The timestamps of every packet of the stream in file order (pts, else dts; AV_NOPTS_VALUE
+  // where it has neither), read without decoding. Throws InputError for a packet cut short or
+  // a read error: a truncated file.
+  std::vector<std::int64_t> packet_times() {
+    std::vector<std::int64_t> times;
+    for (;;) {
+      const int r = av_read_frame(format_.get(), packet_.get());
+      if (r == AVERROR_EOF) break;
+      if (r < 0)
+        throw InputError(at("truncated or corrupt: packet {} of {} cannot be read: {}",
+                            times.size(), listed_frames(), av::error_text(r)));
+      if (packet_->stream_index == index_) {
+        if (packet_->flags & AV_PKT_FLAG_CORRUPT) {
+          av_packet_unref(packet_.get());
+          throw InputError(at("truncated or corrupt: packet {} of {} is cut short", times.size(),
+                              listed_frames()));
+        }
+        times.push_back(packet_->pts != AV_NOPTS_VALUE ? packet_->pts : packet_->dts);
+      }
+      av_packet_unref(packet_.get());
+    }
+    return times;
+  }
+
+  // The frame shown at `time` (stream time base), decoded from the keyframe at or before it;
+  // nullopt when the decoder does not show it (then the caller decodes in order). `index` is
+  // its display index, for messages.
+  std::optional<Image> frame_at(std::int64_t time, std::int64_t index) {
+    if (av_seek_frame(format_.get(), index_, time, AVSEEK_FLAG_BACKWARD) < 0) return std::nullopt;
+    avcodec_flush_buffers(codec_.get());
+    bool draining = false;
+    for (;;) {
+      for (;;) {
+        const int got = avcodec_receive_frame(codec_.get(), frame_.get());
+        if (got == AVERROR(EAGAIN)) break;
+        if (got == AVERROR_EOF) return std::nullopt;
+        if (got < 0) throw does_not_decode(index, got);
+        const std::int64_t shown = frame_->best_effort_timestamp;
+        std::optional<Image> image;
+        if (shown == time) image = to_rgba(*frame_, name_);
+        av_frame_unref(frame_.get());
+        if (image) return image;
+        if (shown > time) return std::nullopt;  // passed it: display order is increasing
+      }
+      if (draining) return std::nullopt;
+      if (!next_packet()) {
+        avcodec_send_packet(codec_.get(), nullptr);
+        draining = true;
+        continue;
+      }
+      const int sent = avcodec_send_packet(codec_.get(), packet_.get());
+      av_packet_unref(packet_.get());
+      if (sent < 0 && sent != AVERROR(EAGAIN)) throw does_not_decode(index, sent);
+    }
+  }
+
+  // Every frame in order from the start, keeping those in `wanted`; throws when fewer than `n`
+  // decode.
+  std::vector<VideoFrame> decode_in_order(const std::vector<std::int64_t>& wanted, std::int64_t n) {
+    if (const int e = av_seek_frame(format_.get(), index_, 0, AVSEEK_FLAG_BACKWARD); e < 0)
+      throw InputError(name_ + ": cannot go back to the first frame: " + av::error_text(e));
+    avcodec_flush_buffers(codec_.get());
+    std::vector<VideoFrame> out;
+    std::int64_t decoded = 0;
+    auto receive = [&] {  // true once frame n - 1 is in
+      for (;;) {
+        const int got = avcodec_receive_frame(codec_.get(), frame_.get());
+        if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return false;
+        if (got < 0) throw does_not_decode(decoded, got);
+        if (std::find(wanted.begin(), wanted.end(), decoded) != wanted.end())
+          out.push_back({decoded, to_rgba(*frame_, name_)});
+        av_frame_unref(frame_.get());
+        if (++decoded == n) return true;
+      }
+    };
+    bool done = false;
+    while (!done && next_packet()) {
+      const int sent = avcodec_send_packet(codec_.get(), packet_.get());
+      av_packet_unref(packet_.get());
+      if (sent < 0 && sent != AVERROR(EAGAIN)) throw does_not_decode(decoded, sent);
+      done = receive();
+    }
+    if (!done) {
+      avcodec_send_packet(codec_.get(), nullptr);  // drain
+      done = receive();
+    }
+    if (decoded < n)
+      throw InputError(at("truncated or corrupt: {} frames, {} decoded", n, decoded));
+    return out;
+  }
+
+  void set_frame_count(std::int64_t n) { frames_ = n; }
+
+ private:
+  // The next packet of the stream into packet_; false at the end.
+  bool next_packet() {
+    while (av_read_frame(format_.get(), packet_.get()) >= 0) {
+      if (packet_->stream_index == index_) return true;
+      av_packet_unref(packet_.get());
+    }
+    return false;
+  }
+  InputError does_not_decode(std::int64_t index, int error) const {
+    return InputError(at("truncated or corrupt: frame {} of {} does not decode: {}", index, frames_,
+                         av::error_text(error)));
+  }
+  // "<file>: " + fmt::format(text, args...).
+  template <typename... Args>
+  std::string at(fmt::format_string<Args...> text, Args&&... args) const {
+    return name_ + ": " + fmt::format(text, std::forward<Args>(args)...);
+  }
+
+  std::string name_;
+  av::InputFormatPtr format_;
+  int index_ = -1;
+  AVStream* stream_ = nullptr;
+  av::CodecContextPtr codec_;
+  av::PacketPtr packet_{av_packet_alloc()};
+  av::FramePtr frame_{av_frame_alloc()};
+  std::int64_t frames_ = 0;
+};
+
 }  // namespace
 
-std::vector<VideoFrame> first_middle_last_frames(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  Demuxer d = open_video(path);
-  AVStream* stream = d.format->streams[d.stream];
-  const std::int64_t n = stream->nb_frames > 0 ? stream->nb_frames : count_packets(path);
-  if (n <= 0) throw InputError(name + ": the video has no frames");
+std::vector<VideoFrame> first_middle_last_frames(const std::filesystem::path& path,
+                                                 FrameAccess access) {
+  Video video(path);
+  const std::vector<std::int64_t> times = video.packet_times();
+  const auto n = static_cast<std::int64_t>(times.size());
+  video.set_frame_count(n);
+  if (video.listed_frames() > n)
+    throw InputError(video.name() + ": truncated or corrupt: the container lists " +
+                     std::to_string(video.listed_frames()) + " frames, " + std::to_string(n) +
+                     " are in the file");
+  if (n == 0) throw InputError(video.name() + ": the video has no frames");
   std::vector<std::int64_t> wanted = {0, (n - 1) / 2, n - 1};
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
 
-  const AVCodec* decoder = avcodec_find_decoder(stream->codecpar->codec_id);
-  if (!decoder) throw InputError(name + ": no decoder for its video codec");
-  av::CodecContextPtr codec(avcodec_alloc_context3(decoder));
-  if (!codec) throw RuntimeError(name + ": cannot allocate a decoder");
-  if (const int e = avcodec_parameters_to_context(codec.get(), stream->codecpar); e < 0)
-    throw InputError(name + ": bad decoder parameters: " + av::error_text(e));
-  codec->thread_count = 1;  // files are decoded in parallel, one thread each
-  if (const int e = avcodec_open2(codec.get(), decoder, nullptr); e < 0)
-    throw InputError(name + ": cannot open the decoder: " + av::error_text(e));
-
+  // Display order is timestamp order; seeking needs every timestamp known and distinct.
+  std::vector<std::int64_t> shown = times;
+  std::sort(shown.begin(), shown.end());
+  const bool seekable = access == FrameAccess::Seek && shown.front() != AV_NOPTS_VALUE &&
+                        std::adjacent_find(shown.begin(), shown.end()) == shown.end();
   std::vector<VideoFrame> out;
-  std::int64_t decoded = 0;
-  auto corrupt = [&](int error) {
-    return InputError(name + ": truncated or corrupt: frame " + std::to_string(decoded) + " of " +
-                      std::to_string(n) + " does not decode: " + av::error_text(error));
-  };
-  av::PacketPtr packet(av_packet_alloc());
-  av::FramePtr frame(av_frame_alloc());
-  // Takes every frame the decoder has ready; true once the last wanted frame is in.
-  auto receive = [&] {
-    for (;;) {
-      const int got = avcodec_receive_frame(codec.get(), frame.get());
-      if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return false;
-      if (got < 0) throw corrupt(got);
-      if (std::find(wanted.begin(), wanted.end(), decoded) != wanted.end())
-        out.push_back({decoded, to_rgba(*frame, name)});
-      av_frame_unref(frame.get());
-      if (++decoded == n) return true;
-    }
-  };
-  bool done = false;
-  while (!done && av_read_frame(d.format.get(), packet.get()) >= 0) {
-    if (packet->stream_index == d.stream) {
-      const int sent = avcodec_send_packet(codec.get(), packet.get());
-      if (sent < 0 && sent != AVERROR(EAGAIN)) {
-        av_packet_unref(packet.get());
-        throw corrupt(sent);
-      }
-    }
-    av_packet_unref(packet.get());
-    done = receive();
+  for (const std::int64_t k : wanted) {
+    std::optional<Image> image;
+    if (seekable) image = video.frame_at(shown[static_cast<std::size_t>(k)], k);
+    if (!image) return video.decode_in_order(wanted, n);  // from the start, every frame
+    out.push_back({k, std::move(*image)});
   }
-  if (!done) {
-    avcodec_send_packet(codec.get(), nullptr);  // drain
-    done = receive();
-  }
-  if (decoded < n)
-    throw InputError(name + ": truncated or corrupt: the container lists " + std::to_string(n) +
-                     " frames, " + std::to_string(decoded) + " decoded");
   return out;
 }
 

@@ -66,6 +66,32 @@ TEST(Mp4Reader, GivesTheFirstMiddleAndLastFrameAsEncoded) {
   }
 }
 
+// 61 frames at 10 fps with a keyframe every 2 s (20 frames) and B-frames: the middle and last
+// frames are decoded after seeking to the keyframes before them, and are the frames a decode
+// of every frame in order gives.
+TEST(Mp4Reader, SeekingGivesTheFramesADecodeInOrderGives) {
+  const TempDir dir;
+  encode(dir / "long.mp4", 61);
+  const std::vector<VideoFrame> seek = first_middle_last_frames(dir / "long.mp4");
+  const std::vector<VideoFrame> in_order =
+      first_middle_last_frames(dir / "long.mp4", FrameAccess::InOrder);
+  const testing::DecodedMp4 probe = testing::decode_mp4(dir / "long.mp4");
+  ASSERT_EQ(probe.rgba.size(), 61u);
+  ASSERT_EQ(seek.size(), 3u);
+  ASSERT_EQ(in_order.size(), 3u);
+  const std::int64_t expected[] = {0, 30, 60};
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE(expected[i]);
+    EXPECT_EQ(seek[i].index, expected[i]);
+    EXPECT_EQ(in_order[i].index, expected[i]);
+    EXPECT_EQ(seek[i].image.rgba, probe.rgba[expected[i]].rgba);
+    EXPECT_EQ(in_order[i].image.rgba, probe.rgba[expected[i]].rgba);
+  }
+  // Neighbouring frames differ (the disc moves), so the index is not off by one.
+  EXPECT_NE(probe.rgba[30].rgba, probe.rgba[29].rgba);
+  EXPECT_NE(probe.rgba[30].rgba, probe.rgba[31].rgba);
+}
+
 TEST(Mp4Reader, ShortVideosGiveEachFrameOnce) {
   const TempDir dir;
   encode(dir / "one.mp4", 1);
