@@ -46,6 +46,8 @@ media::Environment current_environment() {
 int run_hash_record(const HashOptions& options, std::ostream& out) {
   media::silence_libav_log();  // a corrupt video is reported by name below
   const std::filesystem::path library = options.record;
+  require_input(!std::filesystem::is_directory(library),
+                "--record: " + library.string() + " is a folder, expected a library file");
   media::RecordOptions record;
   record.environment = current_environment();
   record.append = options.append;
@@ -69,6 +71,9 @@ int run_hash_record(const HashOptions& options, std::ostream& out) {
 int run_hash_check(const HashOptions& options, std::ostream& out) {
   media::silence_libav_log();  // a corrupt video is reported by name below
   const std::filesystem::path library_file = options.check;
+  require_input(options.report.empty() || !std::filesystem::exists(options.report) ||
+                    std::filesystem::is_directory(options.report),
+                "--report: " + options.report + " is a file, expected a folder");
   const media::HashLibrary library = media::read_hash_library(library_file);
   media::CheckOptions check;
   check.mode = options.exact ? media::CheckMode::Exact : media::CheckMode::Perceptual;

@@ -403,6 +403,10 @@ TEST(HashCheck, BadLibrariesFoldersAndFlagsAreExit2WithTheirName) {
       {"hash --check '" + lib + "'", "--check needs at least one folder"},
       {"hash --check '" + lib + "' '" + figs + "' --format json",
        "--format json is not available with --record or --check"},
+      {"hash --check '" + lib + "' '" + figs + "' --report '" + lib + "'",
+       "--report: " + lib + " is a file, expected a folder"},
+      {"hash --record '" + figs + "' '" + figs + "'",
+       "--record: " + figs + " is a folder, expected a library file"},
   };
   for (const auto& [args, message] : cases) {
     const RunResult r = run_toptrace(args);
