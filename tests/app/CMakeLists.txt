@@ -10,8 +10,9 @@ toptrace_add_test(app_tests
     render_command_test.cpp
     hash_command_test.cpp
     figures_command_test.cpp
+    hash_library_command_test.cpp
     subprocess.cpp
-  LIBS toptrace_app toptrace_util toptrace_media_testing Eigen3::Eigen
+  LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
 add_dependencies(app_tests toptrace)
