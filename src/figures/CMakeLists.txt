@@ -15,6 +15,7 @@ add_library(toptrace_figures STATIC
   table1_text.cpp
   page.cpp
   figure_set.cpp
+  figure_picture.cpp
 )
 target_link_libraries(toptrace_figures
   PUBLIC toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz

@@ -11,13 +11,20 @@
 namespace toptrace::golden {
 namespace {
 
-constexpr const char* kSceneDirs[] = {"scenes", "tests/golden/scenes"};
+constexpr const char* kSceneDirs[] = {"scenes", "scenes/paper", "tests/golden/scenes"};
 constexpr const char* kTestScenePrefix = "golden-";
+constexpr const char* kPaperPrefix = "paper.";
 
 std::string id_stem(const std::string& relative) {
   const std::filesystem::path p(relative);
-  const bool test_scene = p.parent_path() == "tests/golden/scenes";
-  return (test_scene ? kTestScenePrefix : "") + p.stem().string();
+  if (p.parent_path() == "tests/golden/scenes") return kTestScenePrefix + p.stem().string();
+  if (p.parent_path() == "scenes/paper") return kPaperPrefix + p.stem().string();
+  return p.stem().string();
+}
+
+bool is_picture_figure(const scene::Scene& s) {
+  using Kind = scene::FigureDef::Kind;
+  return s.figure && s.figure->kind != Kind::Video && s.figure->kind != Kind::Equivalence;
 }
 
 }  // namespace
@@ -50,18 +57,25 @@ std::vector<EntrySpec> entries_of(const scene::Scene& s, const std::string& rela
   using Kind = scene::OutputDef::Kind;
 
   std::vector<EntrySpec> entries;
+  // A figure of the paper's set is one picture; a video of it, its first, middle and last frames;
+  // the equivalence check draws nothing.
+  if (s.figure) {
+    if (is_picture_figure(s)) return {{stem + ".figure", relative, "figure", 0, -1, {}}};
+    if (s.figure->kind != scene::FigureDef::Kind::Video) return {};
+  }
   const auto png = std::find_if(outputs.begin(), outputs.end(),
                                 [](const scene::OutputDef& o) { return o.kind == Kind::Png; });
-  entries.push_back({stem + ".still",
+  if (!s.figure) entries.push_back({stem + ".still",
                      relative,
                      "still",
                      png != outputs.end() ? png->at : s.simulation.duration,
                      -1,
                      {}});
 
-  const bool animated = std::any_of(outputs.begin(), outputs.end(), [](const scene::OutputDef& o) {
-    return o.kind == Kind::Mp4 || o.kind == Kind::Frames;
-  });
+  const bool animated =
+      s.figure || std::any_of(outputs.begin(), outputs.end(), [](const scene::OutputDef& o) {
+        return o.kind == Kind::Mp4 || o.kind == Kind::Frames;
+      });
   if (animated) {
     const std::int64_t n = animation_frame_count(s);
     std::vector<std::int64_t> frames = {0, (n - 1) / 2, n - 1};

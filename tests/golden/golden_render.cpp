@@ -5,9 +5,12 @@
 #include <glm/trigonometric.hpp>
 #include <utility>
 
+#include "figures/figure_input.hpp"
+#include "figures/figure_picture.hpp"
 #include "render/gl_info.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
+#include "util/error.hpp"
 #include "viz/animation_frames.hpp"
 
 namespace toptrace::golden {
@@ -54,6 +57,16 @@ GoldenRenderer::~GoldenRenderer() = default;
 
 Image GoldenRenderer::render(const viz::FrameScene& frame) {
   return renderer_->render(frame);
+}
+
+Image render_entry(const EntrySpec& spec, const SceneFrames& frames, GoldenRenderer& renderer,
+                   const std::filesystem::path& source_dir) {
+  if (spec.kind != "figure") return renderer.render(frames.frame_of(spec));
+  const figures::FigureInput in =
+      figures::read_figure_input(source_dir / spec.scene, spec.scene);
+  std::optional<Image> picture = figures::figure_picture(in, kGoldenFigureWidth);
+  if (!picture) throw RuntimeError(spec.id + ": the figure has no picture");
+  return std::move(*picture);
 }
 
 void turn_camera(options::CameraOptions& camera, double deg) {

@@ -73,6 +73,15 @@ class GoldenRenderer {
 // an explicit eye position rotated (Rodrigues) about `up`. For the sensitivity tests.
 void turn_camera(options::CameraOptions& camera, double deg);
 
+// Figures of the paper's set (kind "figure") are guarded this wide (their height follows).
+inline constexpr int kGoldenFigureWidth = 480;
+
+// The picture of entry `spec`: a scene's still or animation frame through SceneFrames and a
+// GoldenRenderer, or a figure through figures::figure_picture (the code that writes its file).
+// `renderer` is the scene's (its environment is the entry's).
+Image render_entry(const EntrySpec& spec, const SceneFrames& frames, GoldenRenderer& renderer,
+                   const std::filesystem::path& source_dir);
+
 // The environment of a golden renderer: its GL (render::gl_info) and CPU vendor; no toptrace
 // version, since the library belongs to the source tree it sits in.
 media::Environment golden_environment(const render::Renderer& renderer);

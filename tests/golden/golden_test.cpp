@@ -90,7 +90,8 @@ TEST_P(GoldenImage, LooksAsRecorded) {
     std::optional<Image> result;
     if (c.spec && c.spec->error.empty()) {
       SceneFrames frames(scene::load_scene(kSource / c.spec->scene));
-      result = GoldenRenderer(frames.scene()).render(frames.frame_of(*c.spec));
+      GoldenRenderer renderer(frames.scene());
+      result = render_entry(*c.spec, frames, renderer, kSource);
     }
     fail(c, problem, std::move(result),
          c.baseline ? baseline_thumbnail(*c.baseline) : std::nullopt);
@@ -100,7 +101,7 @@ TEST_P(GoldenImage, LooksAsRecorded) {
   const media::LibraryEntry& baseline = *c.baseline;
   SceneFrames frames(scene::load_scene(kSource / spec.scene));
   GoldenRenderer renderer(frames.scene());
-  const Image result = renderer.render(frames.frame_of(spec));
+  const Image result = render_entry(spec, frames, renderer, kSource);
   std::vector<Image> thumbs;
   for (const media::Baseline& b : baseline.baselines)
     thumbs.push_back(media::read_png(kGoldenDir / b.thumbnail));

@@ -42,7 +42,7 @@ Rendered render_all(const std::filesystem::path& source, const std::vector<Entry
       renderer.emplace(frames->scene());
       out.library.environments = {renderer->environment()};
     }
-    Image image = renderer->render(frames->frame_of(spec));
+    Image image = render_entry(spec, *frames, *renderer, source);
     out.library.entries[spec.id] = golden_entry(spec, image);
     if (!renders_dir.empty()) {
       std::filesystem::create_directories(renders_dir);
