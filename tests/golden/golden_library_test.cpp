@@ -162,7 +162,7 @@ TEST(GoldenEntry, HoldsTheSpecAndOneBaselineOfTheRender) {
 }
 
 // The committed library reads through media's reader with the golden fields intact: every
-// entry names its scene, has a time, and frames have an index.
+// entry names its scene, has a time, frames have an index, and the id says the kind.
 TEST(GoldenLibraryFile, TheCommittedLibraryReadsWithItsGoldenFields) {
   const media::HashLibrary l = media::read_hash_library(library_file(TOPTRACE_SOURCE_DIR));
   ASSERT_FALSE(l.entries.empty());
@@ -170,7 +170,8 @@ TEST(GoldenLibraryFile, TheCommittedLibraryReadsWithItsGoldenFields) {
     EXPECT_EQ(e.file.rfind(".toml"), e.file.size() - 5) << id;
     EXPECT_TRUE(e.t.has_value()) << id;
     EXPECT_EQ(e.kind == "frame", e.frame >= 0) << id;
-    EXPECT_NE(id.find(e.kind == "frame" ? ".frame" : ".still"), std::string::npos) << id;
+    EXPECT_TRUE(e.kind == "frame" || e.kind == "still" || e.kind == "figure") << id;
+    EXPECT_NE(id.find("." + e.kind), std::string::npos) << id;  // ".frame", ".still", ".figure"
   }
 }
 
