@@ -15,9 +15,10 @@ add_library(toptrace_app STATIC
   hash_library_command.cpp
   render_command.cpp
   figures_command.cpp
+  sweep_command.cpp
 )
 target_link_libraries(toptrace_app
-  PUBLIC toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
+  PUBLIC toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
 
 add_executable(toptrace main.cpp)

@@ -7,6 +7,7 @@
 #include "app/hash_command.hpp"
 #include "app/render_command.hpp"
 #include "app/simulate_command.hpp"
+#include "app/sweep_command.hpp"
 #include "app/table1_command.hpp"
 #include "media/mp4_writer.hpp"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   toptrace::app::add_table1_command(root);
   toptrace::app::add_render_command(root);
   toptrace::app::add_figures_command(root);
+  toptrace::app::add_sweep_command(root);
   toptrace::app::add_hash_command(root);
   return toptrace::app::run_cli(root, argc, argv);
 }

@@ -15,7 +15,7 @@
 #include "options/checks.hpp"
 #include "options/names.hpp"
 #include "physics/integrator.hpp"
-#include "pipeline/render_job.hpp"
+#include "pipeline/render_plan.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
@@ -115,99 +115,38 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
   }
 }
 
-struct Plan {
-  std::vector<pipeline::StillJob> stills;
-  std::optional<pipeline::AnimationJob> animation;
-  double t_end = 0;
-};
-
-// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them), else
-// from the scene's [[output]] list (paths inside the output folder).
-Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
-  Plan plan;
-  const double end = s.simulation.duration;
-  auto add_still = [&](double t, std::filesystem::path path, int w, int h) {
-    require_input(
-        t >= 0 && t <= end,
-        fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
-    plan.stills.push_back({t, std::move(path), w, h});
-    plan.t_end = std::max(plan.t_end, t);
+// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
+// -o DIR), else the scene's [[output]] list inside the output folder.
+pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
+  if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
+    require_input(f.at.empty(), "--at: only with --png");
+    return pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
+  }
+  pipeline::RenderPlan plan;
+  const bool inside = f.output_dir_option->count() > 0;
+  auto path = [&](const std::string& p, const char* flag) -> std::filesystem::path {
+    if (!inside) return p;
+    std::filesystem::create_directories(f.output_dir);
+    return scene::resolve_output_path(f.output_dir, p, flag);
   };
-  auto animation = [&]() -> pipeline::AnimationJob& {
-    if (!plan.animation) plan.animation = pipeline::AnimationJob{};
-    plan.animation->quiet = f.quiet;
-    plan.t_end = std::max(plan.t_end, scene::animation_span(s));
-    return *plan.animation;
-  };
-  if (!f.png.empty() || !f.mp4.empty() || !f.frames.empty()) {
-    // As written, or inside the output folder when -o is given (checked like scene outputs).
-    const bool inside = f.output_dir_option->count() > 0;
-    auto path = [&](const std::string& p, const char* flag) -> std::filesystem::path {
-      if (!inside) return p;
-      std::filesystem::create_directories(f.output_dir);
-      return scene::resolve_output_path(f.output_dir, p, flag);
-    };
-    if (!f.png.empty())
-      add_still(f.at.empty() ? end : parse_time(f.at, "--at"), path(f.png, "--png"), 0, 0);
-    if (!f.mp4.empty()) animation().mp4 = path(f.mp4, "--mp4");
-    if (!f.frames.empty()) animation().frames_dir = path(f.frames, "--frames");
-    return plan;
-  }
-  require_input(f.at.empty(), "--at: only with --png");
-  const std::filesystem::path dir = f.output_dir;
-  std::filesystem::create_directories(dir);
-  const std::string where = s.source.string() + ": output";
-  if (s.rendering.outputs.empty()) {
-    add_still(end, dir / (s.source.stem().string() + ".png"), 0, 0);
-    return plan;
-  }
-  for (const scene::OutputDef& o : s.rendering.outputs) {
-    const std::filesystem::path path = scene::resolve_output_path(dir, o.path.string(), where);
-    const bool size_flag = !f.size.empty();  // --size wins over a per-output size
-    const int w = size_flag ? 0 : o.width.value_or(0), h = size_flag ? 0 : o.height.value_or(0);
-    switch (o.kind) {
-      case scene::OutputDef::Kind::Png:
-        add_still(o.at, path, w, h);
-        break;
-      case scene::OutputDef::Kind::Mp4: {
-        pipeline::AnimationJob& job = animation();
-        require_input(job.mp4.empty(), where + ": expected at most one mp4 output per scene");
-        job.mp4 = path;
-        job.width = w;
-        job.height = h;
-        break;
-      }
-      case scene::OutputDef::Kind::Frames: {
-        pipeline::AnimationJob& job = animation();
-        require_input(job.frames_dir.empty(),
-                      where + ": expected at most one frames output per scene");
-        job.frames_dir = path;
-        if (job.mp4.empty()) {
-          job.width = w;
-          job.height = h;
-        }
-        break;
-      }
-    }
-  }
-  plan.t_end = scene::latest_output_time(s);  // the rule the golden tests simulate by, too
+  if (!f.png.empty())
+    plan.add_still(s, f.at.empty() ? s.simulation.duration : parse_time(f.at, "--at"),
+                   path(f.png, "--png"), 0, 0);
+  if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
+  if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
   return plan;
 }
 
 int run_one(const RenderFlags& f, const std::string& file) {
   scene::Scene s = scene::load_scene(file);
   apply_overrides(f, s);
-  const Plan plan = make_plan(f, s);
-  const pipeline::SceneRenderer renderer(s, plan.t_end);
-  for (const pipeline::StillJob& job : plan.stills) std::cerr << renderer.still(job) << "\n";
-  if (plan.animation) {
-    const pipeline::AnimationResult r = renderer.animate(*plan.animation);
-    if (r.interrupted) {
-      std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
-                               interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
-      return kExitInterrupted;
-    }
-    std::cerr << "wrote " << r.summary << "\n";
+  const pipeline::RenderPlan plan = make_plan(f, s);
+  const pipeline::AnimationResult r =
+      pipeline::run_plan(s, plan, [](const std::string& line) { std::cerr << line << "\n"; });
+  if (r.interrupted) {
+    std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
+                             interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
+    return kExitInterrupted;
   }
   return kExitSuccess;
 }

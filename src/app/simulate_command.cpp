@@ -20,6 +20,7 @@
 #include "scene/scene.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/sample_grid.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -72,13 +73,13 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostrea
                            dt,
                            duration};
   SampleWriter writer(out, format, info);
-  const std::size_t n = options::sample_count(duration, dt);
+  const std::size_t n = sample_count(duration, dt);
   std::vector<double> times;
   times.reserve(kChunk);
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     times.clear();
     for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i)
-      times.push_back(std::min(static_cast<double>(i) * dt, duration));
+      times.push_back(sample_time(i, dt, duration));
     const std::vector<physics::State> states = physics::sample_at(*integrator, times);
     for (std::size_t i = 0; i < states.size(); ++i) {
       tracker.add(states[i]);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "util/sample_grid.hpp"
+
 namespace toptrace::options {
 namespace {
 
@@ -76,15 +78,11 @@ Problem check_sample_interval(double dt, double duration) {
   if (!(dt >= kMinSampleInterval && dt <= duration))
     return "found " + format_number(dt) + " s, expected " + format_number(kMinSampleInterval) +
            " s <= dt <= duration (" + format_number(duration) + " s)";
-  const double samples = std::floor(duration / dt + 1e-9) + 1;
+  const double samples = static_cast<double>(sample_count(duration, dt));
   if (samples > kMaxSamples)
     return "found dt = " + format_number(dt) + " s, which gives " + format_number(samples) +
            " samples, expected at most " + format_number(kMaxSamples);
   return std::nullopt;
-}
-
-std::size_t sample_count(double duration, double dt) {
-  return static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1;
 }
 
 Problem check_fixed_steps(double duration, double step) {

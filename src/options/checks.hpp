@@ -36,8 +36,6 @@ std::optional<FieldProblem> check_animation(const AnimationOptions& a, double si
 
 // dt of `simulate`: kMinSampleInterval ≤ dt ≤ duration and at most kMaxSamples samples.
 Problem check_sample_interval(double dt, double duration);
-// The samples of `simulate` at t = 0, dt, 2dt, … ≤ duration (forgiving rounding in duration / dt).
-std::size_t sample_count(double duration, double dt);
 // A fixed-step integrator's step count duration / step ≤ kMaxFixedSteps.
 Problem check_fixed_steps(double duration, double step);
 

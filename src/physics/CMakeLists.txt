@@ -13,5 +13,6 @@ add_library(toptrace_physics STATIC
   observables.cpp
   table1.cpp
   euler_equivalence.cpp
+  run_report.cpp
 )
 target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen PRIVATE Boost::headers)

@@ -1,6 +1,7 @@
 # Scene: TOML scene files (toml++, in .cpp files only) into validated plain structs. The
 # rendering sections fill the plain option structs of src/options, through its validators.
 find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
 
 add_library(toptrace_scene STATIC
   scene.cpp
@@ -26,7 +27,8 @@ add_library(toptrace_scene STATIC
   scene_motion.cpp
   scene_variant.cpp
   figure_section.cpp
+  sweep_file.cpp
 )
 target_link_libraries(toptrace_scene
   PUBLIC toptrace_options toptrace_physics toptrace_util
-  PRIVATE tomlplusplus::tomlplusplus toptrace_warnings)
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt toptrace_warnings)

@@ -29,12 +29,6 @@ void for_each_node(Node& node, const F& f) {
     for (auto& value : *array) for_each_node(value, f);
 }
 
-std::string toml_text(const toml::node& node) {
-  std::ostringstream out;
-  node.visit([&out](const auto& n) { out << toml::toml_formatter(n, toml::format_flags::none); });
-  return out.str();
-}
-
 }  // namespace
 
 SceneVariant::SceneVariant() : impl_(std::make_shared<Impl>()) {}
@@ -57,7 +51,7 @@ std::string SceneVariant::describe() const {
   std::string text;
   for (const Impl::Setting& s : impl_->settings) {
     if (!text.empty()) text += ", ";
-    text += s.key + " = " + toml_text(*s.value);
+    text += s.key + " = " + toml_value_text(*s.value);
   }
   return text;
 }

@@ -1,6 +1,9 @@
 #include "scene/toml_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "scene/edit_distance.hpp"
@@ -59,6 +62,32 @@ std::string describe_node(const toml::node& node) {
       break;
   }
   return "nothing";
+}
+
+std::string toml_value_text(const toml::node& node) {
+  if (const auto* f = node.as_floating_point()) {
+    const double x = f->get();
+    std::string text = fmt::format("{}", x);  // the shortest that reads back exactly
+    if (std::isfinite(x) && text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+  }
+  if (const auto* a = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) (text += i ? ", " : "") += toml_value_text((*a)[i]);
+    return text + "]";
+  }
+  if (const auto* t = node.as_table()) {
+    std::string text = "{ ";
+    bool first = true;
+    for (auto&& [key, value] : *t) {
+      (text += first ? "" : ", ") += std::string(key.str()) + " = " + toml_value_text(value);
+      first = false;
+    }
+    return text + " }";
+  }
+  std::ostringstream out;
+  node.visit([&out](const auto& n) { out << toml::toml_formatter(n, toml::format_flags::none); });
+  return out.str();
 }
 
 std::string location(std::string_view file, const toml::source_position& where,

@@ -24,6 +24,10 @@ using Matrix3 = std::array<Vector3, 3>;  // rows
 // Parses a whole document. A syntax error becomes "file:line:column: TOML syntax error: ...".
 toml::table parse_toml(std::string_view text, std::string_view file);
 
+// A value as TOML text, as short as it reads back: 0.1 (not 0.10000000000000001), "10 rev/s",
+// [0, 0.5], { mass = 0.1 }. For job lists, titles and messages.
+std::string toml_value_text(const toml::node& node);
+
 // "the string \"abc\"", "the integer 3", "an array of 2 elements", "a table": for "found ...".
 std::string describe_node(const toml::node& node);
 // A number for a message: up to 10 significant digits (one definition for all messages).

@@ -11,6 +11,9 @@ toptrace_add_test(app_tests
     hash_command_test.cpp
     figures_command_test.cpp
     hash_library_command_test.cpp
+    sweep_command_test.cpp
+    sweep_slurm_test.cpp
+    local_slurm.cpp
     subprocess.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)

@@ -32,9 +32,10 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"figures",
        {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot",
         "pipeline"}},
+      {"sweep", {"util", "options", "physics", "scene", "media", "pipeline"}},
       {"app",
        {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot",
-        "pipeline", "figures"}},
+        "pipeline", "figures", "sweep"}},
   };
   return layers;
 }

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "util/sample_grid.hpp"
+
 namespace toptrace::options {
 namespace {
 
@@ -65,8 +67,8 @@ TEST(CheckSampleInterval, BoundsDtAndTheSampleCount) {
   EXPECT_EQ(check_sample_interval(0, 1), "found 0 s, expected 1e-06 s <= dt <= duration (1 s)");
   EXPECT_EQ(check_sample_interval(1e-5, 3600),
             "found dt = 1e-05 s, which gives 360000001 samples, expected at most 10000000");
-  EXPECT_EQ(sample_count(1, 0.1), 11u);  // 0, 0.1, ..., 1.0 despite 1 / 0.1 = 9.999…
-  EXPECT_EQ(sample_count(1, 0.3), 4u);
+  EXPECT_EQ(toptrace::sample_count(1, 0.1), 11u);  // 0, 0.1, ..., 1.0 despite 1 / 0.1 = 9.999…
+  EXPECT_EQ(toptrace::sample_count(1, 0.3), 4u);
 }
 
 TEST(CheckFixedSteps, BoundsTheStepCount) {

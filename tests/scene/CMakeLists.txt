@@ -10,4 +10,5 @@ toptrace_add_test(scene_tests
     render_accept_test.cpp
     render_refuse_test.cpp
     scene_variant_test.cpp
+    sweep_file_test.cpp
   LIBS toptrace_scene)

@@ -1,0 +1,81 @@
+#include "pipeline/render_plan.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "scene/output_path.hpp"
+#include "scene/scene_motion.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::pipeline {
+
+void RenderPlan::add_still(const scene::Scene& s, double t, std::filesystem::path path, int w,
+                           int h) {
+  const double end = s.simulation.duration;
+  require_input(
+      t >= 0 && t <= end,
+      fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
+  stills.push_back({t, std::move(path), w, h});
+  t_end = std::max(t_end, t);
+}
+
+AnimationJob& RenderPlan::animation_job(const scene::Scene& s, bool quiet) {
+  if (!animation) animation = AnimationJob{};
+  animation->quiet = quiet;
+  t_end = std::max(t_end, scene::animation_span(s));
+  return *animation;
+}
+
+RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
+                              bool keep_sizes, bool quiet) {
+  RenderPlan plan;
+  std::filesystem::create_directories(dir);
+  const std::string where = s.source.string() + ": output";
+  if (s.rendering.outputs.empty()) {
+    plan.add_still(s, s.simulation.duration, dir / (s.source.stem().string() + ".png"), 0, 0);
+    return plan;
+  }
+  for (const scene::OutputDef& o : s.rendering.outputs) {
+    const std::filesystem::path path = scene::resolve_output_path(dir, o.path.string(), where);
+    const int w = keep_sizes ? o.width.value_or(0) : 0, h = keep_sizes ? o.height.value_or(0) : 0;
+    switch (o.kind) {
+      case scene::OutputDef::Kind::Png:
+        plan.add_still(s, o.at, path, w, h);
+        break;
+      case scene::OutputDef::Kind::Mp4: {
+        AnimationJob& job = plan.animation_job(s, quiet);
+        require_input(job.mp4.empty(), where + ": expected at most one mp4 output per scene");
+        job.mp4 = path;
+        job.width = w;
+        job.height = h;
+        break;
+      }
+      case scene::OutputDef::Kind::Frames: {
+        AnimationJob& job = plan.animation_job(s, quiet);
+        require_input(job.frames_dir.empty(),
+                      where + ": expected at most one frames output per scene");
+        job.frames_dir = path;
+        if (job.mp4.empty()) {
+          job.width = w;
+          job.height = h;
+        }
+        break;
+      }
+    }
+  }
+  plan.t_end = scene::latest_output_time(s);  // the rule the golden tests simulate by, too
+  return plan;
+}
+
+AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
+                         const std::function<void(const std::string&)>& say) {
+  const SceneRenderer renderer(s, plan.t_end);
+  for (const StillJob& job : plan.stills) say(renderer.still(job));
+  if (!plan.animation) return {};
+  AnimationResult r = renderer.animate(*plan.animation);
+  if (!r.interrupted) say("wrote " + r.summary);
+  return r;
+}
+
+}  // namespace toptrace::pipeline

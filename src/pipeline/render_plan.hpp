@@ -1,0 +1,38 @@
+#pragma once
+// What a render writes and how far it simulates: the scene's [[output]] list in a folder (what
+// `toptrace render SCENE -o DIR` and each job of `toptrace sweep` write), or any stills and
+// animation given directly; and running such a plan.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/render_job.hpp"
+#include "scene/scene.hpp"
+
+namespace toptrace::pipeline {
+
+struct RenderPlan {
+  std::vector<StillJob> stills;
+  std::optional<AnimationJob> animation;
+  double t_end = 0;  // s: how far the scene is simulated
+
+  // A still at t (InputError unless 0 ≤ t ≤ the scene's duration); the animation job, made on
+  // first use (the plan then simulates to the animation's span).
+  void add_still(const scene::Scene& s, double t, std::filesystem::path path, int w, int h);
+  AnimationJob& animation_job(const scene::Scene& s, bool quiet);
+};
+
+// The scene's [[output]] list, paths inside `dir` (which is made; paths are checked relative,
+// without ".."), or without outputs one still at the duration named after the scene.
+// `keep_sizes`: per-output sizes apply (false when the command line set the size).
+RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
+                              bool keep_sizes, bool quiet);
+
+// Runs a plan: one simulation, the stills, then the animation. `say` gets a line per file
+// written; returns the animation's result (frames 0 when there is none).
+AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
+                         const std::function<void(const std::string&)>& say);
+
+}  // namespace toptrace::pipeline

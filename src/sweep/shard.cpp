@@ -1,0 +1,81 @@
+#include "sweep/shard.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <set>
+
+#include "util/error.hpp"
+
+namespace toptrace::sweep {
+namespace {
+
+// A whole number ≥ 0, all of `text`.
+std::optional<std::size_t> whole(std::string_view text) {
+  std::size_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const std::string expected =
+      "--shard: found \"" + text + "\", expected I/N with 1 <= I <= N, e.g. 2/8";
+  const auto slash = text.find('/');
+  require_input(slash != std::string::npos, expected);
+  const std::size_t i = whole(std::string_view(text).substr(0, slash)).value_or(0);
+  const std::size_t n = whole(std::string_view(text).substr(slash + 1)).value_or(0);
+  require_input(n >= 1 && i >= 1 && i <= n, expected);
+  return {i, n};
+}
+
+std::optional<Shard> shard_from_slurm(const Environment& env) {
+  const char* id = env("SLURM_ARRAY_TASK_ID");
+  if (!id) return std::nullopt;
+  auto number = [&](const char* name) -> std::optional<std::size_t> {
+    const char* v = env(name);
+    if (!v) return std::nullopt;
+    const auto x = whole(v);
+    require_input(x.has_value(), fmt::format("{}: found \"{}\", expected a whole number", name, v));
+    return x;
+  };
+  const std::size_t task = *number("SLURM_ARRAY_TASK_ID");
+  const auto lo = number("SLURM_ARRAY_TASK_MIN"), hi = number("SLURM_ARRAY_TASK_MAX");
+  const auto count = number("SLURM_ARRAY_TASK_COUNT");
+  const std::size_t first = lo.value_or(0);
+  const std::size_t n = count ? *count : (lo && hi ? *hi - *lo + 1 : 0);
+  require_input(n >= 1,
+                "SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT or "
+                "SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_MAX: expected a Slurm job array");
+  require_input(task >= first && task - first < n,
+                fmt::format("SLURM_ARRAY_TASK_ID: found {}, expected {} ... {} (the array's tasks)",
+                            task, first, first + n - 1));
+  return Shard{task - first + 1, n};
+}
+
+std::vector<std::size_t> jobs_of(std::size_t jobs, const Shard& s) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = s.index - 1; j < jobs; j += s.count) out.push_back(j);
+  return out;
+}
+
+std::vector<std::size_t> parse_job_list(const std::string& text, std::size_t jobs) {
+  std::set<std::size_t> picked;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    const auto j = whole(item);
+    require_input(j && *j < jobs,
+                  fmt::format("--jobs: found \"{}\" in \"{}\", expected job numbers "
+                              "0 ... {} separated by commas",
+                              item, text, jobs - 1));
+    picked.insert(*j);
+    start = comma + 1;
+  }
+  return {picked.begin(), picked.end()};
+}
+
+}  // namespace toptrace::sweep

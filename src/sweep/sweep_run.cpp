@@ -1,0 +1,109 @@
+#include "sweep/sweep_run.hpp"
+
+#include <fmt/format.h>
+
+#include "options/limits.hpp"
+#include "physics/run_report.hpp"
+#include "pipeline/render_plan.hpp"
+#include "sweep/job_result.hpp"
+#include "util/error.hpp"
+#include "util/interrupt.hpp"
+
+namespace toptrace::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+JobResult run_one(const scene::Sweep& sweep, const fs::path& dir, const scene::SweepJob& job,
+                  bool quiet, bool& interrupted) {
+  const scene::Scene s = scene::load_scene(sweep.scene, job.variant);
+  const fs::path folder = job_folder(dir, job);
+  // The pictures: the scene's [[output]] list, as `toptrace render SCENE -o folder` writes it.
+  const pipeline::RenderPlan plan = pipeline::plan_scene_outputs(s, folder, true, quiet);
+  JobResult r;
+  const pipeline::AnimationResult a = pipeline::run_plan(s, plan, [&](const std::string& line) {
+    if (!quiet) std::fputs((line + "\n").c_str(), stderr);
+  });
+  interrupted = a.interrupted;
+  for (const pipeline::StillJob& still : plan.stills)
+    r.outputs.push_back(still.path.lexically_relative(folder).generic_string());
+  if (plan.animation) {
+    if (!plan.animation->mp4.empty())
+      r.outputs.push_back(plan.animation->mp4.lexically_relative(folder).generic_string());
+    if (!plan.animation->frames_dir.empty())
+      r.outputs.push_back(plan.animation->frames_dir.lexically_relative(folder).generic_string());
+  }
+  // The numbers: what `toptrace simulate` reports, and the first maximum of θ.
+  r.dt = s.simulation.dt.value_or(options::kDefaultSampleInterval);
+  r.duration = s.simulation.duration;
+  r.integrator = std::string(physics::method_name(s.simulation.integrator.method));
+  r.report = physics::report_run(physics::make_model(s.body, s.gravity), s.initial,
+                                 s.simulation.integrator, r.duration, r.dt);
+  r.job = job.index;
+  r.folder = job.folder;
+  r.fingerprint = fingerprint(sweep, job);
+  for (std::size_t i = 0; i < sweep.keys.size(); ++i)
+    r.parameters.emplace_back(sweep.keys[i], job.values[i]);
+  return r;
+}
+
+}  // namespace
+
+fs::path job_folder(const fs::path& dir, const scene::SweepJob& job) {
+  return dir / job.folder;
+}
+fs::path result_file(const fs::path& dir, const scene::SweepJob& job) {
+  return job_folder(dir, job) / "result.json";
+}
+fs::path failure_file(const fs::path& dir, const scene::SweepJob& job) {
+  return job_folder(dir, job) / "failed.json";
+}
+
+bool is_complete(const scene::Sweep& sweep, const fs::path& dir, const scene::SweepJob& job) {
+  try {
+    const auto r = read_result(result_file(dir, job));
+    return r && r->fingerprint == fingerprint(sweep, job);
+  } catch (const InputError&) {
+    return false;  // a broken result is redone
+  }
+}
+
+std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const fs::path& dir,
+                                 const std::vector<std::size_t>& jobs, bool quiet,
+                                 const std::function<void(const std::string&)>& say) {
+  std::vector<JobOutcome> out;
+  InterruptGuard guard;
+  for (const std::size_t j : jobs) {
+    const scene::SweepJob& job = sweep.jobs.at(j);
+    if (interrupted()) {
+      out.push_back({j, JobOutcome::Status::Interrupted, "not started: interrupted"});
+      continue;
+    }
+    if (is_complete(sweep, dir, job)) {
+      out.push_back({j, JobOutcome::Status::Skipped, "complete already"});
+      say(fmt::format("sweep: job {} ({}) complete already, skipped", j, job.folder));
+      continue;
+    }
+    std::error_code ec;
+    fs::remove(failure_file(dir, job), ec);
+    try {
+      bool stopped = false;
+      const JobResult r = run_one(sweep, dir, job, quiet, stopped);
+      if (stopped) {  // the video keeps its frames so far, but the job is not complete
+        out.push_back({j, JobOutcome::Status::Interrupted, "interrupted"});
+        continue;
+      }
+      write_result(result_file(dir, job), r);
+      out.push_back({j, JobOutcome::Status::Done, fmt::format("{} files", r.outputs.size() + 1)});
+      say(fmt::format("sweep: job {} ({}) done: {}", j, job.folder, job.variant.describe()));
+    } catch (const std::exception& e) {
+      fs::create_directories(job_folder(dir, job), ec);
+      write_failure(failure_file(dir, job), j, e.what());
+      out.push_back({j, JobOutcome::Status::Failed, e.what()});
+      say(fmt::format("sweep: job {} ({}) failed: {}", j, job.folder, e.what()));
+    }
+  }
+  return out;
+}
+
+}  // namespace toptrace::sweep
