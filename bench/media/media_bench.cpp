@@ -62,7 +62,7 @@ void BM_Mp4Encode(benchmark::State& state) {
   constexpr int kFrames = 60;
   for (auto _ : state) {
     if (state.range(3)) {
-      media::AsyncSink sink(std::make_unique<media::Mp4Sink>(out_path(), options), 4);
+      media::AsyncSink sink(std::make_unique<media::Mp4Sink>(out_path(), options));
       for (int k = 0; k < kFrames; ++k) sink.write(source[k % source.size()]);
       sink.finish();
     } else {

@@ -72,7 +72,9 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   std::unique_ptr<media::FrameSink> tee = sinks.size() == 1
                                               ? std::move(sinks.front())
                                               : std::make_unique<media::TeeSink>(std::move(sinks));
-  media::AsyncSink sink(std::move(tee), 4);
+  // The PNG sequence encodes on its own threads; the MP4 encoder gets one behind a queue.
+  std::unique_ptr<media::FrameSink> sink =
+      job.mp4.empty() ? std::move(tee) : std::make_unique<media::AsyncSink>(std::move(tee));
 
   AnimationResult result;
   result.frames_planned = frames.count();
@@ -83,13 +85,15 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
       result.interrupted = true;
       break;
     }
-    sink.write(renderer.render(frames.frame(k)));
+    Image image = sink->take_spent_frame();  // a buffer the sinks are done with, reused
+    renderer.render_into(frames.frame(k), image);
+    sink->write(std::move(image));
     progress.update(k + 1);
   }
-  sink.finish();
+  sink->finish();
   progress.finish();
-  result.frames = sink.frames_written();
-  result.summary = sink.summary();
+  result.frames = sink->frames_written();
+  result.summary = sink->summary();
   return result;
 }
 

@@ -1,5 +1,6 @@
 # Media: files users keep (PNG, MP4), hashes, frame sinks.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # stb_image_write's compressor
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -7,6 +8,7 @@ add_library(toptrace_media STATIC
   png.cpp
   mp4_writer.cpp
   frame_sink.cpp
+  png_sequence_sink.cpp
   encode_pipeline.cpp
   area_resize.cpp
   image_hash.cpp
@@ -14,4 +16,4 @@ add_library(toptrace_media STATIC
 )
 target_link_libraries(toptrace_media
   PUBLIC toptrace_util
-  PRIVATE PkgConfig::LIBAV OpenSSL::Crypto Threads::Threads)
+  PRIVATE PkgConfig::LIBAV PkgConfig::LIBDEFLATE OpenSSL::Crypto Threads::Threads)

@@ -6,8 +6,8 @@
 
 namespace toptrace::media {
 
-AsyncSink::AsyncSink(std::unique_ptr<FrameSink> inner, std::size_t capacity)
-    : inner_(std::move(inner)), capacity_(capacity == 0 ? 1 : capacity) {
+AsyncSink::AsyncSink(std::unique_ptr<FrameSink> inner, std::size_t queue_bytes)
+    : inner_(std::move(inner)), queue_bytes_(queue_bytes) {
   worker_ = std::jthread([this] { run(); });
 }
 
@@ -24,17 +24,21 @@ void AsyncSink::run() {
       if (dropping_ || queue_.empty()) return;  // aborted, or closed and drained
       frame = std::move(queue_.front());
       queue_.pop_front();
+      queued_bytes_ -= frame.rgba.size();
     }
     not_full_.notify_one();
     try {
-      inner_->write(std::move(frame));
+      inner_->write_borrowed(frame);
       written_.fetch_add(1, std::memory_order_relaxed);
+      std::lock_guard lock(mutex_);
+      if (spent_.size() < 2) spent_.push_back(std::move(frame));
     } catch (...) {
       inner_->abort();
       {
         std::lock_guard lock(mutex_);
         error_ = std::current_exception();
         queue_.clear();
+        queued_bytes_ = 0;
       }
       not_full_.notify_all();
       return;
@@ -55,11 +59,24 @@ void AsyncSink::rethrow_if_failed() {
 void AsyncSink::write(Image frame) {
   std::unique_lock lock(mutex_);
   if (done_ || closed_) throw RuntimeError("frame sink is already finished or aborted");
-  not_full_.wait(lock, [this] { return queue_.size() < capacity_ || error_; });
+  not_full_.wait(lock, [&] { return has_room(frame) || error_; });
   if (error_) std::rethrow_exception(error_);
+  queued_bytes_ += frame.rgba.size();
   queue_.push_back(std::move(frame));
   lock.unlock();
   not_empty_.notify_one();
+}
+
+bool AsyncSink::has_room(const Image& frame) const {
+  return queue_.empty() || queued_bytes_ + frame.rgba.size() <= queue_bytes_;
+}
+
+Image AsyncSink::take_spent_frame() {
+  std::lock_guard lock(mutex_);
+  if (spent_.empty()) return {};
+  Image image = std::move(spent_.back());
+  spent_.pop_back();
+  return image;
 }
 
 void AsyncSink::stop_worker(bool drop_queue) noexcept {
@@ -69,6 +86,7 @@ void AsyncSink::stop_worker(bool drop_queue) noexcept {
     if (drop_queue) {
       dropping_ = true;
       queue_.clear();
+      queued_bytes_ = 0;
     }
   }
   not_empty_.notify_all();

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "media/frame_sink.hpp"
 
@@ -17,14 +18,20 @@ namespace toptrace::media {
 
 class AsyncSink final : public FrameSink {
  public:
-  // `capacity` frames may wait in the queue (each is width*height*4 bytes: 8 MB at 1080p).
-  explicit AsyncSink(std::unique_ptr<FrameSink> inner, std::size_t capacity = 4);
+  // Frames may wait in the queue up to `queue_bytes` of RGBA, and always one: at 720p (3.7 MB
+  // a frame) 4 frames, at 1080p (8.3 MB) 1, at 4K (33 MB) 1. One waiting frame is enough to keep
+  // both threads busy (the renderer draws the next while the encoder takes this one); more only
+  // absorb jitter, and cost memory.
+  explicit AsyncSink(std::unique_ptr<FrameSink> inner,
+                     std::size_t queue_bytes = std::size_t{16} << 20);
   ~AsyncSink() override;  // without finish(): abort()
   AsyncSink(const AsyncSink&) = delete;
   AsyncSink& operator=(const AsyncSink&) = delete;
 
   // Blocks while the queue is full. Rethrows an error the encoder thread hit earlier.
   void write(Image frame) override;
+  // Frames the inner sink has finished with (it borrows each frame), for the caller to reuse.
+  Image take_spent_frame() override;
   // Waits until every queued frame is written, then finishes the inner sink. Rethrows an
   // encoder-thread error (the inner sink is then already aborted).
   void finish() override;
@@ -39,15 +46,19 @@ class AsyncSink final : public FrameSink {
   void stop_worker(bool drop_queue) noexcept;
   void rethrow_if_failed();
 
+  bool has_room(const Image& frame) const;  // with mutex_ held
+
   std::unique_ptr<FrameSink> inner_;
-  std::size_t capacity_;
+  std::size_t queue_bytes_;
+  std::size_t queued_bytes_ = 0;
   mutable std::mutex mutex_;
   std::condition_variable not_empty_;
   std::condition_variable not_full_;
   std::deque<Image> queue_;
-  bool closed_ = false;    // no more frames will be pushed
-  bool dropping_ = false;  // abort: stop without writing the rest
-  bool done_ = false;      // finished or aborted
+  std::vector<Image> spent_;  // written frames' buffers, at most two
+  bool closed_ = false;       // no more frames will be pushed
+  bool dropping_ = false;     // abort: stop without writing the rest
+  bool done_ = false;         // finished or aborted
   std::exception_ptr error_;
   std::atomic<std::int64_t> written_{0};
   std::jthread worker_;  // last member: started after, and joined before, everything above

@@ -1,9 +1,7 @@
 #include "media/frame_sink.hpp"
 
 #include <cstdio>
-#include <system_error>
 
-#include "media/png.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::media {
@@ -12,6 +10,10 @@ Mp4Sink::Mp4Sink(const std::filesystem::path& path, const Mp4Options& options)
     : writer_(path, options), fps_(options.fps) {}
 
 void Mp4Sink::write(Image frame) {
+  writer_.write(frame);
+  spare_ = std::move(frame);
+}
+void Mp4Sink::write_borrowed(const Image& frame) {
   writer_.write(frame);
 }
 void Mp4Sink::finish() {
@@ -32,40 +34,19 @@ std::string Mp4Sink::summary() const {
   return writer_.path().string() + text;
 }
 
-PngSequenceSink::PngSequenceSink(std::filesystem::path folder) : folder_(std::move(folder)) {
-  const auto parent = folder_.parent_path();
-  require_input(parent.empty() || std::filesystem::is_directory(parent),
-                folder_.string() + ": cannot write PNG frames: folder " + parent.string() +
-                    " does not exist");
-  std::error_code ec;
-  std::filesystem::create_directory(folder_, ec);
-  require_input(!ec && std::filesystem::is_directory(folder_),
-                folder_.string() + ": cannot create the PNG frame folder" +
-                    (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
-}
-
-std::string PngSequenceSink::frame_name(std::int64_t index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%05lld.png", static_cast<long long>(index));
-  return name;
-}
-
-void PngSequenceSink::write(Image frame) {
-  write_png(folder_ / frame_name(frames_), frame);
-  ++frames_;
-}
-
-std::string PngSequenceSink::summary() const {
-  if (frames_ == 0) return folder_.string() + " (no frames)";
-  return folder_.string() + " (" + std::to_string(frames_) + " frames, " + frame_name(0) + " .. " +
-         frame_name(frames_ - 1) + ")";
-}
-
 TeeSink::TeeSink(std::vector<std::unique_ptr<FrameSink>> sinks) : sinks_(std::move(sinks)) {}
 
 void TeeSink::write(Image frame) {
-  for (std::size_t i = 0; i + 1 < sinks_.size(); ++i) sinks_[i]->write(frame);
+  for (std::size_t i = 0; i + 1 < sinks_.size(); ++i) sinks_[i]->write_borrowed(frame);
   if (!sinks_.empty()) sinks_.back()->write(std::move(frame));
+}
+
+void TeeSink::write_borrowed(const Image& frame) {
+  for (auto& sink : sinks_) sink->write_borrowed(frame);
+}
+
+Image TeeSink::take_spent_frame() {
+  return sinks_.empty() ? Image() : sinks_.back()->take_spent_frame();
 }
 
 void TeeSink::finish() {

@@ -1,13 +1,43 @@
 #pragma once
-// PNG files via stb_image_write / stb_image.
+// PNG files via stb_image_write (with libdeflate as its compressor) / stb_image.
+#include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "util/image.hpp"
 
 namespace toptrace::media {
 
-// Writes `image` as an RGBA PNG, through a temporary file renamed into place.
-// Throws RuntimeError when the file cannot be written.
+// Encodes RGBA PNGs: stb_image_write's encoder with no row filter and libdeflate at level 1,
+// both chosen by measurement on rendered frames (docs/performance.md). The same pixels give the
+// same bytes, on any thread and in any encoder. An encoder keeps its compressor and stb's
+// working memory (one frame's size) from one image to the next, so a sequence of frames touches
+// no fresh pages (a fresh 720p buffer costs ~900 page faults). One encoder per thread.
+class PngEncoder {
+ public:
+  PngEncoder();
+  ~PngEncoder();
+  PngEncoder(const PngEncoder&) = delete;
+  PngEncoder& operator=(const PngEncoder&) = delete;
+
+  // The PNG file's bytes. Throws RuntimeError for an empty image or when memory runs out.
+  std::vector<std::uint8_t> encode(const Image& image);
+
+  struct Context;  // compressor and working memory (png.cpp)
+
+ private:
+  std::unique_ptr<Context> context_;
+};
+
+// PngEncoder().encode(image): for a single image.
+std::vector<std::uint8_t> encode_png(const Image& image);
+
+// Writes bytes from encode_png() to `path` through a temporary file renamed into place, so the
+// path holds a whole PNG or nothing. Throws RuntimeError naming the file when it cannot.
+void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png);
+
+// encode_png() + write_png_bytes().
 void write_png(const std::filesystem::path& path, const Image& image);
 
 // Reads any PNG as RGBA8, rows top-down. Throws InputError naming the file when it cannot.

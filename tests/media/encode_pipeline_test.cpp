@@ -98,7 +98,7 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
     const auto path = dir / (std::string(c.name) + ".mp4");
     std::unique_ptr<FrameSink> inner = std::make_unique<Mp4Sink>(path, options());
     if (c.slow_consumer) inner = std::make_unique<JitterSink>(std::move(inner), 7);
-    AsyncSink sink(std::move(inner), c.capacity);
+    AsyncSink sink(std::move(inner), c.capacity * kW * kH * 4);
     std::mt19937 random(11);
     for (int k = 0; k < kFrames; ++k) {
       if (c.slow_producer) std::this_thread::sleep_for(std::chrono::microseconds(random() % 3000));
@@ -112,7 +112,7 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
 
 TEST(AsyncSink, EncoderThreadErrorReachesTheProducer) {
   bool aborted = false;
-  AsyncSink sink(std::make_unique<FailingSink>(3, &aborted), 2);
+  AsyncSink sink(std::make_unique<FailingSink>(3, &aborted), 2 * 4 * 4 * 4);
   std::string message;
   try {
     for (int k = 0; k < 50; ++k) sink.write(Image(4, 4));
@@ -130,13 +130,13 @@ TEST(AsyncSink, EncoderThreadErrorReachesTheProducer) {
 TEST(AsyncSink, AbortLeavesNoMp4AndNoTemporary) {
   TempDir dir;
   {
-    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4 * kW * kH * 4);
     for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kW, kH, k));
     sink.abort();
     EXPECT_TRUE(dir.entries().empty());
   }
   {
-    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4 * kW * kH * 4);
     for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kW, kH, k));
   }  // destroyed without finish()
   EXPECT_TRUE(dir.entries().empty());
@@ -149,7 +149,7 @@ TEST(AsyncSink, SigintMidStreamFinishesAPlayableMp4WithTheFramesSoFar) {
   std::int64_t kept = 0;
   {
     InterruptGuard guard;
-    AsyncSink sink(std::make_unique<Mp4Sink>(path, options()), 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(path, options()), 4 * kW * kH * 4);
     for (int k = 0; k < kPlanned; ++k) {
       if (interrupted()) break;  // what the animation loop does per frame
       sink.write(moving_disc_frame(kW, kH, k));
@@ -214,7 +214,7 @@ TEST(TeeSink, WritesMp4AndPngsFromTheSameFrames) {
   std::vector<std::unique_ptr<FrameSink>> sinks;
   sinks.push_back(std::make_unique<Mp4Sink>(dir / "both.mp4", options()));
   sinks.push_back(std::make_unique<PngSequenceSink>(dir / "frames"));
-  AsyncSink sink(std::make_unique<TeeSink>(std::move(sinks)), 4);
+  AsyncSink sink(std::make_unique<TeeSink>(std::move(sinks)), 4 * kW * kH * 4);
   for (int k = 0; k < 12; ++k) sink.write(moving_disc_frame(kW, kH, k));
   sink.finish();
   EXPECT_EQ(testing::decode_mp4(dir / "both.mp4").luma.size(), 12u);
