@@ -1,5 +1,6 @@
 # Media: MP4s decoded back with libav, frame sinks, PNG, hashes and comparisons.
 find_package(OpenSSL REQUIRED)  # imported targets are per directory
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # inflates PNGs in png_test
 
 # Helpers other test folders use too (golden, app): synthetic frames and an MP4 prober.
 add_library(toptrace_media_testing STATIC synthetic_frames.cpp mp4_probe.cpp)
@@ -9,5 +10,5 @@ target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LI
 
 toptrace_add_test(media_tests
   SOURCES mp4_writer_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
-          golden_check_test.cpp
-  LIBS toptrace_media_testing OpenSSL::Crypto)
+          golden_check_test.cpp png_test.cpp png_sequence_sink_test.cpp
+  LIBS toptrace_media_testing OpenSSL::Crypto PkgConfig::LIBDEFLATE)

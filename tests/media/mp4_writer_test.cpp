@@ -2,12 +2,11 @@
 #include "media/mp4_writer.hpp"
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/resource.h>
 
 #include <fstream>
 #include <iterator>
 
+#include "file_size_limit.hpp"
 #include "mp4_probe.hpp"
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
@@ -226,26 +225,7 @@ TEST(Mp4Writer, MissingFolderIsAnInputErrorNamingIt) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
-// A full disk, simulated with the file-size limit (works for root too): writes past it fail
-// with EFBIG instead of raising SIGXFSZ, which is ignored for the test.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    old_handler_ = signal(SIGXFSZ, SIG_IGN);
-    rlimit limit = saved_;
-    limit.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limit);
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    signal(SIGXFSZ, old_handler_);
-  }
-
- private:
-  rlimit saved_{};
-  sighandler_t old_handler_;
-};
+using testing::FileSizeLimit;
 
 TEST(Mp4Writer, WriteErrorNamesThePathAndLeavesNothing) {
   TempDir dir;

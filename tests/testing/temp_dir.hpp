@@ -41,9 +41,11 @@ class TempDir {
     return p;
   }
   // Names of everything in the folder, sorted.
-  std::vector<std::string> entries() const {
+  std::vector<std::string> entries() const { return entries_of(path_); }
+  // The names in any folder, sorted.
+  static std::vector<std::string> entries_of(const std::filesystem::path& folder) {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path_))
+    for (const auto& e : std::filesystem::directory_iterator(folder))
       names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     return names;

@@ -1,0 +1,219 @@
+// PngSequenceSink: frames encoded on several threads come out whole, exact and in order; errors
+// reach the caller; an interrupted or failed sequence keeps whole files with no gap.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/inotify.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+
+#include "media/frame_sink.hpp"
+#include "media/png.hpp"
+#include "synthetic_frames.hpp"
+#include "temp_dir.hpp"
+#include "util/error.hpp"
+#include "util/interrupt.hpp"
+
+namespace toptrace::media {
+namespace {
+
+using testing::moving_disc_frame;
+using toptrace::testing::TempDir;
+
+constexpr int kW = 160, kH = 120;
+
+// Frame k: noisy (slow to compress) when k % 3 == 0, smooth otherwise, with alpha varying, so
+// that on several threads later frames are often encoded before earlier ones.
+Image frame(int k) {
+  Image image = moving_disc_frame(kW, kH, k);
+  if (k % 3 == 0) image = testing::with_unit_noise(image, static_cast<std::uint32_t>(k));
+  for (int x = 0; x < kW; ++x) image.pixel(x, k % kH)[3] = static_cast<std::uint8_t>(x + k);
+  return image;
+}
+
+std::string bytes_of(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::vector<std::string> frame_names(int n) {
+  std::vector<std::string> names;
+  for (int k = 0; k < n; ++k) names.push_back(PngSequenceSink::frame_name(k));
+  return names;
+}
+
+// The names moved into a folder (rename() is how every frame arrives), in the order they came.
+class RenameLog {
+ public:
+  explicit RenameLog(const std::filesystem::path& folder)
+      : fd_(inotify_init1(IN_NONBLOCK)),
+        watch_(inotify_add_watch(fd_, folder.c_str(), IN_MOVED_TO)) {}
+  ~RenameLog() { ::close(fd_); }
+  RenameLog(const RenameLog&) = delete;
+  RenameLog& operator=(const RenameLog&) = delete;
+  bool ok() const { return fd_ >= 0 && watch_ >= 0; }
+
+  std::vector<std::string> names() {
+    std::vector<std::string> out;
+    alignas(inotify_event) std::array<char, 64 * 1024> buffer;
+    for (;;) {
+      const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
+      if (n <= 0) break;
+      for (ssize_t at = 0; at < n;) {
+        inotify_event event;
+        std::memcpy(&event, buffer.data() + at, sizeof event);
+        if (event.len > 0) out.emplace_back(buffer.data() + at + sizeof event);
+        at += static_cast<ssize_t>(sizeof event + event.len);
+      }
+    }
+    return out;
+  }
+
+ private:
+  int fd_;
+  int watch_;
+};
+
+TEST(PngSequenceSink, FramesOnSeveralThreadsArriveInOrderAndExact) {
+  TempDir dir;
+  const auto folder = dir / "frames";
+  std::filesystem::create_directory(folder);
+  RenameLog log(folder);
+  ASSERT_TRUE(log.ok());
+  constexpr int kFrames = 60;
+  {
+    PngSequenceSink sink(folder, {.threads = 4, .queue_bytes = 16 * kW * kH * 4});
+    for (int k = 0; k < kFrames; ++k) sink.write(frame(k));
+    sink.finish();
+    EXPECT_EQ(sink.frames_written(), kFrames);
+  }
+  EXPECT_EQ(log.names(), frame_names(kFrames));  // renamed into place as 0, 1, 2, ...
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"frames"});
+  EXPECT_EQ(TempDir::entries_of(folder), frame_names(kFrames));  // no temporaries left
+  for (int k = 0; k < kFrames; ++k) {
+    const Image back = read_png(folder / PngSequenceSink::frame_name(k));
+    EXPECT_TRUE(back.rgba == frame(k).rgba) << "frame " << k;
+  }
+}
+
+TEST(PngSequenceSink, FilesDoNotDependOnTheThreadCount) {
+  TempDir dir;
+  for (const int threads : {1, 3}) {
+    PngSequenceSink sink(dir / ("t" + std::to_string(threads)), {.threads = threads});
+    for (int k = 0; k < 12; ++k) sink.write(frame(k));
+    sink.finish();
+  }
+  for (int k = 0; k < 12; ++k) {
+    const std::string name = PngSequenceSink::frame_name(k);
+    const std::vector<std::uint8_t> expected = encode_png(frame(k));
+    EXPECT_EQ(bytes_of(dir / "t1" / name), std::string(expected.begin(), expected.end())) << name;
+    EXPECT_EQ(bytes_of(dir / "t3" / name), bytes_of(dir / "t1" / name)) << name;
+  }
+}
+
+TEST(PngSequenceSink, AcceptsNoMoreThanItsQueueAhead) {
+  TempDir dir;
+  // Two threads and room for three frames' bytes: after write() returns, at most three frames
+  // are accepted but not yet on disk.
+  PngSequenceSink sink(dir / "frames", {.threads = 2, .queue_bytes = 3 * kW * kH * 4});
+  std::int64_t most_ahead = 0;
+  for (int k = 0; k < 40; ++k) {
+    sink.write(frame(k));
+    most_ahead = std::max(most_ahead, k + 1 - sink.frames_written());
+  }
+  sink.finish();
+  EXPECT_LE(most_ahead, 3);
+  EXPECT_EQ(sink.frames_written(), 40);
+}
+
+TEST(PngSequenceSink, BorrowedFramesAreCopiedAndSpentBuffersComeBack) {
+  TempDir dir;
+  PngSequenceSink sink(dir / "frames", {.threads = 2});
+  int spent = 0;
+  for (int k = 0; k < 20; ++k) {
+    Image image = frame(k);
+    sink.write_borrowed(image);
+    image.rgba.assign(image.rgba.size(), 0);  // the caller's copy is the caller's
+    const Image buffer = sink.take_spent_frame();
+    if (!buffer.rgba.empty()) {
+      ++spent;
+      EXPECT_EQ(buffer.rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
+    }
+  }
+  sink.finish();
+  EXPECT_GT(spent, 0);
+  for (int k = 0; k < 20; ++k)
+    EXPECT_TRUE(read_png(dir / "frames" / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
+}
+
+TEST(PngSequenceSink, WriteErrorMidSequenceReachesTheCallerAndLeavesNoGap) {
+  TempDir dir;
+  const auto folder = dir / "frames";
+  std::filesystem::create_directories(folder / PngSequenceSink::frame_name(7) / "blocker");
+  std::string message;
+  std::int64_t written = -1;
+  {
+    PngSequenceSink sink(folder, {.threads = 3});
+    try {
+      for (int k = 0; k < 30; ++k) sink.write(frame(k));
+      sink.finish();
+    } catch (const RuntimeError& e) {
+      message = e.what();
+    }
+    written = sink.frames_written();
+    EXPECT_THROW(sink.finish(), RuntimeError);  // never silently succeeds afterwards
+  }
+  EXPECT_NE(message.find((folder / PngSequenceSink::frame_name(7)).string()), std::string::npos)
+      << message;
+  EXPECT_EQ(written, 7);
+  std::vector<std::string> expected = frame_names(8);  // 0..6 and the blocking folder "7"
+  EXPECT_EQ(TempDir::entries_of(folder), expected);    // nothing after it, no temporaries
+  for (int k = 0; k < 7; ++k)
+    EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
+}
+
+TEST(PngSequenceSink, SigintKeepsWholeFilesOnly) {
+  TempDir dir;
+  const auto folder = dir / "frames";
+  constexpr int kInterruptAfter = 17;
+  std::int64_t kept = 0;
+  {
+    InterruptGuard guard;
+    PngSequenceSink sink(folder, {.threads = 2});
+    for (int k = 0; k < 100; ++k) {
+      if (interrupted()) break;  // what the animation loop does per frame
+      sink.write(frame(k));
+      if (k + 1 == kInterruptAfter) ::raise(SIGINT);
+    }
+    sink.finish();
+    kept = sink.frames_written();
+  }
+  EXPECT_EQ(kept, kInterruptAfter);
+  EXPECT_EQ(TempDir::entries_of(folder), frame_names(kInterruptAfter));
+  for (int k = 0; k < kInterruptAfter; ++k)
+    EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
+}
+
+TEST(PngSequenceSink, AbortKeepsAGaplessRunOfWholeFiles) {
+  TempDir dir;
+  const auto folder = dir / "frames";
+  std::int64_t kept = 0;
+  {
+    PngSequenceSink sink(folder, {.threads = 3});
+    for (int k = 0; k < 30; ++k) sink.write(frame(k));
+    sink.abort();
+    kept = sink.frames_written();
+    EXPECT_THROW(sink.write(frame(30)), RuntimeError);
+  }
+  EXPECT_EQ(TempDir::entries_of(folder), frame_names(static_cast<int>(kept)));
+  for (int k = 0; k < kept; ++k)
+    EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
+}
+
+}  // namespace
+}  // namespace toptrace::media
