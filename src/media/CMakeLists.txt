@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 add_library(toptrace_media STATIC
   png.cpp
   mp4_writer.cpp
+  x264_tuning.cpp
   frame_sink.cpp
   png_sequence_sink.cpp
   encode_pipeline.cpp

@@ -20,7 +20,12 @@ void AsyncSink::run() {
     Image frame;
     {
       std::unique_lock lock(mutex_);
-      not_empty_.wait(lock, [this] { return !queue_.empty() || closed_ || dropping_; });
+      if (queue_.empty()) {
+        waiting_ = true;  // a producer may hand a frame over even with no room in the queue
+        not_full_.notify_one();
+        not_empty_.wait(lock, [this] { return !queue_.empty() || closed_ || dropping_; });
+        waiting_ = false;
+      }
       if (dropping_ || queue_.empty()) return;  // aborted, or closed and drained
       frame = std::move(queue_.front());
       queue_.pop_front();
@@ -31,7 +36,7 @@ void AsyncSink::run() {
       inner_->write_borrowed(frame);
       written_.fetch_add(1, std::memory_order_relaxed);
       std::lock_guard lock(mutex_);
-      if (spent_.size() < 2) spent_.push_back(std::move(frame));
+      if (spent_.empty()) spent_.push_back(std::move(frame));
     } catch (...) {
       inner_->abort();
       {
@@ -68,7 +73,7 @@ void AsyncSink::write(Image frame) {
 }
 
 bool AsyncSink::has_room(const Image& frame) const {
-  return queue_.empty() || queued_bytes_ + frame.rgba.size() <= queue_bytes_;
+  return queued_bytes_ + frame.rgba.size() <= queue_bytes_ || (queue_.empty() && waiting_);
 }
 
 Image AsyncSink::take_spent_frame() {

@@ -18,12 +18,12 @@ namespace toptrace::media {
 
 class AsyncSink final : public FrameSink {
  public:
-  // Frames may wait in the queue up to `queue_bytes` of RGBA, and always one: at 720p (3.7 MB
-  // a frame) 4 frames, at 1080p (8.3 MB) 1, at 4K (33 MB) 1. One waiting frame is enough to keep
-  // both threads busy (the renderer draws the next while the encoder takes this one); more only
-  // absorb jitter, and cost memory.
+  // Frames wait in the queue up to `queue_bytes` of RGBA: at 720p (3.7 MB a frame) 2 frames.
+  // A frame larger than that (1080p: 8.3 MB, 4K: 33 MB) is handed over when the encoder thread
+  // is idle, so the renderer draws frame k + 1 while the encoder takes frame k, with no third
+  // frame waiting between them: that is all the overlap needs, and a queue only absorbs jitter.
   explicit AsyncSink(std::unique_ptr<FrameSink> inner,
-                     std::size_t queue_bytes = std::size_t{16} << 20);
+                     std::size_t queue_bytes = std::size_t{8} << 20);
   ~AsyncSink() override;  // without finish(): abort()
   AsyncSink(const AsyncSink&) = delete;
   AsyncSink& operator=(const AsyncSink&) = delete;
@@ -55,7 +55,8 @@ class AsyncSink final : public FrameSink {
   std::condition_variable not_empty_;
   std::condition_variable not_full_;
   std::deque<Image> queue_;
-  std::vector<Image> spent_;  // written frames' buffers, at most two
+  std::vector<Image> spent_;  // a written frame's buffer, at most one
+  bool waiting_ = false;      // the encoder thread waits for a frame
   bool closed_ = false;       // no more frames will be pushed
   bool dropping_ = false;     // abort: stop without writing the rest
   bool done_ = false;         // finished or aborted

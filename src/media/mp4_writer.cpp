@@ -6,11 +6,13 @@ extern "C" {
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string_view>
 
 #include "media/libav_raii.hpp"
+#include "media/x264_tuning.hpp"
 #include "toptrace/version.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -47,6 +49,11 @@ void validate(const std::filesystem::path& path, const Mp4Options& o) {
                 where + "cannot write MP4: folder " + parent.string() + " does not exist");
 }
 
+using Clock = std::chrono::steady_clock;
+double milliseconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
 // fps.num * 2^k >= 10000: the same timescale the mp4 muxer picks for the track.
 std::int64_t movie_timescale(FrameRate fps) {
   std::int64_t scale = fps.num;
@@ -67,6 +74,7 @@ struct Mp4Writer::Impl {
   av::FramePtr frame;
   av::PacketPtr packet;
   std::int64_t frames = 0;
+  Mp4Timings timings;
   bool open = false;       // accepting frames
   bool committed = false;  // renamed into place by finish()
 
@@ -109,6 +117,12 @@ void Mp4Writer::Impl::open_encoder() {
   av::check(av_opt_set(c.priv_data, "preset", options.preset.c_str(), 0),
             name() + ": setting x264 preset '" + options.preset + "'");
   av::check(av_opt_set_double(c.priv_data, "crf", options.crf, 0), name() + ": setting x264 crf");
+  // Memory bounded per frame size (x264_tuning.hpp); x264-params is applied after the preset.
+  const std::string params =
+      x264_params(x264_tuning_for(options.width, options.height), options.preset);
+  if (!params.empty())
+    av::check(av_opt_set(c.priv_data, "x264-params", params.c_str(), 0),
+              name() + ": setting x264 parameters '" + params + "'");
   av::check(avcodec_open2(&c, h264, nullptr), name() + ": opening the libx264 encoder");
 }
 
@@ -208,11 +222,15 @@ void Mp4Writer::write(const Image& image) {
     av::check(av_frame_make_writable(m.frame.get()), m.name() + ": reusing the YUV frame");
     const std::uint8_t* src[1] = {image.rgba.data()};
     const int src_stride[1] = {image.width * 4};
+    const auto t0 = Clock::now();
     sws_scale(m.sws.get(), src, src_stride, 0, image.height, m.frame->data, m.frame->linesize);
+    const auto t1 = Clock::now();
     m.frame->pts = m.frames;
     av::check(avcodec_send_frame(m.codec.get(), m.frame.get()),
               m.name() + ": sending frame " + std::to_string(m.frames) + " to the encoder");
     m.drain(false);
+    m.timings.convert_ms += milliseconds(t0, t1);
+    m.timings.encode_ms += milliseconds(t1, Clock::now());
     ++m.frames;
   } catch (...) {
     abort();
@@ -224,8 +242,10 @@ void Mp4Writer::finish() {
   Impl& m = *impl_;
   if (!m.open) throw RuntimeError(m.name() + ": MP4 writer is already finished or aborted");
   try {
+    const auto t0 = Clock::now();
     av::check(avcodec_send_frame(m.codec.get(), nullptr), m.name() + ": flushing the encoder");
     m.drain(true);
+    m.timings.encode_ms += milliseconds(t0, Clock::now());
     // With +faststart the muxer re-reads the temporary file here and rewrites it moov-first.
     av::check(av_write_trailer(m.format.get()), m.name() + ": writing the MP4 trailer (moov)");
     if (m.format->pb->error < 0) av::check(m.format->pb->error, m.name() + ": writing the MP4");
@@ -256,6 +276,9 @@ std::int64_t Mp4Writer::frames_written() const {
 }
 const std::filesystem::path& Mp4Writer::path() const {
   return impl_->file->final_path();
+}
+const Mp4Timings& Mp4Writer::timings() const {
+  return impl_->timings;
 }
 
 }  // namespace toptrace::media

@@ -33,6 +33,14 @@ struct Mp4Options {
   std::string title;  // MP4 ©nam, e.g. the scene's title; empty = none
 };
 
+// Where an MP4's time went so far, ms: RGBA → yuv420p (libswscale), and handing frames to
+// libx264 and muxing what comes back (with x264's own threads, encoding that overlaps the
+// caller is not counted; with sliced threads, above 720p, it all is).
+struct Mp4Timings {
+  double convert_ms = 0;
+  double encode_ms = 0;
+};
+
 // Encodes RGBA frames of exactly options.width x options.height into `path`.
 // Odd sizes are refused (InputError) rather than padded, so the video never shows a row or
 // column the renderer did not draw.
@@ -57,6 +65,7 @@ class Mp4Writer {
 
   std::int64_t frames_written() const;
   const std::filesystem::path& path() const;
+  const Mp4Timings& timings() const;
 
  private:
   struct Impl;

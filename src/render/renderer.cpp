@@ -243,6 +243,16 @@ struct Renderer::Impl {
     gl.Disable(GL_BLEND);
   }
 
+  // One tile's resolve blit; timed on its own (between two waits) when measuring phases.
+  void resolve(const PixelRect& tile) {
+    if (!options.measure_phases) return targets->resolve_tile(tile);
+    gl.Finish();
+    const auto t0 = Clock::now();
+    targets->resolve_tile(tile);
+    gl.Finish();
+    timings.resolve_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  }
+
   void draw_opaque_meshes(const glm::dmat4& view_projection) {
     draw_backdrops();
     if (opaque.empty()) return;
@@ -267,7 +277,7 @@ struct Renderer::Impl {
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       draw_backdrops();  // the resolve replaces the tile: it must hold them too
       draw_opaque(&owner, tile_owner[k]);
-      targets->resolve_tile(tiles[k]);
+      resolve(tiles[k]);
     }
     targets->bind_single();
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -387,6 +397,7 @@ struct Renderer::Impl {
     draw_opaque_meshes(vp_d);
     draw_translucent_meshes();
     mark(timings.meshes_ms, since);
+    timings.meshes_ms -= timings.resolve_ms;
     draw_lines(scene, vp_d, eye);
     gl.BindVertexArray(0);
     mark(timings.lines_ms, since);

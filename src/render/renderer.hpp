@@ -15,12 +15,13 @@ namespace toptrace::render {
 // Where the last frame's time went, ms (zeros unless options::RenderOptions::measure_phases, which
 // waits for the GL work after each phase and so costs a little itself).
 struct FrameTimings {
-  double clear_ms = 0;   // clear of the single-sample buffer
-  double meshes_ms = 0;  // opaque meshes (multisampled rectangles, resolve) and translucent ones
-  double lines_ms = 0;   // arrow shafts, sphere circles, trace
-  double read_ms = 0;    // glReadPixels
-  double copy_ms = 0;    // row flip (and un-premultiply when transparent)
-  double labels_ms = 0;  // Cairo labels over the image
+  double clear_ms = 0;    // clear of the single-sample buffer
+  double meshes_ms = 0;   // opaque meshes (multisampled rectangles) and translucent ones
+  double resolve_ms = 0;  // the multisampled rectangles' resolve blits
+  double lines_ms = 0;    // arrow shafts, sphere circles, trace
+  double read_ms = 0;     // glReadPixels
+  double copy_ms = 0;     // row flip (and un-premultiply when transparent)
+  double labels_ms = 0;   // Cairo labels over the image
 };
 
 class Renderer {

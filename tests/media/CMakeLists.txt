@@ -10,5 +10,5 @@ target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LI
 
 toptrace_add_test(media_tests
   SOURCES mp4_writer_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
-          golden_check_test.cpp png_test.cpp png_sequence_sink_test.cpp
+          golden_check_test.cpp png_test.cpp png_sequence_sink_test.cpp x264_tuning_test.cpp
   LIBS toptrace_media_testing OpenSSL::Crypto PkgConfig::LIBDEFLATE)
