@@ -5,8 +5,9 @@
 // half-size planes: ~6.6 MB at 1080p, ~26 MB at 4K) and, with frame threads, one more frame in
 // flight per thread plus a sync lookahead. At veryfast and 2 threads that is ~210 MB at 1080p and
 // ~740 MB at 4K. Above 1280x720 we use sliced threads (each frame split between the threads, so
-// nothing extra in flight) and cap the lookahead and the B-frames: ~90 MB at 1080p, ~300 MB at 4K,
-// for 2-4 % larger files at the same CRF. Up to 1280x720 the preset decides alone.
+// nothing extra in flight) and cap the lookahead and the B-frames: ~90 MB at 1080p, ~300 MB at 4K;
+// at the same CRF the files are as large, 1.4 dB lower in PSNR (48.8 instead of 50.2 dB at 1080p).
+// Up to 1280x720 the preset decides alone.
 #include <string>
 #include <string_view>
 
