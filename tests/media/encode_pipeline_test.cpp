@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iterator>
@@ -125,6 +126,59 @@ TEST(AsyncSink, EncoderThreadErrorReachesTheProducer) {
   EXPECT_EQ(sink.frames_written(), 3);
   // Still failing on later calls, never silently succeeding.
   EXPECT_THROW(sink.finish(), RuntimeError);
+}
+
+// Counts frames, each after a random 0-2 ms (a slow encoder).
+class SlowCountingSink final : public FrameSink {
+ public:
+  void write(Image) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(random_() % 2000));
+    frames_.fetch_add(1);
+  }
+  void finish() override {}
+  void abort() noexcept override {}
+  std::int64_t frames_written() const override { return frames_.load(); }
+  std::string summary() const override { return "slow"; }
+
+ private:
+  std::mt19937 random_{3};
+  std::atomic<std::int64_t> frames_{0};
+};
+
+TEST(AsyncSink, QueueIsMeasuredInBytes) {
+  const std::size_t frame = kW * kH * 4;
+  for (const auto& [queue_bytes, most] :
+       {std::pair{3 * frame, 3 + 1}, std::pair{frame / 2, 0 + 1}}) {
+    // After write() returns at most `queue_bytes` of frames wait, plus the one being written
+    // (below one frame's size: none waits, each is handed over to an idle encoder).
+    AsyncSink sink(std::make_unique<SlowCountingSink>(), queue_bytes);
+    std::int64_t ahead = 0;
+    for (int k = 0; k < 40; ++k) {
+      sink.write(moving_disc_frame(kW, kH, k));
+      ahead = std::max(ahead, k + 1 - sink.frames_written());
+    }
+    sink.finish();
+    EXPECT_LE(ahead, most) << queue_bytes << " bytes";
+    EXPECT_EQ(sink.frames_written(), 40);
+  }
+}
+
+TEST(AsyncSink, HandsSpentFramesBackForReuse) {
+  TempDir dir;
+  AsyncSink sink(std::make_unique<Mp4Sink>(dir / "reuse.mp4", options()));
+  int reused = 0;
+  for (int k = 0; k < 30; ++k) {
+    Image image = sink.take_spent_frame();
+    if (!image.rgba.empty()) ++reused;
+    image = moving_disc_frame(kW, kH, k);  // what rendering into it does
+    sink.write(std::move(image));
+  }
+  sink.finish();
+  EXPECT_GT(reused, 0);
+  const auto mp4 = testing::decode_mp4(dir / "reuse.mp4");
+  ASSERT_EQ(mp4.luma.size(), 30u);
+  const auto last = testing::bt709_limited_luma(moving_disc_frame(kW, kH, 29));
+  EXPECT_GE(testing::psnr(last.data(), mp4.luma.back().data(), last.size(), 1), 35.0);
 }
 
 TEST(AsyncSink, AbortLeavesNoMp4AndNoTemporary) {
