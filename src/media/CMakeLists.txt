@@ -1,5 +1,6 @@
 # Media: files users keep (PNG, MP4), hashes, frame sinks.
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libavutil libswscale)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # stb_image_write's compressor
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)
@@ -8,7 +9,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(toptrace_media STATIC
   png.cpp
   mp4_writer.cpp
+  x264_tuning.cpp
   frame_sink.cpp
+  png_sequence_sink.cpp
   encode_pipeline.cpp
   area_resize.cpp
   image_hash.cpp
@@ -25,4 +28,5 @@ add_library(toptrace_media STATIC
 )
 target_link_libraries(toptrace_media
   PUBLIC toptrace_util
-  PRIVATE PkgConfig::LIBAV OpenSSL::Crypto Threads::Threads fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::LIBAV PkgConfig::LIBDEFLATE OpenSSL::Crypto Threads::Threads fmt::fmt
+          nlohmann_json::nlohmann_json)

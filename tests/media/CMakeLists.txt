@@ -1,5 +1,6 @@
 # Media: MP4s decoded back with libav, frame sinks, PNG, hashes and comparisons.
 find_package(OpenSSL REQUIRED)  # imported targets are per directory
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # inflates PNGs in png_test
 
 # Helpers other test folders use too (golden, app): synthetic frames and an MP4 prober.
 add_library(toptrace_media_testing STATIC synthetic_frames.cpp mp4_probe.cpp)
@@ -11,5 +12,6 @@ find_package(nlohmann_json 3 REQUIRED)
 toptrace_add_test(media_tests
   SOURCES mp4_writer_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
           golden_check_test.cpp hash_library_test.cpp hash_check_test.cpp mp4_reader_test.cpp
-          picture_files_test.cpp hash_folders_test.cpp hash_report_test.cpp
-  LIBS toptrace_media_testing OpenSSL::Crypto nlohmann_json::nlohmann_json)
+          picture_files_test.cpp hash_folders_test.cpp hash_report_test.cpp png_test.cpp
+          png_sequence_sink_test.cpp x264_tuning_test.cpp
+  LIBS toptrace_media_testing OpenSSL::Crypto nlohmann_json::nlohmann_json PkgConfig::LIBDEFLATE)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iterator>
@@ -98,7 +99,7 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
     const auto path = dir / (std::string(c.name) + ".mp4");
     std::unique_ptr<FrameSink> inner = std::make_unique<Mp4Sink>(path, options());
     if (c.slow_consumer) inner = std::make_unique<JitterSink>(std::move(inner), 7);
-    AsyncSink sink(std::move(inner), c.capacity);
+    AsyncSink sink(std::move(inner), c.capacity * kW * kH * 4);
     std::mt19937 random(11);
     for (int k = 0; k < kFrames; ++k) {
       if (c.slow_producer) std::this_thread::sleep_for(std::chrono::microseconds(random() % 3000));
@@ -112,7 +113,7 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
 
 TEST(AsyncSink, EncoderThreadErrorReachesTheProducer) {
   bool aborted = false;
-  AsyncSink sink(std::make_unique<FailingSink>(3, &aborted), 2);
+  AsyncSink sink(std::make_unique<FailingSink>(3, &aborted), 2 * 4 * 4 * 4);
   std::string message;
   try {
     for (int k = 0; k < 50; ++k) sink.write(Image(4, 4));
@@ -127,16 +128,69 @@ TEST(AsyncSink, EncoderThreadErrorReachesTheProducer) {
   EXPECT_THROW(sink.finish(), RuntimeError);
 }
 
+// Counts frames, each after a random 0-2 ms (a slow encoder).
+class SlowCountingSink final : public FrameSink {
+ public:
+  void write(Image) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(random_() % 2000));
+    frames_.fetch_add(1);
+  }
+  void finish() override {}
+  void abort() noexcept override {}
+  std::int64_t frames_written() const override { return frames_.load(); }
+  std::string summary() const override { return "slow"; }
+
+ private:
+  std::mt19937 random_{3};
+  std::atomic<std::int64_t> frames_{0};
+};
+
+TEST(AsyncSink, QueueIsMeasuredInBytes) {
+  const std::size_t frame = kW * kH * 4;
+  for (const auto& [queue_bytes, most] :
+       {std::pair{3 * frame, 3 + 1}, std::pair{frame / 2, 0 + 1}}) {
+    // After write() returns at most `queue_bytes` of frames wait, plus the one being written
+    // (below one frame's size: none waits, each is handed over to an idle encoder).
+    AsyncSink sink(std::make_unique<SlowCountingSink>(), queue_bytes);
+    std::int64_t ahead = 0;
+    for (int k = 0; k < 40; ++k) {
+      sink.write(moving_disc_frame(kW, kH, k));
+      ahead = std::max(ahead, k + 1 - sink.frames_written());
+    }
+    sink.finish();
+    EXPECT_LE(ahead, most) << queue_bytes << " bytes";
+    EXPECT_EQ(sink.frames_written(), 40);
+  }
+}
+
+TEST(AsyncSink, HandsSpentFramesBackForReuse) {
+  TempDir dir;
+  AsyncSink sink(std::make_unique<Mp4Sink>(dir / "reuse.mp4", options()));
+  int reused = 0;
+  for (int k = 0; k < 30; ++k) {
+    Image image = sink.take_spent_frame();
+    if (!image.rgba.empty()) ++reused;
+    image = moving_disc_frame(kW, kH, k);  // what rendering into it does
+    sink.write(std::move(image));
+  }
+  sink.finish();
+  EXPECT_GT(reused, 0);
+  const auto mp4 = testing::decode_mp4(dir / "reuse.mp4");
+  ASSERT_EQ(mp4.luma.size(), 30u);
+  const auto last = testing::bt709_limited_luma(moving_disc_frame(kW, kH, 29));
+  EXPECT_GE(testing::psnr(last.data(), mp4.luma.back().data(), last.size(), 1), 35.0);
+}
+
 TEST(AsyncSink, AbortLeavesNoMp4AndNoTemporary) {
   TempDir dir;
   {
-    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4 * kW * kH * 4);
     for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kW, kH, k));
     sink.abort();
     EXPECT_TRUE(dir.entries().empty());
   }
   {
-    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4 * kW * kH * 4);
     for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kW, kH, k));
   }  // destroyed without finish()
   EXPECT_TRUE(dir.entries().empty());
@@ -149,7 +203,7 @@ TEST(AsyncSink, SigintMidStreamFinishesAPlayableMp4WithTheFramesSoFar) {
   std::int64_t kept = 0;
   {
     InterruptGuard guard;
-    AsyncSink sink(std::make_unique<Mp4Sink>(path, options()), 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(path, options()), 4 * kW * kH * 4);
     for (int k = 0; k < kPlanned; ++k) {
       if (interrupted()) break;  // what the animation loop does per frame
       sink.write(moving_disc_frame(kW, kH, k));
@@ -214,7 +268,7 @@ TEST(TeeSink, WritesMp4AndPngsFromTheSameFrames) {
   std::vector<std::unique_ptr<FrameSink>> sinks;
   sinks.push_back(std::make_unique<Mp4Sink>(dir / "both.mp4", options()));
   sinks.push_back(std::make_unique<PngSequenceSink>(dir / "frames"));
-  AsyncSink sink(std::make_unique<TeeSink>(std::move(sinks)), 4);
+  AsyncSink sink(std::make_unique<TeeSink>(std::move(sinks)), 4 * kW * kH * 4);
   for (int k = 0; k < 12; ++k) sink.write(moving_disc_frame(kW, kH, k));
   sink.finish();
   EXPECT_EQ(testing::decode_mp4(dir / "both.mp4").luma.size(), 12u);
