@@ -6,6 +6,8 @@
 // Dormand–Prince 5(4), whose dense output is only 4th order. Dopri5 stays for moderate
 // tolerances and as a cross-check. See bench/physics for the work–precision figures.
 #include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <string>
 
 #include "physics/euler_poisson.hpp"
 #include "physics/integrator_impl.hpp"
@@ -26,6 +28,12 @@ struct System {
   }
 };
 
+bool finite(const Packed& y) {
+  for (double v : y)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+
 template <class DenseStepper>
 class OdeintIntegrator final : public Integrator {
  public:
@@ -35,7 +43,25 @@ class OdeintIntegrator final : public Integrator {
     stepper_.initialize(pack(initial), 0.0, first_step);
   }
   void step() override {
-    stepper_.do_step(System{&model_, &evaluations_});
+    const double t0 = t_end();
+    const Packed y0 = stepper_.current_state();
+    double dt = stepper_.current_time_step();
+    while (true) {
+      try {
+        stepper_.do_step(System{&model_, &evaluations_});
+      } catch (const odeint::odeint_error& e) {  // 500 rejected trial steps in a row
+        throw IntegrationError(t0, std::string("the error control failed (") + e.what() +
+                                       "); the motion is too fast or too stiff for the tolerance");
+      }
+      // Odeint accepts a trial step whose error estimate overflowed to NaN (every comparison
+      // with NaN is false), e.g. a first step of 1e-4 s at |Ω| = 1e6 rad/s: the state, or the
+      // next step size computed from that error, is then not finite. Go back and try a 16×
+      // shorter one; the guard of make_integrator reports what is left below the floor.
+      if (finite(stepper_.current_state()) && std::isfinite(stepper_.current_time_step())) break;
+      dt /= 16;
+      if (!(dt >= kMinAdaptiveStep)) break;
+      stepper_.initialize(y0, t0, dt);
+    }
     ++steps_;
   }
   double t_begin() const override { return stepper_.previous_time(); }

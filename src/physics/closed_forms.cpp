@@ -149,7 +149,7 @@ InclinedAnalysis analyse_inclined(const LagrangeParams& p, double k3) {
   InclinedAnalysis out;
   const double A = p.b / p.I3, C = (p.I2 - p.I3) / p.I3;
   const bool symmetric = std::abs(p.I2 - p.I3) <= 1e-12 * p.I2;
-  if (k3 == 0) {
+  if (std::abs(k3) <= kHorizontalK3) {
     out.case_letter = 'H';
     out.description = "horizontal top (k3 = 0): alpha = b/(I3 gamma), as (an24)";
     return out;
@@ -178,7 +178,7 @@ InclinedAnalysis analyse_inclined(const LagrangeParams& p, double k3) {
 GammaRoots gammas_for_alpha(const LagrangeParams& p, double k3, double alpha) {
   const double A = p.b / p.I3, C = (p.I2 - p.I3) / p.I3;
   GammaRoots r;
-  if (C * k3 == 0) {  // (an39): α = A/γ
+  if (C == 0 || std::abs(k3) <= kHorizontalK3) {  // (an24), (an39): α = A/γ
     if (alpha != 0) r = {1, A / alpha, A / alpha};
     return r;
   }

@@ -70,16 +70,22 @@ struct InclinedTop {
   State initial() const;
 };
 
+// |k3| at or below this is the horizontal case (an20–an24), k3 = 0: an inclination of exactly
+// 90° gives k3 = cos(π/2) = 6e-17 in doubles, which would otherwise be a case A–D with
+// γcrit = √(A/(C k3)) ~ 1e8 rad/s. 1e-12 is an inclination within 1e-12 rad of 90°.
+inline constexpr double kHorizontalK3 = 1e-12;
+
 // The α(γ) relation of a given top and inclination, its critical points and cases A–E.
 struct InclinedAnalysis {
-  char case_letter = 'E';            // 'A'..'E' per (an34)–(an39); 'H' for horizontal (k3 = 0)
-  std::string description;           // one line, e.g. "C: high top above the horizon"
+  char case_letter = 'E';   // 'A'..'E' per (an34)–(an39); 'H' horizontal (|k3| <= kHorizontalK3)
+  std::string description;  // one line, e.g. "C: high top above the horizon"
   std::optional<double> gamma_crit;  // A: α(γcrit) = 0; C, D: the γ of the extreme α; rad/s
   std::optional<double> alpha_crit;  // C, D: α(γcrit) = 2 sqrt(A C k3) (C1–C3), rad/s
 };
 InclinedAnalysis analyse_inclined(const LagrangeParams& p, double k3);
 
-// (an37): the precession frequencies γ for a given rotation frequency α, for C k3 ≠ 0.
+// (an37): the precession frequencies γ for a given rotation frequency α, for C k3 ≠ 0 (with
+// |k3| <= kHorizontalK3 or C = 0: the single root of α = A/γ, (an24) and (an39)).
 // None when α² < 4 A C k3 (C1, D1), one double root at equality (C2), two otherwise (C3).
 struct GammaRoots {
   int count = 0;

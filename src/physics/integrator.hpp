@@ -2,10 +2,12 @@
 // Integrators of (hb8, hb9) behind one interface: step, dense output, evaluation count.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "physics/body.hpp"
 #include "physics/state.hpp"
+#include "util/error.hpp"
 
 namespace toptrace::physics {
 
@@ -30,6 +32,27 @@ struct IntegratorOptions {
   double step = 1e-4;        // fixed-step methods: step size, s; adaptive: first trial step
   double max_step = 0.05;    // adaptive: cap on the step, s (keeps dense output well sampled)
   int order = 2;             // geometric: 2 (Strang) or 4 (Yoshida triple jump)
+  // Adaptive methods: give up after this many steps (a run that crawls just above the step
+  // floor would otherwise take hours). Fixed-step methods take duration/step steps, which the
+  // scene layer bounds. 0 = no budget.
+  std::int64_t max_steps = 100'000'000;
+};
+
+// An adaptive step shorter than this stops the run: the motion is too fast or too stiff for the
+// tolerance (|Ω| ≳ 1e7 rad/s with dopri5, ≳ 1e8 rad/s with Bulirsch–Stoer), and it would never
+// finish. A real top spinning at 50 rev/s takes steps of ≥ 1e-4 s even at tolerance 1e-14.
+inline constexpr double kMinAdaptiveStep = 1e-9;  // s
+
+// A run that cannot go on: the state stopped being finite (the motion blew up), the adaptive
+// step collapsed below kMinAdaptiveStep, the step budget ran out, or the error control failed.
+// t() is the simulated time reached, where the state was last good; the message names it.
+class IntegrationError : public RuntimeError {
+ public:
+  IntegrationError(double t, const std::string& why);
+  double t() const { return t_; }
+
+ private:
+  double t_;
 };
 
 // Advances one step at a time; between steps, any state in [t_begin, t_end] can be read.
@@ -46,7 +69,8 @@ class Integrator {
   virtual std::int64_t steps() const = 0;
 };
 
-// Starts at t = 0 in `initial`.
+// Starts at t = 0 in `initial`. Every step() is guarded: it throws IntegrationError instead of
+// returning a non-finite state, a step below kMinAdaptiveStep, or a step past max_steps.
 std::unique_ptr<Integrator> make_integrator(const Model& model, const State& initial,
                                             const IntegratorOptions& options);
 

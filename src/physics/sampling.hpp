@@ -14,15 +14,20 @@ namespace toptrace::physics {
 std::vector<State> sample_at(Integrator& integrator, std::span<const double> times);
 
 // The first time in (t_begin, t_max] where g(state) crosses zero going up (g < 0 before,
-// g ≥ 0 after), located on the dense output by bisection to |Δt| ≤ 1e-13 s (and Brent's
-// method for speed). Returns nullopt when none. Leaves the integrator past the event.
+// g ≥ 0 after), located on the dense output by TOMS 748 to a relative 2^-49 (≤ 1e-13 s for
+// t < 50 s). When TOMS 748 reaches its iteration cap first, bisection of the bracket it left
+// finishes the job to the same tolerance. Returns nullopt when none. Leaves the integrator past
+// the event. Throws IntegrationError when g is not finite (naming the time).
 struct Event {
   double t = 0;
   State state;
 };
+struct EventOptions {
+  int max_iterations = 200;  // evaluations of g that TOMS 748 may spend on one bracket
+};
 using EventFunction = std::function<double(const State&)>;
-std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g,
-                                       double t_max);
+std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g, double t_max,
+                                       const EventOptions& options = {});
 
 // d/dt (R3, k) = (k, R (Ω × e3)): zero at turning points of the nutation angle. It rises through
 // zero at a maximum of the angle between R3 and k.

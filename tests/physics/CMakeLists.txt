@@ -11,4 +11,5 @@ toptrace_add_test(physics_tests
     test_sampling.cpp
     test_observables.cpp
     test_table1.cpp
+    test_robustness.cpp
   LIBS toptrace_physics Boost::headers)
