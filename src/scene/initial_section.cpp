@@ -118,6 +118,34 @@ void read_horizontal(const TableReader& t, const GravityInput& g, Scene& scene) 
   scene.initial = top.initial();
 }
 
+// The presets other than "sleeping" are motions driven by gravity's torque, and their formulas
+// divide by b = a μ L or degenerate without it: (an19) divides by b, (an24) gives θ̇0 = 0, and
+// the inclined analysis (an33) has A = b/I3 = 0. A free body (g = 0 or com at the fixed point)
+// is a fine custom scene, and a sleeping top (an4) needs no torque; the rest are refused here,
+// at the key that made b zero.
+void require_torque(const TableReader& root, const GravityInput& g, const Scene& scene,
+                    std::string_view motion, std::string_view why) {
+  const double b = scene.gravity.a * scene.body.mass * scene.body.com.norm();  // (hb1)
+  if (b > 0) return;
+  const std::string needs = "motion \"" + std::string(motion) +
+                            "\" needs gravity's torque, b = a mu L > 0 (" + std::string(why) + ")";
+  if (!(scene.gravity.a > 0))
+    g.table->fail("g", "found 0, but " + needs +
+                           "; expected 0 < g <= 1000 m/s^2 (g = 0 suits omega = [..] or "
+                           "motion = \"sleeping\")");
+  // A cone always has L = 3h/4 > 0, so L = 0 comes from a written com.
+  root.required_table("body", "the body")
+      .fail("com", "found the centre of mass at the fixed point (L = 0), but " + needs +
+                       "; expected com = [0, 0, L] with L > 0");
+}
+
+// An inclination within kHorizontalK3 of 90° is the horizontal case: k3 exactly 0 (cos 90° is
+// 6e-17 in doubles), so the analysis and the closed form see k = (0, ±1, 0).
+Eigen::Vector3d snap_horizontal(const Eigen::Vector3d& k) {
+  if (std::abs(k.z()) > physics::kHorizontalK3) return k;
+  return Eigen::Vector3d(0, k.y() > 0 ? 1 : -1, 0);
+}
+
 void read_inclined(const TableReader& t, const GravityInput& g, Scene& scene) {
   if (t.has("inclination") && g.k_given)
     t.fail("inclination", "found both 'inclination' and [gravity].k, expected one of them");
@@ -127,7 +155,7 @@ void read_inclined(const TableReader& t, const GravityInput& g, Scene& scene) {
       t.fail("inclination", "found " + format_number(*beta) +
                                 " rad, expected an angle strictly between 0 and 180 deg (the "
                                 "angle from k to the top's axis)");
-    scene.gravity.k = Eigen::Vector3d(0, std::sin(*beta), std::cos(*beta));
+    scene.gravity.k = snap_horizontal(Eigen::Vector3d(0, std::sin(*beta), std::cos(*beta)));
   } else if (!g.k_given) {
     t.fail("motion",
            "motion \"inclined\" needs the inclination, expected [initial].inclination "
@@ -142,7 +170,7 @@ void read_inclined(const TableReader& t, const GravityInput& g, Scene& scene) {
       g.table->fail("k", "found k = " + vector_text(k) +
                              ", which is along the top's axis; "
                              "motion \"inclined\" expects k2 != 0 (use motion = \"sleeping\")");
-    scene.gravity.k = Eigen::Vector3d(0, k.y(), k.z()).normalized();
+    scene.gravity.k = snap_horizontal(Eigen::Vector3d(0, k.y(), k.z()).normalized());
   }
   physics::InclinedTop top;
   top.p = lagrange_or_fail(t, scene, "inclined");
@@ -194,12 +222,16 @@ void read_initial(const TableReader& root, const GravityInput& gravity, Scene& s
       read_sleeping(t, gravity, scene);
       break;
     case Motion::Awakened:
+      require_torque(root, gravity, scene, "awakened", "(an19) divides by b");
       read_awakened(t, gravity, scene);
       break;
     case Motion::Horizontal:
+      require_torque(root, gravity, scene, "horizontal",
+                     "(an24): the precession rate is b/(I3 psi_dot)");
       read_horizontal(t, gravity, scene);
       break;
     case Motion::Inclined:
+      require_torque(root, gravity, scene, "inclined", "(an33): A = b/I3");
       read_inclined(t, gravity, scene);
       break;
     case Motion::Custom:

@@ -8,4 +8,5 @@ toptrace_add_test(scene_tests
     test_shipped_scenes.cpp
     test_render_accept.cpp
     test_render_refuse.cpp
+    test_scene_physics_limits.cpp
   LIBS toptrace_scene)
