@@ -13,6 +13,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/render_job.hpp"
+#include "physics/integrator.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/units.hpp"
@@ -166,11 +167,22 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
   return plan;
 }
 
+// The trajectory the pictures need, or an error naming the scene and the time reached.
+std::unique_ptr<SceneRenderer> scene_renderer(const scene::Scene& s, const std::string& file,
+                                              double t_end) {
+  try {
+    return std::make_unique<SceneRenderer>(s, t_end);
+  } catch (const physics::IntegrationError& e) {
+    throw RuntimeError(fmt::format("{}: {} (of {:g} s)", file, e.what(), t_end));
+  }
+}
+
 int run_one(const RenderFlags& f, const std::string& file) {
   scene::Scene s = scene::load_scene(file);
   apply_overrides(f, s);
   const Plan plan = make_plan(f, s);
-  const SceneRenderer renderer(s, plan.t_end);
+  const std::unique_ptr<SceneRenderer> owned = scene_renderer(s, file, plan.t_end);
+  const SceneRenderer& renderer = *owned;
   for (const StillJob& job : plan.stills) std::cerr << renderer.still(job) << "\n";
   if (plan.animation) {
     const AnimationResult r = renderer.animate(*plan.animation);

@@ -108,13 +108,17 @@ void run_simulate(const SimulateOptions& o) {
   double dt = 0;
   apply_overrides(o, s, dt);
   const SampleFormat format = o.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
-  if (o.output.empty()) {
-    simulate(s, dt, format, std::cout);
-    if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
-    return;
+  try {
+    if (o.output.empty()) {
+      simulate(s, dt, format, std::cout);
+      if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
+      return;
+    }
+    write_file_atomically(
+        o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
+  } catch (const physics::IntegrationError& e) {  // -o leaves nothing; stdout has what came
+    throw RuntimeError(o.scene + ": " + e.what() + " (of " + number(s.simulation.duration) + " s)");
   }
-  write_file_atomically(
-      o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
 }
 
 }  // namespace

@@ -51,7 +51,17 @@ std::string PngSequenceSink::frame_name(std::int64_t index) {
 }
 
 void PngSequenceSink::write(Image frame) {
-  write_png(folder_ / frame_name(frames_), frame);
+  try {
+    write_png(folder_ / frame_name(frames_), frame);
+  } catch (const RuntimeError& e) {
+    // Every frame already written is a complete PNG (each went through a temporary and a
+    // rename): they stay, and the message says so.
+    throw RuntimeError(std::string(e.what()) + "; " +
+                       (frames_ == 0 ? std::string("no frames were written")
+                                     : "kept the " + std::to_string(frames_) + " complete frames " +
+                                           frame_name(0) + " .. " + frame_name(frames_ - 1)) +
+                       " in " + folder_.string());
+  }
   ++frames_;
 }
 

@@ -44,7 +44,9 @@ class Mp4Sink final : public FrameSink {
 
 // frame_00000.png, frame_00001.png, ... in `folder` (created if missing; its parent must
 // exist). Each PNG is written atomically, so every file present is complete; abort() keeps
-// the frames already written. Existing files of the same names are replaced.
+// the frames already written, and so does a write error (a full disk): its RuntimeError names
+// the frame that failed and the complete frames kept. Existing files of the same names are
+// replaced.
 class PngSequenceSink final : public FrameSink {
  public:
   explicit PngSequenceSink(std::filesystem::path folder);

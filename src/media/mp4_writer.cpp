@@ -177,6 +177,11 @@ void Mp4Writer::Impl::drain(bool until_eof) {
     packet->stream_index = stream->index;
     av::check(av_interleaved_write_frame(format.get(), packet.get()),
               name() + ": writing video data to " + file->temp_path().string());
+    // A failed write (a full disk) only sets the I/O context's sticky error; stop at the frame
+    // it happened on rather than render the rest of the video for a trailer that must fail.
+    if (format->pb->error < 0)
+      av::check(format->pb->error,
+                name() + ": writing video data to " + file->temp_path().string());
   }
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // PNG files via stb_image_write / stb_image.
+#include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 
 #include "util/image.hpp"
 
@@ -10,7 +13,15 @@ namespace toptrace::media {
 // Throws RuntimeError when the file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image);
 
-// Reads any PNG as RGBA8, rows top-down. Throws InputError naming the file when it cannot.
+// The largest PNG read, in pixels (8192 x 8192): a few hundred bytes of PNG can claim an image
+// of 2^48 pixels, and decoding one that large would exhaust memory.
+inline constexpr std::int64_t kMaxPngPixels = std::int64_t{1} << 26;
+
+// Reads any PNG as RGBA8, rows top-down. Throws InputError naming the file when it cannot: not
+// a PNG, corrupt or truncated, or over kMaxPngPixels.
 Image read_png(const std::filesystem::path& path);
+
+// The same for a PNG already in memory; `name` stands for the file in messages.
+Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name);
 
 }  // namespace toptrace::media

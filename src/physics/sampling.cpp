@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,12 @@ namespace {
 State read(const Integrator& integrator, double t) {
   if (t >= integrator.t_end() || integrator.steps() == 0) return integrator.state();
   return integrator.state_at(t);
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
 }
 
 void advance_to(Integrator& integrator, double t) {
@@ -49,7 +56,7 @@ std::optional<Event> find_first_rising(Integrator& integrator, const EventFuncti
   const auto checked = [&](double t, double value) {
     if (!std::isfinite(value))
       throw IntegrationError(
-          t, "the event function is not finite there (it returned " + std::to_string(value) + ")");
+          t, "the event function is not finite there (it returned " + number(value) + ")");
     return value;
   };
   double g_prev = checked(integrator.t_end(), g(integrator.state()));
@@ -94,6 +101,15 @@ Trajectory::Trajectory(const Model& model, const State& initial, const Integrato
     : model_(model), duration_(duration) {
   if (!(duration >= 0)) throw std::invalid_argument("Trajectory: duration must be ≥ 0");
   if (!(max_angle_per_sample > 0)) throw std::invalid_argument("Trajectory: bad sample angle");
+  // One sample per max_angle_per_sample of rotation: refuse at once what cannot fit (|Ω| stays
+  // near |Ω(0)| for fast tops), and check as it goes for the rest.
+  const double expected = duration * initial.omega.norm() / max_angle_per_sample;
+  if (expected > static_cast<double>(kMaxTrajectorySamples))
+    throw IntegrationError(0, "the pictures would need about " + number(expected) +
+                                  " trajectory samples (one per " + number(max_angle_per_sample) +
+                                  " rad of rotation over " + number(duration) + " s), more than " +
+                                  number(static_cast<double>(kMaxTrajectorySamples)) +
+                                  "; shorten the duration or slow the top");
   auto integrator = make_integrator(model, initial, options);
   State s = initial;
   double t = 0;
@@ -103,6 +119,11 @@ Trajectory::Trajectory(const Model& model, const State& initial, const Integrato
     states_.push_back(s);
     omega_dots_.push_back(omega_dot(model_, s.R, s.omega));
     if (t >= duration) break;
+    if (times_.size() >= kMaxTrajectorySamples)
+      throw IntegrationError(
+          t, "the pictures need more than " + number(static_cast<double>(kMaxTrajectorySamples)) +
+                 " trajectory samples by then (|Omega| = " + number(s.omega.norm()) +
+                 " rad/s is too fast to draw over this duration)");
     const double rate = std::max(s.omega.norm(), 1e-9);
     t = std::min(duration, t + std::clamp(max_angle_per_sample / rate, 1e-6, max_dt));
     advance_to(*integrator, t);

@@ -35,6 +35,9 @@ double axis_height_rate(const Model& model, const State& s);
 
 // Samples on a grid fine enough to interpolate anywhere to ~1e-9 rad: the spacing keeps
 // |Ω| Δt ≤ max_angle_per_sample. `at(t)` is cubic Hermite in R and Ω, re-orthonormalised.
+// At most kMaxTrajectorySamples samples (128 bytes each): a motion too fast to draw over its
+// duration throws IntegrationError naming the time reached instead of exhausting memory.
+inline constexpr std::size_t kMaxTrajectorySamples = 10'000'000;
 class Trajectory {
  public:
   Trajectory(const Model& model, const State& initial, const IntegratorOptions& options,

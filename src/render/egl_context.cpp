@@ -94,7 +94,10 @@ bool has_client_extension(const char* name) {
 std::unique_ptr<GlContext> make_egl_context() {
   auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (!get_display) throw RuntimeError("EGL: no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)");
+  if (!get_display)
+    throw RuntimeError(
+        "EGL: no eglGetPlatformDisplayEXT (EGL_EXT_platform_base); install the Debian packages "
+        "libegl1 and libegl-mesa0 (Mesa's EGL), or try --backend osmesa");
   std::string why;
   if (has_client_extension("EGL_MESA_platform_surfaceless")) {
     EGLDisplay d = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -122,8 +125,11 @@ std::unique_ptr<GlContext> make_egl_context() {
       why += "; device " + std::to_string(i) + ": " + reason;
     }
   }
-  throw RuntimeError("EGL: no display-less OpenGL 3.3 core context (" +
-                     (why.empty() ? std::string("no surfaceless or device platform") : why) + ")");
+  throw RuntimeError(
+      "EGL: no display-less OpenGL 3.3 core context (" +
+      (why.empty() ? std::string("no surfaceless or device platform") : why) +
+      "); install the Debian packages libegl1 and libegl-mesa0 (Mesa's EGL) and libgl1-mesa-dri "
+      "(its llvmpipe driver), or try --backend osmesa");
 }
 
 std::unique_ptr<GlContext> make_context(Backend backend) {

@@ -8,6 +8,7 @@ toptrace_add_test(app_tests
     test_sample_writer.cpp
     test_render_command.cpp
     test_render_job.cpp
+    test_faults.cpp
     subprocess.cpp
     mini_json.cpp
   LIBS toptrace_app toptrace_util toptrace_media_testing Eigen3::Eigen)

@@ -137,6 +137,21 @@ TEST(Robustness, FixedStepMethodsHaveNoStepBudget) {
   EXPECT_EQ(integrator->steps(), 1000);
 }
 
+TEST(Robustness, TrajectoryTooFastToDrawIsRefusedBeforeFillingMemory) {
+  // 1e5 rad/s for an hour at one sample per 0.02 rad: 1.8e10 samples (2 TB). Refused at once.
+  const Model m = testing::cone_model();
+  try {
+    const Trajectory trajectory(m, SleepingTop{1e5}.initial(), {}, 3600);
+    FAIL() << "built " << trajectory.times().size() << " samples";
+  } catch (const IntegrationError& e) {
+    EXPECT_EQ(e.t(), 0.0);
+    EXPECT_NE(message_of(e).find("1.8e+10 trajectory samples"), std::string::npos) << e.what();
+  }
+  // Under the cap it is built: 1e4 rad/s for 1 s is 5e5 samples.
+  const Trajectory fine(m, SleepingTop{1e4}.initial(), {}, 1.0);
+  EXPECT_NEAR(static_cast<double>(fine.times().size()), 5e5, 5e3);
+}
+
 // ---------------------------------------------------------------- the event root finder
 
 TEST(Robustness, EventRootFinderAtItsIterationCapFallsBackToBisection) {
