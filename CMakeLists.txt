@@ -13,11 +13,13 @@ endif()
 option(TOPTRACE_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(TOPTRACE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TOPTRACE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TOPTRACE_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 # Every target of ours links this for one set of warnings.
 add_library(toptrace_warnings INTERFACE)
 target_compile_options(toptrace_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${TOPTRACE_WERROR}>:-Werror>)
+include(cmake/sanitizers.cmake)  # TOPTRACE_SANITIZE=address,undefined
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -37,4 +39,7 @@ if(TOPTRACE_BUILD_TESTS)
 endif()
 if(TOPTRACE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(TOPTRACE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

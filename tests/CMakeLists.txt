@@ -10,10 +10,12 @@ function(toptrace_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(layer physics scene render media app golden)
+foreach(layer physics scene render media app golden fuzz valgrind)
   set(_needs ${layer})
-  if(layer STREQUAL "golden")  # renders every scene through every layer
+  if(layer STREQUAL "golden" OR layer STREQUAL "valgrind")  # render through every layer
     set(_needs util physics scene viz render media app)
+  elseif(layer STREQUAL "fuzz")  # replays the fuzzers' inputs (scene loader, PNG reader)
+    set(_needs util physics scene media)
   endif()
   set(_have TRUE)
   foreach(_need IN LISTS _needs)

@@ -1,0 +1,19 @@
+# TOPTRACE_SANITIZE=address,undefined (any -fsanitize= list): every target of ours is compiled and
+# linked with the sanitizers through toptrace_sanitize, which toptrace_warnings links, so nothing
+# of ours escapes them. UB is fatal (-fno-sanitize-recover=all) so ctest sees a failure, not a
+# line in a log. Run-time defaults (leak detection, the leak suppressions of third-party
+# libraries, stack traces) are compiled into every program by sanitizer_defaults.cpp; the
+# ASAN_OPTIONS/LSAN_OPTIONS/UBSAN_OPTIONS environment variables still override them.
+set(TOPTRACE_SANITIZE "" CACHE STRING "Sanitizers for every target of ours, e.g. address,undefined")
+
+add_library(toptrace_sanitize INTERFACE)
+if(TOPTRACE_SANITIZE)
+  target_compile_options(toptrace_sanitize INTERFACE -fsanitize=${TOPTRACE_SANITIZE}
+                         -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(toptrace_sanitize INTERFACE -fsanitize=${TOPTRACE_SANITIZE})
+  target_sources(toptrace_sanitize INTERFACE ${PROJECT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
+  target_compile_definitions(toptrace_sanitize INTERFACE
+    TOPTRACE_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+  message(STATUS "toptrace: sanitizers ${TOPTRACE_SANITIZE}")
+endif()
+target_link_libraries(toptrace_warnings INTERFACE toptrace_sanitize)
