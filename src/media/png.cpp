@@ -1,6 +1,7 @@
 #include "media/png.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -60,6 +61,52 @@ std::string failure_reason() {
   return reason && *reason ? reason : "corrupt or truncated data";
 }
 
+constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+std::uint32_t big_endian32(const std::uint8_t* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+
+// "" when every chunk's length fits in the bytes that follow it, else what is wrong. stb_image
+// grows its IDAT buffer to a chunk's claimed length before it reads the chunk, so 1 kB of PNG
+// claiming a 2 GB IDAT made it allocate 2 GB (found by fuzz/png_fuzz.cpp).
+std::string chunk_length_problem(std::span<const std::uint8_t> bytes) {
+  std::size_t at = sizeof kSignature;
+  for (int index = 0; at + 8 <= bytes.size(); ++index) {
+    const std::uint32_t length = big_endian32(bytes.data() + at);
+    std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
+    for (char& c : type)
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';  // a corrupt type, shown safely
+    if (length > 0x7fffffffu || length + std::size_t{12} > bytes.size() - at)
+      return "chunk " + std::to_string(index) + " (" + type + ", at byte " + std::to_string(at) +
+             ") claims " + std::to_string(length) + " bytes, but only " +
+             std::to_string(bytes.size() - at) + " remain (truncated or corrupt)";
+    if (type == "IEND") return "";
+    at += length + std::size_t{12};
+  }
+  return "";  // a missing IEND is stb's to report
+}
+
+// The PNG without its empty IDAT chunks (legal, and they carry nothing): stb_image copies a
+// chunk into its IDAT buffer with memcpy, which for an empty first IDAT is memcpy(NULL, p, 0),
+// undefined behaviour (found by fuzz/png_fuzz.cpp). Empty when there are none to drop.
+std::vector<std::uint8_t> without_empty_idat(std::span<const std::uint8_t> bytes) {
+  std::vector<std::uint8_t> out;
+  std::size_t at = sizeof kSignature, copied = 0;
+  while (at + 8 <= bytes.size()) {
+    const std::size_t length = big_endian32(bytes.data() + at);
+    if (length == 0 && std::equal(bytes.begin() + at + 4, bytes.begin() + at + 8, "IDAT")) {
+      out.insert(out.end(), bytes.begin() + copied, bytes.begin() + at);
+      copied = at + 12;
+    }
+    at += length + 12;  // lengths were checked by chunk_length_problem
+  }
+  if (copied == 0) return {};
+  out.insert(out.end(), bytes.begin() + std::min(copied, bytes.size()), bytes.end());
+  return out;
+}
+
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const Image& image) {
@@ -74,17 +121,17 @@ void write_png(const std::filesystem::path& path, const Image& image) {
   file.commit();
 }
 
-Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name) {
+Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name,
+                 std::int64_t max_pixels) {
   if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
     throw InputError(name + ": cannot read PNG: the file is larger than 2 GiB");
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  const int size = static_cast<int>(bytes.size());
+  int size = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
   // The header first: a few bytes may claim a huge image (a decompression bomb).
   clear_failure_reason();
   if (!stbi_info_from_memory(data, size, &w, &h, &channels)) {
     // stb reports every header failure as "unknown image type"; say which kind it is.
-    constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     const bool signed_png =
         bytes.size() >= 8 && std::equal(bytes.begin(), bytes.begin() + 8, kSignature);
     throw InputError(name + ": cannot read PNG: " +
@@ -92,10 +139,17 @@ Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name) {
                                    "too large to decode"
                                  : "not a PNG file (no PNG signature)"));
   }
-  if (static_cast<double>(w) * h > kMaxPngPixels)
+  if (static_cast<double>(w) * h > static_cast<double>(max_pixels))
     throw InputError(name + ": cannot read PNG: it is " + std::to_string(w) + "x" +
-                     std::to_string(h) + " pixels, expected at most " +
-                     std::to_string(kMaxPngPixels) + " pixels");
+                     std::to_string(h) + " pixels, expected at most " + std::to_string(max_pixels) +
+                     " pixels");
+  if (const std::string problem = chunk_length_problem(bytes); !problem.empty())
+    throw InputError(name + ": cannot read PNG: " + problem);
+  const std::vector<std::uint8_t> cleaned = without_empty_idat(bytes);
+  if (!cleaned.empty()) {
+    data = cleaned.data();
+    size = static_cast<int>(cleaned.size());
+  }
   clear_failure_reason();
   std::unique_ptr<stbi_uc, decltype(&stbi_image_free)> pixels(
       stbi_load_from_memory(data, size, &w, &h, &channels, 4), &stbi_image_free);

@@ -21,7 +21,9 @@ inline constexpr std::int64_t kMaxPngPixels = std::int64_t{1} << 26;
 // a PNG, corrupt or truncated, or over kMaxPngPixels.
 Image read_png(const std::filesystem::path& path);
 
-// The same for a PNG already in memory; `name` stands for the file in messages.
-Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name);
+// The same for a PNG already in memory; `name` stands for the file in messages. `max_pixels`
+// below kMaxPngPixels lets the fuzz target refuse large claims early and run faster.
+Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name,
+                 std::int64_t max_pixels = kMaxPngPixels);
 
 }  // namespace toptrace::media

@@ -301,6 +301,10 @@ TEST(Faults, CorruptOrTruncatedPngGivenToHashIsRefusedByName) {
       // Grey 9000 x 9000 passes stb's own header check (2^30 bytes) but would decode to 324 MB
       // of RGBA from a few hundred bytes: over toptrace's limit.
       {"bomb_grey.png", with_ihdr(9000, 9000, 8, 0), "expected at most 67108864 pixels"},
+      // 1 kB claiming a 1 GiB IDAT: stb would allocate the claim before reading (fuzz-found).
+      {"idat_claims_1GiB.png",
+       signature + chunk("IHDR", ihdr) + be32(1u << 30) + "IDAT" + after_ihdr.substr(8, 200),
+       "chunk 1 (IDAT, at byte 33) claims 1073741824 bytes"},
   };
   for (const Case& c : cases) {
     const fs::path path = dir.write(c.name, c.bytes);
@@ -313,8 +317,15 @@ TEST(Faults, CorruptOrTruncatedPngGivenToHashIsRefusedByName) {
         run_under("", "hash --compare " + good.string() + " " + path.string());
     EXPECT_EQ(compare.exit_code, 2) << c.name << "\n" << compare.err;
   }
-  // The good one still hashes.
-  EXPECT_EQ(run_under("", "hash " + good.string()).exit_code, 0);
+  // The good one still hashes, and so does it with an empty IDAT first (legal PNG; stb would
+  // memcpy into a null buffer for it, fuzz-found): to the same pixels.
+  const RunResult good_hash = run_under("", "hash " + good.string());
+  EXPECT_EQ(good_hash.exit_code, 0) << good_hash.err;
+  const fs::path empty_idat =
+      dir.write("empty_idat.png", signature + chunk("IHDR", ihdr) + chunk("IDAT", "") + after_ihdr);
+  const RunResult empty_hash = run_under("", "hash " + empty_idat.string());
+  EXPECT_EQ(empty_hash.exit_code, 0) << empty_hash.err;
+  EXPECT_EQ(empty_hash.out.substr(0, 80), good_hash.out.substr(0, 80));  // sha256 of the pixels
 }
 
 }  // namespace

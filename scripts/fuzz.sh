@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Builds a libFuzzer target with Debian's clang into build-fuzz/ and runs it for SECONDS.
+#   scripts/fuzz.sh scene [SECONDS] [libFuzzer flags...]   the scene loader and validator
+#   scripts/fuzz.sh png   [SECONDS] [libFuzzer flags...]   the PNG reader of `toptrace hash`
+# SECONDS defaults to 600. The working corpus (build-fuzz/corpus-TARGET/) grows across runs; it is
+# seeded from the shipped scenes (or fuzz/png_seeds/) and tests/fuzz/TARGET/. An input that
+# crashes, hangs (> 10 s), leaks or trips a sanitizer is written to tests/fuzz/TARGET/crashes/:
+# fix the bug and commit the file, which tests/fuzz replays in every normal build. At the end the
+# corpus is merged into the small committed one, tests/fuzz/TARGET/corpus/ (only inputs that add
+# coverage). The statistics line is what docs/robustness.md quotes.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+target="${1:-}"
+seconds="${2:-600}"
+[ $# -gt 0 ] && shift
+[ $# -gt 0 ] && shift
+case "$target" in
+  scene)
+    seeds=("$here/scenes" "$here/tests/golden/scenes")
+    limits=()
+    ;;
+  png)
+    seeds=("$here/fuzz/png_seeds")  # every colour type, depth, interlace (make_png_seeds.py)
+    limits=(-max_len=4096)
+    ;;
+  *)
+    echo "usage: scripts/fuzz.sh scene|png [SECONDS] [libFuzzer flags...]" >&2
+    exit 2
+    ;;
+esac
+
+clang="$(command -v clang++-14 || command -v clang++ || true)"
+if [ -z "$clang" ]; then
+  echo "fuzz.sh: no clang++ found; libFuzzer needs clang: apt-get install clang-14" >&2
+  exit 2
+fi
+if [ ! -e "$("$clang" -print-runtime-dir)/libclang_rt.fuzzer-x86_64.a" ]; then
+  echo "fuzz.sh: $clang has no libFuzzer runtime (libclang_rt.fuzzer); apt-get install" \
+    "libclang-common-14-dev" >&2
+  exit 2
+fi
+
+build="$here/build-fuzz"
+cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER="$clang" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DTOPTRACE_LAYERS="util;physics;scene;media" \
+  -DTOPTRACE_BUILD_TESTS=OFF -DTOPTRACE_BUILD_BENCH=OFF -DTOPTRACE_BUILD_FUZZ=ON \
+  -DTOPTRACE_SANITIZE=fuzzer-no-link,address,undefined >/dev/null
+cmake --build "$build" -j2 --target "${target}_fuzz"
+
+corpus="$build/corpus-$target"
+kept="$here/tests/fuzz/$target"
+mkdir -p "$corpus" "$kept/corpus" "$kept/crashes"
+dict=()
+[ -f "$here/fuzz/$target.dict" ] && dict=(-dict="$here/fuzz/$target.dict")
+
+echo "fuzz.sh: $target for $seconds s; corpus $corpus; new crash inputs go to $kept/crashes/"
+status=0
+"$build/fuzz/${target}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix="$kept/crashes/" "${dict[@]}" "${limits[@]}" "$@" \
+  "$corpus" "${seeds[@]}" "$kept/corpus" "$kept/crashes" || status=$?
+echo "fuzz.sh: corpus $(find "$corpus" -type f | wc -l) inputs," \
+  "$(du -sk "$corpus" | cut -f1) KiB"
+
+# Keep a minimal corpus in the repository: inputs of the working corpus that add coverage.
+"$build/fuzz/${target}_fuzz" -merge=1 -timeout=10 -rss_limit_mb=2048 "${limits[@]}" "$kept/corpus" "$corpus" \
+  >/dev/null 2>&1 || true
+echo "fuzz.sh: tests/fuzz/$target/corpus: $(find "$kept/corpus" -type f | wc -l) inputs;" \
+  "tests/fuzz/$target/crashes: $(find "$kept/crashes" -type f | wc -l) inputs"
+exit "$status"

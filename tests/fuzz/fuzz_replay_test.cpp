@@ -1,0 +1,138 @@
+// Every input the libFuzzer targets found that crashed, hung, leaked or tripped a sanitizer
+// (tests/fuzz/<target>/crashes/, one ctest test each), and the minimised corpora
+// (tests/fuzz/<target>/corpus/), replayed through the real code: each must be refused with an
+// InputError that names the input, or load fine and satisfy what the fuzz target checks. Under
+// the sanitizer build (scripts/test.sh) a leak or a report in any of them fails the suite too.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "media/png.hpp"
+#include "physics/body.hpp"
+#include "scene/scene.hpp"
+#include "util/error.hpp"
+
+namespace toptrace {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRoot = fs::path(TOPTRACE_SOURCE_DIR) / "tests" / "fuzz";
+
+std::vector<fs::path> files_in(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (fs::is_directory(dir))
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file() && e.path().filename() != "README.md") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string bytes_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// "" when the input is handled as the loader promises, else what went wrong.
+std::string replay_scene(const fs::path& path) {
+  const std::string name = path.filename().string();
+  try {
+    const scene::Scene s = scene::parse_scene(bytes_of(path), name);
+    const physics::Model model = physics::make_model(s.body, s.gravity);
+    if (!(s.simulation.duration > 0) || !s.initial.omega.allFinite() ||
+        !model.inertia_inv.allFinite())
+      return "accepted a scene the physics cannot take";
+    return "";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    return what.rfind(name, 0) == 0 ? "" : "refusal does not name the input: " + what;
+  } catch (const std::exception& e) {
+    return std::string("escaped as another exception: ") + e.what();
+  }
+}
+
+std::string replay_png(const fs::path& path) {
+  const std::string name = path.filename().string();
+  try {
+    const std::string bytes = bytes_of(path);
+    const Image image = media::decode_png(
+        std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), name);
+    if (image.width <= 0 || image.height <= 0 ||
+        image.rgba.size() != 4 * static_cast<std::size_t>(image.width) * image.height)
+      return "decoded an image whose size and pixels disagree";
+    return "";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    return what.rfind(name + ": cannot read PNG", 0) == 0 ? "" : "unclear refusal: " + what;
+  } catch (const std::exception& e) {
+    return std::string("escaped as another exception: ") + e.what();
+  }
+}
+
+std::string replay(const fs::path& path) {
+  return path.parent_path().parent_path().filename() == "png" ? replay_png(path)
+                                                              : replay_scene(path);
+}
+
+// One test per input that ever crashed, named by its file.
+class FuzzCrash : public ::testing::TestWithParam<fs::path> {};
+
+TEST_P(FuzzCrash, IsHandledCleanly) {
+  EXPECT_EQ(replay(GetParam()), "") << GetParam();
+}
+
+std::vector<fs::path> crash_inputs() {
+  std::vector<fs::path> all = files_in(kRoot / "scene" / "crashes");
+  for (const fs::path& p : files_in(kRoot / "png" / "crashes")) all.push_back(p);
+  return all;
+}
+
+std::string test_name(const ::testing::TestParamInfo<fs::path>& info) {
+  std::string name = info.param.parent_path().parent_path().filename().string() + "_" +
+                     info.param.filename().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Found, FuzzCrash, ::testing::ValuesIn(crash_inputs()), test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(FuzzCrash);
+
+// The corpora: many inputs each, one test per target. The input being replayed is printed
+// first, so a crash names it in the test's output.
+void replay_corpus(const std::string& target, std::size_t at_least) {
+  const std::vector<fs::path> inputs = files_in(kRoot / target / "corpus");
+  EXPECT_GE(inputs.size(), at_least) << "the committed corpus of " << target << " is missing";
+  for (const fs::path& path : inputs) {
+    std::cerr << "replaying " << path.filename().string() << "\n";
+    const std::string problem = replay(path);
+    EXPECT_EQ(problem, "") << path;
+  }
+  std::cerr << inputs.size() << " inputs replayed\n";
+}
+
+TEST(FuzzCorpus, SceneInputsAreLoadedOrRefusedCleanly) {
+  replay_corpus("scene", 100);
+}
+
+TEST(FuzzCorpus, PngInputsAreDecodedOrRefusedCleanly) {
+  replay_corpus("png", 50);
+}
+
+// The replay's two good outcomes: a shipped scene loads; a syntax error is refused by name.
+TEST(FuzzCorpus, ReplayAcceptsALoadedSceneAndANamedRefusal) {
+  EXPECT_EQ(replay_scene(fs::path(TOPTRACE_SOURCE_DIR) / "scenes" / "sleeping.toml"), "");
+  const fs::path temp = fs::temp_directory_path() / "toptrace_fuzz_replay_bad.toml";
+  std::ofstream(temp) << "[body\n";
+  EXPECT_EQ(replay_scene(temp), "");  // refused with file:line:column: fine
+  fs::remove(temp);
+}
+
+}  // namespace
+}  // namespace toptrace
