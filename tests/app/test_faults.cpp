@@ -16,6 +16,7 @@
 #include "media/frame_sink.hpp"
 #include "media/png.hpp"
 #include "subprocess.hpp"
+#include "util/error.hpp"
 
 namespace toptrace::test {
 namespace {
@@ -306,16 +307,28 @@ TEST(Faults, CorruptOrTruncatedPngGivenToHashIsRefusedByName) {
        signature + chunk("IHDR", ihdr) + be32(1u << 30) + "IDAT" + after_ihdr.substr(8, 200),
        "chunk 1 (IDAT, at byte 33) claims 1073741824 bytes"},
   };
+  // Every case through the reader `hash` uses (in this process: fast, also under ASan) ...
   for (const Case& c : cases) {
     const fs::path path = dir.write(c.name, c.bytes);
-    const RunResult r = run_under("", "hash " + path.string());
-    EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.err;
-    EXPECT_TRUE(contains(r.err, path.string() + ": cannot read PNG")) << c.name << ": " << r.err;
-    EXPECT_TRUE(contains(r.err, c.says)) << c.name << ": " << r.err;
-    EXPECT_EQ(r.out, "") << c.name;
+    try {
+      media::read_png(path);
+      ADD_FAILURE() << c.name << " was decoded";
+    } catch (const InputError& e) {
+      EXPECT_TRUE(contains(e.what(), path.string() + ": cannot read PNG")) << e.what();
+      EXPECT_TRUE(contains(e.what(), c.says)) << c.name << ": " << e.what();
+    }
+  }
+  // ... and some through the binary: exit 2, the file named, nothing on stdout, also with
+  // --compare and after a good image.
+  for (const char* name : {"half.png", "garbage_idat.png", "text.png", "idat_claims_1GiB.png"}) {
+    const fs::path path = dir.path() / name;
+    const RunResult r = run_under("", "hash " + good.string() + " " + path.string());
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, path.string() + ": cannot read PNG")) << name << ": " << r.err;
+    EXPECT_FALSE(contains(r.out, path.string())) << r.out;
     const RunResult compare =
         run_under("", "hash --compare " + good.string() + " " + path.string());
-    EXPECT_EQ(compare.exit_code, 2) << c.name << "\n" << compare.err;
+    EXPECT_EQ(compare.exit_code, 2) << name << "\n" << compare.err;
   }
   // The good one still hashes, and so does it with an empty IDAT first (legal PNG; stb would
   // memcpy into a null buffer for it, fuzz-found): to the same pixels.

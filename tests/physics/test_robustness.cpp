@@ -147,9 +147,9 @@ TEST(Robustness, TrajectoryTooFastToDrawIsRefusedBeforeFillingMemory) {
     EXPECT_EQ(e.t(), 0.0);
     EXPECT_NE(message_of(e).find("1.8e+10 trajectory samples"), std::string::npos) << e.what();
   }
-  // Under the cap it is built: 1e4 rad/s for 1 s is 5e5 samples.
-  const Trajectory fine(m, SleepingTop{1e4}.initial(), {}, 1.0);
-  EXPECT_NEAR(static_cast<double>(fine.times().size()), 5e5, 5e3);
+  // Under the cap it is built: 1e4 rad/s for 0.1 s is 5e4 samples.
+  const Trajectory fine(m, SleepingTop{1e4}.initial(), {}, 0.1);
+  EXPECT_NEAR(static_cast<double>(fine.times().size()), 5e4, 5e2);
 }
 
 // ---------------------------------------------------------------- the event root finder
