@@ -148,9 +148,22 @@ TEST(Valgrind, ShortStillAndMp4HaveNoMemcheckErrorInOurCode) {
       << log;
   const std::vector<Error> errors = parse_errors(report);
   std::string ours, theirs;
-  for (const Error& e : errors) (attributable_to_us(e) ? ours : theirs) += describe(e);
+  int ours_count = 0;
+  for (const Error& e : errors) {
+    ours_count += attributable_to_us(e);
+    (attributable_to_us(e) ? ours : theirs) += describe(e);
+  }
   EXPECT_EQ(ours, "") << "memcheck errors in toptrace's code:\n" << ours;
   if (!theirs.empty()) std::cerr << "third-party errors not suppressed:\n" << theirs;
+  // What valgrind.supp hid, for docs/robustness.md (ctest -V shows it).
+  const std::string counts = element(report, "suppcounts");
+  for (std::size_t at = counts.find("<pair>"); at != std::string::npos;
+       at = counts.find("<pair>", at + 1)) {
+    const std::string pair = counts.substr(at, counts.find("</pair>", at) - at);
+    std::cerr << "suppressed " << text_of(pair, "count") << "x: " << text_of(pair, "name") << "\n";
+  }
+  std::cerr << "memcheck: " << errors.size() << " errors not suppressed, " << ours_count
+            << " of them in our code\n";
   // 99 is memcheck's code for "errors found"; anything else is toptrace's own exit code.
   EXPECT_TRUE(code == 0 || (code == 99 && ours.empty())) << "exit " << code << ":\n" << log;
 
