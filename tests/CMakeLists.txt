@@ -33,8 +33,11 @@ set(_needs_sweep util options physics viz scene render media pipeline sweep)
 set(_needs_app util options physics viz scene render media plot pipeline figures sweep app)
 set(_needs_golden util options physics viz scene render media plot pipeline figures)
 set(_needs_architecture util)
+# the fuzzers' inputs replayed (scene loader, PNG reader); valgrind runs the binary
+set(_needs_fuzz util options physics scene media)
+set(_needs_valgrind util options physics viz scene render media plot pipeline figures sweep app)
 foreach(folder util options physics viz scene render media plot figures golden pipeline sweep app
-               architecture)
+               architecture fuzz valgrind)
   set(_have TRUE)
   foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)

@@ -72,7 +72,8 @@ struct PngSequenceOptions {
 // written strictly in order, each atomically (temporary + rename): the folder only ever holds
 // whole files, frames 0 .. n-1 with no gap, whatever the threads do. An encode or write error
 // stops the sequence at the frame that failed (later frames are not written) and is rethrown
-// by the next write() or finish(). finish() waits until every accepted frame is written;
+// by the next write() or finish(), naming the frame that failed and the complete frames kept
+// (a full disk). finish() waits until every accepted frame is written;
 // abort() drops the frames not yet written and keeps those already written. Existing files of
 // the same names are replaced.
 class PngSequenceSink final : public FrameSink {

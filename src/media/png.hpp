@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "util/image.hpp"
@@ -40,7 +42,17 @@ void write_png_bytes(const std::filesystem::path& path, const std::vector<std::u
 // encode_png() + write_png_bytes().
 void write_png(const std::filesystem::path& path, const Image& image);
 
-// Reads any PNG as RGBA8, rows top-down. Throws InputError naming the file when it cannot.
+// The largest PNG read, in pixels (8192 x 8192): a few hundred bytes of PNG can claim an image
+// of 2^48 pixels, and decoding one that large would exhaust memory.
+inline constexpr std::int64_t kMaxPngPixels = std::int64_t{1} << 26;
+
+// Reads any PNG as RGBA8, rows top-down. Throws InputError naming the file when it cannot: not
+// a PNG, corrupt or truncated, or over kMaxPngPixels.
 Image read_png(const std::filesystem::path& path);
+
+// The same for a PNG already in memory; `name` stands for the file in messages. `max_pixels`
+// below kMaxPngPixels lets the fuzz target refuse large claims early and run faster.
+Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name,
+                 std::int64_t max_pixels = kMaxPngPixels);
 
 }  // namespace toptrace::media

@@ -99,6 +99,15 @@ struct PngSequenceSink::Impl {
     }
   }
 
+  // After a write error: every frame already written is a complete PNG (each went through a
+  // temporary and a rename), so they stay, and the message says which.
+  std::string kept() const {
+    const std::string where = " in " + folder.string();
+    if (written == 0) return "no frames were written" + where;
+    return "kept the " + std::to_string(written) + " complete frames " + frame_name(0) + " .. " +
+           frame_name(written - 1) + where;
+  }
+
   // Writes every encoded frame that is next in order. Called with the lock held; releases it
   // while a file is written.
   void write_in_order(std::unique_lock<std::mutex>& lock) {
@@ -109,6 +118,8 @@ struct PngSequenceSink::Impl {
       std::exception_ptr failed;
       try {
         write_png_bytes(folder / frame_name(node.key()), node.mapped());
+      } catch (const RuntimeError& e) {
+        failed = std::make_exception_ptr(RuntimeError(std::string(e.what()) + "; " + kept()));
       } catch (...) {
         failed = std::current_exception();
       }
