@@ -62,7 +62,10 @@ int main(int argc, char** argv) {
 
     const std::filesystem::path out = std::filesystem::temp_directory_path() / "toptrace_bench.mp4";
     t0 = Clock::now();
-    const pipeline::AnimationResult r = scene_renderer.animate({out, {}, 0, 0, true});
+    pipeline::AnimationJob job;
+    job.mp4 = out;
+    job.quiet = true;
+    const pipeline::AnimationResult r = scene_renderer.animate(job);
     const double total_s = seconds_since(t0);
     std::printf(
         "%dx%d, %lld frames: render only %.2f s (%.1f ms/frame); simulate+render+encode %.2f s "

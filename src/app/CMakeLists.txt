@@ -16,6 +16,7 @@ add_library(toptrace_app STATIC
   render_command.cpp
   figures_command.cpp
   sweep_command.cpp
+  merge_command.cpp
 )
 target_link_libraries(toptrace_app
   PUBLIC toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11

@@ -5,6 +5,7 @@
 #include "app/cli.hpp"
 #include "app/figures_command.hpp"
 #include "app/hash_command.hpp"
+#include "app/merge_command.hpp"
 #include "app/render_command.hpp"
 #include "app/simulate_command.hpp"
 #include "app/sweep_command.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   toptrace::app::add_render_command(root);
   toptrace::app::add_figures_command(root);
   toptrace::app::add_sweep_command(root);
+  toptrace::app::add_merge_command(root);
   toptrace::app::add_hash_command(root);
   return toptrace::app::run_cli(root, argc, argv);
 }

@@ -5,21 +5,26 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/exit_codes.hpp"
+#include "media/image_hash.hpp"
 #include "options/checks.hpp"
 #include "options/names.hpp"
+#include "options/part.hpp"
 #include "physics/integrator.hpp"
 #include "pipeline/render_plan.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
 #include "scene/units.hpp"
+#include "toptrace/version.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
 
@@ -40,6 +45,7 @@ struct RenderFlags {
   std::optional<double> speed;
   std::string backend;
   std::optional<int> msaa;
+  std::string segment;  // "I/N"
   bool quiet = false;
 };
 
@@ -115,11 +121,25 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
   }
 }
 
+// Names one render, for the segments' tags: the scene file's bytes, every flag that changes the
+// pictures, and the toptrace version. Segments rendered with different ones are not joined.
+std::string render_id(const RenderFlags& f, const scene::Scene& s) {
+  std::ifstream in(s.source, std::ios::binary);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  require_input(!in.bad(), s.source.string() + ": cannot read the scene file");
+  text += fmt::format("\n--size {} --fps {} --duration {} --speed {} --backend {} --msaa {} {}",
+                      f.size, f.fps ? fmt::format("{:.17g}", *f.fps) : "", f.duration,
+                      f.speed ? fmt::format("{:.17g}", *f.speed) : "", f.backend,
+                      f.msaa ? std::to_string(*f.msaa) : "", kVersion);
+  return media::sha256_hex(text).substr(0, 16);
+}
+
 // From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
 // -o DIR), else the scene's [[output]] list inside the output folder.
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
     require_input(f.at.empty(), "--at: only with --png");
+    require_input(f.segment.empty(), "--segment: only with --mp4 (and without --png or --frames)");
     return pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
   }
   pipeline::RenderPlan plan;
@@ -133,6 +153,13 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
     plan.add_still(s, f.at.empty() ? s.simulation.duration : parse_time(f.at, "--at"),
                    path(f.png, "--png"), 0, 0);
   if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
+  if (!f.segment.empty()) {
+    require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty(),
+                  "--segment: only with --mp4 (and without --png or --frames)");
+    pipeline::AnimationJob& job = plan.animation_job(s, f.quiet);
+    job.segment = options::parse_part(f.segment, "--segment");
+    job.render = render_id(f, s);
+  }
   if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
   return plan;
 }
@@ -188,6 +215,9 @@ void add_render_command(CLI::App& root) {
   cmd->add_option("--speed", f->speed, "Simulated seconds per video second (0.25: 4x slow motion)");
   cmd->add_option("--backend", f->backend, "OpenGL backend: osmesa (default) or egl");
   cmd->add_option("--msaa", f->msaa, "Samples per pixel: 1, 2, 4 or 8");
+  cmd->add_option("--segment", f->segment,
+                  "With --mp4: render only segment I/N of the animation (whole GOPs, starting on "
+                  "a key frame); join the segments with `toptrace merge`");
   cmd->add_flag("-q,--quiet", f->quiet, "No progress output");
   cmd->footer(
       "Examples:\n"
@@ -196,6 +226,8 @@ void add_render_command(CLI::App& root) {
       "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"
+      "  toptrace render scenes/fast_top.toml --mp4 part2.mp4 --segment 2/4   # then toptrace "
+      "merge\n"
       "Ctrl-C during an animation finishes the MP4 with the frames so far (exit code 130).");
   cmd->callback([f] {
     const int code = run(*f);

@@ -110,13 +110,12 @@ struct EvpDeleter {
 
 }  // namespace
 
-std::string pixel_sha256(const Image& image) {
-  require_valid(image);
+std::string sha256_hex(std::string_view bytes) {
   std::unique_ptr<EVP_MD_CTX, EvpDeleter> ctx(EVP_MD_CTX_new());
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
   if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1 ||
-      EVP_DigestUpdate(ctx.get(), image.rgba.data(), image.rgba.size()) != 1 ||
+      EVP_DigestUpdate(ctx.get(), bytes.data(), bytes.size()) != 1 ||
       EVP_DigestFinal_ex(ctx.get(), digest, &length) != 1) {
     throw RuntimeError("OpenSSL SHA-256 failed");
   }
@@ -127,6 +126,11 @@ std::string pixel_sha256(const Image& image) {
     text += kHex[digest[i] & 15];
   }
   return text;
+}
+
+std::string pixel_sha256(const Image& image) {
+  require_valid(image);
+  return sha256_hex({reinterpret_cast<const char*>(image.rgba.data()), image.rgba.size()});
 }
 
 std::uint64_t phash(const Image& image) {

@@ -38,7 +38,9 @@ struct ImageHashes {
 // empty image or one whose rgba size is not width*height*4.
 ImageHashes hash_image(const Image& image);
 
-std::string pixel_sha256(const Image& image);
+std::string pixel_sha256(const Image& image);  // of the RGBA bytes
+// SHA-256 of any bytes, 64 lowercase hex digits.
+std::string sha256_hex(std::string_view bytes);
 std::uint64_t phash(const Image& image);
 std::uint64_t dhash(const Image& image);
 

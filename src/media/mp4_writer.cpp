@@ -43,6 +43,8 @@ void validate(const std::filesystem::path& path, const Mp4Options& o) {
                 where + "unknown x264 preset '" + o.preset +
                     "', expected one of ultrafast, superfast, veryfast, faster, fast, medium, "
                     "slow, slower, veryslow, placebo");
+  require_input(o.gop_frames >= 0,
+                where + "gop_frames must be >= 0, got " + std::to_string(o.gop_frames));
   require_input(o.threads >= 0, where + "threads must be >= 0, got " + std::to_string(o.threads));
   const auto parent = path.parent_path();
   require_input(parent.empty() || std::filesystem::is_directory(parent),
@@ -54,14 +56,17 @@ double milliseconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-// fps.num * 2^k >= 10000: the same timescale the mp4 muxer picks for the track.
+}  // namespace
+
 std::int64_t movie_timescale(FrameRate fps) {
   std::int64_t scale = fps.num;
   while (scale < 10000) scale *= 2;
   return scale;
 }
 
-}  // namespace
+int default_gop_frames(FrameRate fps) {
+  return std::max(1, static_cast<int>(std::lround(2.0 * fps.num / fps.den)));
+}
 
 struct Mp4Writer::Impl {
   // Declared first so it is destroyed last, after the muxer has closed the file.
@@ -74,6 +79,8 @@ struct Mp4Writer::Impl {
   av::FramePtr frame;
   av::PacketPtr packet;
   std::int64_t frames = 0;
+  int gop = 1;                 // frames per GOP, each GOP from a fresh encoder
+  std::int64_t gop_start = 0;  // the current encoder's first frame: its pts 0
   Mp4Timings timings;
   bool open = false;       // accepting frames
   bool committed = false;  // renamed into place by finish()
@@ -81,6 +88,7 @@ struct Mp4Writer::Impl {
   Impl(const std::filesystem::path& path, const Mp4Options& o);
   std::string name() const { return file->final_path().string(); }
   void open_encoder();
+  void next_encoder();
   void open_muxer();
   void open_converter();
   void drain(bool until_eof);
@@ -88,6 +96,7 @@ struct Mp4Writer::Impl {
 
 Mp4Writer::Impl::Impl(const std::filesystem::path& path, const Mp4Options& o) : options(o) {
   validate(path, o);
+  gop = o.gop_frames > 0 ? o.gop_frames : default_gop_frames(o.fps);
   file.emplace(path);
   open_encoder();
   open_muxer();
@@ -106,8 +115,7 @@ void Mp4Writer::Impl::open_encoder() {
   c.pix_fmt = AV_PIX_FMT_YUV420P;
   c.time_base = AVRational{options.fps.den, options.fps.num};  // one tick per frame
   c.framerate = AVRational{options.fps.num, options.fps.den};
-  // A keyframe every ~2 s keeps seeking in browsers and players quick.
-  c.gop_size = std::max(1, static_cast<int>(std::lround(2.0 * options.fps.num / options.fps.den)));
+  c.gop_size = gop;  // one GOP per encoder (next_encoder), so x264 never inserts another IDR
   c.thread_count = options.threads;
   c.color_range = AVCOL_RANGE_MPEG;  // limited (16..235): what browsers assume
   c.color_primaries = AVCOL_PRI_BT709;
@@ -144,6 +152,8 @@ void Mp4Writer::Impl::open_muxer() {
   // ©cmt names us; ©too stays the muxer's own "Lavf<version>" (movenc writes it itself).
   const std::string made_by = std::string("toptrace ") + kVersion;
   av_dict_set(&format->metadata, "comment", made_by.c_str(), 0);
+  if (!options.description.empty())
+    av_dict_set(&format->metadata, "description", options.description.c_str(), 0);
   av::check(avio_open(&format->pb, temp.c_str(), AVIO_FLAG_WRITE),
             name() + ": cannot open temporary file " + temp + " for writing");
   AVDictionary* muxer_options = nullptr;
@@ -179,6 +189,20 @@ void Mp4Writer::Impl::open_converter() {
   av::check(av_frame_get_buffer(frame.get(), 0), name() + ": allocating a YUV frame");
 }
 
+// Flushes the encoder of the GOP that ended into the file and opens a fresh one for the next,
+// which starts on an IDR frame with empty rate-control and lookahead state: what a segment
+// starting at this frame would do. Its headers (SPS/PPS) must equal the stream's.
+void Mp4Writer::Impl::next_encoder() {
+  av::check(avcodec_send_frame(codec.get(), nullptr), name() + ": flushing the encoder");
+  drain(true);
+  gop_start = frames;
+  open_encoder();
+  const AVCodecParameters& p = *stream->codecpar;
+  const bool same = p.extradata_size == codec->extradata_size &&
+                    std::equal(p.extradata, p.extradata + p.extradata_size, codec->extradata);
+  if (!same) throw RuntimeError(name() + ": the encoder's H.264 headers changed between GOPs");
+}
+
 // Moves every packet the encoder has ready into the file.
 void Mp4Writer::Impl::drain(bool until_eof) {
   for (;;) {
@@ -187,6 +211,8 @@ void Mp4Writer::Impl::drain(bool until_eof) {
     if (got == AVERROR_EOF) return;
     av::check(got, name() + ": encoding H.264");
     packet->duration = 1;  // every frame shows for exactly 1/fps
+    packet->pts += gop_start;
+    packet->dts += gop_start;
     av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
     packet->stream_index = stream->index;
     av::check(av_interleaved_write_frame(format.get(), packet.get()),
@@ -230,7 +256,8 @@ void Mp4Writer::write(const Image& image) {
     const auto t0 = Clock::now();
     sws_scale(m.sws.get(), src, src_stride, 0, image.height, m.frame->data, m.frame->linesize);
     const auto t1 = Clock::now();
-    m.frame->pts = m.frames;
+    if (m.frames > 0 && m.frames % m.gop == 0) m.next_encoder();
+    m.frame->pts = m.frames - m.gop_start;
     av::check(avcodec_send_frame(m.codec.get(), m.frame.get()),
               m.name() + ": sending frame " + std::to_string(m.frames) + " to the encoder");
     m.drain(false);

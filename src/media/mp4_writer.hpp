@@ -3,9 +3,12 @@
 //
 // Guarantees: yuv420p, BT.709 limited range (signalled in the stream and the container),
 // moov before mdat (+faststart), time base 1/fps with pts = frame index, so N frames at F fps
-// last exactly N/F s; the encoder is drained on finish(). The file is written under a
-// temporary name beside the final path and renamed only after the trailer is written: the
-// final path holds a complete, playable MP4 or nothing.
+// last exactly N/F s; the encoder is drained on finish(). Every GOP (gop_frames frames, the last
+// one shorter) is encoded by a fresh x264 encoder and starts on an IDR frame, so a GOP's bytes
+// depend on its own frames only: a video rendered in GOP-aligned segments and joined by
+// merge_segments() (mp4_segments.hpp) holds the same packets as one rendered whole. The file is
+// written under a temporary name beside the final path and renamed only after the trailer is
+// written: the final path holds a complete, playable MP4 or nothing.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -31,7 +34,17 @@ struct Mp4Options {
   // any machine; x264 is deterministic for a given thread count.
   int threads = 2;
   std::string title;  // MP4 ©nam, e.g. the scene's title; empty = none
+  // Frames per GOP (key frame interval); 0: default_gop_frames(fps), about 2 s.
+  int gop_frames = 0;
+  std::string description;  // MP4 desc, e.g. a segment's tag (mp4_segments.hpp); empty = none
 };
+
+// The movie timescale (mvhd, edit lists) of toptrace's MP4s: fps.num * 2^k >= 10000, the one the
+// mp4 muxer picks for the track, so N frames at F fps last exactly N/F s there too.
+std::int64_t movie_timescale(FrameRate fps);
+
+// About 2 s of frames (at least 1): a key frame that often keeps seeking in browsers quick.
+int default_gop_frames(FrameRate fps);
 
 // Where an MP4's time went so far, ms: RGBA → yuv420p (libswscale), and handing frames to
 // libx264 and muxing what comes back (with x264's own threads, encoding that overlaps the

@@ -6,5 +6,6 @@ add_library(toptrace_options STATIC
   animation_options.cpp
   checks.cpp
   names.cpp
+  part.cpp
 )
 target_link_libraries(toptrace_options PUBLIC toptrace_util glm::glm PRIVATE toptrace_warnings)

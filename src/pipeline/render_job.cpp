@@ -9,6 +9,7 @@
 
 #include "media/encode_pipeline.hpp"
 #include "media/frame_sink.hpp"
+#include "media/mp4_segments.hpp"
 #include "media/png.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
@@ -54,6 +55,9 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   viz::AnimationFrames frames(trajectory_, scene_.rendering.view, a, scene::animation_span(scene_),
                               options.height);
 
+  require_input(!job.segment || (!job.mp4.empty() && job.frames_dir.empty()),
+                "--segment: only with --mp4 (and without --frames)");
+  media::FrameRange range{0, frames.count()};
   std::vector<std::unique_ptr<media::FrameSink>> sinks;
   if (!job.mp4.empty()) {
     media::Mp4Options mp4;
@@ -63,6 +67,14 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
     mp4.crf = a.crf;
     mp4.preset = a.preset;
     mp4.title = scene_.title;
+    mp4.gop_frames = media::default_gop_frames(mp4.fps);
+    if (job.segment) {
+      range = media::segment_frames(frames.count(), mp4.gop_frames, job.segment->index,
+                                    job.segment->count);
+      mp4.description =
+          media::format_segment_tag({job.segment->index, job.segment->count, range.first,
+                                     range.end - range.first, frames.count(), job.render});
+    }
     sinks.push_back(std::make_unique<media::Mp4Sink>(job.mp4, mp4));
   }
   if (!job.frames_dir.empty())
@@ -77,10 +89,10 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
       job.mp4.empty() ? std::move(tee) : std::make_unique<media::AsyncSink>(std::move(tee));
 
   AnimationResult result;
-  result.frames_planned = frames.count();
+  result.frames_planned = range.end - range.first;
   InterruptGuard guard;
   Progress progress(result.frames_planned, "render", job.quiet);
-  for (std::int64_t k = 0; k < result.frames_planned; ++k) {
+  for (std::int64_t k = range.first; k < range.end; ++k) {
     if (interrupted()) {
       result.interrupted = true;
       break;
@@ -88,7 +100,7 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
     Image image = sink->take_spent_frame();  // a buffer the sinks are done with, reused
     renderer.render_into(frames.frame(k), image);
     sink->write(std::move(image));
-    progress.update(k + 1);
+    progress.update(k - range.first + 1);
   }
   sink->finish();
   progress.finish();

@@ -4,8 +4,10 @@
 // hands the images on.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "options/part.hpp"
 #include "options/render_options.hpp"
 #include "physics/sampling.hpp"
 #include "scene/scene.hpp"
@@ -25,13 +27,17 @@ struct AnimationJob {
   int width = 0;                     // px (0: the scene's [render].size)
   int height = 0;
   bool quiet = false;  // no progress on stderr
+  // Only this segment of the MP4's frames (media/mp4_segments.hpp), tagged with `render` so
+  // `toptrace merge` joins only segments of one render; needs an MP4 and no frame folder.
+  std::optional<options::Part> segment;
+  std::string render;
 };
 
 struct AnimationResult {
-  std::int64_t frames = 0;  // frames written
-  std::int64_t frames_planned = 0;
-  bool interrupted = false;  // SIGINT/SIGTERM stopped it early (outputs hold what was done)
-  std::string summary;       // what was written, for the user
+  std::int64_t frames = 0;          // frames written
+  std::int64_t frames_planned = 0;  // of this job (a segment's own)
+  bool interrupted = false;         // SIGINT/SIGTERM stopped it early (outputs hold what was done)
+  std::string summary;              // what was written, for the user
 };
 
 // Simulates the scene once, up to the latest time any job needs, and renders from that.

@@ -2,33 +2,15 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <set>
 
+#include "options/part.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::sweep {
-namespace {
-
-// A whole number ≥ 0, all of `text`.
-std::optional<std::size_t> whole(std::string_view text) {
-  std::size_t value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  return value;
-}
-
-}  // namespace
 
 Shard parse_shard(const std::string& text) {
-  const std::string expected =
-      "--shard: found \"" + text + "\", expected I/N with 1 <= I <= N, e.g. 2/8";
-  const auto slash = text.find('/');
-  require_input(slash != std::string::npos, expected);
-  const std::size_t i = whole(std::string_view(text).substr(0, slash)).value_or(0);
-  const std::size_t n = whole(std::string_view(text).substr(slash + 1)).value_or(0);
-  require_input(n >= 1 && i >= 1 && i <= n, expected);
-  return {i, n};
+  return options::parse_part(text, "--shard");
 }
 
 std::optional<Shard> shard_from_slurm(const Environment& env) {
@@ -37,7 +19,7 @@ std::optional<Shard> shard_from_slurm(const Environment& env) {
   auto number = [&](const char* name) -> std::optional<std::size_t> {
     const char* v = env(name);
     if (!v) return std::nullopt;
-    const auto x = whole(v);
+    const auto x = options::parse_whole(v);
     require_input(x.has_value(), fmt::format("{}: found \"{}\", expected a whole number", name, v));
     return x;
   };
@@ -67,7 +49,7 @@ std::vector<std::size_t> parse_job_list(const std::string& text, std::size_t job
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string item = text.substr(start, comma - start);
-    const auto j = whole(item);
+    const auto j = options::parse_whole(item);
     require_input(j && *j < jobs,
                   fmt::format("--jobs: found \"{}\" in \"{}\", expected job numbers "
                               "0 ... {} separated by commas",

@@ -8,12 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "options/part.hpp"
+
 namespace toptrace::sweep {
 
-struct Shard {
-  std::size_t index = 1;  // I, 1-based
-  std::size_t count = 1;  // N
-};
+using Shard = options::Part;
 
 // "I/N" with 1 ≤ I ≤ N; InputError "--shard: found ..., expected ..." otherwise.
 Shard parse_shard(const std::string& text);

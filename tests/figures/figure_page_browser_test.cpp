@@ -4,26 +4,19 @@
 // Chromium is not installed.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <regex>
 #include <string>
 
 #include "figure_set_files.hpp"
+#include "headless_chromium.hpp"
 #include "temp_dir.hpp"
 
 namespace toptrace::figures {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string chromium() {
-  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
-    if (fs::exists(path)) return path;
-  return "";
-}
 
 // A page of our own that loads index.html in a frame (file:// pages may read each other with
 // --allow-file-access-from-files) and writes what it finds into itself, for --dump-dom.
@@ -51,36 +44,17 @@ document.getElementById('page').addEventListener('load', async () => {
 </script></body></html>)";
 }
 
-std::string run(const std::string& command) {
-  std::string output;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe.get())) output += buffer;
-  return output;
-}
-
 TEST(FigurePage, ChromiumDecodesEveryImageAndVideo) {
-  const std::string browser = chromium();
+  const std::string browser = toptrace::testing::chromium_binary();
   if (browser.empty())
     GTEST_SKIP() << "Chromium is not installed (Debian package chromium, which "
                     "scripts/install-deps.sh installs); the page was not opened in a browser";
   const toptrace::testing::TempDir dir("figure-page");
   const fs::path probe =
       dir.write("probe.html", probe_page(fs::absolute(testing::set_dir() / "index.html")));
-  const std::string command =
-      "timeout 120 '" + browser +
-      "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-      "--disable-background-networking --disable-component-update --disable-sync "
-      "--autoplay-policy=no-user-gesture-required "
-      "--user-data-dir='" +
-      (dir.path() / "profile").string() +
-      "' --allow-file-access-from-files --virtual-time-budget=30000 --dump-dom 'file://" +
-      probe.string() + "' 2>/dev/null";
-  const std::string dom = run(command);
+  const std::string dom = toptrace::testing::dump_dom(browser, probe, dir.path() / "profile");
   const auto begin = dom.find("RESULT"), end = dom.find("END", begin);
-  ASSERT_NE(begin, std::string::npos) << command << "\nthe probe did not finish:\n"
-                                      << dom.substr(0, 2000);
+  ASSERT_NE(begin, std::string::npos) << "the probe did not finish:\n" << dom.substr(0, 2000);
   const std::string result = dom.substr(begin, end - begin);
   int images = 0, videos = 0;
   const std::regex image(R"(IMG (\S+) (\d+) (\d+))"), video(R"(VIDEO (\S+) (\S+) (\d) (\d))");

@@ -10,7 +10,7 @@ target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LI
 
 find_package(nlohmann_json 3 REQUIRED)
 toptrace_add_test(media_tests
-  SOURCES mp4_writer_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
+  SOURCES mp4_writer_test.cpp mp4_segments_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
           golden_check_test.cpp hash_library_test.cpp hash_check_test.cpp mp4_reader_test.cpp
           picture_files_test.cpp hash_folders_test.cpp hash_report_test.cpp png_test.cpp
           png_sequence_sink_test.cpp x264_tuning_test.cpp

@@ -32,7 +32,10 @@ TEST(RenderJob, WrittenFramesAreTheComposedFrames) {
   const toptrace::testing::TempDir dir("render_job_frames");
   const scene::Scene s = small_scene(true);
   const SceneRenderer r(s, 1.0);
-  const AnimationResult result = r.animate({{}, dir.path() / "frames", 0, 0, true});
+  AnimationJob job;
+  job.frames_dir = dir.path() / "frames";
+  job.quiet = true;
+  const AnimationResult result = r.animate(job);
   ASSERT_EQ(result.frames, 13);
   render::Renderer renderer(r.render_options(0, 0));
   viz::AnimationFrames frames(r.trajectory(), s.rendering.view, s.rendering.animation,
