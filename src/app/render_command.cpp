@@ -161,6 +161,7 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
     job.render = render_id(f, s);
   }
   if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
+  if (inside) plan.confine_to(f.output_dir);
   return plan;
 }
 

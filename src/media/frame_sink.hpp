@@ -78,7 +78,10 @@ struct PngSequenceOptions {
 // the same names are replaced.
 class PngSequenceSink final : public FrameSink {
  public:
-  explicit PngSequenceSink(std::filesystem::path folder, PngSequenceOptions options = {});
+  // `confined_to`: the output folder the frames must stay inside (AtomicFile): no symbolic link
+  // inside it is followed. Empty: the folder as given.
+  explicit PngSequenceSink(std::filesystem::path folder, PngSequenceOptions options = {},
+                           std::filesystem::path confined_to = {});
   ~PngSequenceSink() override;  // without finish(): abort()
   PngSequenceSink(const PngSequenceSink&) = delete;
   PngSequenceSink& operator=(const PngSequenceSink&) = delete;

@@ -47,7 +47,7 @@ void validate(const std::filesystem::path& path, const Mp4Options& o) {
                 where + "gop_frames must be >= 0, got " + std::to_string(o.gop_frames));
   require_input(o.threads >= 0, where + "threads must be >= 0, got " + std::to_string(o.threads));
   const auto parent = path.parent_path();
-  require_input(parent.empty() || std::filesystem::is_directory(parent),
+  require_input(!o.confined_to.empty() || parent.empty() || std::filesystem::is_directory(parent),
                 where + "cannot write MP4: folder " + parent.string() + " does not exist");
 }
 
@@ -97,7 +97,10 @@ struct Mp4Writer::Impl {
 Mp4Writer::Impl::Impl(const std::filesystem::path& path, const Mp4Options& o) : options(o) {
   validate(path, o);
   gop = o.gop_frames > 0 ? o.gop_frames : default_gop_frames(o.fps);
-  file.emplace(path);
+  if (o.confined_to.empty())
+    file.emplace(path);
+  else
+    file.emplace(path, o.confined_to);
   open_encoder();
   open_muxer();
   open_converter();

@@ -37,6 +37,9 @@ struct Mp4Options {
   // Frames per GOP (key frame interval); 0: default_gop_frames(fps), about 2 s.
   int gop_frames = 0;
   std::string description;  // MP4 desc, e.g. a segment's tag (mp4_segments.hpp); empty = none
+  // The output folder the file is confined to (AtomicFile): no symbolic link inside it is
+  // followed. Empty: the path as given.
+  std::filesystem::path confined_to;
 };
 
 // The movie timescale (mvhd, edit lists) of toptrace's MP4s: fps.num * 2^k >= 10000, the one the

@@ -240,8 +240,9 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   return PngEncoder().encode(image);
 }
 
-void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png) {
-  AtomicFile file(path);
+void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png,
+                     const std::filesystem::path& root) {
+  AtomicFile file = make_atomic_file(path, root);
   const auto fail = [&](int error) {
     throw RuntimeError("cannot write PNG " + path.string() + ": " +
                        std::generic_category().message(error));
@@ -254,10 +255,11 @@ void write_png_bytes(const std::filesystem::path& path, const std::vector<std::u
   file.commit();
 }
 
-void write_png(const std::filesystem::path& path, const Image& image) {
+void write_png(const std::filesystem::path& path, const Image& image,
+               const std::filesystem::path& root) {
   if (image.width <= 0 || image.height <= 0)
     throw RuntimeError("cannot write an empty image to " + path.string());
-  write_png_bytes(path, encode_png(image));
+  write_png_bytes(path, encode_png(image), root);
 }
 
 Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name,

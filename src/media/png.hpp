@@ -37,10 +37,13 @@ std::vector<std::uint8_t> encode_png(const Image& image);
 
 // Writes bytes from encode_png() to `path` through a temporary file renamed into place, so the
 // path holds a whole PNG or nothing. Throws RuntimeError naming the file when it cannot.
-void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png);
+// With `root`, confined to that output folder (AtomicFile): no symbolic link inside it is followed.
+void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png,
+                     const std::filesystem::path& root = {});
 
 // encode_png() + write_png_bytes().
-void write_png(const std::filesystem::path& path, const Image& image);
+void write_png(const std::filesystem::path& path, const Image& image,
+               const std::filesystem::path& root = {});
 
 // The largest PNG read, in pixels (8192 x 8192): a few hundred bytes of PNG can claim an image
 // of 2^48 pixels, and decoding one that large would exhaust memory.

@@ -19,12 +19,14 @@
 
 #include "media/frame_sink.hpp"
 #include "media/png.hpp"
+#include "util/confined_dir.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::media {
 
 struct PngSequenceSink::Impl {
   std::filesystem::path folder;
+  std::filesystem::path root;  // confined to it, when not empty
   std::size_t queue_bytes;
   std::size_t threads;
 
@@ -43,8 +45,9 @@ struct PngSequenceSink::Impl {
   std::exception_ptr error;
   std::vector<std::jthread> workers;  // last: joined before the members above go
 
-  Impl(std::filesystem::path dir, const PngSequenceOptions& o)
+  Impl(std::filesystem::path dir, const PngSequenceOptions& o, std::filesystem::path confined_to)
       : folder(std::move(dir)),
+        root(std::move(confined_to)),
         queue_bytes(o.queue_bytes),
         threads(o.threads > 0 ? static_cast<std::size_t>(o.threads)
                               : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -117,7 +120,7 @@ struct PngSequenceSink::Impl {
       lock.unlock();
       std::exception_ptr failed;
       try {
-        write_png_bytes(folder / frame_name(node.key()), node.mapped());
+        write_png_bytes(folder / frame_name(node.key()), node.mapped(), root);
       } catch (const RuntimeError& e) {
         failed = std::make_exception_ptr(RuntimeError(std::string(e.what()) + "; " + kept()));
       } catch (...) {
@@ -150,9 +153,14 @@ struct PngSequenceSink::Impl {
   }
 };
 
-PngSequenceSink::PngSequenceSink(std::filesystem::path folder, PngSequenceOptions options)
-    : impl_(std::make_unique<Impl>(std::move(folder), options)) {
+PngSequenceSink::PngSequenceSink(std::filesystem::path folder, PngSequenceOptions options,
+                                 std::filesystem::path confined_to)
+    : impl_(std::make_unique<Impl>(std::move(folder), options, std::move(confined_to))) {
   const std::filesystem::path& dir = impl_->folder;
+  if (!impl_->root.empty()) {  // made, or found, without following a link inside the root
+    const ConfinedDir made(impl_->root, dir.lexically_relative(impl_->root), dir);
+    (void)made;
+  }
   const auto parent = dir.parent_path();
   require_input(
       parent.empty() || std::filesystem::is_directory(parent),

@@ -43,7 +43,7 @@ options::RenderOptions SceneRenderer::render_options(int width, int height) cons
 std::string SceneRenderer::still(const StillJob& job) const {
   render::Renderer renderer(render_options(job.width, job.height));
   const Image image = renderer.render(viz::still_frame(trajectory_, scene_.rendering.view, job.t));
-  media::write_png(job.path, image);
+  media::write_png(job.path, image, job.confined_to);
   return fmt::format("wrote {} ({}x{}, t = {:.4g} s)", job.path.string(), image.width, image.height,
                      job.t);
 }
@@ -68,6 +68,7 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
     mp4.preset = a.preset;
     mp4.title = scene_.title;
     mp4.gop_frames = media::default_gop_frames(mp4.fps);
+    mp4.confined_to = job.confined_to;
     if (job.segment) {
       range = media::segment_frames(frames.count(), mp4.gop_frames, job.segment->index,
                                     job.segment->count);
@@ -78,7 +79,8 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
     sinks.push_back(std::make_unique<media::Mp4Sink>(job.mp4, mp4));
   }
   if (!job.frames_dir.empty())
-    sinks.push_back(std::make_unique<media::PngSequenceSink>(job.frames_dir));
+    sinks.push_back(std::make_unique<media::PngSequenceSink>(
+        job.frames_dir, media::PngSequenceOptions{}, job.confined_to));
   if (sinks.empty())
     throw InputError("render: nothing to write (no MP4 and no frame folder given)");
   std::unique_ptr<media::FrameSink> tee = sinks.size() == 1

@@ -19,6 +19,8 @@ struct StillJob {
   std::filesystem::path path;  // the PNG to write
   int width = 0;               // px (0: the scene's [render].size)
   int height = 0;
+  // The output folder `path` must stay inside (no symbolic link in it followed); empty: none.
+  std::filesystem::path confined_to;
 };
 
 struct AnimationJob {
@@ -27,6 +29,8 @@ struct AnimationJob {
   int width = 0;                     // px (0: the scene's [render].size)
   int height = 0;
   bool quiet = false;  // no progress on stderr
+  // The output folder the MP4 and the frames must stay inside (see StillJob); empty: none.
+  std::filesystem::path confined_to;
   // Only this segment of the MP4's frames (media/mp4_segments.hpp), tagged with `render` so
   // `toptrace merge` joins only segments of one render; needs an MP4 and no frame folder.
   std::optional<options::Part> segment;

@@ -17,7 +17,7 @@ void RenderPlan::add_still(const scene::Scene& s, double t, std::filesystem::pat
   require_input(
       t >= 0 && t <= end,
       fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
-  stills.push_back({t, std::move(path), w, h});
+  stills.push_back({t, std::move(path), w, h, {}});
   t_end = std::max(t_end, t);
 }
 
@@ -28,6 +28,11 @@ AnimationJob& RenderPlan::animation_job(const scene::Scene& s, bool quiet) {
   return *animation;
 }
 
+void RenderPlan::confine_to(const std::filesystem::path& root) {
+  for (StillJob& still : stills) still.confined_to = root;
+  if (animation) animation->confined_to = root;
+}
+
 RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
                               bool keep_sizes, bool quiet) {
   RenderPlan plan;
@@ -35,6 +40,7 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
   const std::string where = s.source.string() + ": output";
   if (s.rendering.outputs.empty()) {
     plan.add_still(s, s.simulation.duration, dir / (s.source.stem().string() + ".png"), 0, 0);
+    plan.confine_to(dir);
     return plan;
   }
   for (const scene::OutputDef& o : s.rendering.outputs) {
@@ -66,6 +72,7 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
     }
   }
   plan.t_end = scene::latest_output_time(s);  // the rule the golden tests simulate by, too
+  plan.confine_to(dir);
   return plan;
 }
 

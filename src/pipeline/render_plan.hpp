@@ -22,10 +22,13 @@ struct RenderPlan {
   // first use (the plan then simulates to the animation's span).
   void add_still(const scene::Scene& s, double t, std::filesystem::path path, int w, int h);
   AnimationJob& animation_job(const scene::Scene& s, bool quiet);
+  // Every job's files stay inside `root`: no symbolic link inside it is followed (AtomicFile).
+  void confine_to(const std::filesystem::path& root);
 };
 
 // The scene's [[output]] list, paths inside `dir` (which is made; paths are checked relative,
-// without ".."), or without outputs one still at the duration named after the scene.
+// without "..", and confined to `dir`), or without outputs one still at the duration named after
+// the scene.
 // `keep_sizes`: per-output sizes apply (false when the command line set the size).
 RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
                               bool keep_sizes, bool quiet);

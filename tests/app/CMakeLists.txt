@@ -16,6 +16,7 @@ toptrace_add_test(app_tests
     local_slurm.cpp
     faults_test.cpp
     segment_command_test.cpp
+    output_confinement_test.cpp
     subprocess.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)

@@ -171,7 +171,9 @@ bool LocalSlurm::wait_until_idle(double seconds) {
 }
 
 int LocalSlurm::client(const std::string& command_line, std::string& output) const {
-  const std::string cmd = "SLURM_CONF=" + shell_quoted(conf_) + " " + command_line + " 2>&1";
+  // Exported, so every command of a list sees this cluster; the output of all of them.
+  const std::string cmd =
+      "export SLURM_CONF=" + shell_quoted(conf_) + "; { " + command_line + "\n} 2>&1";
   output.clear();
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return -1;

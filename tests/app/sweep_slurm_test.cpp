@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "local_slurm.hpp"
+#include "mp4_probe.hpp"
 #include "subprocess.hpp"
 
 namespace toptrace::app {
@@ -78,6 +79,32 @@ TEST_F(OnSlurm, AFourTaskArrayRunsOneShardEachAndTheMergeIsComplete) {
   for (std::size_t j = 0; j < 4; ++j)
     EXPECT_EQ(rows[j + 1].rfind(std::to_string(j) + ",", 0), 0u) << rows[j + 1];
   EXPECT_NE(rows[4].find(",26 rev/s,job-0003,"), std::string::npos) << rows[4];
+}
+
+TEST_F(OnSlurm, SegmentsOfOneAnimationAreRenderedByAnArrayAndJoinedByADependentMerge) {
+  const TempDir dir("slurm-segments");
+  const fs::path out = dir / "joined.mp4", whole = dir / "whole.mp4";
+  const std::string flags = " --duration 3.4 --fps 30";  // 103 frames: two GOPs of 60
+  std::string log;
+  // As docs/cluster.md submits it; then wait until the array and the merge have left the queue.
+  const int status = slurm_->client(
+      "cd " + shell_quoted(kRoot) + " && TOPTRACE=" + shell_quoted(TOPTRACE_BIN) +
+          " sweeps/submit_segments.sh " + shell_quoted(kData / "small_scene.toml") + " " +
+          shell_quoted(out) + " 2" + flags +
+          " && for i in $(seq 300); do [ -z \"$(squeue -h)\" ] && exit 0; sleep 1; done; exit 1",
+      log);
+  ASSERT_EQ(status, 0) << log;
+  ASSERT_TRUE(fs::exists(out)) << log << read_file(dir / "joined.parts" / "seg-1.mp4");
+  EXPECT_TRUE(fs::exists(dir / "joined.parts" / "seg-1.mp4"));
+  EXPECT_TRUE(fs::exists(dir / "joined.parts" / "seg-2.mp4"));
+  const RunResult r = run_toptrace("render " + (kData / "small_scene.toml").string() + " --mp4 " +
+                                   whole.string() + flags + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto a = media::testing::decode_mp4(whole), b = media::testing::decode_mp4(out);
+  ASSERT_EQ(a.rgba.size(), 103u);
+  ASSERT_EQ(b.rgba.size(), a.rgba.size());
+  for (std::size_t k = 0; k < a.rgba.size(); ++k)
+    EXPECT_EQ(b.rgba[k].rgba, a.rgba[k].rgba) << "frame " << k;
 }
 
 }  // namespace

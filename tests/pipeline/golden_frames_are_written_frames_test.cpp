@@ -47,7 +47,7 @@ TEST(GoldenMatchesApp, StillAndAnimationFramesHaveTheAppsPixels) {
 
   const toptrace::testing::TempDir dir;
   const SceneRenderer writer(s, golden::simulated_until(s));
-  writer.still({entries[0].t, dir / "still.png", golden::kGoldenWidth, golden::kGoldenHeight});
+  writer.still({entries[0].t, dir / "still.png", golden::kGoldenWidth, golden::kGoldenHeight, {}});
   AnimationJob job;
   job.frames_dir = dir / "frames";
   job.width = golden::kGoldenWidth;
