@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
 
     // Frame building and rendering alone: the same frames, no encoder.
     render::Renderer renderer(s.rendering.render);
-    viz::AnimationFrames frames(traj, s.rendering.view, s.rendering.animation, 10, h);
+    viz::AnimationFrames frames(traj, s.rendering.view, s.rendering.animation, 10, w, h);
     const std::int64_t n = frames.count();
     Image image;
     t0 = Clock::now();

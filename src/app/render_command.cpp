@@ -38,6 +38,9 @@ struct RenderFlags {
   std::optional<double> fps;
   std::string duration;
   std::optional<double> speed;
+  std::string shutter;       // "180", "180 deg", "0"
+  std::string plot;          // "theta,energy_error", "none"
+  std::string side_by_side;  // the MP4 of two scenes side by side
   std::string backend;
   std::optional<int> msaa;
   bool quiet = false;
@@ -57,6 +60,36 @@ double parse_time(const std::string& text, const char* flag) {
                 fmt::format("{}: found \"{}\", expected a time such as 0.6 or \"600 ms\" ({})",
                             flag, text, q.problem));
   return *q.value;
+}
+
+// "180" (degrees), "180 deg", "3.14 rad": the shutter angle in degrees, checked like the key.
+double parse_shutter(const std::string& text) {
+  const std::string with_unit =
+      text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " deg" : text;
+  const scene::QuantityParse q = scene::parse_quantity(with_unit, scene::Quantity::Angle);
+  require_input(q.value.has_value(),
+                fmt::format("--shutter: found \"{}\", expected an angle such as 180 or \"90 deg\" "
+                            "({})",
+                            text, q.problem));
+  const double deg = *q.value * 180 / 3.14159265358979323846;
+  refuse("--shutter", options::check_range("shutter", deg, options::kShutter));
+  return deg;
+}
+
+// "theta,energy_error" (or "none"): each name and the list checked like [animation].plot.
+std::vector<options::PlotQuantity> parse_plot(const std::string& text) {
+  std::vector<options::PlotQuantity> strips;
+  if (text == "none") return strips;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string name = text.substr(from, comma - from);
+    refuse("--plot", options::check_plot_name(name));
+    strips.push_back(*options::plot_named(name));
+    refuse("--plot", options::check_plot_list(strips));
+    from = comma + 1;
+  }
+  return strips;
 }
 
 void parse_size(const std::string& text, int& width, int& height) {
@@ -95,6 +128,8 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
       refuse("--duration",
              options::check_fixed_steps(s.simulation.duration, s.simulation.integrator.step));
   }
+  if (!f.shutter.empty()) r.animation.shutter_deg = parse_shutter(f.shutter);
+  if (!f.plot.empty()) r.animation.plot = parse_plot(f.plot);
   if (!f.backend.empty()) {
     const std::optional<options::Backend> backend = options::backend_named(f.backend);
     require_input(backend.has_value(),
@@ -147,8 +182,10 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
       std::filesystem::create_directories(f.output_dir);
       return scene::resolve_output_path(f.output_dir, p, flag);
     };
-    if (!f.png.empty())
+    if (!f.png.empty()) {
       add_still(f.at.empty() ? end : parse_time(f.at, "--at"), path(f.png, "--png"), 0, 0);
+      if (!f.shutter.empty()) plan.stills.back().shutter_deg = s.rendering.animation.shutter_deg;
+    }
     if (!f.mp4.empty()) animation().mp4 = path(f.mp4, "--mp4");
     if (!f.frames.empty()) animation().frames_dir = path(f.frames, "--frames");
     return plan;
@@ -168,6 +205,7 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
     switch (o.kind) {
       case scene::OutputDef::Kind::Png:
         add_still(o.at, path, w, h);
+        plan.stills.back().shutter_deg = o.shutter_deg;
         break;
       case scene::OutputDef::Kind::Mp4: {
         pipeline::AnimationJob& job = animation();
@@ -194,25 +232,78 @@ Plan make_plan(const RenderFlags& f, const scene::Scene& s) {
   return plan;
 }
 
+int report(const pipeline::AnimationResult& r) {
+  if (r.interrupted) {
+    std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
+                             interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
+    return kExitInterrupted;
+  }
+  std::cerr << "wrote " << r.summary << "\n";
+  return kExitSuccess;
+}
+
+// The scene drawn beside `left` ([animation].beside, or the second scene of --side-by-side),
+// with the same flags applied; refused when it names a scene beside itself in turn.
+scene::Scene load_right(const RenderFlags& f, const std::filesystem::path& file,
+                        const scene::Scene& left) {
+  scene::Scene right = scene::load_scene(file);
+  require_input(right.rendering.animation.beside.empty(),
+                fmt::format("{}: animation.beside: found a scene beside {}, which is itself drawn "
+                            "beside {}; expected at most two scenes side by side",
+                            right.source.string(), right.source.string(), left.source.string()));
+  apply_overrides(f, right);
+  if (const options::Problem p = options::check_same_clock(
+          left.rendering.animation, left.source.string(), right.rendering.animation,
+          right.source.string()))
+    throw InputError("side by side: " + *p);
+  return right;
+}
+
 int run_one(const RenderFlags& f, const std::string& file) {
   scene::Scene s = scene::load_scene(file);
   apply_overrides(f, s);
   const Plan plan = make_plan(f, s);
   const pipeline::SceneRenderer renderer(s, plan.t_end);
   for (const pipeline::StillJob& job : plan.stills) std::cerr << renderer.still(job) << "\n";
-  if (plan.animation) {
-    const pipeline::AnimationResult r = renderer.animate(*plan.animation);
-    if (r.interrupted) {
-      std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
-                               interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
-      return kExitInterrupted;
-    }
-    std::cerr << "wrote " << r.summary << "\n";
-  }
-  return kExitSuccess;
+  if (!plan.animation) return kExitSuccess;
+  if (s.rendering.animation.beside.empty()) return report(renderer.animate(*plan.animation));
+  const scene::Scene right = load_right(f, s.rendering.animation.beside, s);
+  const pipeline::SceneRenderer right_renderer(right, scene::animation_span(right));
+  return report(renderer.animate_beside(right_renderer, *plan.animation));
+}
+
+// toptrace render A.toml B.toml --side-by-side out.mp4 [--frames DIR]
+int run_side_by_side(const RenderFlags& f) {
+  require_input(f.scenes.size() == 2,
+                fmt::format("--side-by-side: found {} scene{}, expected two scenes (left and "
+                            "right)",
+                            f.scenes.size(), f.scenes.size() == 1 ? "" : "s"));
+  require_input(f.png.empty() && f.mp4.empty(),
+                "--side-by-side: expected no --png or --mp4 with it (it is the video)");
+  require_input(std::filesystem::path(f.side_by_side).extension() == ".mp4",
+                fmt::format("--side-by-side: found \"{}\", expected a file name ending in .mp4",
+                            f.side_by_side));
+  scene::Scene left = scene::load_scene(f.scenes[0]);
+  apply_overrides(f, left);
+  left.rendering.animation.beside.clear();
+  const scene::Scene right = load_right(f, f.scenes[1], left);
+  const bool inside = f.output_dir_option->count() > 0;
+  auto path = [&](const std::string& p, const char* flag) -> std::filesystem::path {
+    if (!inside) return p;
+    std::filesystem::create_directories(f.output_dir);
+    return scene::resolve_output_path(f.output_dir, p, flag);
+  };
+  pipeline::AnimationJob job;
+  job.mp4 = path(f.side_by_side, "--side-by-side");
+  if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
+  job.quiet = f.quiet;
+  const pipeline::SceneRenderer left_renderer(left, scene::animation_span(left));
+  const pipeline::SceneRenderer right_renderer(right, scene::animation_span(right));
+  return report(left_renderer.animate_beside(right_renderer, job));
 }
 
 int run(const RenderFlags& f) {
+  if (!f.side_by_side.empty()) return run_side_by_side(f);
   const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
   require_input(!single || f.scenes.size() == 1,
                 fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));
@@ -247,6 +338,14 @@ void add_render_command(CLI::App& root) {
   cmd->add_option("--fps", f->fps, "Video frames per second");
   cmd->add_option("--duration", f->duration, "Simulated seconds to animate (s, or with a unit)");
   cmd->add_option("--speed", f->speed, "Simulated seconds per video second (0.25: 4x slow motion)");
+  cmd->add_option("--shutter", f->shutter,
+                  "Exposure per frame as an angle of the frame interval (degrees, or with a "
+                  "unit; default 180, 0: an instant); with --png, the still's exposure");
+  cmd->add_option("--plot", f->plot,
+                  "Inset strip chart: comma-separated theta, phi_dot, psi_dot, energy_error "
+                  "(or none)");
+  cmd->add_option("--side-by-side", f->side_by_side,
+                  "Render the two scenes given side by side, on one clock, into FILE (MP4)");
   cmd->add_option("--backend", f->backend, "OpenGL backend: osmesa (default) or egl");
   cmd->add_option("--msaa", f->msaa, "Samples per pixel: 1, 2, 4 or 8");
   cmd->add_flag("-q,--quiet", f->quiet, "No progress output");
@@ -257,6 +356,9 @@ void add_render_command(CLI::App& root) {
       "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"
+      "  toptrace render scenes/awakened_n10.toml --mp4 a.mp4 --plot theta,energy_error\n"
+      "  toptrace render scenes/awakened_n10.toml scenes/awakened_n20.toml --side-by-side "
+      "n10_n20.mp4\n"
       "Ctrl-C during an animation finishes the MP4 with the frames so far (exit code 130).");
   cmd->callback([f] {
     const int code = run(*f);

@@ -2,10 +2,16 @@
 // How simulated time becomes video time, and what an animation frame adds to a still
 // ([animation] in a scene file, or the command line's --fps, --speed, --duration).
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace toptrace::options {
+
+// What an inset strip chart may show ([animation].plot, --plot), one strip each, in this order
+// of kPlotNames (names.hpp): θ(t), φ̇(t), ψ̇(t) about k, and |ΔE|/E on a log scale.
+enum class PlotQuantity { Theta, PhiDot, PsiDot, EnergyError };
 
 struct AnimationOptions {
   double fps = 30;                  // video frames per second, in kFps (limits.hpp)
@@ -15,7 +21,18 @@ struct AnimationOptions {
   bool hud = true;                  // t, θ, φ̇, ψ̇ and the relative energy error in a corner
   int crf = 18;                     // x264 constant rate factor, kMinCrf..kMaxCrf
   std::string preset = "veryfast";  // x264 preset, one of kX264Presets (names.hpp)
+  // The exposure of each frame, as an angle of the frame interval (a film camera's rotary
+  // shutter): the frame shows the average of the motion over shutter/360 · speed/fps simulated
+  // seconds centred on its time; 0: an instant. In kShutter.
+  double shutter_deg = 180;
+  std::vector<PlotQuantity> plot;  // an inset strip chart, growing with the video; empty: none
+  // Another scene drawn to the right of this one on the same clock (a scene file; relative
+  // paths are relative to this scene's folder); empty: none.
+  std::filesystem::path beside;
 };
+
+// The simulated seconds one frame's exposure lasts: shutter/360 · speed / fps.
+double exposure_seconds(const AnimationOptions& a);
 
 // The simulated span an animation shows: its own duration, else the simulation's, s.
 double shown_duration(const AnimationOptions& a, double simulation_duration);

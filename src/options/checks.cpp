@@ -1,5 +1,7 @@
 #include "options/checks.hpp"
 
+#include "options/names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -70,6 +72,32 @@ std::optional<FieldProblem> check_animation(const AnimationOptions& a, double si
                                       " frames, expected at most " +
                                       format_number(kMaxVideoFrames)};
   return std::nullopt;
+}
+
+Problem check_plot_name(std::string_view name) {
+  if (plot_named(name)) return std::nullopt;
+  return "found \"" + std::string(name) + "\", expected one of: " + quoted_list(kPlotNames);
+}
+
+Problem check_plot_list(std::span<const PlotQuantity> strips) {
+  if (strips.size() > kMaxPlotStrips)
+    return "found " + std::to_string(strips.size()) + " strips, expected at most " +
+           std::to_string(kMaxPlotStrips) + " (one each of " + quoted_list(kPlotNames) + ")";
+  for (std::size_t i = 0; i < strips.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (strips[i] == strips[j])
+        return "found \"" + std::string(plot_name(strips[i])) +
+               "\" twice, expected each quantity at most once";
+  return std::nullopt;
+}
+
+Problem check_same_clock(const AnimationOptions& left, std::string_view left_name,
+                         const AnimationOptions& right, std::string_view right_name) {
+  if (left.fps == right.fps && left.speed == right.speed) return std::nullopt;
+  return "found fps = " + format_number(left.fps) + ", speed = " + format_number(left.speed) +
+         " in " + std::string(left_name) + " but fps = " + format_number(right.fps) +
+         ", speed = " + format_number(right.speed) + " in " + std::string(right_name) +
+         ", expected the same fps and speed (side by side, both run on one clock)";
 }
 
 Problem check_sample_interval(double dt, double duration) {

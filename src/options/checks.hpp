@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -33,6 +34,17 @@ struct FieldProblem {
   std::string message;
 };
 std::optional<FieldProblem> check_animation(const AnimationOptions& a, double simulation_duration);
+
+// One strip of [animation].plot / --plot: one of kPlotNames ("found \"thetta\", expected one of:
+// \"theta\", ...").
+Problem check_plot_name(std::string_view name);
+// The whole list: at most kMaxPlotStrips, each quantity once.
+Problem check_plot_list(std::span<const PlotQuantity> strips);
+
+// Two animations drawn side by side run on one clock: the same fps and speed. `left` and
+// `right` name them in the message (file names).
+Problem check_same_clock(const AnimationOptions& left, std::string_view left_name,
+                         const AnimationOptions& right, std::string_view right_name);
 
 // dt of `simulate`: kMinSampleInterval ≤ dt ≤ duration and at most kMaxSamples samples.
 Problem check_sample_interval(double dt, double duration);

@@ -2,6 +2,7 @@
 // Every limit a scene file or a command-line flag is held to, defined once. The scene reader,
 // the command line and their messages all use these (docs/scenes.md documents them).
 #include <array>
+#include <cstddef>
 #include <limits>
 #include <string_view>
 
@@ -40,6 +41,8 @@ inline constexpr Range kSpeed{0, 1000, true, false};  // simulated s per video s
 inline constexpr double kMaxVideoFrames = 1e6;        // fps · duration / speed + 1
 inline constexpr Range kOrbit{-360, 360, false, false, "deg/s"};
 inline constexpr int kMinCrf = 0, kMaxCrf = 51;  // x264 constant rate factor
+inline constexpr Range kShutter{0, 360, false, false, "deg"};  // of the frame interval
+inline constexpr std::size_t kMaxPlotStrips = 4;               // [animation].plot, --plot
 
 // [view]: what the camera keeps in view and how big things may be drawn.
 inline constexpr double kMaxViewExtent = 2;   // world units (the trace sphere has radius 1)

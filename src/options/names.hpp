@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "options/animation_options.hpp"
 #include "options/render_options.hpp"
 
 namespace toptrace::options {
@@ -21,6 +22,15 @@ std::optional<Backend> backend_named(std::string_view name);
 inline constexpr std::array<std::string_view, 10> kX264Presets = {
     "ultrafast", "superfast", "veryfast", "faster",   "fast",
     "medium",    "slow",      "slower",   "veryslow", "placebo"};
+
+// [animation].plot and --plot: the strips an inset chart may show, in PlotQuantity's order.
+inline constexpr std::array<std::string_view, 4> kPlotNames = {"theta", "phi_dot", "psi_dot",
+                                                               "energy_error"};
+inline constexpr std::array kPlotQuantities = {PlotQuantity::Theta, PlotQuantity::PhiDot,
+                                               PlotQuantity::PsiDot, PlotQuantity::EnergyError};
+std::string_view plot_name(PlotQuantity q);
+// The quantity called `name`; nothing for an unknown name.
+std::optional<PlotQuantity> plot_named(std::string_view name);
 
 // "\"osmesa\", \"egl\"": a list of names for "expected one of: ..." messages.
 std::string quoted_list(std::span<const std::string_view> names);

@@ -7,43 +7,65 @@
 
 namespace toptrace::physics {
 namespace {
-Eigen::Vector3d axis_rate(const State& s) {  // Ṙ3 = R (Ω × e3) (hb9)
-  return s.R * Eigen::Vector3d(s.omega.y(), -s.omega.x(), 0);
+const Eigen::Vector3d kE3 = Eigen::Vector3d::UnitZ();
+
+Eigen::Vector3d axis_rate(const State& s, const Eigen::Vector3d& a) {  // Ȧ = R (Ω × a) (hb9)
+  return s.R * s.omega.cross(a);
 }
 }  // namespace
 
-double nutation_angle(const Model& model, const State& s) {
-  const Eigen::Vector3d r3 = s.R.col(2);
-  return std::atan2(r3.cross(model.k).norm(), r3.dot(model.k));
+double nutation_angle(const Model& model, const State& s, const Eigen::Vector3d& a) {
+  const Eigen::Vector3d axis = s.R * a;
+  return std::atan2(axis.cross(model.k).norm(), axis.dot(model.k));
 }
 
-double precession_rate(const Model& model, const State& s) {
-  const Eigen::Vector3d r3 = s.R.col(2);
-  const double c = r3.dot(model.k);
-  return r3.cross(axis_rate(s)).dot(model.k) / (1 - c * c);
+double precession_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {
+  const Eigen::Vector3d axis = s.R * a;
+  const double c = axis.dot(model.k);
+  return axis.cross(axis_rate(s, a)).dot(model.k) / (1 - c * c);
 }
 
-double precession_rate_at_pole(const Model& model, const State& s) {
+double precession_rate_at_pole(const Model& model, const State& s, const Eigen::Vector3d& a) {
   const Eigen::Vector3d w = s.omega;
   const Eigen::Vector3d w_dot = omega_dot(model, s.R, w);  // (hb8)
-  const Eigen::Vector3d e3 = Eigen::Vector3d::UnitZ();
-  // R̈3 = d/dt [R (Ω × e3)] = R (Ω × (Ω × e3) + Ω̇ × e3) by (hb9).
-  const Eigen::Vector3d r3_dot = s.R * w.cross(e3);
-  const Eigen::Vector3d r3_ddot = s.R * (w.cross(w.cross(e3)) + w_dot.cross(e3));
-  return r3_dot.cross(r3_ddot).dot(model.k) / (2 * r3_dot.squaredNorm());
+  // Ä = d/dt [R (Ω × a)] = R (Ω × (Ω × a) + Ω̇ × a) by (hb9).
+  const Eigen::Vector3d axis_dot = s.R * w.cross(a);
+  const Eigen::Vector3d axis_ddot = s.R * (w.cross(w.cross(a)) + w_dot.cross(a));
+  return axis_dot.cross(axis_ddot).dot(model.k) / (2 * axis_dot.squaredNorm());
 }
 
+bool at_pole(const Model& model, const State& s, const Eigen::Vector3d& a) {
+  return 1 - std::abs((s.R * a).dot(model.k)) < kPoleTolerance;
+}
+
+double azimuth_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {
+  return at_pole(model, s, a) ? precession_rate_at_pole(model, s, a)
+                              : precession_rate(model, s, a);
+}
+
+double spin_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {
+  const double along = s.omega.dot(a);
+  if (at_pole(model, s, a) && axis_rate(s, a).squaredNorm() == 0) return along;  // asleep
+  return along - azimuth_rate(model, s, a) * (s.R * a).dot(model.k);
+}
+
+double nutation_angle(const Model& model, const State& s) {
+  return nutation_angle(model, s, kE3);
+}
+double precession_rate(const Model& model, const State& s) {
+  return precession_rate(model, s, kE3);
+}
+double precession_rate_at_pole(const Model& model, const State& s) {
+  return precession_rate_at_pole(model, s, kE3);
+}
 bool at_pole(const Model& model, const State& s) {
-  return 1 - std::abs(s.R.col(2).dot(model.k)) < kPoleTolerance;
+  return at_pole(model, s, kE3);
 }
-
 double azimuth_rate(const Model& model, const State& s) {
-  return at_pole(model, s) ? precession_rate_at_pole(model, s) : precession_rate(model, s);
+  return azimuth_rate(model, s, kE3);
 }
-
 double spin_rate(const Model& model, const State& s) {
-  if (at_pole(model, s) && axis_rate(s).squaredNorm() == 0) return s.omega.z();  // asleep
-  return s.omega.z() - azimuth_rate(model, s) * s.R.col(2).dot(model.k);
+  return spin_rate(model, s, kE3);
 }
 
 }  // namespace toptrace::physics

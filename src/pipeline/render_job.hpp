@@ -17,6 +17,7 @@ struct StillJob {
   std::filesystem::path path;  // the PNG to write
   int width = 0;               // px (0: the scene's [render].size)
   int height = 0;
+  double shutter_deg = 0;  // exposure as an angle of [animation]'s frame interval (0: an instant)
 };
 
 struct AnimationJob {
@@ -45,6 +46,11 @@ class SceneRenderer {
   // Renders the frames of viz::AnimationFrames; rendering and encoding overlap. SIGINT/SIGTERM
   // finish the outputs with the frames so far.
   AnimationResult animate(const AnimationJob& job) const;
+  // The same with `right` beside this scene (viz::SideBySideFrames), at this scene's size,
+  // codec settings and title metadata. InputError when the two clocks differ.
+  AnimationResult animate_beside(const SceneRenderer& right, const AnimationJob& job) const;
+
+  const scene::Scene& scene() const { return scene_; }
 
   // The scene's [render] options, with width/height replaced where > 0.
   options::RenderOptions render_options(int width, int height) const;

@@ -34,6 +34,8 @@ add_library(toptrace_render STATIC
   cairo_text.cpp
   text_panel.cpp
   label_overlay.cpp
+  image_overlay.cpp
+  sector_blur.cpp
   renderer.cpp
   gl_info.cpp
   ${embedded}

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "render/cairo_text.hpp"
+#include "render/image_overlay.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::render {
@@ -96,6 +97,7 @@ const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size
 
 void LabelOverlay::draw(Image& image, const viz::FrameScene& scene, bool halo) {
   draw_labels(image, scene, halo);
+  draw_image_overlays(image, scene);
   draw_screen_texts(image, scene);
 }
 

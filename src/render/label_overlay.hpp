@@ -19,7 +19,8 @@ class LabelOverlay {
   // Draws scene.labels at their projected anchors; a halo in the background colour (when
   // `halo`: not over a see-through background) keeps them legible over lines. Labels whose
   // anchor is behind the camera are skipped.
-  // Then scene.screen_texts: the panel in `box` colour, the text over it.
+  // Then scene.images (draw_image_overlays), then scene.screen_texts: the panel in `box`
+  // colour, the text over it.
   void draw(Image& image, const viz::FrameScene& scene, bool halo = true);
 
  private:

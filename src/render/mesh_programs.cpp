@@ -15,6 +15,7 @@ std::string with_defines(const std::string& text, unsigned features) {
   if (features & kShadow) defines += "#define TOPTRACE_SHADOW 1\n";
   if (features & kRim) defines += "#define TOPTRACE_RIM 1\n";
   if (features & kEdge) defines += "#define TOPTRACE_EDGE 1\n";
+  if (features & kBlur) defines += "#define TOPTRACE_BLUR 1\n";
   const auto eol = text.find('\n');
   if (eol == std::string::npos) return text + "\n" + defines;
   return text.substr(0, eol + 1) + defines + text.substr(eol + 1);
@@ -32,7 +33,7 @@ void MeshPrograms::begin_frame(const MeshFrameUniforms& frame) {
 }
 
 const MeshUniforms& MeshPrograms::use(unsigned features) {
-  auto& v = variants_[features & 31u];
+  auto& v = variants_[features & 63u];
   if (!v) {
     v = std::make_unique<Variant>();
     v->program =
@@ -43,7 +44,8 @@ const MeshUniforms& MeshPrograms::use(unsigned features) {
     v->u = {at("u_model"),   at("u_normal_matrix"), at("u_view_projection"), at("u_color"),
             at("u_sectors"), at("u_palette_size"),  at("u_palette"),         at("u_light"),
             at("u_eye"),     at("u_material"),      at("u_shadow_apex"),     at("u_shadow_base"),
-            at("u_shadow")};
+            at("u_shadow"),  at("u_sweep"),        at("u_period"),          at("u_cum"),
+            at("u_cum2")};
   }
   if (bound_ != static_cast<int>(features)) {
     gl_.UseProgram(v->program.get());

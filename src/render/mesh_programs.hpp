@@ -1,5 +1,5 @@
 #pragma once
-// The mesh shader in its variants (lit, sectors, shadow, rim: see shaders/mesh.frag), each
+// The mesh shader in its variants (lit, sectors, shadow, rim, edge, blur: see shaders/mesh.frag), each
 // compiled on first use and kept; per-frame uniforms are sent to a variant once per frame.
 #include <array>
 #include <cstdint>
@@ -20,11 +20,12 @@ enum MeshFeature : unsigned {
   kShadow = 4,   // TOPTRACE_SHADOW
   kRim = 8,      // TOPTRACE_RIM
   kEdge = 16,    // TOPTRACE_EDGE
+  kBlur = 32,    // TOPTRACE_BLUR (with kSectors)
 };
 
 struct MeshUniforms {
   GLint model, normal_matrix, view_projection, color, sectors, palette_size, palette, light, eye,
-      material, shadow_apex, shadow_base, shadow;
+      material, shadow_apex, shadow_base, shadow, sweep, period, cum, cum2;
 };
 
 // What every mesh of a frame shares.
@@ -55,7 +56,7 @@ class MeshPrograms {
   };
   const GlApi& gl_;
   std::string vertex_, fragment_;
-  std::array<std::unique_ptr<Variant>, 32> variants_;
+  std::array<std::unique_ptr<Variant>, 64> variants_;
   MeshFrameUniforms frame_;
   std::uint64_t frame_number_ = 0;
   int bound_ = -1;

@@ -11,11 +11,13 @@
 #include "options/limits.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_objects.hpp"
+#include "render/image_overlay.hpp"
 #include "render/label_overlay.hpp"
 #include "render/line_packing.hpp"
 #include "render/mesh_programs.hpp"
 #include "render/render_targets.hpp"
 #include "render/screen_rects.hpp"
+#include "render/sector_blur.hpp"
 #include "render/shader_source.hpp"
 #include "render/unit_meshes.hpp"
 #include "util/error.hpp"
@@ -160,10 +162,18 @@ struct Renderer::Impl {
     gl.BindVertexArray(0);
   }
 
+  // The sweep in sectors a mesh is blurred over; 0 when it is drawn as an instant.
+  static double sweep_sectors(const viz::MeshInstance& m) {
+    if (m.sectors <= 0 || m.sector_colors.empty()) return 0;
+    const double d = m.sector_sweep_rad * m.sectors / (2 * 3.14159265358979323846);
+    return d >= kMinSweepSectors ? d : 0;
+  }
+
   static unsigned features_of(const viz::MeshInstance& m, bool translucent, bool edge) {
     unsigned f = edge ? kEdge : 0u;
     if (m.lit) f |= kLit;
     if (m.sectors > 0 && !m.sector_colors.empty()) f |= kSectors;
+    if (sweep_sectors(m) > 0) f |= kBlur;
     if (m.receives_shadow) f |= kShadow;
     if (translucent && m.rim) f |= kRim;
     return f;
@@ -182,6 +192,14 @@ struct Renderer::Impl {
       gl.Uniform1i(u.sectors, m.sectors);
       gl.Uniform1i(u.palette_size, palette_size);
       gl.Uniform4fv(u.palette, palette_size, glm::value_ptr(m.sector_colors.front()));
+      if (sweep_sectors(m) > 0) {
+        const SectorBlur b = sector_blur(m.sector_colors, kMaxPalette, m.sectors,
+                                         m.sector_sweep_rad);
+        gl.Uniform1f(u.sweep, b.sweep_sectors);
+        gl.Uniform1i(u.period, b.period);
+        gl.Uniform4fv(u.cum, static_cast<GLsizei>(b.cum.size()), glm::value_ptr(b.cum.front()));
+        gl.Uniform4fv(u.cum2, static_cast<GLsizei>(b.cum2.size()), glm::value_ptr(b.cum2.front()));
+      }
     }
     const MeshRange& r = meshes.range(m.shape, detail);
     gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
@@ -395,7 +413,10 @@ struct Renderer::Impl {
     mark(timings.read_ms, since);
     flip_and_unpremultiply(image);
     mark(timings.copy_ms, since);
-    if (options.labels) labels.draw(image, scene, !options.transparent);
+    if (options.labels)
+      labels.draw(image, scene, !options.transparent);
+    else
+      draw_image_overlays(image, scene);  // an inset chart is a picture, not a label
     mark(timings.labels_ms, since);
     if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
       throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");

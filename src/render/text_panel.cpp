@@ -152,6 +152,8 @@ glm::ivec2 panel_origin(const viz::ScreenText& t, int panel_width, int panel_hei
   const int dx = static_cast<int>(std::lround(t.position_px.x));
   const int dy = static_cast<int>(std::lround(t.position_px.y));
   if (t.anchor == Anchor::TopCenter) return {(image_width - panel_width) / 2 + dx, dy};
+  if (t.anchor == Anchor::BottomCenter)
+    return {(image_width - panel_width) / 2 + dx, image_height - dy - panel_height};
   return {right ? image_width - dx - panel_width : dx,
           bottom ? image_height - dy - panel_height : dy};
 }

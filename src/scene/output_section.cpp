@@ -10,7 +10,7 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr std::array<std::string_view, 4> kOutputKeys = {"kind", "path", "at", "size"};
+constexpr std::array<std::string_view, 5> kOutputKeys = {"kind", "path", "at", "size", "shutter"};
 constexpr std::array<std::string_view, 3> kKindNames = {"png", "mp4", "frames"};
 constexpr std::array kKinds = {OutputDef::Kind::Png, OutputDef::Kind::Mp4, OutputDef::Kind::Frames};
 
@@ -55,6 +55,12 @@ OutputDef read_output(const TableReader& t, double duration) {
                        " s)");
     out.at = *at;
   }
+  if (t.has("shutter") && out.kind != OutputDef::Kind::Png)
+    t.fail("shutter", "found 'shutter' with kind = \"" + std::string(kKindNames[kind]) +
+                          "\", expected 'shutter' only for kind = \"png\" (an animation's is "
+                          "[animation].shutter)");
+  if (auto shutter = optional_bounded(t, "shutter", Quantity::Angle, options::kShutter))
+    out.shutter_deg = *shutter;
   if (auto size = optional_image_size(t, "size")) {
     out.width = size->width;
     out.height = size->height;

@@ -22,6 +22,7 @@ struct OutputDef {
   Kind kind = Kind::Png;
   std::filesystem::path path;  // relative to the output folder (validated: no .., not absolute)
   double at = 0;               // Png: simulated time of the still, s
+  double shutter_deg = 0;      // Png: exposure as an angle of [animation]'s frame interval
   std::optional<int> width;    // overrides [render].size for this output, px
   std::optional<int> height;
 };

@@ -9,8 +9,12 @@ add_library(toptrace_viz STATIC
   build_frame_state.cpp
   trajectory_trace.cpp
   hud.cpp
+  image_scale.cpp
+  traced_axis.cpp
+  inset_chart.cpp
   animation_frames.cpp
+  side_by_side.cpp
 )
 # Physics for the State/Trajectory adapters, the HUD's observables and the animation's frames;
-# Eigen stays in those .cpp files.
-target_link_libraries(toptrace_viz PUBLIC toptrace_options toptrace_util glm::glm PRIVATE toptrace_physics Eigen3::Eigen fmt::fmt toptrace_warnings)
+# Eigen stays in those .cpp files. Plot (PLplot behind plain headers) draws the inset chart.
+target_link_libraries(toptrace_viz PUBLIC toptrace_options toptrace_util glm::glm PRIVATE toptrace_physics toptrace_plot Eigen3::Eigen fmt::fmt toptrace_warnings)

@@ -9,6 +9,8 @@
 #include "physics/sampling.hpp"
 #include "viz/build_frame.hpp"
 #include "viz/hud.hpp"
+#include "viz/image_scale.hpp"
+#include "viz/inset_chart.hpp"
 
 namespace toptrace::viz {
 namespace {
@@ -26,9 +28,9 @@ glm::dvec3 k_of(const physics::Trajectory& trajectory) {
 }
 
 // The view of frame k: the camera turned about its up axis by orbit · k / fps (about the target,
-// also for an explicit eye position), the HUD sized for the image height.
+// also for an explicit eye position).
 options::ViewOptions frame_view(options::ViewOptions view, const options::AnimationOptions& a,
-                                std::int64_t k, int image_height) {
+                                std::int64_t k) {
   const double turn_deg = a.orbit_deg_per_s * static_cast<double>(k) / a.fps;
   if (view.camera.position) {
     *view.camera.position =
@@ -37,32 +39,74 @@ options::ViewOptions frame_view(options::ViewOptions view, const options::Animat
   } else {
     view.camera.azimuth_deg += turn_deg;
   }
-  // The HUD's size is given for 720 px; it follows the image so it covers the same share of it.
-  view.style.hud_size_px =
-      std::max(9.0f, view.style.hud_size_px * static_cast<float>(image_height) / 720.0f);
   return view;
+}
+
+// The body's turn about its drawn axis during an exposure of `exposure_s` at this state:
+// (Ω, a) · exposure. Only this part of the motion turns the body-fixed sectors in place; the
+// rest moves the axis itself.
+double sweep_of(const physics::State& s, const TracedAxis& axis, double exposure_s) {
+  if (!(exposure_s > 0)) return 0;
+  const double spin = s.omega.x() * axis.body.x + s.omega.y() * axis.body.y +
+                      s.omega.z() * axis.body.z;
+  return std::abs(spin) * exposure_s;
+}
+
+AxisView axis_view(const TracedAxis& axis, double sweep_rad) {
+  AxisView v;
+  v.body = axis.body;
+  v.tip_label = axis.along_center_of_mass ? axis_name(axis) : "";
+  v.caption = axis_caption(axis);
+  v.spin_sweep_rad = sweep_rad;
+  return v;
 }
 
 }  // namespace
 
 FrameScene still_frame(const physics::Trajectory& trajectory, const options::ViewOptions& view,
+                       double t, int image_height, double exposure_s) {
+  const TracedAxis axis = traced_axis(trajectory.model());
+  const TracePoints trace = trace_points(trajectory, 0, t, 0.5, axis.body);
+  const physics::State state = trajectory.at(t);
+  return build_frame(rotation_of(state), k_of(trajectory), trace.points,
+                     scaled_for_image(view, image_height), trace.times,
+                     axis_view(axis, sweep_of(state, axis, exposure_s)));
+}
+
+std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory) {
+  const physics::InvariantTracker energy(trajectory.model(), trajectory.states().front());
+  std::vector<double> errors;
+  errors.reserve(trajectory.states().size());
+  for (const physics::State& s : trajectory.states())
+    errors.push_back(energy.relative_energy_error(s));
+  return errors;
+}
+
+double energy_error_at(const physics::Trajectory& trajectory, const std::vector<double>& errors,
                        double t) {
-  const TracePoints trace = trace_points(trajectory, 0, t);
-  return build_frame(rotation_of(trajectory.at(t)), k_of(trajectory), trace.points, view,
-                     trace.times);
+  const std::vector<double>& times = trajectory.times();
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  if (it == times.begin()) return errors.front();
+  if (it == times.end()) return errors.back();
+  const std::size_t i = static_cast<std::size_t>(it - times.begin()) - 1;
+  const double s = (t - times[i]) / (times[i + 1] - times[i]);
+  return errors[i] + s * (errors[i + 1] - errors[i]);
 }
 
 AnimationFrames::AnimationFrames(const physics::Trajectory& trajectory,
                                  const options::ViewOptions& view,
                                  const options::AnimationOptions& animation, double duration,
-                                 int image_height)
+                                 int image_width, int image_height)
     : trajectory_(trajectory),
-      view_(view),
+      view_(scaled_for_image(view, image_height)),
       animation_(animation),
       duration_(duration),
-      image_height_(image_height),
-      energy_(std::make_unique<physics::InvariantTracker>(trajectory.model(),
-                                                          trajectory.states().front())) {}
+      axis_(traced_axis(trajectory.model())),
+      energy_errors_(sample_energy_errors(trajectory)) {
+  if (!animation_.plot.empty())
+    inset_ = std::make_unique<InsetChart>(trajectory, axis_, energy_errors_, animation_.plot,
+                                          duration_, image_width, image_height, view_.style);
+}
 
 AnimationFrames::~AnimationFrames() = default;
 
@@ -81,7 +125,7 @@ void AnimationFrames::grow_trace_to(std::int64_t k) {
   }
   for (std::int64_t j = trace_frame_ + 1; j <= k; ++j) {
     const double from = trace_frame_ < 0 ? 0.0 : time(trace_frame_);
-    const TracePoints more = trace_points(trajectory_, from, time(j));
+    const TracePoints more = trace_points(trajectory_, from, time(j), 0.5, axis_.body);
     const std::size_t skip = trace_.points.empty() ? 0 : 1;  // the first repeats our last point
     for (std::size_t i = skip; i < more.points.size(); ++i) {
       trace_.points.push_back(more.points[i]);
@@ -91,16 +135,28 @@ void AnimationFrames::grow_trace_to(std::int64_t k) {
   }
 }
 
+std::string AnimationFrames::hud(std::int64_t k) const {
+  const double t = time(k);
+  // |ΔE|/E of the integrator's own states around t, not of the interpolated state drawn: the
+  // interpolation's error in E (~1e-9) would hide the integrator's drift (1e-12 and less).
+  return hud_text(trajectory_.model(), trajectory_.at(t), t,
+                  energy_error_at(trajectory_, energy_errors_, t), axis_.body);
+}
+
+double AnimationFrames::spin_sweep(std::int64_t k) const {
+  return sweep_of(trajectory_.at(time(k)), axis_, options::exposure_seconds(animation_));
+}
+
 FrameScene AnimationFrames::frame(std::int64_t k) {
   grow_trace_to(k);
   const double t = time(k);
   const physics::State state = trajectory_.at(t);
-  const options::ViewOptions view = frame_view(view_, animation_, k, image_height_);
+  const options::ViewOptions view = frame_view(view_, animation_, k);
   FrameScene frame =
-      build_frame(rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times);
-  if (animation_.hud)
-    add_hud(frame, hud_text(trajectory_.model(), state, t, energy_->relative_energy_error(state)),
-            view);
+      build_frame(rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
+                  axis_view(axis_, sweep_of(state, axis_, options::exposure_seconds(animation_))));
+  if (inset_) frame.images.push_back(inset_->overlay(t));
+  if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;
 }
 

@@ -1,33 +1,48 @@
 #pragma once
 // What every frame of an animation draws (DESIGN: the abstract frames of an animation are built
 // in viz, like the still frame): the trace grown frame by frame up to the frame's time, the
-// camera turned about its up axis by the orbit, and the HUD sized for the image. The renderer
-// only draws what this returns, so the video, its PNG frames and the golden tests share it.
+// camera turned about its up axis by the orbit, the HUD and labels sized for the image, the
+// spin averaged over the shutter, and the inset chart. The renderer only draws what this
+// returns, so the video, its PNG frames and the golden tests share it.
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "options/animation_options.hpp"
 #include "options/view_options.hpp"
 #include "viz/frame_scene.hpp"
+#include "viz/traced_axis.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::physics {
 class Trajectory;
-class InvariantTracker;
 }  // namespace toptrace::physics
 
 namespace toptrace::viz {
 
-// A still at simulated time t: the trace from 0 to t, the view as given, no HUD.
+class InsetChart;
+
+// A still at simulated time t: the trace from 0 to t, the view as given (labels sized for
+// `image_height`), no HUD; with `exposure_s` > 0 the spin is averaged over that many simulated
+// seconds centred on t, as a frame of an animation is.
 FrameScene still_frame(const physics::Trajectory& trajectory, const options::ViewOptions& view,
+                       double t, int image_height, double exposure_s = 0);
+
+// |ΔE|/E of each of the trajectory's samples: the integrator's own states (not interpolated).
+std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory);
+// Those errors at time t: linear in t between the two samples around it.
+double energy_error_at(const physics::Trajectory& trajectory, const std::vector<double>& errors,
                        double t);
 
 class AnimationFrames {
  public:
   // `duration`: the simulated span shown (options::shown_duration), within the trajectory's.
-  // `image_height`: px of the frames, for the HUD (its size is given for 720 px).
+  // `image_width`, `image_height`: px of the frames, for the HUD, labels and inset (their sizes
+  // are given for 720 px of height).
   AnimationFrames(const physics::Trajectory& trajectory, const options::ViewOptions& view,
-                  const options::AnimationOptions& animation, double duration, int image_height);
+                  const options::AnimationOptions& animation, double duration, int image_width,
+                  int image_height);
   ~AnimationFrames();
   AnimationFrames(const AnimationFrames&) = delete;
   AnimationFrames& operator=(const AnimationFrames&) = delete;
@@ -39,17 +54,24 @@ class AnimationFrames {
   // Frame k. In order (k, k + 1, …) the trace grows by the samples since the previous frame;
   // any other k rebuilds it from frame 0, so frame k is the same however it is reached.
   FrameScene frame(std::int64_t k);
+  // The HUD text of frame k (what frame(k) shows when [animation].hud is on).
+  std::string hud(std::int64_t k) const;
+  // The angle the body turns about its drawn axis during one frame's exposure at frame k, rad.
+  double spin_sweep(std::int64_t k) const;
+
+  const TracedAxis& axis() const { return axis_; }
 
  private:
   void grow_trace_to(std::int64_t k);
 
   const physics::Trajectory& trajectory_;
-  options::ViewOptions view_;
+  options::ViewOptions view_;  // labels and HUD scaled for the image height
   options::AnimationOptions animation_;
   double duration_ = 0;
-  int image_height_ = 0;
-  std::unique_ptr<physics::InvariantTracker> energy_;  // for the HUD's |ΔE|/E (no Eigen here)
-  TracePoints trace_;                                  // grown up to frame trace_frame_
+  TracedAxis axis_;
+  std::vector<double> energy_errors_;  // per trajectory sample, for the HUD and the inset
+  std::unique_ptr<InsetChart> inset_;  // [animation].plot; null without
+  TracePoints trace_;                  // grown up to frame trace_frame_
   std::int64_t trace_frame_ = -1;
 };
 

@@ -1,6 +1,7 @@
 #include "viz/build_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 
 #include "viz/placement.hpp"
@@ -33,18 +34,21 @@ glm::dvec2 axis_label_offset(const glm::dvec3& axis, const glm::dvec3& k,
   return along_k ? glm::dvec2(-0.9 * o.style.label_size_px, 0.0) : glm::dvec2(0.0);
 }
 
-void add_cone(FrameScene& f, const glm::dmat3& R, const options::ViewOptions& o) {
+// Along R3 (B = 1) or along another body axis (B = frame_along(a)): local x, y, z → (RB)1·r,
+// (RB)2·r, (RB)3·h, so the sectors turn with the body about the drawn axis.
+void add_cone(FrameScene& f, const glm::dmat3& RB, const options::ViewOptions& o,
+              double sweep_rad) {
   const auto& g = o.geometry;
   MeshInstance cone;
   cone.shape = Shape::Cone;
-  // Local x, y, z → R1·r, R2·r, R3·h: the sectors turn with the body about R3.
   cone.transform =
-      glm::dmat4(R) * glm::dmat4(glm::dvec4(g.cone_radius, 0, 0, 0),
+      glm::dmat4(RB) * glm::dmat4(glm::dvec4(g.cone_radius, 0, 0, 0),
                                  glm::dvec4(0, g.cone_radius, 0, 0),
                                  glm::dvec4(0, 0, g.cone_height, 0), glm::dvec4(0, 0, 0, 1));
   cone.color = o.style.cone_colors.empty() ? rgb(0xe07b39) : o.style.cone_colors.front();
   cone.sectors = o.style.cone_colors.size() > 1 ? o.style.cone_sectors : 0;
   cone.sector_colors = o.style.cone_colors;
+  cone.sector_sweep_rad = cone.sectors > 0 ? sweep_rad : 0.0;
   f.meshes.push_back(std::move(cone));
 }
 
@@ -93,7 +97,7 @@ void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const options::ViewOptions
   f.meshes.push_back(tip);
 }
 
-void add_ground(FrameScene& f, const glm::dmat3& R, const glm::dvec3& k,
+void add_ground(FrameScene& f, const glm::dvec3& axis, const glm::dvec3& k,
                 const options::ViewOptions& o) {
   const auto& g = o.geometry;
   MeshInstance disk;
@@ -105,7 +109,7 @@ void add_ground(FrameScene& f, const glm::dmat3& R, const glm::dvec3& k,
   disk.transform = placed_along(-0.003 * k, k, g.ground_radius);
   f.meshes.push_back(disk);
   if (o.show.cone && g.body == options::BodyShape::Cone) {
-    const glm::dvec3 base = g.cone_height * R[2];
+    const glm::dvec3 base = g.cone_height * axis;
     f.shadow = {true, glm::dvec3(0.0), base - glm::dot(base, k) * k, g.cone_radius, 0.3};
   }
 }
@@ -118,11 +122,34 @@ glm::dvec3 default_gravity_anchor(const Camera& camera, const glm::dvec3& k) {
   return 1.35 * right + 0.8 * k;
 }
 
+// The text naming the traced axis of an unusual body, in the bottom-left corner.
+void add_caption(FrameScene& f, const std::string& text, const options::ViewOptions& o) {
+  const auto& s = o.style;
+  ScreenText caption;
+  caption.anchor = ScreenText::Anchor::BottomLeft;
+  caption.position_px = {s.hud_margin_px, s.hud_margin_px};
+  caption.text = text;
+  caption.color = s.label;
+  caption.box = s.hud_box;
+  caption.size_px = 0.75f * s.label_size_px;
+  caption.padding_px = 0.35f * s.label_size_px;
+  caption.font_family = s.font_family;
+  f.screen_texts.push_back(std::move(caption));
+}
+
 }  // namespace
+
+glm::dmat3 frame_along(const glm::dvec3& a) {
+  if (a == glm::dvec3(0.0, 0.0, 1.0)) return glm::dmat3(1.0);
+  const glm::dvec3 z = glm::normalize(a);
+  const glm::dvec3 seed = std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 x = glm::normalize(seed - glm::dot(seed, z) * z);
+  return glm::dmat3(x, glm::cross(z, x), z);
+}
 
 FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
                        std::span<const glm::dvec3> trace, const options::ViewOptions& o,
-                       std::span<const double> trace_times) {
+                       std::span<const double> trace_times, const AxisView& axis) {
   const glm::dvec3 k = glm::normalize(k_in);
   const auto& g = o.geometry;
   const auto& s = o.style;
@@ -134,11 +161,17 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
   f.back_alpha = o.trace.dim_back ? o.trace.back_alpha : 1.0f;
   f.font_family = s.font_family;
 
-  if (o.show.ground) add_ground(f, R, k, o);
-  if (o.show.cone && g.body == options::BodyShape::Cone) add_cone(f, R, o);
+  const glm::dmat3 RB = R * frame_along(axis.body);  // RB[2]: the drawn axis, R3 or z(t)
+  if (o.show.ground) add_ground(f, RB[2], k, o);
+  if (o.show.cone && g.body == options::BodyShape::Cone) add_cone(f, RB, o, axis.spin_sweep_rad);
   if (o.show.cone && g.body == options::BodyShape::Ellipsoid) add_ellipsoid(f, R, o);
   if (o.show.center_of_mass) add_center_of_mass(f, R, o);
-  if (o.show.r3_axis) add_r3_axis(f, R[2], o);
+  if (o.show.r3_axis) {
+    add_r3_axis(f, RB[2], o);
+    if (o.show.labels && !axis.tip_label.empty())
+      f.labels.push_back({RB[2] * (1.0 + kLabelGap), glm::dvec2(0.0), axis.tip_label,
+                          o.style.label, o.style.label_size_px});
+  }
   if (o.show.fixed_point) {
     MeshInstance ball;
     ball.shape = Shape::Sphere;
@@ -188,6 +221,8 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
     Polyline line = trace_polyline(trace, trace_times, s, o.trace);
     if (!line.points.empty()) f.lines.push_back(std::move(line));
   }
+  if (!axis.caption.empty() && (o.show.trace || o.show.r3_axis) && o.show.labels)
+    add_caption(f, axis.caption, o);
   return f;
 }
 

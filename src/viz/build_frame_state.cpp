@@ -13,8 +13,8 @@ glm::dmat3 rotation_of(const physics::State& state) {
 
 FrameScene build_frame(const physics::State& state, const glm::dvec3& k,
                        std::span<const glm::dvec3> trace, const options::ViewOptions& options,
-                       std::span<const double> trace_times) {
-  return build_frame(rotation_of(state), k, trace, options, trace_times);
+                       std::span<const double> trace_times, const AxisView& axis) {
+  return build_frame(rotation_of(state), k, trace, options, trace_times, axis);
 }
 
 }  // namespace toptrace::viz

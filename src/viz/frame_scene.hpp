@@ -4,10 +4,12 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "util/color.hpp"
+#include "util/image.hpp"
 #include "viz/camera.hpp"
 
 namespace toptrace::viz {
@@ -26,6 +28,9 @@ struct MeshInstance {
   Color color{1.0f};                 // base colour (alpha < 1: translucent, drawn after opaque)
   int sectors = 0;                   // > 0: colour by sector of the local angle atan2(y, x)
   std::vector<Color> sector_colors;  // cycled over the sectors (at most 8 used)
+  // The angle the body turns about local z during the frame's exposure (the shutter), rad,
+  // centred on this pose: the sectors are drawn as their average over it (0: an instant).
+  double sector_sweep_rad = 0;
   bool lit = true;                   // Blinn–Phong; false: flat base colour
   bool receives_shadow = false;      // darkened by FrameScene::shadow (the ground)
   bool rim = false;  // translucent: alpha rising toward the silhouette (a glass shell), else even
@@ -65,9 +70,10 @@ struct Label {
 // Text fixed to the image rather than to the world (a HUD, a panel's title): lines in a font on
 // a translucent panel. The panel's corner named by `anchor` sits `position_px` inward from the
 // image's corner of the same name (x and y both measured away from that corner); TopCenter
-// centres the panel across the image, `position_px.y` below the top.
+// centres the panel across the image, `position_px.y` below the top (BottomCenter: above the
+// bottom).
 struct ScreenText {
-  enum class Anchor { TopLeft, TopRight, BottomLeft, BottomRight, TopCenter };
+  enum class Anchor { TopLeft, TopRight, BottomLeft, BottomRight, TopCenter, BottomCenter };
   glm::dvec2 position_px{0.0};
   Anchor anchor = Anchor::TopLeft;
   std::string text;  // UTF-8, lines separated by '\n'; combining marks (φ̇) sit on their base
@@ -76,6 +82,15 @@ struct ScreenText {
   float size_px = 15.0f;
   float padding_px = 7.0f;                       // panel edge to the text's line boxes
   std::string font_family = "DejaVu Sans Mono";  // fixed advances: tabular numbers
+};
+
+// A picture laid over the finished frame (an inset chart): straight-alpha RGBA composited
+// "over", its corner named by `anchor` at `position_px` inward from the image's corner, as for
+// ScreenText. Shared, so copying a frame copies no pixels.
+struct ImageOverlay {
+  std::shared_ptr<const Image> image;
+  ScreenText::Anchor anchor = ScreenText::Anchor::BottomRight;
+  glm::dvec2 position_px{0.0};
 };
 
 struct Lighting {
@@ -104,7 +119,8 @@ struct FrameScene {
   std::vector<Arrow> arrows;
   std::vector<Polyline> lines;           // drawn after meshes, in order, depth-tested, blended
   std::vector<Label> labels;             // drawn over the finished image
-  std::vector<ScreenText> screen_texts;  // drawn over the labels, in order
+  std::vector<ImageOverlay> images;      // drawn over the labels, in order
+  std::vector<ScreenText> screen_texts;  // drawn over the labels and images, in order
   ConeShadow shadow;
   float back_alpha = 0.35f;  // alpha factor for Polyline::dim_back on the far side
   std::string font_family = "DejaVu Sans";

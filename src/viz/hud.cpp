@@ -13,10 +13,11 @@ constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
 }  // namespace
 
 std::string hud_text(const physics::Model& model, const physics::State& state, double t,
-                     double relative_energy_error) {
-  const double theta = physics::nutation_angle(model, state);
-  const double phi_dot = physics::azimuth_rate(model, state);
-  const double psi_dot = physics::spin_rate(model, state);
+                     double relative_energy_error, const glm::dvec3& axis) {
+  const Eigen::Vector3d a(axis.x, axis.y, axis.z);
+  const double theta = physics::nutation_angle(model, state, a);
+  const double phi_dot = physics::azimuth_rate(model, state, a);
+  const double psi_dot = physics::spin_rate(model, state, a);
   // For the monospaced HUD font: names padded to 6 cells, numbers right-aligned at the
   // decimal point. φ̇, ψ̇ are φ, ψ + U+0307 (combining dot above), centred by the overlay.
   return fmt::format(

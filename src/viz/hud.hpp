@@ -1,5 +1,6 @@
 #pragma once
 // The animation's heads-up display: a block of text in the top-left corner of the image.
+#include <glm/vec3.hpp>
 #include <string>
 
 #include "options/view_options.hpp"
@@ -13,9 +14,10 @@ struct State;
 namespace toptrace::viz {
 
 // The HUD text of a frame, one line per quantity: t, θ (about k), φ̇ and ψ̇ (about k, rev/s) and
-// the relative energy error |ΔE|/E, laid out for a monospaced font.
+// the relative energy error |ΔE|/E, laid out for a monospaced font. θ, φ̇, ψ̇ are those of the
+// traced body axis `axis` (body axes, unit: R3 by default, traced_axis.hpp).
 std::string hud_text(const physics::Model& model, const physics::State& state, double t,
-                     double relative_energy_error);
+                     double relative_energy_error, const glm::dvec3& axis = {0.0, 0.0, 1.0});
 
 // Appends one ScreenText holding `text` (lines separated by '\n') to frame.screen_texts, at
 // style.hud_margin_px from the top-left corner, in style.hud_size_px / hud_text / hud_box /

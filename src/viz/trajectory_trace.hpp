@@ -1,5 +1,5 @@
 #pragma once
-// The trace of R3 sampled from a physics::Trajectory finely enough to stay smooth at any zoom.
+// The trace of R3 (or of another body axis, traced_axis.hpp) sampled from a physics::Trajectory finely enough to stay smooth at any zoom.
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -10,15 +10,15 @@ class Trajectory;
 namespace toptrace::viz {
 
 struct TracePoints {
-  std::vector<glm::dvec3> points;  // R3(t), unit vectors, oldest first
+  std::vector<glm::dvec3> points;  // R3(t) (or R(t) a), unit vectors, oldest first
   std::vector<double> times;       // s, same size
 };
 
-// Samples R3 on [t0, t1] (clamped to the trajectory) so consecutive points are at most
-// `max_step_deg` apart on the unit sphere: the step follows the axis's angular speed
-// |dR3/dt| = |Ω × e3| (R3' = R (Ω × e3)) and is halved where the chord still comes out longer.
-// Both ends are included. Empty when t1 < t0.
+// Samples A = R a (R3 for the default a = e3; a unit, body axes) on [t0, t1] (clamped to the
+// trajectory) so consecutive points are at most `max_step_deg` apart on the unit sphere: the
+// step follows the axis's angular speed |dA/dt| = |Ω × a| (A' = R (Ω × a)) and is halved where
+// the chord still comes out longer. Both ends are included. Empty when t1 < t0.
 TracePoints trace_points(const physics::Trajectory& trajectory, double t0, double t1,
-                         double max_step_deg = 0.5);
+                         double max_step_deg = 0.5, const glm::dvec3& axis = {0.0, 0.0, 1.0});
 
 }  // namespace toptrace::viz

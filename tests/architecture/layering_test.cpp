@@ -23,7 +23,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"util", {"toptrace"}},
       {"options", {"util"}},
       {"physics", {"util"}},
-      {"viz", {"util", "options", "physics"}},
+      {"viz", {"util", "options", "physics", "plot"}},  // plot: the inset chart
       {"scene", {"util", "options", "physics"}},
       {"render", {"util", "options", "viz"}},
       {"media", {"util", "toptrace"}},

@@ -31,14 +31,14 @@ SceneFrames::SceneFrames(scene::Scene scene)
           scene::trajectory_for_pictures(*scene_, simulated_until(*scene_)))),
       frames_(std::make_unique<viz::AnimationFrames>(
           *trajectory_, scene_->rendering.view, scene_->rendering.animation,
-          scene::animation_span(*scene_), kGoldenHeight)) {}
+          scene::animation_span(*scene_), kGoldenWidth, kGoldenHeight)) {}
 
 SceneFrames::~SceneFrames() = default;
 SceneFrames::SceneFrames(SceneFrames&&) noexcept = default;
 SceneFrames& SceneFrames::operator=(SceneFrames&&) noexcept = default;
 
 viz::FrameScene SceneFrames::still(double t) const {
-  return viz::still_frame(*trajectory_, scene_->rendering.view, t);
+  return viz::still_frame(*trajectory_, scene_->rendering.view, t, kGoldenHeight);
 }
 
 viz::FrameScene SceneFrames::frame(std::int64_t k) const {

@@ -36,7 +36,7 @@ TEST(RenderJob, WrittenFramesAreTheComposedFrames) {
   ASSERT_EQ(result.frames, 13);
   render::Renderer renderer(r.render_options(0, 0));
   viz::AnimationFrames frames(r.trajectory(), s.rendering.view, s.rendering.animation,
-                              scene::animation_span(s), 120);
+                              scene::animation_span(s), r.render_options(0, 0).width, 120);
   for (std::int64_t k : {0, 6, 12}) {
     const Image expected = renderer.render(frames.frame(k));
     const Image written =
@@ -46,7 +46,7 @@ TEST(RenderJob, WrittenFramesAreTheComposedFrames) {
   // The HUD is there: a HUD frame differs from the same frame without it.
   const scene::Scene plain = small_scene(false);
   viz::AnimationFrames no_hud(r.trajectory(), plain.rendering.view, plain.rendering.animation,
-                              scene::animation_span(plain), 120);
+                              scene::animation_span(plain), r.render_options(0, 0).width, 120);
   EXPECT_NE(renderer.render(no_hud.frame(6)).rgba, renderer.render(frames.frame(6)).rgba);
 }
 

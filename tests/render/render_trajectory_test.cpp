@@ -36,7 +36,7 @@ TEST(RenderTrajectory, TipOfR3IsDrawnAtItsProjectionInEveryFrame) {
   int visible = 0;
   for (double t : {0.25, 0.5, 0.75, 1.0}) {
     const physics::State s = trajectory.at(t);
-    const viz::FrameScene f = viz::still_frame(trajectory, view, t);
+    const viz::FrameScene f = viz::still_frame(trajectory, view, t, ro.height);
     renderer.render_into(f, image);
     const glm::dvec3 r3(s.R(0, 2), s.R(1, 2), s.R(2, 2));
     // The ball may hide behind the cone from this camera; when it faces us it must be there.

@@ -32,7 +32,7 @@ struct AwakenedScene {
 
 TEST(AnimationFrames, TimesCoverTheDurationAtTheGivenSpeed) {
   const AwakenedScene s;
-  const AnimationFrames frames(s.trajectory, s.view, s.animation, 0.5, 120);
+  const AnimationFrames frames(s.trajectory, s.view, s.animation, 0.5, 160, 120);
   // round(0.5 · 12 / 0.5) + 1 = 13 frames, t_k = k · 0.5 / 12, the last at 0.5 s.
   EXPECT_EQ(frames.count(), 13);
   EXPECT_DOUBLE_EQ(frames.time(1), 0.5 / 12);
@@ -57,7 +57,7 @@ TEST(AnimationFrames, OrbitTurnsAnExplicitCameraPositionAboutUp) {
   AwakenedScene s;
   s.view.camera.position = glm::dvec3(4.0, 1.0, 2.0);
   s.view.camera.target = glm::dvec3(0.0, 0.0, 0.2);
-  AnimationFrames frames(s.trajectory, s.view, s.animation, 0.5, 120);
+  AnimationFrames frames(s.trajectory, s.view, s.animation, 0.5, 160, 120);
   const glm::dvec3 target = s.view.camera.target;
   const glm::dvec3 e0 = frames.frame(0).camera.eye - target;
   const glm::dvec3 e3 = frames.frame(3).camera.eye - target;  // k = 3 at 12 fps: 0.25 s
@@ -74,13 +74,13 @@ TEST(AnimationFrames, HudSizeFollowsTheImageHeight) {
   const float base = s.view.style.hud_size_px;
   for (const auto& [height, size] :
        {std::pair{1440, 2 * base}, std::pair{720, base}, std::pair{120, 9.0f}}) {
-    AnimationFrames frames(s.trajectory, s.view, s.animation, 0.5, height);
+    AnimationFrames frames(s.trajectory, s.view, s.animation, 0.5, height * 16 / 9, height);
     const FrameScene f = frames.frame(0);
     ASSERT_EQ(f.screen_texts.size(), 1u);
     EXPECT_FLOAT_EQ(f.screen_texts[0].size_px, size) << height;
   }
   s.animation.hud = false;
-  AnimationFrames plain(s.trajectory, s.view, s.animation, 0.5, 720);
+  AnimationFrames plain(s.trajectory, s.view, s.animation, 0.5, 1280, 720);
   EXPECT_TRUE(plain.frame(0).screen_texts.empty());
 }
 
@@ -88,10 +88,10 @@ TEST(AnimationFrames, HudSizeFollowsTheImageHeight) {
 // jumping back and forth).
 TEST(AnimationFrames, TraceGrowsAndFrameKIsTheSameInAnyOrder) {
   const AwakenedScene s;
-  AnimationFrames in_order(s.trajectory, s.view, s.animation, 0.5, 120);
+  AnimationFrames in_order(s.trajectory, s.view, s.animation, 0.5, 160, 120);
   std::vector<FrameScene> frames;
   for (std::int64_t k = 0; k < in_order.count(); ++k) frames.push_back(in_order.frame(k));
-  AnimationFrames jumping(s.trajectory, s.view, s.animation, 0.5, 120);
+  AnimationFrames jumping(s.trajectory, s.view, s.animation, 0.5, 160, 120);
   for (std::int64_t k : {12, 3, 7, 0, 12}) {
     const FrameScene a = jumping.frame(k);
     const FrameScene& b = frames[static_cast<std::size_t>(k)];

@@ -1,0 +1,75 @@
+#include "viz/side_by_side.hpp"
+
+#include <algorithm>
+
+#include "options/checks.hpp"
+#include "util/error.hpp"
+#include "viz/image_scale.hpp"
+
+namespace toptrace::viz {
+namespace {
+
+const SideInput& checked(const SideInput& left, const SideInput& right) {
+  if (const options::Problem p =
+          options::check_same_clock(left.animation, left.title, right.animation, right.title))
+    throw InputError("side by side: " + *p);
+  return left;
+}
+
+// The title of a side, centred at its top.
+void add_title(FrameScene& frame, const std::string& title, const options::ViewOptions& view) {
+  if (title.empty()) return;
+  const options::StyleOptions& s = view.style;
+  ScreenText t;
+  t.anchor = ScreenText::Anchor::BottomCenter;
+  t.position_px = {0.0, s.hud_margin_px};
+  t.text = title;
+  t.color = s.label;
+  t.box = s.hud_box;
+  t.size_px = 0.85f * s.label_size_px;
+  t.padding_px = 0.3f * s.label_size_px;
+  t.font_family = s.font_family;
+  frame.screen_texts.push_back(std::move(t));
+}
+
+}  // namespace
+
+SideBySideLayout side_by_side_layout(int width, int height) {
+  const int left = std::max(2, width / 4 * 2);  // even
+  return {left, std::max(2, width - left), height};
+}
+
+SideBySideFrames::SideBySideFrames(const SideInput& left, const SideInput& right, int width,
+                                   int height)
+    : layout_(side_by_side_layout(width, height)),
+      left_input_(checked(left, right)),
+      right_input_(right),
+      left_(*left.trajectory, left.view, left.animation, left.duration, layout_.left_width,
+            height),
+      right_(*right.trajectory, right.view, right.animation, right.duration, layout_.right_width,
+             height) {}
+
+std::int64_t SideBySideFrames::count() const {
+  return std::max(left_.count(), right_.count());
+}
+
+double SideBySideFrames::time(std::int64_t k) const {
+  return static_cast<double>(k) * left_input_.animation.speed / left_input_.animation.fps;
+}
+
+FrameScene SideBySideFrames::side(AnimationFrames& frames, const std::string& title,
+                                  const options::ViewOptions& view, std::int64_t k) {
+  FrameScene f = frames.frame(std::min(k, frames.count() - 1));
+  add_title(f, title, scaled_for_image(view, layout_.height));
+  return f;
+}
+
+FrameScene SideBySideFrames::left(std::int64_t k) {
+  return side(left_, left_input_.title, left_input_.view, k);
+}
+
+FrameScene SideBySideFrames::right(std::int64_t k) {
+  return side(right_, right_input_.title, right_input_.view, k);
+}
+
+}  // namespace toptrace::viz
