@@ -12,6 +12,7 @@
 #include "media/frame_sink.hpp"
 #include "media/png.hpp"
 #include "render/renderer.hpp"
+#include "render/side_by_side_renderer.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -29,8 +30,9 @@ media::FrameRate frame_rate(double fps) {
   return {static_cast<int>(num / g), static_cast<int>(1000 / g)};
 }
 
-// The MP4 and/or PNG-sequence sinks of a job, behind the encoder's queue.
-std::unique_ptr<media::AsyncSink> make_sink(const AnimationJob& job, const scene::Scene& scene,
+// The MP4 and/or PNG-sequence sinks of a job. The PNG sequence encodes on its own threads; the
+// MP4 encoder gets one behind a queue.
+std::unique_ptr<media::FrameSink> make_sink(const AnimationJob& job, const scene::Scene& scene,
                                             const options::RenderOptions& options) {
   const options::AnimationOptions& a = scene.rendering.animation;
   std::vector<std::unique_ptr<media::FrameSink>> sinks;
@@ -51,13 +53,15 @@ std::unique_ptr<media::AsyncSink> make_sink(const AnimationJob& job, const scene
   std::unique_ptr<media::FrameSink> tee = sinks.size() == 1
                                               ? std::move(sinks.front())
                                               : std::make_unique<media::TeeSink>(std::move(sinks));
-  return std::make_unique<media::AsyncSink>(std::move(tee), 4);
+  if (job.mp4.empty()) return tee;
+  return std::make_unique<media::AsyncSink>(std::move(tee));
 }
 
-// Writes `count` frames, frame k made by `make(k)`, stopping early on SIGINT/SIGTERM.
-template <typename MakeFrame>
-AnimationResult write_frames(media::AsyncSink& sink, std::int64_t count, bool quiet,
-                             MakeFrame make) {
+// Writes `count` frames, frame k drawn by `draw(k, image)` into a buffer the sinks are done with,
+// stopping early on SIGINT/SIGTERM.
+template <typename DrawFrame>
+AnimationResult write_frames(media::FrameSink& sink, std::int64_t count, bool quiet,
+                             DrawFrame draw) {
   AnimationResult result;
   result.frames_planned = count;
   InterruptGuard guard;
@@ -67,7 +71,9 @@ AnimationResult write_frames(media::AsyncSink& sink, std::int64_t count, bool qu
       result.interrupted = true;
       break;
     }
-    sink.write(make(k));
+    Image image = sink.take_spent_frame();  // reused
+    draw(k, image);
+    sink.write(std::move(image));
     progress.update(k + 1);
   }
   sink.finish();
@@ -75,13 +81,6 @@ AnimationResult write_frames(media::AsyncSink& sink, std::int64_t count, bool qu
   result.frames = sink.frames_written();
   result.summary = sink.summary();
   return result;
-}
-
-// `part` copied into `whole` with its top-left corner at column x.
-void paste(Image& whole, const Image& part, int x) {
-  const std::size_t row = static_cast<std::size_t>(part.width) * 4;
-  for (int y = 0; y < part.height && y < whole.height; ++y)
-    std::copy_n(part.pixel(0, y), row, whole.pixel(x, y));
 }
 
 }  // namespace
@@ -102,7 +101,7 @@ std::string SceneRenderer::still(const StillJob& job) const {
   exposure.shutter_deg = job.shutter_deg;
   const Image image =
       renderer.render(viz::still_frame(trajectory_, scene_.rendering.view, job.t,
-                                       renderer.options().height, options::exposure_seconds(exposure)));
+                                       renderer.options().height, viz::exposure_of(exposure)));
   media::write_png(job.path, image);
   return fmt::format("wrote {} ({}x{}, t = {:.4g} s)", job.path.string(), image.width, image.height,
                      job.t);
@@ -114,9 +113,10 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   render::Renderer renderer(options);
   viz::AnimationFrames frames(trajectory_, scene_.rendering.view, a, scene::animation_span(scene_),
                               options.width, options.height);
-  const std::unique_ptr<media::AsyncSink> sink = make_sink(job, scene_, options);
-  return write_frames(*sink, frames.count(), job.quiet,
-                      [&](std::int64_t k) { return renderer.render(frames.frame(k)); });
+  const std::unique_ptr<media::FrameSink> sink = make_sink(job, scene_, options);
+  return write_frames(*sink, frames.count(), job.quiet, [&](std::int64_t k, Image& image) {
+    renderer.render_into(frames.frame(k), image);
+  });
 }
 
 AnimationResult SceneRenderer::animate_beside(const SceneRenderer& right,
@@ -128,25 +128,14 @@ AnimationResult SceneRenderer::animate_beside(const SceneRenderer& right,
                           scene::animation_span(s), s.title};
   };
   viz::SideBySideFrames frames(side(*this), side(right), options.width, options.height);
-  const viz::SideBySideLayout& layout = frames.layout();
-  options::RenderOptions left_options = options, right_options = right.render_options(0, 0);
-  left_options.width = layout.left_width;
-  right_options.width = layout.right_width;
-  right_options.height = layout.height;
-  right_options.msaa = options.msaa;
-  right_options.backend = options.backend;
-  render::Renderer left_renderer(left_options), right_renderer(right_options);
+  const auto [left_options, right_options] =
+      viz::side_by_side_options(options, right.render_options(0, 0), frames.layout());
+  render::SideBySideRenderer renderer(left_options, right_options);
   scene::Scene titled = scene_;
   titled.title = scene_.title + " | " + right.scene_.title;
-  const std::unique_ptr<media::AsyncSink> sink = make_sink(job, titled, options);
-  Image left_half, right_half;
-  return write_frames(*sink, frames.count(), job.quiet, [&](std::int64_t k) {
-    left_renderer.render_into(frames.left(k), left_half);
-    right_renderer.render_into(frames.right(k), right_half);
-    Image whole(options.width, options.height);
-    paste(whole, left_half, 0);
-    paste(whole, right_half, layout.left_width);
-    return whole;
+  const std::unique_ptr<media::FrameSink> sink = make_sink(job, titled, options);
+  return write_frames(*sink, frames.count(), job.quiet, [&](std::int64_t k, Image& whole) {
+    renderer.render_into(frames.left(k), frames.right(k), whole);
   });
 }
 

@@ -36,6 +36,7 @@ add_library(toptrace_render STATIC
   label_overlay.cpp
   image_overlay.cpp
   sector_blur.cpp
+  side_by_side_renderer.cpp
   renderer.cpp
   gl_info.cpp
   ${embedded}

@@ -193,8 +193,8 @@ struct Renderer::Impl {
       gl.Uniform1i(u.palette_size, palette_size);
       gl.Uniform4fv(u.palette, palette_size, glm::value_ptr(m.sector_colors.front()));
       if (sweep_sectors(m) > 0) {
-        const SectorBlur b = sector_blur(m.sector_colors, kMaxPalette, m.sectors,
-                                         m.sector_sweep_rad);
+        const SectorBlur b =
+            sector_blur(m.sector_colors, kMaxPalette, m.sectors, m.sector_sweep_rad);
         gl.Uniform1f(u.sweep, b.sweep_sectors);
         gl.Uniform1i(u.period, b.period);
         gl.Uniform4fv(u.cum, static_cast<GLsizei>(b.cum.size()), glm::value_ptr(b.cum.front()));
@@ -261,6 +261,16 @@ struct Renderer::Impl {
     gl.Disable(GL_BLEND);
   }
 
+  // One tile's resolve blit; timed on its own (between two waits) when measuring phases.
+  void resolve(const PixelRect& tile) {
+    if (!options.measure_phases) return targets->resolve_tile(tile);
+    gl.Finish();
+    const auto t0 = Clock::now();
+    targets->resolve_tile(tile);
+    gl.Finish();
+    timings.resolve_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  }
+
   void draw_opaque_meshes(const glm::dmat4& view_projection) {
     draw_backdrops();
     if (opaque.empty()) return;
@@ -285,7 +295,7 @@ struct Renderer::Impl {
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       draw_backdrops();  // the resolve replaces the tile: it must hold them too
       draw_opaque(&owner, tile_owner[k]);
-      targets->resolve_tile(tiles[k]);
+      resolve(tiles[k]);
     }
     targets->bind_single();
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -405,6 +415,7 @@ struct Renderer::Impl {
     draw_opaque_meshes(vp_d);
     draw_translucent_meshes();
     mark(timings.meshes_ms, since);
+    timings.meshes_ms -= timings.resolve_ms;
     draw_lines(scene, vp_d, eye);
     gl.BindVertexArray(0);
     mark(timings.lines_ms, since);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "viz/shutter.hpp"
+
 namespace toptrace::render {
 namespace {
 
@@ -22,7 +24,7 @@ SectorBlur sector_blur(const std::vector<Color>& palette, int max_palette, int s
                        double sweep_rad) {
   SectorBlur b;
   const int used = used_colors(palette, max_palette);
-  b.period = sectors % used == 0 ? used : sectors;
+  b.period = viz::sector_period(sectors, static_cast<std::size_t>(used));
   b.sweep_sectors = static_cast<float>(sweep_rad * sectors / (2 * std::numbers::pi));
   glm::dvec4 c(0.0), cc(0.0);
   for (int r = 0; r <= b.period; ++r) {

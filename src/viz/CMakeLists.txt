@@ -10,6 +10,7 @@ add_library(toptrace_viz STATIC
   trajectory_trace.cpp
   hud.cpp
   image_scale.cpp
+  shutter.cpp
   traced_axis.cpp
   inset_chart.cpp
   animation_frames.cpp

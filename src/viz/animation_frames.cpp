@@ -11,6 +11,7 @@
 #include "viz/hud.hpp"
 #include "viz/image_scale.hpp"
 #include "viz/inset_chart.hpp"
+#include "viz/shutter.hpp"
 
 namespace toptrace::viz {
 namespace {
@@ -42,14 +43,18 @@ options::ViewOptions frame_view(options::ViewOptions view, const options::Animat
   return view;
 }
 
-// The body's turn about its drawn axis during an exposure of `exposure_s` at this state:
-// (Ω, a) · exposure. Only this part of the motion turns the body-fixed sectors in place; the
-// rest moves the axis itself.
-double sweep_of(const physics::State& s, const TracedAxis& axis, double exposure_s) {
-  if (!(exposure_s > 0)) return 0;
-  const double spin = s.omega.x() * axis.body.x + s.omega.y() * axis.body.y +
-                      s.omega.z() * axis.body.z;
-  return std::abs(spin) * exposure_s;
+// The angle the sectors are averaged over in a frame at this state (viz/shutter.hpp): the
+// body's turn (Ω, a) · exposure about its drawn axis, or whole periods where the spin would
+// strobe. Only this part of the motion turns the body-fixed sectors in place; the rest moves
+// the axis itself.
+double sweep_of(const physics::State& s, const TracedAxis& axis, const Exposure& exposure,
+                const options::StyleOptions& style) {
+  if (style.cone_sectors <= 0 || style.cone_colors.size() < 2) return 0;
+  const double spin =
+      s.omega.x() * axis.body.x + s.omega.y() * axis.body.y + s.omega.z() * axis.body.z;
+  const double period_rad = sector_period(style.cone_sectors, style.cone_colors.size()) * 2 *
+                            std::numbers::pi / style.cone_sectors;
+  return shown_sweep_rad(spin, exposure, period_rad);
 }
 
 AxisView axis_view(const TracedAxis& axis, double sweep_rad) {
@@ -64,13 +69,13 @@ AxisView axis_view(const TracedAxis& axis, double sweep_rad) {
 }  // namespace
 
 FrameScene still_frame(const physics::Trajectory& trajectory, const options::ViewOptions& view,
-                       double t, int image_height, double exposure_s) {
+                       double t, int image_height, const Exposure& exposure) {
   const TracedAxis axis = traced_axis(trajectory.model());
   const TracePoints trace = trace_points(trajectory, 0, t, 0.5, axis.body);
   const physics::State state = trajectory.at(t);
   return build_frame(rotation_of(state), k_of(trajectory), trace.points,
                      scaled_for_image(view, image_height), trace.times,
-                     axis_view(axis, sweep_of(state, axis, exposure_s)));
+                     axis_view(axis, sweep_of(state, axis, exposure, view.style)));
 }
 
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory) {
@@ -144,7 +149,7 @@ std::string AnimationFrames::hud(std::int64_t k) const {
 }
 
 double AnimationFrames::spin_sweep(std::int64_t k) const {
-  return sweep_of(trajectory_.at(time(k)), axis_, options::exposure_seconds(animation_));
+  return sweep_of(trajectory_.at(time(k)), axis_, exposure_of(animation_), view_.style);
 }
 
 FrameScene AnimationFrames::frame(std::int64_t k) {
@@ -154,7 +159,7 @@ FrameScene AnimationFrames::frame(std::int64_t k) {
   const options::ViewOptions view = frame_view(view_, animation_, k);
   FrameScene frame =
       build_frame(rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
-                  axis_view(axis_, sweep_of(state, axis_, options::exposure_seconds(animation_))));
+                  axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style)));
   if (inset_) frame.images.push_back(inset_->overlay(t));
   if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;

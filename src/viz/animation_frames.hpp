@@ -12,6 +12,7 @@
 #include "options/animation_options.hpp"
 #include "options/view_options.hpp"
 #include "viz/frame_scene.hpp"
+#include "viz/shutter.hpp"
 #include "viz/traced_axis.hpp"
 #include "viz/trajectory_trace.hpp"
 
@@ -24,10 +25,10 @@ namespace toptrace::viz {
 class InsetChart;
 
 // A still at simulated time t: the trace from 0 to t, the view as given (labels sized for
-// `image_height`), no HUD; with `exposure_s` > 0 the spin is averaged over that many simulated
-// seconds centred on t, as a frame of an animation is.
+// `image_height`), no HUD; with an exposure (exposure_of an animation) the spin is averaged as
+// in a frame of that animation (viz/shutter.hpp), else it is an instant.
 FrameScene still_frame(const physics::Trajectory& trajectory, const options::ViewOptions& view,
-                       double t, int image_height, double exposure_s = 0);
+                       double t, int image_height, const Exposure& exposure = {});
 
 // |ΔE|/E of each of the trajectory's samples: the integrator's own states (not interpolated).
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory);
@@ -56,7 +57,7 @@ class AnimationFrames {
   FrameScene frame(std::int64_t k);
   // The HUD text of frame k (what frame(k) shows when [animation].hud is on).
   std::string hud(std::int64_t k) const;
-  // The angle the body turns about its drawn axis during one frame's exposure at frame k, rad.
+  // The angle frame k averages the sectors over (viz/shutter.hpp), rad.
   double spin_sweep(std::int64_t k) const;
 
   const TracedAxis& axis() const { return axis_; }

@@ -13,10 +13,10 @@
 namespace toptrace::viz {
 namespace {
 
-constexpr double kWidthPt = 420;                  // the chart at 720 px of image height
-constexpr double kAxesPt = 40, kStripPt = 55;     // x axis with its labels; one strip
-constexpr double kFontPt = 9;                     // 12 px text at 720 px: legible in a video
-constexpr std::size_t kMaxPoints = 1500;          // per curve: ~3 per pixel column
+constexpr double kWidthPt = 420;               // the chart at 720 px of image height
+constexpr double kAxesPt = 40, kStripPt = 55;  // x axis with its labels; one strip
+constexpr double kFontPt = 10.5;               // 14 px text at 720 px: legible in a video
+constexpr std::size_t kMaxPoints = 1500;       // per curve: ~3 per pixel column
 constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -68,7 +68,7 @@ void set_limits(plot::Axis& y, const std::vector<double>& v) {
 InsetSize inset_size(std::size_t strips, int image_width, int image_height) {
   const double height_pt = kAxesPt + kStripPt * static_cast<double>(strips);
   const double scale =
-      std::min(static_cast<double>(image_height) / 720.0, 0.45 * image_width / kWidthPt);
+      std::min(static_cast<double>(image_height) / 720.0, 0.5 * image_width / kWidthPt);
   return {std::max(2, static_cast<int>(std::lround(kWidthPt * scale))),
           std::max(2, static_cast<int>(std::lround(height_pt * scale))), scale};
 }

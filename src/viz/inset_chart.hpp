@@ -22,7 +22,8 @@ class RevealChart;
 namespace toptrace::viz {
 
 // The chart's size for an image: 420 × (40 + 55 per strip) px at 720 px of height, scaled with
-// the height like the HUD, and never wider than 45 % of the image.
+// the height like the HUD, and never wider than half the image (a side-by-side half keeps room
+// for its title).
 struct InsetSize {
   int width = 0;
   int height = 0;

@@ -16,13 +16,17 @@ const SideInput& checked(const SideInput& left, const SideInput& right) {
   return left;
 }
 
-// The title of a side, centred at its top.
+// The title of a side, in its bottom-left corner (the HUD is top left, the inset bottom right).
 void add_title(FrameScene& frame, const std::string& title, const options::ViewOptions& view) {
   if (title.empty()) return;
   const options::StyleOptions& s = view.style;
   ScreenText t;
-  t.anchor = ScreenText::Anchor::BottomCenter;
-  t.position_px = {0.0, s.hud_margin_px};
+  t.anchor = ScreenText::Anchor::BottomLeft;
+  t.position_px = {s.hud_margin_px, s.hud_margin_px};
+  // Above a caption already there (the traced axis of an unusual body): its panel's height.
+  for (const ScreenText& other : frame.screen_texts)
+    if (other.anchor == ScreenText::Anchor::BottomLeft)
+      t.position_px.y += 1.25 * other.size_px + 2 * other.padding_px + 0.5 * s.hud_margin_px;
   t.text = title;
   t.color = s.label;
   t.box = s.hud_box;
@@ -39,13 +43,25 @@ SideBySideLayout side_by_side_layout(int width, int height) {
   return {left, std::max(2, width - left), height};
 }
 
+HalfOptions side_by_side_options(const options::RenderOptions& whole, options::RenderOptions right,
+                                 const SideBySideLayout& layout) {
+  options::RenderOptions left = whole;
+  left.width = layout.left_width;
+  left.height = layout.height;
+  right.width = layout.right_width;
+  right.height = layout.height;
+  right.msaa = whole.msaa;
+  right.backend = whole.backend;
+  right.measure_phases = whole.measure_phases;
+  return {left, right};
+}
+
 SideBySideFrames::SideBySideFrames(const SideInput& left, const SideInput& right, int width,
                                    int height)
     : layout_(side_by_side_layout(width, height)),
       left_input_(checked(left, right)),
       right_input_(right),
-      left_(*left.trajectory, left.view, left.animation, left.duration, layout_.left_width,
-            height),
+      left_(*left.trajectory, left.view, left.animation, left.duration, layout_.left_width, height),
       right_(*right.trajectory, right.view, right.animation, right.duration, layout_.right_width,
              height) {}
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "options/render_options.hpp"
 #include "viz/animation_frames.hpp"
 
 namespace toptrace::viz {
@@ -26,6 +27,15 @@ struct SideBySideLayout {
   int height = 0;
 };
 SideBySideLayout side_by_side_layout(int width, int height);
+
+// The two halves' render options: `whole` (the left scene's, at the video's size) narrowed to the
+// left half; the right scene's own `right` (its background, labels) at the right half's size
+// with the left's samples and backend.
+struct HalfOptions {
+  options::RenderOptions left, right;
+};
+HalfOptions side_by_side_options(const options::RenderOptions& whole, options::RenderOptions right,
+                                 const SideBySideLayout& layout);
 
 class SideBySideFrames {
  public:

@@ -207,3 +207,132 @@ TEST(RenderCommand, InterruptKeepsACompleteMp4OfTheFramesSoFar) {
 }
 
 }  // namespace toptrace::app
+
+namespace toptrace::app {
+namespace {
+
+// The mean |a − b| over the RGB channels of two images of one size.
+double mean_levels(const Image& a, const Image& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) sum += std::abs(double(a.rgba[i]) - double(b.rgba[i]));
+  return sum / (a.rgba.size() * 0.75);
+}
+
+// Columns [x0, x1) of an image.
+Image columns(const Image& image, int x0, int x1) {
+  Image out(x1 - x0, image.height);
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(image.pixel(x0, y), 4 * (x1 - x0), out.pixel(0, y));
+  return out;
+}
+
+}  // namespace
+
+// Two scenes on one clock: one MP4 twice as wide as the halves, the left half the left scene's
+// frame as it renders alone at the half width, the right half the right one's; each half has
+// its own title and HUD (different pixels from a frame without them).
+TEST(RenderCommand, SideBySideVideoHasBothScenesOnOneClock) {
+  TempDir dir("render_side_by_side");
+  const fs::path a = dir.write("a.toml", scene_text("", "hud = true\n"));
+  std::string right = scene_text("", "hud = true\nplot = [\"theta\"]\n");
+  right.replace(right.find("10 rev/s"), 8, "20 rev/s");
+  right.replace(right.find("render test"), 11, "right side");
+  const fs::path b = dir.write("b.toml", right);
+  const RunResult r = run_toptrace("render " + a.string() + " " + b.string() + " --side-by-side " +
+                                   (dir.path() / "ab.mp4").string() + " --size 320x120 --frames " +
+                                   (dir.path() / "ab").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const media::testing::DecodedMp4 mp4 = media::testing::decode_mp4(dir.path() / "ab.mp4");
+  EXPECT_EQ(mp4.width, 320);
+  EXPECT_EQ(mp4.height, 120);
+  EXPECT_EQ(mp4.stream_nb_frames, 21);  // round(1 · 10 / 0.5) + 1, one clock
+  EXPECT_EQ(mp4.title, "render test | right side");
+  // The left half is the left scene alone at 160x120 (the same frames toptrace renders for it).
+  ASSERT_EQ(run_toptrace("render " + a.string() + " --frames " + (dir.path() / "a").string() +
+                         " --size 160x120 --quiet")
+                .exit_code,
+            0);
+  const Image both = media::read_png(dir.path() / "ab" / "frame_00010.png");
+  const Image left = media::read_png(dir.path() / "a" / "frame_00010.png");
+  ASSERT_EQ(both.width, 320);
+  const Image left_half = columns(both, 0, 160);
+  // Alone the scene has no title panel: equal above the bottom strip where the title sits.
+  EXPECT_EQ(columns(left_half, 0, 160).rgba.size(), left.rgba.size());
+  Image top_both(160, 80), top_left(160, 80);
+  for (int y = 0; y < 80; ++y) {
+    std::copy_n(left_half.pixel(0, y), 640, top_both.pixel(0, y));
+    std::copy_n(left.pixel(0, y), 640, top_left.pixel(0, y));
+  }
+  EXPECT_EQ(top_both.rgba, top_left.rgba);
+  EXPECT_GT(mean_levels(columns(both, 160, 320), left), 1.0);  // the right half is another top
+}
+
+TEST(RenderCommand, SideBySideRefusesTwoClocksAndBadUse) {
+  TempDir dir("render_side_by_side_bad");
+  const fs::path a = dir.write("a.toml", scene_text(""));
+  std::string other = scene_text("");
+  other.replace(other.find("fps = 10"), 8, "fps = 12");
+  const fs::path b = dir.write("b.toml", other);
+  const fs::path out = dir.path() / "ab.mp4";
+  RunResult r =
+      run_toptrace("render " + a.string() + " " + b.string() + " --side-by-side " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("side by side: found fps = 10, speed = 0.5 in " + a.string() +
+                       " but fps = 12, speed = 0.5 in " + b.string() +
+                       ", expected the same fps and speed"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = run_toptrace("render " + a.string() + " --side-by-side " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--side-by-side: found 1 scene, expected two scenes"), std::string::npos)
+      << r.err;
+  r = run_toptrace("render " + a.string() + " " + a.string() + " --side-by-side x.avi");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected a file name ending in .mp4"), std::string::npos) << r.err;
+  // The scene key: beside = a scene with another clock is refused the same way.
+  const fs::path c = dir.write(
+      "c.toml",
+      scene_text("[[output]]\nkind = \"mp4\"\npath = \"c.mp4\"\n", "beside = \"b.toml\"\n"));
+  r = run_toptrace("render " + c.string() + " -o " + (dir.path() / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected the same fps and speed"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "c.mp4"));
+}
+
+TEST(RenderCommand, ShutterAndPlotFlagsAreCheckedLikeTheirKeys) {
+  TempDir dir("render_shutter_plot");
+  const fs::path s = dir.write("s.toml", scene_text(""));
+  const std::string base = "render " + s.string() + " --mp4 " + (dir.path() / "x.mp4").string();
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c :
+       {Case{" --shutter 400", "--shutter: found 400 deg, expected 0 <= shutter <= 360 deg"},
+        Case{" --shutter wide", "--shutter: found \"wide\", expected an angle"},
+        Case{" --plot thetta",
+             "--plot: found \"thetta\", expected one of: \"theta\", \"phi_dot\", \"psi_dot\", "
+             "\"energy_error\""},
+        Case{" --plot theta,theta", "--plot: found \"theta\" twice"}}) {
+    const RunResult r = run_toptrace(base + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "x.mp4"));
+  // A still with --shutter 0 is the plain still; with the default exposure it is blurred.
+  const fs::path p0 = dir.path() / "p0.png", p1 = dir.path() / "p1.png", p2 = dir.path() / "p2.png";
+  ASSERT_EQ(run_toptrace("render " + s.string() + " --png " + p0.string() + " --at 0.5").exit_code,
+            0);
+  ASSERT_EQ(run_toptrace("render " + s.string() + " --png " + p1.string() + " --at 0.5 --shutter 0")
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run_toptrace("render " + s.string() + " --png " + p2.string() + " --at 0.5 --shutter 180")
+          .exit_code,
+      0);
+  EXPECT_EQ(media::read_png(p0).rgba, media::read_png(p1).rgba);  // stills: an instant
+  EXPECT_GT(mean_levels(media::read_png(p0), media::read_png(p2)), 0.2);
+}
+
+}  // namespace toptrace::app

@@ -115,7 +115,33 @@ TEST_P(GoldenSensitivity, FailsForALabelTextChanged) {
       ++changed;
     }
   ASSERT_EQ(changed, 1) << "the still has one label e₁";
-  EXPECT_FALSE(verdict(renderer_->render(frame), "label e1 -> x1").pass);
+  // Labels scale with the image (9 px at 240 px): in the 160-px thumbnail the change is too
+  // small for the image check, so the text check guards it.
+  verdict(renderer_->render(frame), "label e1 -> x1");
+  const std::string problem = text_problem(picture_text(still()), picture_text(frame));
+  EXPECT_NE(problem.find("recorded \"label e₁\", now \"label x₁\""), std::string::npos) << problem;
+}
+
+// The HUD of an animation frame: a wrong sign of φ̇ or a wrong exponent of |ΔE|/E fails the text
+// check, naming the line; the same text passes.
+TEST(GoldenText, FailsForAWrongSignOrExponentInTheHud) {
+  SceneFrames frames(
+      scene::load_scene(std::filesystem::path(TOPTRACE_SOURCE_DIR) / "scenes/awakened_n10.toml"));
+  const EntrySpec spec{"awakened_n10.frame00054", "scenes/awakened_n10.toml", "frame", 0, 54, {}};
+  const std::optional<std::string> text = frames.text_of(spec);
+  ASSERT_TRUE(text.has_value());
+  EXPECT_EQ(text_problem(text, frames.text_of(spec)), "");
+  const std::size_t phi = text->find("φ̇      =   ");
+  ASSERT_NE(phi, std::string::npos) << *text;  // positive φ̇ (an9): a space before the digits
+  std::string flipped = *text;
+  flipped.replace(phi + std::string("φ̇      =  ").size(), 1, "-");
+  EXPECT_NE(text_problem(text, flipped).find("now \"φ̇      =  -"), std::string::npos);
+  const std::size_t e = text->find("e-");
+  ASSERT_NE(e, std::string::npos) << *text;
+  std::string exponent = *text;
+  exponent[e + 3] = exponent[e + 3] == '9' ? '8' : static_cast<char>(exponent[e + 3] + 1);
+  EXPECT_NE(text_problem(text, exponent).find("|ΔE|/E"), std::string::npos);
+  EXPECT_NE(text_problem(text, std::nullopt), "");
 }
 
 std::string scene_name(const ::testing::TestParamInfo<const char*>& info) {

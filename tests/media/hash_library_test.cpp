@@ -37,9 +37,11 @@ HashLibrary sample() {
   b.phash = 1;
   b.thumbnail = "figures.thumbs/" + std::string(64, 'b') + ".png";
   b.environment = 1;
-  l.entries["plots/a.png"] = {"plots/a.png", "png", -1, std::nullopt, {a, b}};
-  l.entries["talk.mp4#frame150"] = {"talk.mp4", "mp4", 150, std::nullopt, {a}};
-  l.entries["a.frame00010"] = {"scenes/a.toml", "frame", 10, 1.0 / 3, {a}};
+  l.entries["plots/a.png"] = {"plots/a.png", "png", -1, std::nullopt, {a, b}, std::nullopt};
+  l.entries["talk.mp4#frame150"] = {"talk.mp4", "mp4", 150, std::nullopt, {a}, std::nullopt};
+  l.entries["a.frame00010"] = {
+      "scenes/a.toml", "frame", 10,
+      1.0 / 3,         {a},     "t      =   0.333 s\nφ̇      =  -0.419 rev/s\n|ΔE|/E = 1.2e-12"};
   return l;
 }
 
@@ -67,6 +69,9 @@ TEST(HashLibraryFile, RoundTripsEveryFieldInVersion2) {
   EXPECT_EQ(entry.at("file"), "talk.mp4");
   EXPECT_EQ(entry.at("frame"), 150);
   EXPECT_FALSE(entry.contains("t"));
+  EXPECT_FALSE(entry.contains("text"));
+  EXPECT_EQ(json.at("entries").at("a.frame00010").at("text"),
+            "t      =   0.333 s\nφ̇      =  -0.419 rev/s\n|ΔE|/E = 1.2e-12");
   EXPECT_EQ(entry.at("baselines")[0].at("phash"), "0123456789abcdef");
   EXPECT_EQ(json.at("entries").at("plots/a.png").at("baselines")[1].at("environment"), 1);
   EXPECT_EQ(json.at("environments")[0].at("toptrace"), "0.1.0");

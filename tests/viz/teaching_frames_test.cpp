@@ -1,0 +1,249 @@
+// What issue 11 added to the frames: text sized with the image, the shutter's sweep (exact for
+// slow spins, whole periods where a camera would strobe), the traced axis of a body whose centre
+// of mass is off R3, the HUD's |ΔE|/E from the integrator's own states, the growing inset chart
+// and side by side on one clock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+#include "options/checks.hpp"
+#include "physics/closed_forms.hpp"
+#include "physics/invariants.hpp"
+#include "physics/observables.hpp"
+#include "physics/sampling.hpp"
+#include "util/error.hpp"
+#include "viz/animation_frames.hpp"
+#include "viz/build_frame.hpp"
+#include "viz/image_scale.hpp"
+#include "viz/inset_chart.hpp"
+#include "viz/shutter.hpp"
+#include "viz/side_by_side.hpp"
+#include "viz/traced_axis.hpp"
+
+namespace toptrace::viz {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Awakened {
+  physics::Model model = physics::make_model(physics::cone_body(0.1, 0.12, 0.06), {});
+  physics::AwakenedTop top{physics::lagrange_params(model), 0.2, 2 * kPi * 10};
+  physics::Trajectory trajectory{model, top.initial(), physics::IntegratorOptions{}, 1.0};
+  options::ViewOptions view;
+  options::AnimationOptions animation = [] {
+    options::AnimationOptions a;
+    a.fps = 30;
+    a.speed = 0.35;
+    a.duration = 0.7;
+    return a;
+  }();
+};
+
+TEST(ImageScale, TextFollowsTheImageHeightWithAFloor) {
+  EXPECT_FLOAT_EQ(scaled_text_px(22, 720), 22);
+  EXPECT_FLOAT_EQ(scaled_text_px(22, 2160), 66);  // 4K: three times
+  EXPECT_FLOAT_EQ(scaled_text_px(22, 1080), 33);
+  EXPECT_FLOAT_EQ(scaled_text_px(22, 320), 9.7777777f);
+  EXPECT_FLOAT_EQ(scaled_text_px(22, 120), 9);  // never below 9 px
+  EXPECT_FLOAT_EQ(scaled_text_px(6, 120), 6);   // nor above what was asked
+  const Awakened s;
+  for (int h : {240, 720, 2160}) {
+    const FrameScene f = still_frame(s.trajectory, s.view, 0.5, h);
+    ASSERT_FALSE(f.labels.empty());
+    for (const Label& l : f.labels) EXPECT_FLOAT_EQ(l.size_px, scaled_text_px(22, h)) << l.text;
+  }
+}
+
+TEST(Shutter, ExposureAndSweepFollowTheShutterAngle) {
+  options::AnimationOptions a;
+  a.fps = 30;
+  a.speed = 0.5;
+  a.shutter_deg = 180;
+  const Exposure e = exposure_of(a);
+  EXPECT_DOUBLE_EQ(e.seconds, 0.5 / 30 / 2);
+  EXPECT_DOUBLE_EQ(e.frame_interval_s, 0.5 / 30);
+  EXPECT_EQ(sector_period(8, 2), 2);
+  EXPECT_EQ(sector_period(8, 3), 8);
+  const double period = kPi / 2;  // 2 of 8 sectors
+  // 0.2 periods per frame: the plain shutter, |ω| · exposure.
+  const double slow = 0.2 * period / e.frame_interval_s;
+  EXPECT_DOUBLE_EQ(shown_sweep_rad(slow, e, period), slow * e.seconds);
+  EXPECT_DOUBLE_EQ(shown_sweep_rad(-slow, e, period), slow * e.seconds);
+  // 50 rev/s (fast_top.toml): 3.33 periods per frame, 1.67 swept, shown as 2 whole periods.
+  EXPECT_NEAR(shown_sweep_rad(2 * kPi * 50, e, period), 2 * period, 1e-12);
+  // Between 0.3 and 0.5 periods per frame the sweep grows continuously to one period.
+  const auto at = [&](double turn) {
+    return shown_sweep_rad(turn * period / e.frame_interval_s, e, period) / period;
+  };
+  EXPECT_NEAR(at(0.3), 0.15, 1e-9);
+  EXPECT_NEAR(at(0.5), 1.0, 1e-9);
+  EXPECT_GT(at(0.4), 0.2);
+  EXPECT_LT(at(0.4), 1.0);
+  EXPECT_NEAR(at(0.3 + 1e-7), at(0.3), 1e-6);
+  a.shutter_deg = 0;
+  EXPECT_EQ(shown_sweep_rad(2 * kPi * 50, exposure_of(a), period), 0.0);
+}
+
+TEST(Shutter, AnimationFramesCarryTheSweepOfTheirSpin) {
+  Awakened s;
+  s.animation.shutter_deg = 90;
+  AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 320, 240);
+  // Ω3 = ψ̇0 + φ̇0 = 10.625 rev/s (an10) is constant: 0.124 rev = 0.496 periods per frame, in the
+  // widening band: between the plain sweep (0.124 periods) and one period.
+  const double omega3 = 2 * kPi * 10.625;
+  const double plain = omega3 * 0.25 * 0.35 / 30;
+  const double sweep = frames.spin_sweep(5);
+  EXPECT_GT(sweep, plain);
+  EXPECT_LT(sweep, kPi / 2 + 1e-9);
+  const FrameScene f = frames.frame(5);
+  ASSERT_FALSE(f.meshes.empty());
+  bool cone = false;
+  for (const MeshInstance& m : f.meshes)
+    if (m.sectors > 0) {
+      EXPECT_DOUBLE_EQ(m.sector_sweep_rad, sweep);
+      cone = true;
+    }
+  EXPECT_TRUE(cone);
+}
+
+// asymmetric_offaxis.toml's body: the centre of mass (0.01, -0.02, 0.05) m is off R3.
+TEST(TracedAxis, BodyWithTheCentreOfMassOffR3IsDrawnAndTracedAlongZ) {
+  physics::BodyDef body;
+  body.inertia << 2.0e-3, 1.0e-4, -5.0e-5, 1.0e-4, 3.0e-3, 2.0e-4, -5.0e-5, 2.0e-4, 1.6e-3;
+  body.mass = 0.2;
+  body.com = Eigen::Vector3d(0.01, -0.02, 0.05);
+  const physics::Model model = physics::make_model(body, {});
+  const TracedAxis axis = traced_axis(model);
+  EXPECT_TRUE(axis.along_center_of_mass);
+  EXPECT_TRUE(axis.unusual_body);
+  EXPECT_EQ(axis_name(axis), "z");
+  EXPECT_EQ(axis_caption(axis), "traced: z(t), toward the centre of mass C");
+  // z(0) in body axes is the centre of mass's direction, whatever R(0) the model uses.
+  physics::State s0;
+  s0.omega << 1.5, -0.8, 25.0;
+  const physics::Trajectory trajectory(model, s0, {}, 0.5);
+  const Eigen::Vector3d zb(axis.body.x, axis.body.y, axis.body.z);
+  EXPECT_NEAR(zb.norm(), 1, 1e-12);
+  const options::ViewOptions view;
+  const physics::State s = trajectory.at(0.4);
+  const Eigen::Vector3d z = s.R * zb;
+  const FrameScene f = still_frame(trajectory, view, 0.4, 720);
+  // The trace ends at z(t), not at R3(t).
+  ASSERT_FALSE(f.lines.empty());
+  bool found = false;
+  for (const Polyline& line : f.lines)
+    if (!line.points.empty() &&
+        glm::length(glm::dvec3(line.points.back()) - glm::dvec3(z.x(), z.y(), z.z())) < 1e-5)
+      found = true;
+  EXPECT_TRUE(found);
+  EXPECT_GT((s.R.col(2) - z).norm(), 0.3);  // and R3 is elsewhere
+  // The picture says which axis is traced, and labels the tip.
+  bool caption = false, tip = false;
+  for (const ScreenText& t : f.screen_texts) caption = caption || t.text == axis_caption(axis);
+  for (const Label& l : f.labels) tip = tip || l.text == "z";
+  EXPECT_TRUE(caption);
+  EXPECT_TRUE(tip);
+  // The HUD's θ is the angle of z(t) with k.
+  EXPECT_NEAR(physics::nutation_angle(model, s, zb), std::acos(z.z()), 1e-12);
+}
+
+TEST(TracedAxis, LagrangeTopKeepsR3AndNoCaption) {
+  const Awakened s;
+  const TracedAxis axis = traced_axis(s.model);
+  EXPECT_FALSE(axis.along_center_of_mass);
+  EXPECT_FALSE(axis.unusual_body);
+  EXPECT_EQ(axis.body, glm::dvec3(0, 0, 1));
+  EXPECT_EQ(axis_caption(axis), "");
+}
+
+// The HUD's |ΔE|/E is that of the integrator's states: at a sample time exactly the error of the
+// stored state, between samples between their errors — not the error of the interpolated state.
+TEST(HudEnergy, IsTheIntegratorsDriftNotTheInterpolations) {
+  const Awakened s;
+  const std::vector<double> errors = sample_energy_errors(s.trajectory);
+  const physics::InvariantTracker energy(s.model, s.trajectory.states().front());
+  ASSERT_GT(s.trajectory.times().size(), 10u);
+  for (std::size_t i : {std::size_t{1}, std::size_t{7}, s.trajectory.times().size() - 1}) {
+    EXPECT_EQ(errors[i], energy.relative_energy_error(s.trajectory.states()[i]));
+    EXPECT_EQ(energy_error_at(s.trajectory, errors, s.trajectory.times()[i]), errors[i]);
+  }
+  const double t = 0.5 * (s.trajectory.times()[7] + s.trajectory.times()[8]);
+  const double e = energy_error_at(s.trajectory, errors, t);
+  EXPECT_NEAR(e, 0.5 * (errors[7] + errors[8]), 1e-30);
+  const double interpolated = energy.relative_energy_error(s.trajectory.at(t));
+  std::printf("|dE|/E at t = %.6f s: integrator %.3e, interpolated state %.3e\n", t, e,
+              interpolated);
+  EXPECT_GT(interpolated, e);  // the interpolation would show its own error, not the drift
+  // The HUD prints it: frame 0 shows the initial state's error, 0.
+  AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 320, 240);
+  EXPECT_NE(frames.hud(0).find("|ΔE|/E = 0.0e+00"), std::string::npos) << frames.hud(0);
+}
+
+// The inset: the chart grows with the video — nothing right of the cursor early on, the curve
+// there later — and sits in the bottom-right corner at the size inset_size gives.
+TEST(InsetChart, GrowsWithTheVideoWithACursor) {
+  Awakened s;
+  s.animation.plot = {options::PlotQuantity::Theta, options::PlotQuantity::EnergyError};
+  AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 1280, 720);
+  const InsetSize size = inset_size(2, 1280, 720);
+  EXPECT_EQ(size.width, 420);
+  EXPECT_EQ(size.height, 150);
+  EXPECT_EQ(inset_size(2, 640, 720).width, 320);  // a side-by-side half: half its width
+  const FrameScene early = frames.frame(5), late = frames.frame(frames.count() - 1);
+  ASSERT_EQ(early.images.size(), 1u);
+  const Image a = *early.images[0].image, b = *late.images[0].image;
+  EXPECT_EQ(a.width, 420);
+  EXPECT_EQ(a.height, 150);
+  EXPECT_EQ(early.images[0].anchor, ScreenText::Anchor::BottomRight);
+  // The right half of the plot area changes between the two frames (the curve grew there) …
+  long changed_right = 0, changed_left = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 60; x < a.width - 10; ++x) {
+      const bool differs = !std::equal(a.pixel(x, y), a.pixel(x, y) + 4, b.pixel(x, y));
+      (x > a.width / 2 ? changed_right : changed_left) += differs;
+    }
+  EXPECT_GT(changed_right, 200);
+  EXPECT_GT(changed_right, changed_left);
+  options::AnimationOptions no_plot = s.animation;
+  no_plot.plot.clear();
+  AnimationFrames plain(s.trajectory, s.view, no_plot, 0.7, 1280, 720);
+  EXPECT_TRUE(plain.frame(5).images.empty());
+}
+
+TEST(SideBySide, OneClockTwoTitledHalvesOrARefusal) {
+  const Awakened s;
+  SideInput left{&s.trajectory, s.view, s.animation, 0.7, "left"};
+  SideInput right = left;
+  right.title = "right";
+  right.duration = 0.35;  // the shorter side holds its last frame
+  SideBySideFrames frames(left, right, 1280, 720);
+  EXPECT_EQ(frames.layout().left_width, 640);
+  EXPECT_EQ(frames.layout().right_width, 640);
+  EXPECT_EQ(frames.count(), options::frame_count(0.7, 30, 0.35));
+  EXPECT_DOUBLE_EQ(frames.time(10), 10 * 0.35 / 30);
+  const FrameScene l = frames.left(frames.count() - 1), r = frames.right(frames.count() - 1);
+  const auto has = [](const FrameScene& f, const std::string& text) {
+    for (const ScreenText& t : f.screen_texts)
+      if (t.text == text) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(l, "left"));
+  EXPECT_TRUE(has(r, "right"));
+  EXPECT_NE(l.screen_texts.front().text, r.screen_texts.front().text);  // each its own HUD
+  SideInput other = right;
+  other.animation.fps = 60;
+  try {
+    SideBySideFrames refused(left, other, 1280, 720);
+    FAIL() << "two clocks accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "side by side: found fps = 30, speed = 0.35 in left but fps = 60, speed = 0.35 "
+                 "in right, expected the same fps and speed (side by side, both run on one "
+                 "clock)");
+  }
+}
+
+}  // namespace
+}  // namespace toptrace::viz
