@@ -8,3 +8,8 @@ find_package(nlohmann_json REQUIRED)
 add_executable(bench_stages bench_stages.cpp)
 target_link_libraries(bench_stages PRIVATE toptrace_app nlohmann_json::nlohmann_json toptrace_warnings)
 target_compile_definitions(bench_stages PRIVATE TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Issue 11's teaching features per 720p frame: shutter, inset chart, side by side.
+add_executable(bench_teaching bench_teaching.cpp)
+target_link_libraries(bench_teaching PRIVATE toptrace_render toptrace_viz toptrace_scene toptrace_physics toptrace_warnings)
+target_compile_definitions(bench_teaching PRIVATE TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
