@@ -90,7 +90,8 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   if (width > 0) ro.width = width;
   if (height > 0) ro.height = height;
   render::Renderer renderer(ro);
-  const Image picture = renderer.render(viz::still_frame(trajectory, v.rendering.view, t, ro.height));
+  const Image picture =
+      renderer.render(viz::still_frame(trajectory, v.rendering.view, t, ro.height));
   if (p.run.title.empty() && tag.empty()) {
     p.image = picture;
   } else {

@@ -40,7 +40,7 @@ inline constexpr Range kFps{0, 240, true, false};
 inline constexpr Range kSpeed{0, 1000, true, false};  // simulated s per video s
 inline constexpr double kMaxVideoFrames = 1e6;        // fps · duration / speed + 1
 inline constexpr Range kOrbit{-360, 360, false, false, "deg/s"};
-inline constexpr int kMinCrf = 0, kMaxCrf = 51;  // x264 constant rate factor
+inline constexpr int kMinCrf = 0, kMaxCrf = 51;                // x264 constant rate factor
 inline constexpr Range kShutter{0, 360, false, false, "deg"};  // of the frame interval
 inline constexpr std::size_t kMaxPlotStrips = 4;               // [animation].plot, --plot
 

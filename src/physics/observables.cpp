@@ -39,8 +39,7 @@ bool at_pole(const Model& model, const State& s, const Eigen::Vector3d& a) {
 }
 
 double azimuth_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {
-  return at_pole(model, s, a) ? precession_rate_at_pole(model, s, a)
-                              : precession_rate(model, s, a);
+  return at_pole(model, s, a) ? precession_rate_at_pole(model, s, a) : precession_rate(model, s, a);
 }
 
 double spin_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {

@@ -44,7 +44,7 @@ const MeshUniforms& MeshPrograms::use(unsigned features) {
     v->u = {at("u_model"),   at("u_normal_matrix"), at("u_view_projection"), at("u_color"),
             at("u_sectors"), at("u_palette_size"),  at("u_palette"),         at("u_light"),
             at("u_eye"),     at("u_material"),      at("u_shadow_apex"),     at("u_shadow_base"),
-            at("u_shadow"),  at("u_sweep"),        at("u_period"),          at("u_cum"),
+            at("u_shadow"),  at("u_sweep"),         at("u_period"),          at("u_cum"),
             at("u_cum2")};
   }
   if (bound_ != static_cast<int>(features)) {

@@ -1,6 +1,6 @@
 #pragma once
-// The mesh shader in its variants (lit, sectors, shadow, rim, edge, blur: see shaders/mesh.frag), each
-// compiled on first use and kept; per-frame uniforms are sent to a variant once per frame.
+// The mesh shader in its variants (lit, sectors, shadow, rim, edge, blur: see shaders/mesh.frag),
+// each compiled on first use and kept; per-frame uniforms are sent to a variant once per frame.
 #include <array>
 #include <cstdint>
 #include <glm/mat4x4.hpp>

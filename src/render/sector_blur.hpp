@@ -15,10 +15,10 @@ namespace toptrace::render {
 inline constexpr double kMinSweepSectors = 1e-3;
 
 struct SectorBlur {
-  float sweep_sectors = 0;         // D
-  int period = 1;                  // M: the colours repeat every M sectors
-  std::vector<glm::vec4> cum;      // C_r = Σ c_j, j < r, r = 0..M
-  std::vector<glm::vec4> cum2;     // CC_r = Σ C_j, j < r, r = 0..M
+  float sweep_sectors = 0;      // D
+  int period = 1;               // M: the colours repeat every M sectors
+  std::vector<glm::vec4> cum;   // C_r = Σ c_j, j < r, r = 0..M
+  std::vector<glm::vec4> cum2;  // CC_r = Σ C_j, j < r, r = 0..M
 };
 
 // For `sectors` sectors coloured palette[j mod palette.size()] (at most `max_palette` used) and

@@ -1,8 +1,8 @@
 // [animation]: how simulated time maps to video time, the camera's orbit, HUD and x264 settings,
 // the shutter, the inset chart and the scene drawn beside this one.
 #include <array>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "options/checks.hpp"
@@ -37,8 +37,8 @@ std::vector<options::PlotQuantity> read_plot(const TableReader& t) {
     const std::optional<std::string_view> name = e.value<std::string_view>();
     if (!name)
       t.fail_node(e, path,
-                  "found " + describe_node(e) + ", expected one of: " +
-                      options::quoted_list(options::kPlotNames));
+                  "found " + describe_node(e) +
+                      ", expected one of: " + options::quoted_list(options::kPlotNames));
     if (const options::Problem p = options::check_plot_name(*name)) t.fail_node(e, path, *p);
     strips.push_back(*options::plot_named(*name));
     if (const options::Problem p = options::check_plot_list(strips)) t.fail_node(e, path, *p);
@@ -56,8 +56,8 @@ std::filesystem::path read_beside(const TableReader& t, const std::filesystem::p
   path = path.lexically_normal();
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
-    t.fail("beside", "found \"" + text + "\" (" + path.string() +
-                         "), expected an existing scene file");
+    t.fail("beside",
+           "found \"" + text + "\" (" + path.string() + "), expected an existing scene file");
   if (std::filesystem::weakly_canonical(path, error) ==
       std::filesystem::weakly_canonical(scene_file, error))
     t.fail("beside", "found this scene itself, expected another scene to draw beside it");

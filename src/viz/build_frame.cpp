@@ -43,8 +43,8 @@ void add_cone(FrameScene& f, const glm::dmat3& RB, const options::ViewOptions& o
   cone.shape = Shape::Cone;
   cone.transform =
       glm::dmat4(RB) * glm::dmat4(glm::dvec4(g.cone_radius, 0, 0, 0),
-                                 glm::dvec4(0, g.cone_radius, 0, 0),
-                                 glm::dvec4(0, 0, g.cone_height, 0), glm::dvec4(0, 0, 0, 1));
+                                  glm::dvec4(0, g.cone_radius, 0, 0),
+                                  glm::dvec4(0, 0, g.cone_height, 0), glm::dvec4(0, 0, 0, 1));
   cone.color = o.style.cone_colors.empty() ? rgb(0xe07b39) : o.style.cone_colors.front();
   cone.sectors = o.style.cone_colors.size() > 1 ? o.style.cone_sectors : 0;
   cone.sector_colors = o.style.cone_colors;
@@ -169,8 +169,8 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
   if (o.show.r3_axis) {
     add_r3_axis(f, RB[2], o);
     if (o.show.labels && !axis.tip_label.empty())
-      f.labels.push_back({RB[2] * (1.0 + kLabelGap), glm::dvec2(0.0), axis.tip_label,
-                          o.style.label, o.style.label_size_px});
+      f.labels.push_back({RB[2] * (1.0 + kLabelGap), glm::dvec2(0.0), axis.tip_label, o.style.label,
+                          o.style.label_size_px});
   }
   if (o.show.fixed_point) {
     MeshInstance ball;

@@ -23,8 +23,8 @@ struct AxisView {
   double spin_sweep_rad = 0;       // the body's turn about it during the exposure, rad
 };
 
-// `trace` holds points on the unit sphere (tips of the axis), oldest first; `trace_times` is empty or
-// holds their times (same size, non-decreasing), used for tail_seconds and time colouring
+// `trace` holds points on the unit sphere (tips of the axis), oldest first; `trace_times` is empty
+// or holds their times (same size, non-decreasing), used for tail_seconds and time colouring
 // (without times the points count as evenly spaced). `k` is the unit vector against gravity.
 FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k, std::span<const glm::dvec3> trace,
                        const options::ViewOptions& options,

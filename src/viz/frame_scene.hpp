@@ -31,8 +31,8 @@ struct MeshInstance {
   // The angle the body turns about local z during the frame's exposure (the shutter), rad,
   // centred on this pose: the sectors are drawn as their average over it (0: an instant).
   double sector_sweep_rad = 0;
-  bool lit = true;                   // Blinn–Phong; false: flat base colour
-  bool receives_shadow = false;      // darkened by FrameScene::shadow (the ground)
+  bool lit = true;               // Blinn–Phong; false: flat base colour
+  bool receives_shadow = false;  // darkened by FrameScene::shadow (the ground)
   bool rim = false;  // translucent: alpha rising toward the silhouette (a glass shell), else even
 };
 

@@ -5,7 +5,8 @@
 namespace toptrace::viz {
 
 float scaled_text_px(float px, int image_height) {
-  const float scaled = px * static_cast<float>(image_height) / static_cast<float>(kReferenceHeightPx);
+  const float scaled =
+      px * static_cast<float>(image_height) / static_cast<float>(kReferenceHeightPx);
   return std::max(std::min(px, kSmallestTextPx), scaled);
 }
 

@@ -14,7 +14,7 @@ struct Model;
 namespace toptrace::viz {
 
 struct TracedAxis {
-  glm::dvec3 body{0.0, 0.0, 1.0};  // unit, body axes: e3, or z(0)
+  glm::dvec3 body{0.0, 0.0, 1.0};     // unit, body axes: e3, or z(0)
   bool along_center_of_mass = false;  // z(0) ≠ e3: the axis is z(t), not R3
   bool unusual_body = false;          // not a Lagrange top: the picture names the traced axis
 };

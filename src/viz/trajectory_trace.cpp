@@ -1,11 +1,10 @@
 #include "viz/trajectory_trace.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
-
-#include <Eigen/Geometry>
 
 #include "physics/sampling.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// The trace of R3 (or of another body axis, traced_axis.hpp) sampled from a physics::Trajectory finely enough to stay smooth at any zoom.
+// The trace of R3 (or of another body axis, traced_axis.hpp) sampled from a physics::Trajectory
+// finely enough to stay smooth at any zoom.
 #include <glm/vec3.hpp>
 #include <vector>
 
