@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "physics/euler_poisson.hpp"
 
@@ -16,6 +18,12 @@ namespace {
 State read(const Integrator& integrator, double t) {
   if (t >= integrator.t_end() || integrator.steps() == 0) return integrator.state();
   return integrator.state_at(t);
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
 }
 
 void advance_to(Integrator& integrator, double t) {
@@ -43,18 +51,42 @@ double axis_height_rate(const Model& model, const State& s) {
   return model.k.dot(s.R * w_cross_e3);
 }
 
-std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g,
-                                       double t_max) {
-  double g_prev = g(integrator.state());
+std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g, double t_max,
+                                       const EventOptions& options) {
+  const auto checked = [&](double t, double value) {
+    if (!std::isfinite(value))
+      throw IntegrationError(
+          t, "the event function is not finite there (it returned " + number(value) + ")");
+    return value;
+  };
+  double g_prev = checked(integrator.t_end(), g(integrator.state()));
   while (integrator.t_end() < t_max) {
     integrator.step();
-    const double g_end = g(integrator.state());
+    const double g_end = checked(integrator.t_end(), g(integrator.state()));
     if (g_prev < 0 && g_end >= 0) {
-      const auto f = [&](double t) { return g(integrator.state_at(t)); };
+      const auto f = [&](double t) { return checked(t, g(integrator.state_at(t))); };
       boost::math::tools::eps_tolerance<double> tol(50);
-      std::uintmax_t iterations = 200;
-      const auto [lo, hi] = boost::math::tools::toms748_solve(
-          f, integrator.t_begin(), integrator.t_end(), g_prev, g_end, tol, iterations);
+      const auto cap = static_cast<std::uintmax_t>(std::max(options.max_iterations, 1));
+      std::uintmax_t iterations = cap;
+      auto [lo, hi] = boost::math::tools::toms748_solve(f, integrator.t_begin(), integrator.t_end(),
+                                                        g_prev, g_end, tol, iterations);
+      // At the cap the bracket may still be wide: bisect it (f(lo) < 0 <= f(hi) holds) until it
+      // meets the tolerance or lo and hi are adjacent doubles; at most ~1100 halvings.
+      if (iterations >= cap) {
+        double f_lo = f(lo);
+        if (f_lo == 0) hi = lo;
+        while (!tol(lo, hi)) {
+          const double mid = lo + 0.5 * (hi - lo);
+          if (mid <= lo || mid >= hi) break;
+          const double f_mid = f(mid);
+          if ((f_mid < 0) == (f_lo < 0)) {
+            lo = mid;
+            f_lo = f_mid;
+          } else {
+            hi = mid;
+          }
+        }
+      }
       const double t = 0.5 * (lo + hi);
       if (t > t_max) return std::nullopt;
       return Event{t, integrator.state_at(t)};
@@ -69,6 +101,15 @@ Trajectory::Trajectory(const Model& model, const State& initial, const Integrato
     : model_(model), duration_(duration) {
   if (!(duration >= 0)) throw std::invalid_argument("Trajectory: duration must be ≥ 0");
   if (!(max_angle_per_sample > 0)) throw std::invalid_argument("Trajectory: bad sample angle");
+  // One sample per max_angle_per_sample of rotation: refuse at once what cannot fit (|Ω| stays
+  // near |Ω(0)| for fast tops), and check as it goes for the rest.
+  const double expected = duration * initial.omega.norm() / max_angle_per_sample;
+  if (expected > static_cast<double>(kMaxTrajectorySamples))
+    throw IntegrationError(0, "the pictures would need about " + number(expected) +
+                                  " trajectory samples (one per " + number(max_angle_per_sample) +
+                                  " rad of rotation over " + number(duration) + " s), more than " +
+                                  number(static_cast<double>(kMaxTrajectorySamples)) +
+                                  "; shorten the duration or slow the top");
   auto integrator = make_integrator(model, initial, options);
   State s = initial;
   double t = 0;
@@ -78,6 +119,11 @@ Trajectory::Trajectory(const Model& model, const State& initial, const Integrato
     states_.push_back(s);
     omega_dots_.push_back(omega_dot(model_, s.R, s.omega));
     if (t >= duration) break;
+    if (times_.size() >= kMaxTrajectorySamples)
+      throw IntegrationError(
+          t, "the pictures need more than " + number(static_cast<double>(kMaxTrajectorySamples)) +
+                 " trajectory samples by then (|Omega| = " + number(s.omega.norm()) +
+                 " rad/s is too fast to draw over this duration)");
     const double rate = std::max(s.omega.norm(), 1e-9);
     t = std::min(duration, t + std::clamp(max_angle_per_sample / rate, 1e-6, max_dt));
     advance_to(*integrator, t);

@@ -14,15 +14,20 @@ namespace toptrace::physics {
 std::vector<State> sample_at(Integrator& integrator, std::span<const double> times);
 
 // The first time in (t_begin, t_max] where g(state) crosses zero going up (g < 0 before,
-// g ≥ 0 after), located on the dense output by bisection to |Δt| ≤ 1e-13 s (and Brent's
-// method for speed). Returns nullopt when none. Leaves the integrator past the event.
+// g ≥ 0 after), located on the dense output by TOMS 748 to a relative 2^-49 (≤ 1e-13 s for
+// t < 50 s). When TOMS 748 reaches its iteration cap first, bisection of the bracket it left
+// finishes the job to the same tolerance. Returns nullopt when none. Leaves the integrator past
+// the event. Throws IntegrationError when g is not finite (naming the time).
 struct Event {
   double t = 0;
   State state;
 };
+struct EventOptions {
+  int max_iterations = 200;  // evaluations of g that TOMS 748 may spend on one bracket
+};
 using EventFunction = std::function<double(const State&)>;
-std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g,
-                                       double t_max);
+std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g, double t_max,
+                                       const EventOptions& options = {});
 
 // d/dt (R3, k) = (k, R (Ω × e3)): zero at turning points of the nutation angle. It rises through
 // zero at a maximum of the angle between R3 and k.
@@ -30,6 +35,9 @@ double axis_height_rate(const Model& model, const State& s);
 
 // Samples on a grid fine enough to interpolate anywhere to ~1e-9 rad: the spacing keeps
 // |Ω| Δt ≤ max_angle_per_sample. `at(t)` is cubic Hermite in R and Ω, re-orthonormalised.
+// At most kMaxTrajectorySamples samples (128 bytes each): a motion too fast to draw over its
+// duration throws IntegrationError naming the time reached instead of exhausting memory.
+inline constexpr std::size_t kMaxTrajectorySamples = 10'000'000;
 class Trajectory {
  public:
   Trajectory(const Model& model, const State& initial, const IntegratorOptions& options,

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "options/checks.hpp"
+#include "physics/integrator.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
@@ -71,6 +72,19 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
   return plan;
 }
 
+namespace {
+
+// The trajectory the pictures need, or an error naming the scene and the time reached.
+SceneRenderer simulated_renderer(const scene::Scene& s, double t_end) {
+  try {
+    return SceneRenderer(s, t_end);
+  } catch (const physics::IntegrationError& e) {
+    throw RuntimeError(fmt::format("{}: {} (of {:g} s)", s.source.string(), e.what(), t_end));
+  }
+}
+
+}  // namespace
+
 void check_beside(const scene::Scene& left, const scene::Scene& right) {
   require_input(right.rendering.animation.beside.empty(),
                 fmt::format("{}: animation.beside: found a scene beside {}, which is itself drawn "
@@ -85,7 +99,7 @@ void check_beside(const scene::Scene& left, const scene::Scene& right) {
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
                          const std::function<void(const std::string&)>& say,
                          const scene::Scene* beside) {
-  const SceneRenderer renderer(s, plan.t_end);
+  const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
   for (const StillJob& job : plan.stills) say(renderer.still(job));
   if (!plan.animation) return {};
   std::optional<scene::Scene> loaded;
@@ -96,7 +110,7 @@ AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
   }
   AnimationResult r;
   if (beside) {
-    const SceneRenderer right(*beside, scene::animation_span(*beside));
+    const SceneRenderer right = simulated_renderer(*beside, scene::animation_span(*beside));
     r = renderer.animate_beside(right, *plan.animation);
   } else {
     r = renderer.animate(*plan.animation);
