@@ -121,6 +121,7 @@ void read_version_2(const Reader& r, const Json& root, HashLibrary& library) {
     entry.kind = r.text(e, "kind", where);
     if (e.is_object() && e.contains("frame")) entry.frame = r.integer(e, "frame", where);
     if (e.is_object() && e.contains("t")) entry.t = r.number(e, "t", where);
+    if (e.is_object() && e.contains("text")) entry.text = r.text(e, "text", where);
     const Json& baselines = r.array(e, "baselines", where);
     if (baselines.empty()) r.fail(where, "'baselines' is empty");
     for (std::size_t i = 0; i < baselines.size(); ++i) {
@@ -183,6 +184,7 @@ std::string to_json(const HashLibrary& library) {
     Json entry = {{"file", e.file}, {"kind", e.kind}};
     if (e.t) entry["t"] = *e.t;
     if (e.frame >= 0) entry["frame"] = e.frame;
+    if (e.text) entry["text"] = *e.text;
     Json baselines = Json::array();
     for (const Baseline& b : e.baselines)
       baselines.push_back({{"width", b.width},

@@ -8,7 +8,7 @@
 //    "environments": [{"toptrace", "mesa", "gl_renderer", "gl_version", "cpu_vendor",
 //                      "backend"}, ...],
 //    "entries": {"<id>": {"file": "...", "kind": "...", "frame": k (optional),
-//                         "t": s (optional),
+//                         "t": s (optional), "text": "..." (optional),
 //                         "baselines": [{"width", "height", "sha256", "phash", "dhash",
 //                                        "thumbnail", "environment": index}, ...]}}}
 // Thumbnail paths are relative to the library's folder. Entries are sorted by id, keys are
@@ -44,6 +44,9 @@ struct LibraryEntry {
   std::int64_t frame = -1;  // video or animation frame index, -1 for none
   std::optional<double> t;  // simulated time shown, s (the golden library)
   std::vector<Baseline> baselines;  // any one of them passing is a match; at least one
+  // The golden library: every text the picture draws (labels, HUD, captions, titles), checked
+  // exactly: a thumbnail is too small for the image check to see a wrong digit or sign.
+  std::optional<std::string> text;
   bool operator==(const LibraryEntry&) const = default;
 };
 

@@ -6,6 +6,8 @@
 // its entries are made and which thresholds the suite uses. Read by the golden test, written only
 // by golden_update (scripts/update-golden.sh).
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "golden_entries.hpp"
 #include "media/hash_check.hpp"
@@ -31,6 +33,14 @@ inline constexpr media::CheckMode kGoldenCheckMode = media::CheckMode::Exact;
 
 // The library entry of a picture rendered for `spec`: its scene, kind, time and frame, and one
 // baseline (environment 0) with the thumbnail thumbnail_name(spec.id).
-media::LibraryEntry golden_entry(const EntrySpec& spec, const Image& image);
+// `text`: every text the picture draws (SceneFrames::text_of), stored to be checked exactly.
+media::LibraryEntry golden_entry(const EntrySpec& spec, const Image& image,
+                                 const std::optional<std::string>& text = std::nullopt);
+
+// The text check: empty when the recorded text and the picture's are the same string, else a
+// message naming the first line that differs with both versions ("text line 3: recorded
+// \"φ̇ = 0.419 rev/s\", now \"φ̇ = -0.419 rev/s\""), or saying which one has none.
+std::string text_problem(const std::optional<std::string>& recorded,
+                         const std::optional<std::string>& now);
 
 }  // namespace toptrace::golden
