@@ -11,6 +11,12 @@ if(TOPTRACE_SANITIZE)
   target_compile_options(toptrace_sanitize INTERFACE -fsanitize=${TOPTRACE_SANITIZE}
                          -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(toptrace_sanitize INTERFACE -fsanitize=${TOPTRACE_SANITIZE})
+  # GCC's flow analysis misreads sanitizer-instrumented code: at -O1 with -fsanitize=address it
+  # reports libstdc++'s own std::regex and std::function as "may be used uninitialized" (GCC
+  # bug 105562 and relatives). The normal build keeps the warning, as an error in CI.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(toptrace_sanitize INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_sources(toptrace_sanitize INTERFACE ${PROJECT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
   target_compile_definitions(toptrace_sanitize INTERFACE
     TOPTRACE_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")

@@ -4,9 +4,9 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <optional>
-#include <regex>
 
 #include "media/libav_raii.hpp"
 #include "media/mp4_writer.hpp"
@@ -36,19 +36,21 @@ std::string format_segment_tag(const SegmentTag& t) {
 }
 
 std::optional<SegmentTag> parse_segment_tag(std::string_view text) {
-  static const std::regex pattern(
-      R"(toptrace segment ([0-9]{1,9})/([0-9]{1,9}) frames ([0-9]{1,15})\+([0-9]{1,15}) of ([0-9]{1,15}) render ([0-9a-f]{1,64}))");
-  std::match_results<std::string_view::const_iterator> m;
-  if (!std::regex_match(text.begin(), text.end(), m, pattern)) return std::nullopt;
-  SegmentTag t;
-  t.index = std::stoul(m[1].str());
-  t.count = std::stoul(m[2].str());
-  t.first_frame = std::stoll(m[3].str());
-  t.frames = std::stoll(m[4].str());
-  t.total_frames = std::stoll(m[5].str());
-  t.render = m[6].str();
-  if (t.index < 1 || t.index > t.count || t.frames < 1 || t.first_frame + t.frames > t.total_frames)
+  if (text.size() > 200) return std::nullopt;
+  const std::string line(text);
+  unsigned long long index = 0, count = 0;
+  long long first = 0, frames = 0, total = 0;
+  char render[65] = {};
+  if (std::sscanf(line.c_str(), "toptrace segment %llu/%llu frames %lld+%lld of %lld render %64s",
+                  &index, &count, &first, &frames, &total, render) != 6)
     return std::nullopt;
+  SegmentTag t{index, count, first, frames, total, render};
+  const bool hex =
+      !t.render.empty() && t.render.find_first_not_of("0123456789abcdef") == std::string::npos;
+  if (!hex || t.index < 1 || t.index > t.count || t.frames < 1 || t.first_frame < 0 ||
+      t.first_frame + t.frames > t.total_frames)
+    return std::nullopt;
+  if (format_segment_tag(t) != line) return std::nullopt;  // exactly the form we write
   return t;
 }
 

@@ -39,12 +39,6 @@ RunResult run_under(const std::string& prefix, const std::string& args) {
   return r;
 }
 
-bool has_temp_files(const fs::path& dir) {
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-  return false;
-}
-
 bool contains(const std::string& text, const std::string& piece) {
   return text.find(piece) != std::string::npos;
 }

@@ -2,9 +2,11 @@
 // and line, an output folder that cannot be made is refused before any work; exit code 2.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "media/png.hpp"
 #include "subprocess.hpp"
 
 namespace toptrace::app {
@@ -59,6 +61,41 @@ TEST(FiguresCommand, AnEmptyScenesFolderIsBadInput) {
                                    (dir.path() / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no scene files (*.toml) in it"), std::string::npos) << r.err;
+}
+
+// SIGINT or SIGTERM mid-figure-set: exit 130, the files written so far complete (every PNG
+// decodes), no temporary file, and no index.html (the page of a set that is not whole).
+TEST(FiguresCommand, InterruptKeepsCompleteFilesAndWritesNoPage) {
+  for (const char* signal : {"INT", "TERM"}) {
+    const TempDir dir(std::string("figures_interrupt_") + signal);
+    const fs::path out = dir / "paper", code = dir / "code";
+    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
+    std::string cmd = "(cd ";
+    cmd += TOPTRACE_SOURCE_DIR;
+    cmd += " && ";
+    cmd += TOPTRACE_BIN;
+    cmd += " figures -o " + out.string() + " --quiet 2>" + (dir / "err").string();
+    // Signal once the first figure file is in place (the set is under way), at most after 60 s.
+    cmd += " & pid=$!; for i in $(seq 600); do [ -n \"$(find " + out.string();
+    cmd += " -name '*.png' 2>/dev/null)\" ] && break; sleep 0.1; done; kill -";
+    cmd += signal;
+    cmd += " $pid; wait $pid; echo $? > " + code.string() + ")";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(read_file(code), "130\n") << signal << read_file(dir / "err");
+    const std::string err = read_file(dir / "err");
+    EXPECT_NE(err.find(std::string("figures: interrupted by SIG") + signal), std::string::npos)
+        << err;
+    EXPECT_NE(err.find("index.html was not written"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(out / "index.html"));
+    EXPECT_FALSE(has_temp_files(out));
+    int pngs = 0;
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      if (e.path().extension() == ".png") {
+        ++pngs;
+        EXPECT_NO_THROW(media::read_png(e.path())) << e.path();
+      }
+    EXPECT_GT(pngs, 0);
+  }
 }
 
 }  // namespace

@@ -28,12 +28,6 @@ std::string scene_text(const std::string& outputs, const std::string& animation 
          animation + outputs;
 }
 
-bool has_temp_files(const fs::path& dir) {
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-  return false;
-}
-
 }  // namespace
 
 TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
