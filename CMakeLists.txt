@@ -33,9 +33,17 @@ set(TOPTRACE_LAYERS "" CACHE STRING "Layers to build (empty: all), in dependency
 if(NOT TOPTRACE_LAYERS)
   set(TOPTRACE_LAYERS ${TOPTRACE_ALL_LAYERS})
 endif()
+# The layers are linked into the `toptrace` executable and into the drawing module
+# toptrace-draw.so (src/app/CMakeLists.txt), so they are compiled position-independent, and
+# without semantic interposition, so that GCC inlines and calls directly within them as it does in
+# an executable. Tests and benchmarks, added below, keep the default flags.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 foreach(layer IN LISTS TOPTRACE_LAYERS)
   add_subdirectory(src/${layer})
 endforeach()
+unset(CMAKE_POSITION_INDEPENDENT_CODE)
+set_property(DIRECTORY PROPERTY COMPILE_OPTIONS "")
 
 if(TOPTRACE_BUILD_TESTS)
   enable_testing()

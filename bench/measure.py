@@ -133,6 +133,41 @@ class Bench:
         return {"duration": duration, "frames": round(duration * 60) + 1, "toptrace": median(ours),
                 "matplotlib": median(theirs), "ratio": median(theirs) / median(ours)}
 
+    # -- start-up ---------------------------------------------------------------------------
+    def startup(self, toptrace=None):
+        """The commands that draw nothing, whole processes: {command: (median wall ms, median peak
+        MB, shared libraries loaded)}. Wall from runs of the bare command, peak resident memory
+        from runs under /usr/bin/time -f %M, alternating; at least 20 of each."""
+        toptrace = toptrace or self.toptrace
+        runs = max(20, self.runs)
+        out = self.tmp / "startup.json"
+        commands = {"--version": ["--version"],
+                    "check": ["check", ROOT / "scenes" / "sleeping.toml"],
+                    "simulate": ["simulate", ROOT / "scenes" / "sleeping.toml", "--duration",
+                                 "0.1", "-o", out.with_suffix(".csv")],
+                    "table1": ["table1", "-o", out]}
+        rows = {}
+        for name, args in commands.items():
+            cmd = [str(toptrace)] + [str(a) for a in args]
+            walls, peaks = [], []
+            for _ in range(runs):
+                t0 = time.perf_counter()
+                subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)
+                walls.append((time.perf_counter() - t0) * 1000)
+                with tempfile.NamedTemporaryFile("r", suffix=".time") as t:
+                    subprocess.run(["/usr/bin/time", "-f", "%M", "-o", t.name] + cmd, check=True,
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                    peaks.append(float(t.read().split()[-1]) / 1024)
+            ld = subprocess.run(cmd, env=dict(os.environ, LD_DEBUG="libs"), check=True,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True).stderr
+            libraries = len(set(re.findall(r"calling init: (\S+)", ld)))
+            rows[name] = (median(walls), median(peaks), libraries)
+            log(f"start-up {name}: {rows[name][0]:.1f} ms, {rows[name][1]:.1f} MB, "
+                f"{libraries} shared libraries")
+        rows["runs"] = runs
+        return rows
+
     # -- integrators -----------------------------------------------------------------------
     def work_precision(self):
         ours = subprocess.run([self.build / "bench" / "physics" / "work_precision"], check=True,
@@ -172,7 +207,20 @@ def machine():
             f"{platform.system()} {platform.release()}, toptrace {commit}")
 
 
-def table(stages, e2e, png, figures, peer, wp, load, runs):
+def startup_rows(startup):
+    """The start-up rows: each command's wall ms, peak MB and shared libraries loaded (in the
+    three value columns)."""
+    if startup is None:
+        return []
+    out = [f"| **start-up, whole process** (median of {startup['runs']}): wall, peak resident "
+           "memory, shared libraries loaded | | | |"]
+    for name, (ms, mb, libs) in startup.items():
+        if name != "runs":
+            out.append(f"| `toptrace {name}` | {ms:.1f} ms | {mb:.1f} MB | {libs} |")
+    return out
+
+
+def table(stages, e2e, png, figures, peer, wp, load, runs, startup=None):
     def cells(values):
         return " | ".join(values)
 
@@ -205,6 +253,7 @@ def table(stages, e2e, png, figures, peer, wp, load, runs):
             hit = at_error(points, t)
             vals.append("—" if hit is None else f"{hit[0]:,.0f} ({hit[1]:.1f})")
         out.append(f"| {method} | {cells(vals)} |")
+    out += startup_rows(startup)
     out.append(f"| load average before / after | {load[0]} / {load[1]} | | |")
     return "\n".join(out)
 
@@ -214,8 +263,24 @@ def main():
     ap.add_argument("--build", type=Path, default=ROOT / "build")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--quick", action="store_true", help="fewer frames (checks the script)")
+    ap.add_argument("--startup-only", action="store_true",
+                    help="only the start-up rows (--version, check, simulate, table1)")
+    ap.add_argument("--toptrace", type=Path, help="with --startup-only: this executable "
+                    "instead of BUILD/toptrace (e.g. an older one, to compare)")
     args = ap.parse_args()
     bench = Bench(args.build.resolve(), args.runs, args.quick)
+    if args.startup_only:
+        try:
+            rows = bench.startup(args.toptrace)
+        finally:
+            shutil.rmtree(bench.tmp, ignore_errors=True)
+        print(f"toptrace start-up — {machine()}\n")
+        print("| command | wall, ms | peak resident memory, MB | shared libraries loaded |")
+        print("|---|---|---|---|")
+        for name, (ms, mb, libs) in rows.items():
+            if name != "runs":
+                print(f"| `toptrace {name}` | {ms:.1f} | {mb:.1f} | {libs} |")
+        return
     load_before = " ".join(Path("/proc/loadavg").read_text().split()[:3])
     started = time.time()
     try:
@@ -225,11 +290,13 @@ def main():
         figures = bench.figures()
         peer = bench.peer()
         wp = bench.work_precision()
+        startup = bench.startup()
     finally:
         shutil.rmtree(bench.tmp, ignore_errors=True)
     load_after = " ".join(Path("/proc/loadavg").read_text().split()[:3])
     print(f"toptrace benchmark — {machine()} — {time.time() - started:.0f} s\n")
-    print(table(stages, e2e, png, figures, peer, wp, (load_before, load_after), args.runs))
+    print(table(stages, e2e, png, figures, peer, wp, (load_before, load_after), args.runs,
+                startup))
 
 
 if __name__ == "__main__":

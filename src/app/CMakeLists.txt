@@ -1,26 +1,68 @@
-# App: the `toptrace` command line (CLI11). Commands live in toptrace_app so tests can link them;
-# main.cpp only registers them. A new command: add_<name>_command(CLI::App&) in <name>_command.cpp,
-# listed here and called from main.cpp.
+# App: the `toptrace` command line (CLI11). Two parts (drawing_commands.hpp, draw_module.hpp):
+#  - toptrace_app_core: the definition of every command (subcommand, options, help), and the work
+#    of those that draw nothing (check, simulate, table1): the `toptrace` executable links only
+#    this, the layers below it that draw nothing, fmt and CLI11;
+#  - toptrace_app: the work of the drawing commands (render, figures, sweep, hash: GL, Cairo,
+#    PLplot, libav, OpenSSL), linked into the module toptrace-draw.so, which the executable
+#    dlopen()s beside itself (or from the install tree) when such a command runs.
+# Tests link toptrace_app, which has both. A new command that draws nothing:
+# add_<name>_command(CLI::App&) in <name>_command.cpp, in toptrace_app_core, called from main.cpp;
+# one that draws: see drawing_commands.hpp.
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+include(GNUInstallDirs)
 
-add_library(toptrace_app STATIC
+# The module's place in the install tree, relative to the executable's.
+set(TOPTRACE_DRAW_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/toptrace)
+file(RELATIVE_PATH draw_module_reldir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${TOPTRACE_DRAW_MODULE_DIR})
+
+add_library(toptrace_app_core STATIC
   cli.cpp
   check_command.cpp
   simulate_command.cpp
   sample_writer.cpp
   table1_command.cpp
-  hash_command.cpp
-  hash_library_command.cpp
   render_command.cpp
   figures_command.cpp
   sweep_command.cpp
+  hash_command.cpp
+  draw_module.cpp
+)
+target_compile_definitions(toptrace_app_core PRIVATE
+  TOPTRACE_DRAW_MODULE_RELDIR="${draw_module_reldir}")
+target_link_libraries(toptrace_app_core
+  PUBLIC toptrace_scene toptrace_figures_text toptrace_physics toptrace_options toptrace_util CLI11::CLI11
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} toptrace_warnings)
+
+add_library(toptrace_app STATIC
+  run_render.cpp
+  run_figures.cpp
+  run_sweep.cpp
+  run_hash.cpp
+  hash_library_command.cpp
 )
 target_link_libraries(toptrace_app
-  PUBLIC toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
+  PUBLIC toptrace_app_core toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
 
+# toptrace-draw.so: only toptrace_draw_main is exported (the layers' symbols stay inside), and
+# every symbol must resolve when it is linked, not when a user first renders.
+add_library(toptrace_draw_module MODULE draw_module_main.cpp)
+target_link_libraries(toptrace_draw_module PRIVATE toptrace_app toptrace_warnings)
+target_link_options(toptrace_draw_module PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/draw_module.map)
+set_property(TARGET toptrace_draw_module APPEND PROPERTY LINK_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/draw_module.map)
+set_target_properties(toptrace_draw_module PROPERTIES
+  OUTPUT_NAME toptrace-draw PREFIX "" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 add_executable(toptrace main.cpp)
-target_link_libraries(toptrace PRIVATE toptrace_app toptrace_warnings)
+target_link_libraries(toptrace PRIVATE toptrace_app_core toptrace_warnings)
 set_target_properties(toptrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(toptrace toptrace_draw_module)  # building toptrace builds the whole program
+
+install(TARGETS toptrace RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS toptrace_draw_module LIBRARY DESTINATION ${TOPTRACE_DRAW_MODULE_DIR})

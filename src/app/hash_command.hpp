@@ -3,14 +3,13 @@
 // perceptual hashes of PNGs, and how two PNGs differ (algorithms: src/media/image_hash.hpp).
 // `toptrace hash --record LIB DIR...` and `toptrace hash --check LIB DIR...`: a hash library
 // of the pictures under some folders, and those folders checked against it
-// (hash_library_command.hpp, src/media/hash_folders.hpp).
+// (hash_library_command.hpp, src/media/hash_folders.hpp). The options are defined in the
+// executable (hash_command.cpp), the work is done in the drawing module (run_hash.cpp).
 #include <iosfwd>
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
+#include "app/command_runner.hpp"
 
 namespace toptrace::app {
 
@@ -28,8 +27,11 @@ struct HashOptions {
   std::string report;               // --check: HTML report folder ("" = none)
 };
 
-// Registers `hash` on `root`.
-void add_hash_command(CLI::App& root);
+// Registers `hash` on `root`; `run` does the work.
+void add_hash_command(CLI::App& root, Runner<HashOptions> run);
+
+// run_hash(options, std::cout) (in toptrace-draw.so and the tests).
+int run_command(const HashOptions& options);
 
 // What the command does, writing its report to `out`; returns the exit code (--check: 1 when an
 // entry differs, is missing or is new). Throws InputError for unreadable PNGs, sizes that

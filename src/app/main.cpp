@@ -1,26 +1,26 @@
-// The `toptrace` executable: one add_<name>_command() per subcommand, then run.
+// The `toptrace` executable: every command's definition, registered here. check, simulate and
+// table1 run in this process; the drawing commands run in toptrace-draw.so, loaded only then
+// (drawing_commands.hpp, draw_module.hpp), so that this executable links no GL, Cairo, PLplot
+// or libav and starts in a few milliseconds.
 #include <CLI/CLI.hpp>
 
 #include "app/check_command.hpp"
 #include "app/cli.hpp"
-#include "app/figures_command.hpp"
-#include "app/hash_command.hpp"
-#include "app/render_command.hpp"
+#include "app/draw_module.hpp"
+#include "app/drawing_commands.hpp"
 #include "app/simulate_command.hpp"
-#include "app/sweep_command.hpp"
 #include "app/table1_command.hpp"
-#include "media/mp4_writer.hpp"
 
 int main(int argc, char** argv) {
-  toptrace::media::quiet_libav_log();
+  using namespace toptrace;
   CLI::App root;
-  toptrace::app::configure_root(root);
-  toptrace::app::add_check_command(root);
-  toptrace::app::add_simulate_command(root);
-  toptrace::app::add_table1_command(root);
-  toptrace::app::add_render_command(root);
-  toptrace::app::add_figures_command(root);
-  toptrace::app::add_sweep_command(root);
-  toptrace::app::add_hash_command(root);
-  return toptrace::app::run_cli(root, argc, argv);
+  app::configure_root(root);
+  app::add_check_command(root);
+  app::add_simulate_command(root);
+  app::add_table1_command(root);
+  // Whichever drawing command was chosen: the whole command line again, in the module.
+  app::add_drawing_commands(root, [&root, argc, argv](const auto&) {
+    return app::run_in_draw_module(root.get_subcommands().at(0)->get_name(), argc, argv);
+  });
+  return app::run_cli(root, argc, argv);
 }

@@ -1,11 +1,37 @@
 #pragma once
 // `toptrace render`: stills and animations of a scene, from its [[output]] list or the flags.
-namespace CLI {
-class App;
-}
+// The options are defined in the executable (render_command.cpp), the work is done in the drawing
+// module (run_render.cpp).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/command_runner.hpp"
 
 namespace toptrace::app {
 
-void add_render_command(CLI::App& root);
+struct RenderFlags {
+  std::vector<std::string> scenes;
+  std::string output_dir = "output";
+  CLI::Option* output_dir_option = nullptr;  // given: --png/--mp4/--frames paths go inside it
+  std::string png;
+  std::string at;  // "0.6", "0.6 s", "600 ms"
+  std::string mp4;
+  std::string frames;
+  std::string size;  // "1280x720"
+  std::optional<double> fps;
+  std::string duration;
+  std::optional<double> speed;
+  std::string backend;
+  std::optional<int> msaa;
+  bool quiet = false;
+};
+
+// Registers `render` on `root`; `run` does the work.
+void add_render_command(CLI::App& root, Runner<RenderFlags> run);
+
+// Renders every scene of `flags` (GL, libav: only in toptrace-draw.so and the tests). Returns the
+// exit code; throws InputError for bad flags.
+int run_command(const RenderFlags& flags);
 
 }  // namespace toptrace::app

@@ -3,6 +3,14 @@
 # writes the files, the manifest and the page. It composes; it computes no physics of its own.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+
+# Table 1 as text: physics and fmt only, so the `toptrace` executable prints it without linking
+# anything that draws.
+add_library(toptrace_figures_text STATIC table1_text.cpp)
+target_link_libraries(toptrace_figures_text
+  PUBLIC toptrace_physics toptrace_util
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
+
 add_library(toptrace_figures STATIC
   scene_caption.cpp
   figure_input.cpp
@@ -12,12 +20,11 @@ add_library(toptrace_figures STATIC
   frequency_figure.cpp
   video_figure.cpp
   equivalence_file.cpp
-  table1_text.cpp
   page.cpp
   figure_set.cpp
   figure_picture.cpp
 )
 target_link_libraries(toptrace_figures
-  PUBLIC toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz
+  PUBLIC toptrace_figures_text toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz
          toptrace_physics toptrace_options toptrace_util
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)

@@ -13,9 +13,11 @@ toptrace_add_test(app_tests
     hash_library_command_test.cpp
     sweep_command_test.cpp
     sweep_slurm_test.cpp
+    startup_test.cpp
     local_slurm.cpp
     subprocess.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)
-target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
-add_dependencies(app_tests toptrace)
+target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>"
+  TOPTRACE_BINARY_DIR="${CMAKE_BINARY_DIR}" CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(app_tests toptrace toptrace_draw_module)

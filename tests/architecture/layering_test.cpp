@@ -1,8 +1,11 @@
 // The layers are one-way (DESIGN.md): each src/<layer> includes headers only from itself and the
 // layers below it, its CMake target links only those, and the layers that must stay free of
-// drawing code (options, physics, viz) include no GL, Cairo, PLplot or libav header.
+// drawing code (options, physics, viz) include no GL, Cairo, PLplot or libav header. The `toptrace`
+// executable itself (toptrace_app_core and main.cpp) draws nothing either: the drawing commands'
+// work is in toptrace-draw.so (app/drawing_commands.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -133,6 +136,87 @@ TEST(Layering, CMakeTargetsLinkOnlyLayersBelow) {
       }
     }
   }
+}
+
+// The sources of a target in a CMake file: the words of add_library(NAME ...) / add_executable.
+std::vector<std::string> sources_of(const std::string& cmake, const std::string& target) {
+  const std::regex def(R"((add_library|add_executable)\s*\()" + target + R"(\s+([^)]*)\))");
+  std::smatch m;
+  std::vector<std::string> out;
+  if (!std::regex_search(cmake, m, def)) return out;
+  std::istringstream words(m[2].str());
+  for (std::string w; words >> w;)
+    if (w.ends_with(".cpp")) out.push_back(w);
+  return out;
+}
+
+// What the executable may include, besides app headers: the layers that draw nothing, and
+// Table 1's text (figures/table1_text.hpp, its own library toptrace_figures_text).
+bool core_may_include(const std::string& header) {
+  const std::string top = header.substr(0, header.find('/'));
+  return top == "app" || top == "util" || top == "toptrace" || top == "options" ||
+         top == "physics" || top == "scene" || header == "figures/table1_text.hpp";
+}
+
+TEST(Layering, TheExecutableIncludesNothingThatDraws) {
+  const std::string cmake = read(kSrc / "app" / "CMakeLists.txt");
+  std::vector<std::string> files = sources_of(cmake, "toptrace_app_core");
+  ASSERT_GT(files.size(), 5u) << "toptrace_app_core's sources not found in src/app/CMakeLists.txt";
+  for (const std::string& f : sources_of(cmake, "toptrace")) files.push_back(f);
+  ASSERT_NE(std::find(files.begin(), files.end(), "main.cpp"), files.end());
+  // Every file they include, followed through our headers in any layer.
+  std::set<fs::path> seen;
+  std::vector<fs::path> todo;
+  for (const std::string& f : files) todo.push_back(kSrc / "app" / f);
+  const std::regex include(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+  while (!todo.empty()) {
+    const fs::path file = todo.back();
+    todo.pop_back();
+    if (!seen.insert(file).second) continue;
+    std::istringstream text(read(file));
+    std::string line;
+    for (int n = 1; std::getline(text, line); ++n) {
+      std::smatch m;
+      if (!std::regex_search(line, m, include)) continue;
+      const std::string header = m[2];
+      for (const std::string& bad : kDrawingHeaders)
+        EXPECT_EQ(header.find(bad), std::string::npos) << file << ":" << n << ": " << header;
+      if (m[1] != "\"" || !fs::exists(kSrc / header)) continue;  // not one of ours
+      EXPECT_TRUE(core_may_include(header))
+          << file << ":" << n << ": the toptrace executable includes " << header
+          << ", a layer that draws: move the work into toptrace-draw.so (drawing_commands.hpp)";
+      todo.push_back(kSrc / header);
+    }
+  }
+  EXPECT_GT(seen.size(), 20u);  // the walk reached the layers' headers
+}
+
+TEST(Layering, TheExecutableLinksNothingThatDraws) {
+  const std::string cmake = read(kSrc / "app" / "CMakeLists.txt");
+  const std::set<std::string> allowed_links = {
+      "toptrace_app_core", "toptrace_scene", "toptrace_figures_text", "toptrace_physics",
+      "toptrace_options",  "toptrace_util",  "toptrace_warnings"};
+  int checked = 0;
+  for (const std::string target : {"toptrace_app_core", "toptrace"}) {
+    const std::regex link(R"(target_link_libraries\s*\()" + target + R"(\s+([^)]*)\))");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(cmake, m, link)) << target;
+    const std::string args = m[1];
+    const std::regex word(R"([A-Za-z0-9_:.${}-]+)");
+    for (auto w = std::sregex_iterator(args.begin(), args.end(), word); w != std::sregex_iterator();
+         ++w) {
+      const std::string name = w->str();
+      if (name == "PUBLIC" || name == "PRIVATE" || name == "INTERFACE") continue;
+      ++checked;
+      if (name.starts_with("toptrace_"))
+        EXPECT_TRUE(allowed_links.count(name)) << target << " links " << name << ", which draws";
+      else  // outside libraries: only these, none of which draws
+        EXPECT_TRUE(name == "CLI11::CLI11" || name == "fmt::fmt" ||
+                    name == "nlohmann_json::nlohmann_json" || name == "${CMAKE_DL_LIBS}")
+            << target << " links " << name;
+    }
+  }
+  EXPECT_GT(checked, 8);
 }
 
 }  // namespace

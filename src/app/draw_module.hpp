@@ -1,0 +1,57 @@
+#pragma once
+// The drawing module, toptrace-draw.so: render, figures, sweep and hash do their work there (GL,
+// Cairo, PLplot, libav, OpenSSL), and the `toptrace` executable loads it with dlopen() only when
+// one of them runs, so that the other commands start in a few milliseconds (docs/performance.md).
+//
+// Its one entry point has C linkage, so that dlsym() finds it by name:
+//   int toptrace_draw_main(int argc, const char* const* argv);
+// It parses argv as `toptrace` does (the drawing commands only: the executable has already
+// checked it), runs the command, prints its errors as "toptrace: error: ..." and returns the exit
+// code (app/exit_codes.hpp); no exception leaves it.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace toptrace::app {
+
+inline constexpr const char* kDrawModuleFile = "toptrace-draw.so";
+inline constexpr const char* kDrawEntryName = "toptrace_draw_main";
+using DrawEntry = int (*)(int argc, const char* const* argv);
+
+// Where the module is looked for, in order: beside the executable (the build folder), then where
+// the install rule puts it relative to the installed executable (TOPTRACE_DRAW_MODULE_RELDIR, e.g.
+// ../lib/toptrace).
+std::vector<std::filesystem::path> draw_module_paths(const std::filesystem::path& executable);
+
+// What a dlopen() failure means for the user: the library that dlerror() names, what toptrace
+// needs it for and the Debian package that has it. Empty when it names none that we know.
+std::string missing_library_advice(std::string_view dlerror_text);
+
+// The loaded module; dlclose() when it goes.
+class DrawModule {
+ public:
+  // Loads the first of draw_module_paths(executable) that exists. Throws RuntimeError naming the
+  // command that needs it, the module and the paths looked at, or, when the module is there but
+  // does not load, dlerror()'s reason and the package to install.
+  static DrawModule load(const std::filesystem::path& executable, std::string_view command);
+
+  int run(int argc, const char* const* argv) const { return entry_(argc, argv); }
+
+ private:
+  struct Close {
+    void operator()(void* handle) const;
+  };
+  DrawModule(std::unique_ptr<void, Close> handle, DrawEntry entry)
+      : handle_(std::move(handle)), entry_(entry) {}
+
+  std::unique_ptr<void, Close> handle_;
+  DrawEntry entry_;
+};
+
+// The runner of every drawing command in the `toptrace` executable: loads the module beside
+// /proc/self/exe and runs the whole command line there. Returns its exit code.
+int run_in_draw_module(std::string_view command, int argc, const char* const* argv);
+
+}  // namespace toptrace::app

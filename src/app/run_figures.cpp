@@ -1,0 +1,32 @@
+// The work of `toptrace figures` (in the drawing module).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "app/exit_codes.hpp"
+#include "app/figures_command.hpp"
+#include "figures/figure_set.hpp"
+#include "util/interrupt.hpp"
+
+namespace toptrace::app {
+
+int run_command(const FiguresFlags& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const figures::FigureSetResult r =
+      figures::make_figure_set({f.scenes_dir, f.output_dir, f.quiet});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.interrupted) {
+    std::cerr << fmt::format(
+        "figures: interrupted by {} after {} figures; the {} files written are complete, "
+        "index.html was not written\n",
+        interrupt_signal_name(), r.figures.size(), r.files.size());
+    return kExitInterrupted;
+  }
+  std::cerr << fmt::format("figures: wrote {} files into {} in {:.1f} s; open {}/index.html\n",
+                           r.files.size(), f.output_dir, seconds, f.output_dir);
+  return kExitSuccess;
+}
+
+}  // namespace toptrace::app

@@ -1,0 +1,150 @@
+// The work of `toptrace render` (in the drawing module): the flags applied to each scene and its
+// stills and animations written through the pipeline.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/exit_codes.hpp"
+#include "app/render_command.hpp"
+#include "options/checks.hpp"
+#include "options/names.hpp"
+#include "physics/integrator.hpp"
+#include "pipeline/render_plan.hpp"
+#include "scene/output_path.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_motion.hpp"
+#include "scene/units.hpp"
+#include "util/error.hpp"
+#include "util/interrupt.hpp"
+
+namespace toptrace::app {
+namespace {
+
+// A refusal of a flag's value: "--fps: found 300, expected 0 < fps <= 240", the same words the
+// scene reader puts after "file:line:column: animation.fps: ".
+void refuse(std::string_view flag, const options::Problem& problem) {
+  if (problem) throw InputError(std::string(flag) + ": " + *problem);
+}
+
+double parse_time(const std::string& text, const char* flag) {
+  const std::string with_unit =
+      text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " s" : text;
+  const scene::QuantityParse q = scene::parse_quantity(with_unit, scene::Quantity::Time);
+  require_input(q.value.has_value(),
+                fmt::format("{}: found \"{}\", expected a time such as 0.6 or \"600 ms\" ({})",
+                            flag, text, q.problem));
+  return *q.value;
+}
+
+void parse_size(const std::string& text, int& width, int& height) {
+  long long w = 0, h = 0;
+  char x = 0;
+  char rest = 0;
+  const int n = std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &rest);
+  require_input(n == 3 && (x == 'x' || x == 'X'),
+                fmt::format("--size: found \"{}\", expected an image size WIDTHxHEIGHT such as "
+                            "1280x720",
+                            text));
+  refuse("--size", options::check_image_size(w, h));
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+}
+
+// The flags that change the scene's own settings, each through the validator its scene key
+// passes, then the cross-checks the scene reader makes, on the result.
+void apply_overrides(const RenderFlags& f, scene::Scene& s) {
+  scene::RenderSettings& r = s.rendering;
+  if (!f.size.empty()) parse_size(f.size, r.render.width, r.render.height);
+  if (f.fps) {
+    refuse("--fps", options::check_range("fps", *f.fps, options::kFps));
+    r.animation.fps = *f.fps;
+  }
+  if (f.speed) {
+    refuse("--speed", options::check_range("speed", *f.speed, options::kSpeed));
+    r.animation.speed = *f.speed;
+  }
+  if (!f.duration.empty()) {
+    const double d = parse_time(f.duration, "--duration");
+    refuse("--duration", options::check_range("duration", d, options::kDuration));
+    r.animation.duration = d;
+    s.simulation.duration = std::max(s.simulation.duration, d);
+    if (physics::is_fixed_step(s.simulation.integrator.method))
+      refuse("--duration",
+             options::check_fixed_steps(s.simulation.duration, s.simulation.integrator.step));
+  }
+  if (!f.backend.empty()) {
+    const std::optional<options::Backend> backend = options::backend_named(f.backend);
+    require_input(backend.has_value(),
+                  fmt::format("--backend: found \"{}\", expected one of: {}", f.backend,
+                              options::quoted_list(options::kBackendNames)));
+    r.render.backend = *backend;
+  }
+  if (f.msaa) {
+    refuse("--msaa", options::check_msaa(*f.msaa));
+    r.render.msaa = *f.msaa;
+  }
+  if (const auto problem = options::check_animation(r.animation, s.simulation.duration)) {
+    // Blame the flag most likely set too far, as the scene reader blames the key.
+    std::string flag = "--" + std::string(problem->field);
+    if (problem->field == "frames")
+      flag = f.speed ? "--speed" : !f.duration.empty() ? "--duration" : "--fps";
+    throw InputError(flag + ": " + problem->message);
+  }
+}
+
+// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
+// -o DIR), else the scene's [[output]] list inside the output folder.
+pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
+  if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
+    require_input(f.at.empty(), "--at: only with --png");
+    return pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
+  }
+  pipeline::RenderPlan plan;
+  const bool inside = f.output_dir_option->count() > 0;
+  auto path = [&](const std::string& p, const char* flag) -> std::filesystem::path {
+    if (!inside) return p;
+    std::filesystem::create_directories(f.output_dir);
+    return scene::resolve_output_path(f.output_dir, p, flag);
+  };
+  if (!f.png.empty())
+    plan.add_still(s, f.at.empty() ? s.simulation.duration : parse_time(f.at, "--at"),
+                   path(f.png, "--png"), 0, 0);
+  if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
+  if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
+  return plan;
+}
+
+int run_one(const RenderFlags& f, const std::string& file) {
+  scene::Scene s = scene::load_scene(file);
+  apply_overrides(f, s);
+  const pipeline::RenderPlan plan = make_plan(f, s);
+  const pipeline::AnimationResult r =
+      pipeline::run_plan(s, plan, [](const std::string& line) { std::cerr << line << "\n"; });
+  if (r.interrupted) {
+    std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
+                             interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
+    return kExitInterrupted;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int run_command(const RenderFlags& f) {
+  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
+  require_input(!single || f.scenes.size() == 1,
+                fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));
+  for (const std::string& file : f.scenes) {
+    const int code = run_one(f, file);
+    if (code != kExitSuccess) return code;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace toptrace::app

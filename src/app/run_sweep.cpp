@@ -1,0 +1,86 @@
+// The work of `toptrace sweep` (in the drawing module).
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "app/exit_codes.hpp"
+#include "app/sweep_command.hpp"
+#include "scene/sweep_file.hpp"
+#include "sweep/shard.hpp"
+#include "sweep/sweep_merge.hpp"
+#include "sweep/sweep_run.hpp"
+#include "util/error.hpp"
+
+namespace toptrace::app {
+namespace {
+
+void list_jobs(const scene::Sweep& sweep) {
+  for (const scene::SweepJob& job : sweep.jobs)
+    std::cout << job.index << " " << job.folder << " " << job.variant.describe() << "\n";
+}
+
+int merge(const scene::Sweep& sweep, const std::filesystem::path& dir) {
+  require_input(std::filesystem::is_directory(dir),
+                "-o: found \"" + dir.string() + "\", which is not a folder: nothing to merge");
+  const sweep::MergeResult m = sweep::merge_sweep(sweep, dir);
+  for (const std::size_t j : m.missing)
+    std::cerr << fmt::format("missing: job {} ({})\n", j, sweep.jobs[j].folder);
+  for (const auto& [j, error] : m.failed)
+    std::cerr << fmt::format("failed:  job {} ({}): {}\n", j, sweep.jobs[j].folder, error);
+  std::cerr << fmt::format("sweep: {} of {} jobs complete; wrote {}/summary.csv and index.html\n",
+                           m.complete, sweep.jobs.size(), dir.string());
+  if (m.missing.empty() && m.failed.empty()) return kExitSuccess;
+  std::string rerun;
+  for (const std::size_t j : m.missing) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
+  for (const auto& [j, e] : m.failed) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
+  std::cerr << fmt::format("sweep: to complete it: toptrace sweep {} -o {} --jobs {}\n",
+                           sweep.file.string(), dir.string(), rerun);
+  return kExitFailure;
+}
+
+}  // namespace
+
+int run_command(const SweepFlags& f) {
+  const scene::Sweep sweep = scene::load_sweep(f.file);  // every job validated first
+  if (f.list) {
+    list_jobs(sweep);
+    return kExitSuccess;
+  }
+  require_input(!f.output_dir.empty(), "-o: expected the sweep's output folder");
+  const std::filesystem::path dir = f.output_dir;
+  if (f.merge) {
+    require_input(f.shard.empty() && f.jobs.empty(),
+                  "--merge: gathers every job; no --shard or --jobs");
+    return merge(sweep, dir);
+  }
+  // Which jobs: --jobs, else --shard, else the Slurm array task, else all.
+  std::vector<std::size_t> jobs;
+  if (!f.jobs.empty()) {
+    require_input(f.shard.empty(), "--jobs: runs exactly those jobs; no --shard with it");
+    jobs = sweep::parse_job_list(f.jobs, sweep.jobs.size());
+  } else {
+    std::optional<sweep::Shard> shard;
+    if (!f.shard.empty())
+      shard = sweep::parse_shard(f.shard);
+    else
+      shard = sweep::shard_from_slurm([](const char* name) { return std::getenv(name); });
+    jobs = sweep::jobs_of(sweep.jobs.size(), shard.value_or(sweep::Shard{}));
+  }
+  std::filesystem::create_directories(dir);
+  const auto say = [&](const std::string& line) {
+    if (!f.quiet) std::cerr << line << "\n";
+  };
+  const std::vector<sweep::JobOutcome> outcomes = sweep::run_jobs(sweep, dir, jobs, f.quiet, say);
+  int failed = 0, interrupted = 0;
+  for (const sweep::JobOutcome& o : outcomes) {
+    failed += o.status == sweep::JobOutcome::Status::Failed;
+    interrupted += o.status == sweep::JobOutcome::Status::Interrupted;
+  }
+  std::cerr << fmt::format("sweep: {} of {} jobs run here, {} failed{}\n", jobs.size(),
+                           sweep.jobs.size(), failed, interrupted ? ", interrupted" : "");
+  if (interrupted) return kExitInterrupted;
+  return failed ? kExitFailure : kExitSuccess;
+}
+
+}  // namespace toptrace::app
