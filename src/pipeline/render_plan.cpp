@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "physics/integrator.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
@@ -68,9 +69,22 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
   return plan;
 }
 
+namespace {
+
+// The trajectory the pictures need, or an error naming the scene and the time reached.
+SceneRenderer simulated_renderer(const scene::Scene& s, double t_end) {
+  try {
+    return SceneRenderer(s, t_end);
+  } catch (const physics::IntegrationError& e) {
+    throw RuntimeError(fmt::format("{}: {} (of {:g} s)", s.source.string(), e.what(), t_end));
+  }
+}
+
+}  // namespace
+
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
                          const std::function<void(const std::string&)>& say) {
-  const SceneRenderer renderer(s, plan.t_end);
+  const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
   for (const StillJob& job : plan.stills) say(renderer.still(job));
   if (!plan.animation) return {};
   AnimationResult r = renderer.animate(*plan.animation);

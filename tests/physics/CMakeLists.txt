@@ -12,4 +12,5 @@ toptrace_add_test(physics_tests
     sampling_test.cpp
     observables_test.cpp
     table1_test.cpp
+    robustness_test.cpp
   LIBS toptrace_physics Boost::headers)

@@ -11,4 +11,5 @@ toptrace_add_test(scene_tests
     render_refuse_test.cpp
     scene_variant_test.cpp
     sweep_file_test.cpp
+    scene_physics_limits_test.cpp
   LIBS toptrace_scene)
