@@ -214,9 +214,9 @@ def startup_rows(startup):
         return []
     out = [f"| **start-up, whole process** (median of {startup['runs']}): wall, peak resident "
            "memory, shared libraries loaded | | | |"]
-    for name, (ms, mb, libs) in startup.items():
+    for name, row in startup.items():
         if name != "runs":
-            out.append(f"| `toptrace {name}` | {ms:.1f} ms | {mb:.1f} MB | {libs} |")
+            out.append(f"| `toptrace {name}` | {row[0]:.1f} ms | {row[1]:.1f} MB | {row[2]} |")
     return out
 
 
@@ -277,9 +277,9 @@ def main():
         print(f"toptrace start-up — {machine()}\n")
         print("| command | wall, ms | peak resident memory, MB | shared libraries loaded |")
         print("|---|---|---|---|")
-        for name, (ms, mb, libs) in rows.items():
+        for name, row in rows.items():
             if name != "runs":
-                print(f"| `toptrace {name}` | {ms:.1f} | {mb:.1f} | {libs} |")
+                print(f"| `toptrace {name}` | {row[0]:.1f} | {row[1]:.1f} | {row[2]} |")
         return
     load_before = " ".join(Path("/proc/loadavg").read_text().split()[:3])
     started = time.time()

@@ -81,7 +81,10 @@ DrawModule DrawModule::load(const fs::path& executable, std::string_view command
     std::error_code ec;
     if (!fs::exists(path, ec)) continue;
     // RTLD_LOCAL: the module's libraries (LLVM, libav, ...) stay out of the executable's scope.
-    std::unique_ptr<void, Close> handle(dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL));
+    // RTLD_NODELETE: they stay mapped until the process ends, for what outlives a command (a
+    // library's worker threads, exit handlers, the leak checker naming them at exit).
+    std::unique_ptr<void, Close> handle(
+        dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE));
     if (!handle) {
       const std::string reason = dlerror();
       std::string advice = missing_library_advice(reason);

@@ -29,7 +29,7 @@ std::vector<std::filesystem::path> draw_module_paths(const std::filesystem::path
 // needs it for and the Debian package that has it. Empty when it names none that we know.
 std::string missing_library_advice(std::string_view dlerror_text);
 
-// The loaded module; dlclose() when it goes.
+// The loaded module; dlclose() when it goes (the code stays mapped: RTLD_NODELETE).
 class DrawModule {
  public:
   // Loads the first of draw_module_paths(executable) that exists. Throws RuntimeError naming the

@@ -85,8 +85,10 @@ bool is_runtime(const Frame& f) {
   return false;
 }
 
+// The executable, or the drawing module beside it (src/app/draw_module.hpp), where the render runs.
 bool is_ours(const Frame& f) {
-  return f.obj == fs::path(TOPTRACE_BIN).string() ||
+  const fs::path bin = TOPTRACE_BIN;
+  return f.obj == bin.string() || f.obj == (bin.parent_path() / "toptrace-draw.so").string() ||
          (!f.dir.empty() && f.dir.rfind(TOPTRACE_SOURCE_DIR, 0) == 0);
 }
 
@@ -193,9 +195,15 @@ TEST(Valgrind, AttributionLooksPastAllocatorsToTheInnermostLibrary) {
       "<frame><fn>std::__cxx11::basic_string::_M_create</fn>"
       "<obj>/usr/lib/x86_64-linux-gnu/libstdc++.so.6.0.30</obj></frame>"
       "<frame><fn>toptrace::scene::parse_scene</fn><obj>" +
-      bin + "</obj></frame></stack></error>";
+      bin +
+      "</obj></frame></stack></error>"
+      "<error><kind>InvalidRead</kind><what>Invalid read of size 4</what><stack>"
+      "<frame><fn>toptrace::pipeline::run_plan</fn><obj>" +
+      (fs::path(bin).parent_path() / "toptrace-draw.so").string() +
+      "</obj></frame></stack></error>";
   const std::vector<Error> errors = parse_errors(xml);
-  ASSERT_EQ(errors.size(), 2u);
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_TRUE(attributable_to_us(errors[2]));  // in the drawing module
   EXPECT_EQ(errors[0].kind, "UninitCondition");
   EXPECT_FALSE(attributable_to_us(errors[0]));
   EXPECT_EQ(errors[1].what, "16 bytes");
