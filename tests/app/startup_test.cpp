@@ -183,6 +183,18 @@ TEST(Startup, ABrokenModuleIsNamed) {
                        " (OpenGL, Cairo, PLplot, libav): " + module +
                        ": invalid ELF header; rebuild it (cmake --build build --target "
                        "toptrace_draw_module) or reinstall toptrace\n");
+  // A shared object that is not toptrace's module (libstdc++, which every program loads).
+  fs::copy_file(fs::canonical("/usr/lib/x86_64-linux-gnu/libstdc++.so.6"),
+                install.bin / "toptrace-draw.so", fs::copy_options::overwrite_existing);
+  const RunResult other =
+      run_shell(shell_quoted(install.exe) + " render " + kScene + " --png x.png");
+  EXPECT_EQ(other.exit_code, kExitFailure);
+  EXPECT_NE(other.err.find("toptrace: error: render: the drawing module " + module +
+                           " has no entry point toptrace_draw_main: "),
+            std::string::npos)
+      << other.err;
+  EXPECT_NE(other.err.find("rebuild or reinstall toptrace\n"), std::string::npos) << other.err;
+
   // A library that is not one, which the module needs through LLVM, not in the table of
   // missing_library_advice(): named, with the generic advice.
   const fs::path fake = install.dir / "fake";
