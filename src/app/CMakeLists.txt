@@ -27,6 +27,7 @@ add_library(toptrace_app_core STATIC
   render_command.cpp
   figures_command.cpp
   sweep_command.cpp
+  merge_command.cpp
   hash_command.cpp
   draw_module.cpp
 )
@@ -41,6 +42,7 @@ add_library(toptrace_app STATIC
   run_figures.cpp
   run_sweep.cpp
   run_hash.cpp
+  run_merge.cpp
   hash_library_command.cpp
 )
 target_link_libraries(toptrace_app

@@ -1,7 +1,8 @@
 #pragma once
-// The drawing module, toptrace-draw.so: render, figures, sweep and hash do their work there (GL,
-// Cairo, PLplot, libav, OpenSSL), and the `toptrace` executable loads it with dlopen() only when
-// one of them runs, so that the other commands start in a few milliseconds (docs/performance.md).
+// The drawing module, toptrace-draw.so: render, figures, sweep, merge and hash do their work there
+// (GL, Cairo, PLplot, libav, OpenSSL), and the `toptrace` executable loads it with dlopen() only
+// when one of them runs, so that the other commands start in a few milliseconds
+// (docs/performance.md).
 //
 // Its one entry point has C linkage, so that dlsym() finds it by name:
 //   int toptrace_draw_main(int argc, const char* const* argv);

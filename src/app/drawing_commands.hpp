@@ -8,6 +8,7 @@
 // A new drawing command: its <name>_command.hpp/.cpp and run_<name>.cpp, and one line here.
 #include "app/figures_command.hpp"
 #include "app/hash_command.hpp"
+#include "app/merge_command.hpp"
 #include "app/render_command.hpp"
 #include "app/sweep_command.hpp"
 
@@ -20,6 +21,7 @@ void add_drawing_commands(CLI::App& root, const Run& run) {
   add_render_command(root, run);
   add_figures_command(root, run);
   add_sweep_command(root, run);
+  add_merge_command(root, run);
   add_hash_command(root, run);
 }
 

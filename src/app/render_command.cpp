@@ -30,6 +30,9 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
   cmd->add_option("--speed", f->speed, "Simulated seconds per video second (0.25: 4x slow motion)");
   cmd->add_option("--backend", f->backend, "OpenGL backend: osmesa (default) or egl");
   cmd->add_option("--msaa", f->msaa, "Samples per pixel: 1, 2, 4 or 8");
+  cmd->add_option("--segment", f->segment,
+                  "With --mp4: render only segment I/N of the animation (whole GOPs, starting on "
+                  "a key frame); join the segments with `toptrace merge`");
   cmd->add_flag("-q,--quiet", f->quiet, "No progress output");
   cmd->footer(
       "Examples:\n"
@@ -38,6 +41,8 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
       "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"
+      "  toptrace render scenes/fast_top.toml --mp4 part2.mp4 --segment 2/4   # then toptrace "
+      "merge\n"
       "Ctrl-C during an animation finishes the MP4 with the frames so far (exit code 130).");
   run_on_parse<RenderFlags>(*cmd, f, std::move(run));
 }

@@ -24,6 +24,7 @@ struct RenderFlags {
   std::optional<double> speed;
   std::string backend;
   std::optional<int> msaa;
+  std::string segment;  // "I/N"
   bool quiet = false;
 };
 

@@ -107,8 +107,8 @@ TEST(Startup, LightCommandsLoadNoDrawingLibrary) {
 }
 
 TEST(Startup, HelpOfEveryCommandNeedsNoModule) {
-  for (const char* args :
-       {"--help", "render --help", "figures --help", "sweep --help", "hash --help"}) {
+  for (const char* args : {"--help", "render --help", "figures --help", "sweep --help",
+                           "merge --help", "hash --help"}) {
     const LoadedRun r = loaded_by(args);
     EXPECT_EQ(r.run.exit_code, 0) << args;
     EXPECT_TRUE(has_library(r.libraries, "libstdc++.so")) << args;
@@ -116,13 +116,15 @@ TEST(Startup, HelpOfEveryCommandNeedsNoModule) {
     EXPECT_FALSE(has_library(r.libraries, "libOSMesa.so")) << args;
   }
   const RunResult help = run_toptrace("--help");
-  for (const char* command : {"check", "simulate", "table1", "render", "figures", "sweep", "hash"})
+  for (const char* command :
+       {"check", "simulate", "table1", "render", "figures", "sweep", "merge", "hash"})
     EXPECT_NE(help.out.find(std::string("  ") + command + " "), std::string::npos)
         << command << "\n"
         << help.out;
   EXPECT_NE(help.out.find("Render a scene: stills (PNG) and animations"), std::string::npos);
   const RunResult render = run_toptrace("render --help");
-  for (const char* flag : {"--png", "--mp4", "--frames", "--backend", "--msaa", "Examples:"})
+  for (const char* flag :
+       {"--png", "--mp4", "--frames", "--backend", "--msaa", "--segment", "Examples:"})
     EXPECT_NE(render.out.find(flag), std::string::npos) << flag << "\n" << render.out;
 }
 
