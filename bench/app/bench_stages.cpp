@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     options::RenderOptions ro = s.rendering.render;
     ro.measure_phases = true;
     render::Renderer renderer(ro);
-    viz::AnimationFrames frames(trajectory, s.rendering.view, a, span, height);
+    viz::AnimationFrames frames(trajectory, s.rendering.view, a, span, width, height);
     Image image;
     for (std::int64_t k = 0; k < n; ++k) {
       t0 = Clock::now();
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   media::Mp4Timings mp4{};
   {
     render::Renderer renderer(s.rendering.render);
-    viz::AnimationFrames frames(trajectory, s.rendering.view, a, span, height);
+    viz::AnimationFrames frames(trajectory, s.rendering.view, a, span, width, height);
     media::Mp4Options o;
     o.width = width;
     o.height = height;
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   reset_peak();
   {
     render::Renderer renderer(s.rendering.render);
-    viz::AnimationFrames frames(trajectory, s.rendering.view, a, span, height);
+    viz::AnimationFrames frames(trajectory, s.rendering.view, a, span, width, height);
     media::PngEncoder encoder;
     Image image;
     std::uintmax_t bytes = 0;

@@ -28,6 +28,14 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
   cmd->add_option("--fps", f->fps, "Video frames per second");
   cmd->add_option("--duration", f->duration, "Simulated seconds to animate (s, or with a unit)");
   cmd->add_option("--speed", f->speed, "Simulated seconds per video second (0.25: 4x slow motion)");
+  cmd->add_option("--shutter", f->shutter,
+                  "Exposure per frame as an angle of the frame interval (degrees, or with a "
+                  "unit; default 180, 0: an instant); with --png, the still's exposure");
+  cmd->add_option("--plot", f->plot,
+                  "Inset strip chart: comma-separated theta, phi_dot, psi_dot, energy_error "
+                  "(or none)");
+  cmd->add_option("--side-by-side", f->side_by_side,
+                  "Render the two scenes given side by side, on one clock, into FILE (MP4)");
   cmd->add_option("--backend", f->backend, "OpenGL backend: osmesa (default) or egl");
   cmd->add_option("--msaa", f->msaa, "Samples per pixel: 1, 2, 4 or 8");
   cmd->add_option("--segment", f->segment,
@@ -41,6 +49,9 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
       "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"
+      "  toptrace render scenes/awakened_n10.toml --mp4 a.mp4 --plot theta,energy_error\n"
+      "  toptrace render scenes/awakened_n10.toml scenes/awakened_n20.toml --side-by-side "
+      "n10_n20.mp4\n"
       "  toptrace render scenes/fast_top.toml --mp4 part2.mp4 --segment 2/4   # then toptrace "
       "merge\n"
       "Ctrl-C during an animation finishes the MP4 with the frames so far (exit code 130).");

@@ -22,6 +22,9 @@ struct RenderFlags {
   std::optional<double> fps;
   std::string duration;
   std::optional<double> speed;
+  std::string shutter;       // "180", "180 deg", "0"
+  std::string plot;          // "theta,energy_error", "none"
+  std::string side_by_side;  // the MP4 of two scenes side by side
   std::string backend;
   std::optional<int> msaa;
   std::string segment;  // "I/N"

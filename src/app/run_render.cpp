@@ -47,6 +47,36 @@ double parse_time(const std::string& text, const char* flag) {
   return *q.value;
 }
 
+// "180" (degrees), "180 deg", "3.14 rad": the shutter angle in degrees, checked like the key.
+double parse_shutter(const std::string& text) {
+  const std::string with_unit =
+      text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " deg" : text;
+  const scene::QuantityParse q = scene::parse_quantity(with_unit, scene::Quantity::Angle);
+  require_input(q.value.has_value(),
+                fmt::format("--shutter: found \"{}\", expected an angle such as 180 or \"90 deg\" "
+                            "({})",
+                            text, q.problem));
+  const double deg = *q.value * 180 / 3.14159265358979323846;
+  refuse("--shutter", options::check_range("shutter", deg, options::kShutter));
+  return deg;
+}
+
+// "theta,energy_error" (or "none"): each name and the list checked like [animation].plot.
+std::vector<options::PlotQuantity> parse_plot(const std::string& text) {
+  std::vector<options::PlotQuantity> strips;
+  if (text == "none") return strips;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string name = text.substr(from, comma - from);
+    refuse("--plot", options::check_plot_name(name));
+    strips.push_back(*options::plot_named(name));
+    refuse("--plot", options::check_plot_list(strips));
+    from = comma + 1;
+  }
+  return strips;
+}
+
 void parse_size(const std::string& text, int& width, int& height) {
   long long w = 0, h = 0;
   char x = 0;
@@ -83,6 +113,8 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
       refuse("--duration",
              options::check_fixed_steps(s.simulation.duration, s.simulation.integrator.step));
   }
+  if (!f.shutter.empty()) r.animation.shutter_deg = parse_shutter(f.shutter);
+  if (!f.plot.empty()) r.animation.plot = parse_plot(f.plot);
   if (!f.backend.empty()) {
     const std::optional<options::Backend> backend = options::backend_named(f.backend);
     require_input(backend.has_value(),
@@ -116,6 +148,14 @@ std::string render_id(const RenderFlags& f, const scene::Scene& s) {
   return media::sha256_hex(text).substr(0, 16);
 }
 
+// A path from a flag: as written, or with -o DIR inside DIR (which is made), checked like a
+// scene's output path (relative, no "..").
+std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, const char* flag) {
+  if (f.output_dir_option->count() == 0) return p;
+  std::filesystem::create_directories(f.output_dir);
+  return scene::resolve_output_path(f.output_dir, p, flag);
+}
+
 // From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
 // -o DIR), else the scene's [[output]] list inside the output folder.
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
@@ -126,14 +166,13 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   }
   pipeline::RenderPlan plan;
   const bool inside = f.output_dir_option->count() > 0;
-  auto path = [&](const std::string& p, const char* flag) -> std::filesystem::path {
-    if (!inside) return p;
-    std::filesystem::create_directories(f.output_dir);
-    return scene::resolve_output_path(f.output_dir, p, flag);
-  };
-  if (!f.png.empty())
+  auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
+  if (!f.png.empty()) {
     plan.add_still(s, f.at.empty() ? s.simulation.duration : parse_time(f.at, "--at"),
                    path(f.png, "--png"), 0, 0);
+    // A still is an instant unless --shutter asks for an exposure.
+    if (!f.shutter.empty()) plan.stills.back().shutter_deg = s.rendering.animation.shutter_deg;
+  }
   if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
   if (!f.segment.empty()) {
     require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty(),
@@ -147,12 +186,7 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   return plan;
 }
 
-int run_one(const RenderFlags& f, const std::string& file) {
-  scene::Scene s = scene::load_scene(file);
-  apply_overrides(f, s);
-  const pipeline::RenderPlan plan = make_plan(f, s);
-  const pipeline::AnimationResult r =
-      pipeline::run_plan(s, plan, [](const std::string& line) { std::cerr << line << "\n"; });
+int report(const pipeline::AnimationResult& r) {
   if (r.interrupted) {
     std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
                              interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
@@ -161,9 +195,58 @@ int run_one(const RenderFlags& f, const std::string& file) {
   return kExitSuccess;
 }
 
+void say(const std::string& line) {
+  std::cerr << line << "\n";
+}
+
+// The scene drawn beside `left` ([animation].beside, or the second scene of --side-by-side),
+// with the same flags applied, checked by pipeline::check_beside.
+scene::Scene load_right(const RenderFlags& f, const std::filesystem::path& file,
+                        const scene::Scene& left) {
+  scene::Scene right = scene::load_scene(file);
+  apply_overrides(f, right);
+  pipeline::check_beside(left, right);
+  return right;
+}
+
+int run_one(const RenderFlags& f, const std::string& file) {
+  scene::Scene s = scene::load_scene(file);
+  apply_overrides(f, s);
+  const pipeline::RenderPlan plan = make_plan(f, s);
+  std::optional<scene::Scene> right;
+  if (plan.animation && !s.rendering.animation.beside.empty())
+    right = load_right(f, s.rendering.animation.beside, s);
+  return report(pipeline::run_plan(s, plan, say, right ? &*right : nullptr));
+}
+
+// toptrace render A.toml B.toml --side-by-side out.mp4 [--frames DIR]
+int run_side_by_side(const RenderFlags& f) {
+  require_input(f.scenes.size() == 2,
+                fmt::format("--side-by-side: found {} scene{}, expected two scenes (left and "
+                            "right)",
+                            f.scenes.size(), f.scenes.size() == 1 ? "" : "s"));
+  require_input(f.png.empty() && f.mp4.empty(),
+                "--side-by-side: expected no --png or --mp4 with it (it is the video)");
+  require_input(std::filesystem::path(f.side_by_side).extension() == ".mp4",
+                fmt::format("--side-by-side: found \"{}\", expected a file name ending in .mp4",
+                            f.side_by_side));
+  scene::Scene left = scene::load_scene(f.scenes[0]);
+  apply_overrides(f, left);
+  left.rendering.animation.beside.clear();
+  const scene::Scene right = load_right(f, f.scenes[1], left);
+  auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
+  pipeline::RenderPlan plan;
+  pipeline::AnimationJob& job = plan.animation_job(left, f.quiet);
+  job.mp4 = path(f.side_by_side, "--side-by-side");
+  if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
+  if (f.output_dir_option->count() > 0) plan.confine_to(f.output_dir);
+  return report(pipeline::run_plan(left, plan, say, &right));
+}
+
 }  // namespace
 
 int run_command(const RenderFlags& f) {
+  if (!f.side_by_side.empty()) return run_side_by_side(f);
   const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
   require_input(!single || f.scenes.size() == 1,
                 fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));

@@ -117,7 +117,7 @@ RecordResult record_library(const std::filesystem::path& library_file,
     const Baseline baseline{p.digest.width, p.digest.height, h.sha256,    h.phash,
                             h.dhash,        thumb,           *environment};
     if (it == library.entries.end()) {
-      library.entries[p.id] = {p.file, p.kind, p.frame, std::nullopt, {baseline}};
+      library.entries[p.id] = {p.file, p.kind, p.frame, std::nullopt, {baseline}, std::nullopt};
       ++result.new_entries;
     } else {
       it->second.baselines.push_back(baseline);

@@ -129,8 +129,11 @@ void Mp4Writer::Impl::open_encoder() {
             name() + ": setting x264 preset '" + options.preset + "'");
   av::check(av_opt_set_double(c.priv_data, "crf", options.crf, 0), name() + ": setting x264 crf");
   // Memory bounded per frame size (x264_tuning.hpp); x264-params is applied after the preset.
-  const std::string params =
-      x264_params(x264_tuning_for(options.width, options.height), options.preset);
+  std::string params = x264_params(x264_tuning_for(options.width, options.height), options.preset);
+  // x264's threaded lookahead decides frame types from whatever frames have arrived when its
+  // thread runs, so under load the same frames gave other bytes (caught by the segment tests);
+  // in the encoding thread the output is a function of the frames alone, as segments need.
+  params += std::string(params.empty() ? "" : ":") + "sync-lookahead=0";
   if (!params.empty())
     av::check(av_opt_set(c.priv_data, "x264-params", params.c_str(), 0),
               name() + ": setting x264 parameters '" + params + "'");

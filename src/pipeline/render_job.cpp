@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -12,11 +13,13 @@
 #include "media/mp4_segments.hpp"
 #include "media/png.hpp"
 #include "render/renderer.hpp"
+#include "render/side_by_side_renderer.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
 #include "util/progress.hpp"
 #include "viz/animation_frames.hpp"
+#include "viz/side_by_side.hpp"
 
 namespace toptrace::pipeline {
 namespace {
@@ -26,6 +29,78 @@ media::FrameRate frame_rate(double fps) {
   const long num = std::lround(fps * 1000);
   const long g = std::gcd(num, 1000L);
   return {static_cast<int>(num / g), static_cast<int>(1000 / g)};
+}
+
+// What a job writes, and which of the animation's frames: all, or its segment's.
+struct Sink {
+  std::unique_ptr<media::FrameSink> sink;
+  media::FrameRange range;
+};
+
+// The MP4 and/or PNG-sequence sinks of a job for an animation of `frames` frames. The PNG
+// sequence encodes on its own threads; the MP4 encoder gets one behind a queue.
+Sink make_sink(const AnimationJob& job, const scene::Scene& scene,
+               const options::RenderOptions& options, std::int64_t frames) {
+  const options::AnimationOptions& a = scene.rendering.animation;
+  require_input(!job.segment || (!job.mp4.empty() && job.frames_dir.empty()),
+                "--segment: only with --mp4 (and without --frames)");
+  Sink out{nullptr, {0, frames}};
+  std::vector<std::unique_ptr<media::FrameSink>> sinks;
+  if (!job.mp4.empty()) {
+    media::Mp4Options mp4;
+    mp4.width = options.width;
+    mp4.height = options.height;
+    mp4.fps = frame_rate(a.fps);
+    mp4.crf = a.crf;
+    mp4.preset = a.preset;
+    mp4.title = scene.title;
+    mp4.gop_frames = media::default_gop_frames(mp4.fps);
+    mp4.confined_to = job.confined_to;
+    if (job.segment) {
+      const media::FrameRange r = out.range =
+          media::segment_frames(frames, mp4.gop_frames, job.segment->index, job.segment->count);
+      mp4.description = media::format_segment_tag(
+          {job.segment->index, job.segment->count, r.first, r.end - r.first, frames, job.render});
+    }
+    sinks.push_back(std::make_unique<media::Mp4Sink>(job.mp4, mp4));
+  }
+  if (!job.frames_dir.empty())
+    sinks.push_back(std::make_unique<media::PngSequenceSink>(
+        job.frames_dir, media::PngSequenceOptions{}, job.confined_to));
+  if (sinks.empty())
+    throw InputError("render: nothing to write (no MP4 and no frame folder given)");
+  std::unique_ptr<media::FrameSink> tee = sinks.size() == 1
+                                              ? std::move(sinks.front())
+                                              : std::make_unique<media::TeeSink>(std::move(sinks));
+  out.sink = job.mp4.empty() ? std::move(tee) : std::make_unique<media::AsyncSink>(std::move(tee));
+  return out;
+}
+
+// Writes the frames of `out.range`, frame k drawn by `draw(k, image)` into a buffer the sinks are
+// done with, stopping early on SIGINT/SIGTERM.
+template <typename DrawFrame>
+AnimationResult write_frames(const Sink& out, bool quiet, DrawFrame draw) {
+  media::FrameSink& sink = *out.sink;
+  const media::FrameRange range = out.range;
+  AnimationResult result;
+  result.frames_planned = range.end - range.first;
+  InterruptGuard guard;
+  Progress progress(result.frames_planned, "render", quiet);
+  for (std::int64_t k = range.first; k < range.end; ++k) {
+    if (interrupted()) {
+      result.interrupted = true;
+      break;
+    }
+    Image image = sink.take_spent_frame();  // reused
+    draw(k, image);
+    sink.write(std::move(image));
+    progress.update(k - range.first + 1);
+  }
+  sink.finish();
+  progress.finish();
+  result.frames = sink.frames_written();
+  result.summary = sink.summary();
+  return result;
 }
 
 }  // namespace
@@ -42,7 +117,11 @@ options::RenderOptions SceneRenderer::render_options(int width, int height) cons
 
 std::string SceneRenderer::still(const StillJob& job) const {
   render::Renderer renderer(render_options(job.width, job.height));
-  const Image image = renderer.render(viz::still_frame(trajectory_, scene_.rendering.view, job.t));
+  options::AnimationOptions exposure = scene_.rendering.animation;
+  exposure.shutter_deg = job.shutter_deg;
+  const Image image =
+      renderer.render(viz::still_frame(trajectory_, scene_.rendering.view, job.t,
+                                       renderer.options().height, viz::exposure_of(exposure)));
   media::write_png(job.path, image, job.confined_to);
   return fmt::format("wrote {} ({}x{}, t = {:.4g} s)", job.path.string(), image.width, image.height,
                      job.t);
@@ -53,62 +132,30 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   const options::RenderOptions options = render_options(job.width, job.height);
   render::Renderer renderer(options);
   viz::AnimationFrames frames(trajectory_, scene_.rendering.view, a, scene::animation_span(scene_),
-                              options.height);
+                              options.width, options.height);
+  return write_frames(
+      make_sink(job, scene_, options, frames.count()), job.quiet,
+      [&](std::int64_t k, Image& image) { renderer.render_into(frames.frame(k), image); });
+}
 
-  require_input(!job.segment || (!job.mp4.empty() && job.frames_dir.empty()),
-                "--segment: only with --mp4 (and without --frames)");
-  media::FrameRange range{0, frames.count()};
-  std::vector<std::unique_ptr<media::FrameSink>> sinks;
-  if (!job.mp4.empty()) {
-    media::Mp4Options mp4;
-    mp4.width = options.width;
-    mp4.height = options.height;
-    mp4.fps = frame_rate(a.fps);
-    mp4.crf = a.crf;
-    mp4.preset = a.preset;
-    mp4.title = scene_.title;
-    mp4.gop_frames = media::default_gop_frames(mp4.fps);
-    mp4.confined_to = job.confined_to;
-    if (job.segment) {
-      range = media::segment_frames(frames.count(), mp4.gop_frames, job.segment->index,
-                                    job.segment->count);
-      mp4.description =
-          media::format_segment_tag({job.segment->index, job.segment->count, range.first,
-                                     range.end - range.first, frames.count(), job.render});
-    }
-    sinks.push_back(std::make_unique<media::Mp4Sink>(job.mp4, mp4));
-  }
-  if (!job.frames_dir.empty())
-    sinks.push_back(std::make_unique<media::PngSequenceSink>(
-        job.frames_dir, media::PngSequenceOptions{}, job.confined_to));
-  if (sinks.empty())
-    throw InputError("render: nothing to write (no MP4 and no frame folder given)");
-  std::unique_ptr<media::FrameSink> tee = sinks.size() == 1
-                                              ? std::move(sinks.front())
-                                              : std::make_unique<media::TeeSink>(std::move(sinks));
-  // The PNG sequence encodes on its own threads; the MP4 encoder gets one behind a queue.
-  std::unique_ptr<media::FrameSink> sink =
-      job.mp4.empty() ? std::move(tee) : std::make_unique<media::AsyncSink>(std::move(tee));
-
-  AnimationResult result;
-  result.frames_planned = range.end - range.first;
-  InterruptGuard guard;
-  Progress progress(result.frames_planned, "render", job.quiet);
-  for (std::int64_t k = range.first; k < range.end; ++k) {
-    if (interrupted()) {
-      result.interrupted = true;
-      break;
-    }
-    Image image = sink->take_spent_frame();  // a buffer the sinks are done with, reused
-    renderer.render_into(frames.frame(k), image);
-    sink->write(std::move(image));
-    progress.update(k - range.first + 1);
-  }
-  sink->finish();
-  progress.finish();
-  result.frames = sink->frames_written();
-  result.summary = sink->summary();
-  return result;
+AnimationResult SceneRenderer::animate_beside(const SceneRenderer& right,
+                                              const AnimationJob& job) const {
+  const options::RenderOptions options = render_options(job.width, job.height);
+  const auto side = [](const SceneRenderer& r) {
+    const scene::Scene& s = r.scene_;
+    return viz::SideInput{&r.trajectory_, s.rendering.view, s.rendering.animation,
+                          scene::animation_span(s), s.title};
+  };
+  viz::SideBySideFrames frames(side(*this), side(right), options.width, options.height);
+  const auto [left_options, right_options] =
+      viz::side_by_side_options(options, right.render_options(0, 0), frames.layout());
+  render::SideBySideRenderer renderer(left_options, right_options);
+  scene::Scene titled = scene_;
+  titled.title = scene_.title + " | " + right.scene_.title;
+  return write_frames(make_sink(job, titled, options, frames.count()), job.quiet,
+                      [&](std::int64_t k, Image& whole) {
+                        renderer.render_into(frames.left(k), frames.right(k), whole);
+                      });
 }
 
 }  // namespace toptrace::pipeline

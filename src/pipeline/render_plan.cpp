@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
+#include "options/checks.hpp"
 #include "physics/integrator.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
@@ -17,7 +19,7 @@ void RenderPlan::add_still(const scene::Scene& s, double t, std::filesystem::pat
   require_input(
       t >= 0 && t <= end,
       fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
-  stills.push_back({t, std::move(path), w, h, {}});
+  stills.push_back({t, std::move(path), w, h, 0, {}});
   t_end = std::max(t_end, t);
 }
 
@@ -49,6 +51,7 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
     switch (o.kind) {
       case scene::OutputDef::Kind::Png:
         plan.add_still(s, o.at, path, w, h);
+        plan.stills.back().shutter_deg = o.shutter_deg;
         break;
       case scene::OutputDef::Kind::Mp4: {
         AnimationJob& job = plan.animation_job(s, quiet);
@@ -89,12 +92,36 @@ SceneRenderer simulated_renderer(const scene::Scene& s, double t_end) {
 
 }  // namespace
 
+void check_beside(const scene::Scene& left, const scene::Scene& right) {
+  require_input(right.rendering.animation.beside.empty(),
+                fmt::format("{}: animation.beside: found a scene beside {}, which is itself drawn "
+                            "beside {}; expected at most two scenes side by side",
+                            right.source.string(), right.source.string(), left.source.string()));
+  if (const options::Problem p =
+          options::check_same_clock(left.rendering.animation, left.source.string(),
+                                    right.rendering.animation, right.source.string()))
+    throw InputError("side by side: " + *p);
+}
+
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
-                         const std::function<void(const std::string&)>& say) {
+                         const std::function<void(const std::string&)>& say,
+                         const scene::Scene* beside) {
   const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
   for (const StillJob& job : plan.stills) say(renderer.still(job));
   if (!plan.animation) return {};
-  AnimationResult r = renderer.animate(*plan.animation);
+  std::optional<scene::Scene> loaded;
+  if (!beside && !s.rendering.animation.beside.empty()) {
+    loaded = scene::load_scene(s.rendering.animation.beside);
+    check_beside(s, *loaded);
+    beside = &*loaded;
+  }
+  AnimationResult r;
+  if (beside) {
+    const SceneRenderer right = simulated_renderer(*beside, scene::animation_span(*beside));
+    r = renderer.animate_beside(right, *plan.animation);
+  } else {
+    r = renderer.animate(*plan.animation);
+  }
   if (!r.interrupted) say("wrote " + r.summary);
   return r;
 }

@@ -33,9 +33,17 @@ struct RenderPlan {
 RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
                               bool keep_sizes, bool quiet);
 
+// Two scenes side by side ([animation].beside, --side-by-side): InputError unless `right` draws
+// nothing beside itself in turn and both run on one clock (options::check_same_clock), the
+// message naming both files.
+void check_beside(const scene::Scene& left, const scene::Scene& right);
+
 // Runs a plan: one simulation, the stills, then the animation. `say` gets a line per file
-// written; returns the animation's result (frames 0 when there is none).
+// written; returns the animation's result (frames 0 when there is none). The animation shows
+// `beside` to the right of `s` when given, else the scene `s`'s [animation].beside names (loaded
+// and checked by check_beside), else `s` alone.
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
-                         const std::function<void(const std::string&)>& say);
+                         const std::function<void(const std::string&)>& say,
+                         const scene::Scene* beside = nullptr);
 
 }  // namespace toptrace::pipeline

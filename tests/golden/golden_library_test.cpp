@@ -93,7 +93,8 @@ TEST(GoldenEntries, ASceneThatDoesNotLoadGivesAnEntryWithItsError) {
 
 media::LibraryEntry entry(const std::string& scene, const std::string& kind, double t,
                           std::int64_t frame, const std::string& thumbnail) {
-  return {scene, kind, frame, t, {{320, 240, std::string(64, 'a'), 0, 0, thumbnail, 0}}};
+  return {scene,       kind, frame, t, {{320, 240, std::string(64, 'a'), 0, 0, thumbnail, 0}},
+          std::nullopt};
 }
 
 TEST(GoldenReconcile, AsksForAnUpdateForStaleMissingOrMovedEntries) {

@@ -4,6 +4,8 @@
 // render::Renderer at the golden size into memory, and the environment they were drawn in.
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "golden_entries.hpp"
 #include "media/hash_environment.hpp"
@@ -15,13 +17,15 @@
 
 namespace toptrace::render {
 class Renderer;
-}
+class SideBySideRenderer;
+}  // namespace toptrace::render
 namespace toptrace::physics {
 class Trajectory;
 }
 namespace toptrace::viz {
 class AnimationFrames;
-}
+class SideBySideFrames;
+}  // namespace toptrace::viz
 
 namespace toptrace::golden {
 
@@ -34,7 +38,8 @@ inline constexpr int kGoldenMsaa = 4;
 options::RenderOptions golden_render_options(const scene::Scene& scene);
 
 // One scene, simulated as `toptrace render` does (up to simulated_until(scene)), and its frames
-// as viz composes them for the app, so golden pictures are the app's pictures.
+// as viz composes them for the app, so golden pictures are the app's pictures. A scene with
+// [animation].beside makes its frames side by side with that scene (viz::SideBySideFrames).
 class SceneFrames {
  public:
   explicit SceneFrames(scene::Scene scene);
@@ -48,24 +53,41 @@ class SceneFrames {
   // viz::AnimationFrames' frame k at the golden height (trace grown frame by frame, orbit, HUD).
   viz::FrameScene frame(std::int64_t k) const;
   viz::FrameScene frame_of(const EntrySpec& entry) const;
+  // Every text the entry's picture draws (picture_text; a side-by-side frame: the left half's,
+  // a line "||", the right half's); nothing for a figure. The library checks it exactly.
+  std::optional<std::string> text_of(const EntrySpec& entry) const;
+
+  // The scene drawn beside this one ([animation].beside), or null.
+  const scene::Scene* right_scene() const { return right_scene_.get(); }
+  // Side by side: frame k's right half (frame(k) is its left half).
+  viz::FrameScene right_frame(std::int64_t k) const;
 
  private:
   std::unique_ptr<scene::Scene> scene_;
   std::unique_ptr<physics::Trajectory> trajectory_;
   std::unique_ptr<viz::AnimationFrames> frames_;  // grows its trace: frames asked in order are fast
+  std::unique_ptr<scene::Scene> right_scene_;
+  std::unique_ptr<physics::Trajectory> right_trajectory_;
+  std::unique_ptr<viz::SideBySideFrames> beside_;
 };
 
+// The texts a frame draws, one per line: "label <text>" for each label, then each screen text
+// (HUD, caption, title) line by line.
+std::string picture_text(const viz::FrameScene& frame);
+
 // A renderer at golden_render_options(scene) plus the environment it runs in
-// (golden_environment).
+// (golden_environment); with `right`, also the halves of a side-by-side picture.
 class GoldenRenderer {
  public:
-  explicit GoldenRenderer(const scene::Scene& scene);
+  explicit GoldenRenderer(const scene::Scene& scene, const scene::Scene* right = nullptr);
   ~GoldenRenderer();
   Image render(const viz::FrameScene& frame);
+  Image render(const viz::FrameScene& left, const viz::FrameScene& right);
   const media::Environment& environment() const { return environment_; }
 
  private:
   std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::SideBySideRenderer> beside_;
   media::Environment environment_;
 };
 

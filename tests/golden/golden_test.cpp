@@ -90,7 +90,7 @@ TEST_P(GoldenImage, LooksAsRecorded) {
     std::optional<Image> result;
     if (c.spec && c.spec->error.empty()) {
       SceneFrames frames(scene::load_scene(kSource / c.spec->scene));
-      GoldenRenderer renderer(frames.scene());
+      GoldenRenderer renderer(frames.scene(), frames.right_scene());
       result = render_entry(*c.spec, frames, renderer, kSource);
     }
     fail(c, problem, std::move(result),
@@ -100,8 +100,10 @@ TEST_P(GoldenImage, LooksAsRecorded) {
   const EntrySpec& spec = *c.spec;
   const media::LibraryEntry& baseline = *c.baseline;
   SceneFrames frames(scene::load_scene(kSource / spec.scene));
-  GoldenRenderer renderer(frames.scene());
+  GoldenRenderer renderer(frames.scene(), frames.right_scene());
   const Image result = render_entry(spec, frames, renderer, kSource);
+  // Texts are exact: a thumbnail cannot show a wrong sign, exponent or label.
+  const std::string text = text_problem(baseline.text, frames.text_of(spec));
   std::vector<Image> thumbs;
   for (const media::Baseline& b : baseline.baselines)
     thumbs.push_back(media::read_png(kGoldenDir / b.thumbnail));
@@ -116,8 +118,13 @@ TEST_P(GoldenImage, LooksAsRecorded) {
               << media::describe(library.environments.at(
                      static_cast<std::size_t>(baseline.baselines[check.best.baseline].environment)))
               << ", so the exact hash is not required\n";
-  if (check.pass) {
+  if (!text.empty()) std::cout << "  " << text << "\n";
+  if (check.pass && text.empty()) {
     report_.clear(c.id);
+    return;
+  }
+  if (check.pass) {
+    fail(c, text + ". If intended: " + kUpdateHint, result, thumbs[check.best.baseline], "text");
     return;
   }
   fail(c,

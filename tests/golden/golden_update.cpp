@@ -39,11 +39,11 @@ Rendered render_all(const std::filesystem::path& source, const std::vector<Entry
     if (!frames || frames->scene().source != source / spec.scene) {
       renderer.reset();
       frames.emplace(scene::load_scene(source / spec.scene));
-      renderer.emplace(frames->scene());
+      renderer.emplace(frames->scene(), frames->right_scene());
       out.library.environments = {renderer->environment()};
     }
     Image image = render_entry(spec, *frames, *renderer, source);
-    out.library.entries[spec.id] = golden_entry(spec, image);
+    out.library.entries[spec.id] = golden_entry(spec, image, frames->text_of(spec));
     if (!renders_dir.empty()) {
       std::filesystem::create_directories(renders_dir);
       media::write_png(renders_dir / (spec.id + ".png"), image);
@@ -62,7 +62,7 @@ bool thumbnails_exist(const media::LibraryEntry& e, const std::filesystem::path&
 
 std::string change_of(const media::LibraryEntry& before, const media::HashLibrary& old,
                       const std::filesystem::path& golden_dir, const Image& result,
-                      const media::Environment& now) {
+                      const media::Environment& now, const std::optional<std::string>& now_text) {
   if (!thumbnails_exist(before, golden_dir)) return "its thumbnail is missing";
   std::vector<Image> thumbs;
   for (const media::Baseline& b : before.baselines)
@@ -70,9 +70,11 @@ std::string change_of(const media::LibraryEntry& before, const media::HashLibrar
   const media::EntryCheck c =
       media::check_entry(before, thumbs, media::digest(result, golden_tolerance().thumbnail_side),
                          kGoldenCheckMode, now, old.environments, golden_tolerance());
+  const std::string text = text_problem(before.text, now_text);
   return fmt::format(
-      "{} [{}]", c.message,
-      c.best.perceptual.pass ? "looks the same: exact pixels only" : "VISIBLE change");
+      "{} [{}]{}", c.message,
+      c.best.perceptual.pass ? "looks the same: exact pixels only" : "VISIBLE change",
+      text.empty() ? "" : "; " + text);
 }
 
 std::string describe_all(const std::vector<media::Environment>& environments) {
@@ -100,8 +102,9 @@ int report_changes(const std::optional<media::HashLibrary>& old, const Rendered&
     } else if (it->second == e && thumbnails_exist(e, golden_dir)) {
       ++same;
     } else {
-      std::printf("changed  %s: %s\n", id.c_str(),
-                  change_of(it->second, *old, golden_dir, now.images.at(id), now_env).c_str());
+      std::printf(
+          "changed  %s: %s\n", id.c_str(),
+          change_of(it->second, *old, golden_dir, now.images.at(id), now_env, e.text).c_str());
       ++changed;
     }
   }
