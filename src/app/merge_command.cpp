@@ -1,36 +1,12 @@
 #include "app/merge_command.hpp"
 
-#include <fmt/format.h>
-
 #include <CLI/CLI.hpp>
-#include <filesystem>
-#include <iostream>
 #include <memory>
-#include <string>
-#include <vector>
-
-#include "media/mp4_segments.hpp"
+#include <utility>
 
 namespace toptrace::app {
-namespace {
 
-struct MergeFlags {
-  std::string output;
-  std::vector<std::string> segments;
-  bool quiet = false;
-};
-
-void run(const MergeFlags& f) {
-  const std::vector<std::filesystem::path> segments(f.segments.begin(), f.segments.end());
-  const media::MergeResult r = media::merge_segments(f.output, segments);
-  if (!f.quiet)
-    std::cerr << fmt::format("merge: wrote {} ({} segments, {} frames, {:.3f} s)\n", f.output,
-                             r.segments, r.frames, r.seconds);
-}
-
-}  // namespace
-
-void add_merge_command(CLI::App& root) {
+void add_merge_command(CLI::App& root, Runner<MergeFlags> run) {
   auto f = std::make_shared<MergeFlags>();
   CLI::App* cmd = root.add_subcommand(
       "merge", "Join the segment MP4s of `render --segment I/N` into one MP4 (no re-encode)");
@@ -47,7 +23,7 @@ void add_merge_command(CLI::App& root) {
       "Example:\n"
       "  for i in 1 2 3 4; do toptrace render S.toml --mp4 seg$i.mp4 --segment $i/4; done\n"
       "  toptrace merge out.mp4 seg*.mp4");
-  cmd->callback([f] { run(*f); });
+  run_on_parse<MergeFlags>(*cmd, f, std::move(run));
 }
 
 }  // namespace toptrace::app

@@ -1,0 +1,260 @@
+// The work of `toptrace render` (in the drawing module): the flags applied to each scene and its
+// stills and animations written through the pipeline.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/exit_codes.hpp"
+#include "app/render_command.hpp"
+#include "media/image_hash.hpp"
+#include "options/checks.hpp"
+#include "options/names.hpp"
+#include "options/part.hpp"
+#include "physics/integrator.hpp"
+#include "pipeline/render_plan.hpp"
+#include "scene/output_path.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_motion.hpp"
+#include "scene/units.hpp"
+#include "toptrace/version.hpp"
+#include "util/error.hpp"
+#include "util/interrupt.hpp"
+
+namespace toptrace::app {
+namespace {
+
+// A refusal of a flag's value: "--fps: found 300, expected 0 < fps <= 240", the same words the
+// scene reader puts after "file:line:column: animation.fps: ".
+void refuse(std::string_view flag, const options::Problem& problem) {
+  if (problem) throw InputError(std::string(flag) + ": " + *problem);
+}
+
+double parse_time(const std::string& text, const char* flag) {
+  const std::string with_unit =
+      text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " s" : text;
+  const scene::QuantityParse q = scene::parse_quantity(with_unit, scene::Quantity::Time);
+  require_input(q.value.has_value(),
+                fmt::format("{}: found \"{}\", expected a time such as 0.6 or \"600 ms\" ({})",
+                            flag, text, q.problem));
+  return *q.value;
+}
+
+// "180" (degrees), "180 deg", "3.14 rad": the shutter angle in degrees, checked like the key.
+double parse_shutter(const std::string& text) {
+  const std::string with_unit =
+      text.find_first_not_of("0123456789.eE+-") == std::string::npos ? text + " deg" : text;
+  const scene::QuantityParse q = scene::parse_quantity(with_unit, scene::Quantity::Angle);
+  require_input(q.value.has_value(),
+                fmt::format("--shutter: found \"{}\", expected an angle such as 180 or \"90 deg\" "
+                            "({})",
+                            text, q.problem));
+  const double deg = *q.value * 180 / 3.14159265358979323846;
+  refuse("--shutter", options::check_range("shutter", deg, options::kShutter));
+  return deg;
+}
+
+// "theta,energy_error" (or "none"): each name and the list checked like [animation].plot.
+std::vector<options::PlotQuantity> parse_plot(const std::string& text) {
+  std::vector<options::PlotQuantity> strips;
+  if (text == "none") return strips;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string name = text.substr(from, comma - from);
+    refuse("--plot", options::check_plot_name(name));
+    strips.push_back(*options::plot_named(name));
+    refuse("--plot", options::check_plot_list(strips));
+    from = comma + 1;
+  }
+  return strips;
+}
+
+void parse_size(const std::string& text, int& width, int& height) {
+  long long w = 0, h = 0;
+  char x = 0;
+  char rest = 0;
+  const int n = std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &rest);
+  require_input(n == 3 && (x == 'x' || x == 'X'),
+                fmt::format("--size: found \"{}\", expected an image size WIDTHxHEIGHT such as "
+                            "1280x720",
+                            text));
+  refuse("--size", options::check_image_size(w, h));
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+}
+
+// The flags that change the scene's own settings, each through the validator its scene key
+// passes, then the cross-checks the scene reader makes, on the result.
+void apply_overrides(const RenderFlags& f, scene::Scene& s) {
+  scene::RenderSettings& r = s.rendering;
+  if (!f.size.empty()) parse_size(f.size, r.render.width, r.render.height);
+  if (f.fps) {
+    refuse("--fps", options::check_range("fps", *f.fps, options::kFps));
+    r.animation.fps = *f.fps;
+  }
+  if (f.speed) {
+    refuse("--speed", options::check_range("speed", *f.speed, options::kSpeed));
+    r.animation.speed = *f.speed;
+  }
+  if (!f.duration.empty()) {
+    const double d = parse_time(f.duration, "--duration");
+    refuse("--duration", options::check_range("duration", d, options::kDuration));
+    r.animation.duration = d;
+    s.simulation.duration = std::max(s.simulation.duration, d);
+    if (physics::is_fixed_step(s.simulation.integrator.method))
+      refuse("--duration",
+             options::check_fixed_steps(s.simulation.duration, s.simulation.integrator.step));
+  }
+  if (!f.shutter.empty()) r.animation.shutter_deg = parse_shutter(f.shutter);
+  if (!f.plot.empty()) r.animation.plot = parse_plot(f.plot);
+  if (!f.backend.empty()) {
+    const std::optional<options::Backend> backend = options::backend_named(f.backend);
+    require_input(backend.has_value(),
+                  fmt::format("--backend: found \"{}\", expected one of: {}", f.backend,
+                              options::quoted_list(options::kBackendNames)));
+    r.render.backend = *backend;
+  }
+  if (f.msaa) {
+    refuse("--msaa", options::check_msaa(*f.msaa));
+    r.render.msaa = *f.msaa;
+  }
+  if (const auto problem = options::check_animation(r.animation, s.simulation.duration)) {
+    // Blame the flag most likely set too far, as the scene reader blames the key.
+    std::string flag = "--" + std::string(problem->field);
+    if (problem->field == "frames")
+      flag = f.speed ? "--speed" : !f.duration.empty() ? "--duration" : "--fps";
+    throw InputError(flag + ": " + problem->message);
+  }
+}
+
+// Names one render, for the segments' tags: the scene file's bytes, every flag that changes the
+// pictures, and the toptrace version. Segments rendered with different ones are not joined.
+std::string render_id(const RenderFlags& f, const scene::Scene& s) {
+  std::ifstream in(s.source, std::ios::binary);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  require_input(!in.bad(), s.source.string() + ": cannot read the scene file");
+  text += fmt::format("\n--size {} --fps {} --duration {} --speed {} --backend {} --msaa {} {}",
+                      f.size, f.fps ? fmt::format("{:.17g}", *f.fps) : "", f.duration,
+                      f.speed ? fmt::format("{:.17g}", *f.speed) : "", f.backend,
+                      f.msaa ? std::to_string(*f.msaa) : "", kVersion);
+  return media::sha256_hex(text).substr(0, 16);
+}
+
+// A path from a flag: as written, or with -o DIR inside DIR (which is made), checked like a
+// scene's output path (relative, no "..").
+std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, const char* flag) {
+  if (f.output_dir_option->count() == 0) return p;
+  std::filesystem::create_directories(f.output_dir);
+  return scene::resolve_output_path(f.output_dir, p, flag);
+}
+
+// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
+// -o DIR), else the scene's [[output]] list inside the output folder.
+pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
+  if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
+    require_input(f.at.empty(), "--at: only with --png");
+    require_input(f.segment.empty(), "--segment: only with --mp4 (and without --png or --frames)");
+    return pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
+  }
+  pipeline::RenderPlan plan;
+  const bool inside = f.output_dir_option->count() > 0;
+  auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
+  if (!f.png.empty()) {
+    plan.add_still(s, f.at.empty() ? s.simulation.duration : parse_time(f.at, "--at"),
+                   path(f.png, "--png"), 0, 0);
+    // A still is an instant unless --shutter asks for an exposure.
+    if (!f.shutter.empty()) plan.stills.back().shutter_deg = s.rendering.animation.shutter_deg;
+  }
+  if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
+  if (!f.segment.empty()) {
+    require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty(),
+                  "--segment: only with --mp4 (and without --png or --frames)");
+    pipeline::AnimationJob& job = plan.animation_job(s, f.quiet);
+    job.segment = options::parse_part(f.segment, "--segment");
+    job.render = render_id(f, s);
+  }
+  if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
+  if (inside) plan.confine_to(f.output_dir);
+  return plan;
+}
+
+int report(const pipeline::AnimationResult& r) {
+  if (r.interrupted) {
+    std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
+                             interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
+    return kExitInterrupted;
+  }
+  return kExitSuccess;
+}
+
+void say(const std::string& line) {
+  std::cerr << line << "\n";
+}
+
+// The scene drawn beside `left` ([animation].beside, or the second scene of --side-by-side),
+// with the same flags applied, checked by pipeline::check_beside.
+scene::Scene load_right(const RenderFlags& f, const std::filesystem::path& file,
+                        const scene::Scene& left) {
+  scene::Scene right = scene::load_scene(file);
+  apply_overrides(f, right);
+  pipeline::check_beside(left, right);
+  return right;
+}
+
+int run_one(const RenderFlags& f, const std::string& file) {
+  scene::Scene s = scene::load_scene(file);
+  apply_overrides(f, s);
+  const pipeline::RenderPlan plan = make_plan(f, s);
+  std::optional<scene::Scene> right;
+  if (plan.animation && !s.rendering.animation.beside.empty())
+    right = load_right(f, s.rendering.animation.beside, s);
+  return report(pipeline::run_plan(s, plan, say, right ? &*right : nullptr));
+}
+
+// toptrace render A.toml B.toml --side-by-side out.mp4 [--frames DIR]
+int run_side_by_side(const RenderFlags& f) {
+  require_input(f.scenes.size() == 2,
+                fmt::format("--side-by-side: found {} scene{}, expected two scenes (left and "
+                            "right)",
+                            f.scenes.size(), f.scenes.size() == 1 ? "" : "s"));
+  require_input(f.png.empty() && f.mp4.empty(),
+                "--side-by-side: expected no --png or --mp4 with it (it is the video)");
+  require_input(std::filesystem::path(f.side_by_side).extension() == ".mp4",
+                fmt::format("--side-by-side: found \"{}\", expected a file name ending in .mp4",
+                            f.side_by_side));
+  scene::Scene left = scene::load_scene(f.scenes[0]);
+  apply_overrides(f, left);
+  left.rendering.animation.beside.clear();
+  const scene::Scene right = load_right(f, f.scenes[1], left);
+  auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
+  pipeline::RenderPlan plan;
+  pipeline::AnimationJob& job = plan.animation_job(left, f.quiet);
+  job.mp4 = path(f.side_by_side, "--side-by-side");
+  if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
+  if (f.output_dir_option->count() > 0) plan.confine_to(f.output_dir);
+  return report(pipeline::run_plan(left, plan, say, &right));
+}
+
+}  // namespace
+
+int run_command(const RenderFlags& f) {
+  if (!f.side_by_side.empty()) return run_side_by_side(f);
+  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
+  require_input(!single || f.scenes.size() == 1,
+                fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));
+  for (const std::string& file : f.scenes) {
+    const int code = run_one(f, file);
+    if (code != kExitSuccess) return code;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace toptrace::app
