@@ -115,7 +115,8 @@ TEST(Layout, CrowdedTickLabelsAreThinned) {
   p.x.min = 0, p.x.max = 1000, p.x.tick_step = 50;  // 21 labels would overlap
   p.y.min = 0, p.y.max = 1;
   f.panels.push_back(p);
-  const AxisLayout& x = layout_of(f).panels[0].x;
+  const Layout layout = layout_of(f);  // kept: x refers into it
+  const AxisLayout& x = layout.panels[0].x;
   ASSERT_GE(x.ticks.size(), 2u);
   EXPECT_LE(x.ticks.size(), 6u);
   EXPECT_GT(x.step, 50.0);
