@@ -19,6 +19,7 @@ toptrace_add_test(app_tests
     segment_command_test.cpp
     output_confinement_test.cpp
     subprocess.cpp
+    ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>"

@@ -69,25 +69,27 @@ TEST(SegmentCommand, JoinedVideoPlaysAndSeeksToItsEndInChromium) {
   // Plays (decoding from the start), then seeks to the last frame and back into segment 2:
   // seeks land on the key frames of both segments, whatever the machine's load.
   const fs::path page = dir.write("play.html", R"(<!doctype html><html><body>
-<pre id="result">pending</pre><video id="v" src="joined.mp4" muted playsinline></video><script>
-const v = document.getElementById('v'), out = document.getElementById('result');
-let end = -1, seeks = 0;
-const report = (what) => { out.textContent = 'RESULT ' + what + ' ' + v.duration + ' ' + end +
-    ' ' + v.readyState + ' ' + (v.error ? v.error.code : 0) + ' END'; };
-v.addEventListener('error', () => report('error'));
-v.addEventListener('playing', () => { v.pause(); v.currentTime = v.duration - 0.01; },
-                   {once: true});
-v.addEventListener('seeked', () => {
-  if (++seeks === 1) { end = v.currentTime; v.currentTime = 2.5; } else report('seeked');
+<video id="v" src="joined.mp4" muted playsinline></video><script>
+window.probe = new Promise((resolve) => {
+  const v = document.getElementById('v');
+  let end = -1, seeks = 0;
+  const report = (what) => resolve('RESULT ' + what + ' ' + v.duration + ' ' + end + ' ' +
+                                   v.readyState + ' ' + (v.error ? v.error.code : 0) + ' END');
+  v.addEventListener('error', () => report('error'));
+  v.addEventListener('playing', () => { v.pause(); v.currentTime = v.duration - 0.01; },
+                     {once: true});
+  v.addEventListener('seeked', () => {
+    if (++seeks === 1) { end = v.currentTime; v.currentTime = 2.5; } else report('seeked');
+  });
+  v.play().catch((e) => resolve('RESULT refused:' + e.name + ' 0 0 0 9 END'));
 });
-v.play().catch((e) => { out.textContent = 'RESULT refused:' + e.name + ' 0 0 0 9 END'; });
-setInterval(() => {}, 50);  // keeps the virtual clock going while the media pipeline works
 </script></body></html>)");
-  const std::string dom = toptrace::testing::dump_dom(browser, page, dir / "profile");
+  const auto probe = toptrace::testing::probe_page(browser, page, dir / "profile", "window.probe");
+  ASSERT_TRUE(probe.ok) << probe.error;
+  const std::string& dom = probe.value;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"(RESULT (\S+) (\S+) (\S+) (\d+) (\d+) END)")))
-      << "the page did not finish:\n"
-      << dom.substr(0, 2000);
+      << dom;
   EXPECT_EQ(m[1], "seeked") << dom;
   EXPECT_NEAR(std::stod(m[2]), 103 / 30.0, 0.02);  // duration, s
   EXPECT_NEAR(std::stod(m[3]), 103 / 30.0, 0.02);  // the first seek: the end

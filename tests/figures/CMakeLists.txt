@@ -10,6 +10,7 @@ set_tests_properties(figure_set.generate PROPERTIES FIXTURES_SETUP figure_set TI
 
 toptrace_add_test(figure_set_tests
   SOURCES figure_set_test.cpp figure_page_browser_test.cpp figure_set_files.cpp
+          ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_media_testing nlohmann_json::nlohmann_json
   PROPERTIES FIXTURES_REQUIRED figure_set)
 target_compile_definitions(figure_set_tests PRIVATE

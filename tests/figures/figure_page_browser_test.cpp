@@ -19,27 +19,35 @@ namespace {
 namespace fs = std::filesystem;
 
 // A page of our own that loads index.html in a frame (file:// pages may read each other with
-// --allow-file-access-from-files) and writes what it finds into itself, for --dump-dom.
+// --allow-file-access-from-files); `window.probe` resolves to what it found.
 std::string probe_page(const fs::path& index) {
-  return R"(<!doctype html><html><body><pre id="result">pending</pre>
+  return R"(<!doctype html><html><body>
 <iframe id="page" src="file://)" +
          index.string() + R"(" width="1200" height="900"></iframe>
 <script>
-const out = document.getElementById('result');
-document.getElementById('page').addEventListener('load', async () => {
-  const doc = document.getElementById('page').contentDocument;
-  if (!doc) { out.textContent = 'RESULT no access to the page\nEND'; return; }
-  const imgs = [...doc.images];
-  await Promise.all(imgs.map(i => i.complete ? Promise.resolve()
-      : new Promise(r => { i.onload = r; i.onerror = r; })));
-  const vids = [...doc.querySelectorAll('video')];
-  vids.forEach(v => { v.muted = true; v.play().catch(() => {}); });  // playing = decoding
-  await Promise.all(vids.map(v => v.readyState >= 2 ? Promise.resolve()
-      : new Promise(r => { v.onplaying = r; v.onerror = r; })));
-  const lines = imgs.map(i => 'IMG ' + i.getAttribute('src') + ' ' + i.naturalWidth + ' ' + i.naturalHeight);
-  vids.forEach(v => lines.push('VIDEO ' + v.getAttribute('src') + ' ' + v.duration + ' ' +
-      v.readyState + ' ' + (v.error ? v.error.code : 0)));
-  out.textContent = 'RESULT\n' + lines.join('\n') + '\nEND';
+window.probe = new Promise((resolve) => {
+  const frame = document.getElementById('page');
+  const inspect = async () => {
+    const doc = frame.contentDocument;
+    if (!doc) return 'RESULT no access to the page\nEND';
+    const imgs = [...doc.images];
+    await Promise.all(imgs.map(i => i.complete ? Promise.resolve()
+        : new Promise(r => { i.onload = r; i.onerror = r; })));
+    const vids = [...doc.querySelectorAll('video')];
+    vids.forEach(v => { v.muted = true; v.play().catch(() => {}); });  // playing = decoding
+    await Promise.all(vids.map(v => v.readyState >= 2 ? Promise.resolve()
+        : new Promise(r => { v.onplaying = r; v.onerror = r; })));
+    const lines = imgs.map(i => 'IMG ' + i.getAttribute('src') + ' ' + i.naturalWidth + ' ' +
+                                i.naturalHeight);
+    vids.forEach(v => lines.push('VIDEO ' + v.getAttribute('src') + ' ' + v.duration + ' ' +
+        v.readyState + ' ' + (v.error ? v.error.code : 0)));
+    return 'RESULT\n' + lines.join('\n') + '\nEND';
+  };
+  // The frame may have loaded before this script ran (its first document is about:blank).
+  const doc = frame.contentDocument;
+  if (doc && doc.URL.startsWith('file:') && doc.readyState === 'complete')
+    inspect().then(resolve);
+  else frame.addEventListener('load', () => inspect().then(resolve));
 });
 </script></body></html>)";
 }
@@ -52,10 +60,12 @@ TEST(FigurePage, ChromiumDecodesEveryImageAndVideo) {
   const toptrace::testing::TempDir dir("figure-page");
   const fs::path probe =
       dir.write("probe.html", probe_page(fs::absolute(testing::set_dir() / "index.html")));
-  const std::string dom = toptrace::testing::dump_dom(browser, probe, dir.path() / "profile");
-  const auto begin = dom.find("RESULT"), end = dom.find("END", begin);
-  ASSERT_NE(begin, std::string::npos) << "the probe did not finish:\n" << dom.substr(0, 2000);
-  const std::string result = dom.substr(begin, end - begin);
+  const auto found =
+      toptrace::testing::probe_page(browser, probe, dir.path() / "profile", "window.probe");
+  ASSERT_TRUE(found.ok) << found.error;
+  const auto begin = found.value.find("RESULT"), end = found.value.find("END", begin);
+  ASSERT_NE(begin, std::string::npos) << found.value;
+  const std::string result = found.value.substr(begin, end - begin);
   int images = 0, videos = 0;
   const std::regex image(R"(IMG (\S+) (\d+) (\d+))"), video(R"(VIDEO (\S+) (\S+) (\d) (\d))");
   for (auto it = std::sregex_iterator(result.begin(), result.end(), image);
