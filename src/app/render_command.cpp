@@ -38,6 +38,12 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
                   "Render the two scenes given side by side, on one clock, into FILE (MP4)");
   cmd->add_option("--backend", f->backend, "OpenGL backend: osmesa (default) or egl");
   cmd->add_option("--msaa", f->msaa, "Samples per pixel: 1, 2, 4 or 8");
+  cmd->add_option("--max-memory", f->max_memory,
+                  "Refuse a render estimated to need more memory than SIZE (512M, 4G); default: "
+                  "what the machine and its cgroup have left");
+  cmd->add_flag("--estimate-memory", f->estimate_memory,
+                "Print the memory the render is estimated to need, and what is available; render "
+                "nothing");
   cmd->add_option("--segment", f->segment,
                   "With --mp4: render only segment I/N of the animation (whole GOPs, starting on "
                   "a key frame); join the segments with `toptrace merge`");

@@ -27,7 +27,9 @@ struct RenderFlags {
   std::string side_by_side;  // the MP4 of two scenes side by side
   std::string backend;
   std::optional<int> msaa;
-  std::string segment;  // "I/N"
+  std::string segment;           // "I/N"
+  std::string max_memory;        // "4G": the memory a render may use (default: what is available)
+  bool estimate_memory = false;  // print the estimate instead of rendering
   bool quiet = false;
 };
 

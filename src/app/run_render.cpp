@@ -15,16 +15,19 @@
 #include "app/exit_codes.hpp"
 #include "app/render_command.hpp"
 #include "media/image_hash.hpp"
+#include "options/byte_size.hpp"
 #include "options/checks.hpp"
 #include "options/names.hpp"
 #include "options/part.hpp"
 #include "physics/integrator.hpp"
+#include "pipeline/memory_estimate.hpp"
 #include "pipeline/render_plan.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
 #include "scene/units.hpp"
 #include "toptrace/version.hpp"
+#include "util/available_memory.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
 
@@ -158,13 +161,24 @@ std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, cons
 
 // From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
 // -o DIR), else the scene's [[output]] list inside the output folder.
+// --max-memory, when given.
+std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
+  if (f.max_memory.empty()) return std::nullopt;
+  return AvailableMemory{options::parse_byte_size(f.max_memory, "--max-memory"),
+                         "--max-memory " + f.max_memory};
+}
+
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
     require_input(f.at.empty(), "--at: only with --png");
     require_input(f.segment.empty(), "--segment: only with --mp4 (and without --png or --frames)");
-    return pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
+    pipeline::RenderPlan plan =
+        pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
+    plan.memory_limit = memory_limit(f);
+    return plan;
   }
   pipeline::RenderPlan plan;
+  plan.memory_limit = memory_limit(f);
   const bool inside = f.output_dir_option->count() > 0;
   auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
   if (!f.png.empty()) {
@@ -184,6 +198,20 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
   if (inside) plan.confine_to(f.output_dir);
   return plan;
+}
+
+// --estimate-memory: "scene.toml: needs about 1.2 GiB (...) = 1288490188 bytes; 20 GiB available
+// (MemAvailable in /proc/meminfo)" on stdout.
+int print_estimate(const scene::Scene& s, const pipeline::RenderPlan& plan,
+                   const scene::Scene* beside) {
+  const pipeline::MemoryEstimate e = pipeline::estimate_plan_memory(s, plan, beside);
+  const std::optional<AvailableMemory> limit =
+      plan.memory_limit ? plan.memory_limit : available_memory();
+  std::cout << fmt::format(
+      "{}: needs about {} = {} bytes; {}\n", s.source.string(), e.describe(), e.total(),
+      limit ? fmt::format("{} available ({})", options::format_bytes(limit->bytes), limit->source)
+            : "the memory available is unknown");
+  return kExitSuccess;
 }
 
 int report(const pipeline::AnimationResult& r) {
@@ -216,6 +244,7 @@ int run_one(const RenderFlags& f, const std::string& file) {
   std::optional<scene::Scene> right;
   if (plan.animation && !s.rendering.animation.beside.empty())
     right = load_right(f, s.rendering.animation.beside, s);
+  if (f.estimate_memory) return print_estimate(s, plan, right ? &*right : nullptr);
   return report(pipeline::run_plan(s, plan, say, right ? &*right : nullptr));
 }
 
@@ -236,10 +265,12 @@ int run_side_by_side(const RenderFlags& f) {
   const scene::Scene right = load_right(f, f.scenes[1], left);
   auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
   pipeline::RenderPlan plan;
+  plan.memory_limit = memory_limit(f);
   pipeline::AnimationJob& job = plan.animation_job(left, f.quiet);
   job.mp4 = path(f.side_by_side, "--side-by-side");
   if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
   if (f.output_dir_option->count() > 0) plan.confine_to(f.output_dir);
+  if (f.estimate_memory) return print_estimate(left, plan, &right);
   return report(pipeline::run_plan(left, plan, say, &right));
 }
 

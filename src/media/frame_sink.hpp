@@ -67,6 +67,12 @@ struct PngSequenceOptions {
   std::size_t queue_bytes = std::size_t{32} << 20;
 };
 
+// The most memory a PngSequenceSink of width x height frames holds at once on `cores` cores
+// (one worker each, with its filtered rows and compressed bytes; the frames queued for them): an
+// upper bound of the measured peaks.
+std::uint64_t png_sequence_memory_bytes(int width, int height, const PngSequenceOptions& options,
+                                        int cores);
+
 // frame_00000.png, frame_00001.png, ... in `folder` (created if missing; its parent must
 // exist). Frames are encoded on worker threads while the caller renders the next ones, and
 // written strictly in order, each atomically (temporary + rename): the folder only ever holds

@@ -309,4 +309,8 @@ Image read_png(const std::filesystem::path& path) {
   return decode_png(bytes, path.string());
 }
 
+std::uint64_t png_memory_bytes(int width, int height) {
+  return static_cast<std::uint64_t>(5.0 * width * height);
+}
+
 }  // namespace toptrace::media

@@ -58,4 +58,8 @@ Image read_png(const std::filesystem::path& path);
 Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name,
                  std::int64_t max_pixels = kMaxPngPixels);
 
+// The most memory encode_png() holds beyond the image (filtered rows, libdeflate's state, the
+// compressed bytes): ~4 bytes a pixel measured, 5 counted.
+std::uint64_t png_memory_bytes(int width, int height);
+
 }  // namespace toptrace::media

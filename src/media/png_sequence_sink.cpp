@@ -246,4 +246,14 @@ std::string PngSequenceSink::summary() const {
          frame_name(frames - 1) + ")";
 }
 
+std::uint64_t png_sequence_memory_bytes(int width, int height, const PngSequenceOptions& options,
+                                        int cores) {
+  const double workers = options.threads > 0 ? options.threads : std::max(cores, 1);
+  const double frame = 4.0 * width * height;  // RGBA
+  const double queue = std::max(static_cast<double>(options.queue_bytes), workers * frame);
+  // Each worker's filtered rows and compressed bytes (~5 bytes a pixel measured; 8 counted),
+  // 15 MB of threads and state.
+  return static_cast<std::uint64_t>(queue + workers * 2 * frame + 15e6);
+}
+
 }  // namespace toptrace::media

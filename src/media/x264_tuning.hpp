@@ -8,6 +8,7 @@
 // nothing extra in flight) and cap the lookahead and the B-frames: ~90 MB at 1080p, ~300 MB at 4K;
 // at the same CRF the files are as large, 1.4 dB lower in PSNR (48.8 instead of 50.2 dB at 1080p).
 // Up to 1280x720 the preset decides alone.
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -26,5 +27,11 @@ X264Tuning x264_tuning_for(int width, int height);
 // settings that change something, since a cap at or above the preset's own value does not;
 // "" when none.
 std::string x264_params(const X264Tuning& tuning, std::string_view preset);
+
+// The most memory an MP4 of width x height frames under `preset` holds at once beyond the
+// picture itself: x264 (its frames, lookahead, threads on `cores` cores), the RGBA→YUV
+// conversion and the frames queued for it. An upper bound fitted to measured peaks, for
+// estimating a render before it starts.
+std::uint64_t x264_memory_bytes(int width, int height, std::string_view preset, int cores);
 
 }  // namespace toptrace::media

@@ -7,5 +7,6 @@ add_library(toptrace_options STATIC
   checks.cpp
   names.cpp
   part.cpp
+  byte_size.cpp
 )
 target_link_libraries(toptrace_options PUBLIC toptrace_util glm::glm PRIVATE toptrace_warnings)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "physics/euler_poisson.hpp"
+#include "physics/invariants.hpp"
 
 namespace toptrace::physics {
 namespace {
@@ -96,6 +97,29 @@ std::optional<Event> find_first_rising(Integrator& integrator, const EventFuncti
   return std::nullopt;
 }
 
+SpeedBound speed_bound(const Model& model, const State& initial, const Eigen::Vector3d& axis) {
+  const double kinetic_max =
+      std::max(invariants(model, initial).energy + std::abs(model.b), 0.0);  // (hb13)
+  SpeedBound bound;
+  bound.omega = 1.01 * std::sqrt(2 * kinetic_max / model.principal_moments.minCoeff());
+  bound.axis = bound.omega * axis.norm();
+  if (is_lagrange_top(model) && (axis - Eigen::Vector3d::UnitZ()).norm() < 1e-12) {
+    const LagrangeParams p = lagrange_params(model);
+    const double w3 = initial.omega.z();  // constant: I3 dω3/dt = 0 (hb8)
+    const double transverse = std::max(kinetic_max - 0.5 * p.I3 * w3 * w3, 0.0);
+    bound.axis = std::min(bound.axis, 1.01 * std::sqrt(2 * transverse / p.I2));
+    bound.omega = std::min(bound.omega, std::hypot(w3, bound.axis));  // |Ω|² = ω3² + |Ω × e3|²
+  }
+  return bound;
+}
+
+double trajectory_samples_bound(const Model& model, const State& initial, double duration,
+                                double max_angle_per_sample) {
+  const double by_angle =
+      duration * speed_bound(model, initial, Eigen::Vector3d::UnitZ()).omega / max_angle_per_sample;
+  return std::min(by_angle, duration / 1e-6) + 10;  // + the first sample and the 8 longest steps
+}
+
 Trajectory::Trajectory(const Model& model, const State& initial, const IntegratorOptions& options,
                        double duration, double max_angle_per_sample)
     : model_(model), duration_(duration) {
@@ -110,6 +134,15 @@ Trajectory::Trajectory(const Model& model, const State& initial, const Integrato
                                   " rad of rotation over " + number(duration) + " s), more than " +
                                   number(static_cast<double>(kMaxTrajectorySamples)) +
                                   "; shorten the duration or slow the top");
+  // Room for as many samples as the motion can take: no vector ever moves (a move held the old
+  // and the new copy at once), and what pipeline/memory_estimate counts is what is used. Pages
+  // reserved and never written cost no memory.
+  const double most =
+      std::min(trajectory_samples_bound(model, initial, duration, max_angle_per_sample),
+               static_cast<double>(kMaxTrajectorySamples));
+  times_.reserve(static_cast<std::size_t>(most));
+  states_.reserve(static_cast<std::size_t>(most));
+  omega_dots_.reserve(static_cast<std::size_t>(most));
   auto integrator = make_integrator(model, initial, options);
   State s = initial;
   double t = 0;

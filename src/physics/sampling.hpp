@@ -35,9 +35,28 @@ double axis_height_rate(const Model& model, const State& s);
 
 // Samples on a grid fine enough to interpolate anywhere to ~1e-9 rad: the spacing keeps
 // |Ω| Δt ≤ max_angle_per_sample. `at(t)` is cubic Hermite in R and Ω, re-orthonormalised.
-// At most kMaxTrajectorySamples samples (128 bytes each): a motion too fast to draw over its
-// duration throws IntegrationError naming the time reached instead of exhausting memory.
+// At most kMaxTrajectorySamples samples (kTrajectorySampleBytes each): a motion too fast to draw
+// over its duration throws IntegrationError naming the time reached instead of exhausting memory.
 inline constexpr std::size_t kMaxTrajectorySamples = 10'000'000;
+// How fast a motion from `initial` can ever turn, for sizing memory before integrating it.
+// Energy (hb13) is conserved and the potential b (K, z(0)) lies in [−|b|, |b|], so the kinetic
+// energy stays below E + |b| and |Ω|² ≤ 2 (E + |b|) / I_min. For a Lagrange top and a = e3,
+// ω3 is constant (the third of (hb8) with I1 = I2), which bounds the axis better:
+// |Ω × e3|² = ω1² + ω2² ≤ 2 (E + |b| − ½ I3 ω3²) / I2, and |Ω|² by ω3² + that. 1% is added for
+// integration error.
+struct SpeedBound {
+  double omega = 0;  // ≥ |Ω(t)|, rad/s
+  double axis = 0;   // ≥ |Ω(t) × a|, the speed of the body axis a on the unit sphere, rad/s
+};
+SpeedBound speed_bound(const Model& model, const State& initial, const Eigen::Vector3d& axis);
+
+// At most how many samples Trajectory(model, initial, ., duration) takes (of kTrajectoryBytes
+// each): one per max_angle_per_sample of rotation at most speed_bound's |Ω|, and at most one
+// per microsecond.
+inline constexpr std::size_t kTrajectorySampleBytes = 128;  // t, R, Ω, dΩ/dt
+double trajectory_samples_bound(const Model& model, const State& initial, double duration,
+                                double max_angle_per_sample = 0.02);
+
 class Trajectory {
  public:
   Trajectory(const Model& model, const State& initial, const IntegratorOptions& options,

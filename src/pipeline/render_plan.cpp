@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <optional>
+#include <thread>
 
 #include "options/checks.hpp"
 #include "physics/integrator.hpp"
+#include "pipeline/memory_estimate.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
@@ -81,6 +83,10 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
 
 namespace {
 
+int hardware_cores() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 // The trajectory the pictures need, or an error naming the scene and the time reached.
 SceneRenderer simulated_renderer(const scene::Scene& s, double t_end) {
   try {
@@ -90,7 +96,24 @@ SceneRenderer simulated_renderer(const scene::Scene& s, double t_end) {
   }
 }
 
+// The scene drawn beside `s`: `given`, else the one [animation].beside names (loaded into
+// `loaded` and checked), else none; none without an animation.
+const scene::Scene* beside_of(const scene::Scene& s, const RenderPlan& plan,
+                              const scene::Scene* given, std::optional<scene::Scene>& loaded) {
+  if (!plan.animation) return nullptr;
+  if (given || s.rendering.animation.beside.empty()) return given;
+  loaded = scene::load_scene(s.rendering.animation.beside);
+  check_beside(s, *loaded);
+  return &*loaded;
+}
+
 }  // namespace
+
+MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& plan,
+                                    const scene::Scene* beside) {
+  std::optional<scene::Scene> loaded;
+  return estimate_memory(s, plan, beside_of(s, plan, beside, loaded), hardware_cores());
+}
 
 void check_beside(const scene::Scene& left, const scene::Scene& right) {
   require_input(right.rendering.animation.beside.empty(),
@@ -106,15 +129,14 @@ void check_beside(const scene::Scene& left, const scene::Scene& right) {
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
                          const std::function<void(const std::string&)>& say,
                          const scene::Scene* beside) {
+  std::optional<scene::Scene> loaded;
+  beside = beside_of(s, plan, beside, loaded);
+  if (const std::optional<AvailableMemory> limit =
+          plan.memory_limit ? plan.memory_limit : available_memory())
+    check_memory(s, estimate_memory(s, plan, beside, hardware_cores()), *limit);
   const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
   for (const StillJob& job : plan.stills) say(renderer.still(job));
   if (!plan.animation) return {};
-  std::optional<scene::Scene> loaded;
-  if (!beside && !s.rendering.animation.beside.empty()) {
-    loaded = scene::load_scene(s.rendering.animation.beside);
-    check_beside(s, *loaded);
-    beside = &*loaded;
-  }
   AnimationResult r;
   if (beside) {
     const SceneRenderer right = simulated_renderer(*beside, scene::animation_span(*beside));

@@ -10,6 +10,7 @@
 
 #include "pipeline/render_job.hpp"
 #include "scene/scene.hpp"
+#include "util/available_memory.hpp"
 
 namespace toptrace::pipeline {
 
@@ -17,6 +18,9 @@ struct RenderPlan {
   std::vector<StillJob> stills;
   std::optional<AnimationJob> animation;
   double t_end = 0;  // s: how far the scene is simulated
+  // The memory the render may use (--max-memory); none: what the machine has left
+  // (available_memory()). run_plan refuses, before simulating, a plan estimated to need more.
+  std::optional<AvailableMemory> memory_limit;
 
   // A still at t (InputError unless 0 ≤ t ≤ the scene's duration); the animation job, made on
   // first use (the plan then simulates to the animation's span).
@@ -38,7 +42,13 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
 // message naming both files.
 void check_beside(const scene::Scene& left, const scene::Scene& right);
 
-// Runs a plan: one simulation, the stills, then the animation. `say` gets a line per file
+struct MemoryEstimate;
+// What run_plan(s, plan, ., beside) is estimated to need at its peak, on this machine.
+MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& plan,
+                                    const scene::Scene* beside = nullptr);
+
+// Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, then the
+// animation. `say` gets a line per file
 // written; returns the animation's result (frames 0 when there is none). The animation shows
 // `beside` to the right of `s` when given, else the scene `s`'s [animation].beside names (loaded
 // and checked by check_beside), else `s` alone.

@@ -485,4 +485,11 @@ std::string Renderer::description() const {
   return impl_->context->description() + ": " + text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
 }
 
+std::uint64_t renderer_memory_bytes(const options::RenderOptions& o) {
+  const double pixels = static_cast<double>(o.width) * o.height;
+  const double tile = static_cast<double>(std::min(o.width, kMaxTilePx)) *
+                      std::min(o.height, kMaxTilePx) * (o.msaa > 1 ? o.msaa : 0) * 8;
+  return static_cast<std::uint64_t>(12 * pixels + tile);
+}
+
 }  // namespace toptrace::render

@@ -3,6 +3,7 @@
 // Made once per animation: contexts, shaders, meshes and framebuffers are created in the
 // constructor and reused; per frame only the line vertices are streamed into a buffer that
 // grows when it must. Not thread-safe; one renderer per thread.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,11 @@ struct FrameTimings {
   double copy_ms = 0;     // row flip (and un-premultiply when transparent)
   double labels_ms = 0;   // Cairo labels over the image
 };
+
+// The most memory a Renderer of these options holds at once, for estimating a render before it
+// starts: its colour and depth targets (8 bytes a pixel, in the GL driver), the image read back
+// (4), the multisampled tile (at most 512² pixels × samples × 8), measured with llvmpipe.
+std::uint64_t renderer_memory_bytes(const options::RenderOptions& options);
 
 class Renderer {
  public:

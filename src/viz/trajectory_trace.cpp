@@ -55,4 +55,9 @@ TracePoints trace_points(const physics::Trajectory& trajectory, double t0, doubl
   return out;
 }
 
+double trace_points_bound(double seconds, double axis_speed, double max_step_deg) {
+  const double max_angle = glm::radians(std::max(max_step_deg, 1e-3));
+  return std::max(seconds, 0.0) * axis_speed / (0.8 * max_angle) + 2;
+}
+
 }  // namespace toptrace::viz

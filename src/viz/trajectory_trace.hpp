@@ -22,4 +22,12 @@ struct TracePoints {
 TracePoints trace_points(const physics::Trajectory& trajectory, double t0, double t1,
                          double max_step_deg = 0.5, const glm::dvec3& axis = {0.0, 0.0, 1.0});
 
+// At most how many points trace_points gives over `seconds` of motion when the axis moves at
+// most `axis_speed` rad/s on the sphere (physics::speed_bound): one per 0.8 max_step_deg.
+double trace_points_bound(double seconds, double axis_speed, double max_step_deg = 0.5);
+// Memory a trace point holds while a frame is drawn: the point and its time (40 bytes), the
+// frame's polyline point and colour (28) and its line vertices (2 × 20, in ours and the GL
+// driver's buffers), with room for the vectors' growth.
+inline constexpr double kTracePointBytes = 160;
+
 }  // namespace toptrace::viz

@@ -18,6 +18,7 @@ toptrace_add_test(app_tests
     faults_test.cpp
     segment_command_test.cpp
     output_confinement_test.cpp
+    memory_limit_test.cpp
     subprocess.cpp
     ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
@@ -25,3 +26,6 @@ toptrace_add_test(app_tests
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>"
   TOPTRACE_BINARY_DIR="${CMAKE_BINARY_DIR}" CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(app_tests toptrace toptrace_draw_module)
+if(TOPTRACE_SANITIZE)
+  target_compile_definitions(app_tests PRIVATE TOPTRACE_SANITIZED=1)
+endif()

@@ -14,6 +14,7 @@ struct RunResult {
   int exit_code = -1;
   std::string out;
   std::string err;
+  long peak_kib = 0;  // the most resident memory of the run (its processes), KiB
 };
 
 // `args` is appended to the binary's path as shell words; quote them yourself.

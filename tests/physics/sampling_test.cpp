@@ -1,6 +1,7 @@
 // Dense output: samples at exact times, events, and the fine trajectory used by pictures.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <numbers>
 
 #include "physics_test_util.hpp"
@@ -57,6 +58,50 @@ TEST(Sampling, FirstRisingEventFindsTheNutationMaximum) {
   EXPECT_FALSE(find_first_rising(
                    *none, [&](const State& s) { return axis_height_rate(m, s); }, 0.1)
                    .has_value());
+}
+
+// The bounds memory is sized by hold over real motions: the fastest |Ω| and |Ω × a| seen on a
+// fine trajectory stay below them, and the trajectory takes no more samples than bounded.
+static void expect_bounds_hold(const Model& m, const State& initial, double duration,
+                               const Eigen::Vector3d& axis, double within, const char* what) {
+  const SpeedBound bound = speed_bound(m, initial, axis);
+  const Trajectory traj(m, initial, {Method::Adaptive, 1e-11}, duration);
+  double omega = 0, axis_speed = 0;
+  for (const State& s : traj.states()) {
+    omega = std::max(omega, s.omega.norm());
+    axis_speed = std::max(axis_speed, s.omega.cross(axis).norm());
+  }
+  EXPECT_LE(omega, bound.omega) << what;
+  EXPECT_LE(axis_speed, bound.axis) << what;
+  EXPECT_LE(static_cast<double>(traj.times().size()),
+            trajectory_samples_bound(m, initial, duration))
+      << what;
+  // Not a useless bound: within `within` of what the motion reaches.
+  EXPECT_GT(omega * within, bound.omega) << what;
+}
+
+TEST(Sampling, SpeedBoundsHoldForTheLagrangeTop) {
+  const Model m = testing::cone_model();
+  // A fast top's axis nutates slowly: its bound is far below |Ω| (ω3 is constant).
+  const AwakenedTop fast{lagrange_params(m), 0.3, 2 * kPi * 20};
+  expect_bounds_hold(m, fast.initial(), 2.0, Eigen::Vector3d::UnitZ(), 1.05, "fast top");
+  EXPECT_LT(speed_bound(m, fast.initial(), Eigen::Vector3d::UnitZ()).axis,
+            0.2 * speed_bound(m, fast.initial(), Eigen::Vector3d::UnitZ()).omega);
+  const AwakenedTop slow{lagrange_params(m), 0.8, 2 * kPi * 1.5};
+  expect_bounds_hold(m, slow.initial(), 3.0, Eigen::Vector3d::UnitZ(), 2.0, "slow top");
+}
+
+TEST(Sampling, SpeedBoundsHoldForAnAsymmetricBodyOffItsAxis) {
+  BodyDef body;
+  body.inertia = Eigen::Vector3d(0.8, 1.3, 2.1).asDiagonal();
+  body.inertia(0, 1) = body.inertia(1, 0) = 0.1;
+  body.mass = 2.0;
+  body.com = Eigen::Vector3d(0.2, -0.1, 0.5);
+  const Model m = make_model(body, Gravity{});
+  State initial;
+  initial.omega = Eigen::Vector3d(3.0, -1.0, 5.0);
+  expect_bounds_hold(m, initial, 4.0, Eigen::Vector3d(0.3, 0.1, 0.9).normalized(), 2.0,
+                     "asymmetric");
 }
 
 }  // namespace toptrace::physics

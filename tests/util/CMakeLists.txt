@@ -1,2 +1,3 @@
-# Util: progress reporting and the interrupt flag.
-toptrace_add_test(util_tests SOURCES progress_test.cpp interrupt_test.cpp confined_dir_test.cpp LIBS toptrace_util)
+# Util: progress reporting, the interrupt flag, confined output folders, the memory available.
+toptrace_add_test(util_tests SOURCES progress_test.cpp interrupt_test.cpp confined_dir_test.cpp
+                  available_memory_test.cpp LIBS toptrace_util)

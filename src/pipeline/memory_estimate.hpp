@@ -1,0 +1,40 @@
+#pragma once
+// The memory a render will need, estimated before it starts, so that a scene asking for more
+// than the machine has is refused with a message instead of being killed half way (exit 2,
+// nothing written). The peak is the program, the trajectory (kept for the whole render) and the
+// largest of the jobs (a still, or the animation): its image buffers, encoder and trace. Each
+// part is an upper bound measured on the component that holds it (docs/scenes.md).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/render_plan.hpp"
+#include "scene/scene.hpp"
+
+namespace toptrace::pipeline {
+
+struct MemoryPart {
+  std::string what;  // "trajectory (2.4e6 samples)"
+  std::uint64_t bytes = 0;
+};
+
+struct MemoryEstimate {
+  std::vector<MemoryPart> parts;
+  std::uint64_t total() const;
+  // "1.4 GiB (program 120 MiB, trajectory (2.4e6 samples) 290 MiB, ...)"
+  std::string describe() const;
+};
+
+// The drawing commands themselves: OSMesa with LLVM, libav, Cairo, measured at 117 MiB.
+inline constexpr std::uint64_t kProgramBytes = 125'000'000;
+
+// The peak of run_plan(s, plan, ., beside) on a machine with `cores` cores.
+MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,
+                               const scene::Scene* beside, int cores);
+
+// InputError naming the scene, the estimate's parts and `limit` when the estimate exceeds it,
+// with what to change.
+void check_memory(const scene::Scene& s, const MemoryEstimate& estimate,
+                  const AvailableMemory& limit);
+
+}  // namespace toptrace::pipeline
