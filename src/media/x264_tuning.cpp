@@ -67,7 +67,8 @@ std::uint64_t x264_memory_bytes(int width, int height, std::string_view preset, 
   // bench/memory_model.sh), bytes a pixel. Up to 720p x264 runs 3/2 frame threads a core, each
   // with a frame in flight: a full frame (padded YUV, half-pel planes) ~7.7 a pixel for each
   // reference, thread and 2 more, a lookahead frame ~2.9, the lookahead's buffers ~35. Above,
-  // sliced threads share one frame: ~8.5 for each reference, 25 for the lookahead, 14 besides.
+  // sliced threads share one frame: ~8.5 for each reference, 25 for the lookahead, 14 besides;
+  // 35 MB (60 MB with sliced threads) besides, and 15% on top.
   double per_pixel = 0;
   if (tuning.sliced_threads) {
     per_pixel = 14 + 8.5 * v.refs + (lookahead > 0 ? 25.0 : 0.0);
@@ -77,7 +78,7 @@ std::uint64_t x264_memory_bytes(int width, int height, std::string_view preset, 
   }
   const double pixels = static_cast<double>(width) * height;
   return static_cast<std::uint64_t>(
-      1.15 * ((tuning.sliced_threads ? 40e6 : 35e6) + per_pixel * pixels));  // 15% spare
+      1.15 * ((tuning.sliced_threads ? 60e6 : 35e6) + per_pixel * pixels));  // 15% spare
 }
 
 }  // namespace toptrace::media

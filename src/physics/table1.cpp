@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
+#include <future>
 #include <numbers>
 
 #include "physics/closed_forms.hpp"
@@ -56,44 +58,56 @@ double integrated_phi_dot0(const Model& model, const State& initial,
 
 }  // namespace
 
-std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
-  const Model model = make_model(cone_body(setup.mass, setup.height, setup.radius),
-                                 Gravity{setup.a, Eigen::Vector3d::UnitZ()});
+namespace {
+
+// One row: the closed forms and the integration to the row's first nutation maximum.
+Table1Row compute_row(const Model& model, const Table1Setup& setup, const Printed& printed) {
   const LagrangeParams p = lagrange_params(model);
   const double to_rev = 1 / (2 * std::numbers::pi);
   const double to_deg = 180 / std::numbers::pi;
+  const AwakenedTop top{p, setup.theta_dot0, 2 * std::numbers::pi * printed.n};
+  const State initial = top.initial();
+  const double theta_max = top.theta_max();
+  const double t_closed = top.time_to_theta_max();
 
-  std::vector<Table1Row> rows;
-  for (const Printed& printed : kPrinted) {
-    const AwakenedTop top{p, setup.theta_dot0, 2 * std::numbers::pi * printed.n};
-    const State initial = top.initial();
-    const double theta_max = top.theta_max();
-    const double t_closed = top.time_to_theta_max();
-
-    // Integrate to the first maximum of the angle between R3 and k: d/dt (R3, k) rises through 0.
-    auto integrator = make_integrator(model, initial, setup.integrator);
-    const auto event = find_first_rising(
-        *integrator, [&](const State& s) { return axis_height_rate(model, s); }, 4 * t_closed + 1);
-    double theta_int = NAN, phi_dot_int = NAN, t_int = NAN;
-    if (event) {
-      theta_int = nutation_angle(model, event->state);
-      phi_dot_int = precession_rate(model, event->state);
-      t_int = event->t;
-    }
-
-    Table1Row row;
-    row.n = printed.n;
-    row.theta_max_deg = entry(theta_max * to_deg, theta_int * to_deg, printed.theta_max_deg,
-                              printed.theta_decimals);
-    row.phi_dot0_rev_s = entry(top.phi_dot0() * to_rev,
-                               integrated_phi_dot0(model, initial, setup.integrator) * to_rev,
-                               printed.phi_dot0, printed.phi_dot0_decimals);
-    row.phi_dot_at_theta_max_rev_s = entry(top.phi_dot(theta_max) * to_rev, phi_dot_int * to_rev,
-                                           printed.phi_dot_max, printed.phi_dot_max_decimals);
-    row.t_max_closed_form = t_closed;
-    row.t_max_integrated = t_int;
-    rows.push_back(row);
+  // Integrate to the first maximum of the angle between R3 and k: d/dt (R3, k) rises through 0.
+  auto integrator = make_integrator(model, initial, setup.integrator);
+  const auto event = find_first_rising(
+      *integrator, [&](const State& s) { return axis_height_rate(model, s); }, 4 * t_closed + 1);
+  double theta_int = NAN, phi_dot_int = NAN, t_int = NAN;
+  if (event) {
+    theta_int = nutation_angle(model, event->state);
+    phi_dot_int = precession_rate(model, event->state);
+    t_int = event->t;
   }
+
+  Table1Row row;
+  row.n = printed.n;
+  row.theta_max_deg =
+      entry(theta_max * to_deg, theta_int * to_deg, printed.theta_max_deg, printed.theta_decimals);
+  row.phi_dot0_rev_s =
+      entry(top.phi_dot0() * to_rev, integrated_phi_dot0(model, initial, setup.integrator) * to_rev,
+            printed.phi_dot0, printed.phi_dot0_decimals);
+  row.phi_dot_at_theta_max_rev_s = entry(top.phi_dot(theta_max) * to_rev, phi_dot_int * to_rev,
+                                         printed.phi_dot_max, printed.phi_dot_max_decimals);
+  row.t_max_closed_form = t_closed;
+  row.t_max_integrated = t_int;
+  return row;
+}
+
+}  // namespace
+
+std::vector<Table1Row> compute_table1(const Table1Setup& setup) {
+  const Model model = make_model(cone_body(setup.mass, setup.height, setup.radius),
+                                 Gravity{setup.a, Eigen::Vector3d::UnitZ()});
+  // The rows are independent: each on a thread of its own, so `toptrace table1` takes the time
+  // of the slowest rows rather than of all eight (the results do not depend on the threads).
+  std::vector<std::future<Table1Row>> rows_ahead;
+  for (const Printed& printed : kPrinted)
+    rows_ahead.push_back(std::async(std::launch::async, compute_row, std::cref(model),
+                                    std::cref(setup), std::cref(printed)));
+  std::vector<Table1Row> rows;
+  for (std::future<Table1Row>& row : rows_ahead) rows.push_back(row.get());
   return rows;
 }
 
