@@ -4,6 +4,7 @@
 
 #include "physics/invariants.hpp"
 #include "pipeline/render_job.hpp"
+#include "pipeline/render_plan.hpp"
 #include "scene/scene_motion.hpp"
 
 namespace toptrace::figures {
@@ -12,12 +13,13 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
                         bool& interrupted) {
   const scene::Scene& s = in.variants.front();
   const double span = scene::animation_span(s);
-  const pipeline::SceneRenderer renderer(s, span);
-  pipeline::AnimationJob job;
   FigureRecord r;
   r.name = in.def().name;
+  pipeline::RenderPlan plan;
+  pipeline::AnimationJob& job = plan.animation_job(s, quiet);
   job.mp4 = dir / (r.name + ".mp4");
-  job.quiet = quiet;
+  pipeline::check_plan_memory(s, plan);  // a figure set from --scenes is anyone's
+  const pipeline::SceneRenderer renderer(s, span);
   const pipeline::AnimationResult result = renderer.animate(job);
   interrupted = result.interrupted;
   r.files = {r.name + ".mp4"};

@@ -115,6 +115,12 @@ MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& pla
   return estimate_memory(s, plan, beside_of(s, plan, beside, loaded), hardware_cores());
 }
 
+void check_plan_memory(const scene::Scene& s, const RenderPlan& plan, const scene::Scene* beside) {
+  if (const std::optional<AvailableMemory> limit =
+          plan.memory_limit ? plan.memory_limit : available_memory())
+    check_memory(s, estimate_plan_memory(s, plan, beside), *limit);
+}
+
 void check_beside(const scene::Scene& left, const scene::Scene& right) {
   require_input(right.rendering.animation.beside.empty(),
                 fmt::format("{}: animation.beside: found a scene beside {}, which is itself drawn "
@@ -131,9 +137,7 @@ AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
                          const scene::Scene* beside) {
   std::optional<scene::Scene> loaded;
   beside = beside_of(s, plan, beside, loaded);
-  if (const std::optional<AvailableMemory> limit =
-          plan.memory_limit ? plan.memory_limit : available_memory())
-    check_memory(s, estimate_memory(s, plan, beside, hardware_cores()), *limit);
+  check_plan_memory(s, plan, beside);
   const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
   for (const StillJob& job : plan.stills) say(renderer.still(job));
   if (!plan.animation) return {};

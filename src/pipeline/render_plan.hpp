@@ -47,6 +47,12 @@ struct MemoryEstimate;
 MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& plan,
                                     const scene::Scene* beside = nullptr);
 
+// InputError (memory_estimate.hpp's check_memory) when the plan is estimated to need more
+// memory than plan.memory_limit or, without one, than the machine has left; nothing when that
+// cannot be read. run_plan calls it before simulating.
+void check_plan_memory(const scene::Scene& s, const RenderPlan& plan,
+                       const scene::Scene* beside = nullptr);
+
 // Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, then the
 // animation. `say` gets a line per file
 // written; returns the animation's result (frames 0 when there is none). The animation shows
