@@ -114,7 +114,8 @@ class Bench:
         for i in range(self.runs):
             out = self.tmp / f"figures{i}"
             out.mkdir()
-            cmd = [self.toptrace, "figures"] + (["-o", out] if "-o" in help_text.stdout else [])
+            cmd = [self.toptrace, "figures", "-o", out, "--quiet", "--scenes",
+                   ROOT / "scenes" / "paper"]
             walls.append(timed(cmd, cwd=out)[0])
         return median(walls)
 

@@ -1,4 +1,6 @@
 // toptrace-draw.so's entry point (draw_module.hpp): the drawing commands, run in this process.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <type_traits>
 
@@ -13,6 +15,13 @@ extern "C" __attribute__((visibility("default"))) int toptrace_draw_main(int arg
   using namespace toptrace;
   // No exception may cross this C boundary: run_cli() turns each into an exit code, the catch
   // below anything thrown while the commands are set up.
+  // Blocks of 4 MiB and more (frames, x264's planes) straight from mmap, with that threshold
+  // fixed: glibc otherwise raises it after each free of a large block, freed frame and encoder
+  // buffers then stay in the heap, and the 1080p60 peak was ~320 MB instead of 288 MB at the same
+  // speed (1 MiB: 263 MB but 15 % slower; docs/performance.md).
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+#endif
   try {
     media::quiet_libav_log();
     CLI::App root;

@@ -60,6 +60,7 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
       "n10_n20.mp4\n"
       "  toptrace render scenes/fast_top.toml --mp4 part2.mp4 --segment 2/4   # then toptrace "
       "merge\n"
+      "  toptrace render scenes/fast_top.toml --mp4 big.mp4 --size 3840x2160 --estimate-memory\n"
       "Ctrl-C during an animation finishes the MP4 with the frames so far (exit code 130).");
   run_on_parse<RenderFlags>(*cmd, f, std::move(run));
 }
