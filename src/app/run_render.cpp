@@ -205,8 +205,7 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
 int print_estimate(const scene::Scene& s, const pipeline::RenderPlan& plan,
                    const scene::Scene* beside) {
   const pipeline::MemoryEstimate e = pipeline::estimate_plan_memory(s, plan, beside);
-  const std::optional<AvailableMemory> limit =
-      plan.memory_limit ? plan.memory_limit : available_memory();
+  const std::optional<AvailableMemory> limit = pipeline::memory_limit_of(plan);
   std::cout << fmt::format(
       "{}: needs about {} = {} bytes; {}\n", s.source.string(), e.describe(), e.total(),
       limit ? fmt::format("{} available ({})", options::format_bytes(limit->bytes), limit->source)

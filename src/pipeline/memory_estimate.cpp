@@ -11,6 +11,7 @@
 #include "options/byte_size.hpp"
 #include "physics/body.hpp"
 #include "physics/sampling.hpp"
+#include "pipeline/render_job.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
@@ -51,13 +52,6 @@ double trace_bytes(const MotionBound& m, double seconds, std::int64_t frames) {
   return (points + static_cast<double>(frames)) * viz::kTracePointBytes;
 }
 
-options::RenderOptions sized(const scene::Scene& s, int width, int height) {
-  options::RenderOptions o = s.rendering.render;
-  if (width > 0) o.width = width;
-  if (height > 0) o.height = height;
-  return o;
-}
-
 }  // namespace
 
 std::uint64_t MemoryEstimate::total() const {
@@ -92,7 +86,7 @@ MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,
   // The largest job: the stills are drawn one after the other, then the animation.
   MemoryPart job{"", 0};
   for (const StillJob& still : plan.stills) {
-    const options::RenderOptions o = sized(s, still.width, still.height);
+    const options::RenderOptions o = sized_render_options(s, still.width, still.height);
     const std::uint64_t b = render::renderer_memory_bytes(o) +
                             media::png_memory_bytes(o.width, o.height) +
                             bytes(trace_bytes(motion, still.t, 0));
@@ -100,7 +94,7 @@ MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,
   }
   if (plan.animation) {
     const AnimationJob& a = *plan.animation;
-    const options::RenderOptions o = sized(s, a.width, a.height);
+    const options::RenderOptions o = sized_render_options(s, a.width, a.height);
     const options::AnimationOptions& anim = s.rendering.animation;
     const double span = scene::animation_span(s);
     const std::int64_t frames = options::frame_count(span, anim.fps, anim.speed);

@@ -108,11 +108,15 @@ AnimationResult write_frames(const Sink& out, bool quiet, DrawFrame draw) {
 SceneRenderer::SceneRenderer(const scene::Scene& scene, double t_end)
     : scene_(scene), trajectory_(scene::trajectory_for_pictures(scene, t_end)) {}
 
-options::RenderOptions SceneRenderer::render_options(int width, int height) const {
-  options::RenderOptions o = scene_.rendering.render;
+options::RenderOptions sized_render_options(const scene::Scene& s, int width, int height) {
+  options::RenderOptions o = s.rendering.render;
   if (width > 0) o.width = width;
   if (height > 0) o.height = height;
   return o;
+}
+
+options::RenderOptions SceneRenderer::render_options(int width, int height) const {
+  return sized_render_options(scene_, width, height);
 }
 
 std::string SceneRenderer::still(const StillJob& job) const {

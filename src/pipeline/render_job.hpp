@@ -45,6 +45,9 @@ struct AnimationResult {
   std::string summary;              // what was written, for the user
 };
 
+// The scene's [render] options, with width/height replaced where > 0.
+options::RenderOptions sized_render_options(const scene::Scene& s, int width, int height);
+
 // Simulates the scene once, up to the latest time any job needs, and renders from that.
 class SceneRenderer {
  public:

@@ -116,9 +116,12 @@ MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& pla
 }
 
 void check_plan_memory(const scene::Scene& s, const RenderPlan& plan, const scene::Scene* beside) {
-  if (const std::optional<AvailableMemory> limit =
-          plan.memory_limit ? plan.memory_limit : available_memory())
+  if (const std::optional<AvailableMemory> limit = memory_limit_of(plan))
     check_memory(s, estimate_plan_memory(s, plan, beside), *limit);
+}
+
+std::optional<AvailableMemory> memory_limit_of(const RenderPlan& plan) {
+  return plan.memory_limit ? plan.memory_limit : available_memory();
 }
 
 void check_beside(const scene::Scene& left, const scene::Scene& right) {

@@ -47,6 +47,10 @@ struct MemoryEstimate;
 MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& plan,
                                     const scene::Scene* beside = nullptr);
 
+// The memory the plan may use: plan.memory_limit, else what the machine has left; none when
+// that cannot be read.
+std::optional<AvailableMemory> memory_limit_of(const RenderPlan& plan);
+
 // InputError (memory_estimate.hpp's check_memory) when the plan is estimated to need more
 // memory than plan.memory_limit or, without one, than the machine has left; nothing when that
 // cannot be read. run_plan calls it before simulating.

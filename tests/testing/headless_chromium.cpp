@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "util/confined_dir.hpp"
+
 extern char** environ;
 
 namespace toptrace::testing {
@@ -22,31 +24,14 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-class Fd {
- public:
-  explicit Fd(int fd = -1) : fd_(fd) {}
-  Fd(Fd&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
-  Fd& operator=(Fd&& other) noexcept {
-    std::swap(fd_, other.fd_);
-    return *this;
-  }
-  ~Fd() {
-    if (fd_ >= 0) close(fd_);
-  }
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
 // A pipe whose ends sit at fd 10 or above, close-on-exec, so that spawning can dup2 them onto
 // 3 and 4 (the descriptors --remote-debugging-pipe reads and writes) without a collision.
-std::pair<Fd, Fd> high_pipe() {
+std::pair<UniqueFd, UniqueFd> high_pipe() {
   int ends[2];
   if (pipe2(ends, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
-  const Fd low_read(ends[0]), low_write(ends[1]);
-  return {Fd(fcntl(low_read.get(), F_DUPFD_CLOEXEC, 10)),
-          Fd(fcntl(low_write.get(), F_DUPFD_CLOEXEC, 10))};
+  const UniqueFd low_read(ends[0]), low_write(ends[1]);
+  return {UniqueFd(fcntl(low_read.get(), F_DUPFD_CLOEXEC, 10)),
+          UniqueFd(fcntl(low_write.get(), F_DUPFD_CLOEXEC, 10))};
 }
 
 // The browser, in a process group of its own: killed with all its helpers unless it closed.
@@ -150,7 +135,7 @@ class Browser {
 
  private:
   pid_t pid_ = -1;
-  Fd to_browser_, from_browser_;
+  UniqueFd to_browser_, from_browser_;
   std::string buffer_;
   bool closed_ = false;
 };
