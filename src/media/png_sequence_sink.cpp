@@ -252,8 +252,8 @@ std::uint64_t png_sequence_memory_bytes(int width, int height, const PngSequence
   const double frame = 4.0 * width * height;  // RGBA
   const double queue = std::max(static_cast<double>(options.queue_bytes), workers * frame);
   // Each worker's filtered rows and compressed bytes (~5 bytes a pixel measured; 8 counted),
-  // 15 MB of threads and state.
-  return static_cast<std::uint64_t>(queue + workers * 2 * frame + 15e6);
+  // the spent frames kept for reuse (one a worker), 15 MB of threads and state.
+  return static_cast<std::uint64_t>(queue + workers * 3 * frame + 15e6);
 }
 
 }  // namespace toptrace::media
