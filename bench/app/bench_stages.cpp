@@ -8,6 +8,8 @@
 //   render     drawing: clear, meshes (multisampled rectangles), lines, labels and HUD
 //   resolve    the multisampled rectangles' resolve blits
 //   read-back  glReadPixels and the row flip
+//   (render_ms_per_frame: the render and read-back stages phase by phase: clear, meshes,
+//   lines, labels, read_pixels, flip)
 //   convert    RGBA → yuv420p (libswscale)
 //   encode     libx264 and the MP4 muxer, with toptrace's options at this size (x264's own
 //              threads: above 720p sliced, so inside the call; at 720p partly in the
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
                     ("toptrace-bench-stages-" + std::to_string(::getpid()));
   std::filesystem::create_directories(temp);
   double compose = 0, render = 0, resolve = 0, read_back = 0, png = 0;
+  render::FrameTimings phases{};  // summed over the frames
 
   // Pass 1: compose and render, phases measured.
   reset_peak();
@@ -110,6 +113,12 @@ int main(int argc, char** argv) {
       renderer.render_into(frame, image);
       const render::FrameTimings& p = renderer.last_timings();
       render += p.clear_ms + p.meshes_ms + p.lines_ms + p.labels_ms;
+      phases.clear_ms += p.clear_ms;
+      phases.meshes_ms += p.meshes_ms;
+      phases.lines_ms += p.lines_ms;
+      phases.labels_ms += p.labels_ms;
+      phases.read_ms += p.read_ms;
+      phases.copy_ms += p.copy_ms;
       resolve += p.resolve_ms;
       read_back += p.read_ms + p.copy_ms;
     }
@@ -170,6 +179,13 @@ int main(int argc, char** argv) {
   ms["convert"] = mp4.convert_ms / n;
   ms["encode"] = mp4.encode_ms / n;
   ms["png"] = png / n;
+  auto& parts = out["render_ms_per_frame"];  // the render and read-back stages, phase by phase
+  parts["clear"] = phases.clear_ms / n;
+  parts["meshes"] = phases.meshes_ms / n;
+  parts["lines"] = phases.lines_ms / n;
+  parts["labels"] = phases.labels_ms / n;
+  parts["read_pixels"] = phases.read_ms / n;
+  parts["flip"] = phases.copy_ms / n;
   std::printf("%s\n", out.dump(1).c_str());
   return 0;
 }

@@ -12,6 +12,7 @@ extern "C" {
 #include <string_view>
 
 #include "media/libav_raii.hpp"
+#include "media/rgba_to_yuv420.hpp"
 #include "media/x264_tuning.hpp"
 #include "toptrace/version.hpp"
 #include "util/atomic_file.hpp"
@@ -75,7 +76,6 @@ struct Mp4Writer::Impl {
   av::CodecContextPtr codec;
   av::OutputFormatPtr format;
   AVStream* stream = nullptr;  // owned by `format`
-  av::SwsPtr sws;
   av::FramePtr frame;
   av::PacketPtr packet;
   std::int64_t frames = 0;
@@ -90,7 +90,7 @@ struct Mp4Writer::Impl {
   void open_encoder();
   void next_encoder();
   void open_muxer();
-  void open_converter();
+  void open_frame();
   void drain(bool until_eof);
 };
 
@@ -103,7 +103,7 @@ Mp4Writer::Impl::Impl(const std::filesystem::path& path, const Mp4Options& o) : 
     file.emplace(path, o.confined_to);
   open_encoder();
   open_muxer();
-  open_converter();
+  open_frame();
   open = true;
 }
 
@@ -124,7 +124,8 @@ void Mp4Writer::Impl::open_encoder() {
   c.color_primaries = AVCOL_PRI_BT709;
   c.color_trc = AVCOL_TRC_BT709;
   c.colorspace = AVCOL_SPC_BT709;
-  c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;  // MP4 keeps SPS/PPS in avcC, not in-band
+  c.chroma_sample_location = AVCHROMA_LOC_CENTER;  // rgba_to_yuv420 averages 2 × 2 pixels
+  c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;          // MP4 keeps SPS/PPS in avcC, not in-band
   av::check(av_opt_set(c.priv_data, "preset", options.preset.c_str(), 0),
             name() + ": setting x264 preset '" + options.preset + "'");
   av::check(av_opt_set_double(c.priv_data, "crf", options.crf, 0), name() + ": setting x264 crf");
@@ -172,16 +173,10 @@ void Mp4Writer::Impl::open_muxer() {
   av::check(header, name() + ": writing the MP4 header");
 }
 
-void Mp4Writer::Impl::open_converter() {
+// The YUV frame each RGBA frame is converted into (rgba_to_yuv420.hpp: BT.709, limited range,
+// chroma centre sited, as tagged here and on the stream).
+void Mp4Writer::Impl::open_frame() {
   const int w = options.width, h = options.height;
-  sws.reset(sws_getContext(w, h, AV_PIX_FMT_RGBA, w, h, AV_PIX_FMT_YUV420P,
-                           SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr, nullptr,
-                           nullptr));
-  if (!sws) throw RuntimeError(name() + ": cannot create the RGBA to YUV420P converter");
-  // Full-range RGB in, BT.709 limited-range YUV out, matching the stream's colour tags.
-  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-  av::check(sws_setColorspaceDetails(sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16),
-            name() + ": setting BT.709 limited range conversion");
   frame.reset(av_frame_alloc());
   packet.reset(av_packet_alloc());
   if (!frame || !packet) throw RuntimeError(name() + ": out of memory for frame buffers");
@@ -192,6 +187,7 @@ void Mp4Writer::Impl::open_converter() {
   frame->color_primaries = AVCOL_PRI_BT709;
   frame->color_trc = AVCOL_TRC_BT709;
   frame->colorspace = AVCOL_SPC_BT709;
+  frame->chroma_location = AVCHROMA_LOC_CENTER;
   av::check(av_frame_get_buffer(frame.get(), 0), name() + ": allocating a YUV frame");
 }
 
@@ -257,10 +253,11 @@ void Mp4Writer::write(const Image& image) {
   }
   try {
     av::check(av_frame_make_writable(m.frame.get()), m.name() + ": reusing the YUV frame");
-    const std::uint8_t* src[1] = {image.rgba.data()};
-    const int src_stride[1] = {image.width * 4};
     const auto t0 = Clock::now();
-    sws_scale(m.sws.get(), src, src_stride, 0, image.height, m.frame->data, m.frame->linesize);
+    AVFrame& f = *m.frame;
+    rgba_to_yuv420_bt709(
+        image.rgba.data(), image.width, image.height, image.width * 4,
+        {f.data[0], f.data[1], f.data[2], f.linesize[0], f.linesize[1], f.linesize[2]});
     const auto t1 = Clock::now();
     if (m.frames > 0 && m.frames % m.gop == 0) m.next_encoder();
     m.frame->pts = m.frames - m.gop_start;

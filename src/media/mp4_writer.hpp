@@ -1,5 +1,6 @@
 #pragma once
-// H.264 (libx264) in MP4, written in-process with libavformat/libavcodec/libswscale.
+// H.264 (libx264) in MP4, written in-process with libavformat/libavcodec; frames converted to
+// yuv420p by rgba_to_yuv420.
 //
 // Guarantees: yuv420p, BT.709 limited range (signalled in the stream and the container),
 // moov before mdat (+faststart), time base 1/fps with pts = frame index, so N frames at F fps
@@ -49,7 +50,7 @@ std::int64_t movie_timescale(FrameRate fps);
 // About 2 s of frames (at least 1): a key frame that often keeps seeking in browsers quick.
 int default_gop_frames(FrameRate fps);
 
-// Where an MP4's time went so far, ms: RGBA → yuv420p (libswscale), and handing frames to
+// Where an MP4's time went so far, ms: RGBA → yuv420p (rgba_to_yuv420), and handing frames to
 // libx264 and muxing what comes back (with x264's own threads, encoding that overlaps the
 // caller is not counted; with sliced threads, above 720p, it all is).
 struct Mp4Timings {

@@ -55,6 +55,7 @@ namespace toptrace::render {
   X(GETSHADERINFOLOG, GetShaderInfoLog)                             \
   X(GETSHADERIV, GetShaderiv)                                       \
   X(GETSTRING, GetString)                                           \
+  X(GETSTRINGI, GetStringi)                                         \
   X(GETUNIFORMLOCATION, GetUniformLocation)                         \
   X(LINKPROGRAM, LinkProgram)                                       \
   X(PIXELSTOREI, PixelStorei)                                       \

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 
 #include "util/error.hpp"
 
@@ -10,6 +11,8 @@ namespace toptrace::render {
 namespace {
 
 constexpr int kFirstTilePx = 64;  // multisampled buffer before the first frame asks for more
+constexpr int kTileStepPx = 128;  // the multisampled buffer grows in steps of this
+constexpr GLenum kPackInvertMesa = 0x8758;  // GL_PACK_INVERT_MESA (GL_MESA_pack_invert)
 
 void check_complete(const GlApi& gl, const char* what) {
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -35,6 +38,16 @@ void attach(const GlApi& gl, const GlFramebuffer& fbo, const GlRenderbuffer& col
   check_complete(gl, what);
 }
 
+bool has_extension(const GlApi& gl, const char* name) {
+  GLint count = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const auto* ext = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, i));
+    if (ext && std::string_view(ext) == name) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 RenderTargets::RenderTargets(const GlApi& gl, int width, int height, int samples)
@@ -44,6 +57,8 @@ RenderTargets::RenderTargets(const GlApi& gl, int width, int height, int samples
   if (samples > max_samples)
     throw RuntimeError("OpenGL: " + std::to_string(samples) + "x MSAA asked, the context allows " +
                        std::to_string(max_samples));
+  // Rows top-down straight from the copy: a 4K frame's flip was ~2 ms on the renderer's thread.
+  pack_invert_ = has_extension(gl, "GL_MESA_pack_invert");
   color_ = GlRenderbuffer(gl);
   depth_ = GlRenderbuffer(gl);
   allocate(gl, color_, GL_RGBA8, 1, width, height);
@@ -60,8 +75,13 @@ RenderTargets::RenderTargets(const GlApi& gl, int width, int height, int samples
 
 void RenderTargets::reserve_tile(int w, int h) {
   if (w <= tile_width_ && h <= tile_height_) return;
-  tile_width_ = std::max(w, tile_width_);
-  tile_height_ = std::max(h, tile_height_);
+  // Grown in steps of kTileStepPx, not to the pixel: an animation's rectangles grow a little
+  // from frame to frame, and each new buffer is filled (and its memory first touched) anew.
+  const auto step = [](int v, int limit) {
+    return std::min((v + kTileStepPx - 1) / kTileStepPx * kTileStepPx, std::max(v, limit));
+  };
+  tile_width_ = std::max(step(w, width_), tile_width_);
+  tile_height_ = std::max(step(h, height_), tile_height_);
   allocate(gl_, ms_color_, GL_RGBA8, samples_, tile_width_, tile_height_);
   allocate(gl_, ms_depth_, GL_DEPTH_COMPONENT24, samples_, tile_width_, tile_height_);
   attach(gl_, ms_fbo_, ms_color_, ms_depth_, "multisampled");
@@ -88,12 +108,15 @@ void RenderTargets::resolve_tile(const PixelRect& t) const {
                       GL_NEAREST);
 }
 
-void RenderTargets::read_back(Image& image) const {
+bool RenderTargets::read_back(Image& image) const {
   if (image.width != width_ || image.height != height_) image = Image(width_, height_);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, single_fbo_.get());
   gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (pack_invert_) gl_.PixelStorei(kPackInvertMesa, GL_TRUE);
   gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  if (pack_invert_) gl_.PixelStorei(kPackInvertMesa, GL_FALSE);
+  return pack_invert_;
 }
 
 }  // namespace toptrace::render

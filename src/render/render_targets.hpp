@@ -18,7 +18,8 @@ class RenderTargets {
   RenderTargets(const GlApi& gl, int width, int height, int samples);
   bool multisampled() const { return samples_ > 1; }
   void bind_single() const;
-  // Grows the multisampled buffer to hold a w × h tile (never shrinks). Only when multisampled().
+  // Grows the multisampled buffer to hold a w × h tile, in steps of 128 pixels up to the image
+  // size (never shrinks). Only when multisampled().
   void reserve_tile(int w, int h);
   // Binds the multisampled buffer with the image's `tile` drawn at its lower-left corner (the
   // viewport shifted by the tile's origin) and the scissor test on, limited to the tile.
@@ -26,16 +27,19 @@ class RenderTargets {
   // Turns the scissor test off (it applies to blits) and resolves the tile's multisampled colour
   // into its place in the single-sample buffer.
   void resolve_tile(const PixelRect& tile) const;
-  // Reads the single-sample colour into `image` (resized if needed) as GL gives it: RGBA8 rows
-  // bottom-up; the caller flips them.
-  void read_back(Image& image) const;
+  // Reads the single-sample colour into `image` (resized if needed): RGBA8 rows top-down when the
+  // driver can invert them as it copies (GL_MESA_pack_invert: Mesa's drivers, llvmpipe among
+  // them), else bottom-up as GL gives them. Returns whether they are top-down; if not, the caller
+  // flips them.
+  bool read_back(Image& image) const;
 
  private:
   const GlApi& gl_;
   int width_;
   int height_;
   int samples_;
-  int tile_width_ = 0;  // size of the multisampled buffer
+  bool pack_invert_ = false;  // GL_MESA_pack_invert is available
+  int tile_width_ = 0;        // size of the multisampled buffer
   int tile_height_ = 0;
   GlRenderbuffer color_, depth_, ms_color_, ms_depth_;
   GlFramebuffer single_fbo_, ms_fbo_;

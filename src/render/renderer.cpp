@@ -420,9 +420,10 @@ struct Renderer::Impl {
     gl.BindVertexArray(0);
     mark(timings.lines_ms, since);
 
-    targets->read_back(image);
+    const bool top_down = targets->read_back(image);
     mark(timings.read_ms, since);
-    flip_and_unpremultiply(image);
+    if (!top_down) flip(image);
+    if (options.transparent) unpremultiply(image);
     mark(timings.copy_ms, since);
     if (options.labels)
       labels.draw(image, scene, !options.transparent);
@@ -434,14 +435,16 @@ struct Renderer::Impl {
   }
 
   // GL's rows are bottom-up: swapped in place, so no second full-size buffer is needed.
-  void flip_and_unpremultiply(Image& image) const {
+  static void flip(Image& image) {
     const std::size_t row = static_cast<std::size_t>(image.width) * 4;
     std::uint8_t* const data = image.rgba.data();
     for (int y = 0, z = image.height - 1; y < z; ++y, --z)
       std::swap_ranges(data + static_cast<std::size_t>(y) * row,
                        data + static_cast<std::size_t>(y + 1) * row,
                        data + static_cast<std::size_t>(z) * row);
-    if (!options.transparent) return;
+  }
+
+  static void unpremultiply(Image& image) {
     for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
       std::uint8_t* p = image.rgba.data() + i;
       const unsigned a = p[3];

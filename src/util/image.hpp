@@ -3,12 +3,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "util/huge_pages.hpp"
+
 namespace toptrace {
 
 struct Image {
-  int width = 0;                   // pixels
-  int height = 0;                  // pixels
-  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, row 0 is the top row
+  int width = 0;   // pixels
+  int height = 0;  // pixels
+  // width * height * 4 bytes, row 0 is the top row; a frame of 1024x512 and more on huge pages
+  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> rgba;
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0) {}

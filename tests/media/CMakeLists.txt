@@ -13,5 +13,5 @@ toptrace_add_test(media_tests
   SOURCES mp4_writer_test.cpp mp4_segments_test.cpp encode_pipeline_test.cpp image_hash_test.cpp image_compare_test.cpp
           golden_check_test.cpp hash_library_test.cpp hash_check_test.cpp mp4_reader_test.cpp
           picture_files_test.cpp hash_folders_test.cpp hash_report_test.cpp png_test.cpp
-          png_sequence_sink_test.cpp x264_tuning_test.cpp
+          png_sequence_sink_test.cpp x264_tuning_test.cpp rgba_to_yuv420_test.cpp
   LIBS toptrace_media_testing OpenSSL::Crypto nlohmann_json::nlohmann_json PkgConfig::LIBDEFLATE)

@@ -29,7 +29,7 @@ TEST(Reproducible, ThreadsPlottingAtOnceNeitherCrashNorChangeTheBytes) {
   for (const Figure& f : figures)
     for (Format format : {Format::Png, Format::Pdf, Format::Svg})
       reference.push_back(render_bytes(f, format, {.dpi = 100}));
-  const std::vector<std::uint8_t> inset = render_rgba(samples::strip_chart(), 420, 200).rgba;
+  const auto inset = render_rgba(samples::strip_chart(), 420, 200).rgba;
 
   constexpr int kThreads = 4;
   std::vector<std::vector<std::string>> results(kThreads);
