@@ -30,6 +30,7 @@ add_library(toptrace_app_core STATIC
   merge_command.cpp
   hash_command.cpp
   draw_module.cpp
+  huge_page_restart.cpp
 )
 target_compile_definitions(toptrace_app_core PRIVATE
   TOPTRACE_DRAW_MODULE_RELDIR="${draw_module_reldir}")

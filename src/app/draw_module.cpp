@@ -6,6 +6,7 @@
 #include <array>
 #include <system_error>
 
+#include "app/huge_page_restart.hpp"
 #include "util/error.hpp"
 
 #ifndef TOPTRACE_DRAW_MODULE_RELDIR
@@ -38,7 +39,8 @@ constexpr std::array kKnownLibraries = {
                  "libavformat59"},
     KnownLibrary{"libavcodec.so", "libav's codecs, for the H.264 video", "libavcodec59"},
     KnownLibrary{"libavutil.so", "libav's utilities, for the MP4 files", "libavutil57"},
-    KnownLibrary{"libswscale.so", "libav's pixel conversion, for the H.264 video", "libswscale6"},
+    KnownLibrary{"libswscale.so", "libav's pixel conversion, for reading MP4 frames back",
+                 "libswscale6"},
     KnownLibrary{"libx264.so", "x264, the H.264 encoder", "libx264-164"},
     KnownLibrary{"libdeflate.so", "libdeflate, which compresses the PNG files", "libdeflate0"},
     KnownLibrary{"libcrypto.so", "OpenSSL, for the SHA-256 of image hashes", "libssl3"},
@@ -120,6 +122,7 @@ int run_in_draw_module(std::string_view command, int argc, const char* const* ar
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec)
     throw RuntimeError(fmt::format("{}: cannot find this toptrace: {}", command, ec.message()));
+  restart_with_huge_pages(self, argv);  // returns when it does not restart
   return DrawModule::load(self, command).run(argc, argv);
 }
 

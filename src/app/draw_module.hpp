@@ -51,8 +51,9 @@ class DrawModule {
   DrawEntry entry_;
 };
 
-// The runner of every drawing command in the `toptrace` executable: loads the module beside
-// /proc/self/exe and runs the whole command line there. Returns its exit code.
+// The runner of every drawing command in the `toptrace` executable: starts again on huge pages
+// when that helps (huge_page_restart.hpp), loads the module beside /proc/self/exe and runs the
+// whole command line there. Returns its exit code.
 int run_in_draw_module(std::string_view command, int argc, const char* const* argv);
 
 }  // namespace toptrace::app
