@@ -92,20 +92,26 @@ void RenderTargets::bind_single() const {
   gl_.Viewport(0, 0, width_, height_);
 }
 
-void RenderTargets::begin_tile(const PixelRect& t) const {
+void RenderTargets::begin_batch() const {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, ms_fbo_.get());
-  // Whole-image viewport moved by whole pixels: the tile's pixels land at (0, 0).
-  gl_.Viewport(-t.x0, -t.y0, width_, height_);
-  gl_.Enable(GL_SCISSOR_TEST);
-  gl_.Scissor(0, 0, t.x1 - t.x0, t.y1 - t.y0);
+  gl_.Disable(GL_SCISSOR_TEST);  // a whole-buffer clear: llvmpipe's fast path
+  gl_.Viewport(0, 0, tile_width_, tile_height_);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-void RenderTargets::resolve_tile(const PixelRect& t) const {
+void RenderTargets::begin_tile(const PixelRect& t, TilePlace at) const {
+  // Whole-image viewport moved by whole pixels: the tile's pixels land at `at`.
+  gl_.Viewport(at.x - t.x0, at.y - t.y0, width_, height_);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(at.x, at.y, t.x1 - t.x0, t.y1 - t.y0);
+}
+
+void RenderTargets::resolve_tile(const PixelRect& t, TilePlace at) const {
   gl_.Disable(GL_SCISSOR_TEST);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_.get());
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, single_fbo_.get());
-  gl_.BlitFramebuffer(0, 0, t.x1 - t.x0, t.y1 - t.y0, t.x0, t.y0, t.x1, t.y1, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
+  gl_.BlitFramebuffer(at.x, at.y, at.x + t.x1 - t.x0, at.y + t.y1 - t.y0, t.x0, t.y0, t.x1, t.y1,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 bool RenderTargets::read_back(Image& image) const {

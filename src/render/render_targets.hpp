@@ -1,9 +1,9 @@
 #pragma once
 // The framebuffers of a frame: a single-sample colour + depth buffer that receives everything
 // and is read back, and (with MSAA) a multisampled colour + depth buffer in which the meshes are
-// drawn one tile of their screen rectangles at a time, each tile resolved to its place by a blit.
-// The multisampled buffer is only as large as the largest tile (a full-size one is ~66 MB at
-// 1080p 4×, which llvmpipe fills at allocation).
+// drawn, the tiles of their screen rectangles side by side, each tile resolved to its place by a
+// blit. The multisampled buffer is only as large as a batch of tiles needs, at most 1024² (a
+// full-size one is ~66 MB at 1080p 4×, which llvmpipe fills at allocation).
 #include <cstdint>
 
 #include "render/gl_objects.hpp"
@@ -21,12 +21,15 @@ class RenderTargets {
   // Grows the multisampled buffer to hold a w × h tile, in steps of 128 pixels up to the image
   // size (never shrinks). Only when multisampled().
   void reserve_tile(int w, int h);
-  // Binds the multisampled buffer with the image's `tile` drawn at its lower-left corner (the
-  // viewport shifted by the tile's origin) and the scissor test on, limited to the tile.
-  void begin_tile(const PixelRect& tile) const;
-  // Turns the scissor test off (it applies to blits) and resolves the tile's multisampled colour
-  // into its place in the single-sample buffer.
-  void resolve_tile(const PixelRect& tile) const;
+  // Binds the multisampled buffer and clears all of it (to the current clear colour and depth):
+  // the start of a batch of tiles (screen_rects.hpp, pack_tiles).
+  void begin_batch() const;
+  // Draws into the multisampled buffer with the image's `tile` placed at `at` (the viewport
+  // shifted by whole pixels) and the scissor test on, limited to it.
+  void begin_tile(const PixelRect& tile, TilePlace at) const;
+  // Turns the scissor test off (it applies to blits) and resolves the tile drawn at `at` into
+  // its place in the single-sample buffer.
+  void resolve_tile(const PixelRect& tile, TilePlace at) const;
   // Reads the single-sample colour into `image` (resized if needed): RGBA8 rows top-down when the
   // driver can invert them as it copies (GL_MESA_pack_invert: Mesa's drivers, llvmpipe among
   // them), else bottom-up as GL gives them. Returns whether they are top-down; if not, the caller

@@ -39,9 +39,12 @@ static_assert(kMaxPalette >= options::kMaxConeColors, "mesh.frag holds every sec
 using Clock = std::chrono::steady_clock;
 constexpr double kCoarseBelowPx = 64.0;  // meshes smaller on screen use the coarse tessellation
 constexpr double kThinningPx = 1.5;      // line points closer on screen than this are dropped
-// Largest multisampled tile: bounds that buffer to 512² × 4 samples × 8 bytes = 8 MB at 4×,
-// while the default figure's rectangles at 1080p need at most a few tiles each.
+// Largest multisampled tile, and the multisampled buffer that batches of them share: at most
+// 1024² × 4 samples × 8 bytes = 32 MB at 4× (at 4K the default figure's cone takes 4 tiles of
+// ~350², and all its tiles one batch), sized by what a frame needs.
 constexpr int kMaxTilePx = 512;
+constexpr int kAtlasPx = 1024;
+constexpr int kTileAlignPx = 2;  // tiles at even places: each 2×2 quad the same as in the image
 
 struct LineUniforms {
   GLint view_projection, viewport, half_width, dim_back, back_alpha, eye;
@@ -262,11 +265,11 @@ struct Renderer::Impl {
   }
 
   // One tile's resolve blit; timed on its own (between two waits) when measuring phases.
-  void resolve(const PixelRect& tile) {
-    if (!options.measure_phases) return targets->resolve_tile(tile);
+  void resolve(const PixelRect& tile, TilePlace at) {
+    if (!options.measure_phases) return targets->resolve_tile(tile, at);
     gl.Finish();
     const auto t0 = Clock::now();
-    targets->resolve_tile(tile);
+    targets->resolve_tile(tile, at);
     gl.Finish();
     timings.resolve_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   }
@@ -281,21 +284,22 @@ struct Renderer::Impl {
     const auto [rects, owner] = mesh_rects(opaque, view_projection, options.width, options.height);
     tiles.clear();
     tile_owner.clear();
-    int tile_w = 0, tile_h = 0;
     for (std::size_t i = 0; i < rects.size(); ++i)
       for (const auto& t : split_rect(rects[i], kMaxTilePx, kMaxTilePx)) {
         tiles.push_back(t);
         tile_owner.push_back(static_cast<int>(i));
-        tile_w = std::max(tile_w, t.x1 - t.x0);
-        tile_h = std::max(tile_h, t.y1 - t.y0);
       }
-    targets->reserve_tile(tile_w, tile_h);
-    for (std::size_t k = 0; k < tiles.size(); ++k) {
-      targets->begin_tile(tiles[k]);
-      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      draw_backdrops();  // the resolve replaces the tile: it must hold them too
-      draw_opaque(&owner, tile_owner[k]);
-      resolve(tiles[k]);
+    const TileAtlas atlas = pack_tiles(tiles, kAtlasPx, kAtlasPx, kTileAlignPx);
+    for (const TileBatch& batch : atlas.batches) {
+      targets->reserve_tile(batch.width, batch.height);
+      targets->begin_batch();
+      const std::size_t end = batch.first + batch.count;
+      for (std::size_t k = batch.first; k < end; ++k) {
+        targets->begin_tile(tiles[k], atlas.places[k]);
+        draw_backdrops();  // the resolve replaces the tile: it must hold them too
+        draw_opaque(&owner, tile_owner[k]);
+      }
+      for (std::size_t k = batch.first; k < end; ++k) resolve(tiles[k], atlas.places[k]);
     }
     targets->bind_single();
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -490,8 +494,8 @@ std::string Renderer::description() const {
 
 std::uint64_t renderer_memory_bytes(const options::RenderOptions& o) {
   const double pixels = static_cast<double>(o.width) * o.height;
-  const double tile = static_cast<double>(std::min(o.width, kMaxTilePx)) *
-                      std::min(o.height, kMaxTilePx) * (o.msaa > 1 ? o.msaa : 0) * 8;
+  const double tile = static_cast<double>(std::min(o.width, kAtlasPx)) *
+                      std::min(o.height, kAtlasPx) * (o.msaa > 1 ? o.msaa : 0) * 8;
   return static_cast<std::uint64_t>(12 * pixels + tile);
 }
 

@@ -115,4 +115,32 @@ std::vector<PixelRect> split_rect(const PixelRect& rect, int max_w, int max_h) {
   return tiles;
 }
 
+TileAtlas pack_tiles(std::span<const PixelRect> tiles, int max_w, int max_h, int align) {
+  const auto up = [align](int v) { return (v + align - 1) / align * align; };
+  TileAtlas atlas;
+  atlas.places.reserve(tiles.size());
+  int x = 0, y = 0, shelf = 0;  // the current row's next free column, its bottom, its height
+  TileBatch batch;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const int w = tiles[i].x1 - tiles[i].x0, h = tiles[i].y1 - tiles[i].y0;
+    if (x > 0 && x + w > max_w) {  // next row
+      y += shelf;
+      x = shelf = 0;
+    }
+    if (batch.count > 0 && y + h > max_h) {  // next batch
+      atlas.batches.push_back(batch);
+      batch = TileBatch{.first = i, .count = 0, .width = 0, .height = 0};
+      x = y = shelf = 0;
+    }
+    atlas.places.push_back({x, y});
+    ++batch.count;
+    batch.width = std::max(batch.width, x + w);
+    batch.height = std::max(batch.height, y + h);
+    x = up(x + w);
+    shelf = std::max(shelf, up(h));
+  }
+  if (batch.count > 0) atlas.batches.push_back(batch);
+  return atlas;
+}
+
 }  // namespace toptrace::render

@@ -34,7 +34,26 @@ MeshRects mesh_rects(std::span<const viz::MeshInstance> meshes, const glm::dmat4
                      int width, int height, int pad = 3);
 
 // `rect` cut into a grid of equal-as-possible tiles no larger than max_w × max_h, row by row:
-// the multisampled buffer needs to be only one tile large.
+// the multisampled buffer stays bounded whatever the rectangle.
 std::vector<PixelRect> split_rect(const PixelRect& rect, int max_w, int max_h);
+
+// Where each tile is drawn in the multisampled buffer: tiles side by side in rows ("shelves") of
+// at most max_w pixels, rows stacked up to max_h; a tile that no longer fits starts a new batch,
+// which the renderer draws and resolves before it clears the buffer for the next. Clearing the
+// whole buffer once per batch is llvmpipe's fast path: a scissored clear per tile cost ~3× as
+// much per pixel, ~13 ms a 4K frame. Positions are multiples of `align` (their pixels then meet
+// the rasteriser exactly as in the image). Every tile must fit max_w × max_h.
+struct TilePlace {
+  int x = 0, y = 0;  // lower-left corner in the multisampled buffer
+};
+struct TileBatch {
+  std::size_t first = 0, count = 0;  // tiles [first, first + count)
+  int width = 0, height = 0;         // the part of the buffer they use
+};
+struct TileAtlas {
+  std::vector<TilePlace> places;  // one per tile
+  std::vector<TileBatch> batches;
+};
+TileAtlas pack_tiles(std::span<const PixelRect> tiles, int max_w, int max_h, int align);
 
 }  // namespace toptrace::render
