@@ -7,10 +7,10 @@
 //   compose    viz::AnimationFrames::frame(k): camera, growing trace, HUD text
 //   render     drawing: clear, meshes (multisampled rectangles), lines, labels and HUD
 //   resolve    the multisampled rectangles' resolve blits
-//   read-back  glReadPixels and the row flip
+//   read-back  glReadPixels (rows top-down where the driver can invert them, else flipped)
 //   (render_ms_per_frame: the render and read-back stages phase by phase: clear, meshes,
 //   lines, labels, read_pixels, flip)
-//   convert    RGBA → yuv420p (libswscale)
+//   convert    RGBA → yuv420p (media/rgba_to_yuv420)
 //   encode     libx264 and the MP4 muxer, with toptrace's options at this size (x264's own
 //              threads: above 720p sliced, so inside the call; at 720p partly in the
 //              background, so the figure is the time the caller waits)

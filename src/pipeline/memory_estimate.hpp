@@ -25,8 +25,9 @@ struct MemoryEstimate {
   std::string describe() const;
 };
 
-// The drawing commands themselves: OSMesa with LLVM, libav, Cairo, measured at 117 MiB.
-inline constexpr std::uint64_t kProgramBytes = 125'000'000;
+// The drawing commands themselves: OSMesa with LLVM, libav, Cairo, measured at 117 MiB (~8 MiB
+// more on huge pages, app/huge_page_restart.hpp: the heap grows in 2 MiB steps).
+inline constexpr std::uint64_t kProgramBytes = 133'000'000;
 
 // The peak of run_plan(s, plan, ., beside) on a machine with `cores` cores.
 MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,
