@@ -27,7 +27,7 @@ struct FrameTimings {
 
 // The most memory a Renderer of these options holds at once, for estimating a render before it
 // starts: its colour and depth targets (8 bytes a pixel, in the GL driver), the image read back
-// (4), the multisampled tile (at most 512² pixels × samples × 8), measured with llvmpipe.
+// (4), the multisampled tile buffer (at most 1024² pixels × samples × 8), measured with llvmpipe.
 std::uint64_t renderer_memory_bytes(const options::RenderOptions& options);
 
 class Renderer {
