@@ -134,19 +134,22 @@ TEST(PngSequenceSink, AcceptsNoMoreThanItsQueueAhead) {
 TEST(PngSequenceSink, BorrowedFramesAreCopiedAndSpentBuffersComeBack) {
   TempDir dir;
   PngSequenceSink sink(dir / "frames", {.threads = 2});
-  int spent = 0;
   for (int k = 0; k < 20; ++k) {
     Image image = frame(k);
     sink.write_borrowed(image);
     image.rgba.assign(image.rgba.size(), 0);  // the caller's copy is the caller's
+    // Whether a buffer is back yet depends on the workers' timing (write_borrowed takes them
+    // too); when one is, it is a whole frame's. None is taken after the last frame's write.
+    if (k == 19) break;
     const Image buffer = sink.take_spent_frame();
     if (!buffer.rgba.empty()) {
-      ++spent;
       EXPECT_EQ(buffer.rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
     }
   }
   sink.finish();
-  EXPECT_GT(spent, 0);
+  // The last frame's buffer comes back after the last write, and nothing takes buffers after it:
+  // after finish() one is there whatever the timing was.
+  EXPECT_EQ(sink.take_spent_frame().rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
   for (int k = 0; k < 20; ++k)
     EXPECT_TRUE(read_png(dir / "frames" / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
