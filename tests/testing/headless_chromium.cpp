@@ -30,8 +30,11 @@ std::pair<UniqueFd, UniqueFd> high_pipe() {
   int ends[2];
   if (pipe2(ends, O_CLOEXEC) != 0) throw std::runtime_error("pipe2 failed");
   const UniqueFd low_read(ends[0]), low_write(ends[1]);
-  return {UniqueFd(fcntl(low_read.get(), F_DUPFD_CLOEXEC, 10)),
-          UniqueFd(fcntl(low_write.get(), F_DUPFD_CLOEXEC, 10))};
+  UniqueFd read_end(fcntl(low_read.get(), F_DUPFD_CLOEXEC, 10));
+  UniqueFd write_end(fcntl(low_write.get(), F_DUPFD_CLOEXEC, 10));
+  if (read_end.get() < 0 || write_end.get() < 0)
+    throw std::runtime_error("fcntl(F_DUPFD_CLOEXEC) failed for the browser's pipe");
+  return {std::move(read_end), std::move(write_end)};
 }
 
 // The browser, in a process group of its own: killed with all its helpers unless it closed.
