@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Builds a libFuzzer target with Debian's clang into build-fuzz/ and runs it for SECONDS.
-#   scripts/fuzz.sh scene [SECONDS] [libFuzzer flags...]   the scene loader and validator
-#   scripts/fuzz.sh png   [SECONDS] [libFuzzer flags...]   the PNG reader of `toptrace hash`
+#   scripts/fuzz.sh scene       [SECONDS] [libFuzzer flags...]  the scene loader and validator
+#   scripts/fuzz.sh png         [SECONDS] [libFuzzer flags...]  the PNG reader of `toptrace hash`
+#   scripts/fuzz.sh library     [SECONDS] [libFuzzer flags...]  a hash library's JSON
+#   scripts/fuzz.sh result      [SECONDS] [libFuzzer flags...]  a sweep job's result.json
+#   scripts/fuzz.sh sweep       [SECONDS] [libFuzzer flags...]  a sweep file and its jobs' scenes
+#   scripts/fuzz.sh segment_tag [SECONDS] [libFuzzer flags...]  a segment MP4's tag
 # SECONDS defaults to 600. The working corpus (build-fuzz/corpus-TARGET/) grows across runs; it is
 # seeded from the shipped scenes (or fuzz/png_seeds/) and tests/fuzz/TARGET/. An input that
 # crashes, hangs (> 10 s), leaks or trips a sanitizer is written to tests/fuzz/TARGET/crashes/:
@@ -23,8 +27,24 @@ case "$target" in
     seeds=("$here/fuzz/png_seeds")  # every colour type, depth, interlace (make_png_seeds.py)
     limits=(-max_len=4096)
     ;;
+  library)
+    seeds=("$here/fuzz/library_seeds")  # versions 1 and 2
+    limits=(-max_len=8192)
+    ;;
+  result)
+    seeds=("$here/fuzz/result_seeds")
+    limits=(-max_len=4096)
+    ;;
+  sweep)
+    seeds=("$here/fuzz/sweep_seeds")  # product, zip, tables made by the sweep
+    limits=(-max_len=2048)
+    ;;
+  segment_tag)
+    seeds=("$here/fuzz/segment_tag_seeds")
+    limits=(-max_len=256)
+    ;;
   *)
-    echo "usage: scripts/fuzz.sh scene|png [SECONDS] [libFuzzer flags...]" >&2
+    echo "usage: scripts/fuzz.sh scene|png|library|result|sweep|segment_tag [SECONDS] [flags...]" >&2
     exit 2
     ;;
 esac
@@ -42,7 +62,7 @@ fi
 
 build="$here/build-fuzz"
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER="$clang" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DTOPTRACE_LAYERS="util;physics;scene;media" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DTOPTRACE_LAYERS="util;options;physics;scene;media" \
   -DTOPTRACE_BUILD_TESTS=OFF -DTOPTRACE_BUILD_BENCH=OFF -DTOPTRACE_BUILD_FUZZ=ON \
   -DTOPTRACE_SANITIZE=fuzzer-no-link,address,undefined >/dev/null
 cmake --build "$build" -j2 --target "${target}_fuzz"

@@ -33,8 +33,8 @@ set(_needs_sweep util options physics viz scene render media pipeline sweep)
 set(_needs_app util options physics viz scene render media plot pipeline figures sweep app)
 set(_needs_golden util options physics viz scene render media plot pipeline figures)
 set(_needs_architecture util)
-# the fuzzers' inputs replayed (scene loader, PNG reader); valgrind runs the binary
-set(_needs_fuzz util options physics scene media)
+# the fuzzers' inputs replayed (scene loader, PNG reader, what is read back); valgrind runs the binary
+set(_needs_fuzz util options physics viz scene render media pipeline sweep)
 set(_needs_valgrind util options physics viz scene render media plot pipeline figures sweep app)
 foreach(folder util options physics viz scene render media plot figures golden pipeline sweep app
                architecture fuzz valgrind)

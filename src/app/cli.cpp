@@ -7,6 +7,7 @@
 #include "app/exit_codes.hpp"
 #include "toptrace/version.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::app {
 
@@ -22,12 +23,16 @@ void configure_root(CLI::App& root) {
       "  toptrace simulate scenes/awakened_n10.toml --dt 0.01 -o awakened.csv\n"
       "  toptrace table1\n"
       "Exit codes: 0 success, 2 bad input (scene file or arguments), 1 anything else,\n"
-      "130 an animation stopped by SIGINT/SIGTERM (what was rendered is kept, complete).\n"
+      "130 stopped by SIGINT/SIGTERM (what was written is complete; a plain animation keeps its\n"
+      "frames so far).\n"
       "Scene format: docs/scenes.md. Help on a command: toptrace COMMAND --help\n");
 }
 
 int run_cli(CLI::App& root, int argc, const char* const* argv) {
   try {
+    // SIGINT/SIGTERM only raise a flag for the whole command: each one stops where its result
+    // is still whole (Interrupted, exit 130) instead of dying with a temporary file left.
+    const InterruptGuard guard;
     root.parse(argc, argv);
     return kExitSuccess;
   } catch (const CLI::RuntimeError& e) {
@@ -40,6 +45,9 @@ int run_cli(CLI::App& root, int argc, const char* const* argv) {
   } catch (const InputError& e) {
     std::cerr << "toptrace: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const Interrupted& e) {
+    std::cerr << "toptrace: " << e.what() << "\n";
+    return kExitInterrupted;
   } catch (const std::exception& e) {
     std::cerr << "toptrace: error: " << e.what() << "\n";
     return kExitFailure;

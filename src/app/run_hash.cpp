@@ -11,6 +11,7 @@
 #include "media/image_hash.hpp"
 #include "media/png.hpp"
 #include "util/error.hpp"
+#include "util/same_file.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -55,12 +56,16 @@ void print_comparison(const HashOptions& options, std::ostream& out) {
                     std::to_string(a.height) + ") with " + path_b + " (" + std::to_string(b.width) +
                     "x" + std::to_string(b.height) + "): sizes differ");
   const media::ImageHashes ha = media::hash_image(a), hb = media::hash_image(b);
-  const int dp = media::hamming_distance(ha.phash, hb.phash);
-  const int dd = media::hamming_distance(ha.dhash, hb.dhash);
+  // Bits either picture is sure of (image_hash.hpp): noise no one sees moves neither distance.
+  const int dp = media::perceptual_distance(ha.phash, ha.phash_sure | hb.phash_sure, hb.phash);
+  const int dd = media::perceptual_distance(ha.dhash, ha.dhash_sure | hb.dhash_sure, hb.dhash);
   const media::PixelDiff diff = media::compare(a, b, options.threshold);
   const media::GoldenVerdict golden =
       media::check_golden(b, ha.phash, ha.dhash, media::thumbnail(a));
-  if (!options.diff_png.empty()) media::write_png(options.diff_png, diff.diff);
+  if (!options.diff_png.empty()) {
+    refuse_output_among_inputs(options.diff_png, {path_a, path_b}, "--diff");
+    media::write_png(options.diff_png, diff.diff);
+  }
   const double percent = 100.0 * static_cast<double>(diff.pixels_over) / diff.pixels;
   if (options.format == "json") {
     const Json result = {{"a", path_a},

@@ -30,6 +30,7 @@
 #include "util/available_memory.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
+#include "util/same_file.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -151,12 +152,24 @@ std::string render_id(const RenderFlags& f, const scene::Scene& s) {
   return media::sha256_hex(text).substr(0, 16);
 }
 
-// A path from a flag: as written, or with -o DIR inside DIR (which is made), checked like a
-// scene's output path (relative, no "..").
+// A path from a flag: as written, or with -o DIR inside DIR (made by the writer once a file is
+// whole), checked like a scene's output path (relative, no "..").
 std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, const char* flag) {
   if (f.output_dir_option->count() == 0) return p;
-  std::filesystem::create_directories(f.output_dir);
   return scene::resolve_output_path(f.output_dir, p, flag);
+}
+
+// Before any work: no output of the plan is one of the scene files it reads.
+void refuse_outputs_among_inputs(const pipeline::RenderPlan& plan,
+                                 const std::vector<std::filesystem::path>& inputs) {
+  for (const pipeline::StillJob& still : plan.stills)
+    refuse_output_among_inputs(still.path, inputs, "render");
+  if (plan.animation) {
+    if (!plan.animation->mp4.empty())
+      refuse_output_among_inputs(plan.animation->mp4, inputs, "render");
+    if (!plan.animation->frames_dir.empty())
+      refuse_output_among_inputs(plan.animation->frames_dir, inputs, "render");
+  }
 }
 
 // From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
@@ -215,8 +228,17 @@ int print_estimate(const scene::Scene& s, const pipeline::RenderPlan& plan,
 
 int report(const pipeline::AnimationResult& r) {
   if (r.interrupted) {
-    std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
-                             interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
+    if (r.frames_planned == 0)  // between stills
+      std::cerr << fmt::format("render: interrupted by {}; kept {}\n", interrupt_signal_name(),
+                               r.summary);
+    else if (r.discarded)
+      std::cerr << fmt::format(
+          "render: interrupted by {} after {} of {} frames; wrote nothing: "
+          "a segment is written whole or not at all\n",
+          interrupt_signal_name(), r.frames, r.frames_planned);
+    else
+      std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
+                               interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
     return kExitInterrupted;
   }
   return kExitSuccess;
@@ -244,6 +266,9 @@ int run_one(const RenderFlags& f, const std::string& file) {
   if (plan.animation && !s.rendering.animation.beside.empty())
     right = load_right(f, s.rendering.animation.beside, s);
   if (f.estimate_memory) return print_estimate(s, plan, right ? &*right : nullptr);
+  std::vector<std::filesystem::path> inputs = {s.source};
+  if (right) inputs.push_back(right->source);
+  refuse_outputs_among_inputs(plan, inputs);
   return report(pipeline::run_plan(s, plan, say, right ? &*right : nullptr));
 }
 
@@ -270,6 +295,7 @@ int run_side_by_side(const RenderFlags& f) {
   if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
   if (f.output_dir_option->count() > 0) plan.confine_to(f.output_dir);
   if (f.estimate_memory) return print_estimate(left, plan, &right);
+  refuse_outputs_among_inputs(plan, {left.source, right.source});
   return report(pipeline::run_plan(left, plan, say, &right));
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <set>
 
 #include "app/exit_codes.hpp"
 #include "app/sweep_command.hpp"
@@ -28,15 +29,20 @@ int merge(const scene::Sweep& sweep, const std::filesystem::path& dir) {
     std::cerr << fmt::format("missing: job {} ({})\n", j, sweep.jobs[j].folder);
   for (const auto& [j, error] : m.failed)
     std::cerr << fmt::format("failed:  job {} ({}): {}\n", j, sweep.jobs[j].folder, error);
+  for (const auto& [j, why] : m.unreadable)
+    std::cerr << fmt::format("unreadable: job {} ({}): {}\n", j, sweep.jobs[j].folder, why);
   std::cerr << fmt::format("sweep: {} of {} jobs complete; wrote {}/summary.csv and index.html\n",
                            m.complete, sweep.jobs.size(), dir.string());
-  if (m.missing.empty() && m.failed.empty()) return kExitSuccess;
+  if (m.missing.empty() && m.failed.empty() && m.unreadable.empty()) return kExitSuccess;
+  std::set<std::size_t> redo(m.missing.begin(), m.missing.end());
+  for (const auto& [j, e] : m.failed) redo.insert(j);
+  for (const auto& [j, e] : m.unreadable) redo.insert(j);
   std::string rerun;
-  for (const std::size_t j : m.missing) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
-  for (const auto& [j, e] : m.failed) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
+  for (const std::size_t j : redo) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
   std::cerr << fmt::format("sweep: to complete it: toptrace sweep {} -o {} --jobs {}\n",
                            sweep.file.string(), dir.string(), rerun);
-  return kExitFailure;
+  // A result.json that is not a job result is bad input, as a scene file would be.
+  return m.unreadable.empty() ? kExitFailure : kExitBadInput;
 }
 
 }  // namespace
@@ -50,15 +56,14 @@ int run_command(const SweepFlags& f) {
   require_input(!f.output_dir.empty(), "-o: expected the sweep's output folder");
   const std::filesystem::path dir = f.output_dir;
   if (f.merge) {
-    require_input(f.shard.empty() && f.jobs.empty(),
-                  "--merge: gathers every job; no --shard or --jobs");
+    require_input(f.shard.empty() && !f.jobs, "--merge: gathers every job; no --shard or --jobs");
     return merge(sweep, dir);
   }
   // Which jobs: --jobs, else --shard, else the Slurm array task, else all.
   std::vector<std::size_t> jobs;
-  if (!f.jobs.empty()) {
+  if (f.jobs) {  // given, even empty: `--jobs ""` is refused, not taken for every job
     require_input(f.shard.empty(), "--jobs: runs exactly those jobs; no --shard with it");
-    jobs = sweep::parse_job_list(f.jobs, sweep.jobs.size());
+    jobs = sweep::parse_job_list(*f.jobs, sweep.jobs.size());
   } else {
     std::optional<sweep::Shard> shard;
     if (!f.shard.empty())
@@ -76,6 +81,11 @@ int run_command(const SweepFlags& f) {
   for (const sweep::JobOutcome& o : outcomes) {
     failed += o.status == sweep::JobOutcome::Status::Failed;
     interrupted += o.status == sweep::JobOutcome::Status::Interrupted;
+    // Each failure's reason, also with --quiet: it may be the only record of it (a failed.json
+    // that could not be written).
+    if (o.status == sweep::JobOutcome::Status::Failed)
+      std::cerr << fmt::format("failed: job {} ({}): {}\n", o.job, sweep.jobs[o.job].folder,
+                               o.message);
   }
   std::cerr << fmt::format("sweep: {} of {} jobs run here, {} failed{}\n", jobs.size(),
                            sweep.jobs.size(), failed, interrupted ? ", interrupted" : "");

@@ -20,6 +20,8 @@
 #include "scene/scene.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
+#include "util/same_file.hpp"
 #include "util/sample_grid.hpp"
 
 namespace toptrace::app {
@@ -59,7 +61,8 @@ void apply_overrides(const SimulateOptions& o, scene::Scene& s, double& dt) {
   refuse(where, options::check_sample_interval(dt, s.simulation.duration));
 }
 
-void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostream& out) {
+void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostream& out,
+              const std::string& kept) {
   const physics::Model model = physics::make_model(s.body, s.gravity);
   const std::unique_ptr<physics::Integrator> integrator =
       physics::make_integrator(model, s.initial, s.simulation.integrator);
@@ -77,6 +80,7 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostrea
   std::vector<double> times;
   times.reserve(kChunk);
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    throw_if_interrupted(kept);
     times.clear();
     for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i)
       times.push_back(sample_time(i, dt, duration));
@@ -99,14 +103,20 @@ void run_simulate(const SimulateOptions& o) {
   const SampleFormat format = o.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
   try {
     if (o.output.empty()) {
-      simulate(s, dt, format, std::cout);
+      simulate(s, dt, format, std::cout, "the samples so far went to stdout");
       if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
       return;
     }
+    refuse_output_among_inputs(o.output, {o.scene}, "-o");
     write_file_atomically(
-        o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
+        o.output,
+        [&](std::ostream& out) {
+          simulate(s, dt, format, out, "nothing was written to " + o.output);
+        },
+        "-o");
   } catch (const physics::IntegrationError& e) {  // -o leaves nothing; stdout has what came
-    throw RuntimeError(o.scene + ": " + e.what() + fmt::format(" (of {:g} s)", s.simulation.duration));
+    throw RuntimeError(o.scene + ": " + e.what() +
+                       fmt::format(" (of {:g} s)", s.simulation.duration));
   }
 }
 

@@ -2,6 +2,7 @@
 // `toptrace sweep`: the jobs of a sweep file, listed, run (a shard of them, e.g. one Slurm array
 // task) or merged into summary.csv and index.html. The options are defined in the executable
 // (sweep_command.cpp), the work is done in the drawing module (run_sweep.cpp).
+#include <optional>
 #include <string>
 
 #include "app/command_runner.hpp"
@@ -14,7 +15,7 @@ struct SweepFlags {
   bool list = false;
   bool merge = false;
   std::string shard;
-  std::string jobs;
+  std::optional<std::string> jobs;  // given (even empty) or not
   bool quiet = false;
 };
 

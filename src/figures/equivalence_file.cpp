@@ -57,7 +57,7 @@ FigureRecord make_equivalence(const FigureInput& in, const std::filesystem::path
         {"textbook_ss7_1_in_k_frame_vs_frame_free", r.textbook_k_frame_vs_frame_free},
         {"textbook_potential_in_paper_frame_vs_frame_free", r.textbook_paper_frame_vs_frame_free}}},
       {"meaning", meaning(r)}};
-  write_file_atomically(dir / file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+  write_file_atomically(dir / file, dir, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
   record.files = {file};
   record.marks = {{"", "paper_vs_frame_free", r.paper_vs_frame_free},
                   {"", "textbook_k_frame_vs_frame_free", r.textbook_k_frame_vs_frame_free},

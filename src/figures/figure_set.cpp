@@ -1,8 +1,10 @@
 #include "figures/figure_set.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,8 +19,10 @@
 #include "figures/video_figure.hpp"
 #include "physics/table1.hpp"
 #include "util/atomic_file.hpp"
+#include "util/confined_dir.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
+#include "util/json_input.hpp"
 
 namespace toptrace::figures {
 namespace {
@@ -26,6 +30,46 @@ namespace {
 namespace fs = std::filesystem;
 using Kind = scene::FigureDef::Kind;
 using Clock = std::chrono::steady_clock;
+
+// The set's own files, written after the figures: no figure's file may have one of these names.
+constexpr std::array<std::string_view, 5> kSetFiles = {"table1.md", "table1.csv", "table1.json",
+                                                       "figures.json", "index.html"};
+
+// The files a figure of this kind writes.
+std::vector<std::string> files_of(const scene::FigureDef& def) {
+  const std::string& n = def.name;
+  switch (def.kind) {
+    case Kind::BodyDiagram:
+    case Kind::TracePanels:
+      return {n + ".png", n + ".csv"};
+    case Kind::Potential:
+    case Kind::Frequency:
+      return {n + ".png", n + ".pdf", n + ".svg", n + ".csv"};
+    case Kind::Video:
+      return {n + ".mp4"};
+    case Kind::Equivalence:
+      return {n + ".json"};
+  }
+  return {};
+}
+
+// InputError naming the scene file when a figure's name is the stem of one of the set's own
+// files (whatever its kind: table1, figures, index) or one of its files would be one of them.
+void refuse_set_file_names(const FigureInput& in, const fs::path& file) {
+  const std::string& name = in.def().name;
+  std::vector<std::string> clashes;
+  for (const std::string_view set_file : kSetFiles)
+    if (set_file.substr(0, set_file.find('.')) == name) clashes.emplace_back(set_file);
+  for (const std::string& f : files_of(in.def()))
+    if (std::find(kSetFiles.begin(), kSetFiles.end(), f) != kSetFiles.end() &&
+        std::find(clashes.begin(), clashes.end(), f) == clashes.end())
+      clashes.push_back(f);
+  if (!clashes.empty())
+    throw InputError(file.string() + ": figure.name: found \"" + name + "\", the name of the " +
+                     "figure set's own " + fmt::format("{}", fmt::join(clashes, ", ")) +
+                     " (the set writes " + fmt::format("{}", fmt::join(kSetFiles, ", ")) +
+                     "), expected another name");
+}
 
 // Reads every scene; refuses the lot, naming each bad file, if any is bad or two share a name.
 std::vector<FigureInput> read_all(const fs::path& scenes_dir) {
@@ -36,6 +80,7 @@ std::vector<FigureInput> read_all(const fs::path& scenes_dir) {
   for (const fs::path& file : files) {
     try {
       FigureInput in = read_figure_input(file, file.lexically_normal().generic_string());
+      refuse_set_file_names(in, file);
       if (!names.insert(in.def().name).second)
         throw InputError(file.string() + ": figure.name: found \"" + in.def().name +
                          "\", which another scene in " + scenes_dir.string() +
@@ -66,6 +111,23 @@ void require_writable(const fs::path& dir) {
   fs::remove(dir / ".toptrace-write-check", ec);
 }
 
+// The page and the manifest of an earlier set go first (the page first), so that a set that
+// does not complete leaves no page linking a file this run replaced or never wrote. They are
+// removed only when figures.json reads as a figure set's manifest: then both are the set's own.
+void remove_previous_page(const fs::path& dir) {
+  if (!confined_file_exists(dir, "figures.json")) return;
+  try {
+    const JsonInput manifest(
+        read_confined_file(dir, "figures.json", dir / "figures.json", std::size_t{64} << 20),
+        (dir / "figures.json").string());
+    manifest.array(manifest.root(), "figures", "", 10000);
+  } catch (const InputError&) {
+    return;  // not a figure set's: left alone, replaced only when the set is whole
+  }
+  remove_confined_file(dir, "index.html");
+  remove_confined_file(dir, "figures.json");
+}
+
 FigureRecord make_one(const FigureInput& in, const fs::path& dir, bool quiet, bool& interrupted) {
   switch (in.def().kind) {
     case Kind::BodyDiagram:
@@ -83,7 +145,8 @@ FigureRecord make_one(const FigureInput& in, const fs::path& dir, bool quiet, bo
   throw RuntimeError("unknown figure kind");
 }
 
-nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
+nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures,
+                                const std::vector<std::string>& files) {
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   for (const FigureRecord& f : figures) {
     nlohmann::ordered_json runs = nlohmann::ordered_json::array(), marks = runs;
@@ -110,7 +173,7 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
                    {"marks", marks},
                    {"notes", f.notes}});
   }
-  return {{"figures", all}};
+  return {{"figures", all}, {"files", files}};
 }
 
 }  // namespace
@@ -132,6 +195,7 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
   const std::vector<FigureInput> inputs = read_all(o.scenes_dir);
   require_writable(o.out_dir);
   InterruptGuard guard;
+  remove_previous_page(o.out_dir);
   FigureSetResult result;
   auto note = [&](const std::string& line) {
     if (!o.quiet) std::cerr << line << "\n";
@@ -162,12 +226,18 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     return result;
   }
   const std::vector<physics::Table1Row> table1 = physics::compute_table1();
+  std::vector<std::string> all = result.files;
+  all.insert(all.end(), kSetFiles.begin(), kSetFiles.end());
   for (const auto& [file, text] :
        {std::pair{"table1.md", table1_markdown(table1)},
         std::pair{"table1.csv", table1_csv(table1)}, std::pair{"table1.json", table1_json(table1)},
-        std::pair{"figures.json", manifest(result.figures).dump(2) + "\n"},
+        std::pair{"figures.json", manifest(result.figures, all).dump(2) + "\n"},
         std::pair{"index.html", figure_set_page(result.figures, table1)}}) {
-    write_file_atomically(o.out_dir / file, [&](std::ostream& out) { out << text; });
+    if (interrupted()) {  // the page and the manifest only for a whole set
+      result.interrupted = true;
+      return result;
+    }
+    write_file_atomically(o.out_dir / file, o.out_dir, [&](std::ostream& out) { out << text; });
     result.files.push_back(file);
   }
   note("figures: table1.md, table1.csv, table1.json, figures.json, index.html");

@@ -139,11 +139,12 @@ plot::Figure frequency_plot(const FigureInput& in) {
 FigureRecord make_frequency(const FigureInput& in, const std::filesystem::path& dir) {
   FigureRecord r;
   r.name = in.def().name;
-  for (const auto& path : plot::write_figure(frequency_plot(in), dir / r.name))
+  for (const auto& path :
+       plot::write_figure(frequency_plot(in), dir / r.name, kPlotFormats, {.confined_to = dir}))
     r.files.push_back(path.filename().string());
   const bool one = in.variants.size() == 1;
   const std::string csv = r.name + ".csv";
-  write_file_atomically(dir / csv, [&](std::ostream& out) {
+  write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
     out << (one ? "gamma_rad_s,alpha_rad_s\n" : "case,gamma_rad_s,alpha_rad_s\n");
     for (std::size_t i = 0; i < in.variants.size(); ++i) {
       const Case c = case_of(in, i);

@@ -137,8 +137,8 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
   FigureRecord r;
   r.name = in.def().name;
   const std::string png = r.name + ".png", csv = r.name + ".csv";
-  media::write_png(dir / png, sheet_of(in, panels));
-  write_file_atomically(dir / csv, [&](std::ostream& out) {
+  media::write_png(dir / png, sheet_of(in, panels), dir);
+  write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
     out << "panel,t_s,x,y,z,angle_to_k_deg\n";
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];

@@ -7,12 +7,18 @@
 //   marked, and where (an37) has two roots, both branches; CSV gamma_rad_s,alpha_rad_s (one
 //   panel) or case,gamma_rad_s,alpha_rad_s (several).
 #include <filesystem>
+#include <vector>
 
 #include "figures/figure_input.hpp"
 #include "figures/figure_record.hpp"
 #include "plot/figure.hpp"
+#include "plot/output.hpp"
 
 namespace toptrace::figures {
+
+// The files of a 2D figure besides its CSV: <name>.png, .pdf, .svg.
+inline const std::vector<plot::Format> kPlotFormats = {plot::Format::Png, plot::Format::Pdf,
+                                                       plot::Format::Svg};
 
 plot::Figure potential_plot(const FigureInput& in);
 FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& dir);

@@ -100,10 +100,11 @@ FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& 
   FigureRecord r;
   r.name = in.def().name;
   const plot::Figure figure = potential_plot(in);
-  for (const auto& path : plot::write_figure(figure, dir / r.name))
+  for (const auto& path :
+       plot::write_figure(figure, dir / r.name, kPlotFormats, {.confined_to = dir}))
     r.files.push_back(path.filename().string());
   const std::string csv = r.name + ".csv";
-  write_file_atomically(dir / csv, [&](std::ostream& out) {
+  write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
     out << "n,theta_deg,U_eff_J\n";
     for (std::size_t i = 0; i < in.variants.size(); ++i) {
       const physics::AwakenedTop& top = awakened_of(in, i);

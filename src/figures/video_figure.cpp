@@ -18,6 +18,8 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
   pipeline::RenderPlan plan;
   pipeline::AnimationJob& job = plan.animation_job(s, quiet);
   job.mp4 = dir / (r.name + ".mp4");
+  job.confined_to = dir;
+  job.whole_or_nothing = true;  // a set's video is whole or absent, not cut by an interrupt
   pipeline::check_plan_memory(s, plan);  // a figure set from --scenes is anyone's
   const pipeline::SceneRenderer renderer(s, span);
   const pipeline::AnimationResult result = renderer.animate(job);

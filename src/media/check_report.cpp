@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "media/hash_report.hpp"
-#include "util/atomic_file.hpp"
 
 namespace toptrace::media {
 namespace {
@@ -28,10 +27,9 @@ std::string rule_text(const CheckOptions& o) {
 
 }  // namespace
 
-void write_check_report(const std::filesystem::path& folder,
-                        const std::filesystem::path& library_file, const HashLibrary& library,
-                        const std::vector<std::filesystem::path>& dirs, const FolderCheck& check,
-                        const CheckOptions& options) {
+void write_check_report(ReportFolder& folder, const std::filesystem::path& library_file,
+                        const HashLibrary& library, const std::vector<std::filesystem::path>& dirs,
+                        const FolderCheck& check, const CheckOptions& options) {
   std::string folders;
   for (const auto& d : dirs) folders += (folders.empty() ? "" : ", ") + d.string();
   std::string intro = "<p>Library <code>" + html_escape(library_file.string()) +
@@ -58,7 +56,7 @@ void write_check_report(const std::filesystem::path& folder,
           "<tr class=\"match\"><th>{}</th><td>{} check</td><td class=\"msg\">{}</td></tr>\n",
           html_escape(e.id), html_escape(row.check), html_escape(e.message));
     } else {
-      problems += row_html(folder, row);
+      problems += row_html(folder.folder(), row);
     }
   }
   std::string body = "<h2>Not matching: " +
@@ -74,9 +72,7 @@ void write_check_report(const std::filesystem::path& folder,
           : "toptrace hash --check: " +
                 std::to_string(check.entries.size() - check.count(EntryStatus::Match)) + " of " +
                 std::to_string(check.entries.size()) + " entries do not match";
-  write_file_atomically(folder / "index.html", [&](std::ostream& out) {
-    out << page_html("toptrace hash --check", heading, intro, body);
-  });
+  folder.finish(page_html("toptrace hash --check", heading, intro, body));
 }
 
 }  // namespace toptrace::media

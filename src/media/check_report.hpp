@@ -7,14 +7,14 @@
 
 #include "media/hash_folders.hpp"
 #include "media/hash_library.hpp"
+#include "media/hash_report.hpp"
 
 namespace toptrace::media {
 
-// Writes `folder`/index.html (through a temporary file); the entries' pictures are already in
-// `folder` (check_folders writes them).
-void write_check_report(const std::filesystem::path& folder,
-                        const std::filesystem::path& library_file, const HashLibrary& library,
-                        const std::vector<std::filesystem::path>& dirs, const FolderCheck& check,
-                        const CheckOptions& options);
+// Writes the report's index.html into `folder`, last (ReportFolder::finish); the entries'
+// pictures are already there (check_folders writes them).
+void write_check_report(ReportFolder& folder, const std::filesystem::path& library_file,
+                        const HashLibrary& library, const std::vector<std::filesystem::path>& dirs,
+                        const FolderCheck& check, const CheckOptions& options);
 
 }  // namespace toptrace::media

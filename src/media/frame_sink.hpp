@@ -73,15 +73,17 @@ struct PngSequenceOptions {
 std::uint64_t png_sequence_memory_bytes(int width, int height, const PngSequenceOptions& options,
                                         int cores);
 
-// frame_00000.png, frame_00001.png, ... in `folder` (created if missing; its parent must
-// exist). Frames are encoded on worker threads while the caller renders the next ones, and
-// written strictly in order, each atomically (temporary + rename): the folder only ever holds
-// whole files, frames 0 .. n-1 with no gap, whatever the threads do. An encode or write error
-// stops the sequence at the frame that failed (later frames are not written) and is rethrown
-// by the next write() or finish(), naming the frame that failed and the complete frames kept
-// (a full disk). finish() waits until every accepted frame is written;
+// frame_00000.png, frame_00001.png, ... in `folder` (created if missing: confined, with
+// the first frame; else now, in a parent that must exist). Frames are encoded on worker threads
+// while the caller renders the next ones, and written strictly in order, each atomically (temporary
+// + rename): the folder only ever holds whole files, frames 0 .. n-1 with no gap, whatever the
+// threads do. An encode or write error stops the sequence at the frame that failed (later frames
+// are not written) and is rethrown by the next write() or finish(), naming the frame that failed
+// and the complete frames kept (a full disk). finish() waits until every accepted frame is written;
 // abort() drops the frames not yet written and keeps those already written. Existing files of
-// the same names are replaced.
+// the same names are replaced. The folder's record (util/file_record.hpp) lists the frames written
+// there; when the sequence ends (finished or not), the frames an earlier sequence recorded beyond
+// this one's last are removed, so a rerun with fewer frames leaves none of the old ones.
 class PngSequenceSink final : public FrameSink {
  public:
   // `confined_to`: the output folder the frames must stay inside (AtomicFile): no symbolic link

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "media/check_report.hpp"
@@ -9,7 +10,10 @@
 #include "media/parallel.hpp"
 #include "media/picture_files.hpp"
 #include "media/png.hpp"
+#include "util/confined_dir.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
+#include "util/same_file.hpp"
 
 namespace toptrace::media {
 namespace {
@@ -30,28 +34,80 @@ std::filesystem::path folder_of(const std::filesystem::path& file) {
   return file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
 }
 
-std::vector<Image> baseline_thumbnails(const std::filesystem::path& library_dir,
+std::vector<Image> baseline_thumbnails(const std::filesystem::path& library_file,
                                        const LibraryEntry& entry) {
   std::vector<Image> thumbs;
-  for (const Baseline& b : entry.baselines) thumbs.push_back(read_png(library_dir / b.thumbnail));
+  for (const Baseline& b : entry.baselines) thumbs.push_back(read_thumbnail(library_file, b));
   return thumbs;
 }
 
-// Thumbnails in the library's thumbnail folder that no baseline names.
-void remove_stale_thumbnails(const std::filesystem::path& library_file,
-                             const HashLibrary& library) {
-  const std::filesystem::path folder = thumbs_folder(library_file);
-  std::set<std::filesystem::path> named;
+// The library's own thumbnails: "<stem>.thumbs/<sha256>.png" as thumbnail_path() names them.
+// Only these may a new recording remove (when no baseline names them any more): a file of
+// another name in the folder is not the library's, whatever a library file says.
+std::set<std::string> own_thumbnails(const std::filesystem::path& library_file,
+                                     const HashLibrary& library) {
+  std::set<std::string> own;
   for (const auto& [id, entry] : library.entries)
     for (const Baseline& b : entry.baselines)
-      named.insert((folder_of(library_file) / b.thumbnail).lexically_normal());
-  std::error_code ec;
-  std::vector<std::filesystem::path> stale;
-  for (const auto& e : std::filesystem::directory_iterator(folder, ec))
-    if (e.path().extension() == ".png" && !named.count(e.path().lexically_normal()))
-      stale.push_back(e.path());
-  for (const auto& p : stale) std::filesystem::remove(p, ec);
+      if (b.thumbnail == thumbnail_path(library_file, b.sha256)) own.insert(b.thumbnail);
+  return own;
 }
+
+// Refuses, before any work, a recording whose outputs would land among its inputs: the
+// thumbnails' folder being, or lying inside, a folder recorded (its pictures would be taken
+// for thumbnails and removed), or the library file being one of the pictures.
+void refuse_outputs_among_inputs(const std::filesystem::path& library_file,
+                                 const std::vector<std::filesystem::path>& dirs) {
+  const std::filesystem::path thumbs = thumbs_folder(library_file);
+  for (const auto& dir : dirs)
+    if (same_or_inside(dir, thumbs))
+      throw InputError("--record: " + dir.string() + " is the library's thumbnail folder " +
+                       thumbs.string() + " (or inside it), where the thumbnails of " +
+                       library_file.string() +
+                       " are written: record another folder, or name the library otherwise");
+}
+
+// The library already at `file`, if any: InputError when the file is there but is not a hash
+// library (to append to, or to replace: recording would replace a file toptrace did not write).
+std::optional<HashLibrary> previous_library(const std::filesystem::path& file, bool append) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return std::nullopt;
+  try {
+    return read_hash_library(file);
+  } catch (const InputError& e) {
+    if (append) throw;
+    throw InputError(std::string(e.what()) + "; --record replaces only a hash library: remove " +
+                     file.string() + " or name another file");
+  }
+}
+
+// The thumbnails a recording wrote that were not there before, removed again when it fails or
+// is interrupted: the library is whole or absent, and nothing of the user's is touched.
+class NewThumbnails {
+ public:
+  explicit NewThumbnails(std::filesystem::path folder) : folder_(std::move(folder)) {}
+  ~NewThumbnails() {
+    if (!kept_)
+      for (const std::string& t : created_) remove_confined_file(folder_, t);
+  }
+  NewThumbnails(const NewThumbnails&) = delete;
+  NewThumbnails& operator=(const NewThumbnails&) = delete;
+  void write(const std::string& relative, const Image& image) {
+    const bool existed = confined_file_exists(folder_, relative);
+    write_png(folder_ / relative, image, folder_);
+    if (!existed) {
+      const std::lock_guard lock(mutex_);
+      created_.push_back(relative);
+    }
+  }
+  void keep() { kept_ = true; }
+
+ private:
+  std::filesystem::path folder_;
+  std::mutex mutex_;
+  std::vector<std::string> created_;
+  bool kept_ = false;
+};
 
 }  // namespace
 
@@ -61,10 +117,13 @@ FolderHashes hash_folders(const std::vector<std::filesystem::path>& dirs,
   const std::vector<PictureFile> files = find_picture_files(dirs, skip);
   std::vector<FileHashes> slots(files.size());
   parallel_for(files.size(), threads, [&](std::size_t i) {
+    throw_if_interrupted("nothing was written");
     try {
       for (Picture& p : read_pictures(files[i]))
         slots[i].pictures.push_back(
             {p.id, p.file, p.kind, p.frame, digest(p.image, thumbnail_side)});
+    } catch (const Interrupted&) {
+      throw;
     } catch (const std::exception& e) {
       slots[i].pictures.clear();
       slots[i].unreadable = UnreadableFile{files[i].relative, e.what()};
@@ -87,9 +146,10 @@ RecordResult record_library(const std::filesystem::path& library_file,
   if (!std::filesystem::is_directory(library_dir))
     throw InputError(library_file.string() + ": its folder " + library_dir.string() +
                      " does not exist");
+  refuse_outputs_among_inputs(library_file, dirs);
+  const std::optional<HashLibrary> previous = previous_library(library_file, options.append);
   HashLibrary library;
-  const bool appending = options.append && std::filesystem::exists(library_file);
-  if (appending) library = read_hash_library(library_file);
+  if (options.append && previous) library = *previous;
 
   FolderHashes found = hash_folders(dirs, {thumbs_folder(library_file)}, options.threads);
   RecordResult result;
@@ -128,12 +188,25 @@ RecordResult record_library(const std::filesystem::path& library_file,
     if (!seen.count(id)) ++result.kept;
   result.entries = library.entries.size();
 
-  std::filesystem::create_directories(thumbs_folder(library_file));
+  // Thumbnails first, the library last: an interrupt or a failed write before the library is
+  // in place removes the thumbnails this run added, and the old library stays as it was.
+  const std::string kept = "nothing was written to " + library_file.string();
+  throw_if_interrupted(kept);
+  NewThumbnails written(library_dir);
   std::vector<std::pair<std::string, const Image*>> writes(thumbnails.begin(), thumbnails.end());
-  parallel_for(writes.size(), options.threads,
-               [&](std::size_t i) { write_png(library_dir / writes[i].first, *writes[i].second); });
+  parallel_for(writes.size(), options.threads, [&](std::size_t i) {
+    throw_if_interrupted(kept);
+    written.write(writes[i].first, *writes[i].second);
+  });
+  throw_if_interrupted(kept);
   write_hash_library(library_file, library);
-  remove_stale_thumbnails(library_file, library);
+  written.keep();
+  // The previous library's own thumbnails that no baseline names now.
+  if (previous) {
+    const std::set<std::string> now = own_thumbnails(library_file, library);
+    for (const std::string& t : own_thumbnails(library_file, *previous))
+      if (!now.count(t)) remove_confined_file(library_dir, t);
+  }
   return result;
 }
 
@@ -166,23 +239,40 @@ int FolderCheck::exit_code() const {
 FolderCheck check_folders(const std::filesystem::path& library_file, const HashLibrary& library,
                           const std::vector<std::filesystem::path>& dirs,
                           const CheckOptions& options) {
-  const std::filesystem::path library_dir = folder_of(library_file);
   std::vector<std::filesystem::path> skip = {thumbs_folder(library_file)};
   if (!options.report.empty()) skip.push_back(options.report);
   const std::vector<PictureFile> files = find_picture_files(dirs, skip);
-  const bool report = !options.report.empty();
-  if (report) {
-    std::filesystem::create_directories(options.report);
-    remove_all_report_files(options.report);
+  std::optional<ReportFolder> report;
+  if (!options.report.empty()) {
+    // The report is an output: never written among the pictures checked or the thumbnails.
+    for (const auto& dir : dirs)
+      if (same_file(options.report, dir))
+        throw InputError("--report: " + options.report.string() + " is a folder being checked (" +
+                         dir.string() + "): give the report a folder of its own");
+    if (same_or_inside(options.report, thumbs_folder(library_file)))
+      throw InputError("--report: " + options.report.string() +
+                       " is the library's thumbnail "
+                       "folder (or inside it): give the report a folder of its own");
+    report.emplace(options.report);
+    std::vector<std::string> ids;
+    for (const PictureFile& f : files)
+      if (!f.video) ids.push_back(f.relative);
+    for (const auto& [id, entry] : library.entries) ids.push_back(id);
+    report->expect(ids);
   }
   const int threshold = options.tolerance.thumbnail_threshold;
 
   std::vector<std::vector<CheckedEntry>> slots(files.size());
+  const std::string kept =
+      report ? "no report was written to " + options.report.string() : "nothing was written";
   parallel_for(files.size(), options.threads, [&](std::size_t i) {
+    throw_if_interrupted(kept);
     const PictureFile& file = files[i];
     std::vector<Picture> pictures;
     try {
       pictures = read_pictures(file);
+    } catch (const Interrupted&) {
+      throw;
     } catch (const std::exception& e) {
       slots[i].push_back({file.relative, file.relative, EntryStatus::Unreadable, {}, {}, e.what()});
       return;
@@ -193,15 +283,13 @@ FolderCheck check_folders(const std::filesystem::path& library_file, const HashL
       const auto it = library.entries.find(p.id);
       if (it == library.entries.end()) {
         out.message = "not in the library";
-        if (report)
-          write_report_images(options.report, p.id,
-                              {std::move(p.image), d.thumbnail, {}, threshold});
+        if (report) report->write_images(p.id, {std::move(p.image), d.thumbnail, {}, threshold});
         slots[i].push_back(std::move(out));
         continue;
       }
       std::vector<Image> thumbs;
       try {
-        thumbs = baseline_thumbnails(library_dir, it->second);
+        thumbs = baseline_thumbnails(library_file, it->second);
       } catch (const std::exception& e) {
         out.status = EntryStatus::Unreadable;
         out.message = std::string("a baseline thumbnail of the library: ") + e.what();
@@ -213,9 +301,8 @@ FolderCheck check_folders(const std::filesystem::path& library_file, const HashL
       out.status = check.pass ? EntryStatus::Match : EntryStatus::Differs;
       out.message = check.message;
       if (report && !check.pass)
-        write_report_images(
-            options.report, p.id,
-            {std::move(p.image), d.thumbnail, std::move(thumbs[check.best.baseline]), threshold});
+        report->write_images(p.id, {std::move(p.image), d.thumbnail,
+                                    std::move(thumbs[check.best.baseline]), threshold});
       out.check = std::move(check);
       slots[i].push_back(std::move(out));
     }
@@ -243,13 +330,13 @@ FolderCheck check_folders(const std::filesystem::path& library_file, const HashL
                               "in the library, not found under " + joined(dirs)});
     for (const Baseline& b : entry.baselines) missing_by_sha.emplace(b.sha256, id);
     if (report) {
+      std::optional<Image> thumb;
       try {
-        write_report_images(
-            options.report, id,
-            {{}, {}, read_png(library_dir / entry.baselines.front().thumbnail), threshold});
+        thumb = read_thumbnail(library_file, entry.baselines.front());
       } catch (const std::exception&) {
         // A missing entry's thumbnail is only shown; the row says it is missing either way.
       }
+      if (thumb) report->write_images(id, {{}, {}, std::move(thumb), threshold});
     }
   }
   for (CheckedEntry& e : result.entries)
@@ -258,7 +345,8 @@ FolderCheck check_folders(const std::filesystem::path& library_file, const HashL
         e.message += "; the same pixels as the missing entry " + m->second + " (moved?)";
   std::sort(result.entries.begin(), result.entries.end(),
             [](const CheckedEntry& a, const CheckedEntry& b) { return a.id < b.id; });
-  if (report) write_check_report(options.report, library_file, library, dirs, result, options);
+  throw_if_interrupted(kept);
+  if (report) write_check_report(*report, library_file, library, dirs, result, options);
   return result;
 }
 

@@ -18,9 +18,11 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "media/hash_environment.hpp"
+#include "util/image.hpp"
 
 namespace toptrace::media {
 
@@ -56,14 +58,22 @@ struct HashLibrary {
   std::map<std::string, LibraryEntry> entries;  // by id, sorted
 };
 
-// Reads version 1 or 2. Throws InputError naming the file (and the key) when it cannot be read,
-// is not JSON, lacks a key, has a wrong type, an environment index out of range, or a version
-// this toptrace does not read (a newer one: "written by a newer toptrace").
+// Reads version 1 or 2, validated like a scene file. Throws InputError naming the file (and the
+// key) when it cannot be read, is over 256 MiB, is not JSON, lacks a key, has a wrong type, a
+// value out of range (sizes, an environment index), a string too long, a sha256 that is not 64
+// lowercase hex digits, a thumbnail that is not a .png path inside the library's folder (no
+// "..", not absolute), or a version this toptrace does not read ("written by a newer toptrace").
 HashLibrary read_hash_library(const std::filesystem::path& file);
+// The same for a library's text; `name` stands for the file in messages.
+HashLibrary parse_hash_library(std::string_view text, const std::string& name);
 // Version 2 JSON, two-space indented, newline at the end.
 std::string to_json(const HashLibrary& library);
 // Through a temporary file beside `file`, renamed when complete.
 void write_hash_library(const std::filesystem::path& file, const HashLibrary& library);
+
+// A baseline's thumbnail, read inside the library's folder without following a symbolic link
+// there. InputError naming the file when it is missing, a link, or not a PNG.
+Image read_thumbnail(const std::filesystem::path& library_file, const Baseline& baseline);
 
 // The library's ids against the ids of the pictures there are now: every id of either once,
 // sorted, with its entry (nullptr: a new picture) and its index in `current` (none: missing).

@@ -12,8 +12,10 @@
 #include <sstream>
 
 #include "media/image_compare.hpp"
+#include "media/image_hash.hpp"
 #include "media/png.hpp"
 #include "util/atomic_file.hpp"
+#include "util/error.hpp"
 #include "util/html.hpp"
 
 namespace toptrace::media {
@@ -70,6 +72,13 @@ class FolderLock {
 
 std::string report_stem(const std::string& id) {
   std::string out;
+  const auto cut = [&] {
+    if (out.size() <= kMaxReportStem) return out;
+    std::size_t keep = kMaxReportStem - 17;  // room for "~" and 16 hex digits
+    for (std::size_t i = keep - 2; i < keep; ++i)
+      if (out[i] == '~') keep = i;  // never inside a "~XX"
+    return out.substr(0, keep) + "~" + sha256_hex(id).substr(0, 16);
+  };
   for (const char c : id) {
     const auto u = static_cast<unsigned char>(c);
     if ((u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') || c == '.' ||
@@ -79,25 +88,36 @@ std::string report_stem(const std::string& id) {
       out += fmt::format("~{:02X}", u);
     }
   }
-  return out;
+  return cut();
 }
 
+namespace {
 
-void write_report_images(const std::filesystem::path& folder, const std::string& id,
-                         const ReportImages& images) {
+// The entry files `images` makes, by name, each with its image (computed here, written by the
+// caller).
+std::vector<std::pair<std::string, Image>> entry_images(const std::string& id,
+                                                        const ReportImages& images) {
   const std::string stem = report_stem(id);
-  if (images.result) write_png(folder / (stem + ".result.png"), *images.result);
+  std::vector<std::pair<std::string, Image>> out;
+  if (images.result) out.emplace_back(stem + ".result.png", *images.result);
   const Image* baseline = images.baseline_thumbnail ? &*images.baseline_thumbnail : nullptr;
-  if (baseline) write_png(folder / (stem + ".baseline.png"), *baseline);
+  if (baseline) out.emplace_back(stem + ".baseline.png", *baseline);
   std::optional<Image> small = images.result_thumbnail;
   if (!small && images.result)
     small = thumbnail(*images.result, baseline ? std::max(baseline->width, baseline->height)
                                                : GoldenTolerance{}.thumbnail_side);
-  if (!small) return;
-  write_png(folder / (stem + ".result-thumb.png"), *small);
+  if (!small) return out;
+  out.emplace_back(stem + ".result-thumb.png", *small);
   if (baseline && small->width == baseline->width && small->height == baseline->height)
-    write_png(folder / (stem + ".diff.png"),
-              compare(*baseline, *small, images.diff_threshold).diff);
+    out.emplace_back(stem + ".diff.png", compare(*baseline, *small, images.diff_threshold).diff);
+  return out;
+}
+
+}  // namespace
+
+void write_report_images(const std::filesystem::path& folder, const std::string& id,
+                         const ReportImages& images) {
+  for (const auto& [name, image] : entry_images(id, images)) write_png(folder / name, image);
 }
 
 void remove_report_files(const std::filesystem::path& folder, const std::string& id) {
@@ -198,6 +218,90 @@ void FailureReport::rebuild_index() const {
   write_text(folder_ / "index.html",
              page_html(heading_, fmt::format("{}: {}", heading_, rows.size()), intro_html_,
                        table_html(body)));
+}
+
+}  // namespace toptrace::media
+
+namespace toptrace::media {
+
+ReportFolder::ReportFolder(std::filesystem::path folder)
+    : folder_(std::move(folder)), record_(folder_, folder_) {
+  // Files with a report's names that no report recorded are the user's: refused, not replaced.
+  std::vector<std::string> foreign;
+  std::error_code ec;
+  if (std::filesystem::is_directory(folder_, ec))
+    for (const auto& e : std::filesystem::directory_iterator(folder_, ec)) {
+      const std::string name = e.path().filename().string();
+      if ((name == "index.html" || !stem_of(name).empty()) && !record_.holds(name))
+        foreign.push_back(name);
+    }
+  std::sort(foreign.begin(), foreign.end());
+  if (!foreign.empty()) {
+    std::string names;
+    for (std::size_t i = 0; i < foreign.size() && i < 5; ++i) names += (i ? ", " : "") + foreign[i];
+    if (foreign.size() > 5) names += fmt::format(" and {} more", foreign.size() - 5);
+    throw InputError("--report: " + folder_.string() + " holds files with a report's names that " +
+                     "no report of toptrace wrote (" + names +
+                     "); give an empty or new folder, or the folder of an earlier report");
+  }
+  // The previous report goes first, its page before its pictures: no page links a stale file.
+  record_.remove("index.html");
+  const std::set<std::string> old = record_.names();
+  for (const std::string& name : old) record_.remove(name);
+  record_.save();
+}
+
+ReportFolder::~ReportFolder() {
+  if (finished_) return;
+  try {  // not whole: what this run wrote goes again
+    for (const std::string& name : written_) record_.remove(name);
+    record_.save();
+  } catch (...) {
+    // The record then lists files that are gone: harmless, a later report removes nothing more.
+  }
+}
+
+void ReportFolder::record(const std::vector<std::string>& names) {
+  bool fresh = false;
+  for (const std::string& name : names)
+    if (!record_.holds(name)) {
+      record_.add(name);
+      fresh = true;
+    }
+  if (fresh) record_.save();
+}
+
+void ReportFolder::expect(const std::vector<std::string>& ids) {
+  std::vector<std::string> names;
+  for (const std::string& id : ids)
+    for (const char* suffix : kEntrySuffixes) names.push_back(report_stem(id) + suffix);
+  const std::lock_guard lock(mutex_);
+  record(names);
+}
+
+void ReportFolder::write_images(const std::string& id, const ReportImages& images) {
+  const auto files = entry_images(id, images);
+  {
+    std::vector<std::string> names;
+    for (const auto& [name, image] : files) names.push_back(name);
+    const std::lock_guard lock(mutex_);
+    record(names);
+  }
+  for (const auto& [name, image] : files) {
+    write_png(folder_ / name, image, folder_);
+    const std::lock_guard lock(mutex_);
+    written_.push_back(name);
+  }
+}
+
+void ReportFolder::finish(const std::string& index_html) {
+  {
+    const std::lock_guard lock(mutex_);
+    record({"index.html"});
+  }
+  write_file_atomically(folder_ / "index.html", folder_,
+                        [&](std::ostream& out) { out << index_html; });
+  finished_ = true;
 }
 
 }  // namespace toptrace::media

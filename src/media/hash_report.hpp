@@ -7,10 +7,12 @@
 // `toptrace hash --check --report` (check_report.hpp) and the golden tests' failure folder
 // (FailureReport) are made of these rows.
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "util/file_record.hpp"
 #include "util/html.hpp"  // html_escape, for the pages built on these rows
 #include "util/image.hpp"
 
@@ -18,6 +20,9 @@ namespace toptrace::media {
 
 // `id` as a file name and URL part: letters, digits, '.', '_' and '-' kept, any other byte
 // written "~XX" (hex), so "plots/a.png" -> "plots~2Fa.png", "v.mp4#frame3" -> "v.mp4~23frame3".
+// A stem longer than kMaxReportStem is cut there and ends in "~" and 16 hex digits of the id's
+// SHA-256, so every entry file name fits a file system's 255 bytes.
+inline constexpr std::size_t kMaxReportStem = 200;
 std::string report_stem(const std::string& id);
 
 // What to show of one entry; each image is optional.
@@ -33,9 +38,41 @@ struct ReportImages {
 void write_report_images(const std::filesystem::path& folder, const std::string& id,
                          const ReportImages& images);
 
-// Removes one entry's files, or every entry file (any name with an entry-file suffix).
+// Removes one entry's files, or every entry file (any name with an entry-file suffix): for the
+// golden tests' failure folder (FailureReport), which the test suite owns.
 void remove_report_files(const std::filesystem::path& folder, const std::string& id);
 void remove_all_report_files(const std::filesystem::path& folder);
+
+// The folder of `hash --check --report`, as toptrace owns it: its record (util/file_record.hpp)
+// lists every file a report wrote there, and only those are ever removed or replaced. Opening it
+// refuses (InputError, before any work) a folder holding an index.html or entry files that the
+// record does not list (the user's), and removes the previous report's files, index.html first.
+// Each file is recorded before it is written; a report that is not finished (an error, an
+// interrupt) removes the files it wrote, so the folder holds a whole report or none.
+class ReportFolder {
+ public:
+  explicit ReportFolder(std::filesystem::path folder);
+  ~ReportFolder();
+  ReportFolder(const ReportFolder&) = delete;
+  ReportFolder& operator=(const ReportFolder&) = delete;
+
+  const std::filesystem::path& folder() const { return folder_; }
+  // Records the entry files of these ids at once (one save of the record for all).
+  void expect(const std::vector<std::string>& ids);
+  // write_report_images() into the folder, confined to it. Safe from several threads.
+  void write_images(const std::string& id, const ReportImages& images);
+  // Writes index.html, last, and keeps the report.
+  void finish(const std::string& index_html);
+
+ private:
+  void record(const std::vector<std::string>& names);  // with mutex_ held
+
+  std::filesystem::path folder_;
+  FileRecord record_;
+  std::vector<std::string> written_;  // by this run
+  std::mutex mutex_;
+  bool finished_ = false;
+};
 
 struct ReportRow {
   std::string id;

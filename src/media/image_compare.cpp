@@ -84,7 +84,9 @@ PixelDiff compare(const Image& a, const Image& b, int threshold) {
 
 HashDistance hash_distance(const Image& a, const Image& b) {
   const ImageHashes ha = hash_image(a), hb = hash_image(b);
-  return HashDistance{hamming_distance(ha.phash, hb.phash), hamming_distance(ha.dhash, hb.dhash)};
+  // A bit counts where either picture is sure of it (image_hash.hpp).
+  return HashDistance{perceptual_distance(ha.phash, ha.phash_sure | hb.phash_sure, hb.phash),
+                      perceptual_distance(ha.dhash, ha.dhash_sure | hb.dhash_sure, hb.dhash)};
 }
 
 Image thumbnail(const Image& image, int max_side) {
@@ -112,8 +114,9 @@ GoldenVerdict check_golden(const ImageHashes& hashes, const Image& small,
                            std::uint64_t baseline_phash, std::uint64_t baseline_dhash,
                            const Image& baseline_thumbnail, const GoldenTolerance& tolerance) {
   GoldenVerdict verdict;
-  verdict.hashes = {hamming_distance(hashes.phash, baseline_phash),
-                    hamming_distance(hashes.dhash, baseline_dhash)};
+  // Only bits the result is sure of count: noise decides the others (image_hash.hpp).
+  verdict.hashes = {perceptual_distance(hashes.phash, hashes.phash_sure, baseline_phash),
+                    perceptual_distance(hashes.dhash, hashes.dhash_sure, baseline_dhash)};
   if (small.width != baseline_thumbnail.width || small.height != baseline_thumbnail.height) {
     verdict.reason = "thumbnail is " + std::to_string(small.width) + "x" +
                      std::to_string(small.height) + ", baseline thumbnail " +

@@ -23,7 +23,8 @@ struct PixelDiff {
 // Throws InputError when the sizes differ. `threshold` is in levels, 0..255.
 PixelDiff compare(const Image& a, const Image& b, int threshold);
 
-// Both perceptual hash distances (see image_hash.hpp).
+// Both perceptual hash distances (see image_hash.hpp): the bits that differ where either image
+// is sure of them.
 struct HashDistance {
   int phash = 0;
   int dhash = 0;

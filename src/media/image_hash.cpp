@@ -69,7 +69,17 @@ SmallGreys small_greys(const Image& image) {
   return out;
 }
 
-std::uint64_t phash_of(const std::array<double, 32 * 32>& g) {
+// A hash and its sure bits (image_hash.hpp).
+struct Bits {
+  std::uint64_t hash = 0;
+  std::uint64_t sure = 0;
+  void push(double value, double reference, double dead_zone) {
+    hash = (hash << 1) | (value > reference + kTie ? 1u : 0u);
+    sure = (sure << 1) | (std::abs(value - reference) > dead_zone ? 1u : 0u);
+  }
+};
+
+Bits phash_bits(const std::array<double, 32 * 32>& g) {
   // cos(pi u (2n+1) / 64) for the 8 lowest frequencies u.
   double basis[8][32];
   for (int u = 0; u < 8; ++u)
@@ -91,17 +101,16 @@ std::uint64_t phash_of(const std::array<double, 32 * 32>& g) {
   std::array<double, 64> sorted = d;
   std::sort(sorted.begin(), sorted.end());
   const double median = 0.5 * (sorted[31] + sorted[32]);
-  std::uint64_t hash = 0;
-  for (double value : d) hash = (hash << 1) | (value > median + kTie ? 1u : 0u);
-  return hash;
+  Bits bits;
+  for (double value : d) bits.push(value, median, kPhashDeadZone);
+  return bits;
 }
 
-std::uint64_t dhash_of(const std::array<double, 9 * 8>& g) {
-  std::uint64_t hash = 0;
+Bits dhash_bits(const std::array<double, 9 * 8>& g) {
+  Bits bits;
   for (int r = 0; r < 8; ++r)
-    for (int c = 0; c < 8; ++c)
-      hash = (hash << 1) | (g[r * 9 + c + 1] > g[r * 9 + c] + kTie ? 1u : 0u);
-  return hash;
+    for (int c = 0; c < 8; ++c) bits.push(g[r * 9 + c + 1], g[r * 9 + c], kDhashDeadZone);
+  return bits;
 }
 
 struct EvpDeleter {
@@ -135,18 +144,19 @@ std::string pixel_sha256(const Image& image) {
 
 std::uint64_t phash(const Image& image) {
   require_valid(image);
-  return phash_of(small_greys(image).p);
+  return phash_bits(small_greys(image).p).hash;
 }
 
 std::uint64_t dhash(const Image& image) {
   require_valid(image);
-  return dhash_of(small_greys(image).d);
+  return dhash_bits(small_greys(image).d).hash;
 }
 
 ImageHashes hash_image(const Image& image) {
   require_valid(image);
   const SmallGreys greys = small_greys(image);
-  return ImageHashes{pixel_sha256(image), phash_of(greys.p), dhash_of(greys.d)};
+  const Bits p = phash_bits(greys.p), d = dhash_bits(greys.d);
+  return ImageHashes{pixel_sha256(image), p.hash, d.hash, p.sure, d.sure};
 }
 
 std::string hash_hex(std::uint64_t hash) {
@@ -175,6 +185,10 @@ std::uint64_t parse_hash_hex(std::string_view text) {
 
 int hamming_distance(std::uint64_t a, std::uint64_t b) {
   return std::popcount(a ^ b);
+}
+
+int perceptual_distance(std::uint64_t result, std::uint64_t result_sure, std::uint64_t baseline) {
+  return std::popcount((result ^ baseline) & result_sure);
 }
 
 }  // namespace toptrace::media

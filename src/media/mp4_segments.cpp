@@ -7,11 +7,14 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "media/libav_raii.hpp"
 #include "media/mp4_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
+#include "util/same_file.hpp"
 
 namespace toptrace::media {
 
@@ -47,8 +50,12 @@ std::optional<SegmentTag> parse_segment_tag(std::string_view text) {
   SegmentTag t{index, count, first, frames, total, render};
   const bool hex =
       !t.render.empty() && t.render.find_first_not_of("0123456789abcdef") == std::string::npos;
-  if (!hex || t.index < 1 || t.index > t.count || t.frames < 1 || t.first_frame < 0 ||
-      t.first_frame + t.frames > t.total_frames)
+  // Each bound before the next is used: a forged tag claims anything (10^12 segments, frames
+  // that overflow a sum).
+  if (!hex || t.total_frames < 1 || t.total_frames > kMaxSegmentTotalFrames || t.index < 1 ||
+      t.index > t.count || t.count > static_cast<std::size_t>(t.total_frames) || t.frames < 1 ||
+      t.first_frame < 0 || t.first_frame > t.total_frames ||
+      t.frames > t.total_frames - t.first_frame)
     return std::nullopt;
   if (format_segment_tag(t) != line) return std::nullopt;  // exactly the form we write
   return t;
@@ -67,6 +74,7 @@ struct Segment {
   av::InputFormatPtr format;
   AVStream* video = nullptr;  // owned by `format`
   SegmentTag tag;
+  AVRational frame_duration{0, 1};  // s, from the packets
 };
 
 Segment open_segment(const std::filesystem::path& path) {
@@ -83,13 +91,78 @@ Segment open_segment(const std::filesystem::path& path) {
   if (stream < 0 || raw->nb_streams != 1)
     throw InputError(name + ": not a toptrace segment (expected one video stream)");
   s.video = raw->streams[stream];
-  const std::optional<SegmentTag> tag = parse_segment_tag(tag_of(raw->metadata, "description"));
+  const std::string description = tag_of(raw->metadata, "description");
+  const std::optional<SegmentTag> tag = parse_segment_tag(description);
+  if (!tag && description.starts_with("toptrace segment "))
+    throw InputError(name + ": its segment tag \"" + description.substr(0, 120) +
+                     "\" is not one toptrace writes (counts out of range, or malformed): render "
+                     "the segment again");
   if (!tag)
     throw InputError(name +
                      ": not a toptrace segment (no segment tag: render it with "
                      "`toptrace render SCENE --mp4 FILE --segment I/N`)");
   s.tag = *tag;
   return s;
+}
+
+// Reads every packet of `s` once (no decoding) and checks that the file holds what its tag
+// says, whole; sets s.frame_duration. Leaves the demuxer at the start again.
+void check_whole(Segment& s) {
+  const std::string name = s.path.string();
+  const SegmentTag& t = s.tag;
+  const auto fail = [&](const std::string& why) {
+    throw InputError(
+        fmt::format("{}: segment {}/{} is not whole: {} (its tag says {} frames; "
+                    "render it again)",
+                    name, t.index, t.count, why, t.frames));
+  };
+  AVStream& v = *s.video;
+  const int listed = avformat_index_get_entries_count(&v);
+  if (listed != t.frames) fail(fmt::format("its index lists {} frames", listed));
+  // The data of every listed packet must lie inside the file: bytes cut off the end are missing
+  // data even where the index (moov, at the front) is whole.
+  const std::int64_t size = avio_size(s.format->pb);
+  for (int i = 0; i < listed; ++i) {
+    const AVIndexEntry* e = avformat_index_get_entry(&v, i);
+    if (!e || e->size <= 0 || (size >= 0 && e->pos + e->size > size))
+      fail(
+          fmt::format("frame data of packet {} lies past the end of the file ({} bytes)", i, size));
+  }
+  av::PacketPtr packet(av_packet_alloc());
+  if (!packet) throw RuntimeError(name + ": out of memory for a packet");
+  std::int64_t packets = 0, max_pts = -1, duration = 0;
+  std::vector<bool> seen(static_cast<std::size_t>(t.frames), false);
+  for (;;) {
+    const int got = av_read_frame(s.format.get(), packet.get());
+    if (got == AVERROR_EOF) break;
+    if (got < 0) fail(fmt::format("packet {} cannot be read: {}", packets, av::error_text(got)));
+    if (packet->stream_index != v.index) {
+      av_packet_unref(packet.get());
+      continue;
+    }
+    const bool corrupt = packet->flags & AV_PKT_FLAG_CORRUPT;
+    const bool key = packet->flags & AV_PKT_FLAG_KEY;
+    const std::int64_t pts = packet->pts, d = packet->duration;
+    av_packet_unref(packet.get());
+    if (corrupt) fail(fmt::format("packet {} is cut short", packets));
+    if (packets == 0 && !key) fail("its first frame is not a key frame");
+    if (d <= 0 || (duration != 0 && d != duration))
+      fail(fmt::format("packet {} lasts {} ticks, the others {}", packets, d, duration));
+    duration = d;
+    // pts in frames: toptrace writes frame k at pts k (the stream counts in 1/fps or a multiple).
+    if (pts == AV_NOPTS_VALUE || pts % d != 0 || pts / d < 0 || pts / d >= t.frames ||
+        seen[static_cast<std::size_t>(pts / d)])
+      fail(fmt::format("packet {} shows a frame outside 0 ... {} or twice", packets, t.frames - 1));
+    seen[static_cast<std::size_t>(pts / d)] = true;
+    max_pts = std::max(max_pts, pts / d);
+    if (++packets > t.frames) fail(fmt::format("it holds more than {} packets", t.frames));
+  }
+  if (packets != t.frames) fail(fmt::format("it holds {} frames", packets));
+  if (max_pts != t.frames - 1) fail(fmt::format("its last frame is {}", max_pts));
+  s.frame_duration = av_mul_q(AVRational{static_cast<int>(duration), 1}, v.time_base);
+  if (s.frame_duration.num <= 0 || s.frame_duration.den <= 0) fail("it has no frame rate");
+  if (av_seek_frame(s.format.get(), v.index, 0, AVSEEK_FLAG_BACKWARD) < 0)
+    throw InputError(name + ": cannot read the segment again from its start");
 }
 
 // The segments sorted by index, checked to be the complete set of one render, with one set of
@@ -112,21 +185,28 @@ void check_complete(std::vector<Segment>& segments) {
     const auto [it, fresh] = by_index.emplace(s.tag.index, &s);
     require_input(fresh, fmt::format("{}: segment {}/{} is given twice (also {})", name,
                                      s.tag.index, s.tag.count, it->second->path.string()));
+    // The frame rate from the packets' durations: the average libavformat derives from a
+    // segment's frame count and length is off for one whose last GOP is a lone frame.
     const AVCodecParameters& q = *s.video->codecpar;
     const bool same = q.codec_id == p.codec_id && q.width == p.width && q.height == p.height &&
                       q.extradata_size == p.extradata_size &&
                       std::equal(q.extradata, q.extradata + q.extradata_size, p.extradata) &&
-                      av_cmp_q(s.video->avg_frame_rate, first.video->avg_frame_rate) == 0;
+                      av_cmp_q(s.frame_duration, first.frame_duration) == 0;
     require_input(same, fmt::format("{}: its video parameters (codec, size, frame rate, H.264 "
                                     "headers) differ from {}'s",
                                     name, first.path.string()));
   }
+  // Name the first few missing segments; a forged count must not make a list of them all.
+  constexpr std::size_t kNamed = 10;
   std::vector<std::string> missing;
-  for (std::size_t i = 1; i <= first.tag.count; ++i)
+  std::size_t missing_count = first.tag.count - by_index.size();
+  for (std::size_t i = 1; i <= first.tag.count && missing.size() < kNamed; ++i)
     if (!by_index.count(i)) missing.push_back(fmt::format("{}/{}", i, first.tag.count));
-  require_input(missing.empty(), fmt::format("{}: missing segment{} {} of render {}",
-                                             first.path.string(), missing.size() > 1 ? "s" : "",
-                                             fmt::join(missing, ", "), first.tag.render));
+  if (missing_count > missing.size())
+    missing.push_back(fmt::format("and {} more", missing_count - missing.size()));
+  require_input(missing_count == 0, fmt::format("{}: missing segment{} {} of render {}",
+                                                first.path.string(), missing_count > 1 ? "s" : "",
+                                                fmt::join(missing, ", "), first.tag.render));
   std::int64_t next = 0;
   for (const Segment& s : segments) {
     require_input(s.tag.first_frame == next,
@@ -139,24 +219,49 @@ void check_complete(std::vector<Segment>& segments) {
                             next, first.tag.total_frames));
 }
 
+// Before any work: the output is a file in a folder that exists, and none of the inputs.
+void check_output(const std::filesystem::path& output,
+                  const std::vector<std::filesystem::path>& paths) {
+  const std::string name = output.string();
+  std::error_code ec;
+  require_input(!std::filesystem::is_directory(output, ec),
+                "merge: " + name + " is a folder, expected the joined MP4's file name");
+  const auto parent = output.parent_path();
+  require_input(parent.empty() || std::filesystem::is_directory(parent, ec),
+                name + ": cannot write MP4: folder " + parent.string() + " does not exist");
+  refuse_output_among_inputs(output, paths, "merge");
+}
+
 }  // namespace
+
+SegmentFile verify_segment(const std::filesystem::path& path,
+                           const std::optional<SegmentTag>& expected) {
+  Segment s = open_segment(path);
+  if (expected && format_segment_tag(*expected) != format_segment_tag(s.tag))
+    throw InputError(path.string() + ": its tag reads \"" + format_segment_tag(s.tag) +
+                     "\", expected \"" + format_segment_tag(*expected) + "\"");
+  check_whole(s);
+  const AVRational fps = av_inv_q(s.frame_duration);
+  return {s.tag, fps.num, fps.den};
+}
 
 MergeResult merge_segments(const std::filesystem::path& output,
                            const std::vector<std::filesystem::path>& paths) {
   require_input(!paths.empty(), "merge: no segments given");
+  check_output(output, paths);
   std::vector<Segment> segments;
-  for (const auto& path : paths) segments.push_back(open_segment(path));
+  for (const auto& path : paths) {
+    segments.push_back(open_segment(path));
+    check_whole(segments.back());
+  }
   check_complete(segments);
 
   const Segment& first = segments.front();
-  const AVRational fps = first.video->avg_frame_rate;
-  require_input(fps.num > 0 && fps.den > 0,
-                first.path.string() + ": the segment has no frame rate");
-  const AVRational frame_tb = av_inv_q(fps);  // one tick per frame, as Mp4Writer writes
+  const AVRational frame_tb = first.frame_duration;  // one tick per frame, as Mp4Writer writes
+  const AVRational fps = av_inv_q(frame_tb);
   const std::string name = output.string();
-  const auto parent = output.parent_path();
-  require_input(parent.empty() || std::filesystem::is_directory(parent),
-                name + ": cannot write MP4: folder " + parent.string() + " does not exist");
+  const std::string kept = "nothing was written to " + name;
+  throw_if_interrupted(kept);
 
   AtomicFile file(output);
   const std::string temp = file.temp_path().string();
@@ -185,6 +290,10 @@ MergeResult merge_segments(const std::filesystem::path& output,
   const int header = avformat_write_header(out.get(), &options);
   av_dict_free(&options);
   av::check(header, name + ": writing the MP4 header");
+  const auto check_io = [&](const std::string& what) {
+    if (out->pb->error < 0) av::check(out->pb->error, name + ": " + what);
+  };
+  check_io("writing the MP4 header");
 
   av::PacketPtr packet(av_packet_alloc());
   if (!packet) throw RuntimeError(name + ": out of memory for a packet");
@@ -192,6 +301,7 @@ MergeResult merge_segments(const std::filesystem::path& output,
   for (const Segment& s : segments) {
     std::int64_t packets = 0;
     for (;;) {
+      throw_if_interrupted(kept);
       const int got = av_read_frame(s.format.get(), packet.get());
       if (got == AVERROR_EOF) break;
       if (got < 0)
@@ -209,7 +319,7 @@ MergeResult merge_segments(const std::filesystem::path& output,
       av_packet_rescale_ts(packet.get(), frame_tb, stream->time_base);
       av::check(av_interleaved_write_frame(out.get(), packet.get()),
                 name + ": writing video data to " + temp);
-      if (out->pb->error < 0) av::check(out->pb->error, name + ": writing video data to " + temp);
+      check_io("writing video data to " + temp);
       ++packets;
     }
     require_input(packets == s.tag.frames,
@@ -218,8 +328,9 @@ MergeResult merge_segments(const std::filesystem::path& output,
     result.frames += packets;
     ++result.segments;
   }
+  throw_if_interrupted(kept);
   av::check(av_write_trailer(out.get()), name + ": writing the MP4 trailer (moov)");
-  if (out->pb->error < 0) av::check(out->pb->error, name + ": writing the MP4");
+  check_io("writing the MP4");
   av::check(avio_closep(&out->pb), name + ": closing the MP4 file");
   out.reset();
   file.commit();

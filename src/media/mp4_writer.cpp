@@ -286,6 +286,7 @@ void Mp4Writer::finish() {
     if (m.format->pb->error < 0) av::check(m.format->pb->error, m.name() + ": writing the MP4");
     av::check(avio_closep(&m.format->pb), m.name() + ": closing the MP4 file");
     m.format.reset();
+    if (m.options.verify) m.options.verify(m.file->temp_path());
     m.file->commit();
     m.committed = true;
     m.open = false;

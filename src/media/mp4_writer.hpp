@@ -12,6 +12,7 @@
 // written: the final path holds a complete, playable MP4 or nothing.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -41,6 +42,9 @@ struct Mp4Options {
   // The output folder the file is confined to (AtomicFile): no symbolic link inside it is
   // followed. Empty: the path as given.
   std::filesystem::path confined_to;
+  // Called by finish() with the complete temporary file before it gets its final name (a
+  // segment is read back and checked against its tag); an exception from it discards the file.
+  std::function<void(const std::filesystem::path&)> verify;
 };
 
 // The movie timescale (mvhd, edit lists) of toptrace's MP4s: fps.num * 2^k >= 10000, the one the
@@ -75,7 +79,8 @@ class Mp4Writer {
   // Appends one frame (pts = number of frames written so far). Throws InputError on a size
   // mismatch, RuntimeError when encoding or writing fails (the writer is then aborted).
   void write(const Image& frame);
-  // Drains the encoder, writes the trailer (moving moov to the front), renames into place.
+  // Drains the encoder, writes the trailer (moving moov to the front), runs options.verify on
+  // the temporary file, renames into place.
   void finish();
   // Removes the temporary file; nothing appears at the final path. Idempotent, never throws.
   void abort() noexcept;

@@ -243,15 +243,7 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
 void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png,
                      const std::filesystem::path& root) {
   AtomicFile file = make_atomic_file(path, root);
-  const auto fail = [&](int error) {
-    throw RuntimeError("cannot write PNG " + path.string() + ": " +
-                       std::generic_category().message(error));
-  };
-  std::FILE* raw = std::fopen(file.temp_path().c_str(), "wb");
-  if (!raw) fail(errno);
-  std::unique_ptr<std::FILE, decltype(&std::fclose)> out(raw, &std::fclose);
-  if (std::fwrite(png.data(), 1, png.size(), out.get()) != png.size()) fail(errno);
-  if (std::fclose(out.release()) != 0) fail(errno);  // a full disk shows here at the latest
+  file.write(png.data(), png.size());  // names the file and the reason (a full disk) on failure
   file.commit();
 }
 

@@ -36,7 +36,9 @@ class PngEncoder {
 std::vector<std::uint8_t> encode_png(const Image& image);
 
 // Writes bytes from encode_png() to `path` through a temporary file renamed into place, so the
-// path holds a whole PNG or nothing. Throws RuntimeError naming the file when it cannot.
+// path holds a whole PNG or nothing. Throws InputError naming the file when it cannot be created
+// (its folder is missing; a folder or, confined, a link is in the way), RuntimeError with the
+// reason when writing fails (a full disk).
 // With `root`, confined to that output folder (AtomicFile): no symbolic link inside it is followed.
 void write_png_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& png,
                      const std::filesystem::path& root = {});

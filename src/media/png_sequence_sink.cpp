@@ -12,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <system_error>
 #include <thread>
 #include <utility>
@@ -19,14 +20,15 @@
 
 #include "media/frame_sink.hpp"
 #include "media/png.hpp"
-#include "util/confined_dir.hpp"
 #include "util/error.hpp"
+#include "util/file_record.hpp"
 
 namespace toptrace::media {
 
 struct PngSequenceSink::Impl {
   std::filesystem::path folder;
   std::filesystem::path root;  // confined to it, when not empty
+  FileRecord record;           // the frames an earlier sequence wrote here
   std::size_t queue_bytes;
   std::size_t threads;
 
@@ -48,6 +50,7 @@ struct PngSequenceSink::Impl {
   Impl(std::filesystem::path dir, const PngSequenceOptions& o, std::filesystem::path confined_to)
       : folder(std::move(dir)),
         root(std::move(confined_to)),
+        record(root, folder),
         queue_bytes(o.queue_bytes),
         threads(o.threads > 0 ? static_cast<std::size_t>(o.threads)
                               : std::max(1u, std::thread::hardware_concurrency())) {}
@@ -123,6 +126,8 @@ struct PngSequenceSink::Impl {
         write_png_bytes(folder / frame_name(node.key()), node.mapped(), root);
       } catch (const RuntimeError& e) {
         failed = std::make_exception_ptr(RuntimeError(std::string(e.what()) + "; " + kept()));
+      } catch (const InputError& e) {  // a folder or a link where the frame goes
+        failed = std::make_exception_ptr(InputError(std::string(e.what()) + "; " + kept()));
       } catch (...) {
         failed = std::current_exception();
       }
@@ -135,6 +140,29 @@ struct PngSequenceSink::Impl {
       moved.notify_all();
     }
     writing = false;
+  }
+
+  // The frames an earlier sequence left beyond this one's (their record says so) go, and the
+  // record lists this sequence's: a rerun that writes fewer frames leaves none of the old ones.
+  void settle_record() {
+    bool changed = false;
+    for (const std::string& name : std::set<std::string>(record.names())) {
+      long long k = -1;
+      char end = 0;
+      if (std::sscanf(name.c_str(), "frame_%lld.pn%c", &k, &end) == 2 && end == 'g' &&
+          name == frame_name(k) && k >= written) {
+        record.remove(name);
+        changed = true;
+      }
+    }
+    for (std::int64_t k = 0; k < written; ++k) {
+      const std::string name = frame_name(k);
+      if (!record.holds(name)) {
+        record.add(name);
+        changed = true;
+      }
+    }
+    if (changed) record.save();
   }
 
   void stop(bool drop) noexcept {
@@ -157,19 +185,19 @@ PngSequenceSink::PngSequenceSink(std::filesystem::path folder, PngSequenceOption
                                  std::filesystem::path confined_to)
     : impl_(std::make_unique<Impl>(std::move(folder), options, std::move(confined_to))) {
   const std::filesystem::path& dir = impl_->folder;
-  if (!impl_->root.empty()) {  // made, or found, without following a link inside the root
-    const ConfinedDir made(impl_->root, dir.lexically_relative(impl_->root), dir);
-    (void)made;
+  // Confined: the folders are made with the first frame, without following a link inside the
+  // root (AtomicFile). As written: the folder is made now, in a folder that exists.
+  if (impl_->root.empty()) {
+    const auto parent = dir.parent_path();
+    require_input(
+        parent.empty() || std::filesystem::is_directory(parent),
+        dir.string() + ": cannot write PNG frames: folder " + parent.string() + " does not exist");
+    std::error_code ec;
+    std::filesystem::create_directory(dir, ec);
+    require_input(!ec && std::filesystem::is_directory(dir),
+                  dir.string() + ": cannot create the PNG frame folder" +
+                      (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
   }
-  const auto parent = dir.parent_path();
-  require_input(
-      parent.empty() || std::filesystem::is_directory(parent),
-      dir.string() + ": cannot write PNG frames: folder " + parent.string() + " does not exist");
-  std::error_code ec;
-  std::filesystem::create_directory(dir, ec);
-  require_input(!ec && std::filesystem::is_directory(dir),
-                dir.string() + ": cannot create the PNG frame folder" +
-                    (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
   for (std::size_t i = 0; i < impl_->threads; ++i)
     impl_->workers.emplace_back([impl = impl_.get()] { impl->run(); });
 }
@@ -221,15 +249,28 @@ void PngSequenceSink::finish() {
   m.stop(false);  // the workers encode and write what is pending, then leave
   std::lock_guard lock(m.mutex);
   m.done = true;
-  if (m.error) std::rethrow_exception(m.error);
+  if (m.error) {
+    try {
+      m.settle_record();
+    } catch (...) {  // the write error says more
+    }
+    std::rethrow_exception(m.error);
+  }
   if (m.written != m.accepted)  // a worker left early without recording why: ours to fix
     throw RuntimeError(m.folder.string() + ": " + std::to_string(m.accepted - m.written) +
                        " PNG frames were not written");
+  m.settle_record();
 }
 
 void PngSequenceSink::abort() noexcept {
   impl_->stop(true);
   std::lock_guard lock(impl_->mutex);
+  if (!impl_->done) {
+    try {
+      impl_->settle_record();
+    } catch (...) {  // abort() never throws; the next sequence here settles it
+    }
+  }
   impl_->done = true;
 }
 

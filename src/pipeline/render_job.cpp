@@ -12,6 +12,7 @@
 #include "media/frame_sink.hpp"
 #include "media/mp4_segments.hpp"
 #include "media/png.hpp"
+#include "options/limits.hpp"
 #include "render/renderer.hpp"
 #include "render/side_by_side_renderer.hpp"
 #include "scene/scene_motion.hpp"
@@ -44,6 +45,8 @@ Sink make_sink(const AnimationJob& job, const scene::Scene& scene,
   const options::AnimationOptions& a = scene.rendering.animation;
   require_input(!job.segment || (!job.mp4.empty() && job.frames_dir.empty()),
                 "--segment: only with --mp4 (and without --frames)");
+  static_assert(media::kMaxSegmentTotalFrames >= options::kMaxVideoFrames,
+                "a segment's tag must hold any animation's frame count");
   Sink out{nullptr, {0, frames}};
   std::vector<std::unique_ptr<media::FrameSink>> sinks;
   if (!job.mp4.empty()) {
@@ -59,8 +62,12 @@ Sink make_sink(const AnimationJob& job, const scene::Scene& scene,
     if (job.segment) {
       const media::FrameRange r = out.range =
           media::segment_frames(frames, mp4.gop_frames, job.segment->index, job.segment->count);
-      mp4.description = media::format_segment_tag(
-          {job.segment->index, job.segment->count, r.first, r.end - r.first, frames, job.render});
+      const media::SegmentTag tag{
+          job.segment->index, job.segment->count, r.first, r.end - r.first, frames, job.render};
+      mp4.description = media::format_segment_tag(tag);
+      // Read back and checked against its tag before it gets its final name: a present segment
+      // is a whole one (docs/cluster.md resubmits on that).
+      mp4.verify = [tag](const std::filesystem::path& temp) { media::verify_segment(temp, tag); };
     }
     sinks.push_back(std::make_unique<media::Mp4Sink>(job.mp4, mp4));
   }
@@ -79,7 +86,8 @@ Sink make_sink(const AnimationJob& job, const scene::Scene& scene,
 // Writes the frames of `out.range`, frame k drawn by `draw(k, image)` into a buffer the sinks are
 // done with, stopping early on SIGINT/SIGTERM.
 template <typename DrawFrame>
-AnimationResult write_frames(const Sink& out, bool quiet, DrawFrame draw) {
+AnimationResult write_frames(const Sink& out, const AnimationJob& job, DrawFrame draw) {
+  const bool quiet = job.quiet;
   media::FrameSink& sink = *out.sink;
   const media::FrameRange range = out.range;
   AnimationResult result;
@@ -95,6 +103,14 @@ AnimationResult write_frames(const Sink& out, bool quiet, DrawFrame draw) {
     draw(k, image);
     sink.write(std::move(image));
     progress.update(k - range.first + 1);
+  }
+  if (result.interrupted && (job.whole_or_nothing || job.segment)) {
+    sink.abort();  // nothing incomplete at a final path, not even a playable part
+    progress.finish();
+    result.discarded = true;
+    result.frames = 0;
+    result.summary = "nothing (these outputs are written whole or not at all)";
+    return result;
   }
   sink.finish();
   progress.finish();
@@ -138,7 +154,7 @@ AnimationResult SceneRenderer::animate(const AnimationJob& job) const {
   viz::AnimationFrames frames(trajectory_, scene_.rendering.view, a, scene::animation_span(scene_),
                               options.width, options.height);
   return write_frames(
-      make_sink(job, scene_, options, frames.count()), job.quiet,
+      make_sink(job, scene_, options, frames.count()), job,
       [&](std::int64_t k, Image& image) { renderer.render_into(frames.frame(k), image); });
 }
 
@@ -156,7 +172,7 @@ AnimationResult SceneRenderer::animate_beside(const SceneRenderer& right,
   render::SideBySideRenderer renderer(left_options, right_options);
   scene::Scene titled = scene_;
   titled.title = scene_.title + " | " + right.scene_.title;
-  return write_frames(make_sink(job, titled, options, frames.count()), job.quiet,
+  return write_frames(make_sink(job, titled, options, frames.count()), job,
                       [&](std::int64_t k, Image& whole) {
                         renderer.render_into(frames.left(k), frames.right(k), whole);
                       });

@@ -36,12 +36,17 @@ struct AnimationJob {
   // `toptrace merge` joins only segments of one render; needs an MP4 and no frame folder.
   std::optional<options::Part> segment;
   std::string render;
+  // The outputs are whole or absent: SIGINT/SIGTERM discards them instead of finishing them
+  // with the frames so far (a segment, always; a sweep job's and a figure set's videos: what a
+  // later step takes as complete). A plain render keeps its shorter, playable video.
+  bool whole_or_nothing = false;
 };
 
 struct AnimationResult {
   std::int64_t frames = 0;          // frames written
   std::int64_t frames_planned = 0;  // of this job (a segment's own)
   bool interrupted = false;         // SIGINT/SIGTERM stopped it early (outputs hold what was done)
+  bool discarded = false;           // interrupted, and the outputs were whole_or_nothing: none
   std::string summary;              // what was written, for the user
 };
 

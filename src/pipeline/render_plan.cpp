@@ -12,6 +12,7 @@
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::pipeline {
 
@@ -39,8 +40,7 @@ void RenderPlan::confine_to(const std::filesystem::path& root) {
 
 RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
                               bool keep_sizes, bool quiet) {
-  RenderPlan plan;
-  std::filesystem::create_directories(dir);
+  RenderPlan plan;  // the folders are made by the writer, when a file is whole
   const std::string where = s.source.string() + ": output";
   if (s.rendering.outputs.empty()) {
     plan.add_still(s, s.simulation.duration, dir / (s.source.stem().string() + ".png"), 0, 0);
@@ -142,7 +142,17 @@ AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
   beside = beside_of(s, plan, beside, loaded);
   check_plan_memory(s, plan, beside);
   const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
-  for (const StillJob& job : plan.stills) say(renderer.still(job));
+  std::size_t stills = 0;
+  for (const StillJob& job : plan.stills) {
+    if (interrupted()) {  // what is written stays whole; the rest is not begun
+      AnimationResult r;
+      r.interrupted = true;
+      r.summary = fmt::format("the {} of {} stills written before it", stills, plan.stills.size());
+      return r;
+    }
+    say(renderer.still(job));
+    ++stills;
+  }
   if (!plan.animation) return {};
   AnimationResult r;
   if (beside) {

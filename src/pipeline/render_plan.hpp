@@ -30,9 +30,9 @@ struct RenderPlan {
   void confine_to(const std::filesystem::path& root);
 };
 
-// The scene's [[output]] list, paths inside `dir` (which is made; paths are checked relative,
-// without "..", and confined to `dir`), or without outputs one still at the duration named after
-// the scene.
+// The scene's [[output]] list, paths inside `dir` (made by the writer when a file is whole;
+// paths are checked relative, without "..", and confined to `dir`), or without outputs one still
+// at the duration named after the scene.
 // `keep_sizes`: per-output sizes apply (false when the command line set the size).
 RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
                               bool keep_sizes, bool quiet);
@@ -58,7 +58,8 @@ void check_plan_memory(const scene::Scene& s, const RenderPlan& plan,
                        const scene::Scene* beside = nullptr);
 
 // Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, then the
-// animation. `say` gets a line per file
+// animation; SIGINT/SIGTERM (with an InterruptGuard installed) stops it between stills or
+// frames, with the result interrupted. `say` gets a line per file
 // written; returns the animation's result (frames 0 when there is none). The animation shows
 // `beside` to the right of `s` when given, else the scene `s`'s [animation].beside names (loaded
 // and checked by check_beside), else `s` alone.

@@ -109,7 +109,11 @@ std::vector<std::filesystem::path> write_figure(const Figure& figure,
   for (Format format : formats) {
     const std::string bytes = bytes_of(figure, layout, format, options);
     const std::filesystem::path path = stem.string() + extension(format);
-    write_file_atomically(path, [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); });
+    const auto write = [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); };
+    if (options.confined_to.empty())
+      write_file_atomically(path, write);
+    else
+      write_file_atomically(path, options.confined_to, write);
     written.push_back(path);
   }
   return written;

@@ -22,6 +22,9 @@ enum class Format { Png, Pdf, Svg };
 struct WriteOptions {
   double dpi = 300.0;  // PNG resolution: the PNG is round(points × dpi / 72) pixels
   std::string pdf_creation_date = "2000-01-01T00:00:00Z";  // ISO 8601, written into the PDF
+  // The output folder the files are confined to (util/atomic_file.hpp): no symbolic link inside
+  // it is followed. Empty: the stem as given.
+  std::filesystem::path confined_to;
 };
 
 // Writes STEM.png, STEM.pdf and/or STEM.svg (the extension is appended to the stem), each

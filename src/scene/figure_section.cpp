@@ -61,15 +61,20 @@ void read_figure(const TableReader& root, Scene& scene) {
   t->refuse_unknown_keys(kFigureKeys);
   FigureDef f;
   f.name = t->optional_string("name").value_or("");
-  const bool name_ok = !f.name.empty() && std::all_of(f.name.begin(), f.name.end(), [](char c) {
-    return std::islower(static_cast<unsigned char>(c)) ||
-           std::isdigit(static_cast<unsigned char>(c)) || c == '-';
-  });
+  const bool name_ok = !f.name.empty() && f.name.size() <= kMaxFigureName &&
+                       std::all_of(f.name.begin(), f.name.end(), [](char c) {
+                         return std::islower(static_cast<unsigned char>(c)) ||
+                                std::isdigit(static_cast<unsigned char>(c)) || c == '-';
+                       });
   if (!name_ok)
     t->has("name")
-        ? t->fail("name", "found \"" + f.name +
-                              "\", expected a file stem of a-z, 0-9 and '-', e.g. "
-                              "\"fig-awakened\"")
+        ? t->fail("name", "found \"" +
+                              (f.name.size() > 40 ? f.name.substr(0, 40) + "..." : f.name) + "\"" +
+                              (f.name.size() > kMaxFigureName
+                                   ? " (" + std::to_string(f.name.size()) + " characters)"
+                                   : "") +
+                              ", expected a file stem of 1 to " + std::to_string(kMaxFigureName) +
+                              " characters a-z, 0-9 and '-', e.g. \"fig-awakened\"")
         : t->fail_missing("name", "the stem of the figure's files, e.g. \"fig-awakened\"");
   if (!t->has("kind")) t->fail_missing("kind", "one of: " + options::quoted_list(kFigureKindNames));
   f.kind = kFigureKinds[*optional_choice(*t, "kind", kFigureKindNames)];

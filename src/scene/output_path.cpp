@@ -3,6 +3,7 @@
 #include <string>
 
 #include "util/error.hpp"
+#include "util/relative_path.hpp"
 
 namespace toptrace::scene {
 
@@ -19,6 +20,10 @@ std::filesystem::path resolve_output_path(const std::filesystem::path& output_di
   for (const std::filesystem::path& part : p)
     require_input(part != "..",
                   head + found + "expected a path inside the output folder (no '..' component)");
+  // The rest of the one rule every path inside a folder keeps (util/relative_path.hpp): names
+  // a file system takes, no control characters; refused here, not half-way through a render.
+  if (const auto problem = relative_path_problem(relative))
+    throw InputError(head + found + *problem);
   return output_dir / p;
 }
 

@@ -59,7 +59,8 @@ struct FigureDef {
     Equivalence,  // <name>.json: the motion by (hb8, hb9), (ss6) and (ss7.1) in a k frame
   };
   Kind kind = Kind::TracePanels;
-  std::string name;                    // the files' stem in the figure set folder: [a-z0-9-]+
+  std::string name;                    // the files' stem in the figure set folder: [a-z0-9-]+,
+                                       // at most kMaxFigureName characters
   std::optional<double> at;            // the stills' time, s; none: the duration, or for an
                                        // awakened top the time of θmax (an16)
   int columns = 0;                     // panels per row (0: all in one row)
@@ -68,6 +69,9 @@ struct FigureDef {
 };
 inline constexpr std::array<std::string_view, 6> kFigureKindNames = {
     "body-diagram", "trace-panels", "potential", "frequency", "video", "equivalence"};
+// The longest figure name: its files (<name>.png, .csv, ..., with a temporary suffix while
+// written) stay far inside a file system's 255 bytes.
+inline constexpr std::size_t kMaxFigureName = 100;
 
 // [body].cone as written, SI: pictures draw the cone with these proportions.
 struct ConeShape {

@@ -72,7 +72,13 @@ Origins apply_variant(toml::table& document, const SceneVariant& variant) {
     toml::table* table = &document;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       toml::node* next = table->get(parts[i]);
-      if (!next) next = &table->insert_or_assign(parts[i], toml::table{}).first->second;
+      if (!next) {
+        next = &table->insert_or_assign(parts[i], toml::table{}).first->second;
+        // A table the setting made is where the setting was written: a refusal of it (a key
+        // it lacks, a cross-check) points into the sweep or figure file, not at line 1 of the
+        // scene.
+        if (!s.origins.empty()) origins[next] = s.origins.front();
+      }
       table = next->as_table();
       require_input(table != nullptr, s.where + ": \"" + s.key + "\": found a value at '" +
                                           parts[i] +

@@ -55,7 +55,10 @@ std::vector<VaryKey> vary_keys(const TableReader& vary) {
 }  // namespace
 
 Sweep load_sweep(const std::filesystem::path& file) {
-  const std::string text = text_of(file);
+  return parse_sweep(text_of(file), file);
+}
+
+Sweep parse_sweep(std::string_view text, const std::filesystem::path& file, std::size_t max_jobs) {
   const toml::table document = parse_toml(text, file.string());
   const TableReader root(document, "", file.string());
   root.refuse_unknown_keys(kSweepKeys);
@@ -84,13 +87,16 @@ Sweep load_sweep(const std::filesystem::path& file) {
                                      "takes the i-th value of every list)",
                                      k.values->size(), k.values->size() == 1 ? "" : "s",
                                      keys.front().values->size(), keys.front().key));
+    if (keys.front().values->size() > max_jobs)  // the job cap holds for zip as well
+      vary.fail(keys.front().key, fmt::format("found {} values, expected at most {} jobs",
+                                              keys.front().values->size(), max_jobs));
     for (std::size_t i = 0; i < keys.front().values->size(); ++i)
       picks.emplace_back(keys.size(), i);
   } else {
     double total = 1;
     for (const VaryKey& k : keys) total *= static_cast<double>(k.values->size());
-    if (total > static_cast<double>(kMaxSweepJobs))
-      vary.fail_table(fmt::format("found {:g} jobs, expected at most {}", total, kMaxSweepJobs));
+    if (total > static_cast<double>(max_jobs))
+      vary.fail_table(fmt::format("found {:g} jobs, expected at most {}", total, max_jobs));
     picks.push_back({});
     for (const VaryKey& k : keys) {
       std::vector<std::vector<std::size_t>> next;

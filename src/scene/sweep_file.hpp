@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/scene_variant.hpp"
@@ -38,5 +39,9 @@ inline constexpr std::size_t kMaxSweepJobs = 100000;
 // line and key (and the job, for a value its scene refuses): an empty sweep, a key the scene does
 // not have, a value the scene would refuse, lists of different lengths with combine = "zip".
 Sweep load_sweep(const std::filesystem::path& file);
+// The same for a sweep file's text; `file` names it in messages and places it (its scene is
+// relative to its folder). `max_jobs` below kMaxSweepJobs lets the fuzz target stay fast.
+Sweep parse_sweep(std::string_view text, const std::filesystem::path& file,
+                  std::size_t max_jobs = kMaxSweepJobs);
 
 }  // namespace toptrace::scene

@@ -9,7 +9,10 @@
 #include <sstream>
 
 #include "util/atomic_file.hpp"
+#include "util/confined_dir.hpp"
 #include "util/error.hpp"
+#include "util/json_input.hpp"
+#include "util/relative_path.hpp"
 
 namespace toptrace::sweep {
 namespace {
@@ -17,7 +20,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr double kDeg = 180 / std::numbers::pi;
 
-std::string slurp(const std::filesystem::path& file) {
+std::string slurp(const std::filesystem::path& file) {  // the scene, for the fingerprint
   std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
@@ -34,18 +37,51 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
-// NaN and infinity as null, and back.
-double number_or_nan(const Json& j) {
-  return j.is_number() ? j.get<double>() : std::nan("");
-}
-
 }  // namespace
 
 std::string fingerprint(const scene::Sweep& sweep, const scene::SweepJob& job) {
   return fmt::format("{:016x}", fnv1a(slurp(sweep.scene) + "\n" + job.variant.describe()));
 }
 
-void write_result(const std::filesystem::path& file, const JobResult& r) {
+namespace {
+
+// A result is a few kB; a job's error a few lines. Anything far larger is not one.
+constexpr std::size_t kMaxResultBytes = std::size_t{4} << 20;
+constexpr std::size_t kMaxFailureBytes = std::size_t{1} << 20;
+constexpr std::size_t kMaxParameters = 1000;
+constexpr std::size_t kMaxOutputs = 1000;
+constexpr std::size_t kMaxTextBytes = 4096;
+
+std::filesystem::path file_of(const std::filesystem::path& dir, const scene::SweepJob& job,
+                              const char* name) {
+  return dir / job.folder / name;
+}
+
+// The file's bytes inside `dir` (a link inside it refused), or nothing when it is not there.
+std::optional<std::string> read_inside(const std::filesystem::path& dir, const scene::SweepJob& job,
+                                       const char* name, std::size_t max_bytes) {
+  const std::filesystem::path relative = std::filesystem::path(job.folder) / name;
+  std::error_code ec;
+  const auto folder = std::filesystem::symlink_status(dir / job.folder, ec);
+  if (std::filesystem::is_symlink(folder))  // never read (or written) through
+    throw InputError((dir / relative).string() + ": refusing to read through the symbolic link " +
+                     (dir / job.folder).string() + " (-> " +
+                     std::filesystem::read_symlink(dir / job.folder, ec).string() +
+                     ") inside the sweep's folder " + dir.string());
+  if (!std::filesystem::exists(folder) ||
+      !std::filesystem::exists(std::filesystem::symlink_status(dir / relative, ec)))
+    return std::nullopt;
+  return read_confined_file(dir, relative, dir / relative, max_bytes);
+}
+
+double maybe_number(const JsonInput& in, const Json& parent, const char* key,
+                    const std::string& where) {
+  return in.number_or_null(parent, key, where);
+}
+
+}  // namespace
+
+void write_result(const std::filesystem::path& dir, const JobResult& r) {
   Json parameters = Json::object();
   for (const auto& [key, value] : r.parameters) parameters[key] = value;
   const physics::RunReport& p = r.report;
@@ -69,51 +105,108 @@ void write_result(const std::filesystem::path& file, const JobResult& r) {
                      {"theta_deg", {{"min", p.theta_min * kDeg}, {"max", p.theta_max * kDeg}}},
                      {"first_theta_max", first},
                      {"outputs", r.outputs}};
-  write_file_atomically(file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+  write_file_atomically(dir / r.folder / kResultFile, dir,
+                        [&](std::ostream& out) { out << json.dump(2) << "\n"; });
 }
 
-std::optional<JobResult> read_result(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) return std::nullopt;
+JobResult parse_result(std::string_view text, const std::string& name) {
+  const JsonInput in(text, name);
+  const Json& j = in.root();
+  JobResult r;
+  r.job = static_cast<std::size_t>(in.integer(j, "job", "", 0, scene::kMaxSweepJobs));
+  r.folder = in.text(j, "folder", "", kMaxTextBytes);
+  r.fingerprint = in.hex(j, "fingerprint", "", 16);
+  const Json& parameters = in.object(j, "parameters", "");
+  if (parameters.size() > kMaxParameters) in.fail("parameters", "too many parameters");
+  for (const auto& [key, value] : parameters.items()) {
+    if (key.size() > kMaxTextBytes) in.fail("parameters", "a key too long");
+    r.parameters.emplace_back(
+        key, in.string_value(value, JsonInput::at("parameters", key), kMaxTextBytes));
+  }
+  r.integrator = in.text(j, "integrator", "", kMaxTextBytes);
+  r.duration = in.number(j, "duration_s", "");
+  r.dt = in.number(j, "dt_s", "");
+  if (!(r.duration >= 0) || !(r.dt >= 0)) in.fail("", "duration_s and dt_s must be >= 0");
+  physics::RunReport& p = r.report;
+  p.samples = static_cast<std::size_t>(in.integer(j, "samples", "", 0, INT64_MAX));
+  const Json& d = in.object(j, "drift", "");
+  p.drift = {
+      maybe_number(in, d, "energy_rel", "drift"), maybe_number(in, d, "k_dot_m_abs", "drift"),
+      maybe_number(in, d, "K_norm_abs", "drift"), maybe_number(in, d, "orthogonality", "drift"),
+      maybe_number(in, d, "omega3_abs", "drift")};
+  const Json& theta = in.object(j, "theta_deg", "");
+  p.theta_min = maybe_number(in, theta, "min", "theta_deg") / kDeg;
+  p.theta_max = maybe_number(in, theta, "max", "theta_deg") / kDeg;
+  if (const Json& f = in.member(j, "first_theta_max", ""); !f.is_null())
+    p.first_maximum =
+        physics::RunReport::Maximum{in.number(f, "t_s", "first_theta_max"),
+                                    in.number(f, "theta_deg", "first_theta_max") / kDeg};
+  const Json& outputs = in.array(j, "outputs", "", kMaxOutputs);
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const std::string where = JsonInput::at("outputs", i);
+    const std::string out = in.string_value(outputs[i], where, kMaxTextBytes);
+    if (const auto problem = relative_path_problem(out))
+      in.fail(where, "found \"" + out + "\", " + *problem);
+    r.outputs.push_back(out);
+  }
+  return r;
+}
+
+std::optional<JobResult> read_result(const std::filesystem::path& dir, const scene::SweepJob& job) {
+  const std::optional<std::string> text = read_inside(dir, job, kResultFile, kMaxResultBytes);
+  if (!text) return std::nullopt;
+  const std::string name = file_of(dir, job, kResultFile).string();
+  JobResult r = parse_result(*text, name);
+  // The folder is the sweep's to name, never the file's: a result that names another is not
+  // this job's (and nothing it names is read or written).
+  if (r.job != job.index || r.folder != job.folder)
+    throw InputError(fmt::format("{}: job: found job {} in folder \"{}\", expected job {} in {}",
+                                 name, r.job, r.folder, job.index, job.folder));
+  return r;
+}
+
+void write_failure(const std::filesystem::path& dir, const scene::SweepJob& job,
+                   const std::string& error) {
+  const Json json = {{"job", job.index}, {"error", error}};
+  write_file_atomically(file_of(dir, job, kFailureFile), dir,
+                        [&](std::ostream& out) { out << json.dump(2) << "\n"; });
+}
+
+namespace {
+
+// The failure record's error, validated as this job's.
+std::string parse_failure(const std::string& text, const std::string& name,
+                          const scene::SweepJob& job) {
+  const JsonInput in(text, name);
+  const std::int64_t index = in.integer(in.root(), "job", "", 0, scene::kMaxSweepJobs);
+  if (static_cast<std::size_t>(index) != job.index)
+    in.fail("job", fmt::format("found {}, expected {}", index, job.index));
+  return in.text(in.root(), "error", "", kMaxFailureBytes);
+}
+
+}  // namespace
+
+std::optional<std::string> read_failure(const std::filesystem::path& dir,
+                                        const scene::SweepJob& job) {
+  const std::string name = file_of(dir, job, kFailureFile).string();
   try {
-    const Json j = Json::parse(slurp(file));
-    JobResult r;
-    r.job = j.at("job").get<std::size_t>();
-    r.folder = j.at("folder").get<std::string>();
-    r.fingerprint = j.at("fingerprint").get<std::string>();
-    for (const auto& [key, value] : j.at("parameters").items())
-      r.parameters.emplace_back(key, value.get<std::string>());
-    r.integrator = j.at("integrator").get<std::string>();
-    r.duration = j.at("duration_s").get<double>();
-    r.dt = j.at("dt_s").get<double>();
-    physics::RunReport& p = r.report;
-    p.samples = j.at("samples").get<std::size_t>();
-    const Json& d = j.at("drift");
-    p.drift = {number_or_nan(d.at("energy_rel")), number_or_nan(d.at("k_dot_m_abs")),
-               number_or_nan(d.at("K_norm_abs")), number_or_nan(d.at("orthogonality")),
-               number_or_nan(d.at("omega3_abs"))};
-    p.theta_min = number_or_nan(j.at("theta_deg").at("min")) / kDeg;
-    p.theta_max = number_or_nan(j.at("theta_deg").at("max")) / kDeg;
-    if (const Json& f = j.at("first_theta_max"); !f.is_null())
-      p.first_maximum = physics::RunReport::Maximum{f.at("t_s").get<double>(),
-                                                    f.at("theta_deg").get<double>() / kDeg};
-    r.outputs = j.at("outputs").get<std::vector<std::string>>();
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string() + ": not a job result (" + e.what() + ")");
+    const std::optional<std::string> text = read_inside(dir, job, kFailureFile, kMaxFailureBytes);
+    if (!text) return std::nullopt;
+    return parse_failure(*text, name, job);
+  } catch (const InputError& e) {
+    return std::string("unreadable failure record: ") + e.what();
   }
 }
 
-void write_failure(const std::filesystem::path& file, std::size_t job, const std::string& error) {
-  const Json json = {{"job", job}, {"error", error}};
-  write_file_atomically(file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
-}
-
-std::optional<std::string> read_failure(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) return std::nullopt;
+void remove_failure(const std::filesystem::path& dir, const scene::SweepJob& job) {
+  const std::filesystem::path relative = std::filesystem::path(job.folder) / kFailureFile;
   try {
-    return Json::parse(slurp(file)).at("error").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
-    return "unreadable " + file.filename().string() + " (" + e.what() + ")";
+    const std::optional<std::string> text = read_inside(dir, job, kFailureFile, kMaxFailureBytes);
+    if (!text) return;
+    parse_failure(*text, (dir / relative).string(), job);  // this job's own record, else kept
+    remove_confined_file(dir, relative);
+  } catch (const InputError&) {
+    // Not a record this job left: not ours to remove.
   }
 }
 

@@ -26,15 +26,40 @@ std::optional<Shard> shard_from_slurm(const Environment& env) {
   const std::size_t task = *number("SLURM_ARRAY_TASK_ID");
   const auto lo = number("SLURM_ARRAY_TASK_MIN"), hi = number("SLURM_ARRAY_TASK_MAX");
   const auto count = number("SLURM_ARRAY_TASK_COUNT");
+  const std::size_t step = number("SLURM_ARRAY_TASK_STEP").value_or(1);  // --array=0-12:4
+  // The variables must agree: a task list that contradicts itself would deal jobs to no task
+  // or to two (MIN > MAX, a COUNT other than the tasks MIN ... MAX make, one of MIN and MAX
+  // alone, a task between the steps).
+  require_input(lo.has_value() == hi.has_value(),
+                fmt::format("{} is set without {}: expected both or neither",
+                            lo ? "SLURM_ARRAY_TASK_MIN" : "SLURM_ARRAY_TASK_MAX",
+                            lo ? "SLURM_ARRAY_TASK_MAX" : "SLURM_ARRAY_TASK_MIN"));
+  require_input(step >= 1, "SLURM_ARRAY_TASK_STEP: found 0, expected at least 1");
+  require_input(!lo || *lo <= *hi,
+                fmt::format("SLURM_ARRAY_TASK_MIN: found {}, above SLURM_ARRAY_TASK_MAX ({})",
+                            lo.value_or(0), hi.value_or(0)));
+  const std::size_t span = lo ? (*hi - *lo) / step + 1 : 0;  // tasks MIN, MIN + STEP, ... MAX
+  require_input(!lo || (*hi - *lo) % step == 0,
+                fmt::format("SLURM_ARRAY_TASK_MAX: found {}, not a step of {} from "
+                            "SLURM_ARRAY_TASK_MIN ({})",
+                            hi.value_or(0), step, lo.value_or(0)));
+  require_input(!count || *count >= 1, "SLURM_ARRAY_TASK_COUNT: found 0, expected at least 1");
+  require_input(!count || !lo || *count == span,
+                fmt::format("SLURM_ARRAY_TASK_COUNT: found {}, but SLURM_ARRAY_TASK_MIN ... _MAX "
+                            "({} ... {} in steps of {}) make {} tasks (a task list that is not "
+                            "one range: submit --array=0-(N-1))",
+                            count.value_or(0), lo.value_or(0), hi.value_or(0), step, span));
   const std::size_t first = lo.value_or(0);
-  const std::size_t n = count ? *count : (lo && hi ? *hi - *lo + 1 : 0);
+  const std::size_t n = count ? *count : span;
   require_input(n >= 1,
                 "SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT or "
                 "SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_MAX: expected a Slurm job array");
-  require_input(task >= first && task - first < n,
-                fmt::format("SLURM_ARRAY_TASK_ID: found {}, expected {} ... {} (the array's tasks)",
-                            task, first, first + n - 1));
-  return Shard{task - first + 1, n};
+  require_input(task >= first && (task - first) % step == 0 && (task - first) / step < n,
+                fmt::format("SLURM_ARRAY_TASK_ID: found {}, expected {} ... {}{} (the array's "
+                            "tasks)",
+                            task, first, first + (n - 1) * step,
+                            step > 1 ? fmt::format(" in steps of {}", step) : ""));
+  return Shard{(task - first) / step + 1, n};
 }
 
 std::vector<std::size_t> jobs_of(std::size_t jobs, const Shard& s) {

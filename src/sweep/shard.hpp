@@ -17,8 +17,10 @@ using Shard = options::Part;
 // "I/N" with 1 ≤ I ≤ N; InputError "--shard: found ..., expected ..." otherwise.
 Shard parse_shard(const std::string& text);
 
-// The shard a Slurm array task is, or nothing outside an array. `env` reads a variable (null when
-// unset). InputError naming the variable when one is malformed.
+// The shard a Slurm array task is, or nothing outside an array (SLURM_ARRAY_TASK_STEP honoured:
+// --array=0-12:4 is 4 shards). `env` reads a variable (null when unset). InputError naming the
+// variable when one is malformed or the variables disagree (MIN above MAX, a COUNT other than
+// the tasks MIN ... MAX make, MIN without MAX, a task outside them).
 using Environment = std::function<const char*(const char*)>;
 std::optional<Shard> shard_from_slurm(const Environment& env);
 

@@ -10,7 +10,9 @@
 #include "sweep/job_result.hpp"
 #include "sweep/sweep_run.hpp"
 #include "util/atomic_file.hpp"
+#include "util/confined_dir.hpp"
 #include "util/html.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::sweep {
 namespace {
@@ -52,15 +54,21 @@ std::vector<std::string> result_fields(const JobResult& r) {
           m ? number(m->t) : ""};
 }
 
-// The job's first PNG, small, for the page; the path relative to `dir`, or "".
-std::string thumbnail_of(const fs::path& dir, const JobResult& r) {
+// The job's first PNG, small, for the page; the path relative to `dir`, or "". The PNG is read
+// inside the job's folder (named by the sweep, not by the result), without following a link,
+// and the thumbnail written confined to `dir` likewise.
+std::string thumbnail_of(const fs::path& dir, const scene::SweepJob& job, const JobResult& r) {
   for (const std::string& out : r.outputs) {
     if (fs::path(out).extension() != ".png") continue;
-    const fs::path png = dir / r.folder / out;
-    if (!fs::exists(png)) continue;
-    const std::string thumb = "thumbs/" + r.folder + ".png";
-    fs::create_directories(dir / "thumbs");
-    media::write_png(dir / thumb, media::thumbnail(media::read_png(png), 240));
+    const fs::path relative = fs::path(job.folder) / out;
+    if (!confined_file_exists(dir, relative)) continue;
+    const std::string bytes =
+        read_confined_file(dir, relative, dir / relative, std::size_t{1} << 30);
+    const Image png =
+        media::decode_png({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()},
+                          (dir / relative).string());
+    const std::string thumb = "thumbs/" + job.folder + ".png";
+    media::write_png(dir / thumb, media::thumbnail(png, 240), dir);
     return thumb;
   }
   return "";
@@ -81,51 +89,63 @@ MergeResult merge_sweep(const scene::Sweep& sweep, const fs::path& dir) {
   std::string csv = summary_header(sweep) + "\n";
   std::string rows;
   for (const scene::SweepJob& job : sweep.jobs) {
+    throw_if_interrupted("summary.csv and index.html were not written");
     std::string cells = fmt::format("<td>{}</td>", job.index);
     for (const std::string& v : job.values)
       cells += fmt::format("<td>{}</td>", html_escape(plain(v)));
-    if (!is_complete(sweep, dir, job)) {
-      if (const auto error = read_failure(failure_file(dir, job))) {
+    const JobState state = job_state(sweep, dir, job);
+    const auto row = [&](const char* kind, const std::string& text) {
+      rows += fmt::format("<tr class=\"{}\">{}<td colspan=\"3\">{}</td></tr>\n", kind, cells,
+                          html_escape(text));
+    };
+    if (state.kind == JobState::Kind::Unreadable || state.kind == JobState::Kind::Stale) {
+      m.unreadable.emplace_back(job.index, state.why);
+      row("unreadable", "unreadable: " + state.why);
+      continue;
+    }
+    if (state.kind == JobState::Kind::Absent) {
+      if (const auto error = read_failure(dir, job)) {
         m.failed.emplace_back(job.index, *error);
-        rows += fmt::format("<tr class=\"failed\">{}<td colspan=\"3\">failed: {}</td></tr>\n",
-                            cells, html_escape(*error));
+        row("failed", "failed: " + *error);
       } else {
         m.missing.push_back(job.index);
-        rows += fmt::format("<tr class=\"missing\">{}<td colspan=\"3\">missing</td></tr>\n", cells);
+        row("missing", "missing");
       }
       continue;
     }
-    const JobResult r = *read_result(result_file(dir, job));
+    const JobResult& r = *state.result;
     ++m.complete;
     std::string line = std::to_string(job.index);
     for (const std::string& v : job.values) (line += ',') += csv_field(plain(v));
     for (const std::string& f : result_fields(r)) (line += ',') += csv_field(f);
     (csv += line) += '\n';
-    const std::string thumb = thumbnail_of(dir, r);
+    const std::string thumb = thumbnail_of(dir, job, r);
     const auto& max = r.report.first_maximum;
     rows += fmt::format(
         "<tr>{}<td>{}</td><td>|ΔE|/E ≤ {:.1e}<br>θ {:.2f}° … {:.2f}°{}</td>"
         "<td><a href=\"{}\">{}</a></td></tr>\n",
         cells,
         thumb.empty() ? "(no picture)"
-                      : fmt::format("<img src=\"{}\" alt=\"{}\">", thumb, r.folder),
+                      : fmt::format("<img src=\"{}\" alt=\"{}\">", html_escape(thumb),
+                                    html_escape(job.folder)),
         r.report.drift.energy_rel, r.report.theta_min * kDeg, r.report.theta_max * kDeg,
         max ? fmt::format("<br>first θmax {:.3f}° at {:.4f} s", max->theta * kDeg, max->t) : "",
-        html_escape(r.folder + "/result.json"), html_escape(r.folder));
+        html_escape(job.folder + "/result.json"), html_escape(job.folder));
   }
-  write_file_atomically(dir / "summary.csv", [&](std::ostream& out) { out << csv; });
+  throw_if_interrupted("summary.csv and index.html were not written");
+  write_file_atomically(dir / "summary.csv", dir, [&](std::ostream& out) { out << csv; });
   std::string head = "<th>job</th>";
   for (const std::string& key : sweep.keys) head += fmt::format("<th>{}</th>", html_escape(key));
   const std::string page = fmt::format(
       "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Sweep {0}</title>"
       "<style>body{{font-family:sans-serif;margin:2em}} table{{border-collapse:collapse}} "
       "td,th{{border:1px solid #ccc;padding:.3em .6em}} tr.failed{{background:#fdd}} "
-      "tr.missing{{background:#eee}}</style></head><body>\n<h1>Sweep {0}</h1>\n<p>{1} of {2} jobs "
-      "complete; <a href=\"summary.csv\">summary.csv</a>.</p>\n<table><thead><tr>{3}<th>picture"
-      "</th><th>numbers</th><th>result</th></tr></thead><tbody>\n{4}</tbody></table>\n</body></"
-      "html>\n",
+      "tr.unreadable{{background:#fdd}} tr.missing{{background:#eee}}</style></head><body>\n"
+      "<h1>Sweep {0}</h1>\n<p>{1} of {2} jobs complete; <a href=\"summary.csv\">summary.csv</a>."
+      "</p>\n<table><thead><tr>{3}<th>picture</th><th>numbers</th><th>result</th></tr></thead>"
+      "<tbody>\n{4}</tbody></table>\n</body></html>\n",
       html_escape(sweep.file.filename().string()), m.complete, sweep.jobs.size(), head, rows);
-  write_file_atomically(dir / "index.html", [&](std::ostream& out) { out << page; });
+  write_file_atomically(dir / "index.html", dir, [&](std::ostream& out) { out << page; });
   return m;
 }
 

@@ -18,8 +18,12 @@ JobResult run_one(const scene::Sweep& sweep, const fs::path& dir, const scene::S
                   bool quiet, bool& interrupted) {
   const scene::Scene s = scene::load_scene(sweep.scene, job.variant);
   const fs::path folder = job_folder(dir, job);
-  // The pictures: the scene's [[output]] list, as `toptrace render SCENE -o folder` writes it.
-  const pipeline::RenderPlan plan = pipeline::plan_scene_outputs(s, folder, true, quiet);
+  // The pictures: the scene's [[output]] list, as `toptrace render SCENE -o folder` writes it,
+  // but confined to the sweep's folder, so a link at the job's folder is refused too; a video is
+  // whole or absent (an interrupted job is not complete, and leaves no part of one).
+  pipeline::RenderPlan plan = pipeline::plan_scene_outputs(s, folder, true, quiet);
+  plan.confine_to(dir);
+  if (plan.animation) plan.animation->whole_or_nothing = true;
   JobResult r;
   const pipeline::AnimationResult a = pipeline::run_plan(s, plan, [&](const std::string& line) {
     if (!quiet) std::fputs((line + "\n").c_str(), stderr);
@@ -53,19 +57,31 @@ fs::path job_folder(const fs::path& dir, const scene::SweepJob& job) {
   return dir / job.folder;
 }
 fs::path result_file(const fs::path& dir, const scene::SweepJob& job) {
-  return job_folder(dir, job) / "result.json";
+  return job_folder(dir, job) / kResultFile;
 }
 fs::path failure_file(const fs::path& dir, const scene::SweepJob& job) {
-  return job_folder(dir, job) / "failed.json";
+  return job_folder(dir, job) / kFailureFile;
+}
+
+JobState job_state(const scene::Sweep& sweep, const fs::path& dir, const scene::SweepJob& job) {
+  try {
+    const std::optional<JobResult> r = read_result(dir, job);
+    if (!r) return {JobState::Kind::Absent, {}, std::nullopt};
+    const std::string want = fingerprint(sweep, job);
+    if (r->fingerprint != want)
+      return {JobState::Kind::Stale,
+              fmt::format("{}: the result of another scene or other values (fingerprint {}, "
+                          "expected {})",
+                          result_file(dir, job).string(), r->fingerprint, want),
+              std::nullopt};
+    return {JobState::Kind::Complete, {}, *r};
+  } catch (const InputError& e) {
+    return {JobState::Kind::Unreadable, e.what(), std::nullopt};
+  }
 }
 
 bool is_complete(const scene::Sweep& sweep, const fs::path& dir, const scene::SweepJob& job) {
-  try {
-    const auto r = read_result(result_file(dir, job));
-    return r && r->fingerprint == fingerprint(sweep, job);
-  } catch (const InputError&) {
-    return false;  // a broken result is redone
-  }
+  return job_state(sweep, dir, job).kind == JobState::Kind::Complete;  // a broken one is redone
 }
 
 std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const fs::path& dir,
@@ -84,23 +100,28 @@ std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const fs::path& dir,
       say(fmt::format("sweep: job {} ({}) complete already, skipped", j, job.folder));
       continue;
     }
-    std::error_code ec;
-    fs::remove(failure_file(dir, job), ec);
+    remove_failure(dir, job);  // only a record this job left
     try {
       bool stopped = false;
       const JobResult r = run_one(sweep, dir, job, quiet, stopped);
-      if (stopped) {  // the video keeps its frames so far, but the job is not complete
+      if (stopped) {  // its video is discarded; the job is not complete
         out.push_back({j, JobOutcome::Status::Interrupted, "interrupted"});
         continue;
       }
-      write_result(result_file(dir, job), r);
+      write_result(dir, r);
       out.push_back({j, JobOutcome::Status::Done, fmt::format("{} files", r.outputs.size() + 1)});
       say(fmt::format("sweep: job {} ({}) done: {}", j, job.folder, job.variant.describe()));
     } catch (const std::exception& e) {
-      fs::create_directories(job_folder(dir, job), ec);
-      write_failure(failure_file(dir, job), j, e.what());
-      out.push_back({j, JobOutcome::Status::Failed, e.what()});
-      say(fmt::format("sweep: job {} ({}) failed: {}", j, job.folder, e.what()));
+      // The job's error is kept whatever happens to its record: a failed.json that cannot be
+      // written (a full disk, a link) adds its own reason and the sweep goes on.
+      std::string error = e.what();
+      try {
+        write_failure(dir, job, error);
+      } catch (const std::exception& record) {
+        error += fmt::format("; and its {} could not be written: {}", kFailureFile, record.what());
+      }
+      out.push_back({j, JobOutcome::Status::Failed, error});
+      say(fmt::format("sweep: job {} ({}) failed", j, job.folder));  // the reason: the summary
     }
   }
   return out;

@@ -5,10 +5,12 @@
 // the others go on.
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scene/sweep_file.hpp"
+#include "sweep/job_result.hpp"
 
 namespace toptrace::sweep {
 
@@ -27,6 +29,17 @@ std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const std::filesyste
 std::filesystem::path job_folder(const std::filesystem::path& dir, const scene::SweepJob& job);
 std::filesystem::path result_file(const std::filesystem::path& dir, const scene::SweepJob& job);
 std::filesystem::path failure_file(const std::filesystem::path& dir, const scene::SweepJob& job);
+
+// What a job's folder holds: its result (Complete), none (Absent), a result of another scene or
+// values (Stale: its fingerprint differs), or a result.json that is not a job result or is
+// reached through a link (Unreadable); `why` says which, naming the file.
+struct JobState {
+  enum class Kind { Complete, Absent, Stale, Unreadable } kind = Kind::Absent;
+  std::string why;
+  std::optional<JobResult> result;  // Complete
+};
+JobState job_state(const scene::Sweep& sweep, const std::filesystem::path& dir,
+                   const scene::SweepJob& job);
 
 // True when the job's result is there and is this job's (fingerprint).
 bool is_complete(const scene::Sweep& sweep, const std::filesystem::path& dir,

@@ -1,6 +1,6 @@
 #pragma once
-// Errors that cross layers. InputError is the user's to fix (exit code 2); anything else is ours
-// or the machine's (exit code 1).
+// Errors that cross layers. InputError is the user's to fix (exit code 2), Interrupted a signal's
+// (exit code 130); anything else is ours or the machine's (exit code 1).
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +15,13 @@ class InputError : public std::runtime_error {
 
 // Something failed that the input did not cause: a GL context, a codec, a write.
 class RuntimeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// SIGINT or SIGTERM stopped a command before its work was whole (exit code 130). The message
+// says what was kept; nothing incomplete is left at a final path (util/interrupt.hpp).
+class Interrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -55,6 +55,9 @@ InterruptGuard::InterruptGuard() : saved_(std::make_unique<Saved>()) {
 
 InterruptGuard::~InterruptGuard() {
   for (int i = 0; i < 2; ++i) ::sigaction(kSignals[i], &saved_->previous[i], nullptr);
+  // The outermost guard's signal ends with it: code that runs later without a guard (the next
+  // command in a test process) must not find a stale flag.
+  if (saved_->previous[0].sa_handler != on_interrupt) g_signal.store(0);
 }
 
 bool interrupted() noexcept {
@@ -74,6 +77,11 @@ const char* interrupt_signal_name() noexcept {
     default:
       return "";
   }
+}
+
+void throw_if_interrupted(const std::string& what) {
+  if (interrupted())
+    throw Interrupted(std::string("interrupted by ") + interrupt_signal_name() + "; " + what);
 }
 
 }  // namespace toptrace

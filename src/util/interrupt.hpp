@@ -7,6 +7,7 @@
 // cannot reach anything else. It is a lock-free std::atomic<int>, set only by the handler
 // and cleared when the outermost guard is installed.
 #include <memory>
+#include <string>
 
 namespace toptrace {
 
@@ -26,11 +27,17 @@ class InterruptGuard {
   std::unique_ptr<Saved> saved_;
 };
 
-// True once SIGINT or SIGTERM arrived while a guard was installed.
+// True once SIGINT or SIGTERM arrived while a guard is installed (cleared when the outermost
+// guard goes).
 bool interrupted() noexcept;
 // The signal that set the flag (SIGINT = 2, SIGTERM = 15), 0 if none.
 int interrupt_signal() noexcept;
 // "SIGINT", "SIGTERM" or "" for messages.
 const char* interrupt_signal_name() noexcept;
+
+// Throws Interrupted("interrupted by SIGTERM; " + what) once a signal arrived: for the loops of
+// commands whose result is whole or absent (a library, a report, a segment, a joined video).
+// `what` says what was kept, e.g. "nothing was written to lib.json".
+void throw_if_interrupted(const std::string& what);
 
 }  // namespace toptrace

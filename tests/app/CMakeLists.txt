@@ -18,15 +18,23 @@ toptrace_add_test(app_tests
     faults_test.cpp
     segment_command_test.cpp
     output_confinement_test.cpp
+    write_faults_test.cpp
+    read_back_test.cpp
     memory_limit_test.cpp
     huge_page_restart_test.cpp
     subprocess.cpp
     ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
        nlohmann_json::nlohmann_json)
+# Fails the n-th write under a folder, for write_faults_test.cpp (LD_PRELOAD; built without the
+# sanitizers, like every library a preload shim loads beside).
+add_library(toptrace_write_fault_shim SHARED write_fault_shim.cpp)
+target_link_libraries(toptrace_write_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(toptrace_write_fault_shim PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>"
-  TOPTRACE_BINARY_DIR="${CMAKE_BINARY_DIR}" CMAKE_COMMAND="${CMAKE_COMMAND}")
-add_dependencies(app_tests toptrace toptrace_draw_module)
+  TOPTRACE_BINARY_DIR="${CMAKE_BINARY_DIR}" CMAKE_COMMAND="${CMAKE_COMMAND}"
+  WRITE_FAULT_SHIM="$<TARGET_FILE:toptrace_write_fault_shim>")
+add_dependencies(app_tests toptrace toptrace_draw_module toptrace_write_fault_shim)
 if(TOPTRACE_SANITIZE)
   target_compile_definitions(app_tests PRIVATE TOPTRACE_SANITIZED=1)
 endif()

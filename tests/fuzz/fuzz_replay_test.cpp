@@ -13,10 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "media/hash_library.hpp"
+#include "media/mp4_segments.hpp"
 #include "media/png.hpp"
 #include "physics/body.hpp"
 #include "scene/scene.hpp"
+#include "scene/sweep_file.hpp"
+#include "sweep/job_result.hpp"
 #include "util/error.hpp"
+#include "util/relative_path.hpp"
 
 namespace toptrace::fuzz {
 namespace {
@@ -75,10 +80,69 @@ std::string replay_png(const fs::path& path) {
   }
 }
 
-std::string replay(const fs::path& path) {
-  return path.parent_path().parent_path().filename() == "png" ? replay_png(path)
-                                                              : replay_scene(path);
+// The readers of what toptrace reads back: a refusal must name the input, an accepted input
+// must keep the promises the fuzz target checks (fuzz/*_fuzz.cpp).
+template <typename Read, typename Check>
+std::string replay_json(const fs::path& path, const std::string& name, Read read, Check check) {
+  try {
+    return check(read(bytes_of(path), name)) ? "" : "accepted an input that breaks its promises";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    return what.rfind(name, 0) == 0 ? "" : "refusal does not name the input: " + what;
+  } catch (const std::exception& e) {
+    return std::string("escaped as another exception: ") + e.what();
+  }
 }
+
+std::string replay_library(const fs::path& path) {
+  return replay_json(path, "fuzz.json", media::parse_hash_library, [](const media::HashLibrary& l) {
+    for (const auto& [id, e] : l.entries)
+      for (const media::Baseline& b : e.baselines)
+        if (b.width <= 0 || b.sha256.size() != 64 || relative_path_problem(b.thumbnail) ||
+            b.environment < 0 || b.environment >= static_cast<int>(l.environments.size()))
+          return false;
+    return true;
+  });
+}
+
+std::string replay_result(const fs::path& path) {
+  return replay_json(path, "result.json", sweep::parse_result, [](const sweep::JobResult& r) {
+    for (const std::string& out : r.outputs)
+      if (relative_path_problem(out)) return false;
+    return r.fingerprint.size() == 16;
+  });
+}
+
+std::string replay_sweep(const fs::path& path) {
+  const std::string file = (kRoot.parent_path() / "sweep" / "data" / "fuzz_sweep.toml").string();
+  return replay_json(
+      path, file,
+      [](const std::string& text, const std::string& name) {
+        return scene::parse_sweep(text, name, 64);
+      },
+      [](const scene::Sweep& s) { return !s.jobs.empty() && s.jobs.size() <= 64; });
+}
+
+std::string replay_segment_tag(const fs::path& path) {
+  const std::string text = bytes_of(path);
+  const auto tag = media::parse_segment_tag(text);
+  if (!tag) return "";
+  return media::format_segment_tag(*tag) == text && tag->count <= std::size_t(tag->total_frames)
+             ? ""
+             : "accepted a tag toptrace does not write";
+}
+
+std::string replay(const fs::path& path) {
+  const std::string target = path.parent_path().parent_path().filename().string();
+  if (target == "png") return replay_png(path);
+  if (target == "library") return replay_library(path);
+  if (target == "result") return replay_result(path);
+  if (target == "sweep") return replay_sweep(path);
+  if (target == "segment_tag") return replay_segment_tag(path);
+  return replay_scene(path);
+}
+
+const char* const kTargets[] = {"scene", "png", "library", "result", "sweep", "segment_tag"};
 
 // One test per input that ever crashed, named by its file.
 class FuzzCrash : public ::testing::TestWithParam<fs::path> {};
@@ -88,8 +152,9 @@ TEST_P(FuzzCrash, IsHandledCleanly) {
 }
 
 std::vector<fs::path> crash_inputs() {
-  std::vector<fs::path> all = files_in(kRoot / "scene" / "crashes");
-  for (const fs::path& p : files_in(kRoot / "png" / "crashes")) all.push_back(p);
+  std::vector<fs::path> all;
+  for (const char* target : kTargets)
+    for (const fs::path& p : files_in(kRoot / target / "crashes")) all.push_back(p);
   return all;
 }
 
@@ -123,6 +188,22 @@ TEST(FuzzCorpus, SceneInputsAreLoadedOrRefusedCleanly) {
 
 TEST(FuzzCorpus, PngInputsAreDecodedOrRefusedCleanly) {
   replay_corpus("png", 50);
+}
+
+TEST(FuzzCorpus, HashLibraryInputsAreReadOrRefusedCleanly) {
+  replay_corpus("library", 20);
+}
+
+TEST(FuzzCorpus, ResultJsonInputsAreReadOrRefusedCleanly) {
+  replay_corpus("result", 20);
+}
+
+TEST(FuzzCorpus, SweepFileInputsAreReadOrRefusedCleanly) {
+  replay_corpus("sweep", 20);
+}
+
+TEST(FuzzCorpus, SegmentTagInputsAreReadOrRefusedCleanly) {
+  replay_corpus("segment_tag", 10);
 }
 
 // The replay's two good outcomes: a shipped scene loads; a syntax error is refused by name.

@@ -241,8 +241,8 @@ TEST(PngSequenceSink, WritesNumberedLosslessFrames) {
   for (const auto& e : std::filesystem::directory_iterator(folder))
     names.push_back(e.path().filename());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"frame_00000.png", "frame_00001.png", "frame_00002.png"}));
+  EXPECT_EQ(names, (std::vector<std::string>{".toptrace-files", "frame_00000.png",
+                                             "frame_00001.png", "frame_00002.png"}));
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(read_png(folder / PngSequenceSink::frame_name(k)).rgba,
               moving_disc_frame(64, 48, k).rgba);

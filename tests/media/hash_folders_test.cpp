@@ -209,11 +209,15 @@ TEST(HashFolders, TheReportShowsEveryProblemWithRelativeLinksOnly) {
   put(dir / "figs/a.png", red());
   std::filesystem::remove(dir / "figs/c.png");
   put(dir / "figs/n.png", figure());
-  std::filesystem::create_directories(dir / "report");
-  dir.write("report/stale.diff.png", "left by an earlier check");
-  dir.write("report/keep.txt", "not ours");
   CheckOptions o;
   o.report = dir / "report";
+  // An earlier report in the folder (old.png was new then): its files are recorded as the
+  // report's, so this one removes them; a file of the user's stays.
+  put(dir / "figs/old.png", red());
+  check(dir, o);
+  ASSERT_TRUE(std::filesystem::exists(dir / "report/old.png.result.png"));
+  std::filesystem::remove(dir / "figs/old.png");
+  dir.write("report/keep.txt", "not ours");
   check(dir, o);
   const std::string html = read_file(dir / "report/index.html");
   EXPECT_NE(html.find("3 of 4 entries do not match"), std::string::npos);
@@ -232,9 +236,22 @@ TEST(HashFolders, TheReportShowsEveryProblemWithRelativeLinksOnly) {
   }
   // a: baseline, result, diff, full size (each an img and a link); c: baseline; n: result, full.
   EXPECT_EQ(links, 2 * (4 + 1 + 2));
-  EXPECT_FALSE(std::filesystem::exists(dir / "report/stale.diff.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "report/old.png.result.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "report/keep.txt"));
   EXPECT_EQ(read_png(dir / "report/a.png.diff.png").width, 160);
+  // A file named like a report's that no report wrote is the user's: the check refuses the
+  // folder before any work rather than remove or replace it.
+  dir.write("report/mine.diff.png", "the user's");
+  try {
+    check(dir, o);
+    ADD_FAILURE() << "a folder with the user's report-like file was written";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no report of toptrace wrote (mine.diff.png)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_file(dir / "report/mine.diff.png"), "the user's");
+  EXPECT_TRUE(std::filesystem::exists(dir / "report/index.html"));
 }
 
 }  // namespace

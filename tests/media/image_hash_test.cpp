@@ -7,16 +7,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <numbers>
 
 #include "media/image_compare.hpp"
+#include "media/mp4_writer.hpp"
+#include "mp4_probe.hpp"
 #include "synthetic_frames.hpp"
+#include "temp_dir.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::media {
 namespace {
 
 using namespace toptrace::media::testing;
+namespace fs = std::filesystem;
 
 // --- The documented algorithms, written the slow, obvious way in double precision. ---
 
@@ -208,6 +214,160 @@ TEST(PerceptualHash, MirroredRecolouredShiftedOrMissingContentIsFar) {
     std::printf("%-32s pHash %2d  dHash %2d\n", c.name, d.phash, d.dhash);
     EXPECT_GT(std::max(d.phash, d.dhash), 8) << c.name;
     EXPECT_GT(std::max(d.phash, d.dhash), kGoldenMaxHamming) << c.name;
+  }
+}
+
+// --- Imperceptible noise (issue 20): ±1 on every pixel of a flat white 640x360 still moved
+// dHash by 18 bits, because the sign of a zero difference is a coin toss. ---
+
+// What the hashes compare, the slow way: each dHash neighbour difference, and each pHash
+// coefficient less the median.
+std::vector<double> ref_dhash_differences(const Image& image) {
+  const auto g = ref_resize(image, 9, 8);
+  std::vector<double> out;
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 8; ++c) out.push_back(g[r * 9 + c + 1] - g[r * 9 + c]);
+  return out;
+}
+
+std::vector<double> ref_phash_margins(const Image& image) {
+  const auto g = ref_resize(image, 32, 32);
+  std::vector<double> low;
+  for (int v = 0; v < 8; ++v)
+    for (int u = 0; u < 8; ++u) {
+      double sum = 0;
+      for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+          sum += g[y * 32 + x] * std::cos(std::numbers::pi * v * (2 * y + 1) / 64) *
+                 std::cos(std::numbers::pi * u * (2 * x + 1) / 64);
+      low.push_back(sum / 1024);
+    }
+  auto sorted = low;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = (sorted[31] + sorted[32]) / 2;
+  for (double& x : low) x -= median;
+  return low;
+}
+
+std::uint64_t ref_sure(const std::vector<double>& values, double dead_zone) {
+  std::uint64_t sure = 0;
+  for (int i = 0; i < 64; ++i)
+    if (std::abs(values[i]) > dead_zone) sure |= std::uint64_t{1} << (63 - i);
+  return sure;
+}
+
+// A still like a render's: white, with a small grey-blue top in the middle and a thin trace.
+Image white_still(int w, int h) {
+  Image image = filled(w, h, 255, 255, 255, 255);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double dx = x - w * 0.5, dy = y - h * 0.55;
+      std::uint8_t* p = image.pixel(x, y);
+      if (dx * dx + dy * dy < (h * 0.12) * (h * 0.12)) p[0] = 90, p[1] = 110, p[2] = 170;
+      if (std::abs(std::hypot(dx, dy) - h * 0.3) < 1.0) p[0] = 30, p[1] = 60, p[2] = 200;
+    }
+  return image;
+}
+
+std::vector<std::pair<const char*, Image>> noise_subjects() {
+  return {{"white still 640x360", white_still(640, 360)},
+          {"white still 64x48", white_still(64, 48)},
+          {"plain white 640x360", filled(640, 360, 255, 255, 255, 255)},
+          {"trace figure 640x360", trace_figure(640, 360)},
+          {"disc frame 320x240", moving_disc_frame(320, 240, 4)}};
+}
+
+TEST(PerceptualHash, SureBitsAreThoseOutsideTheDeadZoneOfTheNaiveReference) {
+  for (const auto& [name, image] : noise_subjects()) {
+    const ImageHashes h = hash_image(with_noise(image, 2, 3));
+    const Image noisy = with_noise(image, 2, 3);
+    EXPECT_EQ(h.dhash_sure, ref_sure(ref_dhash_differences(noisy), kDhashDeadZone)) << name;
+    EXPECT_EQ(h.phash_sure, ref_sure(ref_phash_margins(noisy), kPhashDeadZone)) << name;
+  }
+}
+
+// The dead zones hold with room to spare: the most ±1 and ±2 noise moves any compared value, on
+// pictures of 160x120 to 1280x720, is below half of them (so noise can never carry a value
+// across zero and out of its zone); on a 64x48 picture (32x32 cells of 3 pixels) still below.
+TEST(PerceptualHash, NoiseMovesEveryComparedValueByFarLessThanTheDeadZone) {
+  const auto worst = [](int w, int h) {
+    double dhash = 0, phash = 0;
+    for (const Image& image : {white_still(w, h), trace_figure(w, h), moving_disc_frame(w, h, 4)}) {
+      const auto d0 = ref_dhash_differences(image), p0 = ref_phash_margins(image);
+      for (const int levels : {1, 2})
+        for (std::uint32_t seed = 0; seed < 4; ++seed) {
+          const Image noisy = with_noise(image, levels, seed);
+          const auto d = ref_dhash_differences(noisy), p = ref_phash_margins(noisy);
+          for (int i = 0; i < 64; ++i) {
+            dhash = std::max(dhash, std::abs(d[i] - d0[i]));
+            // The DC term (i = 0) is the mean grey, far above the median in any picture: its
+            // margin never comes near the zone, however the clamp at white shifts it.
+            if (i > 0) phash = std::max(phash, std::abs(p[i] - p0[i]));
+          }
+        }
+    }
+    std::printf(
+        "%dx%d: noise moved a dHash difference by at most %.4f levels (dead zone %.2f), "
+        "a pHash margin by %.4f (dead zone %.2f)\n",
+        w, h, dhash, kDhashDeadZone, phash, kPhashDeadZone);
+    return std::pair{dhash, phash};
+  };
+  for (const auto& [w, h] : {std::pair{160, 120}, {320, 240}, {640, 360}, {1280, 720}}) {
+    const auto [dhash, phash] = worst(w, h);
+    EXPECT_LT(dhash, kDhashDeadZone / 2) << w << "x" << h;
+    EXPECT_LT(phash, kPhashDeadZone / 2) << w << "x" << h;
+  }
+  const auto [dhash, phash] = worst(64, 48);
+  EXPECT_LT(dhash, kDhashDeadZone);
+  EXPECT_LT(phash, kPhashDeadZone);
+}
+
+TEST(PerceptualHash, OneAndTwoLevelsOfNoiseOnStillsMoveNoCountedBit) {
+  int raw_worst = 0;
+  for (const auto& [name, image] : noise_subjects())
+    for (const int levels : {1, 2})
+      for (std::uint32_t seed = 0; seed < 10; ++seed) {
+        const Image noisy = with_noise(image, levels, seed);
+        const HashDistance d = hash_distance(image, noisy);
+        EXPECT_EQ(d.dhash, 0) << name << " ±" << levels << " seed " << seed;
+        EXPECT_EQ(d.phash, 0) << name << " ±" << levels << " seed " << seed;
+        const ImageHashes h = hash_image(image);
+        const GoldenVerdict v = check_golden(noisy, h.phash, h.dhash, thumbnail(image));
+        EXPECT_TRUE(v.pass) << name << " ±" << levels << ": " << v.reason;
+        raw_worst = std::max(raw_worst, hamming_distance(h.dhash, dhash(noisy)));
+      }
+  // Without the dead zone the same noise flips many bits: the fault is real, and this test
+  // would see it.
+  std::printf("noise flipped up to %d raw dHash bits\n", raw_worst);
+  EXPECT_GT(raw_worst, kGoldenMaxHamming);
+}
+
+TEST(PerceptualHash, OneAndTwoLevelsOfNoiseOnDecodedMp4FramesMoveNoCountedBit) {
+  const toptrace::testing::TempDir dir("noise-mp4");
+  const fs::path mp4 = dir / "v.mp4";
+  Mp4Options o;
+  o.width = 320;
+  o.height = 240;
+  o.fps = {10, 1};
+  {
+    Mp4Writer writer(mp4, o);
+    for (int k = 0; k < 6; ++k)
+      writer.write(k % 2 ? white_still(320, 240) : moving_disc_frame(320, 240, k));
+    writer.finish();
+  }
+  const DecodedMp4 decoded = decode_mp4(mp4);
+  ASSERT_EQ(decoded.rgba.size(), 6u);
+  for (std::size_t k = 0; k < decoded.rgba.size(); ++k) {
+    const Image& frame = decoded.rgba[k];
+    const ImageHashes h = hash_image(frame);
+    for (const int levels : {1, 2})
+      for (std::uint32_t seed = 0; seed < 5; ++seed) {
+        const Image noisy = with_noise(frame, levels, seed);
+        const HashDistance d = hash_distance(frame, noisy);
+        EXPECT_EQ(d.dhash, 0) << "frame " << k << " ±" << levels;
+        EXPECT_EQ(d.phash, 0) << "frame " << k << " ±" << levels;
+        EXPECT_TRUE(check_golden(noisy, h.phash, h.dhash, thumbnail(frame)).pass);
+      }
   }
 }
 

@@ -106,6 +106,67 @@ TEST(SegmentTag, RoundTripsAndRefusesOtherText) {
     EXPECT_FALSE(parse_segment_tag(bad).has_value()) << bad;
 }
 
+TEST(SegmentTag, ForgedCountsAreRefusedBeforeAnythingIsMadeOfThem) {
+  // A tag is read from a file anyone can make: 10^12 segments, more segments than frames, a
+  // total over the animation limit, frames whose sum overflows.
+  for (const char* forged : {
+           "toptrace segment 1/1000000000000 frames 0+1 of 1000000000000 render ab",
+           "toptrace segment 2/5 frames 1+1 of 4 render ab",
+           "toptrace segment 1/1 frames 0+1000001 of 1000001 render ab",
+           "toptrace segment 1/1 frames 9223372036854775807+9223372036854775807 of 3 render ab",
+           "toptrace segment 1/1 frames -1+2 of 3 render ab",
+           "toptrace segment 18446744073709551615/1 frames 0+1 of 3 render ab",
+       })
+    EXPECT_FALSE(parse_segment_tag(forged).has_value()) << forged;
+  EXPECT_TRUE(parse_segment_tag("toptrace segment 1/1 frames 0+1000000 of 1000000 render ab"));
+  static_assert(kMaxSegmentTotalFrames == 1'000'000);
+}
+
+TEST(VerifySegment, AWholeSegmentPassesAndOneCutShortIsNamed) {
+  const TempDir dir("segments-verify");
+  const fs::path s2 = segment(dir, 2, 3);
+  const SegmentFile f = verify_segment(s2);
+  EXPECT_EQ(f.tag.index, 2u);
+  EXPECT_EQ(f.frame_rate_num, 30);
+  EXPECT_EQ(f.frame_rate_den, 1);
+  const FrameRange r = segment_frames(kFrames, kGop, 2, 3);
+  EXPECT_NO_THROW(
+      verify_segment(s2, SegmentTag{2, 3, r.first, r.end - r.first, kFrames, "abc123"}));
+  EXPECT_NE(error_of([&] {
+              verify_segment(s2, SegmentTag{2, 3, r.first, r.end - r.first, kFrames, "abc124"});
+            }).find("its tag reads"),
+            std::string::npos);
+  // The same file with its last bytes cut off: the moov (in front) lists every frame, the data
+  // of the last ones is gone.
+  const std::string bytes = toptrace::testing::read_file(s2);
+  for (const std::size_t cut : {std::size_t{1}, std::size_t{200}, bytes.size() / 3}) {
+    const fs::path short_one = dir.write("short.mp4", bytes.substr(0, bytes.size() - cut));
+    const std::string e = error_of([&] { verify_segment(short_one); });
+    EXPECT_NE(e.find(short_one.string() + ": segment 2/3 is not whole"), std::string::npos)
+        << cut << ": " << e;
+  }
+  // A segment whose tag claims more frames than it holds.
+  const fs::path liar = dir.path() / "liar.mp4";
+  encode(liar, options_for(format_segment_tag({2, 3, r.first, r.end - r.first, kFrames, "ab"})),
+         r.first, r.end - 1);
+  const std::string e = error_of([&] { verify_segment(liar); });
+  EXPECT_NE(e.find("is not whole: its index lists " + std::to_string(r.end - r.first - 1) +
+                   " frames (its tag says " + std::to_string(r.end - r.first) + " frames"),
+            std::string::npos)
+      << e;
+}
+
+TEST(MergeSegments, ASegmentCutShortIsRefusedByNameWritingNothing) {
+  const TempDir dir("segments-cut");
+  const fs::path s1 = segment(dir, 1, 2), s2 = segment(dir, 2, 2);
+  const std::string bytes = toptrace::testing::read_file(s2);
+  dir.write("seg2.mp4", bytes.substr(0, bytes.size() - 64));
+  const fs::path out = dir.path() / "out.mp4";
+  const std::string e = error_of([&] { merge_segments(out, {s1, s2}); });
+  EXPECT_NE(e.find(s2.string() + ": segment 2/2 is not whole"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(MergeSegments, DecodesToTheFramesOfTheVideoWrittenWhole) {
   const TempDir dir("segments");
   encode(dir.path() / "whole.mp4", options_for(), 0, kFrames);

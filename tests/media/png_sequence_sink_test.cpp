@@ -17,6 +17,7 @@
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
+#include "util/file_record.hpp"
 #include "util/interrupt.hpp"
 
 namespace toptrace::media {
@@ -44,6 +45,12 @@ std::string bytes_of(const std::filesystem::path& path) {
 std::vector<std::string> frame_names(int n) {
   std::vector<std::string> names;
   for (int k = 0; k < n; ++k) names.push_back(PngSequenceSink::frame_name(k));
+  return names;
+}
+
+// A folder's listing: the frames and the record of them (util/file_record.hpp), which sorts first.
+std::vector<std::string> recorded(std::vector<std::string> names) {
+  names.insert(names.begin(), FileRecord::kFileName);
   return names;
 }
 
@@ -92,9 +99,11 @@ TEST(PngSequenceSink, FramesOnSeveralThreadsArriveInOrderAndExact) {
     sink.finish();
     EXPECT_EQ(sink.frames_written(), kFrames);
   }
-  EXPECT_EQ(log.names(), frame_names(kFrames));  // renamed into place as 0, 1, 2, ...
+  std::vector<std::string> arrived = frame_names(kFrames);  // renamed into place as 0, 1, 2, ...
+  arrived.push_back(FileRecord::kFileName);                 // and their record, when all are
+  EXPECT_EQ(log.names(), arrived);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"frames"});
-  EXPECT_EQ(TempDir::entries_of(folder), frame_names(kFrames));  // no temporaries left
+  EXPECT_EQ(TempDir::entries_of(folder), recorded(frame_names(kFrames)));  // no temporaries left
   for (int k = 0; k < kFrames; ++k) {
     const Image back = read_png(folder / PngSequenceSink::frame_name(k));
     EXPECT_TRUE(back.rgba == frame(k).rgba) << "frame " << k;
@@ -165,17 +174,17 @@ TEST(PngSequenceSink, WriteErrorMidSequenceReachesTheCallerAndLeavesNoGap) {
     try {
       for (int k = 0; k < 30; ++k) sink.write(frame(k));
       sink.finish();
-    } catch (const RuntimeError& e) {
+    } catch (const InputError& e) {  // a folder where frame 7 goes: refused, not replaced
       message = e.what();
     }
     written = sink.frames_written();
-    EXPECT_THROW(sink.finish(), RuntimeError);  // never silently succeeds afterwards
+    EXPECT_THROW(sink.finish(), std::runtime_error);  // never silently succeeds afterwards
   }
   EXPECT_NE(message.find((folder / PngSequenceSink::frame_name(7)).string()), std::string::npos)
       << message;
   EXPECT_EQ(written, 7);
-  std::vector<std::string> expected = frame_names(8);  // 0..6 and the blocking folder "7"
-  EXPECT_EQ(TempDir::entries_of(folder), expected);    // nothing after it, no temporaries
+  std::vector<std::string> expected = recorded(frame_names(8));  // 0..6 and the blocking "7"
+  EXPECT_EQ(TempDir::entries_of(folder), expected);              // nothing after it, no temporaries
   for (int k = 0; k < 7; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -197,7 +206,7 @@ TEST(PngSequenceSink, SigintKeepsWholeFilesOnly) {
     kept = sink.frames_written();
   }
   EXPECT_EQ(kept, kInterruptAfter);
-  EXPECT_EQ(TempDir::entries_of(folder), frame_names(kInterruptAfter));
+  EXPECT_EQ(TempDir::entries_of(folder), recorded(frame_names(kInterruptAfter)));
   for (int k = 0; k < kInterruptAfter; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -213,9 +222,39 @@ TEST(PngSequenceSink, AbortKeepsAGaplessRunOfWholeFiles) {
     kept = sink.frames_written();
     EXPECT_THROW(sink.write(frame(30)), RuntimeError);
   }
-  EXPECT_EQ(TempDir::entries_of(folder), frame_names(static_cast<int>(kept)));
+  EXPECT_EQ(TempDir::entries_of(folder), recorded(frame_names(static_cast<int>(kept))));
   for (int k = 0; k < kept; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
+}
+
+}  // namespace
+}  // namespace toptrace::media
+
+namespace toptrace::media {
+namespace {
+
+// Issue 20: a rerun that writes fewer frames left the old render's last frames in the folder, so
+// the sequence on disk was no single render. The record says which frames a sequence wrote;
+// the next one removes those beyond its own last, and nothing it did not record.
+TEST(PngSequenceSink, ARerunWithFewerFramesRemovesTheStaleFramesItRecorded) {
+  TempDir dir;
+  const auto folder = dir / "frames";
+  {
+    PngSequenceSink sink(folder, {.threads = 2});
+    for (int k = 0; k < 10; ++k) sink.write(frame(k));
+    sink.finish();
+  }
+  std::ofstream(folder / PngSequenceSink::frame_name(12)) << "the user's";
+  {
+    PngSequenceSink sink(folder, {.threads = 2});
+    for (int k = 0; k < 4; ++k) sink.write(frame(k + 100));
+    sink.finish();
+  }
+  std::vector<std::string> expected = recorded(frame_names(4));
+  expected.push_back(PngSequenceSink::frame_name(12));
+  EXPECT_EQ(TempDir::entries_of(folder), expected);
+  const FileRecord record(folder, folder);
+  EXPECT_EQ(std::vector<std::string>(record.names().begin(), record.names().end()), frame_names(4));
 }
 
 }  // namespace

@@ -184,7 +184,7 @@ TEST(Png, MissingFolderIsAnErrorNamingTheFile) {
   try {
     write_png(path, moving_disc_frame(32, 32, 0));
     FAIL() << "wrote into a missing folder";
-  } catch (const RuntimeError& e) {
+  } catch (const InputError& e) {  // the folder is the user's to make: bad input, exit 2
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos)
         << e.what();

@@ -91,6 +91,17 @@ Image with_unit_noise(const Image& image, std::uint32_t seed) {
   return out;
 }
 
+Image with_noise(const Image& image, int levels, std::uint32_t seed) {
+  Image out = image;
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> step(-levels, levels);
+  for (std::size_t i = 0; i < out.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;  // keep alpha
+    out.rgba[i] = static_cast<std::uint8_t>(std::clamp(out.rgba[i] + step(random), 0, 255));
+  }
+  return out;
+}
+
 Image shifted(const Image& image, int dx) {
   Image out(image.width, image.height);
   for (int y = 0; y < image.height; ++y)

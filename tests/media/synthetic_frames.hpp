@@ -27,6 +27,10 @@ Image with_edge_jitter(const Image& image, int levels, std::uint32_t seed);
 
 // Every colour channel of every pixel moved by exactly one level, up or down at random (seeded).
 Image with_unit_noise(const Image& image, std::uint32_t seed);
+// Every colour channel of every pixel plus a random -levels ... +levels (uniform, seeded), clamped
+// to 0 ... 255: what another encoder, driver or colour conversion does, and no one sees at ±1 or
+// ±2. On white, the clamp leaves a field of 253 ... 255: no flat area stays exactly flat.
+Image with_noise(const Image& image, int levels, std::uint32_t seed);
 
 // The picture shifted right by `dx` pixels (the left edge column repeats).
 Image shifted(const Image& image, int dx);

@@ -59,6 +59,65 @@ TEST(Shard, ComesFromTheSlurmArray) {
   EXPECT_THROW(shard_from_slurm(env), InputError);
   vars = {{"SLURM_ARRAY_TASK_ID", "1"}};
   EXPECT_THROW(shard_from_slurm(env), InputError);
+  // What Slurm sets for --array=0-12:4: four tasks, each its own shard.
+  vars = {{"SLURM_ARRAY_TASK_ID", "8"},
+          {"SLURM_ARRAY_TASK_MIN", "0"},
+          {"SLURM_ARRAY_TASK_MAX", "12"},
+          {"SLURM_ARRAY_TASK_STEP", "4"},
+          {"SLURM_ARRAY_TASK_COUNT", "4"}};
+  EXPECT_EQ(shard_from_slurm(env)->index, 3u);
+  EXPECT_EQ(shard_from_slurm(env)->count, 4u);
+}
+
+// Issue 20: variables that contradict each other were taken as they came, dealing jobs to no
+// task or to two. Each is refused, naming the variable.
+TEST(Shard, SlurmVariablesThatDisagreeAreRefusedByName) {
+  std::map<std::string, std::string> vars;
+  const Environment env = [&](const char* name) -> const char* {
+    const auto it = vars.find(name);
+    return it == vars.end() ? nullptr : it->second.c_str();
+  };
+  const auto refusal = [&] {
+    try {
+      shard_from_slurm(env);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  using Vars = std::map<std::string, std::string>;
+  const std::pair<Vars, std::string> cases[] = {
+      {{{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_MIN", "3"}, {"SLURM_ARRAY_TASK_MAX", "1"}},
+       "SLURM_ARRAY_TASK_MIN: found 3, above SLURM_ARRAY_TASK_MAX (1)"},
+      {{{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_MIN", "0"}},
+       "SLURM_ARRAY_TASK_MIN is set without SLURM_ARRAY_TASK_MAX"},
+      {{{"SLURM_ARRAY_TASK_ID", "1"},
+        {"SLURM_ARRAY_TASK_MAX", "3"},
+        {"SLURM_ARRAY_TASK_COUNT", "4"}},
+       "SLURM_ARRAY_TASK_MAX is set without SLURM_ARRAY_TASK_MIN"},
+      {{{"SLURM_ARRAY_TASK_ID", "1"},
+        {"SLURM_ARRAY_TASK_MIN", "0"},
+        {"SLURM_ARRAY_TASK_MAX", "1"},
+        {"SLURM_ARRAY_TASK_COUNT", "4"}},
+       "SLURM_ARRAY_TASK_COUNT: found 4, but SLURM_ARRAY_TASK_MIN ... _MAX (0 ... 1 in steps of 1) "
+       "make 2 tasks"},
+      {{{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "0"}},
+       "SLURM_ARRAY_TASK_COUNT: found 0"},
+      {{{"SLURM_ARRAY_TASK_ID", "2"},
+        {"SLURM_ARRAY_TASK_MIN", "0"},
+        {"SLURM_ARRAY_TASK_MAX", "8"},
+        {"SLURM_ARRAY_TASK_STEP", "4"}},
+       "SLURM_ARRAY_TASK_ID: found 2, expected 0 ... 8 in steps of 4"},
+      {{{"SLURM_ARRAY_TASK_ID", "0"},
+        {"SLURM_ARRAY_TASK_MIN", "0"},
+        {"SLURM_ARRAY_TASK_MAX", "7"},
+        {"SLURM_ARRAY_TASK_STEP", "4"}},
+       "SLURM_ARRAY_TASK_MAX: found 7, not a step of 4"},
+  };
+  for (const auto& [v, message] : cases) {
+    vars = v;
+    EXPECT_NE(refusal().find(message), std::string::npos) << refusal();
+  }
 }
 
 TEST(JobList, ParsesAndRefuses) {

@@ -33,6 +33,7 @@ struct Copy {
 };
 
 const auto quiet = [](const std::string&) {};
+using toptrace::testing::read_file;
 
 TEST(SweepRun, EachJobIsTheSceneRenderedAndMeasured) {
   Copy c;
@@ -49,7 +50,7 @@ TEST(SweepRun, EachJobIsTheSceneRenderedAndMeasured) {
   EXPECT_EQ(media::pixel_sha256(media::read_png(out / "job-0001" / "end.png")),
             media::pixel_sha256(media::read_png(lone / "end.png")));
   // result.json: the parameters, and the first θmax of the 20 rev/s top (an19) at (an16).
-  const JobResult r = *read_result(out / "job-0003" / "result.json");
+  const JobResult r = *read_result(out, s.jobs[3]);
   EXPECT_EQ(r.parameters.at(0).first, "initial.psi_dot");
   EXPECT_EQ(r.parameters.at(0).second, "\"26 rev/s\"");
   EXPECT_EQ(r.outputs, std::vector<std::string>{"end.png"});
@@ -76,8 +77,7 @@ TEST(SweepMerge, SummarisesCompleteJobsAndNamesTheRest) {
   const scene::Sweep s = c.sweep();
   const fs::path out = c.dir / "out";
   run_jobs(s, out, {0, 2}, true, quiet);
-  fs::create_directories(out / "job-0003");
-  write_failure(out / "job-0003" / "failed.json", 3, "disk on fire");
+  write_failure(out, s.jobs[3], "disk on fire");
   const MergeResult m = merge_sweep(s, out);
   EXPECT_EQ(m.complete, 2u);
   EXPECT_EQ(m.missing, std::vector<std::size_t>{1});
@@ -103,6 +103,47 @@ TEST(SweepMerge, SummarisesCompleteJobsAndNamesTheRest) {
   EXPECT_EQ(all.complete, 4u);
   EXPECT_TRUE(all.missing.empty());
   EXPECT_TRUE(all.failed.empty());
+}
+
+// What a job's folder holds is read as input: a corrupt or forged result is unreadable with its
+// reason (file and key), one of another scene is stale, and neither is taken for complete.
+TEST(SweepRun, ABrokenOrForgedResultIsNotCompleteAndSaysWhy) {
+  Copy c;
+  const scene::Sweep s = c.sweep();
+  const fs::path out = c.dir / "out";
+  run_jobs(s, out, {0}, true, quiet);
+  EXPECT_EQ(job_state(s, out, s.jobs[0]).kind, JobState::Kind::Complete);
+  EXPECT_EQ(job_state(s, out, s.jobs[1]).kind, JobState::Kind::Absent);
+  const fs::path file = out / "job-0000" / "result.json";
+  const std::string good = read_file(file);
+  const auto forged = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(file) << text;
+    return job_state(s, out, s.jobs[0]);
+  };
+  JobState st = forged("\"end.png\"", "\"/etc/passwd\"");
+  EXPECT_EQ(st.kind, JobState::Kind::Unreadable);
+  EXPECT_EQ(st.why, file.string() +
+                        ": outputs[0]: found \"/etc/passwd\", expected a path "
+                        "relative to the folder (no leading '/')");
+  st = forged("\"folder\": \"job-0000\"", "\"folder\": \"../x\"");
+  EXPECT_EQ(st.kind, JobState::Kind::Unreadable);
+  EXPECT_NE(st.why.find("job: found job 0 in folder \"../x\", expected job 0 in job-0000"),
+            std::string::npos)
+      << st.why;
+  st = forged("\"samples\": 81", "\"samples\": -3");
+  EXPECT_EQ(st.kind, JobState::Kind::Unreadable);
+  EXPECT_NE(st.why.find("key 'samples': found -3"), std::string::npos) << st.why;
+  st = forged("\"fingerprint\": \"", "\"fingerprint\": \"0");
+  EXPECT_EQ(st.kind, JobState::Kind::Unreadable);  // 17 digits
+  std::ofstream(file) << good;
+  std::ofstream(c.dir / "small_scene.toml", std::ios::app) << "# edited\n";
+  const scene::Sweep edited = c.sweep();
+  st = job_state(edited, out, edited.jobs[0]);
+  EXPECT_EQ(st.kind, JobState::Kind::Stale);
+  EXPECT_NE(st.why.find("the result of another scene or other values"), std::string::npos);
+  EXPECT_FALSE(is_complete(edited, out, edited.jobs[0]));
 }
 
 }  // namespace

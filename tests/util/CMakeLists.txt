@@ -1,4 +1,6 @@
+find_package(nlohmann_json 3 REQUIRED)
 # Util: progress reporting, the interrupt flag, confined output folders, the memory available,
 # huge-page pixel buffers.
 toptrace_add_test(util_tests SOURCES progress_test.cpp interrupt_test.cpp confined_dir_test.cpp
-                  available_memory_test.cpp huge_pages_test.cpp LIBS toptrace_util)
+                  read_back_test.cpp
+                  available_memory_test.cpp huge_pages_test.cpp LIBS toptrace_util nlohmann_json::nlohmann_json)

@@ -1,0 +1,302 @@
+// Fault injection through the real binary (issue 20): every command that writes is run once to
+// count its writes, then again with the 1st, 2nd, ..., n-th write failing — ENOSPC from there on
+// (a full disk stays full) and EIO just once (a failing disk) — by an LD_PRELOAD shim
+// (write_fault_shim.cpp) that fails writes under the output folder only. After each run:
+// exit code 1, the reason in the message, no temporary file, and every file there is a whole
+// one: byte for byte the file the faultless run wrote, or the one that was there before.
+// The same shim raises SIGTERM (SIGINT) at the n-th write instead, for the commands whose result
+// is whole or absent: each stops with exit 130 (or, signalled at its last write, completes), and
+// again every file is whole.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "subprocess.hpp"
+
+namespace toptrace::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Files = std::map<std::string, std::string>;  // relative path -> bytes
+
+const fs::path kSource = TOPTRACE_SOURCE_DIR;
+
+// Every regular file under `dir`, by path relative to it.
+Files snapshot(const fs::path& dir) {
+  Files files;
+  if (!fs::exists(dir)) return files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[e.path().lexically_relative(dir).string()] = read_file(e.path());
+  return files;
+}
+
+void restore(const fs::path& dir, const Files& files) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& [name, bytes] : files) {
+    fs::create_directories((dir / name).parent_path());
+    std::ofstream(dir / name, std::ios::binary) << bytes;
+  }
+}
+
+enum class Fault { Enospc, Eio, Sigterm, Sigint };
+
+struct Run {
+  int exit_code = -1;
+  std::string err;
+  long writes = 0;  // under the output folder, as the shim counted them
+};
+
+// `toptrace ARGS` with the shim: under `out`, the `at`-th write (0: none) fails or is signalled.
+Run run_failing(const fs::path& work, const fs::path& out, const std::string& args, long at,
+                Fault fault) {
+  const fs::path count = work / "count", err = work / "stderr";
+  fs::remove(count);
+  std::string env = "LD_PRELOAD='" + std::string(WRITE_FAULT_SHIM) + "' TOPTRACE_FAULT_DIR='" +
+                    out.string() + "' TOPTRACE_FAULT_AT=" + std::to_string(at) +
+                    " TOPTRACE_FAULT_COUNT_FILE='" + count.string() + "'";
+  switch (fault) {
+    case Fault::Enospc:
+      env += " TOPTRACE_FAULT_ERRNO=ENOSPC";  // and every later write
+      break;
+    case Fault::Eio:
+      env += " TOPTRACE_FAULT_ERRNO=EIO TOPTRACE_FAULT_ONCE=1";
+      break;
+    case Fault::Sigterm:
+      env += " TOPTRACE_FAULT_SIGNAL=TERM";
+      break;
+    case Fault::Sigint:
+      env += " TOPTRACE_FAULT_SIGNAL=INT";
+      break;
+  }
+#ifdef TOPTRACE_SANITIZED
+  env += " ASAN_OPTIONS=verify_asan_link_order=0";  // the shim is preloaded before ASan
+#endif
+  const std::string command = "cd '" + kSource.string() + "' && env " + env + " '" + TOPTRACE_BIN +
+                              "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  Run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_file(err);
+  const std::string n = read_file(count);
+  r.writes = n.empty() ? -1 : std::stol(n);
+  return r;
+}
+
+// A command writing into `out`, from the inputs `prepare` makes under `in` and the state of
+// `out` before it runs (`before`).
+struct Case {
+  std::string args;
+  int reference_exit = 0;
+};
+
+// Every file under `out` is whole: as the faultless run wrote it, or as it was before.
+void expect_whole_files(const fs::path& out, const Files& whole, const Files& before,
+                        const std::string& reason) {
+  EXPECT_FALSE(has_temp_files(out));
+  for (const auto& [name, bytes] : snapshot(out)) {
+    const std::string file = fs::path(name).filename().string();
+    if (file == ".toptrace-files") {  // a record: whatever it lists, it is whole JSON
+      EXPECT_TRUE(nlohmann::json::accept(bytes)) << name;
+      continue;
+    }
+    if (file == "failed.json") {  // a sweep job's failure, with the reason
+      EXPECT_NE(bytes.find(reason), std::string::npos) << name << ": " << bytes;
+      continue;
+    }
+    const bool as_written = whole.count(name) && whole.at(name) == bytes;
+    const bool as_before = before.count(name) && before.at(name) == bytes;
+    EXPECT_TRUE(as_written || as_before) << name << " is not a whole file";
+  }
+}
+
+// The faultless run of `c`: what it writes, and how many writes.
+struct Reference {
+  Files before, whole;
+  long writes = 0;
+};
+
+Reference reference_run(const TempDir& dir, const Case& c) {
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  Reference ref;
+  ref.before = snapshot(out);
+  const Run r = run_failing(dir.path(), out, c.args, 0, Fault::Enospc);
+  EXPECT_EQ(r.exit_code, c.reference_exit) << c.args << "\n" << r.err;
+  EXPECT_GT(r.writes, 0) << c.args << ": the shim saw no write (not preloaded?)";
+  ref.whole = snapshot(out);
+  ref.writes = r.writes;
+  return ref;
+}
+
+// Runs `c` failing at every write, with both errors, and checks what is left each time.
+void expect_whole_after_every_failure(const TempDir& dir, const Case& c) {
+  const fs::path out = dir / "out";
+  const Reference ref = reference_run(dir, c);
+  for (const auto& [fault, reason] : {std::pair{Fault::Enospc, "No space left on device"},
+                                      std::pair{Fault::Eio, "Input/output error"}}) {
+    for (long n = 1; n <= ref.writes; ++n) {
+      SCOPED_TRACE(c.args + ": " + reason + " at write " + std::to_string(n) + " of " +
+                   std::to_string(ref.writes));
+      restore(out, ref.before);
+      const Run r = run_failing(dir.path(), out, c.args, n, fault);
+      EXPECT_EQ(r.exit_code, 1) << r.err;
+      EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+      expect_whole_files(out, ref.whole, ref.before, reason);
+    }
+  }
+  restore(out, ref.before);
+}
+
+// Runs `c` with SIGTERM, then SIGINT, at every write: it stops (exit 130, saying so) or, at its
+// last writes, completes; every file is whole either way.
+void expect_whole_after_every_signal(const TempDir& dir, const Case& c) {
+  const fs::path out = dir / "out";
+  const Reference ref = reference_run(dir, c);
+  for (const auto& [fault, name] :
+       {std::pair{Fault::Sigterm, "SIGTERM"}, std::pair{Fault::Sigint, "SIGINT"}}) {
+    for (long n = 1; n <= ref.writes; ++n) {
+      SCOPED_TRACE(c.args + ": " + name + " at write " + std::to_string(n) + " of " +
+                   std::to_string(ref.writes));
+      restore(out, ref.before);
+      const Run r = run_failing(dir.path(), out, c.args, n, fault);
+      if (r.exit_code == c.reference_exit) {
+        EXPECT_EQ(snapshot(out), ref.whole) << "completed, but not as the faultless run";
+        continue;
+      }
+      EXPECT_EQ(r.exit_code, 130) << r.err;
+      EXPECT_NE(r.err.find(std::string("interrupted by ") + name), std::string::npos) << r.err;
+      expect_whole_files(out, ref.whole, ref.before, "");
+    }
+  }
+  restore(out, ref.before);
+}
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+// A small scene with every kind of output: a still, an MP4 and its frames (5 frames, 64x48).
+fs::path write_scene(const TempDir& dir, const std::string& outputs) {
+  return dir.write("in.toml",
+                   "title = \"Faults\"\n[body]\ncone = { mass = 0.1, height = 0.12, radius = "
+                   "0.06 }\n[initial]\nmotion = \"sleeping\"\nomega3 = \"10 rev/s\"\n"
+                   "[simulation]\nduration = 0.4\n[render]\nsize = \"64x48\"\nmsaa = 1\n"
+                   "[animation]\nfps = 10\n" +
+                       outputs);
+}
+
+TEST(WriteFaults, RenderOfAStillAVideoAndItsFrames) {
+  const TempDir dir("faults-render");
+  const fs::path scene = write_scene(dir,
+                                     "[[output]]\nkind = \"png\"\npath = \"still.png\"\n"
+                                     "[[output]]\nkind = \"mp4\"\npath = \"video/v.mp4\"\n"
+                                     "[[output]]\nkind = \"frames\"\npath = \"frames\"\n");
+  expect_whole_after_every_failure(
+      dir, {"render " + quoted(scene) + " -o " + quoted(dir / "out") + " -q"});
+}
+
+TEST(WriteFaults, RenderOfASegmentAndTheirMerge) {
+  const TempDir dir("faults-segment");
+  const fs::path scene = write_scene(dir, "");
+  // 41 frames at 10 fps in GOPs of 20: three GOPs, two segments.
+  const std::string flags = " --duration 4 --fps 10 -q";
+  const Case segment{"render " + quoted(scene) + " --mp4 " + quoted(dir / "out" / "seg1.mp4") +
+                     " --segment 1/2" + flags};
+  expect_whole_after_every_failure(dir, segment);
+  expect_whole_after_every_signal(dir, segment);
+  fs::create_directories(dir / "in");
+  for (int i = 1; i <= 2; ++i)
+    ASSERT_EQ(run_toptrace("render " + quoted(scene) + " --mp4 " +
+                           quoted(dir / "in" / ("seg" + std::to_string(i) + ".mp4")) +
+                           " --segment " + std::to_string(i) + "/2" + flags)
+                  .exit_code,
+              0);
+  fs::remove_all(dir / "out");
+  fs::create_directories(dir / "out");
+  const Case merge{"merge -q " + quoted(dir / "out" / "joined.mp4") + " " +
+                   quoted(dir / "in" / "seg1.mp4") + " " + quoted(dir / "in" / "seg2.mp4")};
+  expect_whole_after_every_failure(dir, merge);
+  expect_whole_after_every_signal(dir, merge);
+}
+
+TEST(WriteFaults, SweepJobsAndTheirMerge) {
+  const TempDir dir("faults-sweep");
+  fs::copy_file(kSource / "tests/sweep/data/small_scene.toml", dir / "small_scene.toml");
+  const fs::path sweep = dir.write(
+      "sweep.toml",
+      "scene = \"small_scene.toml\"\n[vary]\n\"initial.psi_dot\" = [\"1 rev/s\", \"10 rev/s\"]\n");
+  const std::string base = "sweep " + quoted(sweep) + " -o " + quoted(dir / "out");
+  expect_whole_after_every_failure(dir, {base + " -q"});
+  expect_whole_after_every_signal(dir, {base + " -q"});
+  ASSERT_EQ(run_toptrace(base + " -q").exit_code, 0);  // the jobs, for the merge
+  expect_whole_after_every_failure(dir, {base + " --merge"});
+  expect_whole_after_every_signal(dir, {base + " --merge"});
+}
+
+// A folder of two pictures and its library (recorded into `dir`/lib.json).
+void pictures(const TempDir& dir) {
+  const fs::path scene = write_scene(dir, "");
+  for (const char* at : {"0.1", "0.3"})
+    ASSERT_EQ(run_toptrace("render " + quoted(scene) + " --png " +
+                           quoted(dir / "figs" / (std::string("at") + at + ".png")) + " --at " +
+                           at + " -q")
+                  .exit_code,
+              0);
+}
+
+TEST(WriteFaults, HashRecordCheckReportAndCompare) {
+  const TempDir dir("faults-hash");
+  fs::create_directories(dir / "figs");
+  pictures(dir);
+  const Case record{"hash --record " + quoted(dir / "out" / "lib.json") + " " +
+                    quoted(dir / "figs")};
+  expect_whole_after_every_failure(dir, record);
+  expect_whole_after_every_signal(dir, record);
+  ASSERT_EQ(run_toptrace("hash --record " + quoted(dir / "lib.json") + " " + quoted(dir / "figs"))
+                .exit_code,
+            0);
+  fs::remove(dir / "figs" / "at0.1.png");  // one entry missing, one new: the report shows both
+  fs::copy_file(dir / "figs" / "at0.3.png", dir / "figs" / "new.png");
+  fs::remove_all(dir / "out");
+  const Case check{"hash --check " + quoted(dir / "lib.json") + " " + quoted(dir / "figs") +
+                       " --report " + quoted(dir / "out" / "report"),
+                   1};
+  expect_whole_after_every_failure(dir, check);
+  expect_whole_after_every_signal(dir, check);
+  fs::remove_all(dir / "out");
+  expect_whole_after_every_failure(
+      dir, {"hash --compare " + quoted(dir / "figs" / "at0.3.png") + " " +
+            quoted(dir / "figs" / "new.png") + " --diff " + quoted(dir / "out" / "diff.png")});
+}
+
+TEST(WriteFaults, SimulateAndTable1) {
+  const TempDir dir("faults-simulate");
+  const fs::path scene = write_scene(dir, "");
+  const Case simulate{"simulate " + quoted(scene) + " --dt 0.001 -o " +
+                      quoted(dir / "out" / "s.csv")};
+  expect_whole_after_every_failure(dir, simulate);
+  expect_whole_after_every_signal(dir, simulate);
+  fs::remove_all(dir / "out");
+  expect_whole_after_every_failure(dir, {"table1 -o " + quoted(dir / "out" / "t.md")});
+}
+
+TEST(WriteFaults, AFigureSet) {
+  const TempDir dir("faults-figures");
+  fs::create_directories(dir / "scenes");
+  fs::copy_file(kSource / "scenes/paper/fig-frequency-a.toml", dir / "scenes/fig-frequency-a.toml");
+  fs::copy_file(kSource / "scenes/paper/equivalence.toml", dir / "scenes/equivalence.toml");
+  const Case figures{"figures --scenes " + quoted(dir / "scenes") + " -o " + quoted(dir / "out") +
+                     " --quiet"};
+  expect_whole_after_every_failure(dir, figures);
+  expect_whole_after_every_signal(dir, figures);
+}
+
+}  // namespace
+}  // namespace toptrace::app
