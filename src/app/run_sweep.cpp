@@ -12,6 +12,7 @@
 #include "sweep/sweep_merge.hpp"
 #include "sweep/sweep_run.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -87,8 +88,11 @@ int run_command(const SweepFlags& f) {
       std::cerr << fmt::format("failed: job {} ({}): {}\n", o.job, sweep.jobs[o.job].folder,
                                o.message);
   }
-  std::cerr << fmt::format("sweep: {} of {} jobs run here, {} failed{}\n", jobs.size(),
-                           sweep.jobs.size(), failed, interrupted ? ", interrupted" : "");
+  std::cerr << fmt::format(
+      "sweep: {} of {} jobs run here, {} failed{}\n", jobs.size(), sweep.jobs.size(), failed,
+      interrupted ? fmt::format(", interrupted by {} ({} not complete: run it again to resume)",
+                                interrupt_signal_name(), interrupted)
+                  : "");
   if (interrupted) return kExitInterrupted;
   return failed ? kExitFailure : kExitSuccess;
 }

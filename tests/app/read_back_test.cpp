@@ -23,8 +23,12 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 const fs::path kSource = TOPTRACE_SOURCE_DIR;
 
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string text = "'";
+  text += p.string();
+  text += "'";
+  return text;
 }
 
 bool contains(const std::string& text, const std::string& piece) {

@@ -1,5 +1,6 @@
 // InterruptGuard: SIGINT/SIGTERM raised in-process set the flag and nothing else; the previous
 // handlers come back when the guard goes.
+#include "util/error.hpp"
 #include "util/interrupt.hpp"
 
 #include <gtest/gtest.h>
@@ -43,7 +44,10 @@ TEST(InterruptGuard, SigintSetsTheFlagAndTheOldHandlerReturnsAfterwards) {
     EXPECT_STREQ(interrupt_signal_name(), "SIGINT");
     EXPECT_EQ(g_previous_handler_calls, 0);  // the guard's handler ran, not the old one
   }
-  EXPECT_TRUE(interrupted());  // still readable after the loop ends
+  // The outermost guard's signal ends with it: what runs later without a guard (the next test,
+  // the next command of a process) finds no stale flag. Commands read it while their guard
+  // (run_cli's, around the whole command) lives.
+  EXPECT_FALSE(interrupted());
   ::raise(SIGINT);
   EXPECT_EQ(g_previous_handler_calls, 1);  // restored
 }
@@ -58,6 +62,23 @@ TEST(InterruptGuard, SigtermToo) {
   }
   ::raise(SIGTERM);
   EXPECT_EQ(g_previous_handler_calls, 1);
+}
+
+TEST(InterruptGuard, AnInnerGuardKeepsTheSignalForTheOuterOne) {
+  CountingHandler previous(SIGINT);
+  InterruptGuard outer;
+  {
+    InterruptGuard inner;
+    ::raise(SIGINT);
+  }
+  EXPECT_TRUE(interrupted());  // the frame loop's guard is gone, the command's is not
+  EXPECT_STREQ(interrupt_signal_name(), "SIGINT");
+  try {
+    throw_if_interrupted("nothing was written to x");
+    ADD_FAILURE() << "not thrown";
+  } catch (const Interrupted& e) {
+    EXPECT_STREQ(e.what(), "interrupted by SIGINT; nothing was written to x");
+  }
 }
 
 TEST(InterruptGuard, ANewGuardStartsClear) {
