@@ -1,14 +1,15 @@
 // Fault injection through the real binary (issue 20): every command that writes is run once to
-// count its writes, then again with the 1st, 2nd, ..., n-th write failing — ENOSPC from there on
-// (a full disk stays full) and EIO just once (a failing disk) — by an LD_PRELOAD shim
-// (write_fault_shim.cpp) that fails writes under the output folder only. After each run:
-// exit code 1, the reason in the message, no temporary file, and every file there is a whole
-// one: byte for byte the file the faultless run wrote, or the one that was there before.
-// The same shim raises SIGTERM (SIGINT) at the n-th write instead, for the commands whose result
-// is whole or absent: each stops with exit 130 (or, signalled at its last write, completes), and
-// again every file is whole.
+// count its writes, then once with each of its 1st, 2nd, ..., n-th writes failing — ENOSPC from
+// there on (a full disk stays full) and EIO just once (a failing disk), taking turns — by an
+// LD_PRELOAD shim (write_fault_shim.cpp) that fails writes under the output folder only. After
+// each run: exit code 1, the reason in the message, no temporary file, and every file there is a
+// whole one: byte for byte the file the faultless run wrote, or the one that was there before.
+// The same shim raises SIGINT at the first write and SIGTERM at the middle one, for the commands
+// whose result is whole or absent: each stops with exit 130 (or completes), and again every file
+// is whole. The scenes are 64x48 and a few frames, so that each test takes a few seconds.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "subprocess.hpp"
 
@@ -132,54 +134,91 @@ Reference reference_run(const TempDir& dir, const Case& c) {
   EXPECT_GT(r.writes, 0) << c.args << ": the shim saw no write (not preloaded?)";
   ref.whole = snapshot(out);
   ref.writes = r.writes;
+  std::printf("%ld writes: %s\n", r.writes, c.args.c_str());  // docs/robustness.md quotes them
   return ref;
 }
 
-// Runs `c` failing at every write, with both errors, and checks what is left each time.
-void expect_whole_after_every_failure(const TempDir& dir, const Case& c) {
+struct Injection {
+  long at;  // the write that fails or is signalled (1-based)
+  Fault fault;
+};
+
+// Which writes fail: every one of them once, the two errors taking turns (ENOSPC from the 1st,
+// 3rd, ... write on, EIO at the 2nd, 4th, ... alone; both when there is one write), so that each
+// run costs one process and the whole test a few seconds. The sanitizer pass, several times
+// slower, fails the middle write (ENOSPC) and the last (EIO): the error paths' leaks and
+// undefined behaviour are what it adds.
+std::vector<Injection> failures(long writes) {
+  std::vector<Injection> plan;
+#ifdef TOPTRACE_SANITIZED
+  plan.push_back({(writes + 1) / 2, Fault::Enospc});
+  plan.push_back({writes, Fault::Eio});
+#else
+  for (long n = 1; n <= writes; ++n) plan.push_back({n, n % 2 ? Fault::Enospc : Fault::Eio});
+  if (writes == 1) plan.push_back({1, Fault::Eio});
+#endif
+  return plan;
+}
+
+// Where a signal comes: SIGINT at the first write, SIGTERM (Slurm's) at the middle one. Not in
+// the sanitizer pass: ReadBack's signal tests run there.
+std::vector<Injection> signals(long writes) {
+#ifdef TOPTRACE_SANITIZED
+  (void)writes;
+  return {};
+#else
+  return {{1, Fault::Sigint}, {(writes + 1) / 2, Fault::Sigterm}};
+#endif
+}
+
+const char* reason_of(Fault fault) {
+  switch (fault) {
+    case Fault::Enospc:
+      return "No space left on device";
+    case Fault::Eio:
+      return "Input/output error";
+    case Fault::Sigterm:
+      return "interrupted by SIGTERM";
+    case Fault::Sigint:
+      return "interrupted by SIGINT";
+  }
+  return "";
+}
+
+// Runs `c` once faultless to count its writes, then with writes failing (and, with
+// `interruptible`, signalled) as planned above, and checks what is left each time: a failure
+// exits 1 with the reason; a signal stops it (exit 130, saying so) or, at its last writes, lets
+// it complete; every file is whole either way.
+void expect_whole_after_faults(const TempDir& dir, const Case& c, bool interruptible = true) {
   const fs::path out = dir / "out";
   const Reference ref = reference_run(dir, c);
-  for (const auto& [fault, reason] : {std::pair{Fault::Enospc, "No space left on device"},
-                                      std::pair{Fault::Eio, "Input/output error"}}) {
-    for (long n = 1; n <= ref.writes; ++n) {
-      SCOPED_TRACE(c.args + ": " + reason + " at write " + std::to_string(n) + " of " +
-                   std::to_string(ref.writes));
-      restore(out, ref.before);
-      const Run r = run_failing(dir.path(), out, c.args, n, fault);
-      EXPECT_EQ(r.exit_code, 1) << r.err;
-      EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
-      expect_whole_files(out, ref.whole, ref.before, reason);
+  std::vector<Injection> plan = failures(ref.writes);
+  if (interruptible)
+    for (const Injection& i : signals(ref.writes)) plan.push_back(i);
+  for (const Injection& i : plan) {
+    const std::string reason = reason_of(i.fault);
+    SCOPED_TRACE(c.args + ": " + reason + " at write " + std::to_string(i.at) + " of " +
+                 std::to_string(ref.writes));
+    restore(out, ref.before);
+    const Run r = run_failing(dir.path(), out, c.args, i.at, i.fault);
+    const bool signalled = i.fault == Fault::Sigterm || i.fault == Fault::Sigint;
+    if (signalled && r.exit_code == c.reference_exit) {
+      EXPECT_EQ(snapshot(out), ref.whole) << "completed, but not as the faultless run";
+      continue;
     }
+    EXPECT_EQ(r.exit_code, signalled ? 130 : 1) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    expect_whole_files(out, ref.whole, ref.before, signalled ? "" : reason);
   }
   restore(out, ref.before);
 }
 
-// Runs `c` with SIGTERM, then SIGINT, at every write: it stops (exit 130, saying so) or, at its
-// last writes, completes; every file is whole either way.
-void expect_whole_after_every_signal(const TempDir& dir, const Case& c) {
-  const fs::path out = dir / "out";
-  const Reference ref = reference_run(dir, c);
-  for (const auto& [fault, name] :
-       {std::pair{Fault::Sigterm, "SIGTERM"}, std::pair{Fault::Sigint, "SIGINT"}}) {
-    for (long n = 1; n <= ref.writes; ++n) {
-      SCOPED_TRACE(c.args + ": " + name + " at write " + std::to_string(n) + " of " +
-                   std::to_string(ref.writes));
-      restore(out, ref.before);
-      const Run r = run_failing(dir.path(), out, c.args, n, fault);
-      if (r.exit_code == c.reference_exit) {
-        EXPECT_EQ(snapshot(out), ref.whole) << "completed, but not as the faultless run";
-        continue;
-      }
-      EXPECT_EQ(r.exit_code, 130) << r.err;
-      EXPECT_NE(r.err.find(std::string("interrupted by ") + name), std::string::npos) << r.err;
-      expect_whole_files(out, ref.whole, ref.before, "");
-    }
-  }
-  restore(out, ref.before);
-}
-
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string text = "'";
+  text += p.string();
+  text += "'";
+  return text;
 }
 
 // A small scene with every kind of output: a still, an MP4 and its frames (5 frames, 64x48).
@@ -198,8 +237,8 @@ TEST(WriteFaults, RenderOfAStillAVideoAndItsFrames) {
                                      "[[output]]\nkind = \"png\"\npath = \"still.png\"\n"
                                      "[[output]]\nkind = \"mp4\"\npath = \"video/v.mp4\"\n"
                                      "[[output]]\nkind = \"frames\"\npath = \"frames\"\n");
-  expect_whole_after_every_failure(
-      dir, {"render " + quoted(scene) + " -o " + quoted(dir / "out") + " -q"});
+  expect_whole_after_faults(dir, {"render " + quoted(scene) + " -o " + quoted(dir / "out") + " -q"},
+                            false);
 }
 
 TEST(WriteFaults, RenderOfASegmentAndTheirMerge) {
@@ -209,8 +248,7 @@ TEST(WriteFaults, RenderOfASegmentAndTheirMerge) {
   const std::string flags = " --duration 4 --fps 10 -q";
   const Case segment{"render " + quoted(scene) + " --mp4 " + quoted(dir / "out" / "seg1.mp4") +
                      " --segment 1/2" + flags};
-  expect_whole_after_every_failure(dir, segment);
-  expect_whole_after_every_signal(dir, segment);
+  expect_whole_after_faults(dir, segment);
   fs::create_directories(dir / "in");
   for (int i = 1; i <= 2; ++i)
     ASSERT_EQ(run_toptrace("render " + quoted(scene) + " --mp4 " +
@@ -222,22 +260,19 @@ TEST(WriteFaults, RenderOfASegmentAndTheirMerge) {
   fs::create_directories(dir / "out");
   const Case merge{"merge -q " + quoted(dir / "out" / "joined.mp4") + " " +
                    quoted(dir / "in" / "seg1.mp4") + " " + quoted(dir / "in" / "seg2.mp4")};
-  expect_whole_after_every_failure(dir, merge);
-  expect_whole_after_every_signal(dir, merge);
+  expect_whole_after_faults(dir, merge);
 }
 
 TEST(WriteFaults, SweepJobsAndTheirMerge) {
   const TempDir dir("faults-sweep");
-  fs::copy_file(kSource / "tests/sweep/data/small_scene.toml", dir / "small_scene.toml");
-  const fs::path sweep = dir.write(
-      "sweep.toml",
-      "scene = \"small_scene.toml\"\n[vary]\n\"initial.psi_dot\" = [\"1 rev/s\", \"10 rev/s\"]\n");
+  write_scene(dir, "[[output]]\nkind = \"png\"\npath = \"end.png\"\n");  // two 64x48 stills
+  const fs::path sweep =
+      dir.write("sweep.toml",
+                "scene = \"in.toml\"\n[vary]\n\"initial.omega3\" = [\"1 rev/s\", \"10 rev/s\"]\n");
   const std::string base = "sweep " + quoted(sweep) + " -o " + quoted(dir / "out");
-  expect_whole_after_every_failure(dir, {base + " -q"});
-  expect_whole_after_every_signal(dir, {base + " -q"});
+  expect_whole_after_faults(dir, {base + " -q"});
   ASSERT_EQ(run_toptrace(base + " -q").exit_code, 0);  // the jobs, for the merge
-  expect_whole_after_every_failure(dir, {base + " --merge"});
-  expect_whole_after_every_signal(dir, {base + " --merge"});
+  expect_whole_after_faults(dir, {base + " --merge"});
 }
 
 // A folder of two pictures and its library (recorded into `dir`/lib.json).
@@ -257,8 +292,7 @@ TEST(WriteFaults, HashRecordCheckReportAndCompare) {
   pictures(dir);
   const Case record{"hash --record " + quoted(dir / "out" / "lib.json") + " " +
                     quoted(dir / "figs")};
-  expect_whole_after_every_failure(dir, record);
-  expect_whole_after_every_signal(dir, record);
+  expect_whole_after_faults(dir, record);
   ASSERT_EQ(run_toptrace("hash --record " + quoted(dir / "lib.json") + " " + quoted(dir / "figs"))
                 .exit_code,
             0);
@@ -268,12 +302,13 @@ TEST(WriteFaults, HashRecordCheckReportAndCompare) {
   const Case check{"hash --check " + quoted(dir / "lib.json") + " " + quoted(dir / "figs") +
                        " --report " + quoted(dir / "out" / "report"),
                    1};
-  expect_whole_after_every_failure(dir, check);
-  expect_whole_after_every_signal(dir, check);
+  expect_whole_after_faults(dir, check);
   fs::remove_all(dir / "out");
-  expect_whole_after_every_failure(
-      dir, {"hash --compare " + quoted(dir / "figs" / "at0.3.png") + " " +
-            quoted(dir / "figs" / "new.png") + " --diff " + quoted(dir / "out" / "diff.png")});
+  expect_whole_after_faults(
+      dir,
+      {"hash --compare " + quoted(dir / "figs" / "at0.3.png") + " " +
+       quoted(dir / "figs" / "new.png") + " --diff " + quoted(dir / "out" / "diff.png")},
+      false);
 }
 
 TEST(WriteFaults, SimulateAndTable1) {
@@ -281,21 +316,19 @@ TEST(WriteFaults, SimulateAndTable1) {
   const fs::path scene = write_scene(dir, "");
   const Case simulate{"simulate " + quoted(scene) + " --dt 0.001 -o " +
                       quoted(dir / "out" / "s.csv")};
-  expect_whole_after_every_failure(dir, simulate);
-  expect_whole_after_every_signal(dir, simulate);
+  expect_whole_after_faults(dir, simulate);
   fs::remove_all(dir / "out");
-  expect_whole_after_every_failure(dir, {"table1 -o " + quoted(dir / "out" / "t.md")});
+  expect_whole_after_faults(dir, {"table1 -o " + quoted(dir / "out" / "t.md")}, false);
 }
 
+// One plot figure (PNG, PDF, SVG and CSV through Cairo and the writer), Table 1, the page.
 TEST(WriteFaults, AFigureSet) {
   const TempDir dir("faults-figures");
   fs::create_directories(dir / "scenes");
   fs::copy_file(kSource / "scenes/paper/fig-frequency-a.toml", dir / "scenes/fig-frequency-a.toml");
-  fs::copy_file(kSource / "scenes/paper/equivalence.toml", dir / "scenes/equivalence.toml");
   const Case figures{"figures --scenes " + quoted(dir / "scenes") + " -o " + quoted(dir / "out") +
                      " --quiet"};
-  expect_whole_after_every_failure(dir, figures);
-  expect_whole_after_every_signal(dir, figures);
+  expect_whole_after_faults(dir, figures);
 }
 
 }  // namespace

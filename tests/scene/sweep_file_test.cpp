@@ -94,5 +94,43 @@ TEST(SweepFile, RefusesBadSweepsNamingFileLineKeyAndJob) {
       std::string::npos);
 }
 
+// The job cap holds however the jobs combine: zip of more values than the cap (issue 20: zip
+// escaped it) and a product over it, refused at the [vary] key or table before a scene is built.
+TEST(SweepFile, TheJobCapHoldsForZipAsForProduct) {
+  Files f;
+  const auto list = [](std::size_t n) {
+    std::string values = "[0.1";
+    for (std::size_t i = 1; i < n; ++i) values += ", 0.1";
+    return values + "]";
+  };
+  const std::string zip =
+      refusal(f.sweep("scene = \"scene.toml\"\ncombine = \"zip\"\n[vary]\n"
+                      "\"initial.theta_dot\" = " +
+                      list(kMaxSweepJobs + 1) + "\n"));
+  EXPECT_NE(zip.find("s.toml:4:23: vary.initial.theta_dot: found 100001 values, expected at most "
+                     "100000 jobs"),
+            std::string::npos)
+      << zip.substr(0, 300);
+  const std::string product =
+      refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
+                      "\n\"initial.psi_dot\" = " + list(400) + "\n"));
+  EXPECT_NE(product.find("s.toml:2:1: vary: found 160000 jobs, expected at most 100000"),
+            std::string::npos)
+      << product.substr(0, 300);
+}
+
+// A setting whose table the scene lacks makes that table; a refusal of it points at the setting
+// in the sweep file, not at line 1 of the scene (issue 20).
+TEST(SweepFile, ARefusalOfATableTheSweepMadePointsIntoTheSweepFile) {
+  Files f;
+  const std::string unknown =
+      refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"trace.width\" = [2]\n"));
+  EXPECT_NE(unknown.find("s.toml:3:18: trace: unknown key 'trace'"), std::string::npos) << unknown;
+  EXPECT_EQ(unknown.find("scene.toml:1:"), std::string::npos) << unknown;
+  const std::string inner =
+      refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"gravity.gee\" = [9.81]\n"));
+  EXPECT_NE(inner.find("s.toml:3:18: gravity.gee: unknown key 'gee'"), std::string::npos) << inner;
+}
+
 }  // namespace
 }  // namespace toptrace::scene
