@@ -94,23 +94,15 @@ TEST(SweepFile, RefusesBadSweepsNamingFileLineKeyAndJob) {
       std::string::npos);
 }
 
-// The job cap holds however the jobs combine: zip of more values than the cap (issue 20: zip
-// escaped it) and a product over it, refused at the [vary] key or table before a scene is built.
-TEST(SweepFile, TheJobCapHoldsForZipAsForProduct) {
+// A product over the job cap is refused at [vary] before a scene is built (zip's cap is tested
+// through the binary: ReadBack.SweepFlagsAndSlurmVariablesThatContradictThemselvesAreRefused).
+TEST(SweepFile, AProductOverTheJobCapIsRefusedAtVary) {
   Files f;
   const auto list = [](std::size_t n) {
     std::string values = "[0.1";
     for (std::size_t i = 1; i < n; ++i) values += ", 0.1";
     return values + "]";
   };
-  const std::string zip =
-      refusal(f.sweep("scene = \"scene.toml\"\ncombine = \"zip\"\n[vary]\n"
-                      "\"initial.theta_dot\" = " +
-                      list(kMaxSweepJobs + 1) + "\n"));
-  EXPECT_NE(zip.find("s.toml:4:23: vary.initial.theta_dot: found 100001 values, expected at most "
-                     "100000 jobs"),
-            std::string::npos)
-      << zip.substr(0, 300);
   const std::string product =
       refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
                       "\n\"initial.psi_dot\" = " + list(400) + "\n"));
