@@ -177,10 +177,10 @@ TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesNoPage) {
   const TempDir dir("readback-figures-rerun");
   fs::create_directories(dir / "scenes");
   fs::copy_file(kSource / "scenes/paper/fig-frequency-a.toml", dir / "scenes/fig-frequency-a.toml");
-  // The paper's sleeping-top video, smaller: 8 s at 30 fps, 320x240 (some seconds to render).
+  // The paper's sleeping-top video, smaller: 4 s at 30 fps, 320x240 (about a second to render).
   std::string video = read_file(kSource / "scenes/paper/video-sleeping.toml");
   for (const auto& [from, to] :
-       {std::pair{"duration = 10.0", "duration = 8.0"},
+       {std::pair{"duration = 10.0", "duration = 4.0"},
         std::pair{"size = \"1280x720\"", "size = \"320x240\""}, std::pair{"fps = 60", "fps = 30"}})
     video.replace(video.find(from), std::string(from).size(), to);
   std::ofstream(dir / "scenes/video-sleeping.toml") << video;
