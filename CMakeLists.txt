@@ -25,7 +25,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
-configure_file(src/util/version.hpp.in ${CMAKE_BINARY_DIR}/generated/toptrace/version.hpp @ONLY)
+include(cmake/version.cmake)  # the version and the git commit, for --version
+include(cmake/install.cmake)  # where the program, its module, data, man page and completion go
 
 # Every layer, in dependency order. A developer may build a subset while other layers are in
 # flux, e.g. -DTOPTRACE_LAYERS="util;physics"; empty (the default) builds all, so a build folder
@@ -57,3 +58,4 @@ endif()
 if(TOPTRACE_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+include(cmake/package.cmake)  # cpack -G DEB

@@ -1,17 +1,49 @@
 #!/usr/bin/env bash
-# Installs the Debian packages listed in deps/debian-packages.txt (or in the list file given as
-# the first argument, e.g. deps/bench-packages.txt) that are missing.
+# Installs the missing Debian packages of the sets named, from deps/debian-packages.txt:
+#   scripts/install-deps.sh                  the build set: what building and running needs
+#   scripts/install-deps.sh test cluster-test   any sets (build, test, cluster-test, bench, all)
+#   scripts/install-deps.sh path/to/list.txt    every package of another list file
 # Idempotent: does nothing (and needs no network) when all are present.
+# INSTALL_DEPS_DRY_RUN=1 only prints the packages the sets name, one per line.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-list="${1:-$here/deps/debian-packages.txt}"
-mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "$list" | grep -v '^$')
+list_file="$here/deps/debian-packages.txt"
+[ $# -eq 0 ] && set -- build
+
+# The packages of SET ("all": of every set) in FILE, one per line.
+packages_of() {
+  local file="$1" set="$2"
+  sed -e 's/#.*//' -e 's/[[:space:]]//g' "$file" | awk -v want="$set" '
+    /^\[.*\]$/ { section = substr($0, 2, length($0) - 2); next }
+    $0 != "" && (want == "all" || section == want) { print }'
+}
+
+wanted=()
+for arg in "$@"; do
+  if [ -f "$arg" ]; then
+    mapfile -t -O "${#wanted[@]}" wanted < <(packages_of "$arg" all)
+    continue
+  fi
+  mapfile -t found < <(packages_of "$list_file" "$arg")
+  if [ ${#found[@]} -eq 0 ]; then
+    sets="$(sed -n 's/^\[\(.*\)\][[:space:]]*$/\1/p' "$list_file" | tr '\n' ' ')"
+    echo "install-deps: no package set '$arg' in $list_file; the sets: ${sets}all" >&2
+    exit 2
+  fi
+  wanted+=("${found[@]}")
+done
+mapfile -t wanted < <(printf '%s\n' "${wanted[@]}" | awk '!seen[$0]++')
+
+if [ "${INSTALL_DEPS_DRY_RUN:-0}" = "1" ]; then
+  printf '%s\n' "${wanted[@]}"
+  exit 0
+fi
 missing=()
 for pkg in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#wanted[@]} packages present"
+  echo "install-deps: all ${#wanted[@]} packages of $* present"
   exit 0
 fi
 echo "install-deps: installing ${missing[*]}"

@@ -1,21 +1,16 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test through ctest. Then a second pass: the
-# same suite built with AddressSanitizer + UndefinedBehaviorSanitizer (leaks on) in build-asan/.
-# TOPTRACE_SANITIZERS=0 skips the second pass, for the local edit loop; CI always runs it.
+# The README's test command: installs what the tests need (the build, test and cluster-test sets
+# of deps/debian-packages.txt), configures build/ (Release) with the tests on, builds the program
+# and the tests, and runs every test once through ctest. Extra arguments go to cmake's configure
+# step. Under CI (CI=true) warnings are errors. The sanitizer pass is scripts/sanitize.sh.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/build.sh" "$@"
-ctest --test-dir "$here/build" --output-on-failure -j2
-
-if [ "${TOPTRACE_SANITIZERS:-1}" = "0" ]; then
-  echo "test.sh: sanitizer pass skipped (TOPTRACE_SANITIZERS=0)"
-  exit 0
-fi
+"$here/scripts/install-deps.sh" build test cluster-test
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
-# -O1 -g1: fast enough to run the whole suite, with file:line in every report.
-cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTOPTRACE_SANITIZE=address,undefined \
-  -DTOPTRACE_BUILD_BENCH=OFF -DTOPTRACE_WERROR="$werror" "$@"
-cmake --build "$here/build-asan" -j2
-ctest --test-dir "$here/build-asan" --output-on-failure -j2
+first=()
+[ -f "$here/build/CMakeCache.txt" ] || first=(-DCMAKE_BUILD_TYPE=Release -DTOPTRACE_BUILD_BENCH=OFF)
+cmake -S "$here" -B "$here/build" "${first[@]}" -DTOPTRACE_BUILD_TESTS=ON \
+  -DTOPTRACE_WERROR="$werror" "$@"
+cmake --build "$here/build" -j2
+ctest --test-dir "$here/build" --output-on-failure -j2

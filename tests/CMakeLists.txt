@@ -36,8 +36,10 @@ set(_needs_architecture util)
 # the fuzzers' inputs replayed (scene loader, PNG reader); valgrind runs the binary
 set(_needs_fuzz util options physics scene media)
 set(_needs_valgrind util options physics viz scene render media plot pipeline figures sweep app)
+# the install tree, the man page, the completion and the .deb (cmake/install.cmake, package.cmake)
+set(_needs_package util options physics viz scene render media plot pipeline figures sweep app)
 foreach(folder util options physics viz scene render media plot figures golden pipeline sweep app
-               architecture fuzz valgrind)
+               architecture fuzz valgrind package)
   set(_have TRUE)
   foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)

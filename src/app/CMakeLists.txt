@@ -13,10 +13,12 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 include(GNUInstallDirs)
 
-# The module's place in the install tree, relative to the executable's.
-set(TOPTRACE_DRAW_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/toptrace)
+# The module's and the data's places in the install tree (cmake/install.cmake), relative to the
+# executable's.
 file(RELATIVE_PATH draw_module_reldir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${TOPTRACE_DRAW_MODULE_DIR})
+file(RELATIVE_PATH data_reldir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${TOPTRACE_DATA_DIR})
 
 add_library(toptrace_app_core STATIC
   cli.cpp
@@ -31,9 +33,12 @@ add_library(toptrace_app_core STATIC
   hash_command.cpp
   draw_module.cpp
   huge_page_restart.cpp
+  version_text.cpp
+  data_dir.cpp
 )
 target_compile_definitions(toptrace_app_core PRIVATE
-  TOPTRACE_DRAW_MODULE_RELDIR="${draw_module_reldir}")
+  TOPTRACE_DRAW_MODULE_RELDIR="${draw_module_reldir}" TOPTRACE_DATA_RELDIR="${data_reldir}")
+add_dependencies(toptrace_app_core toptrace_build_commit)  # version_text.cpp: the commit
 target_link_libraries(toptrace_app_core
   PUBLIC toptrace_scene toptrace_figures_text toptrace_physics toptrace_options toptrace_util CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} toptrace_warnings)
@@ -45,6 +50,7 @@ add_library(toptrace_app STATIC
   run_hash.cpp
   run_merge.cpp
   hash_library_command.cpp
+  library_versions.cpp
 )
 target_link_libraries(toptrace_app
   PUBLIC toptrace_app_core toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
@@ -69,3 +75,5 @@ add_dependencies(toptrace toptrace_draw_module)  # building toptrace builds the 
 
 install(TARGETS toptrace RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS toptrace_draw_module LIBRARY DESTINATION ${TOPTRACE_DRAW_MODULE_DIR})
+# The man page and the bash completion, made from the commands' --help (cmake/install.cmake).
+toptrace_add_help_files(toptrace)

@@ -2,10 +2,12 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "app/exit_codes.hpp"
-#include "toptrace/version.hpp"
+#include "app/version_text.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::app {
@@ -14,7 +16,17 @@ void configure_root(CLI::App& root) {
   root.description(
       "toptrace: the heavy top with a fixed point (the Lagrange top and any rigid body), "
       "simulated from scene files.");
-  root.set_version_flag("--version", std::string("toptrace ") + kVersion);
+  root.name("toptrace");  // in "Usage: toptrace ...", however it was started
+  root.set_version_flag(
+      "--version",
+      [] {
+        std::error_code ec;
+        std::string text = version_text(std::filesystem::read_symlink("/proc/self/exe", ec));
+        text.pop_back();  // CLI11 ends the line
+        return text;
+      },
+      "Print the version, the git commit and the versions of Mesa, libavcodec, x264 and PLplot "
+      "this toptrace runs with, and exit");
   root.require_subcommand(1);
   root.footer(
       "Examples:\n"

@@ -108,13 +108,31 @@ DrawModule DrawModule::load(const fs::path& executable, std::string_view command
           fmt::format("{}: the drawing module {} has no entry point {}: {}; it is "
                       "not this toptrace's, rebuild or reinstall toptrace",
                       command, path.string(), kDrawEntryName, dlerror()));
-    return DrawModule(std::move(handle), entry);
+    return DrawModule(std::move(handle), entry, path);
   }
   throw RuntimeError(fmt::format(
       "{}: needs the drawing module {} (OpenGL, Cairo, PLplot, libav), which is neither beside "
       "this toptrace ({}) nor installed ({}); build it with `cmake --build build --target "
       "toptrace_draw_module`, or reinstall toptrace",
       command, kDrawModuleFile, paths.at(0).string(), paths.at(1).string()));
+}
+
+std::string DrawModule::versions() const {
+  const auto versions = reinterpret_cast<DrawVersions>(dlsym(handle_.get(), kDrawVersionsName));
+  if (!versions)
+    throw RuntimeError(
+        fmt::format("the drawing module {} has no entry point {}: it is not this "
+                    "toptrace's, rebuild or reinstall toptrace",
+                    path_.string(), kDrawVersionsName));
+  std::string text(256, '\0');
+  for (;;) {
+    const std::size_t length = versions(text.data(), text.size() + 1);  // + 1: the NUL
+    if (length <= text.size()) {
+      text.resize(length);
+      return text;
+    }
+    text.resize(length);
+  }
 }
 
 int run_in_draw_module(std::string_view command, int argc, const char* const* argv) {

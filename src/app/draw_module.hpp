@@ -4,11 +4,16 @@
 // when one of them runs, so that the other commands start in a few milliseconds
 // (docs/performance.md).
 //
-// Its one entry point has C linkage, so that dlsym() finds it by name:
+// Its two entry points have C linkage, so that dlsym() finds them by name:
 //   int toptrace_draw_main(int argc, const char* const* argv);
-// It parses argv as `toptrace` does (the drawing commands only: the executable has already
-// checked it), runs the command, prints its errors as "toptrace: error: ..." and returns the exit
-// code (app/exit_codes.hpp); no exception leaves it.
+// parses argv as `toptrace` does (the drawing commands only: the executable has already checked
+// it), runs the command, prints its errors as "toptrace: error: ..." and returns the exit code
+// (app/exit_codes.hpp);
+//   size_t toptrace_draw_versions(char* buffer, size_t size);
+// writes the versions of the libraries it runs with (library_versions.hpp) into buffer, at most
+// size - 1 characters and a NUL, as snprintf does, and returns the whole text's length (call
+// again with a larger buffer when that is >= size). No exception leaves either.
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -19,7 +24,9 @@ namespace toptrace::app {
 
 inline constexpr const char* kDrawModuleFile = "toptrace-draw.so";
 inline constexpr const char* kDrawEntryName = "toptrace_draw_main";
+inline constexpr const char* kDrawVersionsName = "toptrace_draw_versions";
 using DrawEntry = int (*)(int argc, const char* const* argv);
+using DrawVersions = std::size_t (*)(char* buffer, std::size_t size);
 
 // Where the module is looked for, in order: beside the executable (the build folder), then where
 // the install rule puts it relative to the installed executable (TOPTRACE_DRAW_MODULE_RELDIR, e.g.
@@ -40,15 +47,22 @@ class DrawModule {
 
   int run(int argc, const char* const* argv) const { return entry_(argc, argv); }
 
+  // The module's library_versions(). Throws RuntimeError when it has no toptrace_draw_versions
+  // (a module of an older toptrace).
+  std::string versions() const;
+
+  const std::filesystem::path& path() const { return path_; }
+
  private:
   struct Close {
     void operator()(void* handle) const;
   };
-  DrawModule(std::unique_ptr<void, Close> handle, DrawEntry entry)
-      : handle_(std::move(handle)), entry_(entry) {}
+  DrawModule(std::unique_ptr<void, Close> handle, DrawEntry entry, std::filesystem::path path)
+      : handle_(std::move(handle)), entry_(entry), path_(std::move(path)) {}
 
   std::unique_ptr<void, Close> handle_;
   DrawEntry entry_;
+  std::filesystem::path path_;
 };
 
 // The runner of every drawing command in the `toptrace` executable: starts again on huge pages

@@ -1,13 +1,19 @@
-// toptrace-draw.so's entry point (draw_module.hpp): the drawing commands, run in this process.
+// toptrace-draw.so's entry points (draw_module.hpp): the drawing commands, run in this process,
+// and the versions of the libraries they run with.
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <string>
 #include <type_traits>
 
 #include "app/cli.hpp"
 #include "app/draw_module.hpp"
 #include "app/drawing_commands.hpp"
 #include "app/exit_codes.hpp"
+#include "app/library_versions.hpp"
 #include "media/mp4_writer.hpp"
 
 extern "C" __attribute__((visibility("default"))) int toptrace_draw_main(int argc,
@@ -33,5 +39,24 @@ extern "C" __attribute__((visibility("default"))) int toptrace_draw_main(int arg
   }
 }
 
-// The signature dlsym() is cast to.
+extern "C" __attribute__((visibility("default"))) std::size_t toptrace_draw_versions(
+    char* buffer, std::size_t size) {
+  std::string text;
+  try {
+    text = toptrace::app::library_versions();
+  } catch (const std::exception& e) {
+    text = std::string("libraries: unknown: ") + e.what() + "\n";
+  } catch (...) {
+    text = "libraries: unknown\n";
+  }
+  if (size > 0) {
+    const std::size_t n = std::min(text.size(), size - 1);
+    std::memcpy(buffer, text.data(), n);
+    buffer[n] = '\0';
+  }
+  return text.size();
+}
+
+// The signatures dlsym() is cast to.
 static_assert(std::is_same_v<decltype(&toptrace_draw_main), toptrace::app::DrawEntry>);
+static_assert(std::is_same_v<decltype(&toptrace_draw_versions), toptrace::app::DrawVersions>);

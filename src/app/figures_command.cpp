@@ -12,8 +12,9 @@ void add_figures_command(CLI::App& root, Runner<FiguresFlags> run) {
       "figures", "The paper's figure set: figures, Table 1, videos and index.html in one folder");
   cmd->add_option("-o,--output-dir", f->output_dir, "Folder for the figure set")
       ->capture_default_str();
-  cmd->add_option("--scenes", f->scenes_dir, "Folder of the set's scene files")
-      ->capture_default_str();
+  cmd->add_option("--scenes", f->scenes_dir,
+                  "Folder of the set's scene files; default: the paper's scenes installed with "
+                  "toptrace (PREFIX/share/toptrace/scenes/paper), else scenes/paper");
   cmd->add_flag("-q,--quiet", f->quiet, "No progress output");
   cmd->footer(
       "Every scene in the scenes folder names one figure or video ([figure] in docs/scenes.md) "

@@ -10,7 +10,7 @@ namespace toptrace::app {
 
 struct FiguresFlags {
   std::string output_dir = "output/paper";
-  std::string scenes_dir = "scenes/paper";  // relative: run from the repository root
+  std::string scenes_dir;  // empty: the installed paper scenes, else ./scenes/paper (data_dir.hpp)
   bool quiet = false;
 };
 

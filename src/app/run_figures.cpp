@@ -2,8 +2,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
+#include "app/data_dir.hpp"
 #include "app/exit_codes.hpp"
 #include "app/figures_command.hpp"
 #include "figures/figure_set.hpp"
@@ -13,8 +16,12 @@ namespace toptrace::app {
 
 int run_command(const FiguresFlags& f) {
   const auto t0 = std::chrono::steady_clock::now();
-  const figures::FigureSetResult r =
-      figures::make_figure_set({f.scenes_dir, f.output_dir, f.quiet});
+  std::filesystem::path scenes = f.scenes_dir;
+  if (scenes.empty()) {
+    std::error_code ec;
+    scenes = default_figure_scenes(std::filesystem::read_symlink("/proc/self/exe", ec));
+  }
+  const figures::FigureSetResult r = figures::make_figure_set({scenes, f.output_dir, f.quiet});
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (r.interrupted) {

@@ -9,6 +9,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(toptrace_media STATIC
   png.cpp
   mp4_writer.cpp
+  codec_versions.cpp
   rgba_to_yuv420.cpp
   mp4_segments.cpp
   x264_tuning.cpp

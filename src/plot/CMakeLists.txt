@@ -11,6 +11,7 @@ add_library(toptrace_plot STATIC
   ranges.cpp
   text_measure.cpp
   plplot_session.cpp
+  plplot_version.cpp
   plplot_colors.cpp
   axis_ticks.cpp
   legend.cpp

@@ -1,9 +1,14 @@
 #include "render/gl_info.hpp"
 
+#include <GL/glcorearb.h>
+
 #include <exception>
+#include <memory>
 
 #include "options/names.hpp"
+#include "render/gl_context.hpp"
 #include "render/renderer.hpp"
+#include "util/error.hpp"
 
 namespace toptrace::render {
 
@@ -37,6 +42,21 @@ std::optional<GlInfo> probe_gl(options::Backend backend) {
   } catch (const std::exception&) {
     return std::nullopt;  // no context here: the caller records "unknown"
   }
+}
+
+GlInfo query_gl_context(options::Backend backend) {
+  const std::unique_ptr<GlContext> context = make_context(backend);  // and current
+  const auto get_string = reinterpret_cast<PFNGLGETSTRINGPROC>(context->get_proc("glGetString"));
+  if (!get_string) throw RuntimeError(context->description() + ": no glGetString");
+  const auto text = [&](GLenum what) {
+    const GLubyte* s = get_string(what);
+    return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+  };
+  GlInfo info;
+  info.backend = std::string(options::backend_name(backend));
+  info.renderer = text(GL_RENDERER);
+  info.version = text(GL_VERSION);
+  return info;
 }
 
 }  // namespace toptrace::render

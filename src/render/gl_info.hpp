@@ -25,4 +25,8 @@ GlInfo gl_info(const Renderer& renderer);
 // Makes a 2x2 renderer on `backend` only to ask; nullopt when no context can be made.
 std::optional<GlInfo> probe_gl(options::Backend backend);
 
+// Makes only a context on `backend` (no renderer, no shaders: a few ms) and asks it, for
+// `toptrace --version`. Throws RuntimeError with the backend's reason when there is none.
+GlInfo query_gl_context(options::Backend backend);
+
 }  // namespace toptrace::render

@@ -1,10 +1,24 @@
 // The command line: --version, --help with examples, exit codes 0 / 1 / 2, `check`.
 #include <gtest/gtest.h>
 
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavutil/avutil.h>
+}
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "render/gl_info.hpp"
 #include "subprocess.hpp"
 #include "toptrace/version.hpp"
 
@@ -21,10 +35,71 @@ int count_of(const std::string& text, const std::string& piece) {
   return n;
 }
 
-TEST(Cli, VersionPrintsTheProjectVersion) {
+// The rest of the first line of `text` that starts with `key`; "" when none does.
+std::string line_after(const std::string& text, const std::string& key) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0) return line.substr(key.size());
+  return "";
+}
+
+// The standard output of a shell command (empty when it prints nothing); nullopt when it cannot
+// be started.
+std::optional<std::string> output_of(const std::string& command) {
+  const std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return std::nullopt;
+  std::string out;
+  std::array<char, 256> buffer{};
+  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get()))
+    out.append(buffer.data(), n);
+  return out;
+}
+
+// What this process runs with, found here independently of toptrace's code: libavcodec by its
+// API, x264 by the file name the loader mapped (/proc/self/maps), Mesa by a renderer's
+// GL_VERSION, PLplot by pkg-config.
+std::string mapped_x264_core() {
+  std::ifstream maps("/proc/self/maps");
+  const std::regex x264(R"(/libx264\.so\.(\d+))");
+  std::smatch m;
+  for (std::string line; std::getline(maps, line);)
+    if (std::regex_search(line, m, x264)) return m[1];
+  return "";
+}
+
+TEST(Cli, VersionNamesTheCommitAndTheLibrariesItRunsWith) {
   const RunResult r = run_toptrace("--version");
-  EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, std::string("toptrace ") + kVersion + "\n");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind(std::string("toptrace ") + kVersion + "\n", 0), 0u) << r.out;
+  // The commit: 12 hex digits of a commit the source repository has (or unknown, without git).
+  const std::string commit = line_after(r.out, "commit ");
+  const std::string hash = commit.substr(0, commit.find(' '));
+  if (hash != "unknown") {
+    EXPECT_TRUE(std::regex_match(hash, std::regex("[0-9a-f]{12}"))) << commit;
+    const std::string probe = "git -C '" + std::string(TOPTRACE_SOURCE_DIR) + "' cat-file -e " +
+                              hash + "^{commit} 2>/dev/null";
+    if (std::system("git --version >/dev/null 2>&1") == 0)
+      EXPECT_EQ(std::system(probe.c_str()), 0) << "no commit " << hash << " in the repository";
+  }
+  EXPECT_EQ(line_after(r.out, "drawing module "),
+            (std::filesystem::path(TOPTRACE_BIN).parent_path() / "toptrace-draw.so").string());
+
+  const unsigned v = avcodec_version();
+  EXPECT_EQ(line_after(r.out, "libavcodec "),
+            std::to_string(AV_VERSION_MAJOR(v)) + "." + std::to_string(AV_VERSION_MINOR(v)) + "." +
+                std::to_string(AV_VERSION_MICRO(v)) + " (FFmpeg " + av_version_info() + ")");
+  const std::string core = mapped_x264_core();
+  ASSERT_FALSE(core.empty()) << "this test process has no libx264 mapped";
+  EXPECT_EQ(line_after(r.out, "x264 core ").rfind(core + " (", 0), 0u) << r.out;
+  const std::optional<render::GlInfo> gl = render::probe_gl(options::Backend::OSMesa);
+  ASSERT_TRUE(gl.has_value());
+  const std::string mesa = gl->version.substr(gl->version.find("Mesa ") + 5);
+  EXPECT_EQ(line_after(r.out, "Mesa ").rfind(mesa + " (osmesa: " + gl->renderer + ", OpenGL ", 0),
+            0u)
+      << r.out;
+  const std::optional<std::string> plplot = output_of("pkg-config --modversion plplot 2>/dev/null");
+  ASSERT_TRUE(plplot && !plplot->empty()) << "pkg-config knows no plplot (libplplot-dev)";
+  EXPECT_EQ(line_after(r.out, "PLplot ") + "\n", *plplot) << r.out;
 }
 
 TEST(Cli, HelpListsCommandsExamplesAndExitCodes) {

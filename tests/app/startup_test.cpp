@@ -1,5 +1,6 @@
 // Start-up: the `toptrace` executable loads GL, Cairo, PLplot and libav only for the commands that
-// draw (through toptrace-draw.so, app/draw_module.hpp). Which libraries a run loads is read from
+// draw and for --version, which names their versions (through toptrace-draw.so,
+// app/draw_module.hpp). Which libraries a run loads is read from
 // the dynamic loader itself (LD_DEBUG=libs); a missing or broken module or library is an error
 // that names it and the package to install. Start-up times are in bench/run, not here.
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include "app/draw_module.hpp"
 #include "app/exit_codes.hpp"
 #include "subprocess.hpp"
+#include "toptrace/version.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -95,7 +97,7 @@ struct Install {
 TEST(Startup, LightCommandsLoadNoDrawingLibrary) {
   const TempDir dir("startup-light");
   for (const std::string& args :
-       {std::string("--version"), "check " + kScene, "simulate " + kScene + " --duration 0.2",
+       {std::string("--help"), "check " + kScene, "simulate " + kScene + " --duration 0.2",
         std::string("table1"), "table1 --format json -o " + shell_quoted(dir / "t.json")}) {
     const LoadedRun r = loaded_by(args);
     EXPECT_EQ(r.run.exit_code, 0) << args << "\n" << r.run.err;
@@ -143,6 +145,28 @@ TEST(Startup, DrawingCommandsLoadTheModuleAndItsLibraries) {
   EXPECT_NE(bad.err.find("toptrace: error: --fps: found 300, expected 0 < fps <= 240"),
             std::string::npos)
       << bad.err;
+}
+
+// --version names the libraries the drawing commands run with, so it loads the module (and Mesa,
+// libav, PLplot with it) as they do; without a module it still prints toptrace's own lines.
+TEST(Startup, VersionLoadsTheModuleForTheLibrariesVersions) {
+  const LoadedRun r = loaded_by("--version");
+  EXPECT_EQ(r.run.exit_code, 0) << r.run.err;
+  for (const char* lib :
+       {"toptrace-draw.so", "libOSMesa.so", "libavcodec.so", "libx264.so", "libplplot.so"})
+    EXPECT_TRUE(has_library(r.libraries, lib)) << lib;
+  for (const char* line :
+       {"\ncommit ", "\ndrawing module ", "\nMesa ", "\nlibavcodec ", "\nx264 core ", "\nPLplot "})
+    EXPECT_NE(r.run.out.find(line), std::string::npos) << line << "\n" << r.run.out;
+
+  const Install install;  // the executable alone
+  const RunResult alone = run_shell(shell_quoted(install.exe) + " --version");
+  EXPECT_EQ(alone.exit_code, 0) << alone.err;
+  EXPECT_EQ(alone.out.rfind(std::string("toptrace ") + kVersion + "\ncommit ", 0), 0u) << alone.out;
+  EXPECT_NE(alone.out.find("\nlibraries: unknown: --version: needs the drawing module "
+                           "toptrace-draw.so"),
+            std::string::npos)
+      << alone.out;
 }
 
 TEST(Startup, WithoutTheModuleDrawingFailsClearlyAndTheRestWorks) {
