@@ -136,13 +136,15 @@ class Bench:
 
     # -- start-up ---------------------------------------------------------------------------
     def startup(self, toptrace=None):
-        """The commands that draw nothing, whole processes: {command: (median wall ms, median peak
-        MB, shared libraries loaded)}. Wall from runs of the bare command, peak resident memory
+        """The commands that draw nothing, and --version (which loads the drawing module to name the
+        libraries' versions), whole processes: {command: (median wall ms, median peak MB, shared
+        libraries loaded)}. Wall from runs of the bare command, peak resident memory
         from runs under /usr/bin/time -f %M, alternating; at least 20 of each."""
         toptrace = toptrace or self.toptrace
         runs = max(20, self.runs)
         out = self.tmp / "startup.json"
-        commands = {"--version": ["--version"],
+        commands = {"--help": ["--help"],
+                    "--version": ["--version"],
                     "check": ["check", ROOT / "scenes" / "sleeping.toml"],
                     "simulate": ["simulate", ROOT / "scenes" / "sleeping.toml", "--duration",
                                  "0.1", "-o", out.with_suffix(".csv")],
@@ -265,7 +267,7 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--quick", action="store_true", help="fewer frames (checks the script)")
     ap.add_argument("--startup-only", action="store_true",
-                    help="only the start-up rows (--version, check, simulate, table1)")
+                    help="only the start-up rows (--help, --version, check, simulate, table1)")
     ap.add_argument("--toptrace", type=Path, help="with --startup-only: this executable "
                     "instead of BUILD/toptrace (e.g. an older one, to compare)")
     args = ap.parse_args()

@@ -87,7 +87,7 @@ bool LocalSlurm::start() {
     if (path.empty()) {
       why_ = std::string(program) +
              " is not installed (Debian: slurmctld slurmd slurm-client munge; "
-             "scripts/install-deps.sh installs them)";
+             "scripts/install-deps.sh cluster-test installs them)";
       return false;
     }
   const fs::path d = dir_.path();

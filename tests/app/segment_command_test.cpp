@@ -55,7 +55,7 @@ TEST(SegmentCommand, JoinedVideoPlaysAndSeeksToItsEndInChromium) {
   const std::string browser = toptrace::testing::chromium_binary();
   if (browser.empty())
     GTEST_SKIP() << "Chromium is not installed (Debian package chromium, which "
-                    "scripts/install-deps.sh installs); the joined video was not played";
+                    "scripts/install-deps.sh test installs); the joined video was not played";
   const TempDir dir("segments-browser");
   for (int i = 1; i <= 2; ++i)
     ASSERT_EQ(run_toptrace(render(dir / ("part" + std::to_string(i) + ".mp4"),

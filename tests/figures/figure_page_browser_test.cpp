@@ -56,7 +56,7 @@ TEST(FigurePage, ChromiumDecodesEveryImageAndVideo) {
   const std::string browser = toptrace::testing::chromium_binary();
   if (browser.empty())
     GTEST_SKIP() << "Chromium is not installed (Debian package chromium, which "
-                    "scripts/install-deps.sh installs); the page was not opened in a browser";
+                    "scripts/install-deps.sh test installs); the page was not opened in a browser";
   const toptrace::testing::TempDir dir("figure-page");
   const fs::path probe =
       dir.write("probe.html", probe_page(fs::absolute(testing::set_dir() / "index.html")));

@@ -18,8 +18,9 @@ complete() {
   _toptrace 2>/dev/null
   printf '%s\n' "${COMPREPLY[@]}" | sed '/^$/d' | sort | tr '\n' ' ' | sed 's/ $//'
 }
-expect() {  # EXPECTED WORD...
-  local expected="$1"
+expect() {  # EXPECTED WORD...: EXPECTED in any order
+  local expected
+  expected="$(tr ' ' '\n' <<<"$1" | sed '/^$/d' | sort | tr '\n' ' ' | sed 's/ $//')"
   shift
   local got
   got="$(complete "$@")"

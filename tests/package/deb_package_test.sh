@@ -25,7 +25,7 @@ trap cleanup EXIT
 # One package test at a time on a machine (several build folders may run their suites at once).
 exec 9>/var/lock/toptrace-deb-test.lock
 flock -w 900 9 || skip "another toptrace package test held /var/lock/toptrace-deb-test.lock for 15 min"
-if dpkg-query -W -f='${Status}' toptrace 2>/dev/null | grep -q 'install ok installed'; then
+if [ "$(dpkg-query -W -f='${Status}' toptrace 2>/dev/null)" = "install ok installed" ]; then
   skip "a toptrace package is installed on this machine already: not ours to replace"
 fi
 

@@ -21,7 +21,7 @@ for c in "${commands[@]}"; do
   section="$(printf '%s\n' "$text" | awk -v h=".SS \"toptrace $c\"" '$0 == h { on = 1; next }
     on && /^\.S[SH] / { on = 0 } on')"
   for f in "${flags[@]}"; do
-    printf '%s\n' "$section" | grep -Eq -- "(^|[ ,])$f([ ,=]|$)" ||
+    grep -Eq -- "(^|[ ,])$f([ ,=]|$)" <<<"$section" ||
       fail "toptrace(1), $c: no $f (its --help has it)"
   done
 done

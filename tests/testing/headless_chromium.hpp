@@ -1,7 +1,7 @@
 #pragma once
 // Opens a page in a real browser for tests: headless Chromium (Debian's `chromium`, which
-// scripts/install-deps.sh installs) loads a local page and a probe expression is awaited in it,
-// over the DevTools protocol on a pipe (--remote-debugging-pipe). The clock is the real one: a
+// scripts/install-deps.sh test installs) loads a local page and a probe expression is awaited in
+// it, over the DevTools protocol on a pipe (--remote-debugging-pipe). The clock is the real one: a
 // probe that waits for a video to decode waits for the media pipeline, however loaded the
 // machine (a virtual-time budget ran out before the decoder on a busy CI machine). Tests skip,
 // saying why, only where Chromium is not installed.
