@@ -8,9 +8,22 @@ include(GoogleTest)
 
 # toptrace_add_test(NAME SOURCES... LIBS ... [PROPERTIES ...]): one GoogleTest binary, each TEST
 # a ctest test (PROPERTIES are added to every one of them, e.g. FIXTURES_REQUIRED).
+# gtest.h costs ~2.8 s of CPU to parse in every test file: each test binary precompiles it once
+# (docs/performance.md, "Build time"). Off by default under ccache, which does not cache a compile
+# that uses a precompiled header unless its sloppiness allows (pch_defines,time_macros).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_pch_default OFF)
+else()
+  set(_pch_default ON)
+endif()
+option(TOPTRACE_TEST_PCH "Precompile gtest.h once per test binary" ${_pch_default})
+
 function(toptrace_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  if(TOPTRACE_TEST_PCH)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main toptrace_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${PROJECT_SOURCE_DIR}/tests/testing)

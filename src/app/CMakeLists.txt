@@ -22,6 +22,7 @@ file(RELATIVE_PATH data_reldir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
 
 add_library(toptrace_app_core STATIC
   cli.cpp
+  command_runner.cpp
   check_command.cpp
   simulate_command.cpp
   sample_writer.cpp

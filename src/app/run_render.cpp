@@ -2,6 +2,7 @@
 // stills and animations written through the pipeline.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>  // RenderFlags::output_dir_option->count()
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
