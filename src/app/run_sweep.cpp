@@ -32,8 +32,14 @@ int merge(const scene::Sweep& sweep, const std::filesystem::path& dir) {
                            m.complete, sweep.jobs.size(), dir.string());
   if (m.missing.empty() && m.failed.empty()) return kExitSuccess;
   std::string rerun;
-  for (const std::size_t j : m.missing) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
-  for (const auto& [j, e] : m.failed) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
+  // Appended in two steps: `"," + std::to_string(j)` draws GCC 12's false -Wrestrict (PR 105329)
+  // once CLI11 no longer comes with this file's headers and changes what is inlined.
+  const auto add = [&rerun](std::size_t j) {
+    if (!rerun.empty()) rerun += ',';
+    rerun += std::to_string(j);
+  };
+  for (const std::size_t j : m.missing) add(j);
+  for (const auto& [j, e] : m.failed) add(j);
   std::cerr << fmt::format("sweep: to complete it: toptrace sweep {} -o {} --jobs {}\n",
                            sweep.file.string(), dir.string(), rerun);
   return kExitFailure;

@@ -78,8 +78,9 @@ TEST(Cli, VersionNamesTheCommitAndTheLibrariesItRunsWith) {
     EXPECT_TRUE(std::regex_match(hash, std::regex("[0-9a-f]{12}"))) << commit;
     const std::string probe = "git -C '" + std::string(TOPTRACE_SOURCE_DIR) + "' cat-file -e " +
                               hash + "^{commit} 2>/dev/null";
-    if (std::system("git --version >/dev/null 2>&1") == 0)
+    if (std::system("git --version >/dev/null 2>&1") == 0) {
       EXPECT_EQ(std::system(probe.c_str()), 0) << "no commit " << hash << " in the repository";
+    }
   }
   EXPECT_EQ(line_after(r.out, "drawing module "),
             (std::filesystem::path(TOPTRACE_BIN).parent_path() / "toptrace-draw.so").string());
