@@ -44,15 +44,15 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # toptrace_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${TOPTRACE_PACKAGE_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "simulate and render the heavy top with a fixed point
- toptrace simulates a heavy rigid body with one fixed point, above all the
- symmetric Lagrange top, from TOML scene files, and renders it without a
- display: PNG stills, H.264 MP4 animations and 2D plots (PNG, PDF, SVG).
- .
- It reproduces the figure set of A. A. Deriglazov's paper on the Lagrange
- top (toptrace figures), runs parameter sweeps and segmented renders on
- Slurm clusters, and records and checks hash libraries of pictures.")
+# The extended description (CPack indents it and writes a blank line as " ."; the summary line
+# is CPACK_PACKAGE_DESCRIPTION_SUMMARY).
+set(CPACK_PACKAGE_DESCRIPTION "toptrace simulates a heavy rigid body with one fixed point, above
+all the symmetric Lagrange top, from TOML scene files, and renders it without
+a display: PNG stills, H.264 MP4 animations and 2D plots (PNG, PDF, SVG).
+
+It reproduces the figure set of A. A. Deriglazov's paper on the Lagrange top
+(toptrace figures), runs parameter sweeps and segmented renders on Slurm
+clusters, and records and checks hash libraries of pictures.")
 # Depends: what dpkg-shlibdeps finds the ELF files need, and the two things they load by name
 # instead of linking: the DejaVu fonts (fontconfig) and PLplot's cairo driver (a plugin).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

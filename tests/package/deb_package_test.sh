@@ -47,9 +47,9 @@ for f in ./usr/bin/toptrace ./usr/share/man/man1/toptrace.1.gz \
   expect_contains "$listing" "$f" "the .deb's files"
 done
 if command -v lintian >/dev/null; then
-  # Lintian's own exit code is 2 when it fails to run; with --fail-on error 1 means an error.
+  # Not 0: an error in the package (--fail-on error), or lintian could not run.
   status=0
-  lintian --fail-on error --no-tag-display-limit "$deb" >"$tmp/lintian.log" 2>&1 || status=$?
+  lintian --fail-on error --tag-display-limit 0 "$deb" >"$tmp/lintian.log" 2>&1 || status=$?
   cat "$tmp/lintian.log"
   [ "$status" -eq 0 ] || fail "lintian found errors in the .deb (exit $status)"
   echo "lintian: $(grep -c '^E: ' "$tmp/lintian.log" || true) errors, $(grep -c '^W: ' "$tmp/lintian.log" || true) warnings"
