@@ -39,7 +39,12 @@ int merge(const scene::Sweep& sweep, const std::filesystem::path& dir) {
   for (const auto& [j, e] : m.failed) redo.insert(j);
   for (const auto& [j, e] : m.unreadable) redo.insert(j);
   std::string rerun;
-  for (const std::size_t j : redo) rerun += (rerun.empty() ? "" : ",") + std::to_string(j);
+  // Appended in two steps: `"," + std::to_string(j)` draws GCC 12's false -Wrestrict (PR 105329)
+  // once CLI11 no longer comes with this file's headers and changes what is inlined.
+  for (const std::size_t j : redo) {
+    if (!rerun.empty()) rerun += ',';
+    rerun += std::to_string(j);
+  }
   std::cerr << fmt::format("sweep: to complete it: toptrace sweep {} -o {} --jobs {}\n",
                            sweep.file.string(), dir.string(), rerun);
   // A result.json that is not a job result is bad input, as a scene file would be.
