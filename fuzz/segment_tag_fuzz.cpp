@@ -1,7 +1,7 @@
 // libFuzzer target: a segment's tag (the MP4 description `merge` reads from files anyone may
 // have made). A tag that parses must be exactly what toptrace writes and within its bounds:
 // 1 <= I <= N <= total <= kMaxSegmentTotalFrames, at least one frame, inside the animation.
-// Build and run: scripts/fuzz.sh segment-tag SECONDS (docs/robustness.md).
+// Build and run: scripts/fuzz.sh segment_tag SECONDS (docs/robustness.md).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
