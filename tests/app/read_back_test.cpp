@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "media/png.hpp"
 #include "mp4_probe.hpp"
@@ -138,6 +139,22 @@ TEST(ReadBack, AFailureRecordThatCannotBeWrittenKeepsTheJobsErrorAndTheSweepGoes
   EXPECT_TRUE(fs::exists(s.result(1)));
 }
 
+// Runs `toptrace ARGS` (in the source folder) and sends it SIGTERM once a file whose name starts
+// with `temp` is in `folder` (the work is being written): its exit code ("130\n") and stderr.
+std::pair<std::string, std::string> sigterm_once_written(const TempDir& dir,
+                                                         const std::string& args,
+                                                         const fs::path& folder,
+                                                         const std::string& temp) {
+  const std::string cmd = "cd " + quoted(kSource) + " && ('" + std::string(TOPTRACE_BIN) + "' " +
+                          args + " 2>" + quoted(dir / "err") +
+                          " & pid=$!; for i in $(seq 600); do ls " + quoted(folder) +
+                          " | grep -q '" + temp +
+                          "' && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >" +
+                          quoted(dir / "code") + ")";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  return {read_file(dir / "code"), read_file(dir / "err")};
+}
+
 // A figure set with one figure (fig-frequency-a) in DIR/scenes.
 fs::path one_figure(const TempDir& dir, const std::string& edit_from = "",
                     const std::string& edit_to = "") {
@@ -190,15 +207,8 @@ TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesNoPage) {
   ASSERT_TRUE(fs::exists(dir / "out" / "index.html"));
   const std::string whole = read_file(dir / "out" / "sleeping.mp4");
   // Again, with SIGTERM once the video is being encoded (its temporary file is there).
-  std::string cmd = "cd " + kSource.string() + " && (" + TOPTRACE_BIN + " " + args + " 2>" +
-                    (dir / "err").string() + " & pid=$!; for i in $(seq 600); do ls " +
-                    (dir / "out").string() +
-                    " | grep -q 'sleeping.mp4.tmp-' && break; sleep 0.05; done; kill -TERM "
-                    "$pid; wait $pid; echo $? >" +
-                    (dir / "code").string() + ")";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string err = read_file(dir / "err");
-  EXPECT_EQ(read_file(dir / "code"), "130\n") << err;
+  const auto [code, err] = sigterm_once_written(dir, args, dir / "out", "sleeping.mp4.tmp-");
+  EXPECT_EQ(code, "130\n") << err;
   EXPECT_FALSE(fs::exists(dir / "out" / "index.html")) << "a page of a set that is not whole";
   EXPECT_FALSE(fs::exists(dir / "out" / "figures.json"));
   EXPECT_FALSE(has_temp_files(dir / "out"));
@@ -400,15 +410,9 @@ TEST(ReadBack, SigtermDuringASegmentLeavesNoSegment) {
   const TempDir dir("readback-sigterm");
   const fs::path seg = dir / "seg.mp4";
   // A long segment: SIGTERM once its temporary file is there (the frames are being encoded).
-  std::string cmd = "(" + std::string(TOPTRACE_BIN) + " " + render_args(seg, 60) +
-                    " --segment 1/2 2>" + (dir / "err").string() +
-                    " & pid=$!; for i in $(seq 600); do ls " + dir.path().string() +
-                    " | grep -q 'seg.mp4.tmp-' && break; sleep 0.05; done; kill -TERM $pid; "
-                    "wait $pid; echo $? >" +
-                    (dir / "code").string() + ")";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string err = read_file(dir / "err");
-  EXPECT_EQ(read_file(dir / "code"), "130\n") << err;
+  const auto [code, err] = sigterm_once_written(dir, render_args(seg, 60) + " --segment 1/2",
+                                                dir.path(), "seg.mp4.tmp-");
+  EXPECT_EQ(code, "130\n") << err;
   EXPECT_TRUE(contains(err, "a segment is written whole or not at all")) << err;
   EXPECT_FALSE(fs::exists(seg)) << "a present segment must be a whole one";
   EXPECT_FALSE(has_temp_files(dir.path()));

@@ -44,22 +44,31 @@ std::string bytes_of(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// "" when the input is handled as the loader promises, else what went wrong.
-std::string replay_scene(const fs::path& path) {
-  const std::string name = path.filename().string();
+// "" when a reader handles the input as it promises, else what went wrong: a refusal must name
+// the input, an accepted input must keep the promises the fuzz target checks (fuzz/*_fuzz.cpp).
+template <typename Read, typename Check>
+std::string replay_reader(const fs::path& path, const std::string& name, Read read, Check check) {
   try {
-    const scene::Scene s = scene::parse_scene(bytes_of(path), name);
-    const physics::Model model = physics::make_model(s.body, s.gravity);
-    if (!(s.simulation.duration > 0) || !s.initial.omega.allFinite() ||
-        !model.inertia_inv.allFinite())
-      return "accepted a scene the physics cannot take";
-    return "";
+    return check(read(bytes_of(path), name)) ? "" : "accepted an input that breaks its promises";
   } catch (const InputError& e) {
     const std::string what = e.what();
     return what.rfind(name, 0) == 0 ? "" : "refusal does not name the input: " + what;
   } catch (const std::exception& e) {
     return std::string("escaped as another exception: ") + e.what();
   }
+}
+
+std::string replay_scene(const fs::path& path) {
+  return replay_reader(
+      path, path.filename().string(),
+      [](const std::string& text, const std::string& name) {
+        return scene::parse_scene(text, name);
+      },
+      [](const scene::Scene& s) {  // the physics takes what the loader accepts
+        const physics::Model model = physics::make_model(s.body, s.gravity);
+        return s.simulation.duration > 0 && s.initial.omega.allFinite() &&
+               model.inertia_inv.allFinite();
+      });
 }
 
 std::string replay_png(const fs::path& path) {
@@ -80,33 +89,20 @@ std::string replay_png(const fs::path& path) {
   }
 }
 
-// The readers of what toptrace reads back: a refusal must name the input, an accepted input
-// must keep the promises the fuzz target checks (fuzz/*_fuzz.cpp).
-template <typename Read, typename Check>
-std::string replay_json(const fs::path& path, const std::string& name, Read read, Check check) {
-  try {
-    return check(read(bytes_of(path), name)) ? "" : "accepted an input that breaks its promises";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    return what.rfind(name, 0) == 0 ? "" : "refusal does not name the input: " + what;
-  } catch (const std::exception& e) {
-    return std::string("escaped as another exception: ") + e.what();
-  }
-}
-
 std::string replay_library(const fs::path& path) {
-  return replay_json(path, "fuzz.json", media::parse_hash_library, [](const media::HashLibrary& l) {
-    for (const auto& [id, e] : l.entries)
-      for (const media::Baseline& b : e.baselines)
-        if (b.width <= 0 || b.sha256.size() != 64 || relative_path_problem(b.thumbnail) ||
-            b.environment < 0 || b.environment >= static_cast<int>(l.environments.size()))
-          return false;
-    return true;
-  });
+  return replay_reader(
+      path, "fuzz.json", media::parse_hash_library, [](const media::HashLibrary& l) {
+        for (const auto& [id, e] : l.entries)
+          for (const media::Baseline& b : e.baselines)
+            if (b.width <= 0 || b.sha256.size() != 64 || relative_path_problem(b.thumbnail) ||
+                b.environment < 0 || b.environment >= static_cast<int>(l.environments.size()))
+              return false;
+        return true;
+      });
 }
 
 std::string replay_result(const fs::path& path) {
-  return replay_json(path, "result.json", sweep::parse_result, [](const sweep::JobResult& r) {
+  return replay_reader(path, "result.json", sweep::parse_result, [](const sweep::JobResult& r) {
     for (const std::string& out : r.outputs)
       if (relative_path_problem(out)) return false;
     return r.fingerprint.size() == 16;
@@ -115,7 +111,7 @@ std::string replay_result(const fs::path& path) {
 
 std::string replay_sweep(const fs::path& path) {
   const std::string file = (kRoot.parent_path() / "sweep" / "data" / "fuzz_sweep.toml").string();
-  return replay_json(
+  return replay_reader(
       path, file,
       [](const std::string& text, const std::string& name) {
         return scene::parse_sweep(text, name, 64);

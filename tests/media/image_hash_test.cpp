@@ -60,18 +60,24 @@ std::vector<double> ref_resize(const Image& image, int cols, int rows) {
   return out;
 }
 
-std::uint64_t ref_phash(const Image& image) {
+// The 8x8 lowest terms of the full 2-D DCT-II of the 32x32 grey, both sums at once.
+std::vector<double> ref_dct_low(const Image& image) {
   const auto g = ref_resize(image, 32, 32);
   std::vector<double> low;
   for (int v = 0; v < 8; ++v)
     for (int u = 0; u < 8; ++u) {
-      double sum = 0;  // full 2-D DCT-II term, both sums at once
+      double sum = 0;
       for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x)
           sum += g[y * 32 + x] * std::cos(std::numbers::pi * v * (2 * y + 1) / 64) *
                  std::cos(std::numbers::pi * u * (2 * x + 1) / 64);
       low.push_back(sum / 1024);
     }
+  return low;
+}
+
+std::uint64_t ref_phash(const Image& image) {
+  const std::vector<double> low = ref_dct_low(image);
   auto sorted = low;
   std::sort(sorted.begin(), sorted.end());
   const double median = (sorted[31] + sorted[32]) / 2;
@@ -231,17 +237,7 @@ std::vector<double> ref_dhash_differences(const Image& image) {
 }
 
 std::vector<double> ref_phash_margins(const Image& image) {
-  const auto g = ref_resize(image, 32, 32);
-  std::vector<double> low;
-  for (int v = 0; v < 8; ++v)
-    for (int u = 0; u < 8; ++u) {
-      double sum = 0;
-      for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x)
-          sum += g[y * 32 + x] * std::cos(std::numbers::pi * v * (2 * y + 1) / 64) *
-                 std::cos(std::numbers::pi * u * (2 * x + 1) / 64);
-      low.push_back(sum / 1024);
-    }
+  std::vector<double> low = ref_dct_low(image);
   auto sorted = low;
   std::sort(sorted.begin(), sorted.end());
   const double median = (sorted[31] + sorted[32]) / 2;
