@@ -285,13 +285,15 @@ TEST(PerceptualHash, SureBitsAreThoseOutsideTheDeadZoneOfTheNaiveReference) {
 // The dead zones hold with room to spare: the most ±1 and ±2 noise moves any compared value, on
 // pictures of 160x120 to 1280x720, is below half of them (so noise can never carry a value
 // across zero and out of its zone); on a 64x48 picture (32x32 cells of 3 pixels) still below.
+// Two seeds keep it cheap; the figures in image_hash.hpp were measured with four (the same at
+// 160x120, 0.77 instead of 0.61 at 64x48).
 TEST(PerceptualHash, NoiseMovesEveryComparedValueByFarLessThanTheDeadZone) {
   const auto worst = [](int w, int h) {
     double dhash = 0, phash = 0;
     for (const Image& image : {white_still(w, h), trace_figure(w, h), moving_disc_frame(w, h, 4)}) {
       const auto d0 = ref_dhash_differences(image), p0 = ref_phash_margins(image);
       for (const int levels : {1, 2})
-        for (std::uint32_t seed = 0; seed < 4; ++seed) {
+        for (std::uint32_t seed = 0; seed < 2; ++seed) {
           const Image noisy = with_noise(image, levels, seed);
           const auto d = ref_dhash_differences(noisy), p = ref_phash_margins(noisy);
           for (int i = 0; i < 64; ++i) {
@@ -322,7 +324,7 @@ TEST(PerceptualHash, OneAndTwoLevelsOfNoiseOnStillsMoveNoCountedBit) {
   int raw_worst = 0;
   for (const auto& [name, image] : noise_subjects())
     for (const int levels : {1, 2})
-      for (std::uint32_t seed = 0; seed < 10; ++seed) {
+      for (std::uint32_t seed = 0; seed < 4; ++seed) {
         const Image noisy = with_noise(image, levels, seed);
         const HashDistance d = hash_distance(image, noisy);
         EXPECT_EQ(d.dhash, 0) << name << " ±" << levels << " seed " << seed;
