@@ -27,6 +27,7 @@
 #include "scene/scene_motion.hpp"
 #include "scene/units.hpp"
 #include "toptrace/version.hpp"
+#include "util/angles.hpp"
 #include "util/available_memory.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -59,7 +60,7 @@ double parse_shutter(const std::string& text) {
                 fmt::format("--shutter: found \"{}\", expected an angle such as 180 or \"90 deg\" "
                             "({})",
                             text, q.problem));
-  const double deg = *q.value * 180 / 3.14159265358979323846;
+  const double deg = *q.value * kDegPerRad;
   refuse("--shutter", options::check_range("shutter", deg, options::kShutter));
   return deg;
 }
@@ -159,8 +160,6 @@ std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, cons
   return scene::resolve_output_path(f.output_dir, p, flag);
 }
 
-// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
-// -o DIR), else the scene's [[output]] list inside the output folder.
 // --max-memory, when given.
 std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
   if (f.max_memory.empty()) return std::nullopt;
@@ -168,6 +167,8 @@ std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
                          "--max-memory " + f.max_memory};
 }
 
+// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
+// -o DIR), else the scene's [[output]] list inside the output folder.
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
     require_input(f.at.empty(), "--at: only with --png");

@@ -5,6 +5,8 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "physics/drift_json.hpp"
+
 namespace toptrace::app {
 namespace {
 
@@ -72,12 +74,7 @@ void SampleWriter::add(double t, const physics::State& s, const physics::Invaria
 
 void SampleWriter::finish(const physics::InvariantDrift& drift) {
   if (format_ == SampleFormat::Json) {
-    const Json d = {{"energy_rel", drift.energy_rel},
-                    {"k_dot_m_abs", drift.k_dot_m_abs},
-                    {"K_norm_abs", drift.K_norm_abs},
-                    {"orthogonality", drift.orthogonality},
-                    {"omega3_abs", drift.omega3_abs}};
-    buffer_ += "\n  ],\n  \"drift\": " + d.dump() + "\n}\n";
+    buffer_ += "\n  ],\n  \"drift\": " + physics::drift_json(drift).dump() + "\n}\n";
   }
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
   buffer_.clear();

@@ -13,6 +13,7 @@ target_link_libraries(toptrace_figures_text
 
 add_library(toptrace_figures STATIC
   scene_caption.cpp
+  figure_record.cpp
   figure_input.cpp
   image_sheet.cpp
   panels_3d.cpp

@@ -15,6 +15,7 @@
 #include "figures/plots_2d.hpp"
 #include "figures/table1_text.hpp"
 #include "figures/video_figure.hpp"
+#include "physics/drift_json.hpp"
 #include "physics/table1.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -91,12 +92,7 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
       runs.push_back({{"title", r.title},
                       {"integrator", r.integrator},
                       {"duration_s", r.duration},
-                      {"drift",
-                       {{"energy_rel", r.drift.energy_rel},
-                        {"k_dot_m_abs", r.drift.k_dot_m_abs},
-                        {"K_norm_abs", r.drift.K_norm_abs},
-                        {"orthogonality", r.drift.orthogonality},
-                        {"omega3_abs", r.drift.omega3_abs}}}});
+                      {"drift", physics::drift_json(r.drift)}});
     for (const Mark& m : f.marks)
       marks.push_back({{"panel", m.figure_panel}, {"name", m.name}, {"value", m.value}});
     all.push_back({{"name", f.name},

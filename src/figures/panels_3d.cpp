@@ -3,24 +3,20 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "figures/image_sheet.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
-#include "physics/invariants.hpp"
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "viz/animation_frames.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::figures {
 namespace {
-
-constexpr double kDeg = 180 / std::numbers::pi;
-constexpr double kRev = 1 / (2 * std::numbers::pi);
 
 const physics::AwakenedTop* awakened(const scene::Scene& s) {
   return std::get_if<physics::AwakenedTop>(&s.closed_form);
@@ -30,8 +26,8 @@ const physics::AwakenedTop* awakened(const scene::Scene& s) {
 std::string default_title(const FigureInput& in, std::size_t i) {
   const scene::Scene& v = in.variants[i];
   if (const physics::AwakenedTop* top = awakened(v))
-    return fmt::format("n = {:g} rev/s,  θₘₐₓ = {:.2f}°", top->psi_dot0 * kRev,
-                       top->theta_max() * kDeg);
+    return fmt::format("n = {:g} rev/s,  θₘₐₓ = {:.2f}°", top->psi_dot0 * kRevPerRad,
+                       top->theta_max() * kDegPerRad);
   if (in.variants.size() == 1) return "";
   return in.def().variants[i].describe();
 }
@@ -75,12 +71,7 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   const double t = still_time(in.def(), v);
   const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
   Panel p;
-  p.run.title = in.title(i, default_title(in, i));
-  p.run.integrator = std::string(physics::method_name(v.simulation.integrator.method));
-  p.run.duration = t;
-  physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
-  for (const physics::State& s : trajectory.states()) tracker.add(s);
-  p.run.drift = tracker.drift();
+  p.run = run_record(in.title(i, default_title(in, i)), v, trajectory, t);
   p.trace = viz::trace_points(trajectory, 0, t);
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 
@@ -116,7 +107,7 @@ Image sheet_of(const FigureInput& in, const std::vector<Panel>& panels) {
 }
 
 double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kDeg;
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kDegPerRad;
 }
 
 }  // namespace
@@ -166,7 +157,7 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
           {p.run.title, "trace_end_angle_to_k_deg", angle_deg(p.trace.points.back(), p.k)});
     }
     if (const physics::AwakenedTop* top = awakened(in.variants[i])) {
-      r.marks.push_back({p.run.title, "theta_max_deg (an19)", top->theta_max() * kDeg});
+      r.marks.push_back({p.run.title, "theta_max_deg (an19)", top->theta_max() * kDegPerRad});
       r.marks.push_back({p.run.title, "t_theta_max_s (an16)", top->time_to_theta_max()});
     }
   }

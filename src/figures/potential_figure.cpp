@@ -4,19 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "figures/plots_2d.hpp"
 #include "physics/closed_forms.hpp"
 #include "plot/output.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::figures {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
-constexpr double kRev = 1 / (2 * std::numbers::pi);
 constexpr double kStepDeg = 0.25;  // θ grid of the curves and the CSV
 
 // The curves in order of spin, dark blue to orange (matplotlib's "plasma", 0 … 0.85): the
@@ -48,7 +46,7 @@ std::vector<double> theta_grid_deg() {
 }
 
 std::string spin_label(const physics::AwakenedTop& top) {
-  return fmt::format("n = {:g}", top.psi_dot0 * kRev);
+  return fmt::format("n = {:g}", top.psi_dot0 * kRevPerRad);
 }
 
 }  // namespace
@@ -66,16 +64,16 @@ plot::Figure potential_plot(const FigureInput& in) {
     plot::Curve curve{.style = {color, 1.2}, .legend = spin_label(top)};
     for (double th : grid) {
       curve.x.push_back(th);
-      curve.y.push_back(th < 180 ? top.U_eff(th / kDeg) : std::nan(""));  // U_eff(π) = ∞
+      curve.y.push_back(th < 180 ? top.U_eff(th / kDegPerRad) : std::nan(""));  // U_eff(π) = ∞
     }
     panel.curves.push_back(std::move(curve));
     // The energy level (an14) from θ = 0 out to θmax (an19), where the motion turns back.
-    const double E = top.energy(), th_max = top.theta_max() * kDeg;
+    const double E = top.energy(), th_max = top.theta_max() * kDegPerRad;
     panel.curves.push_back(
         {.x = {0.0, th_max}, .y = {E, E}, .style = {color, 0.8, plot::Dash::Dashed}});
     // The marks in black, the same for every curve; the first pair carries the legend.
     const double th_min = top.theta_of_least_U_eff();
-    panel.markers.push_back({.x = th_min * kDeg,
+    panel.markers.push_back({.x = th_min * kDegPerRad,
                              .y = top.U_eff(th_min),
                              .color = plot::kBlack,
                              .size_pt = 4.0,
@@ -109,21 +107,21 @@ FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& 
       const physics::AwakenedTop& top = awakened_of(in, i);
       for (double th : theta_grid_deg())
         out << fmt::format(
-            "{:g},{:g},{:.17g}\n", top.psi_dot0 * kRev, th,
-            th < 180 ? top.U_eff(th / kDeg) : std::numeric_limits<double>::infinity());
+            "{:g},{:g},{:.17g}\n", top.psi_dot0 * kRevPerRad, th,
+            th < 180 ? top.U_eff(th / kDegPerRad) : std::numeric_limits<double>::infinity());
     }
   });
   r.files.push_back(csv);
   for (std::size_t i = 0; i < in.variants.size(); ++i) {
     const physics::AwakenedTop& top = awakened_of(in, i);
     const std::string n = spin_label(top);
-    r.marks.push_back({n, "theta_least_U_eff_deg", top.theta_of_least_U_eff() * kDeg});
+    r.marks.push_back({n, "theta_least_U_eff_deg", top.theta_of_least_U_eff() * kDegPerRad});
     r.marks.push_back({n, "gamma_J (an18)", top.gamma()});
     r.marks.push_back({n, "energy_J (an14)", top.energy()});
-    r.marks.push_back({n, "theta_max_deg (an19)", top.theta_max() * kDeg});
+    r.marks.push_back({n, "theta_max_deg (an19)", top.theta_max() * kDegPerRad});
   }
   const physics::AwakenedTop& first = awakened_of(in, 0);
-  const double n_star = physics::awakened_least_at_vertical_spin(first.p) * kRev;
+  const double n_star = physics::awakened_least_at_vertical_spin(first.p) * kRevPerRad;
   r.marks.push_back({"", "least_at_vertical_from_n_rev_s", n_star});
   r.notes.push_back(fmt::format(
       "U_eff is least at cos θ = −1 + √(γ/b) while γ < 4b, that is below ψ̇0 = {:.2f} rev/s; "

@@ -14,5 +14,9 @@ add_library(toptrace_physics STATIC
   table1.cpp
   euler_equivalence.cpp
   run_report.cpp
+  drift_json.cpp
 )
-target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen PRIVATE Boost::headers)
+# nlohmann/json for the drift's one JSON form (drift_json.hpp forward-declares it only).
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE Boost::headers)

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <functional>
 #include <future>
-#include <numbers>
 
 #include "physics/closed_forms.hpp"
 #include "physics/sampling.hpp"
+#include "util/angles.hpp"
 
 namespace toptrace::physics {
 namespace {
@@ -63,9 +63,7 @@ namespace {
 // One row: the closed forms and the integration to the row's first nutation maximum.
 Table1Row compute_row(const Model& model, const Table1Setup& setup, const Printed& printed) {
   const LagrangeParams p = lagrange_params(model);
-  const double to_rev = 1 / (2 * std::numbers::pi);
-  const double to_deg = 180 / std::numbers::pi;
-  const AwakenedTop top{p, setup.theta_dot0, 2 * std::numbers::pi * printed.n};
+  const AwakenedTop top{p, setup.theta_dot0, kRadPerRev * printed.n};
   const State initial = top.initial();
   const double theta_max = top.theta_max();
   const double t_closed = top.time_to_theta_max();
@@ -83,13 +81,14 @@ Table1Row compute_row(const Model& model, const Table1Setup& setup, const Printe
 
   Table1Row row;
   row.n = printed.n;
-  row.theta_max_deg =
-      entry(theta_max * to_deg, theta_int * to_deg, printed.theta_max_deg, printed.theta_decimals);
-  row.phi_dot0_rev_s =
-      entry(top.phi_dot0() * to_rev, integrated_phi_dot0(model, initial, setup.integrator) * to_rev,
-            printed.phi_dot0, printed.phi_dot0_decimals);
-  row.phi_dot_at_theta_max_rev_s = entry(top.phi_dot(theta_max) * to_rev, phi_dot_int * to_rev,
-                                         printed.phi_dot_max, printed.phi_dot_max_decimals);
+  row.theta_max_deg = entry(theta_max * kDegPerRad, theta_int * kDegPerRad, printed.theta_max_deg,
+                            printed.theta_decimals);
+  row.phi_dot0_rev_s = entry(top.phi_dot0() * kRevPerRad,
+                             integrated_phi_dot0(model, initial, setup.integrator) * kRevPerRad,
+                             printed.phi_dot0, printed.phi_dot0_decimals);
+  row.phi_dot_at_theta_max_rev_s =
+      entry(top.phi_dot(theta_max) * kRevPerRad, phi_dot_int * kRevPerRad, printed.phi_dot_max,
+            printed.phi_dot_max_decimals);
   row.t_max_closed_form = t_closed;
   row.t_max_integrated = t_int;
   return row;

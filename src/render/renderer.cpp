@@ -20,8 +20,9 @@
 #include "render/sector_blur.hpp"
 #include "render/shader_source.hpp"
 #include "render/unit_meshes.hpp"
+#include "util/angles.hpp"
 #include "util/error.hpp"
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 
 namespace toptrace::render {
 
@@ -168,7 +169,7 @@ struct Renderer::Impl {
   // The sweep in sectors a mesh is blurred over; 0 when it is drawn as an instant.
   static double sweep_sectors(const viz::MeshInstance& m) {
     if (m.sectors <= 0 || m.sector_colors.empty()) return 0;
-    const double d = m.sector_sweep_rad * m.sectors / (2 * 3.14159265358979323846);
+    const double d = m.sector_sweep_rad * m.sectors / kRadPerRev;
     return d >= kMinSweepSectors ? d : 0;
   }
 

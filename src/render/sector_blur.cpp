@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "util/angles.hpp"
 #include "viz/shutter.hpp"
 
 namespace toptrace::render {
@@ -25,7 +25,7 @@ SectorBlur sector_blur(const std::vector<Color>& palette, int max_palette, int s
   SectorBlur b;
   const int used = used_colors(palette, max_palette);
   b.period = viz::sector_period(sectors, static_cast<std::size_t>(used));
-  b.sweep_sectors = static_cast<float>(sweep_rad * sectors / (2 * std::numbers::pi));
+  b.sweep_sectors = static_cast<float>(sweep_rad * sectors / kRadPerRev);
   glm::dvec4 c(0.0), cc(0.0);
   for (int r = 0; r <= b.period; ++r) {
     b.cum.emplace_back(c);

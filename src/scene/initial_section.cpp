@@ -1,6 +1,7 @@
 // [initial]: Ω(0), given directly or by one of the paper's motions; R(0) = 1 always.
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "options/names.hpp"
@@ -149,8 +150,7 @@ void read_inclined(const TableReader& t, const GravityInput& g, Scene& scene) {
   if (t.has("inclination") && g.k_given)
     t.fail("inclination", "found both 'inclination' and [gravity].k, expected one of them");
   if (const std::optional<double> beta = t.optional_number("inclination", Quantity::Angle)) {
-    constexpr double kPi = 3.14159265358979323846;
-    if (!(*beta > 1e-6 && *beta < kPi - 1e-6))
+    if (!(*beta > 1e-6 && *beta < std::numbers::pi - 1e-6))
       t.fail("inclination", "found " + format_number(*beta) +
                                 " rad, expected an angle strictly between 0 and 180 deg (the "
                                 "angle from k to the top's axis)");

@@ -3,10 +3,10 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "scene/edit_distance.hpp"
+#include "util/angles.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -16,8 +16,6 @@ struct Unit {
   std::string_view name;
   double to_si;  // SI value of one of this unit
 };
-
-constexpr double kPi = std::numbers::pi;
 
 // The first unit listed for each quantity is its SI unit.
 constexpr std::array kUnits = {
@@ -30,11 +28,11 @@ constexpr std::array kUnits = {
     Unit{Quantity::Time, "ms", 1e-3},
     Unit{Quantity::Time, "min", 60.0},
     Unit{Quantity::Angle, "rad", 1.0},
-    Unit{Quantity::Angle, "deg", kPi / 180},
+    Unit{Quantity::Angle, "deg", kRadPerDeg},
     Unit{Quantity::AngularVelocity, "rad/s", 1.0},
-    Unit{Quantity::AngularVelocity, "deg/s", kPi / 180},
-    Unit{Quantity::AngularVelocity, "rev/s", 2 * kPi},
-    Unit{Quantity::AngularVelocity, "rpm", 2 * kPi / 60},
+    Unit{Quantity::AngularVelocity, "deg/s", kRadPerDeg},
+    Unit{Quantity::AngularVelocity, "rev/s", kRadPerRev},
+    Unit{Quantity::AngularVelocity, "rpm", kRadPerRev / 60},
     Unit{Quantity::Acceleration, "m/s^2", 1.0},
     Unit{Quantity::Acceleration, "m/s²", 1.0},
     Unit{Quantity::Inertia, "kg m^2", 1.0},

@@ -5,9 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
+#include "physics/drift_json.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -15,7 +16,6 @@ namespace toptrace::sweep {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kDeg = 180 / std::numbers::pi;
 
 std::string slurp(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -51,24 +51,20 @@ void write_result(const std::filesystem::path& file, const JobResult& r) {
   const physics::RunReport& p = r.report;
   Json first = nullptr;
   if (p.first_maximum)
-    first = {{"t_s", p.first_maximum->t}, {"theta_deg", p.first_maximum->theta * kDeg}};
-  const Json json = {{"job", r.job},
-                     {"folder", r.folder},
-                     {"fingerprint", r.fingerprint},
-                     {"parameters", parameters},
-                     {"integrator", r.integrator},
-                     {"duration_s", r.duration},
-                     {"dt_s", r.dt},
-                     {"samples", p.samples},
-                     {"drift",
-                      {{"energy_rel", p.drift.energy_rel},
-                       {"k_dot_m_abs", p.drift.k_dot_m_abs},
-                       {"K_norm_abs", p.drift.K_norm_abs},
-                       {"orthogonality", p.drift.orthogonality},
-                       {"omega3_abs", p.drift.omega3_abs}}},
-                     {"theta_deg", {{"min", p.theta_min * kDeg}, {"max", p.theta_max * kDeg}}},
-                     {"first_theta_max", first},
-                     {"outputs", r.outputs}};
+    first = {{"t_s", p.first_maximum->t}, {"theta_deg", p.first_maximum->theta * kDegPerRad}};
+  const Json json = {
+      {"job", r.job},
+      {"folder", r.folder},
+      {"fingerprint", r.fingerprint},
+      {"parameters", parameters},
+      {"integrator", r.integrator},
+      {"duration_s", r.duration},
+      {"dt_s", r.dt},
+      {"samples", p.samples},
+      {"drift", physics::drift_json(p.drift)},
+      {"theta_deg", {{"min", p.theta_min * kDegPerRad}, {"max", p.theta_max * kDegPerRad}}},
+      {"first_theta_max", first},
+      {"outputs", r.outputs}};
   write_file_atomically(file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
 }
 
@@ -87,15 +83,12 @@ std::optional<JobResult> read_result(const std::filesystem::path& file) {
     r.dt = j.at("dt_s").get<double>();
     physics::RunReport& p = r.report;
     p.samples = j.at("samples").get<std::size_t>();
-    const Json& d = j.at("drift");
-    p.drift = {number_or_nan(d.at("energy_rel")), number_or_nan(d.at("k_dot_m_abs")),
-               number_or_nan(d.at("K_norm_abs")), number_or_nan(d.at("orthogonality")),
-               number_or_nan(d.at("omega3_abs"))};
-    p.theta_min = number_or_nan(j.at("theta_deg").at("min")) / kDeg;
-    p.theta_max = number_or_nan(j.at("theta_deg").at("max")) / kDeg;
+    p.drift = physics::drift_from_json(j.at("drift"));
+    p.theta_min = number_or_nan(j.at("theta_deg").at("min")) / kDegPerRad;
+    p.theta_max = number_or_nan(j.at("theta_deg").at("max")) / kDegPerRad;
     if (const Json& f = j.at("first_theta_max"); !f.is_null())
       p.first_maximum = physics::RunReport::Maximum{f.at("t_s").get<double>(),
-                                                    f.at("theta_deg").get<double>() / kDeg};
+                                                    f.at("theta_deg").get<double>() / kDegPerRad};
     r.outputs = j.at("outputs").get<std::vector<std::string>>();
     return r;
   } catch (const nlohmann::json::exception& e) {

@@ -3,11 +3,12 @@ find_package(glm REQUIRED)
 find_package(fmt REQUIRED)
 add_library(toptrace_viz STATIC
   camera.cpp
-  placement.cpp
+  shape_transforms.cpp
   sphere_grid.cpp
   build_frame.cpp
   build_frame_state.cpp
   trajectory_trace.cpp
+  text_box.cpp
   hud.cpp
   image_scale.cpp
   shutter.cpp

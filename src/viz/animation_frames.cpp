@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <numbers>
 
 #include "physics/invariants.hpp"
 #include "physics/sampling.hpp"
+#include "util/angles.hpp"
 #include "viz/build_frame.hpp"
 #include "viz/hud.hpp"
 #include "viz/image_scale.hpp"
@@ -19,7 +19,7 @@ namespace {
 // v turned by `deg` degrees about the axis `axis` (Rodrigues' formula).
 glm::dvec3 turned_about(const glm::dvec3& v, const glm::dvec3& axis, double deg) {
   const glm::dvec3 u = glm::normalize(axis);
-  const double a = deg * std::numbers::pi / 180, c = std::cos(a), s = std::sin(a);
+  const double a = deg * kRadPerDeg, c = std::cos(a), s = std::sin(a);
   return v * c + glm::cross(u, v) * s + u * glm::dot(u, v) * (1 - c);
 }
 
@@ -52,8 +52,8 @@ double sweep_of(const physics::State& s, const TracedAxis& axis, const Exposure&
   if (style.cone_sectors <= 0 || style.cone_colors.size() < 2) return 0;
   const double spin =
       s.omega.x() * axis.body.x + s.omega.y() * axis.body.y + s.omega.z() * axis.body.z;
-  const double period_rad = sector_period(style.cone_sectors, style.cone_colors.size()) * 2 *
-                            std::numbers::pi / style.cone_sectors;
+  const double period_rad =
+      sector_period(style.cone_sectors, style.cone_colors.size()) * kRadPerRev / style.cone_sectors;
   return shown_sweep_rad(spin, exposure, period_rad);
 }
 

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 #include "viz/sphere_grid.hpp"
+#include "viz/text_box.hpp"
 
 namespace toptrace::viz {
 
@@ -125,16 +126,8 @@ glm::dvec3 default_gravity_anchor(const Camera& camera, const glm::dvec3& k) {
 // The text naming the traced axis of an unusual body, in the bottom-left corner.
 void add_caption(FrameScene& f, const std::string& text, const options::ViewOptions& o) {
   const auto& s = o.style;
-  ScreenText caption;
-  caption.anchor = ScreenText::Anchor::BottomLeft;
-  caption.position_px = {s.hud_margin_px, s.hud_margin_px};
-  caption.text = text;
-  caption.color = s.label;
-  caption.box = s.hud_box;
-  caption.size_px = 0.75f * s.label_size_px;
-  caption.padding_px = 0.35f * s.label_size_px;
-  caption.font_family = s.font_family;
-  f.screen_texts.push_back(std::move(caption));
+  f.screen_texts.push_back(text_box(s, ScreenText::Anchor::BottomLeft, text,
+                                    0.75f * s.label_size_px, 0.35f * s.label_size_px));
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
-// The physics::State overloads: the only viz file that sees Eigen.
+// The physics::State overloads of build_frame.hpp. Eigen stays out of viz's headers (they
+// forward-declare physics' types, tests/architecture checks it): this file, like the other .cpp
+// files that read physics' states and models, includes it.
 #include "physics/state.hpp"
 #include "viz/build_frame.hpp"
 

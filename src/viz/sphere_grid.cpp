@@ -6,6 +6,8 @@
 #include <glm/trigonometric.hpp>
 #include <numbers>
 
+#include "util/angles.hpp"
+
 namespace toptrace::viz {
 
 void complete_basis(const glm::dvec3& pole, glm::dvec3& u, glm::dvec3& v) {
@@ -29,7 +31,7 @@ std::vector<Polyline> sphere_grid(const glm::dvec3& pole_in, double step_deg, in
     line.colors = {c};
     line.points.reserve(segments);
     for (int i = 0; i < segments; ++i) {
-      const double phi = 2.0 * std::numbers::pi * i / segments;
+      const double phi = kRadPerRev * i / segments;
       line.points.emplace_back(point_at(phi));
     }
     circles.push_back(std::move(line));

@@ -2,8 +2,9 @@
 find_package(OpenSSL REQUIRED)  # imported targets are per directory
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # inflates PNGs in png_test
 
-# Helpers other test folders use too (golden, app): synthetic frames and an MP4 prober.
-add_library(toptrace_media_testing STATIC synthetic_frames.cpp mp4_probe.cpp)
+# Helpers other test folders use too (golden, app): synthetic frames, an MP4 prober, the small
+# MP4 the media tests encode.
+add_library(toptrace_media_testing STATIC synthetic_frames.cpp mp4_probe.cpp small_mp4.cpp)
 target_include_directories(toptrace_media_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                          ${PROJECT_SOURCE_DIR}/tests/testing)
 target_link_libraries(toptrace_media_testing PUBLIC toptrace_media PkgConfig::LIBAV GTest::gtest toptrace_warnings)

@@ -6,13 +6,12 @@
 
 #include <atomic>
 #include <chrono>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <thread>
 
 #include "media/png.hpp"
 #include "mp4_probe.hpp"
+#include "small_mp4.hpp"
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
@@ -24,20 +23,10 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 320, kH = 240;
+constexpr int kW = testing::kSmallWidth, kH = testing::kSmallHeight;
 
 Mp4Options options() {
-  Mp4Options o;
-  o.width = kW;
-  o.height = kH;
-  o.fps = {25, 1};
-  o.title = "pipeline";
-  return o;
-}
-
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return testing::small_mp4_options(25, "pipeline");
 }
 
 // Delays each frame by a random 0-3 ms before passing it on: a slow, jittery consumer.
@@ -86,7 +75,7 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
     for (int k = 0; k < kFrames; ++k) direct.write(moving_disc_frame(kW, kH, k));
     direct.finish();
   }
-  const std::string expected = bytes_of(dir / "direct.mp4");
+  const std::string expected = toptrace::testing::read_file(dir / "direct.mp4");
   struct Case {
     const char* name;
     std::size_t capacity;
@@ -107,7 +96,8 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
     }
     sink.finish();
     EXPECT_EQ(sink.frames_written(), kFrames) << c.name;
-    EXPECT_TRUE(bytes_of(path) == expected) << c.name << " differs from the direct encode";
+    EXPECT_TRUE(toptrace::testing::read_file(path) == expected)
+        << c.name << " differs from the direct encode";
   }
 }
 

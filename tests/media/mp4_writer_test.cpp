@@ -3,11 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
-
 #include "file_size_limit.hpp"
 #include "mp4_probe.hpp"
+#include "small_mp4.hpp"
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
 #include "toptrace/version.hpp"
@@ -19,16 +17,7 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 320, kH = 240;
-
-Mp4Options small_options() {
-  Mp4Options o;
-  o.width = kW;
-  o.height = kH;
-  o.fps = {30, 1};
-  o.title = "Lagrange top: sleeping";
-  return o;
-}
+constexpr int kW = testing::kSmallWidth, kH = testing::kSmallHeight;
 
 void encode(const std::filesystem::path& path, const Mp4Options& o, int frames) {
   Mp4Writer writer(path, o);
@@ -36,15 +25,10 @@ void encode(const std::filesystem::path& path, const Mp4Options& o, int frames) 
   writer.finish();
 }
 
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 TEST(Mp4Writer, DecodesBackAsH264Yuv420pWithEveryFrameAndTheTitle) {
   TempDir dir;
   const auto path = dir / "out.mp4";
-  encode(path, small_options(), 45);
+  encode(path, testing::small_mp4_options(), 45);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.mp4"});  // no temporary left
 
   const auto mp4 = testing::decode_mp4(path);
@@ -70,7 +54,7 @@ TEST(Mp4Writer, DecodesBackAsH264Yuv420pWithEveryFrameAndTheTitle) {
 TEST(Mp4Writer, DurationIsExactlyFramesOverFps) {
   TempDir dir;
   const auto path = dir / "out.mp4";
-  encode(path, small_options(), 45);  // 45 / 30 = 1.5 s
+  encode(path, testing::small_mp4_options(), 45);  // 45 / 30 = 1.5 s
   const auto mp4 = testing::decode_mp4(path);
   // Stream: duration * tb == 45/30 exactly, in integers.
   EXPECT_EQ(mp4.stream_duration * mp4.stream_tb_num * 30, 45LL * mp4.stream_tb_den);
@@ -82,7 +66,7 @@ TEST(Mp4Writer, DurationIsExactlyFramesOverFps) {
 TEST(Mp4Writer, NtscRateKeepsExactRationalDuration) {
   TempDir dir;
   const auto path = dir / "ntsc.mp4";
-  Mp4Options o = small_options();
+  Mp4Options o = testing::small_mp4_options();
   o.fps = {30000, 1001};
   encode(path, o, 10);  // 10 * 1001 / 30000 s
   const auto mp4 = testing::decode_mp4(path);
@@ -95,7 +79,7 @@ TEST(Mp4Writer, NtscRateKeepsExactRationalDuration) {
 TEST(Mp4Writer, MoovAtomPrecedesMdat) {
   TempDir dir;
   const auto path = dir / "out.mp4";
-  encode(path, small_options(), 20);
+  encode(path, testing::small_mp4_options(), 20);
   const auto atoms = testing::top_level_atoms(path);
   const auto moov = std::find(atoms.begin(), atoms.end(), "moov");
   const auto mdat = std::find(atoms.begin(), atoms.end(), "mdat");
@@ -109,7 +93,7 @@ TEST(Mp4Writer, EveryDecodedFrameMatchesItsSourceAbove35dB) {
   TempDir dir;
   const auto path = dir / "out.mp4";
   constexpr int kFrames = 30;
-  encode(path, small_options(), kFrames);
+  encode(path, testing::small_mp4_options(), kFrames);
   const auto mp4 = testing::decode_mp4(path);
   ASSERT_EQ(mp4.luma.size(), static_cast<std::size_t>(kFrames));
   double worst_luma = 1e9, worst_rgb = 1e9;
@@ -140,16 +124,17 @@ TEST(Mp4Writer, EveryDecodedFrameMatchesItsSourceAbove35dB) {
 
 TEST(Mp4Writer, TwoEncodesOfTheSameFramesAreByteIdentical) {
   TempDir dir;
-  encode(dir / "a.mp4", small_options(), 40);
-  encode(dir / "b.mp4", small_options(), 40);
-  const std::string a = bytes_of(dir / "a.mp4"), b = bytes_of(dir / "b.mp4");
+  encode(dir / "a.mp4", testing::small_mp4_options(), 40);
+  encode(dir / "b.mp4", testing::small_mp4_options(), 40);
+  const std::string a = toptrace::testing::read_file(dir / "a.mp4"),
+                    b = toptrace::testing::read_file(dir / "b.mp4");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "sizes " << a.size() << " and " << b.size();
 }
 
 TEST(Mp4Writer, OddSizeIsRefusedNamingTheSizeAndCreatesNothing) {
   TempDir dir;
-  Mp4Options o = small_options();
+  Mp4Options o = testing::small_mp4_options();
   o.width = 321;
   try {
     Mp4Writer writer(dir / "odd.mp4", o);
@@ -165,13 +150,13 @@ TEST(Mp4Writer, OddSizeIsRefusedNamingTheSizeAndCreatesNothing) {
 
 TEST(Mp4Writer, BadOptionsAreInputErrors) {
   TempDir dir;
-  Mp4Options o = small_options();
+  Mp4Options o = testing::small_mp4_options();
   o.preset = "warp";
   EXPECT_THROW(Mp4Writer(dir / "x.mp4", o), InputError);
-  o = small_options();
+  o = testing::small_mp4_options();
   o.crf = 52;
   EXPECT_THROW(Mp4Writer(dir / "x.mp4", o), InputError);
-  o = small_options();
+  o = testing::small_mp4_options();
   o.fps = {0, 1};
   EXPECT_THROW(Mp4Writer(dir / "x.mp4", o), InputError);
   EXPECT_TRUE(dir.entries().empty());
@@ -179,7 +164,7 @@ TEST(Mp4Writer, BadOptionsAreInputErrors) {
 
 TEST(Mp4Writer, FrameOfTheWrongSizeIsAnInputErrorAndLeavesNothing) {
   TempDir dir;
-  Mp4Writer writer(dir / "out.mp4", small_options());
+  Mp4Writer writer(dir / "out.mp4", testing::small_mp4_options());
   writer.write(moving_disc_frame(kW, kH, 0));
   try {
     writer.write(moving_disc_frame(kW, kH + 2, 1));
@@ -194,7 +179,7 @@ TEST(Mp4Writer, FrameOfTheWrongSizeIsAnInputErrorAndLeavesNothing) {
 
 TEST(Mp4Writer, AbortLeavesNeitherFileNorTemporary) {
   TempDir dir;
-  Mp4Writer writer(dir / "out.mp4", small_options());
+  Mp4Writer writer(dir / "out.mp4", testing::small_mp4_options());
   for (int k = 0; k < 10; ++k) writer.write(moving_disc_frame(kW, kH, k));
   EXPECT_EQ(dir.entries().size(), 1u);  // the temporary exists while writing
   EXPECT_NE(dir.entries().front(), "out.mp4");
@@ -206,7 +191,7 @@ TEST(Mp4Writer, AbortLeavesNeitherFileNorTemporary) {
 TEST(Mp4Writer, DestructorWithoutFinishLeavesNothing) {
   TempDir dir;
   {
-    Mp4Writer writer(dir / "out.mp4", small_options());
+    Mp4Writer writer(dir / "out.mp4", testing::small_mp4_options());
     for (int k = 0; k < 10; ++k) writer.write(moving_disc_frame(kW, kH, k));
   }
   EXPECT_TRUE(dir.entries().empty());
@@ -216,7 +201,7 @@ TEST(Mp4Writer, MissingFolderIsAnInputErrorNamingIt) {
   TempDir dir;
   const auto path = dir / "no-such-folder" / "out.mp4";
   try {
-    Mp4Writer writer(path, small_options());
+    Mp4Writer writer(path, testing::small_mp4_options());
     FAIL() << "opened a file in a missing folder";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
@@ -234,7 +219,7 @@ TEST(Mp4Writer, WriteErrorNamesThePathAndLeavesNothing) {
   {
     FileSizeLimit limit(64 * 1024);
     try {
-      Mp4Options o = small_options();
+      Mp4Options o = testing::small_mp4_options();
       o.crf = 0;  // lossless: ~100 kB per frame, past the limit within a few frames
       Mp4Writer writer(path, o);
       for (int k = 0; k < 300; ++k)
@@ -254,7 +239,7 @@ TEST(Mp4Writer, ErrorAtTrailerTimeLeavesNothing) {
   // Small frames stay in avio's buffer until the trailer (and the faststart rewrite) run.
   TempDir dir;
   const auto path = dir / "late.mp4";
-  Mp4Writer writer(path, small_options());
+  Mp4Writer writer(path, testing::small_mp4_options());
   for (int k = 0; k < 60; ++k) writer.write(moving_disc_frame(kW, kH, k));
   std::string message;
   {

@@ -7,8 +7,6 @@
 
 #include <array>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <string>
 
@@ -34,11 +32,6 @@ Image frame(int k) {
   if (k % 3 == 0) image = testing::with_unit_noise(image, static_cast<std::uint32_t>(k));
   for (int x = 0; x < kW; ++x) image.pixel(x, k % kH)[3] = static_cast<std::uint8_t>(x + k);
   return image;
-}
-
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 std::vector<std::string> frame_names(int n) {
@@ -111,8 +104,12 @@ TEST(PngSequenceSink, FilesDoNotDependOnTheThreadCount) {
   for (int k = 0; k < 12; ++k) {
     const std::string name = PngSequenceSink::frame_name(k);
     const std::vector<std::uint8_t> expected = encode_png(frame(k));
-    EXPECT_EQ(bytes_of(dir / "t1" / name), std::string(expected.begin(), expected.end())) << name;
-    EXPECT_EQ(bytes_of(dir / "t3" / name), bytes_of(dir / "t1" / name)) << name;
+    EXPECT_EQ(toptrace::testing::read_file(dir / "t1" / name),
+              std::string(expected.begin(), expected.end()))
+        << name;
+    EXPECT_EQ(toptrace::testing::read_file(dir / "t3" / name),
+              toptrace::testing::read_file(dir / "t1" / name))
+        << name;
   }
 }
 

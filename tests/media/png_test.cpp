@@ -8,9 +8,7 @@
 
 #include <array>
 #include <cstring>
-#include <fstream>
 #include <future>
-#include <iterator>
 #include <random>
 #include <string>
 
@@ -42,11 +40,6 @@ Image with_transparency(int w, int h, std::uint32_t seed) {
       }
     }
   return image;
-}
-
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 std::uint32_t big_endian(const std::uint8_t* p) {
@@ -219,7 +212,7 @@ TEST(Png, ReplacesAnExistingFileWhole) {
   write_png(path, second);
   EXPECT_TRUE(read_png(path).rgba == second.rgba);
   const std::vector<std::uint8_t> expected = encode_png(second);
-  EXPECT_EQ(bytes_of(path), std::string(expected.begin(), expected.end()));
+  EXPECT_EQ(toptrace::testing::read_file(path), std::string(expected.begin(), expected.end()));
 }
 
 }  // namespace

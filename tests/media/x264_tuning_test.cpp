@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "media/mp4_writer.hpp"
@@ -48,8 +46,7 @@ std::string mp4_bytes(const std::filesystem::path& dir, int w, int h) {
     for (int k = 0; k < 4; ++k) writer.write(testing::moving_disc_frame(w, h, k));
     writer.finish();
   }
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+  return toptrace::testing::read_file(path);
 }
 
 TEST(X264Tuning, ReachesTheEncoder) {

@@ -8,7 +8,7 @@
 
 #include "render/unit_meshes.hpp"
 #include "viz/build_frame.hpp"
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 
 namespace toptrace::render {
 namespace {

@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "synthetic_motion.hpp"
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 #include "viz/sphere_grid.hpp"
 
 namespace toptrace::viz {

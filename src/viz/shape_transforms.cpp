@@ -1,4 +1,4 @@
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 
 #include <algorithm>
 #include <glm/geometric.hpp>
