@@ -28,6 +28,7 @@
 
 #include "media/mp4_writer.hpp"
 #include "media/png.hpp"
+#include "options/image_size.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
@@ -67,7 +68,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--scene") scene_file = value;
-    if (flag == "--size" && std::sscanf(value.c_str(), "%dx%d", &width, &height) != 2) return 2;
+    if (flag == "--size") {
+      options::ImageSize size;
+      if (const options::Problem problem = options::parse_image_size(value, size)) {
+        std::fprintf(stderr, "bench_stages: --size: %s\n", problem->c_str());
+        return 2;
+      }
+      width = size.width;
+      height = size.height;
+    }
     if (flag == "--frames") n = std::stoi(value);
   }
   media::quiet_libav_log();

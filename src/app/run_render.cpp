@@ -17,6 +17,7 @@
 #include "media/image_hash.hpp"
 #include "options/byte_size.hpp"
 #include "options/checks.hpp"
+#include "options/image_size.hpp"
 #include "options/names.hpp"
 #include "options/part.hpp"
 #include "physics/integrator.hpp"
@@ -81,18 +82,12 @@ std::vector<options::PlotQuantity> parse_plot(const std::string& text) {
   return strips;
 }
 
+// "1280x720": the rule and the words of a scene's size = "..." (options/image_size.hpp).
 void parse_size(const std::string& text, int& width, int& height) {
-  long long w = 0, h = 0;
-  char x = 0;
-  char rest = 0;
-  const int n = std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &rest);
-  require_input(n == 3 && (x == 'x' || x == 'X'),
-                fmt::format("--size: found \"{}\", expected an image size WIDTHxHEIGHT such as "
-                            "1280x720",
-                            text));
-  refuse("--size", options::check_image_size(w, h));
-  width = static_cast<int>(w);
-  height = static_cast<int>(h);
+  options::ImageSize size;
+  refuse("--size", options::parse_image_size(text, size));
+  width = size.width;
+  height = size.height;
 }
 
 // The flags that change the scene's own settings, each through the validator its scene key

@@ -7,6 +7,7 @@ add_library(toptrace_options STATIC
   checks.cpp
   names.cpp
   part.cpp
+  image_size.cpp
   byte_size.cpp
 )
 target_link_libraries(toptrace_options PUBLIC toptrace_util glm::glm PRIVATE toptrace_warnings)

@@ -44,9 +44,11 @@ Problem check_range(std::string_view name, double x, const Range& r) {
   return "found " + with_unit(x, r.unit) + ", expected " + describe_range(name, r);
 }
 
-Problem check_image_size(std::int64_t width, std::int64_t height) {
-  const std::string found =
-      "found " + std::to_string(width) + "x" + std::to_string(height) + ", expected ";
+Problem check_image_size(std::int64_t width, std::int64_t height, std::string_view written) {
+  const std::string found = "found " +
+                            (written.empty() ? std::to_string(width) + "x" + std::to_string(height)
+                                             : std::string(written)) +
+                            ", expected ";
   if (width < 2 || height < 2 || width > kMaxImageSide || height > kMaxImageSide)
     return found + "width and height in 2.." + std::to_string(kMaxImageSide) + " px";
   if (width % 2 != 0 || height % 2 != 0)

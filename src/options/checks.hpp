@@ -22,8 +22,9 @@ Problem check_range(std::string_view name, double x, const Range& r);
 // "0 < fps <= 240": r written out for `name`, for messages.
 std::string describe_range(std::string_view name, const Range& r);
 
-// Even width and height in 2..kMaxImageSide.
-Problem check_image_size(std::int64_t width, std::int64_t height);
+// Even width and height in 2..kMaxImageSide. `written`: the size as the user wrote it, for the
+// message ("found 1281X720, ..."); empty: WIDTHxHEIGHT of the numbers.
+Problem check_image_size(std::int64_t width, std::int64_t height, std::string_view written = {});
 // One of kMsaaSamples.
 Problem check_msaa(std::int64_t samples);
 

@@ -1,12 +1,13 @@
 #include "scene/value_readers.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
 #include "options/checks.hpp"
+#include "options/image_size.hpp"
 #include "options/names.hpp"
 #include "scene/edit_distance.hpp"
+#include "util/angles.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -47,16 +48,6 @@ std::string parse_hex_color(std::string_view text, Color& out) {
   }
   out = Color(channel[0], channel[1], channel[2], channel[3]);
   return {};
-}
-
-// "1280x720" → 1280, 720; false when it is not two integers around one 'x'.
-bool parse_size_text(std::string_view text, std::int64_t& w, std::int64_t& h) {
-  const char* p = text.data();
-  const char* end = p + text.size();
-  auto [after_w, ec_w] = std::from_chars(p, end, w);
-  if (ec_w != std::errc{} || after_w == end || *after_w != 'x') return false;
-  auto [after_h, ec_h] = std::from_chars(after_w + 1, end, h);
-  return ec_h == std::errc{} && after_h == end;
 }
 
 }  // namespace
@@ -142,22 +133,22 @@ std::optional<Color> optional_color(const TableReader& t, std::string_view key) 
   return color_from(t, *n, t.key_path(key));
 }
 
-std::optional<ImageSize> optional_image_size(const TableReader& t, std::string_view key) {
+std::optional<options::ImageSize> optional_image_size(const TableReader& t, std::string_view key) {
   const toml::node* n = t.node(key);
   if (!n) return std::nullopt;
-  std::int64_t w = 0, h = 0;
-  bool ok = false;
+  // A string by the rule of --size, refused in its words.
   if (const std::optional<std::string_view> text = n->value<std::string_view>()) {
-    ok = parse_size_text(*text, w, h);
-  } else if (const toml::array* a = n->as_array();
-             a && a->size() == 2 && (*a)[0].is_integer() && (*a)[1].is_integer()) {
-    w = *(*a)[0].value<std::int64_t>();
-    h = *(*a)[1].value<std::int64_t>();
-    ok = true;
+    options::ImageSize size;
+    if (const options::Problem problem = options::parse_image_size(*text, size))
+      t.fail(key, *problem);
+    return size;
   }
-  if (!ok) t.fail_found(key, kSizeExpected);
+  const toml::array* a = n->as_array();
+  if (!a || a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer())
+    t.fail_found(key, kSizeExpected);
+  const std::int64_t w = *(*a)[0].value<std::int64_t>(), h = *(*a)[1].value<std::int64_t>();
   if (const options::Problem problem = options::check_image_size(w, h)) t.fail(key, *problem);
-  return ImageSize{static_cast<int>(w), static_cast<int>(h)};
+  return options::ImageSize{static_cast<int>(w), static_cast<int>(h)};
 }
 
 std::optional<glm::dvec3> optional_dvec3(const TableReader& t, std::string_view key, bool nonzero) {

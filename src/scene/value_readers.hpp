@@ -9,13 +9,12 @@
 #include <string>
 #include <string_view>
 
+#include "options/image_size.hpp"
 #include "options/limits.hpp"
 #include "scene/toml_reader.hpp"
 #include "util/color.hpp"
 
 namespace toptrace::scene {
-
-inline constexpr double kDegPerRad = 57.295779513082320876798;  // 180/π
 
 // The number at `key` in the unit of `r` (deg for angles, deg/s, s, px, or plain), refused
 // outside r with the message of options::check_range, e.g. "found 2005 deg, expected
@@ -36,12 +35,9 @@ std::optional<Color> optional_color(const TableReader& t, std::string_view key);
 // The same for one node (an element of cone_colors), named `path` in messages.
 Color color_from(const TableReader& t, const toml::node& node, const std::string& path);
 
-// "1280x720" or [1280, 720]: even, 2..kMaxImageSide each.
-struct ImageSize {
-  int width = 0;
-  int height = 0;
-};
-std::optional<ImageSize> optional_image_size(const TableReader& t, std::string_view key);
+// "1280x720" (options::parse_image_size, the rule of --size) or [1280, 720]: even,
+// 2..kMaxImageSide each.
+std::optional<options::ImageSize> optional_image_size(const TableReader& t, std::string_view key);
 
 // Three plain numbers (world units or directions); `nonzero` refuses [0, 0, 0].
 std::optional<glm::dvec3> optional_dvec3(const TableReader& t, std::string_view key,

@@ -110,7 +110,8 @@ TEST(RenderCommand, BadArgumentsExitWith2AndSayWhatIsExpected) {
   for (const Case& c :
        {Case{" --size 201x100", "--size: found 201x100, expected even width and height"},
         Case{" --size 20000x100", "--size: found 20000x100, expected width and height in 2..8192"},
-        Case{" --size big", "--size: found \"big\", expected an image size"},
+        Case{" --size big",
+             "--size: found \"big\", expected an image size WIDTHxHEIGHT such as 1280x720"},
         Case{" --at 5", "expected 0 <= t <= the scene's duration"},
         Case{" --backend vulkan",
              "--backend: found \"vulkan\", expected one of: \"osmesa\", \"egl\""},
@@ -160,6 +161,52 @@ TEST(RenderCommand, FlagsAreRefusedInTheWordsOfTheirSceneKeys) {
               scene_words.substr(0, scene_words.find('\n')))
         << by_flag.err << by_scene.err;
   }
+}
+
+// A size is read by one rule (options::parse_image_size) on the command line and in a scene file:
+// each text is accepted by both or refused by both, in the same words.
+TEST(RenderCommand, SizeIsReadByOneRuleOnTheCommandLineAndInAScene) {
+  TempDir dir("render_size_rule");
+  const std::string minimal =
+      "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+      "[initial]\nomega = [0, 0, 10]\n[simulation]\nduration = 1.0\n";
+  const fs::path good = dir.write("good.toml", minimal);
+  struct Case {
+    std::string text;
+    bool accepted;
+  };
+  int refused = 0;
+  for (const Case& c :
+       {Case{"1280x720", true}, Case{"1280X720", true}, Case{"2x2", true}, Case{"0640x0360", true},
+        Case{"1280*720", false}, Case{" 1280x720", false}, Case{"1280x720 ", false},
+        Case{"+1280x720", false}, Case{"-2x4", false}, Case{"1280x", false},
+        Case{"1280xx720", false}, Case{"1280x720x3", false}, Case{"1280×720", false},
+        Case{"big", false}, Case{"1281x720", false}, Case{"1280X721", false}, Case{"0x0", false},
+        Case{"99999999999999999999x2", false}}) {
+    const fs::path scene = dir.write("s.toml", minimal + "[render]\nsize = \"" + c.text + "\"\n");
+    // --estimate-memory: the flags are applied and the plan made, nothing is drawn.
+    const RunResult by_flag =
+        run_toptrace("render " + good.string() + " --png " + (dir.path() / "x.png").string() +
+                     " '--size=" + c.text + "' --estimate-memory");
+    const RunResult by_scene = run_toptrace("check " + scene.string());
+    EXPECT_EQ(by_flag.exit_code, c.accepted ? 0 : 2) << "--size=" << c.text << ": " << by_flag.err;
+    EXPECT_EQ(by_scene.exit_code, c.accepted ? 0 : 2)
+        << "size = " << c.text << ": " << by_scene.err;
+    if (c.accepted) continue;
+    ++refused;
+    // "--size: found ..." and "s.toml:5:8: render.size: found ...": the same words after "found".
+    const std::size_t f = by_flag.err.find("--size: found "),
+                      s = by_scene.err.find("render.size: found ");
+    ASSERT_NE(f, std::string::npos) << by_flag.err;
+    ASSERT_NE(s, std::string::npos) << by_scene.err;
+    const std::string flag_words = by_flag.err.substr(f + 8),
+                      scene_words = by_scene.err.substr(s + 13);
+    EXPECT_EQ(flag_words.substr(0, flag_words.find('\n')),
+              scene_words.substr(0, scene_words.find('\n')));
+    EXPECT_NE(flag_words.find(c.text), std::string::npos) << "the size as written: " << flag_words;
+  }
+  EXPECT_EQ(refused, 14);
+  EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
 }
 
 // SIGINT or SIGTERM mid-animation: exit 130, a complete playable MP4 with the frames so far at

@@ -241,6 +241,10 @@ TEST(RenderAccept, RenderSection) {
   EXPECT_EQ(t.rendering.render.height, 2);
   EXPECT_EQ(t.rendering.render.msaa, 1);
   EXPECT_EQ(t.rendering.render.backend, options::Backend::OSMesa);
+  // The x of either case, as --size takes it.
+  const Scene u = parse("[render]\nsize = \"1280X720\"\n");
+  EXPECT_EQ(u.rendering.render.width, 1280);
+  EXPECT_EQ(u.rendering.render.height, 720);
 }
 
 TEST(RenderAccept, Animation) {
