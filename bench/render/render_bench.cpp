@@ -149,7 +149,7 @@ void BM_Hud(benchmark::State& state) {
                   t, 20 + 10 * std::sin(t), 0.4 + 0.1 * t, 12.0 - t, 1e-9 * (1 + t));
     viz::add_hud(frame, text, vo);
     if (changes) t += 1.0 / 60.0;
-    overlay.draw(image, frame);
+    overlay.draw_screen_texts(image, frame);
     benchmark::DoNotOptimize(image.rgba.data());
   }
   state.SetLabel(std::to_string(image.width) + "x" + std::to_string(image.height) + " " +

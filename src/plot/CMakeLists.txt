@@ -9,6 +9,7 @@ add_library(toptrace_plot STATIC
   tick_format.cpp
   validate.cpp
   ranges.cpp
+  cairo_raii.cpp
   text_measure.cpp
   plplot_session.cpp
   plplot_colors.cpp

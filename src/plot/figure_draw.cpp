@@ -12,8 +12,8 @@ namespace toptrace::plot {
 
 Layout layout_figure(const Figure& figure, const PixelGrid& pixels) {
   validate_figure(figure);
-  SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1));
-  ContextPtr cr(cairo_create(scratch.get()));
+  CairoSurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1));
+  CairoPtr cr(cairo_create(scratch.get()));
   if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
     throw RuntimeError("cairo: cannot create a scratch context");
   set_unhinted_font_options(cr.get());

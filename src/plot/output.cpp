@@ -31,7 +31,7 @@ void draw_vector(cairo_surface_t* surface, const Figure& figure, const Layout& l
                  const char* what) {
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
     throw RuntimeError(std::string("cairo: cannot create the ") + what);
-  ContextPtr cr(cairo_create(surface));
+  CairoPtr cr(cairo_create(surface));
   draw_figure(cr.get(), figure, layout, Content::Everything);
   cr.reset();
   finish(surface, what);
@@ -40,7 +40,7 @@ void draw_vector(cairo_surface_t* surface, const Figure& figure, const Layout& l
 std::string png_bytes(const Figure& figure, const Layout& layout, double dpi) {
   const int w = static_cast<int>(std::lround(layout.width_pt * dpi / 72.0));
   const int h = static_cast<int>(std::lround(layout.height_pt * dpi / 72.0));
-  const SurfacePtr surface = draw_to_image_surface(figure, layout, w, h, Content::Everything);
+  const CairoSurfacePtr surface = draw_to_image_surface(figure, layout, w, h, Content::Everything);
   std::string bytes;
   if (cairo_surface_write_to_png_stream(surface.get(), append, &bytes) != CAIRO_STATUS_SUCCESS)
     throw RuntimeError("cairo: cannot encode the PNG");
@@ -49,7 +49,7 @@ std::string png_bytes(const Figure& figure, const Layout& layout, double dpi) {
 
 std::string pdf_bytes(const Figure& figure, const Layout& layout, const WriteOptions& options) {
   std::string bytes;
-  SurfacePtr surface(
+  CairoSurfacePtr surface(
       cairo_pdf_surface_create_for_stream(append, &bytes, layout.width_pt, layout.height_pt));
   // cairo 1.16 writes the wall-clock time unless told otherwise (it ignores SOURCE_DATE_EPOCH).
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
@@ -61,7 +61,7 @@ std::string pdf_bytes(const Figure& figure, const Layout& layout, const WriteOpt
 
 std::string svg_bytes(const Figure& figure, const Layout& layout) {
   std::string bytes;
-  SurfacePtr surface(
+  CairoSurfacePtr surface(
       cairo_svg_surface_create_for_stream(append, &bytes, layout.width_pt, layout.height_pt));
   draw_vector(surface.get(), figure, layout, "SVG");
   return normalise_svg_ids(bytes);
@@ -123,7 +123,7 @@ std::string render_bytes(const Figure& figure, Format format, const WriteOptions
 Image render_rgba(const Figure& figure, int width_px, int height_px, const Color& background) {
   const Figure fitted = fitted_figure(figure, width_px, height_px, background);
   const Layout layout = fitted_layout(fitted, width_px, height_px);
-  const SurfacePtr surface =
+  const CairoSurfacePtr surface =
       draw_to_image_surface(fitted, layout, width_px, height_px, Content::Everything);
   return to_image(surface.get());
 }

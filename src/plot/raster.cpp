@@ -8,16 +8,16 @@
 
 namespace toptrace::plot {
 
-SurfacePtr draw_to_image_surface(const Figure& figure, const Layout& layout, int width_px,
-                                 int height_px, Content content) {
+CairoSurfacePtr draw_to_image_surface(const Figure& figure, const Layout& layout, int width_px,
+                                      int height_px, Content content) {
   require_input(width_px >= 1 && height_px >= 1 && width_px <= 32768 && height_px <= 32768,
                 "image size " + std::to_string(width_px) + " × " + std::to_string(height_px) +
                     " px is out of range [1, 32768]");
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px));
+  CairoSurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
     throw RuntimeError("cairo: cannot create a " + std::to_string(width_px) + " × " +
                        std::to_string(height_px) + " image");
-  ContextPtr cr(cairo_create(surface.get()));
+  CairoPtr cr(cairo_create(surface.get()));
   cairo_scale(cr.get(), static_cast<double>(width_px) / layout.width_pt,
               static_cast<double>(height_px) / layout.height_pt);
   draw_figure(cr.get(), figure, layout, content);

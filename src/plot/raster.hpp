@@ -8,8 +8,8 @@ namespace toptrace::plot {
 
 // A width_px × height_px ARGB32 surface with the figure drawn over it (page points scaled to
 // fill it). RuntimeError if cairo cannot allocate it.
-SurfacePtr draw_to_image_surface(const Figure& figure, const Layout& layout, int width_px,
-                                 int height_px, Content content);
+CairoSurfacePtr draw_to_image_surface(const Figure& figure, const Layout& layout, int width_px,
+                                      int height_px, Content content);
 
 // Premultiplied ARGB32 → straight RGBA8, rows top-down.
 Image to_image(cairo_surface_t* surface);

@@ -9,16 +9,9 @@
 
 namespace toptrace::plot {
 
-void set_unhinted_font_options(cairo_t* cr) {
-  FontOptionsPtr options(cairo_font_options_create());
-  cairo_font_options_set_hint_metrics(options.get(), CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(options.get(), CAIRO_HINT_STYLE_NONE);
-  cairo_set_font_options(cr, options.get());
-}
-
 struct TextMeasurer::Impl {
-  SurfacePtr surface;
-  ContextPtr cr;
+  CairoSurfacePtr surface;
+  CairoPtr cr;
 };
 
 TextMeasurer::TextMeasurer() : impl_(std::make_unique<Impl>()) {

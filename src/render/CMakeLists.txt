@@ -1,4 +1,4 @@
-# Render: OpenGL 3.3 core off-screen (OSMesa or display-less EGL), Cairo labels.
+# Render: OpenGL 3.3 core off-screen (OSMesa or display-less EGL), Cairo labels, PLplot charts.
 find_package(glm REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -34,14 +34,15 @@ add_library(toptrace_render STATIC
   cairo_text.cpp
   text_panel.cpp
   label_overlay.cpp
-  image_overlay.cpp
+  chart_overlay.cpp
   sector_blur.cpp
   side_by_side_renderer.cpp
   renderer.cpp
   gl_info.cpp
   ${embedded}
 )
-# OSMesa and EGL each bring their own GL dispatch; libGL is deliberately not linked.
+# OSMesa and EGL each bring their own GL dispatch; libGL is deliberately not linked. Plot draws
+# the frames' strip charts (chart_overlay.cpp) and owns the Cairo handles both use.
 target_link_libraries(toptrace_render
-  PUBLIC toptrace_viz toptrace_options toptrace_util glm::glm
+  PUBLIC toptrace_viz toptrace_plot toptrace_options toptrace_util glm::glm
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL PkgConfig::CAIRO)

@@ -20,11 +20,7 @@ CairoCanvas make_a8_canvas(int width, int height, const std::string& what) {
 void set_font(cairo_t* cr, const std::string& family, float size_px) {
   cairo_select_font_face(cr, family.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size_px);
-  CairoFontOptionsPtr options(cairo_font_options_create());
-  cairo_font_options_set_antialias(options.get(), CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options.get(), CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options.get(), CAIRO_HINT_METRICS_OFF);
-  cairo_set_font_options(cr, options.get());
+  plot::set_unhinted_font_options(cr, CAIRO_ANTIALIAS_GRAY);
 }
 
 std::vector<std::uint8_t> coverage_of(cairo_surface_t* surface, int width, int height) {

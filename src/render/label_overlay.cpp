@@ -1,18 +1,19 @@
 #include "render/label_overlay.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
 #include "render/cairo_text.hpp"
-#include "render/image_overlay.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::render {
 
 namespace {
 
-constexpr double kHaloPx = 2.5;  // halo line width each side of the glyph outlines
+constexpr double kHaloPx = 2.5;      // halo line width each side of the glyph outlines
+constexpr std::size_t kAnchors = 6;  // viz::ScreenText::Anchor's values
 
 // Straight-alpha "over" of colour `c` with coverage `a` onto pixel `p`.
 void blend(std::uint8_t* p, const Color& c, float a) {
@@ -95,14 +96,11 @@ const LabelOverlay::Mask& LabelOverlay::mask(const std::string& text, float size
   return cache_.emplace(key, std::move(m)).first->second;
 }
 
-void LabelOverlay::draw(Image& image, const viz::FrameScene& scene, bool halo) {
-  draw_labels(image, scene, halo);
-  draw_image_overlays(image, scene);
-  draw_screen_texts(image, scene);
-}
-
 void LabelOverlay::draw_screen_texts(Image& image, const viz::FrameScene& scene) {
   panels_.resize(scene.screen_texts.size());
+  // How far from the image's edge the last panel at each anchor reaches, px (-1: none yet).
+  std::array<int, kAnchors> reach;
+  reach.fill(-1);
   for (std::size_t i = 0; i < scene.screen_texts.size(); ++i) {
     const viz::ScreenText& t = scene.screen_texts[i];
     auto key = std::make_tuple(t.text, t.size_px, t.padding_px, t.font_family);
@@ -113,7 +111,12 @@ void LabelOverlay::draw_screen_texts(Image& image, const viz::FrameScene& scene)
     }
     const TextPanel& p = cached.panel;
     if (p.width == 0) continue;
-    const glm::ivec2 o = panel_origin(t, p.width, p.height, image.width, image.height);
+    glm::dvec2 position = t.position_px;
+    int& edge = reach[static_cast<std::size_t>(t.anchor)];
+    if (t.stack_gap_px && edge >= 0) position.y = edge + static_cast<double>(*t.stack_gap_px);
+    edge = static_cast<int>(std::lround(position.y)) + p.height;
+    const glm::ivec2 o =
+        panel_origin(t.anchor, position, p.width, p.height, image.width, image.height);
     const OpaqueOver box(t.box), text(t.color);
     for (int y = std::max(0, -o.y); y < p.height && o.y + y < image.height; ++y) {
       for (int x = std::max(0, -o.x); x < p.width && o.x + x < image.width; ++x) {

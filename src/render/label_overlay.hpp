@@ -19,9 +19,10 @@ class LabelOverlay {
   // Draws scene.labels at their projected anchors; a halo in the background colour (when
   // `halo`: not over a see-through background) keeps them legible over lines. Labels whose
   // anchor is behind the camera are skipped.
-  // Then scene.images (draw_image_overlays), then scene.screen_texts: the panel in `box`
-  // colour, the text over it.
-  void draw(Image& image, const viz::FrameScene& scene, bool halo = true);
+  void draw_labels(Image& image, const viz::FrameScene& scene, bool halo = true);
+  // Draws scene.screen_texts in order: the panel in `box` colour, the text over it; a stacked
+  // one (ScreenText::stack_gap_px) beyond the panel drawn before it at the same anchor.
+  void draw_screen_texts(Image& image, const viz::FrameScene& scene);
 
  private:
   struct Mask {
@@ -33,9 +34,6 @@ class LabelOverlay {
     std::vector<std::uint8_t> halo;
   };
   const Mask& mask(const std::string& text, float size_px, const std::string& family);
-
-  void draw_labels(Image& image, const viz::FrameScene& scene, bool halo);
-  void draw_screen_texts(Image& image, const viz::FrameScene& scene);
 
   std::map<std::tuple<std::string, float, std::string>, Mask> cache_;
   // The last panel of each screen text by its index: a HUD's text changes each frame, so a

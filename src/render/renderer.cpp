@@ -9,9 +9,9 @@
 
 #include "options/checks.hpp"
 #include "options/limits.hpp"
+#include "render/chart_overlay.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_objects.hpp"
-#include "render/image_overlay.hpp"
 #include "render/label_overlay.hpp"
 #include "render/line_packing.hpp"
 #include "render/mesh_programs.hpp"
@@ -81,6 +81,7 @@ struct Renderer::Impl {
   std::vector<viz::Polyline> shafts;
   std::vector<LineDraw> line_draws;
   LabelOverlay labels;
+  ChartOverlay charts;
   FrameTimings timings;
 
   explicit Impl(const options::RenderOptions& o) : options(o) {
@@ -430,10 +431,10 @@ struct Renderer::Impl {
     if (!top_down) flip(image);
     if (options.transparent) unpremultiply(image);
     mark(timings.copy_ms, since);
-    if (options.labels)
-      labels.draw(image, scene, !options.transparent);
-    else
-      draw_image_overlays(image, scene);  // an inset chart is a picture, not a label
+    if (options.labels) labels.draw_labels(image, scene, !options.transparent);
+    // An inset chart is a picture, not a label: drawn without labels too.
+    charts.draw(image, scene);
+    if (options.labels) labels.draw_screen_texts(image, scene);
     mark(timings.labels_ms, since);
     if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
       throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");

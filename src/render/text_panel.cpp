@@ -144,15 +144,15 @@ TextPanel rasterise_text_panel(const std::string& text, float size_px, float pad
   return panel;
 }
 
-glm::ivec2 panel_origin(const viz::ScreenText& t, int panel_width, int panel_height,
-                        int image_width, int image_height) {
+glm::ivec2 panel_origin(viz::ScreenText::Anchor anchor, const glm::dvec2& position_px,
+                        int panel_width, int panel_height, int image_width, int image_height) {
   using Anchor = viz::ScreenText::Anchor;
-  const bool right = t.anchor == Anchor::TopRight || t.anchor == Anchor::BottomRight;
-  const bool bottom = t.anchor == Anchor::BottomLeft || t.anchor == Anchor::BottomRight;
-  const int dx = static_cast<int>(std::lround(t.position_px.x));
-  const int dy = static_cast<int>(std::lround(t.position_px.y));
-  if (t.anchor == Anchor::TopCenter) return {(image_width - panel_width) / 2 + dx, dy};
-  if (t.anchor == Anchor::BottomCenter)
+  const bool right = anchor == Anchor::TopRight || anchor == Anchor::BottomRight;
+  const bool bottom = anchor == Anchor::BottomLeft || anchor == Anchor::BottomRight;
+  const int dx = static_cast<int>(std::lround(position_px.x));
+  const int dy = static_cast<int>(std::lround(position_px.y));
+  if (anchor == Anchor::TopCenter) return {(image_width - panel_width) / 2 + dx, dy};
+  if (anchor == Anchor::BottomCenter)
     return {(image_width - panel_width) / 2 + dx, image_height - dy - panel_height};
   return {right ? image_width - dx - panel_width : dx,
           bottom ? image_height - dy - panel_height : dy};

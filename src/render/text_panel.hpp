@@ -23,8 +23,9 @@ struct TextPanel {
 TextPanel rasterise_text_panel(const std::string& text, float size_px, float padding_px,
                                const std::string& family);
 
-// The image pixel of the panel's top-left corner for `t.anchor` and `t.position_px`.
-glm::ivec2 panel_origin(const viz::ScreenText& t, int panel_width, int panel_height,
-                        int image_width, int image_height);
+// The image pixel of a panel's top-left corner whose corner `anchor` sits `position_px` inward
+// from the image's (viz::ScreenText's rule, which charts follow too).
+glm::ivec2 panel_origin(viz::ScreenText::Anchor anchor, const glm::dvec2& position_px,
+                        int panel_width, int panel_height, int image_width, int image_height);
 
 }  // namespace toptrace::render

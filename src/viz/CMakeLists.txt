@@ -17,6 +17,7 @@ add_library(toptrace_viz STATIC
   animation_frames.cpp
   side_by_side.cpp
 )
-# Physics for the State/Trajectory adapters, the HUD's observables and the animation's frames;
-# Eigen stays in those .cpp files. Plot (PLplot behind plain headers) draws the inset chart.
-target_link_libraries(toptrace_viz PUBLIC toptrace_options toptrace_util glm::glm PRIVATE toptrace_physics toptrace_plot Eigen3::Eigen fmt::fmt toptrace_warnings)
+# Physics for the State/Trajectory adapters, the HUD's observables, the inset chart's data and the
+# animation's frames; Eigen stays in those .cpp files. Nothing here draws: a frame is a
+# description (frame_scene.hpp), the renderer draws it (tests/architecture enforces both).
+target_link_libraries(toptrace_viz PUBLIC toptrace_options toptrace_util glm::glm PRIVATE toptrace_physics Eigen3::Eigen fmt::fmt toptrace_warnings)

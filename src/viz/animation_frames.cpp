@@ -160,7 +160,7 @@ FrameScene AnimationFrames::frame(std::int64_t k) {
   FrameScene frame =
       build_frame(rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
                   axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style)));
-  if (inset_) frame.images.push_back(inset_->overlay(t));
+  if (inset_) frame.charts.push_back(inset_->at(t));
   if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;
 }

@@ -1,15 +1,16 @@
 #pragma once
 // The abstract content of one frame: a decoration list that a renderer walks (MuJoCo's mjvScene
-// split). No GL here, so what a frame contains is testable without a context.
+// split). No GL and no pixels here (a chart is its data, a text its string), so what a frame
+// contains is testable without a context and drawn by the drawing layer alone.
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "util/color.hpp"
-#include "util/image.hpp"
 #include "viz/camera.hpp"
 
 namespace toptrace::viz {
@@ -82,13 +83,51 @@ struct ScreenText {
   float size_px = 15.0f;
   float padding_px = 7.0f;                       // panel edge to the text's line boxes
   std::string font_family = "DejaVu Sans Mono";  // fixed advances: tabular numbers
+  // Set: the panel stands this many px beyond the panel of the last screen text before it at the
+  // same anchor (above it at a bottom anchor, below it at a top one) instead of at position_px.y
+  // (x still applies); with no such panel, at position_px. The renderer, which knows how high
+  // that panel came out, places it.
+  std::optional<float> stack_gap_px;
 };
 
-// A picture laid over the finished frame (an inset chart): straight-alpha RGBA composited
-// "over", its corner named by `anchor` at `position_px` inward from the image's corner, as for
-// ScreenText. Shared, so copying a frame copies no pixels.
-struct ImageOverlay {
-  std::shared_ptr<const Image> image;
+// One strip of a StripChart: a curve over the chart's time samples on fixed y limits.
+struct ChartStrip {
+  std::string label;      // y axis label, in the markup of plot/figure.hpp ("\\dot{φ} (rev/s)")
+  std::vector<double> y;  // at StripChartData::times; NaN breaks the curve
+  double y_min = 0;       // the axis limits, fixed for the whole video so the axes stay put
+  double y_max = 1;
+  bool log = false;                     // log10 axis (limits whole decades)
+  Color color{0.0f, 0.0f, 0.0f, 1.0f};  // the curve
+};
+
+// What a strip chart shows (the inset of [animation].plot): strips stacked top to bottom on one
+// shared time axis, as data, limits, colours and labels (MuJoCo's abstract geoms: no pixels).
+// The drawing layer lays it out on a page of width_pt × height_pt points drawn into
+// width_px × height_px pixels; text and line sizes are points of that page.
+struct StripChartData {
+  std::vector<double> times;  // s, shared by every strip, from 0 to duration
+  double duration = 0;        // the time axis spans 0 … duration, s
+  std::string time_label;     // under the bottom strip, which alone has tick labels
+  std::vector<ChartStrip> strips;
+  int width_px = 0;  // the chart's pixels
+  int height_px = 0;
+  double width_pt = 0;  // its page, points (width_px / width_pt px a point)
+  double height_pt = 0;
+  double font_pt = 10;                       // axis labels (tick labels 0.9 of it), points
+  double axis_width_pt = 1;                  // axes and ticks, points
+  double line_width_pt = 1;                  // curves, points
+  Color foreground{0.0f, 0.0f, 0.0f, 1.0f};  // axes, ticks and labels
+  Color background{1.0f, 1.0f, 1.0f, 0.8f};  // the panel behind the chart
+  Color cursor = rgb(0xD00000);              // the line at the frame's time
+  int cursor_width_px = 1;                   // px
+};
+
+// A strip chart over the finished frame, drawn up to `cursor_s` with the cursor there. Its
+// corner named by `anchor` sits `position_px` inward from the image's corner, as for ScreenText.
+// The data is shared: every frame of a video points at the same, so copying a frame copies none.
+struct StripChart {
+  std::shared_ptr<const StripChartData> data;
+  double cursor_s = 0;
   ScreenText::Anchor anchor = ScreenText::Anchor::BottomRight;
   glm::dvec2 position_px{0.0};
 };
@@ -119,8 +158,8 @@ struct FrameScene {
   std::vector<Arrow> arrows;
   std::vector<Polyline> lines;           // drawn after meshes, in order, depth-tested, blended
   std::vector<Label> labels;             // drawn over the finished image
-  std::vector<ImageOverlay> images;      // drawn over the labels, in order
-  std::vector<ScreenText> screen_texts;  // drawn over the labels and images, in order
+  std::vector<StripChart> charts;        // drawn over the labels, in order
+  std::vector<ScreenText> screen_texts;  // drawn over the labels and charts, in order
   ConeShadow shadow;
   float back_alpha = 0.35f;  // alpha factor for Polyline::dim_back on the far side
   std::string font_family = "DejaVu Sans";

@@ -1,22 +1,18 @@
 #pragma once
 // The inset strip chart of an animation ([animation].plot): θ(t), φ̇(t), ψ̇(t) about k and
 // |ΔE|/E on a log scale, one strip each, growing with the video with a cursor at the frame's
-// time. Drawn by PLplot (src/plot) once, as a plot::RevealChart, and revealed per frame: a full
-// PLplot render costs ~4.5 ms, a revealed frame ~0.01 ms (bench/plot).
+// time. Described here once per video (viz::StripChartData: the data, limits, colours, labels);
+// the renderer draws it (render/chart_overlay.hpp).
 #include <memory>
 #include <vector>
 
 #include "options/animation_options.hpp"
 #include "options/view_options.hpp"
-#include "util/image.hpp"
 #include "viz/frame_scene.hpp"
 #include "viz/traced_axis.hpp"
 
 namespace toptrace::physics {
 class Trajectory;
-}
-namespace toptrace::plot {
-class RevealChart;
 }
 
 namespace toptrace::viz {
@@ -27,7 +23,7 @@ namespace toptrace::viz {
 struct InsetSize {
   int width = 0;
   int height = 0;
-  double scale = 1;  // px per point of the figure
+  double scale = 1;  // px per point of the chart's page
 };
 InsetSize inset_size(std::size_t strips, int image_width, int image_height);
 
@@ -38,18 +34,13 @@ class InsetChart {
              const std::vector<double>& energy_error,
              const std::vector<options::PlotQuantity>& strips, double duration, int image_width,
              int image_height, const options::StyleOptions& style);
-  ~InsetChart();
-  InsetChart(const InsetChart&) = delete;
-  InsetChart& operator=(const InsetChart&) = delete;
 
-  // The overlay of the chart revealed up to t, in the bottom-right corner. Its pixels are
-  // reused for the next frame once no FrameScene holds them any more.
-  ImageOverlay overlay(double t);
-  const plot::RevealChart& chart() const { return *chart_; }
+  // The chart drawn up to t, in the bottom-right corner; every frame shares data().
+  StripChart at(double t) const;
+  const StripChartData& data() const { return *data_; }
 
  private:
-  std::unique_ptr<plot::RevealChart> chart_;
-  std::shared_ptr<Image> image_;
+  std::shared_ptr<const StripChartData> data_;
   double margin_px_ = 0;
 };
 

@@ -5,6 +5,7 @@
 #include "options/checks.hpp"
 #include "util/error.hpp"
 #include "viz/image_scale.hpp"
+#include "viz/text_box.hpp"
 
 namespace toptrace::viz {
 namespace {
@@ -16,23 +17,14 @@ const SideInput& checked(const SideInput& left, const SideInput& right) {
   return left;
 }
 
-// The title of a side, in its bottom-left corner (the HUD is top left, the inset bottom right).
+// The title of a side, in its bottom-left corner (the HUD is top left, the inset bottom right),
+// above a caption already there (the traced axis of an unusual body).
 void add_title(FrameScene& frame, const std::string& title, const options::ViewOptions& view) {
   if (title.empty()) return;
   const options::StyleOptions& s = view.style;
-  ScreenText t;
-  t.anchor = ScreenText::Anchor::BottomLeft;
-  t.position_px = {s.hud_margin_px, s.hud_margin_px};
-  // Above a caption already there (the traced axis of an unusual body): its panel's height.
-  for (const ScreenText& other : frame.screen_texts)
-    if (other.anchor == ScreenText::Anchor::BottomLeft)
-      t.position_px.y += 1.25 * other.size_px + 2 * other.padding_px + 0.5 * s.hud_margin_px;
-  t.text = title;
-  t.color = s.label;
-  t.box = s.hud_box;
-  t.size_px = 0.85f * s.label_size_px;
-  t.padding_px = 0.3f * s.label_size_px;
-  t.font_family = s.font_family;
+  ScreenText t = text_box(s, ScreenText::Anchor::BottomLeft, title, 0.85f * s.label_size_px,
+                          0.3f * s.label_size_px);
+  t.stack_gap_px = 0.5f * s.hud_margin_px;
   frame.screen_texts.push_back(std::move(t));
 }
 

@@ -1,8 +1,9 @@
 // The layers are one-way (DESIGN.md): each src/<layer> includes headers only from itself and the
 // layers below it, its CMake target links only those, and the layers that must stay free of
-// drawing code (options, physics, viz) include no GL, Cairo, PLplot or libav header. The `toptrace`
-// executable itself (toptrace_app_core and main.cpp) draws nothing either: the drawing commands'
-// work is in toptrace-draw.so (app/drawing_commands.hpp).
+// drawing code (options, physics, viz) neither include nor link a GL, Cairo, PLplot or libav
+// library or a layer that rasterises (plot, render, media); viz hands the renderer no pixels. The
+// `toptrace` executable itself (toptrace_app_core and main.cpp) draws nothing either: the drawing
+// commands' work is in toptrace-draw.so (app/drawing_commands.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,9 +27,9 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"util", {"toptrace"}},
       {"options", {"util"}},
       {"physics", {"util"}},
-      {"viz", {"util", "options", "physics", "plot"}},  // plot: the inset chart
+      {"viz", {"util", "options", "physics"}},
       {"scene", {"util", "options", "physics"}},
-      {"render", {"util", "options", "viz"}},
+      {"render", {"util", "options", "viz", "plot"}},  // plot: the frames' strip charts
       {"media", {"util", "toptrace"}},
       {"plot", {"util"}},
       {"pipeline", {"util", "options", "physics", "viz", "scene", "render", "media"}},
@@ -49,6 +50,8 @@ const std::vector<std::string> kDrawingHeaders = {
     "osmesa",     "cairo",       "plplot",    "plstream", "libavcodec/", "libavformat/",
     "libavutil/", "libswscale/", "stb_image", "toml++"};
 const std::set<std::string> kPlainLayers = {"options", "physics", "viz"};
+// The layers that make pixels or files; a plain layer uses none of them, whatever allowed() says.
+const std::set<std::string> kDrawingLayers = {"plot", "render", "media"};
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -109,10 +112,73 @@ TEST(Layering, LayersIncludeOnlyThemselvesAndLayersBelow) {
 
 TEST(Layering, PlainLayersIncludeNoDrawingOrFileFormatLibrary) {
   for (const std::string& layer : kPlainLayers)
-    for (const Include& inc : includes_of(kSrc / layer))
+    for (const Include& inc : includes_of(kSrc / layer)) {
       for (const std::string& bad : kDrawingHeaders)
         EXPECT_EQ(inc.header.find(bad), std::string::npos)
             << inc.file << ":" << inc.line << ": " << layer << " includes " << inc.header;
+      EXPECT_FALSE(kDrawingLayers.count(inc.header.substr(0, inc.header.find('/'))))
+          << inc.file << ":" << inc.line << ": " << layer << " includes " << inc.header
+          << " from a layer that draws: describe it in the frame and let render draw it";
+    }
+}
+
+// The link lines of a CMake file: the words of every target_link_libraries(...).
+std::vector<std::string> linked_names(const std::string& cmake) {
+  std::vector<std::string> names;
+  const std::regex link(R"(target_link_libraries\s*\(([^)]*)\))");
+  const std::regex word(R"([A-Za-z0-9_:.${}-]+)");
+  for (auto it = std::sregex_iterator(cmake.begin(), cmake.end(), link);
+       it != std::sregex_iterator(); ++it) {
+    const std::string args = (*it)[1];
+    for (auto w = std::sregex_iterator(args.begin(), args.end(), word); w != std::sregex_iterator();
+         ++w)
+      names.push_back(w->str());
+  }
+  return names;
+}
+
+TEST(Layering, PlainLayersLinkNothingThatDraws) {
+  int checked = 0;
+  for (const std::string& layer : kPlainLayers) {
+    const fs::path cmake = kSrc / layer / "CMakeLists.txt";
+    ASSERT_TRUE(fs::exists(cmake)) << cmake;
+    for (const std::string& name : linked_names(read(cmake))) {
+      ++checked;
+      // Every drawing or file-format library comes through pkg-config here (OSMesa, EGL, Cairo,
+      // PLplot, libav, libdeflate); the layers that draw are toptrace_plot, _render, _media.
+      EXPECT_FALSE(name.starts_with("PkgConfig::")) << cmake << ": " << layer << " links " << name;
+      EXPECT_FALSE(name.starts_with("toptrace_") && kDrawingLayers.count(name.substr(9)))
+          << cmake << ": " << layer << " links " << name << ", a layer that draws";
+    }
+  }
+  EXPECT_GT(checked, 10);  // the link lines were found
+}
+
+// viz reads physics' states (Eigen) in its .cpp files only: its headers, which render and the
+// layers above include, forward-declare physics' types.
+TEST(Layering, VizHeadersSeeNoEigen) {
+  int checked = 0;
+  for (const Include& inc : includes_of(kSrc / "viz")) {
+    if (inc.file.extension() != ".hpp") continue;
+    ++checked;
+    EXPECT_TRUE(!inc.header.starts_with("Eigen") && !inc.header.starts_with("physics/"))
+        << inc.file << ":" << inc.line << ": a viz header includes " << inc.header
+        << "; forward-declare the physics type and include it in the .cpp";
+  }
+  EXPECT_GT(checked, 10);
+}
+
+// MuJoCo's split: the frame description is data (meshes, lines, texts, charts), never pixels. The
+// RGBA container is util/image.hpp; no viz file sees it.
+TEST(Layering, TheFrameDescriptionHoldsNoPixels) {
+  int checked = 0;
+  for (const Include& inc : includes_of(kSrc / "viz")) {
+    ++checked;
+    EXPECT_NE(inc.header, "util/image.hpp")
+        << inc.file << ":" << inc.line
+        << ": viz includes the image type; a frame describes what to draw, render draws it";
+  }
+  EXPECT_GT(checked, 20);
 }
 
 TEST(Layering, CMakeTargetsLinkOnlyLayersBelow) {

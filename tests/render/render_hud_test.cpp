@@ -11,6 +11,7 @@
 #include "synthetic_motion.hpp"
 #include "viz/build_frame.hpp"
 #include "viz/hud.hpp"
+#include "viz/text_box.hpp"
 
 namespace toptrace::render {
 namespace {
@@ -221,6 +222,38 @@ TEST(RenderHud, NotDrawnWhenTextIsOffOrEmpty) {
   viz::add_hud(f, kHud, fx.view);
   viz::FrameScene g = fx.plain;
   EXPECT_TRUE(difference(no_text.render(f), no_text.render(g)).empty());
+}
+
+// A stacked panel (a side's title above the caption of an unusual body's traced axis) stands its
+// gap beyond the panel before it at its corner as that panel came out of the font, and at its
+// own position where no panel is there.
+TEST(RenderHud, AStackedPanelStandsItsGapBeyondThePanelBeforeIt) {
+  Fixture fx;
+  using Anchor = viz::ScreenText::Anchor;
+  const options::StyleOptions& style = fx.view.style;
+  viz::ScreenText caption =
+      viz::text_box(style, Anchor::BottomLeft, "traced: z(t), the centre of mass", 16.5f, 7.7f);
+  viz::ScreenText title = viz::text_box(style, Anchor::BottomLeft, "left", 18.7f, 6.6f);
+  title.stack_gap_px = 6.0f;
+  viz::FrameScene with_caption = fx.plain, both = fx.plain, alone = fx.plain;
+  with_caption.screen_texts = {caption};
+  both.screen_texts = {caption, title};
+  alone.screen_texts = {title};
+  const Image plain = fx.renderer.render(fx.plain);
+  const Image c = fx.renderer.render(with_caption), b = fx.renderer.render(both),
+              a = fx.renderer.render(alone);
+  const Box caption_box = difference(plain, c), title_box = difference(c, b),
+            alone_box = difference(plain, a);
+  const int m = static_cast<int>(fx.margin());
+  ASSERT_FALSE(caption_box.empty());
+  ASSERT_FALSE(title_box.empty());
+  EXPECT_EQ(caption_box.x0, m);
+  EXPECT_EQ(caption_box.y1, kH - 1 - m);
+  EXPECT_NEAR(caption_box.height(), expected_height(1, 16.5f) + 2 * 7.7f - 16.5f, 1.5);
+  EXPECT_EQ(title_box.x0, m);
+  EXPECT_EQ(caption_box.y0 - title_box.y1 - 1, 6);  // the gap, in whole pixels
+  EXPECT_EQ(alone_box.y1, kH - 1 - m);              // nothing below it: at its position
+  EXPECT_EQ(alone_box.height(), title_box.height());
 }
 
 }  // namespace

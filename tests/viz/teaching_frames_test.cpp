@@ -181,9 +181,11 @@ TEST(HudEnergy, IsTheIntegratorsDriftNotTheInterpolations) {
   EXPECT_NE(frames.hud(0).find("|ΔE|/E = 0.0e+00"), std::string::npos) << frames.hud(0);
 }
 
-// The inset: the chart grows with the video — nothing right of the cursor early on, the curve
-// there later — and sits in the bottom-right corner at the size inset_size gives.
-TEST(InsetChart, GrowsWithTheVideoWithACursor) {
+// The inset is data, not pixels (the renderer draws it: tests/render/render_chart_test.cpp):
+// θ at the chart's times as physics computes it independently (the angle of R3 to k), |ΔE|/E as
+// the envelope of the integrator's own errors, fixed limits round all the data, the palette's
+// colours, the labels, one shared description for every frame, bottom right at the HUD's margin.
+TEST(InsetChart, DescribesItsStripsAsDataSharedByEveryFrame) {
   Awakened s;
   s.animation.plot = {options::PlotQuantity::Theta, options::PlotQuantity::EnergyError};
   AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 1280, 720);
@@ -192,24 +194,72 @@ TEST(InsetChart, GrowsWithTheVideoWithACursor) {
   EXPECT_EQ(size.height, 150);
   EXPECT_EQ(inset_size(2, 640, 720).width, 320);  // a side-by-side half: half its width
   const FrameScene early = frames.frame(5), late = frames.frame(frames.count() - 1);
-  ASSERT_EQ(early.images.size(), 1u);
-  const Image a = *early.images[0].image, b = *late.images[0].image;
-  EXPECT_EQ(a.width, 420);
-  EXPECT_EQ(a.height, 150);
-  EXPECT_EQ(early.images[0].anchor, ScreenText::Anchor::BottomRight);
-  // The right half of the plot area changes between the two frames (the curve grew there) …
-  long changed_right = 0, changed_left = 0;
-  for (int y = 0; y < a.height; ++y)
-    for (int x = 60; x < a.width - 10; ++x) {
-      const bool differs = !std::equal(a.pixel(x, y), a.pixel(x, y) + 4, b.pixel(x, y));
-      (x > a.width / 2 ? changed_right : changed_left) += differs;
-    }
-  EXPECT_GT(changed_right, 200);
-  EXPECT_GT(changed_right, changed_left);
+  ASSERT_EQ(early.charts.size(), 1u);
+  ASSERT_EQ(late.charts.size(), 1u);
+  const StripChart& chart = early.charts[0];
+  EXPECT_EQ(chart.data, late.charts[0].data);  // one description, no copy per frame
+  EXPECT_DOUBLE_EQ(chart.cursor_s, frames.time(5));
+  EXPECT_DOUBLE_EQ(late.charts[0].cursor_s, frames.time(frames.count() - 1));
+  EXPECT_EQ(chart.anchor, ScreenText::Anchor::BottomRight);
+  EXPECT_EQ(chart.position_px, glm::dvec2(12.0, 12.0));  // hud_margin_px at 720 px
+
+  const StripChartData& d = *chart.data;
+  EXPECT_EQ(d.width_px, 420);
+  EXPECT_EQ(d.height_px, 150);
+  EXPECT_DOUBLE_EQ(d.width_pt, 420);
+  EXPECT_DOUBLE_EQ(d.height_pt, 40 + 2 * 55);
+  EXPECT_DOUBLE_EQ(d.duration, 0.7);
+  EXPECT_EQ(d.time_label, "t (s)");
+  ASSERT_EQ(d.times.size(), std::min<std::size_t>(s.trajectory.times().size(), 1500));
+  EXPECT_EQ(d.times.front(), 0.0);
+  EXPECT_DOUBLE_EQ(d.times.back(), 0.7);
+  EXPECT_EQ(d.background, s.view.style.hud_box);
+  EXPECT_EQ(d.foreground, Color(glm::vec3(s.view.style.hud_text), 1.0f));
+  ASSERT_EQ(d.strips.size(), 2u);
+
+  const ChartStrip& theta = d.strips[0];
+  EXPECT_EQ(theta.label, "θ (deg)");
+  EXPECT_FALSE(theta.log);
+  EXPECT_EQ(theta.color, rgb(0x0072B2));  // the palette's first colour: θ is PlotQuantity 0
+  ASSERT_EQ(theta.y.size(), d.times.size());
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < d.times.size(); i += 37) {
+    const physics::State st = s.trajectory.at(d.times[i]);
+    const Eigen::Vector3d r3 = st.R.col(2);
+    // The angle of R3 to k = e3, in degrees; 1e-9 deg: the two ways round differ in rounding.
+    const double expected = std::atan2(std::hypot(r3.x(), r3.y()), r3.z()) * 180 / kPi;
+    EXPECT_NEAR(theta.y[i], expected, 1e-9) << "t = " << d.times[i];
+  }
+  for (double v : theta.y) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  // Limits fixed for the whole video: the data's range and 8 % of it each side.
+  EXPECT_NEAR(theta.y_min, lo - 0.08 * (hi - lo), 1e-12);
+  EXPECT_NEAR(theta.y_max, hi + 0.08 * (hi - lo), 1e-12);
+
+  const ChartStrip& energy = d.strips[1];
+  EXPECT_EQ(energy.label, "|ΔE|/E");
+  EXPECT_TRUE(energy.log);
+  EXPECT_EQ(energy.color, rgb(0xCC79A7));  // the palette's fourth: |ΔE|/E is PlotQuantity 3
+  const std::vector<double> errors = sample_energy_errors(s.trajectory);
+  double worst = 0, shown = 0;  // over the states shown: the chart ends at 0.7 of the 1 s
+  for (std::size_t i = 0; i < errors.size() && s.trajectory.times()[i] <= 0.7; ++i)
+    worst = std::max(worst, errors[i]);
+  for (double e : energy.y)
+    if (std::isfinite(e)) shown = std::max(shown, e);
+  EXPECT_EQ(shown, worst);  // the envelope keeps the largest error of any state
+  // Whole decades round every positive error.
+  EXPECT_DOUBLE_EQ(std::log10(energy.y_max), std::round(std::log10(energy.y_max)));
+  EXPECT_DOUBLE_EQ(std::log10(energy.y_min), std::round(std::log10(energy.y_min)));
+  EXPECT_GE(energy.y_max, worst);
+  for (double e : energy.y)
+    if (e > 0) EXPECT_GE(e, energy.y_min);
+
   options::AnimationOptions no_plot = s.animation;
   no_plot.plot.clear();
   AnimationFrames plain(s.trajectory, s.view, no_plot, 0.7, 1280, 720);
-  EXPECT_TRUE(plain.frame(5).images.empty());
+  EXPECT_TRUE(plain.frame(5).charts.empty());
 }
 
 TEST(SideBySide, OneClockTwoTitledHalvesOrARefusal) {
@@ -231,6 +281,14 @@ TEST(SideBySide, OneClockTwoTitledHalvesOrARefusal) {
   };
   EXPECT_TRUE(has(l, "left"));
   EXPECT_TRUE(has(r, "right"));
+  // The title sits in the bottom-left corner, stacked above a caption when there is one (the
+  // renderer places it beyond that panel's real height).
+  for (const ScreenText& t : l.screen_texts)
+    if (t.text == "left") {
+      EXPECT_EQ(t.anchor, ScreenText::Anchor::BottomLeft);
+      EXPECT_EQ(t.position_px, glm::dvec2(12.0, 12.0));
+      EXPECT_EQ(t.stack_gap_px, 6.0f);  // half the margin
+    }
   EXPECT_NE(l.screen_texts.front().text, r.screen_texts.front().text);  // each its own HUD
   SideInput other = right;
   other.animation.fps = 60;
