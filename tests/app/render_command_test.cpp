@@ -28,6 +28,11 @@ std::string scene_text(const std::string& outputs, const std::string& animation 
          animation + outputs;
 }
 
+// The least a scene needs: a cone spinning upright for 1 s.
+const std::string kMinimalScene =
+    "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+    "[initial]\nomega = [0, 0, 10]\n[simulation]\nduration = 1.0\n";
+
 }  // namespace
 
 TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
@@ -144,11 +149,8 @@ TEST(RenderCommand, FlagsAreRefusedInTheWordsOfTheirSceneKeys) {
         Case{"--speed 0", "[animation]\nspeed = 0\n"}, Case{"--msaa 3", "[render]\nmsaa = 3\n"},
         Case{"--size 201x100", "[render]\nsize = \"201x100\"\n"},
         Case{"--backend vulkan", "[render]\nbackend = \"vulkan\"\n"}}) {
-    const std::string minimal =
-        "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
-        "[initial]\nomega = [0, 0, 10]\n[simulation]\nduration = 1.0\n";
-    const fs::path good = dir.write("good.toml", minimal);
-    const fs::path bad = dir.write("bad.toml", minimal + c.scene_key);
+    const fs::path good = dir.write("good.toml", kMinimalScene);
+    const fs::path bad = dir.write("bad.toml", kMinimalScene + c.scene_key);
     const RunResult by_flag = run_toptrace("render " + good.string() + " --png " +
                                            (dir.path() / "x.png").string() + " " + c.flag);
     const RunResult by_scene = run_toptrace("check " + bad.string());
@@ -167,10 +169,7 @@ TEST(RenderCommand, FlagsAreRefusedInTheWordsOfTheirSceneKeys) {
 // each text is accepted by both or refused by both, in the same words.
 TEST(RenderCommand, SizeIsReadByOneRuleOnTheCommandLineAndInAScene) {
   TempDir dir("render_size_rule");
-  const std::string minimal =
-      "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
-      "[initial]\nomega = [0, 0, 10]\n[simulation]\nduration = 1.0\n";
-  const fs::path good = dir.write("good.toml", minimal);
+  const fs::path good = dir.write("good.toml", kMinimalScene);
   struct Case {
     std::string text;
     bool accepted;
@@ -183,7 +182,8 @@ TEST(RenderCommand, SizeIsReadByOneRuleOnTheCommandLineAndInAScene) {
         Case{"1280xx720", false}, Case{"1280x720x3", false}, Case{"1280×720", false},
         Case{"big", false}, Case{"1281x720", false}, Case{"1280X721", false}, Case{"0x0", false},
         Case{"99999999999999999999x2", false}}) {
-    const fs::path scene = dir.write("s.toml", minimal + "[render]\nsize = \"" + c.text + "\"\n");
+    const fs::path scene =
+        dir.write("s.toml", kMinimalScene + "[render]\nsize = \"" + c.text + "\"\n");
     // --estimate-memory: the flags are applied and the plan made, nothing is drawn.
     const RunResult by_flag =
         run_toptrace("render " + good.string() + " --png " + (dir.path() / "x.png").string() +

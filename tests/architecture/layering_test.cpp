@@ -182,24 +182,17 @@ TEST(Layering, TheFrameDescriptionHoldsNoPixels) {
 }
 
 TEST(Layering, CMakeTargetsLinkOnlyLayersBelow) {
-  const std::regex ours(R"(toptrace_([a-z]+))");
   for (const auto& [layer, below] : allowed()) {
     const fs::path cmake = kSrc / layer / "CMakeLists.txt";
     if (!fs::exists(cmake)) continue;
-    const std::string text = read(cmake);
     // Only what target_link_libraries(...) names counts.
-    const std::regex link(R"(target_link_libraries\s*\(([^)]*)\))");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), link);
-         it != std::sregex_iterator(); ++it) {
-      const std::string args = (*it)[1];
-      for (auto t = std::sregex_iterator(args.begin(), args.end(), ours);
-           t != std::sregex_iterator(); ++t) {
-        const std::string name = (*t)[1];
-        if (name == "warnings" || !allowed().count(name)) continue;  // flags, executables
-        EXPECT_TRUE(name == layer || below.count(name))
-            << cmake << ": toptrace_" << layer << " links toptrace_" << name
-            << ", which is not below it";
-      }
+    for (const std::string& linked : linked_names(read(cmake))) {
+      if (!linked.starts_with("toptrace_")) continue;
+      const std::string name = linked.substr(9, linked.find('_', 9) - 9);  // figures_text: figures
+      if (name == "warnings" || !allowed().count(name)) continue;          // flags, executables
+      EXPECT_TRUE(name == layer || below.count(name))
+          << cmake << ": toptrace_" << layer << " links toptrace_" << name
+          << ", which is not below it";
     }
   }
 }
