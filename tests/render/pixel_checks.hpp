@@ -10,11 +10,21 @@
 #include <span>
 #include <string>
 
+#include "options/render_options.hpp"
 #include "util/color.hpp"
 #include "util/image.hpp"
 #include "viz/camera.hpp"
 
 namespace toptrace::render::testing {
+
+// Options of a width × height render, the rest the defaults.
+inline options::RenderOptions sized_options(int width, int height, bool labels = true) {
+  options::RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.labels = labels;
+  return o;
+}
 
 // Largest channel difference (0..255) between the pixel containing `at` and `expected`.
 inline int color_error(const Image& image, glm::dvec2 at, const Color& expected) {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 
+#include "pixel_checks.hpp"
 #include "plot/mapping.hpp"
 #include "render/chart_overlay.hpp"
 #include "render/renderer.hpp"
@@ -51,7 +52,7 @@ viz::FrameScene with_chart(std::shared_ptr<const viz::StripChartData> data, doub
 }
 
 options::RenderOptions options(bool labels = true) {
-  return {.width = kW, .height = kH, .labels = labels};
+  return testing::sized_options(kW, kH, labels);
 }
 
 bool same(const Image& a, const Image& b, int x, int y) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pixel_checks.hpp"
 #include "render/renderer.hpp"
 #include "synthetic_motion.hpp"
 #include "viz/build_frame.hpp"
@@ -67,11 +68,7 @@ Box ink(const Image& image, const Box& within, int level) {
 }
 
 options::RenderOptions options(bool labels = true) {
-  options::RenderOptions o;
-  o.width = kW;
-  o.height = kH;
-  o.labels = labels;
-  return o;
+  return testing::sized_options(kW, kH, labels);
 }
 
 struct Fixture {
