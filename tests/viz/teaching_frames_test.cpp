@@ -253,9 +253,10 @@ TEST(InsetChart, DescribesItsStripsAsDataSharedByEveryFrame) {
   EXPECT_DOUBLE_EQ(std::log10(energy.y_max), std::round(std::log10(energy.y_max)));
   EXPECT_DOUBLE_EQ(std::log10(energy.y_min), std::round(std::log10(energy.y_min)));
   EXPECT_GE(energy.y_max, worst);
-  for (double e : energy.y) {
-    if (e > 0) EXPECT_GE(e, energy.y_min);
-  }
+  for (double e : energy.y)
+    if (e > 0) {
+      EXPECT_GE(e, energy.y_min);
+    }
 
   options::AnimationOptions no_plot = s.animation;
   no_plot.plot.clear();
