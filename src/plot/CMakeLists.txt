@@ -12,6 +12,7 @@ add_library(toptrace_plot STATIC
   cairo_raii.cpp
   text_measure.cpp
   plplot_session.cpp
+  plplot_version.cpp
   plplot_colors.cpp
   axis_ticks.cpp
   legend.cpp
