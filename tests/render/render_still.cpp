@@ -11,6 +11,7 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
+#include "options/image_size.hpp"
 #include "options/names.hpp"
 #include "physics/body.hpp"
 #include "physics/sampling.hpp"
@@ -37,9 +38,15 @@ int main(int argc, char** argv) {
     const auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
     if (a == "--backend")
       ro.backend = options::backend_named(next()).value_or(options::Backend::OSMesa);
-    else if (a == "--size")
-      std::sscanf(next().c_str(), "%dx%d", &ro.width, &ro.height);
-    else if (a == "--msaa")
+    else if (a == "--size") {
+      options::ImageSize size;  // the rule of `render --size`, not a looser one of its own
+      if (const options::Problem problem = options::parse_image_size(next(), size)) {
+        std::fprintf(stderr, "render_still: --size: %s\n", problem->c_str());
+        return 2;
+      }
+      ro.width = size.width;
+      ro.height = size.height;
+    } else if (a == "--msaa")
       ro.msaa = std::stoi(next());
     else if (a == "--t")
       t = std::stod(next());
