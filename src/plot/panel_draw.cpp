@@ -3,7 +3,6 @@
 #include <plplot.h>
 
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -11,6 +10,7 @@
 #include "plot/legend.hpp"
 #include "plot/marker_shapes.hpp"
 #include "plot/styles.hpp"
+#include "util/angles.hpp"
 
 namespace toptrace::plot {
 namespace {
@@ -131,7 +131,7 @@ void draw_texts(ColorTable& colors, const PanelLayout& pl) {
   const double sx = pl.map.x.span() / pl.map.plot.width();
   const double sy = pl.map.y.span() / pl.map.plot.height();
   for (const PlacedText& t : pl.texts) {
-    const double a = t.angle_deg * std::numbers::pi / 180.0;
+    const double a = t.angle_deg * kRadPerDeg;
     plschr(char_height_mm(t.font_pt), 1.0);
     plcol0(colors.index(t.color));
     // PLplot takes the text's direction in world units.
