@@ -13,9 +13,9 @@ target_link_libraries(toptrace_figures_text
 
 add_library(toptrace_figures STATIC
   scene_caption.cpp
-  figure_record.cpp
   figure_input.cpp
   image_sheet.cpp
+  run_record.cpp
   panels_3d.cpp
   potential_figure.cpp
   frequency_figure.cpp

@@ -7,10 +7,6 @@
 #include "physics/invariants.hpp"
 #include "scene/scene.hpp"
 
-namespace toptrace::physics {
-class Trajectory;
-}  // namespace toptrace::physics
-
 namespace toptrace::figures {
 
 // One simulated motion behind a figure (a panel, a video).
@@ -20,11 +16,6 @@ struct RunRecord {
   double duration = 0;            // simulated, s
   physics::InvariantDrift drift;  // over the samples drawn
 };
-
-// The record of `trajectory`, simulated for `scene` over `duration` s: the scene's integrator and
-// the invariants' drift over every state of the trajectory.
-RunRecord run_record(std::string title, const scene::Scene& scene,
-                     const physics::Trajectory& trajectory, double duration);
 
 // A number the figure marks or is checked by, e.g. θmax of a panel or γ_crit of a case.
 struct Mark {

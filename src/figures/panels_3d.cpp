@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "figures/image_sheet.hpp"
+#include "figures/run_record.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/sampling.hpp"
@@ -71,7 +72,7 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   const double t = still_time(in.def(), v);
   const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
   Panel p;
-  p.run = run_record(in.title(i, default_title(in, i)), v, trajectory, t);
+  p.run = make_run_record(in.title(i, default_title(in, i)), v, trajectory, t);
   p.trace = viz::trace_points(trajectory, 0, t);
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 

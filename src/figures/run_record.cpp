@@ -1,18 +1,21 @@
-#include "figures/figure_record.hpp"
-
-#include <utility>
+#include "figures/run_record.hpp"
 
 #include "physics/integrator.hpp"
+#include "physics/invariants.hpp"
 #include "physics/sampling.hpp"
 
 namespace toptrace::figures {
 
-RunRecord run_record(std::string title, const scene::Scene& scene,
-                     const physics::Trajectory& trajectory, double duration) {
+RunRecord make_run_record(const std::string& title, const scene::Scene& scene,
+                          const physics::Trajectory& trajectory, double duration) {
+  RunRecord run;
+  run.title = title;
+  run.integrator = std::string(physics::method_name(scene.simulation.integrator.method));
+  run.duration = duration;
   physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
   for (const physics::State& s : trajectory.states()) tracker.add(s);
-  return {std::move(title), std::string(physics::method_name(scene.simulation.integrator.method)),
-          duration, tracker.drift()};
+  run.drift = tracker.drift();
+  return run;
 }
 
 }  // namespace toptrace::figures

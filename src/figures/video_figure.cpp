@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "figures/run_record.hpp"
 #include "pipeline/render_job.hpp"
 #include "pipeline/render_plan.hpp"
 #include "scene/scene_motion.hpp"
@@ -23,7 +24,7 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
   interrupted = result.interrupted;
   r.files = {r.name + ".mp4"};
 
-  r.runs.push_back(run_record(s.title, s, renderer.trajectory(), span));
+  r.runs.push_back(make_run_record(s.title, s, renderer.trajectory(), span));
   const options::AnimationOptions& a = s.rendering.animation;
   r.marks.push_back({"", "frames", static_cast<double>(result.frames)});
   r.marks.push_back({"", "fps", a.fps});
