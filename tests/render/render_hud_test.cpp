@@ -33,6 +33,13 @@ struct Box {
   bool empty() const { return count == 0; }
   int width() const { return x1 - x0 + 1; }
   int height() const { return y1 - y0 + 1; }
+  void add(int x, int y) {  // grows the bounds to hold pixel (x, y)
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+    ++count;
+  }
 };
 
 // Bounding box of the pixels where `a` and `b` differ.
@@ -41,11 +48,7 @@ Box difference(const Image& a, const Image& b) {
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       if (!std::equal(a.pixel(x, y), a.pixel(x, y) + 4, b.pixel(x, y))) {
-        box.x0 = std::min(box.x0, x);
-        box.y0 = std::min(box.y0, y);
-        box.x1 = std::max(box.x1, x);
-        box.y1 = std::max(box.y1, y);
-        ++box.count;
+        box.add(x, y);
       }
   return box;
 }
@@ -57,11 +60,7 @@ Box ink(const Image& image, const Box& within, int level) {
     for (int x = within.x0; x <= within.x1; ++x) {
       const std::uint8_t* p = image.pixel(x, y);
       if (std::max({p[0], p[1], p[2]}) < level) {
-        box.x0 = std::min(box.x0, x);
-        box.y0 = std::min(box.y0, y);
-        box.x1 = std::max(box.x1, x);
-        box.y1 = std::max(box.y1, y);
-        ++box.count;
+        box.add(x, y);
       }
     }
   return box;
