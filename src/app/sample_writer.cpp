@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace toptrace::app {
 namespace {
@@ -12,15 +14,21 @@ constexpr std::size_t kFlushBytes = 1 << 20;
 
 using Json = nlohmann::ordered_json;  // keys in the order written
 
-Json columns() {
-  Json names = Json::array();
+std::vector<std::string> default_columns() {
+  std::vector<std::string> names;
   const std::string_view all = kSampleColumns;
   for (std::size_t start = 0; start <= all.size();) {
     const std::size_t comma = std::min(all.find(',', start), all.size());
-    names.push_back(all.substr(start, comma - start));
+    names.emplace_back(all.substr(start, comma - start));
     start = comma + 1;
   }
   return names;
+}
+
+std::string csv_header(const std::vector<std::string>& names) {
+  std::string line;
+  for (const std::string& n : names) (line += line.empty() ? "" : ",") += n;
+  return line;
 }
 
 // The values of one sample in column order.
@@ -39,15 +47,16 @@ std::array<double, 15> row_of(double t, const physics::State& s, const physics::
 
 SampleWriter::SampleWriter(std::ostream& out, SampleFormat format, const SampleRunInfo& info)
     : out_(out), format_(format) {
+  const std::vector<std::string> names = info.columns.empty() ? default_columns() : info.columns;
   if (format_ == SampleFormat::Csv) {
-    buffer_ = std::string(kSampleColumns) + "\n";
+    buffer_ = csv_header(names) + "\n";
     return;
   }
   // The object up to its "rows" array, which add() streams: a run may hold 10⁷ samples.
   const Json head = {{"scene", info.scene},   {"title", info.title},
                      {"motion", info.motion}, {"integrator", info.integrator},
                      {"dt", info.dt},         {"duration", info.duration},
-                     {"columns", columns()}};
+                     {"columns", names}};
   buffer_ = head.dump(2);
   buffer_.erase(buffer_.find_last_of('}'));  // reopen the object: "rows" and "drift" follow
   while (!buffer_.empty() && buffer_.back() == '\n') buffer_.pop_back();
@@ -55,10 +64,13 @@ SampleWriter::SampleWriter(std::ostream& out, SampleFormat format, const SampleR
 }
 
 void SampleWriter::add(double t, const physics::State& s, const physics::Invariants& inv) {
-  const std::array<double, 15> row = row_of(t, s, inv);
+  add(row_of(t, s, inv));
+}
+
+void SampleWriter::add(std::span<const double> row) {
   if (format_ == SampleFormat::Json) {
     buffer_ += first_row_ ? "\n    " : ",\n    ";
-    buffer_ += Json(row).dump();  // non-finite numbers become null: JSON has no NaN
+    buffer_ += Json(std::vector<double>(row.begin(), row.end())).dump();  // non-finite: null
   } else {
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i > 0) buffer_ += ',';
@@ -76,7 +88,8 @@ void SampleWriter::finish(const physics::InvariantDrift& drift) {
                     {"k_dot_m_abs", drift.k_dot_m_abs},
                     {"K_norm_abs", drift.K_norm_abs},
                     {"orthogonality", drift.orthogonality},
-                    {"omega3_abs", drift.omega3_abs}};
+                    {"omega3_abs", drift.omega3_abs},
+                    {"omega3_invariant", drift.omega3_invariant}};
     buffer_ += "\n  ],\n  \"drift\": " + d.dump() + "\n}\n";
   }
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));

@@ -1,14 +1,20 @@
 #pragma once
 // Writes sampled states as CSV or JSON, row by row (a run may have 10⁷ samples).
 #include <ostream>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "physics/invariants.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/state.hpp"
 
 namespace toptrace::app {
 
 enum class SampleFormat { Csv, Json };
+
+// The default CSV header, exactly; the JSON "columns" hold the same names.
+inline constexpr const char* kSampleColumns = physics::kDefaultSampleColumns.data();
 
 // What the JSON form records about the run (CSV has only the header line).
 struct SampleRunInfo {
@@ -18,19 +24,21 @@ struct SampleRunInfo {
   std::string integrator;  // "adaptive", ...
   double dt = 0;           // s
   double duration = 0;     // s
+  std::vector<std::string> columns;  // the header, names of physics::observable_specs(); empty:
+                                     // kSampleColumns
 };
-
-// The CSV header, exactly; the JSON "columns" hold the same names.
-inline constexpr const char* kSampleColumns =
-    "t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m";
 
 // CSV: the header line, then one line per sample, numbers as %.17g (round-trip exact).
 // JSON: {"scene", "title", "motion", "integrator", "dt", "duration", "columns": [..],
 //        "rows": [[..], ..], "drift": {"energy_rel", "k_dot_m_abs", "K_norm_abs",
-//        "orthogonality", "omega3_abs"}}; non-finite numbers are written as null.
+//        "orthogonality", "omega3_abs", "omega3_invariant"}}; non-finite numbers are written as
+//        null.
 class SampleWriter {
  public:
   SampleWriter(std::ostream& out, SampleFormat format, const SampleRunInfo& info);
+  // One row: a value per column, in column order.
+  void add(std::span<const double> row);
+  // A row of the default columns (kSampleColumns).
   void add(double t, const physics::State& s, const physics::Invariants& inv);
   // Ends the document (JSON: writes the drift); flushes.
   void finish(const physics::InvariantDrift& drift);

@@ -16,7 +16,9 @@
 #include "physics/body.hpp"
 #include "physics/integrator.hpp"
 #include "physics/invariants.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/sampling.hpp"
+#include "scene/edit_distance.hpp"
 #include "scene/scene.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -30,10 +32,42 @@ struct SimulateOptions {
   double dt = 0;        // s; used when --dt was given
   double duration = 0;  // s; used when --duration was given
   std::string format = "csv";
-  std::string output;  // empty: stdout
+  std::string output;   // empty: stdout
+  std::string columns;  // --columns LIST; empty: the default columns
   CLI::Option* dt_option = nullptr;
   CLI::Option* duration_option = nullptr;
+  CLI::Option* columns_option = nullptr;
 };
+
+// The columns of --columns LIST (names of physics::observable_specs(), comma-separated, each
+// once), or the default ones. Refuses an unknown name with the nearest known one.
+std::vector<std::size_t> parse_columns(const SimulateOptions& o) {
+  const std::string_view list =
+      o.columns_option->count() > 0 ? std::string_view(o.columns) : physics::kDefaultSampleColumns;
+  std::vector<std::string_view> known;
+  for (const physics::ObservableSpec& spec : physics::observable_specs()) known.push_back(spec.name);
+  std::vector<std::size_t> columns;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    std::string_view name = list.substr(start, comma - start);
+    while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
+    while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
+    start = comma + 1;
+    const std::optional<std::size_t> index = physics::find_observable(name);
+    if (!index) {
+      const std::vector<std::string_view> near = scene::misspelt_key_candidates(name, known);
+      std::string hint;
+      if (near.size() == 1) hint = fmt::format(" (did you mean '{}'?)", near[0]);
+      if (near.size() == 2) hint = fmt::format(" (did you mean '{}' or '{}'?)", near[0], near[1]);
+      throw InputError(fmt::format("--columns: found '{}'{}, expected comma-separated names from: {}",
+                                   name, hint, physics::observable_names()));
+    }
+    if (std::find(columns.begin(), columns.end(), *index) != columns.end())
+      throw InputError(fmt::format("--columns: found '{}' twice, expected each column once", name));
+    columns.push_back(*index);
+  }
+  return columns;
+}
 
 constexpr std::size_t kChunk = 4096;  // samples integrated and written at a time
 
@@ -59,20 +93,26 @@ void apply_overrides(const SimulateOptions& o, scene::Scene& s, double& dt) {
   refuse(where, options::check_sample_interval(dt, s.simulation.duration));
 }
 
-void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostream& out) {
+void simulate(const scene::Scene& s, double dt, SampleFormat format,
+              const std::vector<std::size_t>& columns, std::ostream& out) {
   const physics::Model model = physics::make_model(s.body, s.gravity);
   const std::unique_ptr<physics::Integrator> integrator =
       physics::make_integrator(model, s.initial, s.simulation.integrator);
   physics::InvariantTracker tracker(model, s.initial);
+  physics::ObservableReader reader(model, s.initial, columns);
 
   const double duration = s.simulation.duration;
-  const SampleRunInfo info{s.source.string(),
-                           s.title,
-                           std::string(scene::motion_name(s.motion)),
-                           std::string(physics::method_name(s.simulation.integrator.method)),
-                           dt,
-                           duration};
+  SampleRunInfo info{s.source.string(),
+                     s.title,
+                     std::string(scene::motion_name(s.motion)),
+                     std::string(physics::method_name(s.simulation.integrator.method)),
+                     dt,
+                     duration,
+                     {}};
+  for (const std::size_t c : columns)
+    info.columns.emplace_back(physics::observable_specs()[c].name);
   SampleWriter writer(out, format, info);
+  std::vector<double> row;
   const std::size_t n = sample_count(duration, dt);
   std::vector<double> times;
   times.reserve(kChunk);
@@ -83,7 +123,8 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format, std::ostrea
     const std::vector<physics::State> states = physics::sample_at(*integrator, times);
     for (std::size_t i = 0; i < states.size(); ++i) {
       tracker.add(states[i]);
-      writer.add(times[i], states[i], physics::invariants(model, states[i]));
+      reader.read(times[i], states[i], row);
+      writer.add(row);
     }
   }
   writer.finish(tracker.drift());
@@ -97,14 +138,15 @@ void run_simulate(const SimulateOptions& o) {
   double dt = 0;
   apply_overrides(o, s, dt);
   const SampleFormat format = o.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
+  const std::vector<std::size_t> columns = parse_columns(o);
   try {
     if (o.output.empty()) {
-      simulate(s, dt, format, std::cout);
+      simulate(s, dt, format, columns, std::cout);
       if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
       return;
     }
     write_file_atomically(
-        o.output, [&](std::ostream& out) { simulate(s, dt, format, out); }, "-o");
+        o.output, [&](std::ostream& out) { simulate(s, dt, format, columns, out); }, "-o");
   } catch (const physics::IntegrationError& e) {  // -o leaves nothing; stdout has what came
     throw RuntimeError(o.scene + ": " + e.what() + fmt::format(" (of {:g} s)", s.simulation.duration));
   }
@@ -125,13 +167,21 @@ void add_simulate_command(CLI::App& root) {
       ->check(CLI::IsMember({"csv", "json"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Write to FILE (atomically) instead of stdout");
+  o->columns_option = cmd->add_option(
+      "--columns", o->columns,
+      "Comma-separated columns, in this order (default: the header below): " +
+          physics::observable_names());
   cmd->footer(
       "Samples at t = 0, dt, 2dt, ... <= duration from the integrator's dense output. CSV header:\n"
       "  t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m\n"
+      "--columns picks others: theta, phi, psi are the z-x-z Euler angles of the body about k\n"
+      "(rad; phi and psi unwrapped), theta_dot, phi_dot, psi_dot their rates (rad/s),\n"
+      "energy_error = |E - E0|/|E0|.\n"
       "The drift of the invariants (energy, (k, m), |K|, R^T R - 1, Omega3) goes to stderr.\n"
       "Examples:\n"
       "  toptrace simulate scenes/sleeping.toml --dt 0.1 --duration 2\n"
-      "  toptrace simulate scenes/awakened_n10.toml --format json -o awakened_n10.json\n");
+      "  toptrace simulate scenes/awakened_n10.toml --format json -o awakened_n10.json\n"
+      "  toptrace simulate scenes/textbook_top.toml --columns t,theta,phi_dot,psi_dot\n");
   cmd->callback([o] { run_simulate(*o); });
 }
 

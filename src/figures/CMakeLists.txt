@@ -15,6 +15,7 @@ add_library(toptrace_figures STATIC
   scene_caption.cpp
   figure_input.cpp
   image_sheet.cpp
+  run_record.cpp
   panels_3d.cpp
   potential_figure.cpp
   frequency_figure.cpp

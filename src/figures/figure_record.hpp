@@ -1,6 +1,7 @@
 #pragma once
 // What the figure set made of one scene in scenes/paper/: its files, the runs behind it and the
 // numbers it marks. The page (index.html) and the manifest (figures.json) are written from these.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ struct RunRecord {
   std::string integrator;         // "adaptive", …
   double duration = 0;            // simulated, s
   physics::InvariantDrift drift;  // over the samples drawn
+  std::string traced_axis = "R3";          // what its trace and θ describe: R1, R2, R3, com
+  std::array<double, 2> theta_bounds_deg{};  // θ1, θ2: the traced axis' angle to k, deg
+  bool bounds_from_cubic = false;  // θ1, θ2 are the roots of the cubic in cos θ (a Lagrange
+                                   // top's R3); else the integrated motion's extremes
 };
 
 // A number the figure marks or is checked by, e.g. θmax of a panel or γ_crit of a case.

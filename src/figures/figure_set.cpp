@@ -96,7 +96,11 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
                         {"k_dot_m_abs", r.drift.k_dot_m_abs},
                         {"K_norm_abs", r.drift.K_norm_abs},
                         {"orthogonality", r.drift.orthogonality},
-                        {"omega3_abs", r.drift.omega3_abs}}}});
+                        {"omega3_abs", r.drift.omega3_abs},
+                        {"omega3_invariant", r.drift.omega3_invariant}}},
+                      {"traced_axis", r.traced_axis},
+                      {"theta_bounds_deg", r.theta_bounds_deg},
+                      {"theta_bounds_from", r.bounds_from_cubic ? "cubic" : "integrated"}});
     for (const Mark& m : f.marks)
       marks.push_back({{"panel", m.figure_panel}, {"name", m.name}, {"value", m.value}});
     all.push_back({{"name", f.name},

@@ -41,18 +41,37 @@ int rank(const FigureRecord& f) {
   return 9;
 }
 
+// |ΔΩ3| is a drift only where Ω3 is an integral (hb16); elsewhere Ω3 moves as it should.
+std::string omega3_cell(const physics::InvariantDrift& d) {
+  if (d.omega3_invariant) return fmt::format("<td>{:.1e}</td>", d.omega3_abs);
+  return fmt::format(
+      "<td class=\"note\" title=\"Ω3 moved by up to {:.3g} rad/s, as this body's motion "
+      "makes it\">not an invariant of this body</td>",
+      d.omega3_abs);
+}
+
+// θ1 … θ2 of the traced axis and where they come from.
+std::string bounds_cell(const RunRecord& r) {
+  return fmt::format("<td>{:.4f}° … {:.4f}° <small>({}; {})</small></td>",
+                     r.theta_bounds_deg[0], r.theta_bounds_deg[1], html_escape(r.traced_axis),
+                     r.bounds_from_cubic ? "roots of the cubic in cos θ from E, m<sub>ψ</sub>, "
+                                           "m<sub>φ</sub>"
+                                         : "extremes of the integrated motion");
+}
+
 std::string drift_table(const std::vector<RunRecord>& runs) {
   if (runs.empty()) return "";
   std::string out =
       "<table class=\"drift\"><thead><tr><th>run</th><th>integrator</th><th>simulated (s)</th>"
       "<th>|ΔE|/E</th><th>|Δ(k, m)|</th><th>|Δ|K||</th><th>‖RᵀR − 1‖</th><th>|ΔΩ<sub>3</sub>|"
-      "</th></tr></thead><tbody>\n";
+      "</th><th>θ<sub>1</sub> … θ<sub>2</sub> (traced axis)</th></tr></thead><tbody>\n";
   for (const RunRecord& r : runs)
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.1e}</td><td>{:.1e}</td><td>{:.1e}</td>"
-        "<td>{:.1e}</td><td>{:.1e}</td></tr>\n",
+        "<td>{:.1e}</td>{}{}</tr>\n",
         html_escape(r.title), html_escape(r.integrator), r.duration, r.drift.energy_rel,
-        r.drift.k_dot_m_abs, r.drift.K_norm_abs, r.drift.orthogonality, r.drift.omega3_abs);
+        r.drift.k_dot_m_abs, r.drift.K_norm_abs, r.drift.orthogonality, omega3_cell(r.drift),
+        bounds_cell(r));
   return out + "</tbody></table>\n";
 }
 

@@ -6,14 +6,15 @@
 #include <numbers>
 
 #include "figures/image_sheet.hpp"
+#include "figures/run_record.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
-#include "physics/invariants.hpp"
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
 #include "util/atomic_file.hpp"
 #include "viz/animation_frames.hpp"
+#include "viz/traced_axis.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::figures {
@@ -75,13 +76,11 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   const double t = still_time(in.def(), v);
   const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
   Panel p;
-  p.run.title = in.title(i, default_title(in, i));
-  p.run.integrator = std::string(physics::method_name(v.simulation.integrator.method));
-  p.run.duration = t;
-  physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
-  for (const physics::State& s : trajectory.states()) tracker.add(s);
-  p.run.drift = tracker.drift();
-  p.trace = viz::trace_points(trajectory, 0, t);
+  p.run = make_run_record(in.title(i, default_title(in, i)), v, trajectory, t);
+  // The trace the picture draws: of the traced axis (R3, or z(t) for a body whose centre of
+  // mass is off R3, or [view.trace].axis), not always R3.
+  const viz::TracedAxis axis = viz::traced_axis(trajectory.model(), v.rendering.view.trace.axis);
+  p.trace = viz::trace_points(trajectory, 0, t, 0.5, axis.body);
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 
   const std::string tag =
@@ -139,13 +138,13 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
   const std::string png = r.name + ".png", csv = r.name + ".csv";
   media::write_png(dir / png, sheet_of(in, panels));
   write_file_atomically(dir / csv, [&](std::ostream& out) {
-    out << "panel,t_s,x,y,z,angle_to_k_deg\n";
+    out << "panel,t_s,x,y,z,angle_to_k_deg,axis\n";
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];
       for (std::size_t j = 0; j < p.trace.points.size(); ++j) {
         const glm::dvec3& x = p.trace.points[j];
-        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", i, p.trace.times[j], x.x,
-                           x.y, x.z, angle_deg(x, p.k));
+        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", i, p.trace.times[j],
+                           x.x, x.y, x.z, angle_deg(x, p.k), p.run.traced_axis);
       }
     }
   });

@@ -1,7 +1,9 @@
 #pragma once
 // The 3D figures (kinds body-diagram and trace-panels): one still per variant at the figure's
 // time, titled, tagged (a), (b), … when there are several, side by side in one PNG, with the
-// trace data as CSV (panel,t_s,x,y,z,angle_to_k_deg: the tip of R3 and its angle to k).
+// trace data as CSV (panel,t_s,x,y,z,angle_to_k_deg,axis: the tip of the traced axis — R3, or
+// z(t) for a body whose centre of mass is off R3, or [view.trace].axis — its angle to k, and
+// which axis it is: "R1", "R2", "R3", "com").
 #include <filesystem>
 
 #include "figures/figure_input.hpp"

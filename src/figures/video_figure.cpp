@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "physics/invariants.hpp"
+#include "figures/run_record.hpp"
 #include "pipeline/render_job.hpp"
 #include "pipeline/render_plan.hpp"
 #include "scene/scene_motion.hpp"
@@ -24,15 +24,7 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
   interrupted = result.interrupted;
   r.files = {r.name + ".mp4"};
 
-  const physics::Trajectory& trajectory = renderer.trajectory();
-  physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
-  for (const physics::State& state : trajectory.states()) tracker.add(state);
-  RunRecord run;
-  run.title = s.title;
-  run.integrator = std::string(physics::method_name(s.simulation.integrator.method));
-  run.duration = span;
-  run.drift = tracker.drift();
-  r.runs.push_back(run);
+  r.runs.push_back(make_run_record(s.title, s, renderer.trajectory(), span));
   const options::AnimationOptions& a = s.rendering.animation;
   r.marks.push_back({"", "frames", static_cast<double>(result.frames)});
   r.marks.push_back({"", "fps", a.fps});

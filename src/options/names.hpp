@@ -9,6 +9,7 @@
 
 #include "options/animation_options.hpp"
 #include "options/render_options.hpp"
+#include "options/view_options.hpp"
 
 namespace toptrace::options {
 
@@ -31,6 +32,11 @@ inline constexpr std::array kPlotQuantities = {PlotQuantity::Theta, PlotQuantity
 std::string_view plot_name(PlotQuantity q);
 // The quantity called `name`; nothing for an unknown name.
 std::optional<PlotQuantity> plot_named(std::string_view name);
+
+// [view.trace].axis: the axes a trace may follow, in TraceAxis's order after Automatic.
+inline constexpr std::array<std::string_view, 4> kTraceAxisNames = {"R1", "R2", "R3", "com"};
+inline constexpr std::array kTraceAxes = {TraceAxis::R1, TraceAxis::R2, TraceAxis::R3,
+                                          TraceAxis::CenterOfMass};
 
 // "\"osmesa\", \"egl\"": a list of names for "expected one of: ..." messages.
 std::string quoted_list(std::span<const std::string_view> names);

@@ -7,6 +7,7 @@
 // The cone is drawn with its vertex at the fixed point and its axis along R3, height
 // geometry.cone_height < 1, so the thin R3 rod continues from its base to the sphere, where a
 // small ball marks the current tip of R3 — the head of the trace.
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
@@ -19,6 +20,10 @@ namespace toptrace::options {
 struct CameraOptions {
   double azimuth_deg = 35.0;           // eye direction about e3, measured from e1 toward e2, deg
   double elevation_deg = 20.0;         // eye direction above the e1-e2 plane, deg
+  // The frame the orbit angles are measured in (columns, lab axes): the lab frame, or with
+  // [view.camera].about = "k" the lab frame turned so its third axis is k (azimuth about k from
+  // its first axis, elevation above the plane ⟂ k).
+  glm::dmat3 orbit_frame{1.0};
   double distance = 5.9;               // eye to target, world units (orbit mode)
   std::optional<glm::dvec3> position;  // explicit eye position; overrides the orbit angles
   glm::dvec3 target{0.0, 0.0, 0.22};   // point looked at
@@ -66,6 +71,8 @@ struct StyleOptions {
   Color hud_text = rgb(0x111111);           // HUD text
   Color hud_box = rgb(0xf7f7f7, 0.82f);     // HUD panel (alpha < 1: the figure shows through)
   std::string hud_font_family = "DejaVu Sans Mono";  // monospaced: the digits stay put
+  Color bounds = rgb(0xc2185b);                      // the circles θ1, θ2 (trace.bounds), dashed
+  float bounds_width_px = 2.0f;                      // their width, px
 };
 
 enum class SphereStyle {
@@ -95,7 +102,18 @@ enum class TraceColoring {
   Fade,    // style.trace, alpha rising from fade_min_alpha to 1
 };
 
+// Which body axis the trace follows on the unit sphere (and the HUD's θ, φ̇, ψ̇ describe).
+enum class TraceAxis {
+  Automatic,     // R3 where the centre of mass lies on R3 (or at the fixed point), else com
+  R1,            // the body axes R1 = R e1, R2, R3
+  R2,            //
+  R3,            //
+  CenterOfMass,  // z(t) = R z(0), toward the centre of mass
+};
+
 struct TraceOptions {
+  TraceAxis axis = TraceAxis::Automatic;
+  bool bounds = false;  // draw the circles θ1, θ2 about k between which the traced axis moves
   TraceColoring coloring = TraceColoring::ByTime;
   double tail_seconds = 0.0;     // keep only the last this many seconds (needs times); 0 = whole
   float fade_min_alpha = 0.12f;  // oldest alpha for Fade

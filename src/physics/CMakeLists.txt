@@ -14,5 +14,8 @@ add_library(toptrace_physics STATIC
   table1.cpp
   euler_equivalence.cpp
   run_report.cpp
+  crossing.cpp
+  observable_registry.cpp
+  nutation_bounds.cpp
 )
 target_link_libraries(toptrace_physics PUBLIC toptrace_util Eigen3::Eigen PRIVATE Boost::headers)

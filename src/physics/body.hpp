@@ -4,11 +4,12 @@
 
 namespace toptrace::physics {
 
-// A rigid body with one fixed point at the origin, given in lab axes at t = 0, where R(0) = 1.
+// A rigid body with one fixed point at the origin, given in body axes: the lab axes at t = 0
+// where R(0) = 1 (every start but motion = "euler", where R(0) places the body).
 struct BodyDef {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // I about the fixed point (s2), kg m²
   double mass = 1.0;                                      // μ, kg
-  Eigen::Vector3d com = Eigen::Vector3d::UnitZ();         // centre of mass, m (lab axes at t = 0)
+  Eigen::Vector3d com = Eigen::Vector3d::UnitZ();         // centre of mass, m (body axes)
 };
 
 // Solid cone of (an17) with the fixed point at its vertex and its axis along e3:

@@ -52,6 +52,18 @@ EulerRates euler_rates_from_omega(const EulerAngles& e, const Eigen::Vector3d& w
   return r;
 }
 
+Eigen::Matrix3d frame_along_k(const Eigen::Vector3d& k_in) {
+  const Eigen::Vector3d k = k_in.normalized();
+  const double c = k.z();  // cos of the turn
+  if (1 + c < 1e-12) return Eigen::Vector3d(1, -1, -1).asDiagonal();
+  // Rodrigues with v = e3 × k, |v| = sin of the turn: Q = 1 + [v]× + [v]×² / (1 + c).
+  Eigen::Matrix3d vx;
+  vx << 0, 0, k.x(),  //
+      0, 0, k.y(),    //
+      -k.x(), -k.y(), 0;
+  return Eigen::Matrix3d::Identity() + vx + vx * vx / (1 + c);
+}
+
 EulerPacked euler_pack(const LagrangeEulerTop& top, const EulerAngles& e, const EulerRates& r) {
   const double ct = std::cos(e.theta), st = std::sin(e.theta);
   const double m_psi = top.I3 * (r.psi_dot + r.phi_dot * ct);      // (ss6.1)

@@ -27,6 +27,11 @@ Eigen::Vector3d omega_from_euler_rates(const EulerAngles& e, const EulerRates& r
 // The inverse; needs sinθ ≠ 0 (throws std::domain_error when |sinθ| < 1e-12).
 EulerRates euler_rates_from_omega(const EulerAngles& e, const Eigen::Vector3d& omega);
 
+// The lab frame whose third axis is the unit vector k, as the rotation Q whose columns are its
+// axes in the scene's lab axes: the smallest rotation taking e3 to k (the identity for k = e3,
+// the half turn about e1 for k = −e3). The Euler angles of a body "about k" are those of Qᵀ R.
+Eigen::Matrix3d frame_along_k(const Eigen::Vector3d& k);
+
 // The Lagrange top with z(0) = e3 and k = (0, k2, k3), in Euler angles.
 struct LagrangeEulerTop {
   double I2 = 0;  // kg m²

@@ -24,7 +24,14 @@ struct InvariantDrift {
   double K_norm_abs = 0;     // max ||K| − 1|
   double orthogonality = 0;  // max ‖RᵀR − 1‖
   double omega3_abs = 0;     // max |Ω3 − Ω3(0)|, rad/s
+  bool omega3_invariant = true;  // omega3_conserved: otherwise omega3_abs is how far Ω3 moved
+                                 // as it should, not a drift
 };
+
+// Ω3 is an integral of the motion only for a body symmetric about R3 (I = diag(I2, I2, I3) in
+// body axes, within kEqualMomentsTolerance) whose centre of mass lies on the R3 line (z(0) = ±e3
+// to 1e-12) or feels no torque (b = 0): then the third of (hb8) reads I3 Ω̇3 = 0 (hb16).
+bool omega3_conserved(const Model& model);
 
 class InvariantTracker {
  public:
@@ -34,6 +41,7 @@ class InvariantTracker {
   const Invariants& initial() const { return initial_; }
   // |E(s) − E0| / E_scale for one state, with the scale of InvariantDrift::energy_rel.
   double relative_energy_error(const State& s) const;
+  double energy_scale() const { return energy_scale_; }  // E_scale, J
   // One line per invariant, for stderr.
   std::string summary() const;
 

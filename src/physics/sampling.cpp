@@ -2,13 +2,13 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "physics/crossing.hpp"
 #include "physics/euler_poisson.hpp"
 #include "physics/invariants.hpp"
 
@@ -66,29 +66,8 @@ std::optional<Event> find_first_rising(Integrator& integrator, const EventFuncti
     const double g_end = checked(integrator.t_end(), g(integrator.state()));
     if (g_prev < 0 && g_end >= 0) {
       const auto f = [&](double t) { return checked(t, g(integrator.state_at(t))); };
-      boost::math::tools::eps_tolerance<double> tol(50);
-      const auto cap = static_cast<std::uintmax_t>(std::max(options.max_iterations, 1));
-      std::uintmax_t iterations = cap;
-      auto [lo, hi] = boost::math::tools::toms748_solve(f, integrator.t_begin(), integrator.t_end(),
-                                                        g_prev, g_end, tol, iterations);
-      // At the cap the bracket may still be wide: bisect it (f(lo) < 0 <= f(hi) holds) until it
-      // meets the tolerance or lo and hi are adjacent doubles; at most ~1100 halvings.
-      if (iterations >= cap) {
-        double f_lo = f(lo);
-        if (f_lo == 0) hi = lo;
-        while (!tol(lo, hi)) {
-          const double mid = lo + 0.5 * (hi - lo);
-          if (mid <= lo || mid >= hi) break;
-          const double f_mid = f(mid);
-          if ((f_mid < 0) == (f_lo < 0)) {
-            lo = mid;
-            f_lo = f_mid;
-          } else {
-            hi = mid;
-          }
-        }
-      }
-      const double t = 0.5 * (lo + hi);
+      const double t = locate_crossing(f, integrator.t_begin(), integrator.t_end(), g_prev, g_end,
+                                       options.max_iterations);
       if (t > t_max) return std::nullopt;
       return Event{t, integrator.state_at(t)};
     }

@@ -5,7 +5,7 @@
 namespace toptrace::physics {
 
 struct State {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // columns R1, R2, R3 in lab axes; R(0) = 1
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // columns R1, R2, R3 in lab axes
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // Ω, angular velocity in the body, rad/s
 };
 

@@ -36,7 +36,7 @@ struct MotionBound {
 // naming the sample count), so neither does the estimate.
 MotionBound motion_bound(const scene::Scene& s, double t_end) {
   const physics::Model model = physics::make_model(s.body, s.gravity);
-  const glm::dvec3 a = viz::traced_axis(model).body;
+  const glm::dvec3 a = viz::traced_axis(model, s.rendering.view.trace.axis).body;
   const double end = std::clamp(t_end, 0.0, s.simulation.duration);
   return {std::min(physics::trajectory_samples_bound(model, s.initial, end),
                    static_cast<double>(physics::kMaxTrajectorySamples)),

@@ -1,34 +1,55 @@
-// [initial]: Ω(0), given directly or by one of the paper's motions; R(0) = 1 always.
+// [initial]: R(0) and Ω(0), given as Ω(0) directly (R(0) = 1), by one of the paper's motions
+// (R(0) = 1), or by the textbook's Euler angles and their rates (motion = "euler").
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "options/names.hpp"
 #include "physics/body.hpp"
+#include "physics/euler_angles.hpp"
 #include "scene/sections.hpp"
 #include "scene/value_readers.hpp"
 
 namespace toptrace::scene {
 namespace {
 
-constexpr std::array<std::string_view, 7> kInitialKeys = {
-    "omega", "motion", "omega3", "psi_dot", "theta_dot", "gamma", "inclination"};
+constexpr std::array<std::string_view, 11> kInitialKeys = {
+    "omega",     "motion",  "omega3",  "theta", "phi",        "psi",
+    "theta_dot", "phi_dot", "psi_dot", "gamma", "inclination"};
 // How close k must be to what a preset needs (it is typed as exact numbers, or set by us).
 constexpr double kDirectionTolerance = 1e-9;
 
-// The [initial] keys each preset reads, in the order of kPresetMotions.
+// The [initial] keys each motion reads, in the order of kPresetMotions.
 struct PresetSpec {
   Motion motion;
-  std::array<std::string_view, 2> parameters;  // keys of [initial] it reads ("" = unused)
+  std::array<std::string_view, 6> parameters;  // keys of [initial] it reads ("" = unused)
   std::string_view parameter_list;             // for messages
+  bool reads(std::string_view key) const {
+    for (std::string_view p : parameters)
+      if (!p.empty() && p == key) return true;
+    return false;
+  }
 };
 
 constexpr std::array<PresetSpec, kPresetMotions.size()> kPresets = {
-    PresetSpec{Motion::Sleeping, {"omega3", ""}, "omega3"},
+    PresetSpec{Motion::Sleeping, {"omega3"}, "omega3"},
     PresetSpec{Motion::Awakened, {"psi_dot", "theta_dot"}, "psi_dot, theta_dot"},
-    PresetSpec{Motion::Horizontal, {"psi_dot", ""}, "psi_dot"},
+    PresetSpec{Motion::Horizontal, {"psi_dot"}, "psi_dot"},
     PresetSpec{Motion::Inclined, {"gamma", "inclination"}, "gamma, inclination"},
+    PresetSpec{Motion::Euler,
+               {"theta", "phi", "psi", "theta_dot", "phi_dot", "psi_dot"},
+               "theta, phi, psi, theta_dot, phi_dot, psi_dot"},
 };
+
+// The motion named in the table, if it names one: what "did you mean" suggests from.
+const PresetSpec* named_preset(const TableReader& t) {
+  const toml::node* n = t.node("motion");
+  if (!n || !n->is_string()) return nullptr;
+  for (std::size_t i = 0; i < kPresetNames.size(); ++i)
+    if (kPresetNames[i] == *n->value<std::string_view>()) return &kPresets[i];
+  return nullptr;
+}
 
 std::string vector_text(const Eigen::Vector3d& v) {
   std::string out(1, '[');  // appended: GCC 12 warns falsely on "[" + string&& (bug 105329)
@@ -40,7 +61,7 @@ std::string vector_text(const Eigen::Vector3d& v) {
 void refuse_foreign_parameters(const TableReader& t, const PresetSpec* spec) {
   for (std::string_view key : kInitialKeys) {
     if (key == "omega" || key == "motion" || !t.has(key)) continue;
-    if (spec && (spec->parameters[0] == key || spec->parameters[1] == key)) continue;
+    if (spec && spec->reads(key)) continue;
     if (!spec)
       t.fail(key, "found '" + std::string(key) +
                       "' with omega = [..], expected no preset parameters (they belong to "
@@ -180,13 +201,46 @@ void read_inclined(const TableReader& t, const GravityInput& g, Scene& scene) {
   scene.initial = top.initial();
 }
 
+// motion = "euler": R(0) = Rz(φ) Rx(θ) Rz(ψ) (6.3) in the lab frame whose e3 is k, and Ω(0)
+// from the rates by (6.3): the textbook's start (ss7.1), for any body.
+void read_euler(const TableReader& t, const GravityInput& g, Scene& scene) {
+  require_k(g, scene, Eigen::Vector3d::UnitZ(), "euler",
+            "its Euler angles are taken in the lab frame whose e3 is k");
+  // Checked in deg, so that a plain number meant as degrees is caught with the hint; the value
+  // used is the exact SI one.
+  const auto angle = [&](std::string_view key, const options::Range& r, bool required) {
+    if (required && !t.has(key))
+      t.fail_missing(key, "an angle (a plain number in rad, or a string like \"30 deg\")");
+    optional_bounded(t, key, Quantity::Angle, r);
+    return t.optional_number(key, Quantity::Angle).value_or(0.0);
+  };
+  physics::EulerAngles e;
+  e.theta = angle("theta", {0, 180, false, false, "deg"}, true);
+  e.phi = angle("phi", {-360, 360, false, false, "deg"}, false);
+  e.psi = angle("psi", {-360, 360, false, false, "deg"}, false);
+  physics::EulerRates r;
+  r.theta_dot = t.required_number("theta_dot", Quantity::AngularVelocity);
+  r.phi_dot = t.required_number("phi_dot", Quantity::AngularVelocity);
+  r.psi_dot = t.required_number("psi_dot", Quantity::AngularVelocity);
+  scene.initial.R = physics::rotation_from_euler(e);     // (6.3)
+  scene.initial.omega = physics::omega_from_euler_rates(e, r);  // (6.3)
+}
+
 }  // namespace
 
 void read_initial(const TableReader& root, const GravityInput& gravity, Scene& scene) {
   const TableReader t =
       root.required_table("initial", "omega = [..] or motion = \"...\" with its parameters");
-  t.refuse_unknown_keys(kInitialKeys);
-  scene.initial = physics::State{};  // R(0) = 1
+  // A misspelt key is matched against the keys the chosen way of starting reads.
+  if (const PresetSpec* named = named_preset(t)) {
+    std::vector<std::string_view> context = {"motion"};
+    for (std::string_view p : named->parameters)
+      if (!p.empty()) context.push_back(p);
+    t.refuse_unknown_keys(kInitialKeys, context);
+  } else {
+    t.refuse_unknown_keys(kInitialKeys);
+  }
+  scene.initial = physics::State{};  // R(0) = 1 but for motion = "euler"
 
   if (t.has("omega") && t.has("motion"))
     t.fail("motion", "found both 'omega' and 'motion', expected one of them");
@@ -222,6 +276,9 @@ void read_initial(const TableReader& root, const GravityInput& gravity, Scene& s
     case Motion::Inclined:
       require_torque(root, gravity, scene, "inclined", "(an33): A = b/I3");
       read_inclined(t, gravity, scene);
+      break;
+    case Motion::Euler:
+      read_euler(t, gravity, scene);
       break;
     case Motion::Custom:
       break;

@@ -19,20 +19,21 @@
 
 namespace toptrace::scene {
 
-// [initial]: how Ω(0) was given.
+// [initial]: how R(0) and Ω(0) were given.
 enum class Motion {
   Custom,      // omega = [..] given directly
   Sleeping,    // motion = "sleeping"   (an1–an4)
   Awakened,    // motion = "awakened"   (an5–an19)
   Horizontal,  // motion = "horizontal" (an20–an24)
   Inclined,    // motion = "inclined"   (an26–an39)
+  Euler,       // motion = "euler": the textbook start, Euler angles and their rates (ss7.1)
 };
-// The presets a scene may name (motion = "..."), and their names, in the order users see them.
+// The motions a scene may name (motion = "..."), and their names, in the order users see them.
 inline constexpr std::array kPresetMotions = {Motion::Sleeping, Motion::Awakened,
-                                              Motion::Horizontal, Motion::Inclined};
+                                              Motion::Horizontal, Motion::Inclined, Motion::Euler};
 inline constexpr std::array<std::string_view, kPresetMotions.size()> kPresetNames = {
-    "sleeping", "awakened", "horizontal", "inclined"};
-std::string_view motion_name(Motion m);  // "custom", or the preset's name
+    "sleeping", "awakened", "horizontal", "inclined", "euler"};
+std::string_view motion_name(Motion m);  // "custom", or the motion's name
 
 // The paper's closed form behind a preset, with its parameters in SI (empty for Custom).
 using ClosedForm = std::variant<std::monostate, physics::SleepingTop, physics::AwakenedTop,
@@ -79,9 +80,9 @@ struct ConeShape {
 struct Scene {
   std::filesystem::path source;  // the file it came from (or the name given to parse_scene)
   std::string title;             // `title`, default: the file's stem
-  physics::BodyDef body;         // inertia about the fixed point, mass, centre of mass (lab, t = 0)
+  physics::BodyDef body;         // inertia about the fixed point, mass, centre of mass (body axes)
   physics::Gravity gravity;      // a and the unit vector k
-  physics::State initial;        // R(0) = 1 and Ω(0)
+  physics::State initial;        // R(0) (1 but for motion = "euler") and Ω(0), body axes
   Motion motion = Motion::Custom;
   ClosedForm closed_form;  // the preset's closed form and parameters, when motion ≠ Custom
   Simulation simulation;

@@ -29,6 +29,7 @@ constexpr std::array kColorKeys = {
     ColorKey{"label", &options::StyleOptions::label},
     ColorKey{"body", &options::StyleOptions::body},
     ColorKey{"center_of_mass", &options::StyleOptions::center_of_mass},
+    ColorKey{"bounds", &options::StyleOptions::bounds},
 };
 
 struct PixelKey {
@@ -41,6 +42,7 @@ constexpr std::array kPixelKeys = {
     PixelKey{"grid_width", &options::StyleOptions::grid_width_px, false},
     PixelKey{"arrow_width", &options::StyleOptions::arrow_width_px, true},
     PixelKey{"label_size", &options::StyleOptions::label_size_px, false},
+    PixelKey{"bounds_width", &options::StyleOptions::bounds_width_px, false},
 };
 
 constexpr auto kStyleKeys = [] {

@@ -113,6 +113,7 @@ Sweep load_sweep(const std::filesystem::path& file) {
       impl.settings.push_back(
           make_setting(keys[i].key, value, file.string(), vary.where(keys[i].key)));
       job.values.push_back(toml_value_text(value));
+      job.values_json.push_back(toml_value_json(value));
     }
     job.variant = SceneVariant(std::make_shared<const SceneVariant::Impl>(std::move(impl)));
     // Every job's scene is read now, so a bad value is refused before anything runs.

@@ -22,6 +22,7 @@ struct SweepJob {
   std::string folder;               // "job-0003": the job's folder in the output folder
   SceneVariant variant;             // the keys and this job's values
   std::vector<std::string> values;  // each value as TOML text, in the sweep's key order
+  std::vector<std::string> values_json;  // the same values as JSON text ("10 rev/s" as a string)
 };
 
 struct Sweep {

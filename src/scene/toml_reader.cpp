@@ -90,6 +90,34 @@ std::string toml_value_text(const toml::node& node) {
   return out.str();
 }
 
+std::string toml_value_json(const toml::node& node) {
+  const auto json_string = [](std::string_view text) {
+    std::ostringstream out;
+    out << toml::json_formatter(toml::value<std::string>(std::string(text)));
+    return out.str();
+  };
+  if (const auto* f = node.as_floating_point())
+    return std::isfinite(f->get()) ? fmt::format("{}", f->get()) : "null";
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* str = node.as_string()) return json_string(str->get());
+  if (const auto* a = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) (text += k ? ", " : "") += toml_value_json((*a)[k]);
+    return text + "]";
+  }
+  if (const auto* t = node.as_table()) {
+    std::string text = "{";
+    bool first = true;
+    for (auto&& [key, value] : *t) {
+      (text += first ? "" : ", ") += json_string(key.str()) + ": " + toml_value_json(value);
+      first = false;
+    }
+    return text + "}";
+  }
+  return json_string(toml_value_text(node));  // a date or time
+}
+
 std::string location(std::string_view file, const toml::source_position& where,
                      std::string_view path) {
   const unsigned line = where.line > 0 ? where.line : 1;
@@ -143,13 +171,21 @@ toml::source_position TableReader::position() const {
 }
 
 void TableReader::refuse_unknown_keys(std::span<const std::string_view> known) const {
+  refuse_unknown_keys(known, known);
+}
+
+void TableReader::refuse_unknown_keys(std::span<const std::string_view> known,
+                                      std::span<const std::string_view> suggest) const {
   for (auto&& [key, value] : *table_) {
     bool found = false;
     for (std::string_view k : known) found = found || k == key.str();
     if (found) continue;
     std::string message = "unknown key '" + std::string(key.str()) + "'";
-    const std::string_view near = nearest_name(key.str(), known);
-    if (!near.empty()) message += " (did you mean '" + std::string(near) + "'?)";
+    const std::vector<std::string_view> near = misspelt_key_candidates(key.str(), suggest);
+    if (near.size() == 1) message += " (did you mean '" + std::string(near[0]) + "'?)";
+    if (near.size() == 2)
+      message +=
+          " (did you mean '" + std::string(near[0]) + "' or '" + std::string(near[1]) + "'?)";
     message += "; expected one of: ";
     for (std::size_t i = 0; i < known.size(); ++i) (message += i > 0 ? ", " : "") += known[i];
     Origin o = origin_of(value);

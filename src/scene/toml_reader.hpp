@@ -28,6 +28,10 @@ toml::table parse_toml(std::string_view text, std::string_view file);
 // [0, 0.5], { mass = 0.1 }. For job lists, titles and messages.
 std::string toml_value_text(const toml::node& node);
 
+// The same value as JSON text: "10 rev/s" as a JSON string, 0.1 as 0.1, arrays and inline tables
+// as arrays and objects (nan and infinity as null, dates as strings). For result files.
+std::string toml_value_json(const toml::node& node);
+
 // "the string \"abc\"", "the integer 3", "an array of 2 elements", "a table": for "found ...".
 std::string describe_node(const toml::node& node);
 // A number for a message: up to 10 significant digits (one definition for all messages).
@@ -63,8 +67,12 @@ class TableReader {
   // Where the table starts; for an implicit table (only [a.b] written), where its first key is.
   toml::source_position position() const;
 
-  // Refuses the first key not in `known`, suggesting the nearest known one.
+  // Refuses the first key not in `known`, suggesting the known keys it could be a misspelling of
+  // (misspelt_key_candidates): from `suggest` where given (the keys that make sense in the
+  // table's context, e.g. the chosen motion's parameters), else from `known`.
   void refuse_unknown_keys(std::span<const std::string_view> known) const;
+  void refuse_unknown_keys(std::span<const std::string_view> known,
+                           std::span<const std::string_view> suggest) const;
 
   // A number (integer or float, finite) or, unless q is Dimensionless, a unit string.
   std::optional<double> optional_number(std::string_view key, Quantity q) const;

@@ -1,6 +1,8 @@
-// [view.trace]: how the trace of the tip of R3 is coloured, how much of it is kept.
+// [view.trace]: which body axis is traced, how the trace is coloured, how much of it is kept,
+// and whether the circles θ1, θ2 it moves between are drawn.
 #include <array>
 
+#include "options/names.hpp"
 #include "scene/scene.hpp"
 #include "scene/value_readers.hpp"
 #include "scene/view_sections.hpp"
@@ -8,8 +10,8 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr std::array<std::string_view, 5> kTraceKeys = {"coloring", "tail", "fade_min_alpha",
-                                                        "back_alpha", "dim_back"};
+constexpr std::array<std::string_view, 7> kTraceKeys = {
+    "axis", "bounds", "coloring", "tail", "fade_min_alpha", "back_alpha", "dim_back"};
 constexpr std::array<std::string_view, 3> kColoringNames = {"solid", "by-time", "fade"};
 constexpr std::array kColorings = {options::TraceColoring::Solid, options::TraceColoring::ByTime,
                                    options::TraceColoring::Fade};
@@ -18,6 +20,9 @@ constexpr std::array kColorings = {options::TraceColoring::Solid, options::Trace
 
 void read_view_trace(const TableReader& t, options::TraceOptions& trace) {
   t.refuse_unknown_keys(kTraceKeys);
+  if (auto i = optional_choice(t, "axis", options::kTraceAxisNames))
+    trace.axis = options::kTraceAxes[*i];
+  if (auto b = t.optional_bool("bounds")) trace.bounds = *b;
   if (auto i = optional_choice(t, "coloring", kColoringNames)) trace.coloring = kColorings[*i];
   if (auto tail = optional_bounded(t, "tail", Quantity::Time,
                                    {0, options::kDuration.hi, false, false, "s"}))

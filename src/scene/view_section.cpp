@@ -51,11 +51,18 @@ void read_view(const TableReader& root, Scene& scene) {
   }
   const std::optional<TableReader> t = root.optional_table("view");
   if (t) t->refuse_unknown_keys(kViewKeys);
-  read_part(t, "camera", view.camera, read_view_camera);
+  if (t)
+    if (const std::optional<TableReader> camera = t->optional_table("camera"))
+      read_view_camera(*camera, view.camera,
+                       {scene.gravity.k.x(), scene.gravity.k.y(), scene.gravity.k.z()});
   read_part(t, "light", view.light, read_view_light);
   read_part(t, "style", view.style, read_view_style);
   read_part(t, "show", view.show, read_view_show);
   read_part(t, "trace", view.trace, read_view_trace);
+  if (view.trace.axis == options::TraceAxis::CenterOfMass && !(scene.body.com.norm() > 0))
+    t->optional_table("trace")->fail(
+        "axis", "found axis = \"com\" for a body whose centre of mass is the fixed point, "
+                "expected \"R1\", \"R2\" or \"R3\" (com = [0, 0, 0] has no direction)");
   read_part(t, "geometry", view.geometry, read_view_geometry);
 }
 

@@ -7,7 +7,9 @@
 
 namespace toptrace::scene {
 
-void read_view_camera(const TableReader& table, options::CameraOptions& camera);
+// `k`: the unit vector against gravity, which about = "k" orbits.
+void read_view_camera(const TableReader& table, options::CameraOptions& camera,
+                      const glm::dvec3& k);
 void read_view_light(const TableReader& table, options::LightOptions& light);
 void read_view_style(const TableReader& table, options::StyleOptions& style);
 void read_view_show(const TableReader& table, options::ShowOptions& show);

@@ -47,7 +47,7 @@ std::string fingerprint(const scene::Sweep& sweep, const scene::SweepJob& job) {
 
 void write_result(const std::filesystem::path& file, const JobResult& r) {
   Json parameters = Json::object();
-  for (const auto& [key, value] : r.parameters) parameters[key] = value;
+  for (const auto& [key, value] : r.parameters) parameters[key] = Json::parse(value);
   const physics::RunReport& p = r.report;
   Json first = nullptr;
   if (p.first_maximum)
@@ -65,8 +65,12 @@ void write_result(const std::filesystem::path& file, const JobResult& r) {
                        {"k_dot_m_abs", p.drift.k_dot_m_abs},
                        {"K_norm_abs", p.drift.K_norm_abs},
                        {"orthogonality", p.drift.orthogonality},
-                       {"omega3_abs", p.drift.omega3_abs}}},
-                     {"theta_deg", {{"min", p.theta_min * kDeg}, {"max", p.theta_max * kDeg}}},
+                       {"omega3_abs", p.drift.omega3_abs},
+                       {"omega3_invariant", p.drift.omega3_invariant}}},
+                     {"theta_deg",
+                      {{"min", p.theta_min * kDeg},
+                       {"max", p.theta_max * kDeg},
+                       {"axis", r.theta_axis}}},
                      {"first_theta_max", first},
                      {"outputs", r.outputs}};
   write_file_atomically(file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
@@ -81,7 +85,7 @@ std::optional<JobResult> read_result(const std::filesystem::path& file) {
     r.folder = j.at("folder").get<std::string>();
     r.fingerprint = j.at("fingerprint").get<std::string>();
     for (const auto& [key, value] : j.at("parameters").items())
-      r.parameters.emplace_back(key, value.get<std::string>());
+      r.parameters.emplace_back(key, value.dump());
     r.integrator = j.at("integrator").get<std::string>();
     r.duration = j.at("duration_s").get<double>();
     r.dt = j.at("dt_s").get<double>();
@@ -90,9 +94,11 @@ std::optional<JobResult> read_result(const std::filesystem::path& file) {
     const Json& d = j.at("drift");
     p.drift = {number_or_nan(d.at("energy_rel")), number_or_nan(d.at("k_dot_m_abs")),
                number_or_nan(d.at("K_norm_abs")), number_or_nan(d.at("orthogonality")),
-               number_or_nan(d.at("omega3_abs"))};
-    p.theta_min = number_or_nan(j.at("theta_deg").at("min")) / kDeg;
-    p.theta_max = number_or_nan(j.at("theta_deg").at("max")) / kDeg;
+               number_or_nan(d.at("omega3_abs")), d.value("omega3_invariant", true)};
+    const Json& theta = j.at("theta_deg");
+    p.theta_min = number_or_nan(theta.at("min")) / kDeg;
+    p.theta_max = number_or_nan(theta.at("max")) / kDeg;
+    r.theta_axis = theta.value("axis", "R3");  // results written before the key said R3
     if (const Json& f = j.at("first_theta_max"); !f.is_null())
       p.first_maximum = physics::RunReport::Maximum{f.at("t_s").get<double>(),
                                                     f.at("theta_deg").get<double>() / kDeg};

@@ -20,10 +20,11 @@ struct JobResult {
   std::size_t job = 0;
   std::string folder;
   std::string fingerprint;
-  std::vector<std::pair<std::string, std::string>> parameters;  // key, value as TOML text
+  std::vector<std::pair<std::string, std::string>> parameters;  // key, value as JSON text
   std::string integrator;
   double duration = 0, dt = 0;
   physics::RunReport report;
+  std::string theta_axis = "R3";  // the body axis report's θ describes: "R1", "R2", "R3", "com"
   std::vector<std::string> outputs;  // files written, relative to the job's folder
 };
 

@@ -49,7 +49,8 @@ std::vector<std::string> result_fields(const JobResult& r) {
           number(p.theta_min * kDeg),
           number(p.theta_max * kDeg),
           m ? number(m->theta * kDeg) : "",
-          m ? number(m->t) : ""};
+          m ? number(m->t) : "",
+          r.theta_axis};
 }
 
 // The job's first PNG, small, for the page; the path relative to `dir`, or "".
@@ -73,7 +74,7 @@ std::string summary_header(const scene::Sweep& sweep) {
   for (const std::string& key : sweep.keys) (h += ',') += csv_field(key);
   return h +
          ",folder,energy_rel_drift,k_dot_m_drift,K_norm_drift,orthogonality_drift,omega3_drift,"
-         "theta_min_deg,theta_max_deg,first_theta_max_deg,first_theta_max_t_s";
+         "theta_min_deg,theta_max_deg,first_theta_max_deg,first_theta_max_t_s,theta_axis";
 }
 
 MergeResult merge_sweep(const scene::Sweep& sweep, const fs::path& dir) {
@@ -104,12 +105,13 @@ MergeResult merge_sweep(const scene::Sweep& sweep, const fs::path& dir) {
     const std::string thumb = thumbnail_of(dir, r);
     const auto& max = r.report.first_maximum;
     rows += fmt::format(
-        "<tr>{}<td>{}</td><td>|ΔE|/E ≤ {:.1e}<br>θ {:.2f}° … {:.2f}°{}</td>"
+        "<tr>{}<td>{}</td><td>|ΔE|/E ≤ {:.1e}<br>θ({}) {:.2f}° … {:.2f}°{}</td>"
         "<td><a href=\"{}\">{}</a></td></tr>\n",
         cells,
         thumb.empty() ? "(no picture)"
                       : fmt::format("<img src=\"{}\" alt=\"{}\">", thumb, r.folder),
-        r.report.drift.energy_rel, r.report.theta_min * kDeg, r.report.theta_max * kDeg,
+        r.report.drift.energy_rel, html_escape(r.theta_axis), r.report.theta_min * kDeg,
+        r.report.theta_max * kDeg,
         max ? fmt::format("<br>first θmax {:.3f}° at {:.4f} s", max->theta * kDeg, max->t) : "",
         html_escape(r.folder + "/result.json"), html_escape(r.folder));
   }

@@ -5,6 +5,7 @@
 #include "options/limits.hpp"
 #include "physics/run_report.hpp"
 #include "pipeline/render_plan.hpp"
+#include "pipeline/scene_axis.hpp"
 #include "sweep/job_result.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -37,13 +38,16 @@ JobResult run_one(const scene::Sweep& sweep, const fs::path& dir, const scene::S
   r.dt = s.simulation.dt.value_or(options::kDefaultSampleInterval);
   r.duration = s.simulation.duration;
   r.integrator = std::string(physics::method_name(s.simulation.integrator.method));
+  // θ of the axis the scene's pictures trace ([view.trace].axis), as they show it.
+  const pipeline::SceneAxis axis = pipeline::traced_axis_of(s);
+  r.theta_axis = axis.key;
   r.report = physics::report_run(physics::make_model(s.body, s.gravity), s.initial,
-                                 s.simulation.integrator, r.duration, r.dt);
+                                 s.simulation.integrator, r.duration, r.dt, axis.body);
   r.job = job.index;
   r.folder = job.folder;
   r.fingerprint = fingerprint(sweep, job);
   for (std::size_t i = 0; i < sweep.keys.size(); ++i)
-    r.parameters.emplace_back(sweep.keys[i], job.values[i]);
+    r.parameters.emplace_back(sweep.keys[i], job.values_json[i]);
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "physics/invariants.hpp"
+#include "physics/nutation_bounds.hpp"
 #include "physics/sampling.hpp"
 #include "viz/build_frame.hpp"
 #include "viz/hud.hpp"
@@ -51,31 +52,44 @@ double sweep_of(const physics::State& s, const TracedAxis& axis, const Exposure&
                 const options::StyleOptions& style) {
   if (style.cone_sectors <= 0 || style.cone_colors.size() < 2) return 0;
   const double spin =
-      s.omega.x() * axis.body.x + s.omega.y() * axis.body.y + s.omega.z() * axis.body.z;
+      s.omega.x() * axis.drawn.x + s.omega.y() * axis.drawn.y + s.omega.z() * axis.drawn.z;
   const double period_rad = sector_period(style.cone_sectors, style.cone_colors.size()) * 2 *
                             std::numbers::pi / style.cone_sectors;
   return shown_sweep_rad(spin, exposure, period_rad);
 }
 
-AxisView axis_view(const TracedAxis& axis, double sweep_rad) {
+AxisView axis_view(const TracedAxis& axis, double sweep_rad, const std::vector<double>& bounds) {
   AxisView v;
-  v.body = axis.body;
-  v.tip_label = axis.along_center_of_mass ? axis_name(axis) : "";
+  v.body = axis.drawn;
+  if (axis.body != axis.drawn) v.traced = axis.body;
+  // The tip is named where it is not the drawn body's own axis R3.
+  v.tip_label = axis.along_center_of_mass || v.traced ? axis_name(axis) : "";
   v.caption = axis_caption(axis);
   v.spin_sweep_rad = sweep_rad;
+  v.bound_angles = bounds;
   return v;
 }
 
 }  // namespace
 
+std::vector<double> bound_angles(const physics::Trajectory& trajectory, const TracedAxis& axis,
+                                 const options::TraceOptions& trace) {
+  if (!trace.bounds) return {};
+  const physics::NutationBounds b =
+      physics::nutation_bounds(trajectory, Eigen::Vector3d(axis.body.x, axis.body.y, axis.body.z));
+  if (b.range.min == b.range.max) return {b.range.min};
+  return {b.range.min, b.range.max};
+}
+
 FrameScene still_frame(const physics::Trajectory& trajectory, const options::ViewOptions& view,
                        double t, int image_height, const Exposure& exposure) {
-  const TracedAxis axis = traced_axis(trajectory.model());
+  const TracedAxis axis = traced_axis(trajectory.model(), view.trace.axis);
   const TracePoints trace = trace_points(trajectory, 0, t, 0.5, axis.body);
   const physics::State state = trajectory.at(t);
   return build_frame(rotation_of(state), k_of(trajectory), trace.points,
                      scaled_for_image(view, image_height), trace.times,
-                     axis_view(axis, sweep_of(state, axis, exposure, view.style)));
+                     axis_view(axis, sweep_of(state, axis, exposure, view.style),
+                               bound_angles(trajectory, axis, view.trace)));
 }
 
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory) {
@@ -106,7 +120,8 @@ AnimationFrames::AnimationFrames(const physics::Trajectory& trajectory,
       view_(scaled_for_image(view, image_height)),
       animation_(animation),
       duration_(duration),
-      axis_(traced_axis(trajectory.model())),
+      axis_(traced_axis(trajectory.model(), view.trace.axis)),
+      bounds_(bound_angles(trajectory, axis_, view.trace)),
       energy_errors_(sample_energy_errors(trajectory)) {
   if (!animation_.plot.empty())
     inset_ = std::make_unique<InsetChart>(trajectory, axis_, energy_errors_, animation_.plot,
@@ -145,7 +160,8 @@ std::string AnimationFrames::hud(std::int64_t k) const {
   // |ΔE|/E of the integrator's own states around t, not of the interpolated state drawn: the
   // interpolation's error in E (~1e-9) would hide the integrator's drift (1e-12 and less).
   return hud_text(trajectory_.model(), trajectory_.at(t), t,
-                  energy_error_at(trajectory_, energy_errors_, t), axis_.body);
+                  energy_error_at(trajectory_, energy_errors_, t), axis_.body,
+                  axis_.key == "R3" ? "" : axis_name(axis_));
 }
 
 double AnimationFrames::spin_sweep(std::int64_t k) const {
@@ -159,7 +175,8 @@ FrameScene AnimationFrames::frame(std::int64_t k) {
   const options::ViewOptions view = frame_view(view_, animation_, k);
   FrameScene frame =
       build_frame(rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
-                  axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style)));
+                  axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style),
+                            bounds_));
   if (inset_) frame.images.push_back(inset_->overlay(t));
   if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;

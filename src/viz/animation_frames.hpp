@@ -30,6 +30,11 @@ class InsetChart;
 FrameScene still_frame(const physics::Trajectory& trajectory, const options::ViewOptions& view,
                        double t, int image_height, const Exposure& exposure = {});
 
+// The angles from k of the circles θ1, θ2 a picture draws with [view.trace].bounds (one where
+// they coincide; none without): physics::nutation_bounds of the traced axis.
+std::vector<double> bound_angles(const physics::Trajectory& trajectory, const TracedAxis& axis,
+                                 const options::TraceOptions& trace);
+
 // |ΔE|/E of each of the trajectory's samples: the integrator's own states (not interpolated).
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory);
 // Those errors at time t: linear in t between the two samples around it.
@@ -70,6 +75,7 @@ class AnimationFrames {
   options::AnimationOptions animation_;
   double duration_ = 0;
   TracedAxis axis_;
+  std::vector<double> bounds_;         // bound_angles, rad
   std::vector<double> energy_errors_;  // per trajectory sample, for the HUD and the inset
   std::unique_ptr<InsetChart> inset_;  // [animation].plot; null without
   TracePoints trace_;                  // grown up to frame trace_frame_

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "viz/placement.hpp"
 #include "viz/sphere_grid.hpp"
@@ -114,6 +115,29 @@ void add_ground(FrameScene& f, const glm::dvec3& axis, const glm::dvec3& k,
   }
 }
 
+// The circle about k at the angle `theta` from it, dashed so it reads apart from the grid:
+// kDashes dashes of kDashFraction of their period each, one polyline per dash.
+void add_bound_circle(FrameScene& f, const glm::dvec3& k, double theta,
+                      const options::ViewOptions& o) {
+  constexpr int kDashes = 48, kPointsPerDash = 4;
+  constexpr double kDashFraction = 0.6;
+  if (std::sin(theta) < 1e-6) return;  // a point at the pole: nothing to draw
+  glm::dvec3 u, v;
+  complete_basis(k, u, v);
+  for (int d = 0; d < kDashes; ++d) {
+    Polyline dash;
+    dash.width_px = o.style.bounds_width_px;
+    dash.dim_back = o.trace.dim_back;
+    dash.colors = {o.style.bounds};
+    for (int p = 0; p < kPointsPerDash; ++p) {
+      const double phi = 2 * std::numbers::pi / kDashes * (d + kDashFraction * p / (kPointsPerDash - 1));
+      dash.points.emplace_back(std::cos(theta) * k +
+                               std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v));
+    }
+    f.lines.push_back(std::move(dash));
+  }
+}
+
 // Right of the unit sphere on screen, its middle level with the fixed point.
 glm::dvec3 default_gravity_anchor(const Camera& camera, const glm::dvec3& k) {
   const glm::dvec3 forward = glm::normalize(camera.target - camera.eye);
@@ -167,9 +191,10 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
   if (o.show.cone && g.body == options::BodyShape::Ellipsoid) add_ellipsoid(f, R, o);
   if (o.show.center_of_mass) add_center_of_mass(f, R, o);
   if (o.show.r3_axis) {
-    add_r3_axis(f, RB[2], o);
+    const glm::dvec3 tip = axis.traced ? R * *axis.traced : RB[2];
+    add_r3_axis(f, tip, o);
     if (o.show.labels && !axis.tip_label.empty())
-      f.labels.push_back({RB[2] * (1.0 + kLabelGap), glm::dvec2(0.0), axis.tip_label, o.style.label,
+      f.labels.push_back({tip * (1.0 + kLabelGap), glm::dvec2(0.0), axis.tip_label, o.style.label,
                           o.style.label_size_px});
   }
   if (o.show.fixed_point) {
@@ -217,6 +242,7 @@ FrameScene build_frame(const glm::dmat3& R, const glm::dvec3& k_in,
     for (auto& c : circles) c.dim_back = o.trace.dim_back;
     std::move(circles.begin(), circles.end(), std::back_inserter(f.lines));
   }
+  for (const double theta : axis.bound_angles) add_bound_circle(f, k, theta, o);
   if (o.show.trace) {
     Polyline line = trace_polyline(trace, trace_times, s, o.trace);
     if (!line.points.empty()) f.lines.push_back(std::move(line));

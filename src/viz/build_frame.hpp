@@ -2,8 +2,10 @@
 // From the body's state and the trace of R3 to the decoration list of one frame.
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "options/view_options.hpp"
 #include "viz/frame_scene.hpp"
@@ -14,13 +16,16 @@ struct State;
 
 namespace toptrace::viz {
 
-// The axis the body is drawn along and traced (viz/traced_axis.hpp), and its motion during the
-// frame's exposure. The default is R3, drawn as an instant.
+// The axis the body is drawn along and the one traced (viz/traced_axis.hpp), the body's motion
+// during the frame's exposure, and the circles the traced axis moves between. The default is
+// R3 for both, drawn as an instant, without circles.
 struct AxisView {
-  glm::dvec3 body{0.0, 0.0, 1.0};  // unit, body axes: the cone's axis, the rod and the trace
-  std::string tip_label;           // label at the tip ball ("z"); empty: none
-  std::string caption;             // image text naming the traced axis; empty: none
-  double spin_sweep_rad = 0;       // the body's turn about it during the exposure, rad
+  glm::dvec3 body{0.0, 0.0, 1.0};     // unit, body axes: the cone's axis (and the rod's)
+  std::optional<glm::dvec3> traced;   // unit, body axes: the rod and tip ball where not `body`
+  std::string tip_label;              // label at the tip ball ("z"); empty: none
+  std::string caption;                // image text naming the traced axis; empty: none
+  double spin_sweep_rad = 0;          // the body's turn about it during the exposure, rad
+  std::vector<double> bound_angles;   // circles about k at these angles from k, rad, dashed
 };
 
 // `trace` holds points on the unit sphere (tips of the axis), oldest first; `trace_times` is empty

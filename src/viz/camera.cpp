@@ -24,7 +24,7 @@ Camera Camera::from_options(const options::CameraOptions& o) {
     const double az = glm::radians(o.azimuth_deg);
     const double el = glm::radians(o.elevation_deg);
     const glm::dvec3 dir{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
-    c.eye = o.target + o.distance * dir;
+    c.eye = o.target + o.distance * (o.orbit_frame * dir);  // about e3, or about k
   }
   // Straight up or down: any up vector not parallel to the view works; keep e2 on screen.
   const glm::dvec3 forward = glm::normalize(c.target - c.eye);

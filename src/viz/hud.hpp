@@ -15,9 +15,11 @@ namespace toptrace::viz {
 
 // The HUD text of a frame, one line per quantity: t, θ (about k), φ̇ and ψ̇ (about k, rev/s) and
 // the relative energy error |ΔE|/E, laid out for a monospaced font. θ, φ̇, ψ̇ are those of the
-// traced body axis `axis` (body axes, unit: R3 by default, traced_axis.hpp).
+// traced body axis `axis` (body axes, unit: R3 by default, traced_axis.hpp); `axis_name`, when
+// given, names it on the θ line ("θ(z)   = ...") for an axis other than R3.
 std::string hud_text(const physics::Model& model, const physics::State& state, double t,
-                     double relative_energy_error, const glm::dvec3& axis = {0.0, 0.0, 1.0});
+                     double relative_energy_error, const glm::dvec3& axis = {0.0, 0.0, 1.0},
+                     const std::string& axis_name = "");
 
 // Appends one ScreenText holding `text` (lines separated by '\n') to frame.screen_texts, at
 // style.hud_margin_px from the top-left corner, in style.hud_size_px / hud_text / hud_box /

@@ -11,6 +11,8 @@ toptrace_add_test(physics_tests
     euler_forms_test.cpp
     sampling_test.cpp
     observables_test.cpp
+    observable_registry_test.cpp
+    nutation_bounds_test.cpp
     table1_test.cpp
     robustness_test.cpp
   LIBS toptrace_physics Boost::headers)

@@ -12,4 +12,5 @@ toptrace_add_test(scene_tests
     scene_variant_test.cpp
     sweep_file_test.cpp
     scene_physics_limits_test.cpp
+    euler_start_test.cpp
   LIBS toptrace_scene)

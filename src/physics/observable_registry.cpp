@@ -1,0 +1,213 @@
+#include "physics/observable_registry.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "physics/euler_angles.hpp"
+#include "physics/invariants.hpp"
+#include "physics/observables.hpp"
+
+namespace toptrace::physics {
+namespace {
+
+// What one sample offers the value functions.
+struct Sample {
+  double t = 0;
+  const State* state = nullptr;
+  Invariants invariants;  // when an entry needs them
+  double energy_error = 0;
+  double theta = 0, phi = 0, psi = 0;
+  double theta_dot = 0, phi_dot = 0, psi_dot = 0;
+};
+
+enum class Needs { Nothing, Invariants, Euler };
+
+struct Entry {
+  ObservableSpec spec;
+  Needs needs;
+  double (*value)(const Sample&);
+};
+
+template <int I, int J>
+double r_entry(const Sample& s) {
+  return s.state->R(I, J);
+}
+template <int I>
+double omega_entry(const Sample& s) {
+  return s.state->omega[I];
+}
+
+constexpr std::array kEntries = {
+    Entry{{"t", ObservableKind::Time, "time"},
+          Needs::Nothing,
+          [](const Sample& s) { return s.t; }},
+    Entry{{"theta", ObservableKind::Angle, "nutation angle θ: between R3 and k, in [0, π]"},
+          Needs::Euler,
+          [](const Sample& s) { return s.theta; }},
+    Entry{{"phi", ObservableKind::Angle, "precession angle φ about k, unwrapped"},
+          Needs::Euler,
+          [](const Sample& s) { return s.phi; }},
+    Entry{{"psi", ObservableKind::Angle, "proper rotation angle ψ about R3, unwrapped"},
+          Needs::Euler,
+          [](const Sample& s) { return s.psi; }},
+    Entry{{"theta_dot", ObservableKind::Rate, "nutation rate θ̇"},
+          Needs::Euler,
+          [](const Sample& s) { return s.theta_dot; }},
+    Entry{{"phi_dot", ObservableKind::Rate, "precession rate φ̇ about k"},
+          Needs::Euler,
+          [](const Sample& s) { return s.phi_dot; }},
+    Entry{{"psi_dot", ObservableKind::Rate, "proper rotation rate ψ̇ = Ω3 − φ̇ cosθ"},
+          Needs::Euler,
+          [](const Sample& s) { return s.psi_dot; }},
+    Entry{{"energy", ObservableKind::Energy, "E = ½ ΩᵀIΩ + b (Rᵀk, z(0)) (hb13)"},
+          Needs::Invariants,
+          [](const Sample& s) { return s.invariants.energy; }},
+    Entry{{"energy_error", ObservableKind::Dimensionless, "relative energy error |E − E0|/|E0|"},
+          Needs::Invariants,
+          [](const Sample& s) { return s.energy_error; }},
+    Entry{{"k_dot_m", ObservableKind::AngularMomentum, "(k, m) = (Rᵀk, IΩ) (hb13)"},
+          Needs::Invariants,
+          [](const Sample& s) { return s.invariants.k_dot_m; }},
+    Entry{{"R11", ObservableKind::MatrixEntry, "R row 1, column 1"}, Needs::Nothing, r_entry<0, 0>},
+    Entry{{"R12", ObservableKind::MatrixEntry, "R row 1, column 2"}, Needs::Nothing, r_entry<0, 1>},
+    Entry{{"R13", ObservableKind::MatrixEntry, "R row 1, column 3"}, Needs::Nothing, r_entry<0, 2>},
+    Entry{{"R21", ObservableKind::MatrixEntry, "R row 2, column 1"}, Needs::Nothing, r_entry<1, 0>},
+    Entry{{"R22", ObservableKind::MatrixEntry, "R row 2, column 2"}, Needs::Nothing, r_entry<1, 1>},
+    Entry{{"R23", ObservableKind::MatrixEntry, "R row 2, column 3"}, Needs::Nothing, r_entry<1, 2>},
+    Entry{{"R31", ObservableKind::MatrixEntry, "R row 3, column 1"}, Needs::Nothing, r_entry<2, 0>},
+    Entry{{"R32", ObservableKind::MatrixEntry, "R row 3, column 2"}, Needs::Nothing, r_entry<2, 1>},
+    Entry{{"R33", ObservableKind::MatrixEntry, "R row 3, column 3"}, Needs::Nothing, r_entry<2, 2>},
+    Entry{{"Omega1", ObservableKind::Rate, "Ω1, body axes"}, Needs::Nothing, omega_entry<0>},
+    Entry{{"Omega2", ObservableKind::Rate, "Ω2, body axes"}, Needs::Nothing, omega_entry<1>},
+    Entry{{"Omega3", ObservableKind::Rate, "Ω3, body axes"}, Needs::Nothing, omega_entry<2>},
+};
+
+constexpr std::array<ObservableSpec, kEntries.size()> kSpecs = [] {
+  std::array<ObservableSpec, kEntries.size()> specs{};
+  for (std::size_t i = 0; i < kEntries.size(); ++i) specs[i] = kEntries[i].spec;
+  return specs;
+}();
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// The branch of `raw` (+ 2πn) nearest to `predicted`.
+double nearest_branch(double raw, double predicted) {
+  return raw + kTwoPi * std::round((predicted - raw) / kTwoPi);
+}
+
+}  // namespace
+
+std::span<const ObservableSpec> observable_specs() {
+  return kSpecs;
+}
+
+std::optional<std::size_t> find_observable(std::string_view name) {
+  for (std::size_t i = 0; i < kSpecs.size(); ++i)
+    if (kSpecs[i].name == name) return i;
+  return std::nullopt;
+}
+
+std::string observable_names() {
+  std::string out;
+  for (const ObservableSpec& s : kSpecs) (out += out.empty() ? "" : ", ") += s.name;
+  return out;
+}
+
+std::string_view si_unit(ObservableKind kind) {
+  switch (kind) {
+    case ObservableKind::Time:
+      return "s";
+    case ObservableKind::Angle:
+      return "rad";
+    case ObservableKind::Rate:
+      return "rad/s";
+    case ObservableKind::Energy:
+      return "J";
+    case ObservableKind::AngularMomentum:
+      return "J s";
+    case ObservableKind::Dimensionless:
+    case ObservableKind::MatrixEntry:
+      break;
+  }
+  return "";
+}
+
+ObservableReader::ObservableReader(const Model& model, const State& initial,
+                                   std::vector<std::size_t> columns)
+    : model_(model),
+      frame_t_(frame_along_k(model.k).transpose()),
+      columns_(std::move(columns)) {
+  for (const std::size_t c : columns_) {
+    needs_euler_ = needs_euler_ || kEntries.at(c).needs == Needs::Euler;
+    needs_invariants_ = needs_invariants_ || kEntries.at(c).needs == Needs::Invariants;
+  }
+  const InvariantTracker tracker(model, initial);
+  energy0_ = tracker.initial().energy;
+  // |E0| as the issue of the column says; a run whose E0 is exactly 0 is measured against the
+  // scale of InvariantDrift::energy_rel (½ Ω0ᵀIΩ0 + |b|) instead of dividing by zero.
+  energy_scale_ = energy0_ != 0 ? std::abs(energy0_) : tracker.energy_scale();
+}
+
+void ObservableReader::update_euler(double t, const State& s) {
+  const Eigen::Matrix3d Rk = frame_t_ * s.R;  // the body relative to the lab frame along k
+  const Eigen::Vector3d A = Rk.col(2);         // R3 in that frame: (sθ sφ, −sθ cφ, cθ) (6.3)
+  const Eigen::Vector3d A_dot = Rk * Eigen::Vector3d(s.omega.y(), -s.omega.x(), 0);  // (hb9)
+  Euler e;
+  e.theta = std::atan2(std::hypot(A.x(), A.y()), A.z());
+  double phi = 0, psi = 0;
+  if (1 - std::abs(A.z()) >= kPoleTolerance) {
+    phi = std::atan2(A.x(), -A.y());
+    psi = std::atan2(Rk(2, 0), Rk(2, 1));
+  } else {
+    // Leaving (or passing) the pole, R3 moves along ∂R3/∂θ = ±(sφ, −cφ, 0): its azimuth is φ.
+    if (A_dot.x() != 0 || A_dot.y() != 0)
+      phi = std::atan2(A_dot.x(), -A_dot.y());
+    else
+      phi = has_previous_ ? euler_.phi : 0;
+    if (A.z() > 0) {  // θ = 0: R = Rz(φ + ψ)
+      psi = std::atan2(Rk(1, 0), Rk(0, 0)) - phi;
+    } else {  // θ = π: R11 = cos(φ − ψ), R12 = sin(φ − ψ)
+      psi = phi - std::atan2(Rk(0, 1), Rk(0, 0));
+    }
+  }
+  const double phi_dot = azimuth_rate(model_, s);
+  e.phi_dot = std::isfinite(phi_dot) ? phi_dot : 0;  // asleep at the pole: φ stays put
+  e.psi_dot = s.omega.z() - e.phi_dot * A.z();       // Ω3 = φ̇ cosθ + ψ̇ (6.3)
+  if (has_previous_) {
+    const double dt = t - t_previous_;
+    e.phi = nearest_branch(phi, euler_.phi + 0.5 * (euler_.phi_dot + e.phi_dot) * dt);
+    e.psi = nearest_branch(psi, euler_.psi + 0.5 * (euler_.psi_dot + e.psi_dot) * dt);
+  } else {
+    e.phi = std::remainder(phi, kTwoPi);
+    e.psi = std::remainder(psi, kTwoPi);
+  }
+  // Ω1 cosψ − Ω2 sinψ = θ̇ by (6.3), for any θ once φ and ψ are fixed as above.
+  e.theta_dot = s.omega.x() * std::cos(e.psi) - s.omega.y() * std::sin(e.psi);
+  euler_ = e;
+}
+
+void ObservableReader::read(double t, const State& s, std::vector<double>& out) {
+  Sample sample;
+  sample.t = t;
+  sample.state = &s;
+  if (needs_invariants_) {
+    sample.invariants = invariants(model_, s);
+    sample.energy_error = std::abs(sample.invariants.energy - energy0_) / energy_scale_;
+  }
+  if (needs_euler_) {
+    update_euler(t, s);
+    sample.theta = euler_.theta;
+    sample.phi = euler_.phi;
+    sample.psi = euler_.psi;
+    sample.theta_dot = euler_.theta_dot;
+    sample.phi_dot = euler_.phi_dot;
+    sample.psi_dot = euler_.psi_dot;
+  }
+  has_previous_ = true;
+  t_previous_ = t;
+  out.resize(columns_.size());
+  for (std::size_t i = 0; i < columns_.size(); ++i) out[i] = kEntries[columns_[i]].value(sample);
+}
+
+}  // namespace toptrace::physics
