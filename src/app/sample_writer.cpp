@@ -84,12 +84,12 @@ void SampleWriter::add(std::span<const double> row) {
 
 void SampleWriter::finish(const physics::InvariantDrift& drift) {
   if (format_ == SampleFormat::Json) {
-    const Json d = {{"energy_rel", drift.energy_rel},
-                    {"k_dot_m_abs", drift.k_dot_m_abs},
-                    {"K_norm_abs", drift.K_norm_abs},
-                    {"orthogonality", drift.orthogonality},
-                    {"omega3_abs", drift.omega3_abs},
-                    {"omega3_invariant", drift.omega3_invariant}};
+    Json d = {{"energy_rel", drift.energy_rel},
+              {"k_dot_m_abs", drift.k_dot_m_abs},
+              {"K_norm_abs", drift.K_norm_abs},
+              {"orthogonality", drift.orthogonality},
+              {"omega3_abs", drift.omega3_abs}};
+    d["omega3_invariant"] = drift.omega3_invariant;  // false: omega3_abs is no drift but motion
     buffer_ += "\n  ],\n  \"drift\": " + d.dump() + "\n}\n";
   }
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));

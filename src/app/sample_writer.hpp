@@ -20,10 +20,10 @@ inline constexpr const char* kSampleColumns = physics::kDefaultSampleColumns.dat
 struct SampleRunInfo {
   std::string scene;  // path of the scene file
   std::string title;
-  std::string motion;      // "custom", "sleeping", ...
-  std::string integrator;  // "adaptive", ...
-  double dt = 0;           // s
-  double duration = 0;     // s
+  std::string motion;                // "custom", "sleeping", ...
+  std::string integrator;            // "adaptive", ...
+  double dt = 0;                     // s
+  double duration = 0;               // s
   std::vector<std::string> columns;  // the header, names of physics::observable_specs(); empty:
                                      // kSampleColumns
 };

@@ -45,7 +45,8 @@ std::vector<std::size_t> parse_columns(const SimulateOptions& o) {
   const std::string_view list =
       o.columns_option->count() > 0 ? std::string_view(o.columns) : physics::kDefaultSampleColumns;
   std::vector<std::string_view> known;
-  for (const physics::ObservableSpec& spec : physics::observable_specs()) known.push_back(spec.name);
+  for (const physics::ObservableSpec& spec : physics::observable_specs())
+    known.push_back(spec.name);
   std::vector<std::size_t> columns;
   for (std::size_t start = 0; start <= list.size();) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
@@ -59,8 +60,9 @@ std::vector<std::size_t> parse_columns(const SimulateOptions& o) {
       std::string hint;
       if (near.size() == 1) hint = fmt::format(" (did you mean '{}'?)", near[0]);
       if (near.size() == 2) hint = fmt::format(" (did you mean '{}' or '{}'?)", near[0], near[1]);
-      throw InputError(fmt::format("--columns: found '{}'{}, expected comma-separated names from: {}",
-                                   name, hint, physics::observable_names()));
+      throw InputError(
+          fmt::format("--columns: found '{}'{}, expected comma-separated names from: {}", name,
+                      hint, physics::observable_names()));
     }
     if (std::find(columns.begin(), columns.end(), *index) != columns.end())
       throw InputError(fmt::format("--columns: found '{}' twice, expected each column once", name));
@@ -148,7 +150,8 @@ void run_simulate(const SimulateOptions& o) {
     write_file_atomically(
         o.output, [&](std::ostream& out) { simulate(s, dt, format, columns, out); }, "-o");
   } catch (const physics::IntegrationError& e) {  // -o leaves nothing; stdout has what came
-    throw RuntimeError(o.scene + ": " + e.what() + fmt::format(" (of {:g} s)", s.simulation.duration));
+    throw RuntimeError(o.scene + ": " + e.what() +
+                       fmt::format(" (of {:g} s)", s.simulation.duration));
   }
 }
 
@@ -167,10 +170,10 @@ void add_simulate_command(CLI::App& root) {
       ->check(CLI::IsMember({"csv", "json"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Write to FILE (atomically) instead of stdout");
-  o->columns_option = cmd->add_option(
-      "--columns", o->columns,
-      "Comma-separated columns, in this order (default: the header below): " +
-          physics::observable_names());
+  o->columns_option =
+      cmd->add_option("--columns", o->columns,
+                      "Comma-separated columns, in this order (default: the header below): " +
+                          physics::observable_names());
   cmd->footer(
       "Samples at t = 0, dt, 2dt, ... <= duration from the integrator's dense output. CSV header:\n"
       "  t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m\n"

@@ -12,11 +12,11 @@ namespace toptrace::figures {
 
 // One simulated motion behind a figure (a panel, a video).
 struct RunRecord {
-  std::string title;              // "n = 10 rev/s"
-  std::string integrator;         // "adaptive", …
-  double duration = 0;            // simulated, s
-  physics::InvariantDrift drift;  // over the samples drawn
-  std::string traced_axis = "R3";          // what its trace and θ describe: R1, R2, R3, com
+  std::string title;                         // "n = 10 rev/s"
+  std::string integrator;                    // "adaptive", …
+  double duration = 0;                       // simulated, s
+  physics::InvariantDrift drift;             // over the samples drawn
+  std::string traced_axis = "R3";            // what its trace and θ describe: R1, R2, R3, com
   std::array<double, 2> theta_bounds_deg{};  // θ1, θ2: the traced axis' angle to k, deg
   bool bounds_from_cubic = false;  // θ1, θ2 are the roots of the cubic in cos θ (a Lagrange
                                    // top's R3); else the integrated motion's extremes

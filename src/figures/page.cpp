@@ -52,8 +52,8 @@ std::string omega3_cell(const physics::InvariantDrift& d) {
 
 // θ1 … θ2 of the traced axis and where they come from.
 std::string bounds_cell(const RunRecord& r) {
-  return fmt::format("<td>{:.4f}° … {:.4f}° <small>({}; {})</small></td>",
-                     r.theta_bounds_deg[0], r.theta_bounds_deg[1], html_escape(r.traced_axis),
+  return fmt::format("<td>{:.4f}° … {:.4f}° <small>({}; {})</small></td>", r.theta_bounds_deg[0],
+                     r.theta_bounds_deg[1], html_escape(r.traced_axis),
                      r.bounds_from_cubic ? "roots of the cubic in cos θ from E, m<sub>ψ</sub>, "
                                            "m<sub>φ</sub>"
                                          : "extremes of the integrated motion");

@@ -19,10 +19,11 @@ RunRecord make_run_record(const std::string& title, const scene::Scene& scene,
   for (const physics::State& s : trajectory.states()) tracker.add(s);
   run.drift = tracker.drift();
   // The axis and circles the picture draws (viz::still_frame, viz::AnimationFrames).
-  const viz::TracedAxis axis = viz::traced_axis(trajectory.model(), scene.rendering.view.trace.axis);
+  const viz::TracedAxis axis =
+      viz::traced_axis(trajectory.model(), scene.rendering.view.trace.axis);
   run.traced_axis = axis.key;
-  const physics::NutationBounds bounds = physics::nutation_bounds(
-      trajectory, Eigen::Vector3d(axis.body.x, axis.body.y, axis.body.z));
+  const physics::NutationBounds bounds =
+      physics::nutation_bounds(trajectory, Eigen::Vector3d(axis.body.x, axis.body.y, axis.body.z));
   constexpr double kDeg = 180 / std::numbers::pi;
   run.theta_bounds_deg = {bounds.range.min * kDeg, bounds.range.max * kDeg};
   run.bounds_from_cubic = bounds.from_cubic;

@@ -18,8 +18,8 @@
 namespace toptrace::options {
 
 struct CameraOptions {
-  double azimuth_deg = 35.0;           // eye direction about e3, measured from e1 toward e2, deg
-  double elevation_deg = 20.0;         // eye direction above the e1-e2 plane, deg
+  double azimuth_deg = 35.0;    // eye direction about e3, measured from e1 toward e2, deg
+  double elevation_deg = 20.0;  // eye direction above the e1-e2 plane, deg
   // The frame the orbit angles are measured in (columns, lab axes): the lab frame, or with
   // [view.camera].about = "k" the lab frame turned so its third axis is k (azimuth about k from
   // its first axis, elevation above the plane ⟂ k).

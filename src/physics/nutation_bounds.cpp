@@ -8,24 +8,13 @@
 
 #include "physics/crossing.hpp"
 #include "physics/invariants.hpp"
+#include "physics/observables.hpp"
 #include "physics/sampling.hpp"
 
 namespace toptrace::physics {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// The angle between A = R a and k, in [0, π].
-double axis_angle(const Model& model, const State& s, const Eigen::Vector3d& a) {
-  const Eigen::Vector3d A = s.R * a;
-  return std::atan2(A.cross(model.k).norm(), A.dot(model.k));
-}
-
-// d/dt (A, k) = (k, R (Ω × a)) by (hb9): zero at the turning points of the angle, rising through
-// zero at its maxima.
-double axis_height_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {
-  return model.k.dot(s.R * s.omega.cross(a));
-}
 
 // f(u) = u̇² of lagrange_nutation_bounds, and the scales its round-off is measured against.
 struct NutationCubic {
@@ -109,7 +98,7 @@ std::optional<AngleRange> lagrange_nutation_bounds(const Model& model, const Sta
 AngleScan scan_axis_angle(Integrator& integrator, const Model& model, const State& initial,
                           const Eigen::Vector3d& axis, double t_end) {
   AngleScan scan;
-  scan.range.min = scan.range.max = axis_angle(model, initial, axis);
+  scan.range.min = scan.range.max = nutation_angle(model, initial, axis);
   const auto include = [&](double theta) {
     scan.range.min = std::min(scan.range.min, theta);
     scan.range.max = std::max(scan.range.max, theta);
@@ -134,7 +123,7 @@ AngleScan scan_axis_angle(Integrator& integrator, const Model& model, const Stat
           return axis_height_rate(model, integrator.state_at(x), axis);
         };
         const double t_turn = locate_crossing(f, t_prev, t, g_prev, g);
-        const double theta = axis_angle(model, integrator.state_at(t_turn), axis);
+        const double theta = nutation_angle(model, integrator.state_at(t_turn), axis);
         include(theta);
         if (rising && !scan.first_maximum) scan.first_maximum = AngleScan::Maximum{t_turn, theta};
       }
@@ -142,7 +131,7 @@ AngleScan scan_axis_angle(Integrator& integrator, const Model& model, const Stat
       t_prev = t;
     }
   }
-  if (t_end > 0) include(axis_angle(model, integrator.state_at(t_end), axis));
+  if (t_end > 0) include(nutation_angle(model, integrator.state_at(t_end), axis));
   return scan;
 }
 
@@ -151,7 +140,7 @@ AngleRange axis_angle_range(const Trajectory& trajectory, const Eigen::Vector3d&
   const std::vector<double>& times = trajectory.times();
   const std::vector<State>& states = trajectory.states();
   AngleRange range;
-  range.min = range.max = axis_angle(model, states.front(), axis);
+  range.min = range.max = nutation_angle(model, states.front(), axis);
   const auto include = [&](double theta) {
     range.min = std::min(range.min, theta);
     range.max = std::max(range.max, theta);
@@ -167,17 +156,18 @@ AngleRange axis_angle_range(const Trajectory& trajectory, const Eigen::Vector3d&
       const double t = (f_lo < 0) != (f_hi < 0) || f_lo == 0 || f_hi == 0
                            ? locate_crossing(f, times[i - 1], times[i], f_lo, f_hi)
                            : (std::abs(f_lo) < std::abs(f_hi) ? times[i - 1] : times[i]);
-      include(axis_angle(model, trajectory.at(t), axis));
+      include(nutation_angle(model, trajectory.at(t), axis));
     }
     g_prev = g;
   }
-  include(axis_angle(model, states.back(), axis));
+  include(nutation_angle(model, states.back(), axis));
   return range;
 }
 
 NutationBounds nutation_bounds(const Trajectory& trajectory, const Eigen::Vector3d& axis) {
   if ((axis - Eigen::Vector3d::UnitZ()).norm() <= 1e-12)
-    if (const auto cubic = lagrange_nutation_bounds(trajectory.model(), trajectory.states().front()))
+    if (const auto cubic =
+            lagrange_nutation_bounds(trajectory.model(), trajectory.states().front()))
       return {*cubic, true};
   return {axis_angle_range(trajectory, axis), false};
 }

@@ -17,8 +17,7 @@ struct Sample {
   const State* state = nullptr;
   Invariants invariants;  // when an entry needs them
   double energy_error = 0;
-  double theta = 0, phi = 0, psi = 0;
-  double theta_dot = 0, phi_dot = 0, psi_dot = 0;
+  EulerReading euler;  // when an entry needs it
 };
 
 enum class Needs { Nothing, Invariants, Euler };
@@ -39,27 +38,25 @@ double omega_entry(const Sample& s) {
 }
 
 constexpr std::array kEntries = {
-    Entry{{"t", ObservableKind::Time, "time"},
-          Needs::Nothing,
-          [](const Sample& s) { return s.t; }},
+    Entry{{"t", ObservableKind::Time, "time"}, Needs::Nothing, [](const Sample& s) { return s.t; }},
     Entry{{"theta", ObservableKind::Angle, "nutation angle θ: between R3 and k, in [0, π]"},
           Needs::Euler,
-          [](const Sample& s) { return s.theta; }},
+          [](const Sample& s) { return s.euler.theta; }},
     Entry{{"phi", ObservableKind::Angle, "precession angle φ about k, unwrapped"},
           Needs::Euler,
-          [](const Sample& s) { return s.phi; }},
+          [](const Sample& s) { return s.euler.phi; }},
     Entry{{"psi", ObservableKind::Angle, "proper rotation angle ψ about R3, unwrapped"},
           Needs::Euler,
-          [](const Sample& s) { return s.psi; }},
+          [](const Sample& s) { return s.euler.psi; }},
     Entry{{"theta_dot", ObservableKind::Rate, "nutation rate θ̇"},
           Needs::Euler,
-          [](const Sample& s) { return s.theta_dot; }},
+          [](const Sample& s) { return s.euler.theta_dot; }},
     Entry{{"phi_dot", ObservableKind::Rate, "precession rate φ̇ about k"},
           Needs::Euler,
-          [](const Sample& s) { return s.phi_dot; }},
+          [](const Sample& s) { return s.euler.phi_dot; }},
     Entry{{"psi_dot", ObservableKind::Rate, "proper rotation rate ψ̇ = Ω3 − φ̇ cosθ"},
           Needs::Euler,
-          [](const Sample& s) { return s.psi_dot; }},
+          [](const Sample& s) { return s.euler.psi_dot; }},
     Entry{{"energy", ObservableKind::Energy, "E = ½ ΩᵀIΩ + b (Rᵀk, z(0)) (hb13)"},
           Needs::Invariants,
           [](const Sample& s) { return s.invariants.energy; }},
@@ -135,9 +132,7 @@ std::string_view si_unit(ObservableKind kind) {
 
 ObservableReader::ObservableReader(const Model& model, const State& initial,
                                    std::vector<std::size_t> columns)
-    : model_(model),
-      frame_t_(frame_along_k(model.k).transpose()),
-      columns_(std::move(columns)) {
+    : model_(model), frame_t_(frame_along_k(model.k).transpose()), columns_(std::move(columns)) {
   for (const std::size_t c : columns_) {
     needs_euler_ = needs_euler_ || kEntries.at(c).needs == Needs::Euler;
     needs_invariants_ = needs_invariants_ || kEntries.at(c).needs == Needs::Invariants;
@@ -151,9 +146,9 @@ ObservableReader::ObservableReader(const Model& model, const State& initial,
 
 void ObservableReader::update_euler(double t, const State& s) {
   const Eigen::Matrix3d Rk = frame_t_ * s.R;  // the body relative to the lab frame along k
-  const Eigen::Vector3d A = Rk.col(2);         // R3 in that frame: (sθ sφ, −sθ cφ, cθ) (6.3)
+  const Eigen::Vector3d A = Rk.col(2);        // R3 in that frame: (sθ sφ, −sθ cφ, cθ) (6.3)
   const Eigen::Vector3d A_dot = Rk * Eigen::Vector3d(s.omega.y(), -s.omega.x(), 0);  // (hb9)
-  Euler e;
+  EulerReading e;
   e.theta = std::atan2(std::hypot(A.x(), A.y()), A.z());
   double phi = 0, psi = 0;
   if (1 - std::abs(A.z()) >= kPoleTolerance) {
@@ -197,12 +192,7 @@ void ObservableReader::read(double t, const State& s, std::vector<double>& out) 
   }
   if (needs_euler_) {
     update_euler(t, s);
-    sample.theta = euler_.theta;
-    sample.phi = euler_.phi;
-    sample.psi = euler_.psi;
-    sample.theta_dot = euler_.theta_dot;
-    sample.phi_dot = euler_.phi_dot;
-    sample.psi_dot = euler_.psi_dot;
+    sample.euler = euler_;
   }
   has_previous_ = true;
   t_previous_ = t;

@@ -53,6 +53,12 @@ std::string_view si_unit(ObservableKind kind);
 inline constexpr std::string_view kDefaultSampleColumns =
     "t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m";
 
+// The Euler angles about k of one state and their rates, as ObservableReader reads them.
+struct EulerReading {
+  double theta = 0, phi = 0, psi = 0;              // rad, φ and ψ unwrapped
+  double theta_dot = 0, phi_dot = 0, psi_dot = 0;  // rad/s
+};
+
 // Reads chosen observables from the states of one run, in time order (the unwrapping of φ and ψ
 // and energy_error depend on the run so far). No allocation per sample.
 class ObservableReader {
@@ -65,10 +71,6 @@ class ObservableReader {
   const std::vector<std::size_t>& columns() const { return columns_; }
 
  private:
-  struct Euler {
-    double theta = 0, phi = 0, psi = 0;              // rad, φ and ψ unwrapped
-    double theta_dot = 0, phi_dot = 0, psi_dot = 0;  // rad/s
-  };
   void update_euler(double t, const State& s);
 
   Model model_;
@@ -80,7 +82,7 @@ class ObservableReader {
   bool needs_invariants_ = false;
   bool has_previous_ = false;
   double t_previous_ = 0;
-  Euler euler_;
+  EulerReading euler_;
 };
 
 }  // namespace toptrace::physics

@@ -52,6 +52,10 @@ double axis_height_rate(const Model& model, const State& s) {
   return model.k.dot(s.R * w_cross_e3);
 }
 
+double axis_height_rate(const Model& model, const State& s, const Eigen::Vector3d& a) {
+  return model.k.dot(s.R * s.omega.cross(a));  // (hb9)
+}
+
 std::optional<Event> find_first_rising(Integrator& integrator, const EventFunction& g, double t_max,
                                        const EventOptions& options) {
   const auto checked = [&](double t, double value) {

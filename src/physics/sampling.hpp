@@ -30,8 +30,10 @@ std::optional<Event> find_first_rising(Integrator& integrator, const EventFuncti
                                        const EventOptions& options = {});
 
 // d/dt (R3, k) = (k, R (Ω × e3)): zero at turning points of the nutation angle. It rises through
-// zero at a maximum of the angle between R3 and k.
+// zero at a maximum of the angle between R3 and k. The same for any body axis a (unit, body
+// axes): d/dt (R a, k) = (k, R (Ω × a)) (hb9).
 double axis_height_rate(const Model& model, const State& s);
+double axis_height_rate(const Model& model, const State& s, const Eigen::Vector3d& a);
 
 // Samples on a grid fine enough to interpolate anywhere to ~1e-9 rad: the spacing keeps
 // |Ω| Δt ≤ max_angle_per_sample. `at(t)` is cubic Hermite in R and Ω, re-orthonormalised.

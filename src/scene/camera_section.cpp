@@ -12,13 +12,13 @@ namespace toptrace::scene {
 namespace {
 
 constexpr std::array<std::string_view, 10> kCameraKeys = {
-    "about", "azimuth", "elevation",    "distance",         "position",
-    "target", "up",     "fov",          "orthographic", "ortho_half_height"};
+    "about",  "azimuth", "elevation", "distance",     "position",
+    "target", "up",      "fov",       "orthographic", "ortho_half_height"};
 constexpr std::array<std::string_view, 4> kOrbitKeys = {"about", "azimuth", "elevation",
                                                         "distance"};
 constexpr std::array<std::string_view, 2> kAboutNames = {"e3", "k"};
 constexpr double kDefaultTargetHeight = 0.22;  // world units along the orbit's pole
-constexpr double kMaxDistance = 1000;  // world units (the sphere has radius 1)
+constexpr double kMaxDistance = 1000;          // world units (the sphere has radius 1)
 
 }  // namespace
 

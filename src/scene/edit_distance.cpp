@@ -11,9 +11,9 @@ namespace {
 
 // Words that name a quantity on their own: a key made of these means something, it is no typo.
 constexpr std::array<std::string_view, 24> kQuantityWords = {
-    "alpha", "beta",    "gamma", "delta", "epsilon", "zeta",    "eta", "theta",
-    "iota",  "kappa",   "lambda", "mu",   "nu",      "xi",      "omicron", "rho",
-    "sigma", "tau",     "upsilon", "phi", "chi",     "psi",     "omega", "dot"};
+    "alpha", "beta",  "gamma",   "delta", "epsilon", "zeta", "eta",     "theta",
+    "iota",  "kappa", "lambda",  "mu",    "nu",      "xi",   "omicron", "rho",
+    "sigma", "tau",   "upsilon", "phi",   "chi",     "psi",  "omega",   "dot"};
 
 // Lower-case words of a key: split at '_' (and any other non-alphanumeric) and between letters
 // and digits.
@@ -30,7 +30,8 @@ std::vector<std::string> words_of(std::string_view key) {
       flush();
       continue;
     }
-    if (!word.empty() && (std::isdigit(c) != 0) != (std::isdigit(static_cast<unsigned char>(word.back())) != 0))
+    if (!word.empty() &&
+        (std::isdigit(c) != 0) != (std::isdigit(static_cast<unsigned char>(word.back())) != 0))
       flush();
     word += static_cast<char>(std::tolower(c));
   }

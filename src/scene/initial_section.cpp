@@ -222,7 +222,7 @@ void read_euler(const TableReader& t, const GravityInput& g, Scene& scene) {
   r.theta_dot = t.required_number("theta_dot", Quantity::AngularVelocity);
   r.phi_dot = t.required_number("phi_dot", Quantity::AngularVelocity);
   r.psi_dot = t.required_number("psi_dot", Quantity::AngularVelocity);
-  scene.initial.R = physics::rotation_from_euler(e);     // (6.3)
+  scene.initial.R = physics::rotation_from_euler(e);            // (6.3)
   scene.initial.omega = physics::omega_from_euler_rates(e, r);  // (6.3)
 }
 

@@ -18,10 +18,10 @@
 namespace toptrace::scene {
 
 struct SweepJob {
-  std::size_t index = 0;            // 0-based, in the order of the combinations
-  std::string folder;               // "job-0003": the job's folder in the output folder
-  SceneVariant variant;             // the keys and this job's values
-  std::vector<std::string> values;  // each value as TOML text, in the sweep's key order
+  std::size_t index = 0;                 // 0-based, in the order of the combinations
+  std::string folder;                    // "job-0003": the job's folder in the output folder
+  SceneVariant variant;                  // the keys and this job's values
+  std::vector<std::string> values;       // each value as TOML text, in the sweep's key order
   std::vector<std::string> values_json;  // the same values as JSON text ("10 rev/s" as a string)
 };
 

@@ -28,6 +28,39 @@ std::string quoted(std::string_view s) {
 
 // The file a value was written in: the scene's own, or another one for a value set by a figure's
 // or a sweep's variant (scene_variant.hpp), whose nodes keep where they were written.
+
+std::string plain_key(std::string_view key) {
+  return std::string(key);
+}
+
+std::string json_string(std::string_view text) {
+  std::ostringstream out;
+  out << toml::json_formatter(toml::value<std::string>(std::string(text)));
+  return out.str();
+}
+
+// An array as [a, b] and a table as `open` key `between` value, ... `close`, each element written
+// by `value` and each key by `key`; nothing for any other node.
+std::optional<std::string> compound_text(const toml::node& node, std::string_view open,
+                                         std::string_view between, std::string_view close,
+                                         std::string (*key)(std::string_view),
+                                         std::string (*value)(const toml::node&)) {
+  if (const auto* a = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) (text += i ? ", " : "") += value((*a)[i]);
+    return text + "]";
+  }
+  const auto* t = node.as_table();
+  if (!t) return std::nullopt;
+  std::string text(open);
+  bool first = true;
+  for (auto&& [k, v] : *t) {
+    ((text += first ? "" : ", ") += key(k.str())) += between;
+    text += value(v);
+    first = false;
+  }
+  return text + std::string(close);
+}
 }  // namespace
 
 toml::table parse_toml(std::string_view text, std::string_view file) {
@@ -71,50 +104,19 @@ std::string toml_value_text(const toml::node& node) {
     if (std::isfinite(x) && text.find_first_of(".e") == std::string::npos) text += ".0";
     return text;
   }
-  if (const auto* a = node.as_array()) {
-    std::string text = "[";
-    for (std::size_t i = 0; i < a->size(); ++i) (text += i ? ", " : "") += toml_value_text((*a)[i]);
-    return text + "]";
-  }
-  if (const auto* t = node.as_table()) {
-    std::string text = "{ ";
-    bool first = true;
-    for (auto&& [key, value] : *t) {
-      (text += first ? "" : ", ") += std::string(key.str()) + " = " + toml_value_text(value);
-      first = false;
-    }
-    return text + " }";
-  }
+  if (auto text = compound_text(node, "{ ", " = ", " }", plain_key, toml_value_text)) return *text;
   std::ostringstream out;
   node.visit([&out](const auto& n) { out << toml::toml_formatter(n, toml::format_flags::none); });
   return out.str();
 }
 
 std::string toml_value_json(const toml::node& node) {
-  const auto json_string = [](std::string_view text) {
-    std::ostringstream out;
-    out << toml::json_formatter(toml::value<std::string>(std::string(text)));
-    return out.str();
-  };
   if (const auto* f = node.as_floating_point())
     return std::isfinite(f->get()) ? fmt::format("{}", f->get()) : "null";
   if (const auto* i = node.as_integer()) return std::to_string(i->get());
   if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
   if (const auto* str = node.as_string()) return json_string(str->get());
-  if (const auto* a = node.as_array()) {
-    std::string text = "[";
-    for (std::size_t k = 0; k < a->size(); ++k) (text += k ? ", " : "") += toml_value_json((*a)[k]);
-    return text + "]";
-  }
-  if (const auto* t = node.as_table()) {
-    std::string text = "{";
-    bool first = true;
-    for (auto&& [key, value] : *t) {
-      (text += first ? "" : ", ") += json_string(key.str()) + ": " + toml_value_json(value);
-      first = false;
-    }
-    return text + "}";
-  }
+  if (auto text = compound_text(node, "{", ": ", "}", json_string, toml_value_json)) return *text;
   return json_string(toml_value_text(node));  // a date or time
 }
 

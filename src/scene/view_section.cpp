@@ -61,8 +61,9 @@ void read_view(const TableReader& root, Scene& scene) {
   read_part(t, "trace", view.trace, read_view_trace);
   if (view.trace.axis == options::TraceAxis::CenterOfMass && !(scene.body.com.norm() > 0))
     t->optional_table("trace")->fail(
-        "axis", "found axis = \"com\" for a body whose centre of mass is the fixed point, "
-                "expected \"R1\", \"R2\" or \"R3\" (com = [0, 0, 0] has no direction)");
+        "axis",
+        "found axis = \"com\" for a body whose centre of mass is the fixed point, "
+        "expected \"R1\", \"R2\" or \"R3\" (com = [0, 0, 0] has no direction)");
   read_part(t, "geometry", view.geometry, read_view_geometry);
 }
 

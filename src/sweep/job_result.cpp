@@ -52,6 +52,8 @@ void write_result(const std::filesystem::path& file, const JobResult& r) {
   Json first = nullptr;
   if (p.first_maximum)
     first = {{"t_s", p.first_maximum->t}, {"theta_deg", p.first_maximum->theta * kDeg}};
+  const Json theta = {
+      {"min", p.theta_min * kDeg}, {"max", p.theta_max * kDeg}, {"axis", r.theta_axis}};
   const Json json = {{"job", r.job},
                      {"folder", r.folder},
                      {"fingerprint", r.fingerprint},
@@ -67,10 +69,7 @@ void write_result(const std::filesystem::path& file, const JobResult& r) {
                        {"orthogonality", p.drift.orthogonality},
                        {"omega3_abs", p.drift.omega3_abs},
                        {"omega3_invariant", p.drift.omega3_invariant}}},
-                     {"theta_deg",
-                      {{"min", p.theta_min * kDeg},
-                       {"max", p.theta_max * kDeg},
-                       {"axis", r.theta_axis}}},
+                     {"theta_deg", theta},
                      {"first_theta_max", first},
                      {"outputs", r.outputs}};
   write_file_atomically(file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });

@@ -24,7 +24,7 @@ struct JobResult {
   std::string integrator;
   double duration = 0, dt = 0;
   physics::RunReport report;
-  std::string theta_axis = "R3";  // the body axis report's θ describes: "R1", "R2", "R3", "com"
+  std::string theta_axis = "R3";     // the body axis report's θ describes: "R1", "R2", "R3", "com"
   std::vector<std::string> outputs;  // files written, relative to the job's folder
 };
 

@@ -173,10 +173,9 @@ FrameScene AnimationFrames::frame(std::int64_t k) {
   const double t = time(k);
   const physics::State state = trajectory_.at(t);
   const options::ViewOptions view = frame_view(view_, animation_, k);
-  FrameScene frame =
-      build_frame(rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
-                  axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style),
-                            bounds_));
+  FrameScene frame = build_frame(
+      rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
+      axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style), bounds_));
   if (inset_) frame.images.push_back(inset_->overlay(t));
   if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;

@@ -130,7 +130,8 @@ void add_bound_circle(FrameScene& f, const glm::dvec3& k, double theta,
     dash.dim_back = o.trace.dim_back;
     dash.colors = {o.style.bounds};
     for (int p = 0; p < kPointsPerDash; ++p) {
-      const double phi = 2 * std::numbers::pi / kDashes * (d + kDashFraction * p / (kPointsPerDash - 1));
+      const double phi =
+          2 * std::numbers::pi / kDashes * (d + kDashFraction * p / (kPointsPerDash - 1));
       dash.points.emplace_back(std::cos(theta) * k +
                                std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v));
     }

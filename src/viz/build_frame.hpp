@@ -20,12 +20,12 @@ namespace toptrace::viz {
 // during the frame's exposure, and the circles the traced axis moves between. The default is
 // R3 for both, drawn as an instant, without circles.
 struct AxisView {
-  glm::dvec3 body{0.0, 0.0, 1.0};     // unit, body axes: the cone's axis (and the rod's)
-  std::optional<glm::dvec3> traced;   // unit, body axes: the rod and tip ball where not `body`
-  std::string tip_label;              // label at the tip ball ("z"); empty: none
-  std::string caption;                // image text naming the traced axis; empty: none
-  double spin_sweep_rad = 0;          // the body's turn about it during the exposure, rad
-  std::vector<double> bound_angles;   // circles about k at these angles from k, rad, dashed
+  glm::dvec3 body{0.0, 0.0, 1.0};    // unit, body axes: the cone's axis (and the rod's)
+  std::optional<glm::dvec3> traced;  // unit, body axes: the rod and tip ball where not `body`
+  std::string tip_label;             // label at the tip ball ("z"); empty: none
+  std::string caption;               // image text naming the traced axis; empty: none
+  double spin_sweep_rad = 0;         // the body's turn about it during the exposure, rad
+  std::vector<double> bound_angles;  // circles about k at these angles from k, rad, dashed
 };
 
 // `trace` holds points on the unit sphere (tips of the axis), oldest first; `trace_times` is empty

@@ -22,8 +22,8 @@ std::string hud_text(const physics::Model& model, const physics::State& state, d
   // For the monospaced HUD font: names padded to 6 cells, numbers right-aligned at the
   // decimal point. φ̇, ψ̇ are φ, ψ + U+0307 (combining dot above), centred by the overlay.
   // "θ(R₁)" fills 5 of the 7 cells before '=' (a subscript is one cell).
-  const std::string theta_name = axis_name.empty() ? "θ      " : "θ(" + axis_name + ")  " +
-                                                                  (axis_name == "z" ? " " : "");
+  const std::string theta_name =
+      axis_name.empty() ? "θ      " : "θ(" + axis_name + ")  " + (axis_name == "z" ? " " : "");
   return fmt::format(
       "t      = {:7.3f} s\n{}= {:6.2f}°\nφ̇      = {:7.3f} rev/s\nψ̇      = {:7.3f} rev/s\n"
       "|ΔE|/E = {:7.1e}",

@@ -21,7 +21,7 @@ physics::State state_with_nan() {
 TEST(SampleWriter, JsonWritesNonFiniteAsNullAndStaysValid) {
   std::ostringstream out;
   SampleWriter w(out, SampleFormat::Json,
-                 {"a \"quoted\"\\path.toml", "t\tab", "custom", "rk4", 0.5, 1.0});
+                 {"a \"quoted\"\\path.toml", "t\tab", "custom", "rk4", 0.5, 1.0, {}});
   w.add(0.0, physics::State{}, {0.25, 0.125, 1, 0, 0});
   w.add(0.5, state_with_nan(), {std::numeric_limits<double>::quiet_NaN(), 0.125, 1, 0, 0});
   w.finish({});

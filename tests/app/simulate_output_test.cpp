@@ -130,5 +130,76 @@ TEST_F(SimulateOutput, JsonHasTheDocumentedShapeAndTheCsvNumbers) {
   }
 }
 
+// --columns: the header is exactly the names given, in that order, with the values of each; a
+// textbook start reads back as given at t = 0 (θ = 30°, φ̇ = 0.5 rev/s, ψ̇ = 12 rev/s).
+TEST_F(SimulateOutput, ColumnsAreTheNamesGivenInTheirOrder) {
+  const std::string euler =
+      dir.write("euler.toml",
+                "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n[initial]\n"
+                "motion = \"euler\"\ntheta = \"30 deg\"\ntheta_dot = 0.1\nphi_dot = \"0.5 rev/s\"\n"
+                "psi_dot = \"12 rev/s\"\n[simulation]\nduration = 1.0\ntolerance = 1e-12\n")
+          .string();
+  const RunResult r = run_toptrace("simulate " + euler +
+                                   " --dt 0.25 --columns psi_dot,t,theta,phi_dot,energy_error,R33");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv csv = parse_csv(r.out);
+  EXPECT_EQ(csv.header, "psi_dot,t,theta,phi_dot,energy_error,R33");
+  ASSERT_EQ(csv.rows.size(), 5u);
+  const std::vector<double>& r0 = csv.rows[0];
+  ASSERT_EQ(r0.size(), 6u);
+  constexpr double kPi = 3.14159265358979323846;
+  EXPECT_NEAR(r0[0], 24 * kPi, 1e-11);
+  EXPECT_EQ(r0[1], 0.0);
+  EXPECT_NEAR(r0[2], kPi / 6, 1e-15);
+  EXPECT_NEAR(r0[3], kPi, 1e-12);
+  EXPECT_EQ(r0[4], 0.0);
+  EXPECT_NEAR(r0[5], std::cos(kPi / 6), 1e-15);
+  for (const auto& row : csv.rows) EXPECT_LT(row[4], 1e-9);  // tolerance 1e-12
+  // The same columns in JSON; spaces after the commas are fine.
+  const RunResult j =
+      run_toptrace("simulate " + euler + " --dt 0.25 --format json --columns \"t, theta_dot\"");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const nlohmann::json doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc.at("columns"), (nlohmann::json{"t", "theta_dot"}));
+  EXPECT_NEAR(doc.at("rows")[0][1].get<double>(), 0.1, 1e-14);
+  // Without --columns the header is the default one, byte for byte.
+  EXPECT_EQ(parse_csv(run_toptrace("simulate " + euler + " --dt 0.5").out).header, kHeader);
+}
+
+TEST_F(SimulateOutput, BadColumnsAreBadInputNamingTheColumn) {
+  struct Case {
+    std::string list, says;
+  };
+  for (const Case& c : {Case{"t,tehta", "--columns: found 'tehta' (did you mean 'theta'?)"},
+                        Case{"t,omega1", "did you mean 'Omega1'?"},
+                        Case{"t,theta,t", "found 't' twice"}, Case{"t,,theta", "found ''"}}) {
+    const RunResult r = run_toptrace("simulate " + scene + " --columns '" + c.list + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.list << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "") << c.list;  // refused before anything is written
+  }
+  const RunResult r = run_toptrace("simulate " + scene + " --columns t,psi_dto");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected comma-separated names from: t, theta, phi, psi, theta_dot"),
+            std::string::npos)
+      << r.err;
+}
+
+// The drift summary reports |ΔΩ3| only where Ω3 is an invariant.
+TEST_F(SimulateOutput, DriftSaysWhenOmega3IsNoInvariant) {
+  const std::string asym =
+      dir.write("asym.toml",
+                "[body]\ninertia = [2e-3, 3e-3, 1.6e-3]\nmass = 0.2\ncom = [0.01, -0.02, 0.05]\n"
+                "[initial]\nomega = [1.5, -0.8, 25.0]\n[simulation]\nduration = 0.5\n")
+          .string();
+  const RunResult a = run_toptrace("simulate " + asym + " --format json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.err.find("Omega3 is not an invariant of this body"), std::string::npos) << a.err;
+  EXPECT_FALSE(nlohmann::json::parse(a.out).at("drift").at("omega3_invariant").get<bool>());
+  const RunResult top = run_toptrace("simulate " + scene + " --format json");
+  EXPECT_NE(top.err.find("max |dOmega3|"), std::string::npos) << top.err;
+  EXPECT_TRUE(nlohmann::json::parse(top.out).at("drift").at("omega3_invariant").get<bool>());
+}
+
 }  // namespace
 }  // namespace toptrace::app

@@ -18,5 +18,5 @@ target_compile_definitions(figure_set_tests PRIVATE
 add_dependencies(figure_set_tests toptrace)
 
 toptrace_add_test(figures_tests
-  SOURCES scene_caption_test.cpp image_sheet_test.cpp figure_input_test.cpp
+  SOURCES scene_caption_test.cpp image_sheet_test.cpp figure_input_test.cpp trace_figure_test.cpp
   LIBS toptrace_figures)

@@ -201,16 +201,38 @@ TEST(FigureFrequency, CasesAToEAreTheFiveOfTheText) {
 }
 
 // The 3D figures' traces, from the integration: the geometry each motion must keep.
+// The numeric columns; the last one names the traced axis, R3 for every paper figure.
 std::vector<std::vector<double>> trace_rows(const std::string& name) {
   const testing::CsvFile csv = read_csv(set_dir() / (name + ".csv"));
-  EXPECT_EQ(csv.header, "panel,t_s,x,y,z,angle_to_k_deg");
+  EXPECT_EQ(csv.header, "panel,t_s,x,y,z,angle_to_k_deg,axis");
   std::vector<std::vector<double>> rows;
   for (const auto& row : csv.rows) {
     std::vector<double> v;
-    for (const std::string& f : row) v.push_back(std::stod(f));
+    for (std::size_t i = 0; i + 1 < row.size(); ++i) v.push_back(std::stod(row[i]));
+    EXPECT_EQ(row.back(), "R3");
     rows.push_back(v);
   }
   return rows;
+}
+
+// Each awakened panel's run records R3's circles: the roots of the cubic, 0 and θmax (an19).
+TEST(FigureTraces, AwakenedRunsRecordTheirBoundsFromTheCubic) {
+  const nlohmann::json manifest = testing::read_json(set_dir() / "figures.json");
+  const nlohmann::json& fig = testing::figure_entry(manifest, "fig-awakened");
+  const std::vector<int> spins = {1, 10, 20, 26};
+  ASSERT_EQ(fig.at("runs").size(), spins.size());
+  for (std::size_t i = 0; i < spins.size(); ++i) {
+    const nlohmann::json& run = fig.at("runs")[i];
+    const Awakened top{Cone{}, static_cast<double>(spins[i])};
+    EXPECT_EQ(run.at("traced_axis"), "R3");
+    EXPECT_EQ(run.at("theta_bounds_from"), "cubic");
+    EXPECT_NEAR(run.at("theta_bounds_deg")[0].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(run.at("theta_bounds_deg")[1].get<double>(), top.theta_max() * kDeg, 1e-7);
+    EXPECT_TRUE(run.at("drift").at("omega3_invariant").get<bool>());
+  }
+  // Every run of every figure (3D panels, videos) records its circles.
+  for (const nlohmann::json& f : manifest.at("figures"))
+    for (const nlohmann::json& run : f.at("runs")) EXPECT_TRUE(run.contains("theta_bounds_deg"));
 }
 
 TEST(FigureTraces, HorizontalTraceStaysInThePlaneOrthogonalToK) {

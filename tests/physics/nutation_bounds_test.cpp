@@ -46,7 +46,9 @@ TEST(NutationBounds, LagrangeTopIntegratedExtremesAreTheRootsOfTheCubic) {
   const std::vector<Start> starts = {
       {"inside the band", Eigen::Vector3d::UnitZ(), {0.3, 0.5, 0.0}, {0.5, 1.0, 2 * kPi * 10}},
       {"cusps", Eigen::Vector3d::UnitZ(), {0.0, kPi / 6, 0.0}, {0.0, 0.0, 2 * kPi * 6}},
-      {"tilted k", Eigen::Vector3d(0.4, -0.2, 0.89).normalized(), {1.0, 1.2, -0.7},
+      {"tilted k",
+       Eigen::Vector3d(0.4, -0.2, 0.89).normalized(),
+       {1.0, 1.2, -0.7},
        {-0.8, 2.0, 2 * kPi * 5}},
       {"below the horizontal", Eigen::Vector3d::UnitZ(), {0.0, 2.4, 0.0}, {0.6, -0.5, 2 * kPi * 3}},
   };

@@ -25,16 +25,16 @@ std::vector<std::size_t> columns_of(const std::vector<std::string>& names) {
   return out;
 }
 
-const std::vector<std::string> kEuler = {"theta",     "phi",     "psi",
-                                         "theta_dot", "phi_dot", "psi_dot"};
+const std::vector<std::string> kEuler = {"theta", "phi", "psi", "theta_dot", "phi_dot", "psi_dot"};
 
 TEST(ObservableRegistry, HoldsExactlyTheNamesOfTheIssueWithTheirKinds) {
   std::set<std::string> names;
   for (const ObservableSpec& s : observable_specs()) names.insert(std::string(s.name));
-  const std::set<std::string> wanted = {
-      "t",     "theta", "phi",    "psi",    "theta_dot", "phi_dot", "psi_dot", "energy",
-      "energy_error", "k_dot_m", "R11", "R12", "R13", "R21", "R22", "R23",
-      "R31",   "R32",   "R33",    "Omega1", "Omega2",    "Omega3"};
+  const std::set<std::string> wanted = {"t",       "theta",   "phi",    "psi",          "theta_dot",
+                                        "phi_dot", "psi_dot", "energy", "energy_error", "k_dot_m",
+                                        "R11",     "R12",     "R13",    "R21",          "R22",
+                                        "R23",     "R31",     "R32",    "R33",          "Omega1",
+                                        "Omega2",  "Omega3"};
   EXPECT_EQ(names, wanted);
   EXPECT_EQ(observable_specs().size(), wanted.size());  // no name twice
   EXPECT_EQ(observable_specs()[*find_observable("theta")].kind, ObservableKind::Angle);
@@ -54,8 +54,8 @@ TEST(ObservableRegistry, EulerAnglesAndRatesReadBackAtTheStartAboutATiltedK) {
   EXPECT_LT((Q * Eigen::Vector3d::UnitZ() - k).norm(), 1e-15);
   EXPECT_LT((Q.transpose() * Q - Eigen::Matrix3d::Identity()).norm(), 1e-15);
   EXPECT_NEAR(Q.determinant(), 1.0, 1e-15);
-  for (const EulerAngles e : {EulerAngles{0.4, 0.7, -2.1}, EulerAngles{-3.0, 2.9, 1.2},
-                              EulerAngles{2.5, 0.05, 0.3}}) {
+  for (const EulerAngles e :
+       {EulerAngles{0.4, 0.7, -2.1}, EulerAngles{-3.0, 2.9, 1.2}, EulerAngles{2.5, 0.05, 0.3}}) {
     const EulerRates r{-1.3, 0.25, 40.0};
     State s;
     s.R = Q * rotation_from_euler(e);
@@ -134,8 +134,7 @@ TEST(ObservableRegistry, UnwrappedAnglesAreContinuousAndTheRatesAreTheirDerivati
     local.read(t, s[1], mid);
     local.read(t + h, s[2], hi);
     for (std::size_t c = 0; c < 3; ++c)
-      EXPECT_NEAR((hi[c] - lo[c]) / (2 * h), mid[c + 3],
-                  1e-4 * std::max(1.0, std::abs(mid[c + 3])))
+      EXPECT_NEAR((hi[c] - lo[c]) / (2 * h), mid[c + 3], 1e-4 * std::max(1.0, std::abs(mid[c + 3])))
           << "t = " << t << ", column " << c;
   }
 }

@@ -69,10 +69,12 @@ TEST(EulerStart, SetsRotationAndOmegaByTheTextbookConvention) {
                               pd * std::cos(th) + sd);  // the Ω(0), body axes
   EXPECT_LT((s.initial.omega - omega).cwiseAbs().maxCoeff(), 1e-13);
   // φ and ψ default to 0; any body may be started so.
-  const Scene plain = parse_scene(
-      kAsym + "[initial]\nmotion = \"euler\"\ntheta = 0.5\ntheta_dot = 0\nphi_dot = 1\n"
-              "psi_dot = 2\n" + kSim,
-      "p.toml");
+  const Scene plain =
+      parse_scene(kAsym +
+                      "[initial]\nmotion = \"euler\"\ntheta = 0.5\ntheta_dot = 0\nphi_dot = 1\n"
+                      "psi_dot = 2\n" +
+                      kSim,
+                  "p.toml");
   EXPECT_LT((plain.initial.R - physics::rotation_from_euler({0, 0.5, 0})).norm(), 1e-15);
 }
 
@@ -104,8 +106,8 @@ TEST(EulerStart, SameMotionRelativeToKAsOmegaWithATiltedK) {
     SCOPED_TRACE(body);
     const Scene e = parse_scene(body + euler_initial() + kSim, "e.toml");
     const Eigen::Vector3d k = e.initial.R.transpose() * Eigen::Vector3d::UnitZ();
-    const std::string hand = body + "[gravity]\nk = " + exact(k) + "\n[initial]\nomega = " +
-                             exact(e.initial.omega) + "\n" + kSim;
+    const std::string hand = body + "[gravity]\nk = " + exact(k) +
+                             "\n[initial]\nomega = " + exact(e.initial.omega) + "\n" + kSim;
     const Scene o = parse_scene(hand, "o.toml");
     EXPECT_EQ(o.initial.R, Eigen::Matrix3d::Identity());
     const physics::Model me = physics::make_model(e.body, e.gravity);
@@ -122,15 +124,15 @@ TEST(EulerStart, SameMotionRelativeToKAsOmegaWithATiltedK) {
     std::vector<double> ve, vo;
     double worst_K = 0, worst_omega = 0, worst_angles = 0;
     for (std::size_t i = 0; i < times.size(); ++i) {
-      worst_K = std::max(worst_K, (se[i].R.transpose() * me.k - so[i].R.transpose() * mo.k)
-                                      .cwiseAbs()
-                                      .maxCoeff());
-      worst_omega = std::max(worst_omega, (se[i].omega - so[i].omega).cwiseAbs().maxCoeff() /
-                                              e.initial.omega.norm());
+      worst_K = std::max(
+          worst_K, (se[i].R.transpose() * me.k - so[i].R.transpose() * mo.k).cwiseAbs().maxCoeff());
+      worst_omega = std::max(
+          worst_omega, (se[i].omega - so[i].omega).cwiseAbs().maxCoeff() / e.initial.omega.norm());
       re.read(times[i], se[i], ve);
       ro.read(times[i], so[i], vo);
       for (std::size_t c = 0; c < ve.size(); ++c)
-        worst_angles = std::max(worst_angles, std::abs(ve[c] - vo[c]) / std::max(1.0, std::abs(ve[c])));
+        worst_angles =
+            std::max(worst_angles, std::abs(ve[c] - vo[c]) / std::max(1.0, std::abs(ve[c])));
     }
     EXPECT_LT(worst_K, 1e-9);
     EXPECT_LT(worst_omega, 1e-9);
@@ -140,25 +142,40 @@ TEST(EulerStart, SameMotionRelativeToKAsOmegaWithATiltedK) {
 
 TEST(EulerStart, Refusals) {
   const std::vector<Refusal> cases = {
-      {"euler_contradicting_k", kCone + "[gravity]\nk = [0, 1, 0]\n" + euler_initial() + kSim,
-       "k = [0, 1, 0]", "gravity.k",
+      {"euler_contradicting_k",
+       kCone + "[gravity]\nk = [0, 1, 0]\n" + euler_initial() + kSim,
+       "k = [0, 1, 0]",
+       "gravity.k",
        {"motion \"euler\" needs k = [0, 0, 1]", "e3 is k", "expected k = [0, 0, 1] or no k"}},
       {"euler_missing_theta",
        kCone + "[initial]\nmotion = \"euler\"\ntheta_dot = 0\nphi_dot = 0\npsi_dot = 1\n" + kSim,
-       "[initial]", "initial.theta", {"missing required key 'theta'"}},
+       "[initial]",
+       "initial.theta",
+       {"missing required key 'theta'"}},
       {"euler_missing_phi_dot",
        kCone + "[initial]\nmotion = \"euler\"\ntheta = 0.5\ntheta_dot = 0\npsi_dot = 1\n" + kSim,
-       "[initial]", "initial.phi_dot", {"missing required key 'phi_dot'"}},
+       "[initial]",
+       "initial.phi_dot",
+       {"missing required key 'phi_dot'"}},
       {"euler_theta_in_rad_meant_deg",
-       kCone + "[initial]\nmotion = \"euler\"\ntheta = 30\ntheta_dot = 0\nphi_dot = 0\n"
-               "psi_dot = 1\n" + kSim,
-       "theta = 30", "initial.theta", {"expected 0 <= theta <= 180 deg", "write \"30 deg\""}},
-      {"euler_with_preset_parameter", kCone + euler_initial("omega3 = 3\n") + kSim, "omega3",
-       "initial.omega3", {"not a parameter of motion \"euler\"", "theta, phi, psi, theta_dot"}},
+       kCone +
+           "[initial]\nmotion = \"euler\"\ntheta = 30\ntheta_dot = 0\nphi_dot = 0\n"
+           "psi_dot = 1\n" +
+           kSim,
+       "theta = 30",
+       "initial.theta",
+       {"expected 0 <= theta <= 180 deg", "write \"30 deg\""}},
+      {"euler_with_preset_parameter",
+       kCone + euler_initial("omega3 = 3\n") + kSim,
+       "omega3",
+       "initial.omega3",
+       {"not a parameter of motion \"euler\"", "theta, phi, psi, theta_dot"}},
       {"awakened_with_euler_parameter",
        kCone + "[initial]\nmotion = \"awakened\"\npsi_dot = 10\ntheta_dot = 0.2\ntheta = 0.3\n" +
            kSim,
-       "theta = 0.3", "initial.theta", {"not a parameter of motion \"awakened\""}},
+       "theta = 0.3",
+       "initial.theta",
+       {"not a parameter of motion \"awakened\""}},
   };
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.name);
@@ -188,9 +205,8 @@ TEST(EulerStart, DidYouMeanNeverProposesAKeyOfAnotherMeaning) {
   EXPECT_NE(m.find("did you mean 'phi_dot' or 'psi_dot'?"), std::string::npos) << m;
   // Names of another meaning: theta (an angle) for theta_dot, phi_dot for psi_dot, omega2 for
   // omega3, chi_dot for phi_dot.
-  for (const std::string& text :
-       {kCone + "[initial]\nmotion = \"sleeping\"\nomega2 = 3\n" + kSim,
-        kCone + euler_initial("chi_dot = 1\n") + kSim}) {
+  for (const std::string& text : {kCone + "[initial]\nmotion = \"sleeping\"\nomega2 = 3\n" + kSim,
+                                  kCone + euler_initial("chi_dot = 1\n") + kSim}) {
     m = message_of(text);
     EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
     EXPECT_EQ(m.find("did you mean"), std::string::npos) << m;
@@ -208,7 +224,8 @@ TEST(CameraAboutK, OrbitsAboutK) {
   const std::string k = "[gravity]\nk = [0.0, 0.3420201433256687, 0.9396926207859084]\n";
   const std::string omega = "[initial]\nomega = [0, 0, 30]\n";
   const Scene s = parse_scene(
-      kCone + k + omega + kSim + "[view.camera]\nabout = \"k\"\nelevation = \"90 deg\"\n", "c.toml");
+      kCone + k + omega + kSim + "[view.camera]\nabout = \"k\"\nelevation = \"90 deg\"\n",
+      "c.toml");
   const options::CameraOptions& c = s.rendering.view.camera;
   const glm::dvec3 kk(0.0, 0.3420201433256687, 0.9396926207859084);
   EXPECT_LT(glm::length(c.up - kk), 1e-15);
@@ -221,16 +238,21 @@ TEST(CameraAboutK, OrbitsAboutK) {
   EXPECT_NEAR(glm::dot(f[0], kk), 0.0, 1e-15);  // azimuth measured in the plane ⟂ k
   EXPECT_NEAR(glm::dot(f[1], kk), 0.0, 1e-15);
   // The default (and about = "e3") stays the lab frame.
-  const Scene plain = parse_scene(kCone + k + omega + kSim + "[view.camera]\nabout = \"e3\"\n",
-                                  "c.toml");
+  const Scene plain =
+      parse_scene(kCone + k + omega + kSim + "[view.camera]\nabout = \"e3\"\n", "c.toml");
   EXPECT_EQ(plain.rendering.view.camera.orbit_frame, glm::dmat3(1.0));
   EXPECT_EQ(plain.rendering.view.camera.up, glm::dvec3(0, 0, 1));
   // A position is no orbit; a wrong value names the choices.
   expect_refused({"about_with_position",
                   kCone + omega + kSim + "[view.camera]\nabout = \"k\"\nposition = [3, 0, 1]\n",
-                  "about", "view.camera.about", {"found both 'position' and 'about'"}});
-  expect_refused({"about_unknown", kCone + omega + kSim + "[view.camera]\nabout = \"K\"\n",
-                  "about", "view.camera.about", {"\"e3\", \"k\""}});
+                  "about",
+                  "view.camera.about",
+                  {"found both 'position' and 'about'"}});
+  expect_refused({"about_unknown",
+                  kCone + omega + kSim + "[view.camera]\nabout = \"K\"\n",
+                  "about",
+                  "view.camera.about",
+                  {"\"e3\", \"k\""}});
 }
 
 TEST(TraceKeys, AxisAndBounds) {
@@ -242,14 +264,22 @@ TEST(TraceKeys, AxisAndBounds) {
   const Scene d = parse_scene(kCone + omega + kSim, "t.toml");
   EXPECT_EQ(d.rendering.view.trace.axis, options::TraceAxis::Automatic);
   EXPECT_FALSE(d.rendering.view.trace.bounds);
-  expect_refused({"axis_unknown", kCone + omega + kSim + "[view.trace]\naxis = \"R4\"\n", "axis",
-                  "view.trace.axis", {"\"R1\", \"R2\", \"R3\", \"com\""}});
+  expect_refused({"axis_unknown",
+                  kCone + omega + kSim + "[view.trace]\naxis = \"R4\"\n",
+                  "axis",
+                  "view.trace.axis",
+                  {"\"R1\", \"R2\", \"R3\", \"com\""}});
   expect_refused({"axis_com_without_com",
                   "[body]\ninertia = [1e-3, 1e-3, 2e-4]\nmass = 0.1\ncom = [0, 0, 0]\n" + omega +
                       kSim + "[view.trace]\naxis = \"com\"\n",
-                  "axis", "view.trace.axis", {"centre of mass is the fixed point"}});
-  expect_refused({"bounds_not_bool", kCone + omega + kSim + "[view.trace]\nbounds = \"yes\"\n",
-                  "bounds", "view.trace.bounds", {"expected true or false"}});
+                  "axis",
+                  "view.trace.axis",
+                  {"centre of mass is the fixed point"}});
+  expect_refused({"bounds_not_bool",
+                  kCone + omega + kSim + "[view.trace]\nbounds = \"yes\"\n",
+                  "bounds",
+                  "view.trace.bounds",
+                  {"expected true or false"}});
 }
 
 }  // namespace

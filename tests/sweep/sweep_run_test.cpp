@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "media/image_hash.hpp"
@@ -51,13 +52,22 @@ TEST(SweepRun, EachJobIsTheSceneRenderedAndMeasured) {
   // result.json: the parameters, and the first θmax of the 20 rev/s top (an19) at (an16).
   const JobResult r = *read_result(out / "job-0003" / "result.json");
   EXPECT_EQ(r.parameters.at(0).first, "initial.psi_dot");
-  EXPECT_EQ(r.parameters.at(0).second, "\"26 rev/s\"");
+  // As a value, not as TOML source text ("\"26 rev/s\"").
+  std::ifstream file(out / "job-0003" / "result.json");
+  const nlohmann::json raw = nlohmann::json::parse(file);
+  EXPECT_EQ(raw.at("parameters").at("initial.psi_dot"), "26 rev/s");
+  EXPECT_EQ(raw.at("theta_deg").at("axis"), "R3");
+  EXPECT_EQ(r.theta_axis, "R3");
   EXPECT_EQ(r.outputs, std::vector<std::string>{"end.png"});
   const physics::Model m = physics::make_model(physics::cone_body(0.1, 0.12, 0.06), {});
   const physics::AwakenedTop top{physics::lagrange_params(m), 0.2, 2 * std::numbers::pi * 26};
   ASSERT_TRUE(r.report.first_maximum);
   EXPECT_NEAR(r.report.first_maximum->theta, top.theta_max(), 1e-8);
   EXPECT_NEAR(r.report.first_maximum->t, top.time_to_theta_max(), 1e-8);
+  // The range comes from the dense output: its maximum is θmax itself, not the largest sample.
+  EXPECT_NEAR(r.report.theta_max, top.theta_max(), 1e-8);
+  EXPECT_GE(r.report.theta_max, r.report.first_maximum->theta);
+  EXPECT_EQ(r.report.theta_min, 0.0);
   EXPECT_LT(r.report.drift.energy_rel, 1e-8);
   EXPECT_EQ(r.report.samples, 81u);  // 0.8 s every 10 ms
 }
@@ -91,6 +101,12 @@ TEST(SweepMerge, SummarisesCompleteJobsAndNamesTheRest) {
   EXPECT_EQ(header.rfind("job,initial.psi_dot,folder,energy_rel_drift", 0), 0u) << header;
   EXPECT_EQ(row0.rfind("0,1 rev/s,job-0000,", 0), 0u) << row0;
   EXPECT_EQ(row2.rfind("2,20 rev/s,job-0002,", 0), 0u) << row2;
+  // The θ columns say which axis they are of.
+  EXPECT_TRUE(
+      header.ends_with(",theta_min_deg,theta_max_deg,first_theta_max_deg,"
+                       "first_theta_max_t_s,theta_axis"))
+      << header;
+  EXPECT_TRUE(row2.ends_with(",R3")) << row2;
   EXPECT_TRUE(fs::exists(out / "thumbs" / "job-0000.png"));
   std::ifstream html(out / "index.html");
   const std::string page((std::istreambuf_iterator<char>(html)), {});
