@@ -50,13 +50,26 @@ std::string omega3_cell(const physics::InvariantDrift& d) {
       d.omega3_abs);
 }
 
-// θ1 … θ2 of the traced axis and where they come from.
+// θ1 … θ2 of the traced axis, which axis and where they come from (said under the table).
 std::string bounds_cell(const RunRecord& r) {
-  return fmt::format("<td>{:.4f}° … {:.4f}° <small>({}; {})</small></td>", r.theta_bounds_deg[0],
+  return fmt::format("<td>{:.4f}° … {:.4f}° <small>({}, {})</small></td>", r.theta_bounds_deg[0],
                      r.theta_bounds_deg[1], html_escape(r.traced_axis),
-                     r.bounds_from_cubic ? "roots of the cubic in cos θ from E, m<sub>ψ</sub>, "
-                                           "m<sub>φ</sub>"
-                                         : "extremes of the integrated motion");
+                     r.bounds_from_cubic ? "cubic" : "integrated");
+}
+
+std::string bounds_note(const std::vector<RunRecord>& runs) {
+  bool cubic = false, integrated = false;
+  for (const RunRecord& r : runs) (r.bounds_from_cubic ? cubic : integrated) = true;
+  std::string note =
+      "<p class=\"note\">θ<sub>1</sub> … θ<sub>2</sub>: the circles about k between which the "
+      "traced axis moves;";
+  if (cubic)
+    note +=
+        " “cubic”: the roots in [−1, 1] of the cubic in cos θ that E, m<sub>ψ</sub> and "
+        "m<sub>φ</sub> give (a Lagrange top’s R3);";
+  if (integrated) note += " “integrated”: the extremes of the integrated motion;";
+  note.back() = '.';
+  return note + "</p>\n";
 }
 
 std::string drift_table(const std::vector<RunRecord>& runs) {
@@ -64,7 +77,7 @@ std::string drift_table(const std::vector<RunRecord>& runs) {
   std::string out =
       "<table class=\"drift\"><thead><tr><th>run</th><th>integrator</th><th>simulated (s)</th>"
       "<th>|ΔE|/E</th><th>|Δ(k, m)|</th><th>|Δ|K||</th><th>‖RᵀR − 1‖</th><th>|ΔΩ<sub>3</sub>|"
-      "</th><th>θ<sub>1</sub> … θ<sub>2</sub> (traced axis)</th></tr></thead><tbody>\n";
+      "</th><th>θ<sub>1</sub> … θ<sub>2</sub></th></tr></thead><tbody>\n";
   for (const RunRecord& r : runs)
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.1e}</td><td>{:.1e}</td><td>{:.1e}</td>"
@@ -72,7 +85,7 @@ std::string drift_table(const std::vector<RunRecord>& runs) {
         html_escape(r.title), html_escape(r.integrator), r.duration, r.drift.energy_rel,
         r.drift.k_dot_m_abs, r.drift.K_norm_abs, r.drift.orthogonality, omega3_cell(r.drift),
         bounds_cell(r));
-  return out + "</tbody></table>\n";
+  return out + "</tbody></table>\n" + bounds_note(runs);
 }
 
 std::string files_line(const FigureRecord& f) {

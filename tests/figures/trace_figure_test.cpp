@@ -96,7 +96,9 @@ TEST(TraceFigure, CsvAndRunDescribeTheTracedAxisOfABodyWithItsCentreOfMassOffR3)
   // The page: Ω3 is no invariant of this body, and the circles' source is said.
   const std::string page = figure_set_page({r}, {});
   EXPECT_NE(page.find("not an invariant of this body"), std::string::npos);
-  EXPECT_NE(page.find("extremes of the integrated motion"), std::string::npos);
+  EXPECT_NE(page.find("(com, integrated)"), std::string::npos);
+  EXPECT_NE(page.find("“integrated”: the extremes of the integrated motion"), std::string::npos);
+  EXPECT_EQ(page.find("“cubic”"), std::string::npos);
 }
 
 // A Lagrange top started by Euler angles (R(0) ≠ 1): its circles are the cubic's roots, the
@@ -133,7 +135,9 @@ TEST(TraceFigure, LagrangeTopRecordsTheRootsOfTheCubic) {
   for (const TraceRow& row : rows) hi = std::max(hi, row.angle_deg);
   EXPECT_NEAR(hi, run.theta_bounds_deg[1], 0.05);
   const std::string page = figure_set_page({r}, {});
-  EXPECT_NE(page.find("roots of the cubic in cos θ"), std::string::npos);
+  EXPECT_NE(page.find("(R3, cubic)"), std::string::npos);
+  EXPECT_NE(page.find("“cubic”: the roots in [−1, 1] of the cubic in cos θ"), std::string::npos);
+  EXPECT_EQ(page.find("“integrated”"), std::string::npos);
   EXPECT_EQ(page.find("not an invariant"), std::string::npos);
 }
 
