@@ -151,22 +151,23 @@ void ObservableReader::update_euler(double t, const State& s) {
   EulerReading e;
   e.theta = std::atan2(std::hypot(A.x(), A.y()), A.z());
   double phi = 0, psi = 0;
-  if (1 - std::abs(A.z()) >= kPoleTolerance) {
+  const bool at_pole = 1 - std::abs(A.z()) < kPoleTolerance;
+  // At the pole an axis slower than this is asleep: what moves it is the integration's round-off
+  // (a sleeping top's Ω1, Ω2 of ~1e-15 |Ω|), whose direction means nothing.
+  const bool asleep = at_pole && !(std::hypot(A_dot.x(), A_dot.y()) > 1e-10 * s.omega.norm());
+  if (!at_pole) {
     phi = std::atan2(A.x(), -A.y());
     psi = std::atan2(Rk(2, 0), Rk(2, 1));
   } else {
     // Leaving (or passing) the pole, R3 moves along ∂R3/∂θ = ±(sφ, −cφ, 0): its azimuth is φ.
-    if (A_dot.x() != 0 || A_dot.y() != 0)
-      phi = std::atan2(A_dot.x(), -A_dot.y());
-    else
-      phi = has_previous_ ? euler_.phi : 0;
+    phi = asleep ? (has_previous_ ? euler_.phi : 0) : std::atan2(A_dot.x(), -A_dot.y());
     if (A.z() > 0) {  // θ = 0: R = Rz(φ + ψ)
       psi = std::atan2(Rk(1, 0), Rk(0, 0)) - phi;
     } else {  // θ = π: R11 = cos(φ − ψ), R12 = sin(φ − ψ)
       psi = phi - std::atan2(Rk(0, 1), Rk(0, 0));
     }
   }
-  const double phi_dot = azimuth_rate(model_, s);
+  const double phi_dot = asleep ? 0.0 : azimuth_rate(model_, s);
   e.phi_dot = std::isfinite(phi_dot) ? phi_dot : 0;  // asleep at the pole: φ stays put
   e.psi_dot = s.omega.z() - e.phi_dot * A.z();       // Ω3 = φ̇ cosθ + ψ̇ (6.3)
   if (has_previous_) {

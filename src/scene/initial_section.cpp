@@ -237,6 +237,9 @@ void read_initial(const TableReader& root, const GravityInput& gravity, Scene& s
     for (std::string_view p : named->parameters)
       if (!p.empty()) context.push_back(p);
     t.refuse_unknown_keys(kInitialKeys, context);
+  } else if (t.has("omega") && !t.has("motion")) {
+    constexpr std::array<std::string_view, 2> kOmegaForm = {"omega", "motion"};
+    t.refuse_unknown_keys(kInitialKeys, kOmegaForm);
   } else {
     t.refuse_unknown_keys(kInitialKeys);
   }

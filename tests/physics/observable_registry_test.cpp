@@ -86,13 +86,21 @@ TEST(ObservableRegistry, AtThePoleTheAwakenedTopReadsItsClosedForm) {
   EXPECT_NEAR(v[3], 0.2, 1e-15);
   EXPECT_NEAR(v[4], top.phi_dot0(), 1e-12);
   EXPECT_NEAR(v[5], top.psi_dot0, 1e-9);
-  // A sleeping top does not move: φ stays 0, φ̇ = 0 and ψ̇ = Ω3.
-  const SleepingTop asleep{30};
+  // A sleeping top (300 rad/s: stable, (an4)) does not move: along the integrated run φ stays 0,
+  // φ̇ = 0 and ψ̇ = Ω3, whatever round-off does to Ω1, Ω2.
+  const SleepingTop asleep{300};
+  auto integrator = make_integrator(m, asleep.initial(), {Method::Adaptive, 1e-12});
+  std::vector<double> times;
+  for (int i = 0; i <= 100; ++i) times.push_back(0.01 * i);
   ObservableReader still(m, asleep.initial(), columns_of(kEuler));
-  still.read(0, asleep.initial(), v);
-  EXPECT_EQ(v[1], 0.0);
-  EXPECT_EQ(v[4], 0.0);
-  EXPECT_EQ(v[5], 30.0);
+  const std::vector<State> states = sample_at(*integrator, times);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    still.read(times[i], states[i], v);
+    EXPECT_LT(v[0], 1e-9);
+    EXPECT_EQ(v[1], 0.0) << times[i];
+    EXPECT_EQ(v[4], 0.0) << times[i];
+    EXPECT_NEAR(v[5], 300.0, 1e-9);
+  }
 }
 
 // Over many precession turns and thousands of spin turns, φ and ψ are continuous (each step is

@@ -211,6 +211,10 @@ TEST(EulerStart, DidYouMeanNeverProposesAKeyOfAnotherMeaning) {
     EXPECT_NE(m.find("unknown key"), std::string::npos) << m;
     EXPECT_EQ(m.find("did you mean"), std::string::npos) << m;
   }
+  // With omega = [..] only omega and motion make sense: no motion's parameter is proposed.
+  m = message_of(kCone + "[initial]\nomega = [0, 0, 3]\nthetadot = 1\n" + kSim);
+  EXPECT_NE(m.find("unknown key 'thetadot'"), std::string::npos) << m;
+  EXPECT_EQ(m.find("did you mean"), std::string::npos) << m;
   // A known key of another motion is refused as such, never "corrected".
   m = message_of(kCone + awakened + "phi_dot = 1\n" + kSim);
   EXPECT_NE(m.find("'phi_dot', which is not a parameter of motion \"awakened\""), std::string::npos)
