@@ -45,7 +45,7 @@ std::vector<std::string> result_fields(const JobResult& r) {
           number(p.drift.k_dot_m_abs),
           number(p.drift.K_norm_abs),
           number(p.drift.orthogonality),
-          number(p.drift.omega3_abs),
+          p.drift.omega3_invariant ? number(p.drift.omega3_abs) : "",  // no drift: Ω3 moves
           number(p.theta_min * kDeg),
           number(p.theta_max * kDeg),
           m ? number(m->theta * kDeg) : "",

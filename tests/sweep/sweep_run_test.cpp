@@ -119,6 +119,29 @@ TEST(SweepMerge, SummarisesCompleteJobsAndNamesTheRest) {
   EXPECT_EQ(all.complete, 4u);
   EXPECT_TRUE(all.missing.empty());
   EXPECT_TRUE(all.failed.empty());
+  // omega3_drift is a drift only where Ω3 is an invariant: the cone's is a number; a result
+  // that says Ω3 is none (an asymmetric body's) leaves the cell empty.
+  const auto omega3_cell = [&](std::size_t job) {
+    std::ifstream summary(out / "summary.csv");
+    std::string line;
+    for (std::size_t i = 0; i <= job + 1; ++i) std::getline(summary, line);
+    std::vector<std::string> cells(1);
+    for (const char ch : line) {
+      if (ch == ',')
+        cells.emplace_back();
+      else
+        cells.back().push_back(ch);
+    }
+    return cells.at(7);  // job, initial.psi_dot, folder, 4 drifts before it
+  };
+  EXPECT_NE(omega3_cell(1), "");
+  EXPECT_LT(std::stod(omega3_cell(1)), 1e-6);
+  JobResult moved = *read_result(out / "job-0001" / "result.json");
+  moved.report.drift.omega3_invariant = false;
+  moved.report.drift.omega3_abs = 25;
+  write_result(out / "job-0001" / "result.json", moved);
+  merge_sweep(s, out);
+  EXPECT_EQ(omega3_cell(1), "");
 }
 
 }  // namespace
