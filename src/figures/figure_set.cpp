@@ -92,7 +92,10 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
       runs.push_back({{"title", r.title},
                       {"integrator", r.integrator},
                       {"duration_s", r.duration},
-                      {"drift", physics::drift_json(r.drift)}});
+                      {"drift", physics::drift_json(r.drift)},
+                      {"traced_axis", r.traced_axis},
+                      {"theta_bounds_deg", r.theta_bounds_deg},
+                      {"theta_bounds_from", r.bounds_from_cubic ? "cubic" : "integrated"}});
     for (const Mark& m : f.marks)
       marks.push_back({{"panel", m.figure_panel}, {"name", m.name}, {"value", m.value}});
     all.push_back({{"name", f.name},

@@ -14,6 +14,7 @@
 #include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "viz/animation_frames.hpp"
+#include "viz/traced_axis.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::figures {
@@ -73,7 +74,10 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
   Panel p;
   p.run = make_run_record(in.title(i, default_title(in, i)), v, trajectory, t);
-  p.trace = viz::trace_points(trajectory, 0, t);
+  // The trace the picture draws: of the traced axis (R3, or z(t) for a body whose centre of
+  // mass is off R3, or [view.trace].axis), not always R3.
+  const viz::TracedAxis axis = viz::traced_axis(trajectory.model(), v.rendering.view.trace.axis);
+  p.trace = viz::trace_points(trajectory, 0, t, 0.5, axis.body);
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 
   const std::string tag =
@@ -131,13 +135,13 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
   const std::string png = r.name + ".png", csv = r.name + ".csv";
   media::write_png(dir / png, sheet_of(in, panels));
   write_file_atomically(dir / csv, [&](std::ostream& out) {
-    out << "panel,t_s,x,y,z,angle_to_k_deg\n";
+    out << "panel,t_s,x,y,z,angle_to_k_deg,axis\n";
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];
       for (std::size_t j = 0; j < p.trace.points.size(); ++j) {
         const glm::dvec3& x = p.trace.points[j];
-        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", i, p.trace.times[j], x.x,
-                           x.y, x.z, angle_deg(x, p.k));
+        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", i, p.trace.times[j],
+                           x.x, x.y, x.z, angle_deg(x, p.k), p.run.traced_axis);
       }
     }
   });

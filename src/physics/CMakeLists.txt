@@ -15,6 +15,9 @@ add_library(toptrace_physics STATIC
   euler_equivalence.cpp
   run_report.cpp
   drift_json.cpp
+  crossing.cpp
+  observable_registry.cpp
+  nutation_bounds.cpp
 )
 # nlohmann/json for the drift's one JSON form (drift_json.hpp forward-declares it only).
 find_package(nlohmann_json 3 REQUIRED)

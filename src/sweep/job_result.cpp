@@ -47,24 +47,26 @@ std::string fingerprint(const scene::Sweep& sweep, const scene::SweepJob& job) {
 
 void write_result(const std::filesystem::path& file, const JobResult& r) {
   Json parameters = Json::object();
-  for (const auto& [key, value] : r.parameters) parameters[key] = value;
+  for (const auto& [key, value] : r.parameters) parameters[key] = Json::parse(value);
   const physics::RunReport& p = r.report;
   Json first = nullptr;
   if (p.first_maximum)
     first = {{"t_s", p.first_maximum->t}, {"theta_deg", p.first_maximum->theta * kDegPerRad}};
-  const Json json = {
-      {"job", r.job},
-      {"folder", r.folder},
-      {"fingerprint", r.fingerprint},
-      {"parameters", parameters},
-      {"integrator", r.integrator},
-      {"duration_s", r.duration},
-      {"dt_s", r.dt},
-      {"samples", p.samples},
-      {"drift", physics::drift_json(p.drift)},
-      {"theta_deg", {{"min", p.theta_min * kDegPerRad}, {"max", p.theta_max * kDegPerRad}}},
-      {"first_theta_max", first},
-      {"outputs", r.outputs}};
+  const Json theta = {{"min", p.theta_min * kDegPerRad},
+                      {"max", p.theta_max * kDegPerRad},
+                      {"axis", r.theta_axis}};
+  const Json json = {{"job", r.job},
+                     {"folder", r.folder},
+                     {"fingerprint", r.fingerprint},
+                     {"parameters", parameters},
+                     {"integrator", r.integrator},
+                     {"duration_s", r.duration},
+                     {"dt_s", r.dt},
+                     {"samples", p.samples},
+                     {"drift", physics::drift_json(p.drift)},
+                     {"theta_deg", theta},
+                     {"first_theta_max", first},
+                     {"outputs", r.outputs}};
   write_file_atomically(file, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
 }
 
@@ -77,15 +79,17 @@ std::optional<JobResult> read_result(const std::filesystem::path& file) {
     r.folder = j.at("folder").get<std::string>();
     r.fingerprint = j.at("fingerprint").get<std::string>();
     for (const auto& [key, value] : j.at("parameters").items())
-      r.parameters.emplace_back(key, value.get<std::string>());
+      r.parameters.emplace_back(key, value.dump());
     r.integrator = j.at("integrator").get<std::string>();
     r.duration = j.at("duration_s").get<double>();
     r.dt = j.at("dt_s").get<double>();
     physics::RunReport& p = r.report;
     p.samples = j.at("samples").get<std::size_t>();
     p.drift = physics::drift_from_json(j.at("drift"));
-    p.theta_min = number_or_nan(j.at("theta_deg").at("min")) / kDegPerRad;
-    p.theta_max = number_or_nan(j.at("theta_deg").at("max")) / kDegPerRad;
+    const Json& theta = j.at("theta_deg");
+    p.theta_min = number_or_nan(theta.at("min")) / kDegPerRad;
+    p.theta_max = number_or_nan(theta.at("max")) / kDegPerRad;
+    r.theta_axis = theta.value("axis", "R3");  // results written before the key said R3
     if (const Json& f = j.at("first_theta_max"); !f.is_null())
       p.first_maximum = physics::RunReport::Maximum{f.at("t_s").get<double>(),
                                                     f.at("theta_deg").get<double>() / kDegPerRad};
