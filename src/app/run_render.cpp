@@ -18,6 +18,7 @@
 #include "media/image_hash.hpp"
 #include "options/byte_size.hpp"
 #include "options/checks.hpp"
+#include "options/image_size.hpp"
 #include "options/names.hpp"
 #include "options/part.hpp"
 #include "physics/integrator.hpp"
@@ -28,6 +29,7 @@
 #include "scene/scene_motion.hpp"
 #include "scene/units.hpp"
 #include "toptrace/version.hpp"
+#include "util/angles.hpp"
 #include "util/available_memory.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -61,7 +63,7 @@ double parse_shutter(const std::string& text) {
                 fmt::format("--shutter: found \"{}\", expected an angle such as 180 or \"90 deg\" "
                             "({})",
                             text, q.problem));
-  const double deg = *q.value * 180 / 3.14159265358979323846;
+  const double deg = *q.value * kDegPerRad;
   refuse("--shutter", options::check_range("shutter", deg, options::kShutter));
   return deg;
 }
@@ -82,18 +84,12 @@ std::vector<options::PlotQuantity> parse_plot(const std::string& text) {
   return strips;
 }
 
+// "1280x720": the rule and the words of a scene's size = "..." (options/image_size.hpp).
 void parse_size(const std::string& text, int& width, int& height) {
-  long long w = 0, h = 0;
-  char x = 0;
-  char rest = 0;
-  const int n = std::sscanf(text.c_str(), "%lld%c%lld%c", &w, &x, &h, &rest);
-  require_input(n == 3 && (x == 'x' || x == 'X'),
-                fmt::format("--size: found \"{}\", expected an image size WIDTHxHEIGHT such as "
-                            "1280x720",
-                            text));
-  refuse("--size", options::check_image_size(w, h));
-  width = static_cast<int>(w);
-  height = static_cast<int>(h);
+  options::ImageSize size;
+  refuse("--size", options::parse_image_size(text, size));
+  width = size.width;
+  height = size.height;
 }
 
 // The flags that change the scene's own settings, each through the validator its scene key
@@ -173,8 +169,6 @@ void refuse_outputs_among_inputs(const pipeline::RenderPlan& plan,
   }
 }
 
-// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
-// -o DIR), else the scene's [[output]] list inside the output folder.
 // --max-memory, when given.
 std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
   if (f.max_memory.empty()) return std::nullopt;
@@ -182,6 +176,8 @@ std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
                          "--max-memory " + f.max_memory};
 }
 
+// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
+// -o DIR), else the scene's [[output]] list inside the output folder.
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
   if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
     require_input(f.at.empty(), "--at: only with --png");

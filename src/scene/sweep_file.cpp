@@ -119,6 +119,7 @@ Sweep parse_sweep(std::string_view text, const std::filesystem::path& file, std:
       impl.settings.push_back(
           make_setting(keys[i].key, value, file.string(), vary.where(keys[i].key)));
       job.values.push_back(toml_value_text(value));
+      job.values_json.push_back(toml_value_json(value));
     }
     job.variant = SceneVariant(std::make_shared<const SceneVariant::Impl>(std::move(impl)));
     // Every job's scene is read now, so a bad value is refused before anything runs.

@@ -5,9 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
+#include "physics/drift_json.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "util/confined_dir.hpp"
 #include "util/error.hpp"
@@ -18,7 +19,6 @@ namespace toptrace::sweep {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kDeg = 180 / std::numbers::pi;
 
 std::string slurp(const std::filesystem::path& file) {  // the scene, for the fingerprint
   std::ifstream in(file, std::ios::binary);
@@ -83,11 +83,13 @@ double maybe_number(const JsonInput& in, const Json& parent, const char* key,
 
 void write_result(const std::filesystem::path& dir, const JobResult& r) {
   Json parameters = Json::object();
-  for (const auto& [key, value] : r.parameters) parameters[key] = value;
+  for (const auto& [key, value] : r.parameters) parameters[key] = Json::parse(value);
   const physics::RunReport& p = r.report;
   Json first = nullptr;
   if (p.first_maximum)
-    first = {{"t_s", p.first_maximum->t}, {"theta_deg", p.first_maximum->theta * kDeg}};
+    first = {{"t_s", p.first_maximum->t}, {"theta_deg", p.first_maximum->theta * kDegPerRad}};
+  const Json theta = {
+      {"min", p.theta_min * kDegPerRad}, {"max", p.theta_max * kDegPerRad}, {"axis", r.theta_axis}};
   const Json json = {{"job", r.job},
                      {"folder", r.folder},
                      {"fingerprint", r.fingerprint},
@@ -96,13 +98,8 @@ void write_result(const std::filesystem::path& dir, const JobResult& r) {
                      {"duration_s", r.duration},
                      {"dt_s", r.dt},
                      {"samples", p.samples},
-                     {"drift",
-                      {{"energy_rel", p.drift.energy_rel},
-                       {"k_dot_m_abs", p.drift.k_dot_m_abs},
-                       {"K_norm_abs", p.drift.K_norm_abs},
-                       {"orthogonality", p.drift.orthogonality},
-                       {"omega3_abs", p.drift.omega3_abs}}},
-                     {"theta_deg", {{"min", p.theta_min * kDeg}, {"max", p.theta_max * kDeg}}},
+                     {"drift", physics::drift_json(p.drift)},
+                     {"theta_deg", theta},
                      {"first_theta_max", first},
                      {"outputs", r.outputs}};
   write_file_atomically(dir / r.folder / kResultFile, dir,
@@ -120,8 +117,15 @@ JobResult parse_result(std::string_view text, const std::string& name) {
   if (parameters.size() > kMaxParameters) in.fail("parameters", "too many parameters");
   for (const auto& [key, value] : parameters.items()) {
     if (key.size() > kMaxTextBytes) in.fail("parameters", "a key too long");
-    r.parameters.emplace_back(
-        key, in.string_value(value, JsonInput::at("parameters", key), kMaxTextBytes));
+    // Each a value as the sweep file wrote it ("10 rev/s", 26, [0, 0, 1]), kept as JSON text.
+    const std::string where = JsonInput::at("parameters", key);
+    if (value.is_object() || value.is_null())
+      in.fail(where, "found " + std::string(value.type_name()) +
+                         ", expected a value (a string, number, boolean or array)");
+    std::string json = value.dump();
+    if (json.size() > kMaxTextBytes)
+      in.fail(where, fmt::format("longer than {} bytes", kMaxTextBytes));
+    r.parameters.emplace_back(key, std::move(json));
   }
   r.integrator = in.text(j, "integrator", "", kMaxTextBytes);
   r.duration = in.number(j, "duration_s", "");
@@ -134,13 +138,27 @@ JobResult parse_result(std::string_view text, const std::string& name) {
       maybe_number(in, d, "energy_rel", "drift"), maybe_number(in, d, "k_dot_m_abs", "drift"),
       maybe_number(in, d, "K_norm_abs", "drift"), maybe_number(in, d, "orthogonality", "drift"),
       maybe_number(in, d, "omega3_abs", "drift")};
+  // Absent in results written before the key: then Ω3 was taken for an invariant (a top's).
+  if (const Json* invariant = in.optional_member(d, "omega3_invariant", "drift")) {
+    if (!invariant->is_boolean())
+      in.fail(JsonInput::at("drift", "omega3_invariant"),
+              "found " + std::string(invariant->type_name()) + ", expected true or false");
+    p.drift.omega3_invariant = invariant->get<bool>();
+  }
   const Json& theta = in.object(j, "theta_deg", "");
-  p.theta_min = maybe_number(in, theta, "min", "theta_deg") / kDeg;
-  p.theta_max = maybe_number(in, theta, "max", "theta_deg") / kDeg;
+  p.theta_min = maybe_number(in, theta, "min", "theta_deg") / kDegPerRad;
+  p.theta_max = maybe_number(in, theta, "max", "theta_deg") / kDegPerRad;
+  // The axis the θ columns are of; results written before the key were of R3.
+  r.theta_axis = in.optional_member(theta, "axis", "theta_deg")
+                     ? in.text(theta, "axis", "theta_deg", kMaxTextBytes)
+                     : std::string("R3");
+  if (r.theta_axis != "R1" && r.theta_axis != "R2" && r.theta_axis != "R3" && r.theta_axis != "com")
+    in.fail(JsonInput::at("theta_deg", "axis"),
+            "found \"" + r.theta_axis + "\", expected \"R1\", \"R2\", \"R3\" or \"com\"");
   if (const Json& f = in.member(j, "first_theta_max", ""); !f.is_null())
     p.first_maximum =
         physics::RunReport::Maximum{in.number(f, "t_s", "first_theta_max"),
-                                    in.number(f, "theta_deg", "first_theta_max") / kDeg};
+                                    in.number(f, "theta_deg", "first_theta_max") / kDegPerRad};
   const Json& outputs = in.array(j, "outputs", "", kMaxOutputs);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const std::string where = JsonInput::at("outputs", i);
