@@ -30,7 +30,7 @@ configure_file(src/util/version.hpp.in ${CMAKE_BINARY_DIR}/generated/toptrace/ve
 # Every layer, in dependency order. A developer may build a subset while other layers are in
 # flux, e.g. -DTOPTRACE_LAYERS="util;physics"; empty (the default) builds all, so a build folder
 # made before a layer was added still builds the new one.
-set(TOPTRACE_ALL_LAYERS util options physics plot viz scene render media pipeline figures sweep app)
+set(TOPTRACE_ALL_LAYERS util options physics plot viz scene render media gltf pipeline figures sweep app)
 set(TOPTRACE_LAYERS "" CACHE STRING "Layers to build (empty: all), in dependency order")
 if(NOT TOPTRACE_LAYERS)
   set(TOPTRACE_LAYERS ${TOPTRACE_ALL_LAYERS})

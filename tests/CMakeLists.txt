@@ -18,6 +18,9 @@ function(toptrace_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
+# Tools the tests run through node (the glTF Validator), as the fixture gltf_validator.
+add_subdirectory(tools)
+
 # A folder is built when every layer it needs is.
 set(_needs_util util)
 set(_needs_options util options)
@@ -27,17 +30,18 @@ set(_needs_scene util options physics scene)
 set(_needs_render util options physics viz render)
 set(_needs_media util media)
 set(_needs_plot util plot)
-set(_needs_pipeline util options physics viz scene render media pipeline)
-set(_needs_figures util options physics viz scene render media plot pipeline figures)
-set(_needs_sweep util options physics viz scene render media pipeline sweep)
-set(_needs_app util options physics viz scene render media plot pipeline figures sweep app)
-set(_needs_golden util options physics viz scene render media plot pipeline figures)
+set(_needs_gltf util options physics viz scene render gltf)
+set(_needs_pipeline util options physics viz scene render media gltf pipeline)
+set(_needs_figures util options physics viz scene render media plot gltf pipeline figures)
+set(_needs_sweep util options physics viz scene render media gltf pipeline sweep)
+set(_needs_app util options physics viz scene render media plot gltf pipeline figures sweep app)
+set(_needs_golden util options physics viz scene render media plot gltf pipeline figures)
 set(_needs_architecture util)
 # the fuzzers' inputs replayed (scene loader, PNG reader); valgrind runs the binary
 set(_needs_fuzz util options physics scene media)
-set(_needs_valgrind util options physics viz scene render media plot pipeline figures sweep app)
-foreach(folder util options physics viz scene render media plot figures golden pipeline sweep app
-               architecture fuzz valgrind)
+set(_needs_valgrind util options physics viz scene render media plot gltf pipeline figures sweep app)
+foreach(folder util options physics viz scene render media plot gltf figures golden pipeline sweep
+               app architecture fuzz valgrind)
   set(_have TRUE)
   foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)

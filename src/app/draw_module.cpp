@@ -44,6 +44,8 @@ constexpr std::array kKnownLibraries = {
     KnownLibrary{"libx264.so", "x264, the H.264 encoder", "libx264-164"},
     KnownLibrary{"libdeflate.so", "libdeflate, which compresses the PNG files", "libdeflate0"},
     KnownLibrary{"libcrypto.so", "OpenSSL, for the SHA-256 of image hashes", "libssl3"},
+    KnownLibrary{"libtinygltf.so", "tinygltf, which writes the glTF files (--gltf)",
+                 "libtinygltf2d"},
 };
 
 // dlerror() reads "FILE: cannot open shared object file: ..." (or "FILE: file too short", ...):

@@ -9,13 +9,14 @@ namespace toptrace::app {
 void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
   auto f = std::make_shared<RenderFlags>();
   CLI::App* cmd = root.add_subcommand(
-      "render", "Render a scene: stills (PNG) and animations (MP4, PNG frames)");
+      "render",
+      "Render a scene: stills (PNG), animations (MP4, PNG frames) and its motion as glTF");
   cmd->add_option("scenes", f->scenes, "Scene files (TOML); each renders its [[output]] list")
       ->required()
       ->check(CLI::ExistingFile);
   f->output_dir_option =
       cmd->add_option("-o,--output-dir", f->output_dir,
-                      "Folder for the scene's [[output]] list (and for --png/--mp4/--frames "
+                      "Folder for the scene's [[output]] list (and for --png/--mp4/--frames/--gltf "
                       "paths, when given)")
           ->capture_default_str();
   cmd->add_option("--png", f->png, "Render one still to FILE instead of the scene's outputs");
@@ -24,6 +25,9 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
                   "scene's duration");
   cmd->add_option("--mp4", f->mp4, "Render the animation to FILE (H.264 MP4)");
   cmd->add_option("--frames", f->frames, "Render the animation as frame_00000.png ... into DIR");
+  cmd->add_option("--gltf", f->gltf,
+                  "Write the motion over the animation's span as binary glTF 2.0 to FILE (.glb): "
+                  "the body as drawn, animated by R(t) in simulated seconds");
   cmd->add_option("--size", f->size, "Image size WxH (even), e.g. 1920x1080");
   cmd->add_option("--fps", f->fps, "Video frames per second");
   cmd->add_option("--duration", f->duration, "Simulated seconds to animate (s, or with a unit)");
@@ -55,6 +59,7 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
       "  toptrace render scenes/*.toml -o output/scenes           # every shipped scene\n"
       "  toptrace render scenes/horizontal.toml --png h.png --at 0.5 --size 1920x1080\n"
       "  toptrace render scenes/fast_top.toml --mp4 fast.mp4 --fps 60 --speed 0.25 --duration 2\n"
+      "  toptrace render scenes/awakened_n10.toml --gltf awakened.glb  # for Blender, three.js\n"
       "  toptrace render scenes/awakened_n10.toml --mp4 a.mp4 --plot theta,energy_error\n"
       "  toptrace render scenes/awakened_n10.toml scenes/awakened_n20.toml --side-by-side "
       "n10_n20.mp4\n"

@@ -13,11 +13,12 @@ namespace toptrace::app {
 struct RenderFlags {
   std::vector<std::string> scenes;
   std::string output_dir = "output";
-  CLI::Option* output_dir_option = nullptr;  // given: --png/--mp4/--frames paths go inside it
+  CLI::Option* output_dir_option = nullptr;  // given: --png/--mp4/--frames/--gltf paths go inside
   std::string png;
   std::string at;  // "0.6", "0.6 s", "600 ms"
   std::string mp4;
   std::string frames;
+  std::string gltf;  // the motion as a binary glTF (.glb)
   std::string size;  // "1280x720"
   std::optional<double> fps;
   std::string duration;

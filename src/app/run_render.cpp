@@ -159,8 +159,8 @@ std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, cons
   return scene::resolve_output_path(f.output_dir, p, flag);
 }
 
-// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
-// -o DIR), else the scene's [[output]] list inside the output folder.
+// From the flags when --png, --mp4, --frames or --gltf is given (paths as the user wrote them, or
+// inside -o DIR), else the scene's [[output]] list inside the output folder.
 // --max-memory, when given.
 std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
   if (f.max_memory.empty()) return std::nullopt;
@@ -169,9 +169,10 @@ std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
 }
 
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
-  if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
+  if (f.png.empty() && f.mp4.empty() && f.frames.empty() && f.gltf.empty()) {
     require_input(f.at.empty(), "--at: only with --png");
-    require_input(f.segment.empty(), "--segment: only with --mp4 (and without --png or --frames)");
+    require_input(f.segment.empty(),
+                  "--segment: only with --mp4 (and without --png, --frames or --gltf)");
     pipeline::RenderPlan plan =
         pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
     plan.memory_limit = memory_limit(f);
@@ -187,10 +188,17 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
     // A still is an instant unless --shutter asks for an exposure.
     if (!f.shutter.empty()) plan.stills.back().shutter_deg = s.rendering.animation.shutter_deg;
   }
+  if (!f.gltf.empty()) {
+    require_input(std::filesystem::path(f.gltf).extension() == ".glb",
+                  fmt::format("--gltf: found \"{}\", expected a file name ending in .glb (binary "
+                              "glTF 2.0)",
+                              f.gltf));
+    plan.gltf_job(s, path(f.gltf, "--gltf"));
+  }
   if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
   if (!f.segment.empty()) {
-    require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty(),
-                  "--segment: only with --mp4 (and without --png or --frames)");
+    require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty() && f.gltf.empty(),
+                  "--segment: only with --mp4 (and without --png, --frames or --gltf)");
     pipeline::AnimationJob& job = plan.animation_job(s, f.quiet);
     job.segment = options::parse_part(f.segment, "--segment");
     job.render = render_id(f, s);
@@ -253,8 +261,8 @@ int run_side_by_side(const RenderFlags& f) {
                 fmt::format("--side-by-side: found {} scene{}, expected two scenes (left and "
                             "right)",
                             f.scenes.size(), f.scenes.size() == 1 ? "" : "s"));
-  require_input(f.png.empty() && f.mp4.empty(),
-                "--side-by-side: expected no --png or --mp4 with it (it is the video)");
+  require_input(f.png.empty() && f.mp4.empty() && f.gltf.empty(),
+                "--side-by-side: expected no --png, --mp4 or --gltf with it (it is the video)");
   require_input(std::filesystem::path(f.side_by_side).extension() == ".mp4",
                 fmt::format("--side-by-side: found \"{}\", expected a file name ending in .mp4",
                             f.side_by_side));
@@ -277,9 +285,10 @@ int run_side_by_side(const RenderFlags& f) {
 
 int run_command(const RenderFlags& f) {
   if (!f.side_by_side.empty()) return run_side_by_side(f);
-  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
-  require_input(!single || f.scenes.size() == 1,
-                fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));
+  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty() || !f.gltf.empty();
+  require_input(
+      !single || f.scenes.size() == 1,
+      fmt::format("--png, --mp4, --frames and --gltf take one scene; found {}", f.scenes.size()));
   for (const std::string& file : f.scenes) {
     const int code = run_one(f, file);
     if (code != kExitSuccess) return code;

@@ -3,6 +3,7 @@
 # writes the files, the manifest and the page. It composes; it computes no physics of its own.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenSSL REQUIRED)  # base64 of the page's 3D models
 
 # Table 1 as text: physics and fmt only, so the `toptrace` executable prints it without linking
 # anything that draws.
@@ -19,6 +20,8 @@ add_library(toptrace_figures STATIC
   potential_figure.cpp
   frequency_figure.cpp
   video_figure.cpp
+  motion_viewer.cpp
+  viewer_script.cpp
   equivalence_file.cpp
   page.cpp
   figure_set.cpp
@@ -26,5 +29,5 @@ add_library(toptrace_figures STATIC
 )
 target_link_libraries(toptrace_figures
   PUBLIC toptrace_figures_text toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz
-         toptrace_physics toptrace_options toptrace_util
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
+         toptrace_gltf toptrace_physics toptrace_options toptrace_util
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto toptrace_warnings)

@@ -10,6 +10,7 @@
 
 #include "figures/equivalence_file.hpp"
 #include "figures/figure_input.hpp"
+#include "figures/motion_viewer.hpp"
 #include "figures/page.hpp"
 #include "figures/panels_3d.hpp"
 #include "figures/plots_2d.hpp"
@@ -130,6 +131,10 @@ std::vector<fs::path> figure_scene_files(const fs::path& scenes_dir) {
 
 FigureSetResult make_figure_set(const FigureSetOptions& o) {
   const std::vector<FigureInput> inputs = read_all(o.scenes_dir);
+  const bool videos = std::any_of(inputs.begin(), inputs.end(), [](const FigureInput& in) {
+    return in.def().kind == Kind::Video;
+  });
+  if (videos) check_viewer_library();  // the page's 3D views: before any work
   require_writable(o.out_dir);
   InterruptGuard guard;
   FigureSetResult result;
@@ -160,6 +165,11 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
   if (interrupted()) {
     result.interrupted = true;
     return result;
+  }
+  if (videos) {
+    const std::vector<std::string> scripts = write_viewer_scripts(o.out_dir);
+    result.files.insert(result.files.end(), scripts.begin(), scripts.end());
+    note(fmt::format("figures: {}", fmt::join(scripts, ", ")));
   }
   const std::vector<physics::Table1Row> table1 = physics::compute_table1();
   for (const auto& [file, text] :

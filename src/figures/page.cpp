@@ -28,6 +28,40 @@ td.flagged { background: #ffd8a8; font-weight: bold; }
 .files a { margin-right: .8em; }
 .note { color: #444; }
 nav a { margin-right: 1em; }
+.motion-viewer .mv-stage { position: relative; }
+.motion-viewer canvas { display: block; width: 100%; border: 1px solid #ddd; touch-action: none; }
+.mv-labels { position: absolute; left: 0; top: 0; right: 0; bottom: 0; pointer-events: none;
+             overflow: hidden; }
+.mv-label { position: absolute; left: 0; top: 0; font-size: 13px; color: #111; }
+.mv-hud { position: absolute; left: 8px; top: 8px; margin: 0; border-collapse: collapse;
+          font-size: 12px; background: rgba(247, 247, 247, .82); pointer-events: none; }
+.mv-hud td { border: none; padding: 0 .25em; line-height: 1.35; text-align: left; }
+.mv-hud td.v { text-align: right; font-variant-numeric: tabular-nums; }
+.video-pair { display: flex; flex-wrap: wrap; gap: 0 1.2em; align-items: flex-start; }
+.video-pair > figure { flex: 1 1 460px; max-width: 520px; }
+.mv-message { position: absolute; left: 1em; bottom: .5em; margin: 0; color: #8a4b00; }
+.mv-controls { display: flex; flex-wrap: wrap; gap: .4em .9em; align-items: center;
+               margin: .4em 0; font-size: .9em; }
+.mv-controls input[type=range] { width: 16em; vertical-align: middle; }
+)";
+
+// The 3D view of a video (viewer.js fills it from NAME.viewer.js).
+constexpr const char* kViewer = R"(<figure class="motion-viewer" data-model="{0}">
+<div class="mv-stage"><canvas class="mv-canvas" width="640" height="360"></canvas>
+<div class="mv-labels"></div>
+<table class="mv-hud"><tr><td>t</td><td>=</td><td class="v" data-hud="t"></td><td>s</td></tr>
+<tr><td>θ</td><td>=</td><td class="v" data-hud="theta"></td><td>°</td></tr>
+<tr><td>φ̇</td><td>=</td><td class="v" data-hud="phi_dot"></td><td>rev/s</td></tr>
+<tr><td>ψ̇</td><td>=</td><td class="v" data-hud="psi_dot"></td><td>rev/s</td></tr></table>
+<p class="mv-message">Loading the 3D view (it needs JavaScript and WebGL)…</p></div>
+<div class="mv-controls"><button type="button" class="mv-play">Play</button>
+<label>t (simulated s) <input type="range" class="mv-time" min="0" max="1" step="any" value="0"></label>
+<label>speed (simulated s per s) <select class="mv-speed"></select></label>
+<button type="button" class="mv-reset">Reset view</button>
+<button type="button" class="mv-down-k">Look down k</button></div>
+<figcaption>The same motion in 3D ({0}.glb): drag to turn it (touch: one finger), wheel or pinch
+to zoom, right-drag or two fingers to pan; the slider is simulated time, and the HUD shows the
+numbers at the time shown. {0}.glb opens in Blender and any glTF viewer.</figcaption></figure>
 )";
 
 // The order of the paper: Fig. Heavy, PotE (with Table 1 after it), Awak_1, Horiz, Inclin,
@@ -75,9 +109,10 @@ std::string section(const FigureRecord& f) {
   const std::string& first = f.files.front();
   if (f.kind == Kind::Video) {
     out += fmt::format(
-        "<figure><video controls preload=\"metadata\" width=\"640\" src=\"{0}\"></video>"
-        "<figcaption>{1}</figcaption></figure>\n",
+        "<div class=\"video-pair\"><figure><video controls preload=\"metadata\" width=\"640\" "
+        "src=\"{0}\"></video><figcaption>{1}</figcaption></figure>\n",
         html_escape(first), html_escape(f.caption));
+    out += fmt::format(kViewer, html_escape(f.name)) + "</div>\n";
   } else if (f.kind != Kind::Equivalence) {
     out += fmt::format(
         "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>The paper’s "
@@ -131,6 +166,17 @@ std::string figure_set_page(const std::vector<FigureRecord>& figures,
     body += section(*f);
   }
   if (!table_done) body += table1_section(table1);
+  // The 3D views' scripts, classic ones (a page opened from file:// may not load modules).
+  std::string scripts;
+  for (const FigureRecord* f : order)
+    if (f->kind == Kind::Video)
+      scripts += fmt::format("<script src=\"{}.viewer.js\"></script>\n", html_escape(f->name));
+  if (!scripts.empty())
+    scripts =
+        "<script src=\"three/three.min.js\"></script>\n<script "
+        "src=\"three/GLTFLoader.js\"></script>\n<script "
+        "src=\"three/OrbitControls.js\"></script>\n" +
+        scripts + "<script src=\"viewer.js\"></script>\n";
 
   return fmt::format(
       "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -144,8 +190,8 @@ std::string figure_set_page(const std::vector<FigureRecord>& figures,
       "picture and video is drawn from that integration, and the table under each shows how well "
       "it kept the invariants. Each figure’s data is beside it (CSV); the 2D figures are also "
       "PDF and SVG.</p>\n{}{}<p class=\"note\">figures.json lists every file and the numbers each "
-      "figure marks.</p>\n</body>\n</html>\n",
-      kStyle, kVersion, nav, body);
+      "figure marks.</p>\n{}</body>\n</html>\n",
+      kStyle, kVersion, nav, body, scripts);
 }
 
 }  // namespace toptrace::figures

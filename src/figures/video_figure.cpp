@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "figures/motion_viewer.hpp"
 #include "physics/invariants.hpp"
 #include "pipeline/render_job.hpp"
 #include "pipeline/render_plan.hpp"
@@ -18,11 +19,15 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
   pipeline::RenderPlan plan;
   pipeline::AnimationJob& job = plan.animation_job(s, quiet);
   job.mp4 = dir / (r.name + ".mp4");
-  pipeline::check_plan_memory(s, plan);  // a figure set from --scenes is anyone's
+  plan.gltf_job(s, dir / (r.name + ".glb"));  // for the page's 3D view
+  pipeline::check_plan_memory(s, plan);       // a figure set from --scenes is anyone's
   const pipeline::SceneRenderer renderer(s, span);
+  std::string glb_summary;
+  const std::vector<std::string> view = write_motion_view(renderer, r.name, dir, glb_summary);
   const pipeline::AnimationResult result = renderer.animate(job);
   interrupted = result.interrupted;
   r.files = {r.name + ".mp4"};
+  r.files.insert(r.files.end(), view.begin(), view.end());
 
   const physics::Trajectory& trajectory = renderer.trajectory();
   physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
@@ -42,6 +47,10 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
                   s.rendering.render.width, s.rendering.render.height, a.fps, result.frames,
                   static_cast<double>(result.frames) / a.fps, span,
                   a.speed < 1 ? fmt::format(" ({:g}× slow motion)", 1 / a.speed) : ""));
+  r.notes.push_back(
+      fmt::format("{}.glb, the motion in 3D (the page’s view, Blender, any glTF "
+                  "viewer): {}.",
+                  r.name, glb_summary));
   return r;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A video of the set (kind video): the scene's animation as <name>.mp4, with its [animation]
-// (fps, speed: slow motion where the motion is too fast to follow, HUD) and [render] size.
+// (fps, speed: slow motion where the motion is too fast to follow, HUD) and [render] size, and
+// the motion as <name>.glb with <name>.viewer.js for the page's 3D view (motion_viewer.hpp).
 #include <filesystem>
 
 #include "figures/figure_input.hpp"

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "gltf/motion_glb.hpp"
+#include "gltf/rotation_keys.hpp"
 #include "media/frame_sink.hpp"
 #include "media/png.hpp"
 #include "media/x264_tuning.hpp"
@@ -30,6 +32,7 @@ std::uint64_t bytes(double x) {
 struct MotionBound {
   double samples = 0;
   double axis_speed = 0;  // rad/s
+  double omega = 0;       // rad/s: how fast the body may turn
 };
 
 // A trajectory never holds more than kMaxTrajectorySamples (it refuses a motion that would,
@@ -38,18 +41,21 @@ MotionBound motion_bound(const scene::Scene& s, double t_end) {
   const physics::Model model = physics::make_model(s.body, s.gravity);
   const glm::dvec3 a = viz::traced_axis(model).body;
   const double end = std::clamp(t_end, 0.0, s.simulation.duration);
+  const physics::SpeedBound speed = physics::speed_bound(model, s.initial, {a.x, a.y, a.z});
   return {std::min(physics::trajectory_samples_bound(model, s.initial, end),
                    static_cast<double>(physics::kMaxTrajectorySamples)),
-          physics::speed_bound(model, s.initial, {a.x, a.y, a.z}).axis};
+          speed.axis, speed.omega};
 }
 
 // The trace over `seconds` of the motion: bounded by the axis' speed, and by the trajectory it
 // is drawn from (the axis turns at most as fast as the body: 0.02 rad a sample against 0.8 of
 // 0.5° a point, ≤ 2.9 points a sample), one more point a frame.
+double trace_points(const MotionBound& m, double seconds) {
+  return std::min(viz::trace_points_bound(seconds, m.axis_speed), 2.9 * m.samples + 2);
+}
+
 double trace_bytes(const MotionBound& m, double seconds, std::int64_t frames) {
-  const double points =
-      std::min(viz::trace_points_bound(seconds, m.axis_speed), 2.9 * m.samples + 2);
-  return (points + static_cast<double>(frames)) * viz::kTracePointBytes;
+  return (trace_points(m, seconds) + static_cast<double>(frames)) * viz::kTracePointBytes;
 }
 
 }  // namespace
@@ -91,6 +97,12 @@ MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,
                             media::png_memory_bytes(o.width, o.height) +
                             bytes(trace_bytes(motion, still.t, 0));
     if (b > job.bytes) job = {fmt::format("{}x{} still", o.width, o.height), b};
+  }
+  if (plan.gltf) {  // the whole trace and the rotation keys, and the file's bytes
+    const double span = scene::animation_span(s);
+    const std::uint64_t b = bytes(gltf::glb_memory_bytes(
+        gltf::rotation_keys_bound(span, motion.omega), trace_points(motion, span)));
+    if (b > job.bytes) job = {"glTF file", b};
   }
   if (plan.animation) {
     const AnimationJob& a = *plan.animation;

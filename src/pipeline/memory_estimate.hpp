@@ -2,8 +2,8 @@
 // The memory a render will need, estimated before it starts, so that a scene asking for more
 // than the machine has is refused with a message instead of being killed half way (exit 2,
 // nothing written). The peak is the program, the trajectory (kept for the whole render) and the
-// largest of the jobs (a still, or the animation): its image buffers, encoder and trace. Each
-// part is an upper bound measured on the component that holds it (docs/scenes.md).
+// largest of the jobs (a still, the glTF file, or the animation): its image buffers, encoder and
+// trace. Each part is an upper bound measured on the component that holds it (docs/scenes.md).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "gltf/motion_glb.hpp"
 #include "options/part.hpp"
 #include "options/render_options.hpp"
 #include "physics/sampling.hpp"
@@ -38,6 +39,12 @@ struct AnimationJob {
   std::string render;
 };
 
+struct GltfJob {
+  std::filesystem::path path;  // the .glb to write: the motion over the animation's span
+  // The output folder `path` must stay inside (see StillJob); empty: none.
+  std::filesystem::path confined_to;
+};
+
 struct AnimationResult {
   std::int64_t frames = 0;          // frames written
   std::int64_t frames_planned = 0;  // of this job (a segment's own)
@@ -56,6 +63,9 @@ class SceneRenderer {
 
   // Renders viz::still_frame at job.t and writes it (atomically). Returns what was written.
   std::string still(const StillJob& job) const;
+  // Writes the motion over the animation's span as a binary glTF (gltf/motion_glb.hpp,
+  // atomically) and returns the file's bytes and numbers.
+  gltf::Glb gltf(const GltfJob& job) const;
   // Renders the frames of viz::AnimationFrames; rendering and encoding overlap. SIGINT/SIGTERM
   // finish the outputs with the frames so far.
   AnimationResult animate(const AnimationJob& job) const;

@@ -32,8 +32,16 @@ AnimationJob& RenderPlan::animation_job(const scene::Scene& s, bool quiet) {
   return *animation;
 }
 
+GltfJob& RenderPlan::gltf_job(const scene::Scene& s, std::filesystem::path path) {
+  require_input(!gltf, "expected at most one glTF file per scene");
+  gltf = GltfJob{std::move(path), {}};
+  t_end = std::max(t_end, scene::animation_span(s));
+  return *gltf;
+}
+
 void RenderPlan::confine_to(const std::filesystem::path& root) {
   for (StillJob& still : stills) still.confined_to = root;
+  if (gltf) gltf->confined_to = root;
   if (animation) animation->confined_to = root;
 }
 
@@ -63,6 +71,9 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
         job.height = h;
         break;
       }
+      case scene::OutputDef::Kind::Gltf:
+        plan.gltf_job(s, path);
+        break;
       case scene::OutputDef::Kind::Frames: {
         AnimationJob& job = plan.animation_job(s, quiet);
         require_input(job.frames_dir.empty(),
@@ -143,6 +154,9 @@ AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
   check_plan_memory(s, plan, beside);
   const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
   for (const StillJob& job : plan.stills) say(renderer.still(job));
+  if (plan.gltf)
+    say("wrote " + plan.gltf->path.string() + ": " +
+        gltf::describe(renderer.gltf(*plan.gltf).stats));
   if (!plan.animation) return {};
   AnimationResult r;
   if (beside) {

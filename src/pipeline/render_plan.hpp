@@ -16,6 +16,7 @@ namespace toptrace::pipeline {
 
 struct RenderPlan {
   std::vector<StillJob> stills;
+  std::optional<GltfJob> gltf;
   std::optional<AnimationJob> animation;
   double t_end = 0;  // s: how far the scene is simulated
   // The memory the render may use (--max-memory); none: what the machine has left
@@ -26,6 +27,9 @@ struct RenderPlan {
   // first use (the plan then simulates to the animation's span).
   void add_still(const scene::Scene& s, double t, std::filesystem::path path, int w, int h);
   AnimationJob& animation_job(const scene::Scene& s, bool quiet);
+  // The glTF file of the motion (the plan then simulates to the animation's span); InputError
+  // when the plan has one already.
+  GltfJob& gltf_job(const scene::Scene& s, std::filesystem::path path);
   // Every job's files stay inside `root`: no symbolic link inside it is followed (AtomicFile).
   void confine_to(const std::filesystem::path& root);
 };
@@ -57,8 +61,8 @@ std::optional<AvailableMemory> memory_limit_of(const RenderPlan& plan);
 void check_plan_memory(const scene::Scene& s, const RenderPlan& plan,
                        const scene::Scene* beside = nullptr);
 
-// Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, then the
-// animation. `say` gets a line per file
+// Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, the glTF
+// file, then the animation. `say` gets a line per file
 // written; returns the animation's result (frames 0 when there is none). The animation shows
 // `beside` to the right of `s` when given, else the scene `s`'s [animation].beside names (loaded
 // and checked by check_beside), else `s` alone.

@@ -2,6 +2,7 @@
 #include <array>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "scene/output_path.hpp"
 #include "scene/sections.hpp"
@@ -11,11 +12,12 @@ namespace toptrace::scene {
 namespace {
 
 constexpr std::array<std::string_view, 5> kOutputKeys = {"kind", "path", "at", "size", "shutter"};
-constexpr std::array<std::string_view, 3> kKindNames = {"png", "mp4", "frames"};
-constexpr std::array kKinds = {OutputDef::Kind::Png, OutputDef::Kind::Mp4, OutputDef::Kind::Frames};
+constexpr std::array<std::string_view, 4> kKindNames = {"png", "mp4", "frames", "gltf"};
+constexpr std::array kKinds = {OutputDef::Kind::Png, OutputDef::Kind::Mp4, OutputDef::Kind::Frames,
+                               OutputDef::Kind::Gltf};
 
 // The path as written, refused unless it stays inside the output folder and names what the
-// kind writes: a .png file, a .mp4 file, or a folder for the frames.
+// kind writes: a .png file, a .mp4 file, a folder for the frames, or a .glb file.
 std::filesystem::path read_path(const TableReader& t, OutputDef::Kind kind,
                                 std::string_view kind_name) {
   const std::string text = t.required_string("path");
@@ -27,6 +29,8 @@ std::filesystem::path read_path(const TableReader& t, OutputDef::Kind kind,
     t.fail("path", found + ", expected a file name ending in .png");
   if (kind == OutputDef::Kind::Mp4 && extension != ".mp4")
     t.fail("path", found + ", expected a file name ending in .mp4");
+  if (kind == OutputDef::Kind::Gltf && extension != ".glb")
+    t.fail("path", found + ", expected a file name ending in .glb (binary glTF 2.0)");
   if (kind == OutputDef::Kind::Frames &&
       (extension == ".png" || extension == ".mp4" || path == "." || path.empty()))
     t.fail("path", found +
@@ -37,7 +41,7 @@ std::filesystem::path read_path(const TableReader& t, OutputDef::Kind kind,
 
 OutputDef read_output(const TableReader& t, double duration) {
   t.refuse_unknown_keys(kOutputKeys);
-  if (!t.has("kind")) t.fail_missing("kind", "\"png\", \"mp4\" or \"frames\"");
+  if (!t.has("kind")) t.fail_missing("kind", "\"png\", \"mp4\", \"frames\" or \"gltf\"");
   OutputDef out;
   const std::size_t kind = *optional_choice(t, "kind", kKindNames);
   out.kind = kKinds[kind];
@@ -61,6 +65,10 @@ OutputDef read_output(const TableReader& t, double duration) {
                           "[animation].shutter)");
   if (auto shutter = optional_bounded(t, "shutter", Quantity::Angle, options::kShutter))
     out.shutter_deg = *shutter;
+  if (t.has("size") && out.kind == OutputDef::Kind::Gltf)
+    t.fail("size",
+           "found 'size' with kind = \"gltf\", expected 'size' only for kind = \"png\", "
+           "\"mp4\" or \"frames\" (a glTF file has no image size)");
   if (auto size = optional_image_size(t, "size")) {
     out.width = size->width;
     out.height = size->height;
@@ -79,7 +87,7 @@ void read_outputs(const TableReader& root, Scene& scene) {
   if (!list) root.fail_found("output", "[[output]] tables (an array of tables)");
 
   std::set<std::filesystem::path> paths;
-  bool mp4 = false, frames = false;
+  bool mp4 = false, frames = false, gltf = false;
   for (std::size_t i = 0; i < list->size(); ++i) {
     const toml::node& entry = (*list)[i];
     const std::string path = "output[" + std::to_string(i) + "]";
@@ -93,7 +101,7 @@ void read_outputs(const TableReader& root, Scene& scene) {
       t.fail("path", "found \"" + out.path.string() +
                          "\" again, expected each output to have its own path");
     // One animation per scene: it may go to one mp4 and one frames folder at the same time.
-    if (out.kind != OutputDef::Kind::Png) {
+    if (out.kind == OutputDef::Kind::Mp4 || out.kind == OutputDef::Kind::Frames) {
       bool& seen = out.kind == OutputDef::Kind::Mp4 ? mp4 : frames;
       if (seen)
         t.fail("kind", "found a second output of kind = \"" +
@@ -102,6 +110,10 @@ void read_outputs(const TableReader& root, Scene& scene) {
                            "show the same animation)");
       seen = true;
     }
+    if (out.kind == OutputDef::Kind::Gltf && std::exchange(gltf, true))
+      t.fail("kind",
+             "found a second output of kind = \"gltf\", expected at most one gltf output "
+             "per scene (it holds the whole motion)");
     outputs.push_back(std::move(out));
   }
 }

@@ -18,12 +18,13 @@ struct OutputDef {
     Png,     // one still at `at`
     Mp4,     // the animation as H.264 in MP4
     Frames,  // the animation as frame_00000.png … in the folder `path`
+    Gltf,    // the motion as a binary glTF 2.0 file (.glb), over [animation]'s span
   };
   Kind kind = Kind::Png;
   std::filesystem::path path;  // relative to the output folder (validated: no .., not absolute)
   double at = 0;               // Png: simulated time of the still, s
   double shutter_deg = 0;      // Png: exposure as an angle of [animation]'s frame interval
-  std::optional<int> width;    // overrides [render].size for this output, px
+  std::optional<int> width;    // overrides [render].size for this output, px (not Gltf)
   std::optional<int> height;
 };
 

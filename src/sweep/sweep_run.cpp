@@ -27,6 +27,7 @@ JobResult run_one(const scene::Sweep& sweep, const fs::path& dir, const scene::S
   interrupted = a.interrupted;
   for (const pipeline::StillJob& still : plan.stills)
     r.outputs.push_back(still.path.lexically_relative(folder).generic_string());
+  if (plan.gltf) r.outputs.push_back(plan.gltf->path.lexically_relative(folder).generic_string());
   if (plan.animation) {
     if (!plan.animation->mp4.empty())
       r.outputs.push_back(plan.animation->mp4.lexically_relative(folder).generic_string());

@@ -95,4 +95,14 @@ void write_file_atomically(const std::filesystem::path& path,
   file.commit();
 }
 
+void write_bytes_atomically(const std::filesystem::path& path, std::string_view bytes,
+                            const OutputRoot& root) {
+  AtomicFile file = make_atomic_file(path, root);
+  std::ofstream out(file.temp_path(), std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();  // a full disk shows here at the latest
+  if (!out) throw RuntimeError("cannot write " + path.string() + ": " + std::strerror(errno));
+  file.commit();
+}
+
 }  // namespace toptrace

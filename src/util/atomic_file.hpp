@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "util/confined_dir.hpp"
 
@@ -55,5 +56,11 @@ using OutputRoot = std::filesystem::path;
 
 // AtomicFile(path) or, with a root, AtomicFile(path, root).
 AtomicFile make_atomic_file(const std::filesystem::path& path, const OutputRoot& root);
+
+// Writes `bytes` to `path` through make_atomic_file(path, root): the whole file or nothing.
+// RuntimeError naming the file when it cannot be written (InputError from AtomicFile for a
+// confined path that is a link or outside the root).
+void write_bytes_atomically(const std::filesystem::path& path, std::string_view bytes,
+                            const OutputRoot& root);
 
 }  // namespace toptrace

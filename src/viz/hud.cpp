@@ -12,19 +12,24 @@ namespace {
 constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
 }  // namespace
 
+HudValues hud_values(const physics::Model& model, const physics::State& state,
+                     const glm::dvec3& axis) {
+  const Eigen::Vector3d a(axis.x, axis.y, axis.z);
+  const double phi_dot = physics::azimuth_rate(model, state, a);
+  return {physics::nutation_angle(model, state, a) * 180 / std::numbers::pi,
+          std::isfinite(phi_dot) ? phi_dot * kRevPerRad : 0.0,
+          physics::spin_rate(model, state, a) * kRevPerRad};
+}
+
 std::string hud_text(const physics::Model& model, const physics::State& state, double t,
                      double relative_energy_error, const glm::dvec3& axis) {
-  const Eigen::Vector3d a(axis.x, axis.y, axis.z);
-  const double theta = physics::nutation_angle(model, state, a);
-  const double phi_dot = physics::azimuth_rate(model, state, a);
-  const double psi_dot = physics::spin_rate(model, state, a);
+  const HudValues v = hud_values(model, state, axis);
   // For the monospaced HUD font: names padded to 6 cells, numbers right-aligned at the
   // decimal point. φ̇, ψ̇ are φ, ψ + U+0307 (combining dot above), centred by the overlay.
   return fmt::format(
       "t      = {:7.3f} s\nθ      = {:6.2f}°\nφ̇      = {:7.3f} rev/s\nψ̇      = {:7.3f} rev/s\n"
       "|ΔE|/E = {:7.1e}",
-      t, theta * 180 / std::numbers::pi, std::isfinite(phi_dot) ? phi_dot * kRevPerRad : 0.0,
-      psi_dot * kRevPerRad, relative_energy_error);
+      t, v.theta_deg, v.phi_dot_rev_s, v.psi_dot_rev_s, relative_energy_error);
 }
 
 void add_hud(FrameScene& frame, const std::string& text, const options::ViewOptions& options) {

@@ -13,6 +13,15 @@ struct State;
 
 namespace toptrace::viz {
 
+// The HUD's quantities of the traced body axis `axis` (body axes, unit) at a state.
+struct HudValues {
+  double theta_deg = 0;      // θ, the angle between the axis and k
+  double phi_dot_rev_s = 0;  // φ̇ about k (0 for a top asleep at the pole, where it is undefined)
+  double psi_dot_rev_s = 0;  // ψ̇ about the axis
+};
+HudValues hud_values(const physics::Model& model, const physics::State& state,
+                     const glm::dvec3& axis = {0.0, 0.0, 1.0});
+
 // The HUD text of a frame, one line per quantity: t, θ (about k), φ̇ and ψ̇ (about k, rev/s) and
 // the relative energy error |ΔE|/E, laid out for a monospaced font. θ, φ̇, ψ̇ are those of the
 // traced body axis `axis` (body axes, unit: R3 by default, traced_axis.hpp).

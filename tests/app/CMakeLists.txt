@@ -30,3 +30,14 @@ add_dependencies(app_tests toptrace toptrace_draw_module)
 if(TOPTRACE_SANITIZE)
   target_compile_definitions(app_tests PRIVATE TOPTRACE_SANITIZED=1)
 endif()
+
+# glTF files through the binary, checked by the Khronos glTF Validator (the fixture
+# gltf_validator, tests/tools) and read back by tinygltf.
+find_package(TinyGLTF REQUIRED)
+toptrace_add_test(gltf_command_tests
+  SOURCES gltf_command_test.cpp subprocess.cpp ${PROJECT_SOURCE_DIR}/tests/testing/gltf_validator.cpp
+  LIBS toptrace_util TinyGLTF::TinyGLTF Eigen3::Eigen nlohmann_json::nlohmann_json
+  PROPERTIES FIXTURES_REQUIRED gltf_validator)
+target_compile_definitions(gltf_command_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>"
+  TOPTRACE_TEST_TOOLS_DIR="${TOPTRACE_TEST_TOOLS_DIR}")
+add_dependencies(gltf_command_tests toptrace toptrace_draw_module)

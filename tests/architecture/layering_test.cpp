@@ -30,14 +30,15 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"scene", {"util", "options", "physics"}},
       {"render", {"util", "options", "viz"}},
       {"media", {"util", "toptrace"}},
+      {"gltf", {"util", "toptrace", "options", "physics", "viz", "render"}},
       {"plot", {"util"}},
-      {"pipeline", {"util", "options", "physics", "viz", "scene", "render", "media"}},
+      {"pipeline", {"util", "options", "physics", "viz", "scene", "render", "media", "gltf"}},
       {"figures",
-       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot",
+       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot", "gltf",
         "pipeline"}},
       {"sweep", {"util", "options", "physics", "scene", "media", "pipeline"}},
       {"app",
-       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot",
+       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot", "gltf",
         "pipeline", "figures", "sweep"}},
   };
   return layers;
@@ -47,7 +48,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
 const std::vector<std::string> kDrawingHeaders = {
     "GL/",        "GLES",        "EGL/",      "KHR/",     "glad",        "epoxy",
     "osmesa",     "cairo",       "plplot",    "plstream", "libavcodec/", "libavformat/",
-    "libavutil/", "libswscale/", "stb_image", "toml++"};
+    "libavutil/", "libswscale/", "stb_image", "toml++",   "tiny_gltf"};
 const std::set<std::string> kPlainLayers = {"options", "physics", "viz"};
 
 std::string read(const fs::path& p) {

@@ -6,15 +6,21 @@ set(figure_set_dir ${CMAKE_BINARY_DIR}/figure-set-test)
 add_test(NAME figure_set.generate
          COMMAND sh -c "rm -rf '${figure_set_dir}' && '$<TARGET_FILE:toptrace>' figures -o '${figure_set_dir}' --quiet"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(figure_set.generate PROPERTIES FIXTURES_SETUP figure_set TIMEOUT 1200)
+# The set's glTF files are validated too: the fixture that writes it needs the validator's.
+set_tests_properties(figure_set.generate PROPERTIES FIXTURES_SETUP figure_set TIMEOUT 1200
+                     FIXTURES_REQUIRED gltf_validator)
 
+find_package(OpenSSL REQUIRED)  # base64 of the 3D models and of the views' pictures
 toptrace_add_test(figure_set_tests
-  SOURCES figure_set_test.cpp figure_page_browser_test.cpp figure_set_files.cpp
-          ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
-  LIBS toptrace_media_testing nlohmann_json::nlohmann_json
+  SOURCES figure_set_test.cpp figure_page_browser_test.cpp figure_viewer_browser_test.cpp
+          figure_set_files.cpp ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
+          ${PROJECT_SOURCE_DIR}/tests/testing/gltf_validator.cpp
+  LIBS toptrace_media_testing toptrace_scene nlohmann_json::nlohmann_json OpenSSL::Crypto
+       Eigen3::Eigen
   PROPERTIES FIXTURES_REQUIRED figure_set)
 target_compile_definitions(figure_set_tests PRIVATE
-  TOPTRACE_FIGURE_SET_DIR="${figure_set_dir}" TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
+  TOPTRACE_FIGURE_SET_DIR="${figure_set_dir}" TOPTRACE_BIN="$<TARGET_FILE:toptrace>"
+  TOPTRACE_BINARY_DIR="${CMAKE_BINARY_DIR}" TOPTRACE_TEST_TOOLS_DIR="${TOPTRACE_TEST_TOOLS_DIR}")
 add_dependencies(figure_set_tests toptrace)
 
 toptrace_add_test(figures_tests

@@ -3,6 +3,7 @@
 // computed here independently (paper_top.hpp), against Table 1's integration, or against the
 // geometry each motion must keep.
 #include <gtest/gtest.h>
+#include <openssl/evp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "figure_set_files.hpp"
+#include "gltf_validator.hpp"
 #include "mp4_probe.hpp"
 #include "paper_top.hpp"
 
@@ -62,7 +64,17 @@ TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
                                        "horizontal.mp4",
                                        "inclined.mp4",
                                        "equivalence.json",
-                                       "index.html"};
+                                       "index.html",
+                                       "awakened.glb",
+                                       "sleeping.glb",
+                                       "horizontal.glb",
+                                       "inclined.glb",
+                                       "awakened.viewer.js",
+                                       "sleeping.viewer.js",
+                                       "horizontal.viewer.js",
+                                       "inclined.viewer.js",
+                                       "viewer.js",
+                                       "three"};
   // Beside them: data of the other figures and the manifest, nothing else (no temporaries).
   const std::set<std::string> data = {"fig-heavy.csv",           "fig-awakened.csv",
                                       "fig-horizontal.csv",      "fig-inclined.csv",
@@ -72,7 +84,55 @@ TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
   for (const std::string& name : named) EXPECT_TRUE(found.count(name)) << "missing " << name;
   for (const std::string& name : found)
     EXPECT_TRUE(named.count(name) || data.count(name)) << "unexpected " << name;
-  for (const std::string& name : found) EXPECT_GT(fs::file_size(set_dir() / name), 80u) << name;
+  for (const std::string& name : found) {
+    if (fs::is_directory(set_dir() / name)) continue;
+    EXPECT_GT(fs::file_size(set_dir() / name), 80u) << name;
+  }
+  // three.js for the 3D views, as Debian ships it, with its licence.
+  std::set<std::string> three;
+  for (const auto& e : fs::directory_iterator(set_dir() / "three"))
+    three.insert(e.path().filename());
+  EXPECT_EQ(three, (std::set<std::string>{"three.min.js", "GLTFLoader.js", "OrbitControls.js",
+                                          "LICENSE"}));
+  EXPECT_EQ(slurp(set_dir() / "three" / "three.min.js"),
+            slurp("/usr/share/javascript/three/three.min.js"));
+  EXPECT_NE(slurp(set_dir() / "three" / "LICENSE").find("MIT"), std::string::npos);
+}
+
+// Each video's motion in 3D: a .glb the Khronos glTF Validator passes (0 errors, 0 warnings),
+// and the page's copy of it in NAME.viewer.js the same bytes, with one HUD sample per frame of
+// the video.
+TEST(FigureSet, EveryVideoHasItsMotionAsGltfForThePage) {
+  if (const std::string why = toptrace::testing::why_no_gltf_validator(); !why.empty())
+    GTEST_SKIP() << why << "; the figure set's glTF files were not validated";
+  std::vector<fs::path> files;
+  for (const char* name : {"awakened", "sleeping", "horizontal", "inclined"})
+    files.push_back(set_dir() / (std::string(name) + ".glb"));
+  for (const toptrace::testing::GltfReport& r : toptrace::testing::validate_gltf(files)) {
+    EXPECT_EQ(r.errors, 0) << r.file << ":\n" << r.messages;
+    EXPECT_EQ(r.warnings, 0) << r.file << ":\n" << r.messages;
+  }
+  for (const fs::path& glb : files) {
+    const std::string script = slurp(fs::path(glb).replace_extension(".viewer.js"));
+    const std::size_t open = script.find(" = {"), close = script.rfind("};");
+    ASSERT_NE(open, std::string::npos) << glb;
+    const nlohmann::json data =
+        nlohmann::json::parse(script.substr(open + 3, close + 1 - open - 3));
+    const std::string base64 = data.at("glb");
+    std::string bytes(base64.size(), '\0');
+    const int n = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(bytes.data()),
+                                  reinterpret_cast<const unsigned char*>(base64.data()),
+                                  static_cast<int>(base64.size()));
+    const auto padding = base64.size() - base64.find_last_not_of('=') - 1;
+    bytes.resize(static_cast<std::size_t>(n) - padding);
+    EXPECT_EQ(bytes, slurp(glb)) << glb;
+    const std::size_t frames = data.at("hud").at("t").size();
+    const nlohmann::json figure =
+        testing::figure_entry(testing::read_json(set_dir() / "figures.json"), glb.stem().string());
+    EXPECT_EQ(static_cast<double>(frames), testing::mark(figure, "", "frames")) << glb;
+    for (const char* q : {"theta_deg", "phi_dot_rev_s", "psi_dot_rev_s"})
+      EXPECT_EQ(data.at("hud").at(q).size(), frames) << glb << " " << q;
+  }
 }
 
 // Fig. PotE: the CSV's U_eff is (an18) on a 0.25° grid over [0°, 180°] for every n of Table 1,

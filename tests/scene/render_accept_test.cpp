@@ -268,9 +268,10 @@ TEST(RenderAccept, OutputsInOrder) {
       "[[output]]\nkind = \"png\"\npath = \"stills/first.png\"\nat = \"600 ms\"\n"
       "[[output]]\nkind = \"png\"\npath = \"./last.png\"\nsize = \"640x360\"\n"
       "[[output]]\nkind = \"mp4\"\npath = \"movie.mp4\"\nsize = [1920, 1080]\n"
-      "[[output]]\nkind = \"frames\"\npath = \"frames/\"\n");
+      "[[output]]\nkind = \"frames\"\npath = \"frames/\"\n"
+      "[[output]]\nkind = \"gltf\"\npath = \"3d/./top.glb\"\n");
   const std::vector<OutputDef>& o = s.rendering.outputs;
-  ASSERT_EQ(o.size(), 4u);
+  ASSERT_EQ(o.size(), 5u);
   EXPECT_EQ(o[0].kind, OutputDef::Kind::Png);
   EXPECT_EQ(o[0].path, std::filesystem::path("stills/first.png"));
   EXPECT_DOUBLE_EQ(o[0].at, 0.6);
@@ -285,6 +286,9 @@ TEST(RenderAccept, OutputsInOrder) {
   EXPECT_EQ(o[2].height, 1080);
   EXPECT_EQ(o[3].kind, OutputDef::Kind::Frames);
   EXPECT_EQ(o[3].path, std::filesystem::path("frames/"));
+  EXPECT_EQ(o[4].kind, OutputDef::Kind::Gltf);
+  EXPECT_EQ(o[4].path, std::filesystem::path("3d/top.glb"));
+  EXPECT_FALSE(o[4].width.has_value());
 }
 
 TEST(RenderAccept, StillAtBothEndsOfTheSimulation) {

@@ -225,6 +225,21 @@ std::vector<Refusal> refusals() {
          "# second", "output[1].kind",
          {"found a second output of kind = \"mp4\"",
           "expected at most one mp4 and one frames output per scene"}),
+      in("gltf_not_glb", "[[output]]\nkind = \"gltf\"\npath = \"top.gltf\"\n", "path",
+         "output[0].path",
+         {"found \"top.gltf\" for kind = \"gltf\", expected a file name ending in .glb"}),
+      in("gltf_outside", "[[output]]\nkind = \"gltf\"\npath = \"../top.glb\"\n", "path",
+         "output[0].path", {"expected a path inside the output folder (no '..' component)"}),
+      in("gltf_with_size", "[[output]]\nkind = \"gltf\"\npath = \"a.glb\"\nsize = \"640x480\"\n",
+         "size", "output[0].size",
+         {"found 'size' with kind = \"gltf\"", "(a glTF file has no image size)"}),
+      in("gltf_with_at", "[[output]]\nkind = \"gltf\"\npath = \"a.glb\"\nat = 1\n",
+         "at =", "output[0].at", {"found 'at' with kind = \"gltf\""}),
+      in("two_gltf_outputs",
+         "[[output]]\nkind = \"gltf\"\npath = \"a.glb\"\n[[output]]\nkind = \"gltf\" # second\n"
+         "path = \"b.glb\"\n",
+         "# second", "output[1].kind",
+         {"found a second output of kind = \"gltf\"", "expected at most one gltf output"}),
   };
 }
 

@@ -40,7 +40,8 @@ std::pair<UniqueFd, UniqueFd> high_pipe() {
 // The browser, in a process group of its own: killed with all its helpers unless it closed.
 class Browser {
  public:
-  Browser(const std::string& binary, const fs::path& profile) {
+  Browser(const std::string& binary, const fs::path& profile,
+          const std::vector<std::string>& extra_args) {
     auto [command_read, command_write] = high_pipe();
     auto [reply_read, reply_write] = high_pipe();
     std::vector<std::string> args = {binary,
@@ -55,8 +56,9 @@ class Browser {
                                      "--autoplay-policy=no-user-gesture-required",
                                      "--allow-file-access-from-files",
                                      "--remote-debugging-pipe",
-                                     "--user-data-dir=" + profile.string(),
-                                     "about:blank"};
+                                     "--user-data-dir=" + profile.string()};
+    args.insert(args.end(), extra_args.begin(), extra_args.end());
+    args.push_back("about:blank");
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -125,14 +127,40 @@ class Browser {
     }
   }
 
-  // Sends command `id` and waits for its reply, collecting nothing else.
+  // Sends command `id` and waits for its reply; the page's error reports on the way are kept.
   std::optional<json> call(json command, int id, Clock::time_point deadline) {
     command["id"] = id;
     if (!send(command)) return std::nullopt;
-    while (auto message = receive(deadline))
+    while (auto message = receive(deadline)) {
       if (message->value("id", -1) == id) return message;
+      note(*message);
+    }
     return std::nullopt;
   }
+
+  // Keeps what an event says went wrong in the page (console.error, an uncaught exception, an
+  // error in the browser's log).
+  void note(const json& event) {
+    const std::string method = event.value("method", "");
+    const json params = event.value("params", json::object());
+    if (method == "Runtime.consoleAPICalled" && params.value("type", "") == "error") {
+      std::string text = "console.error:";
+      for (const json& a : params.value("args", json::array()))
+        text += " " + (a.contains("value") ? a["value"].dump() : a.value("description", "?"));
+      errors_.push_back(text);
+    } else if (method == "Runtime.exceptionThrown") {
+      const json d = params.value("exceptionDetails", json::object());
+      errors_.push_back("exception: " +
+                        d.value("exception", json::object())
+                            .value("description", d.value("text", std::string("?"))));
+    } else if (method == "Log.entryAdded") {
+      const json entry = params.value("entry", json::object());
+      if (entry.value("level", "") == "error")
+        errors_.push_back("log: " + entry.value("text", std::string("?")) + " " +
+                          entry.value("url", std::string("")));
+    }
+  }
+  std::vector<std::string> take_errors() { return std::move(errors_); }
 
   void mark_closed() { closed_ = true; }
 
@@ -140,6 +168,7 @@ class Browser {
   pid_t pid_ = -1;
   UniqueFd to_browser_, from_browser_;
   std::string buffer_;
+  std::vector<std::string> errors_;
   bool closed_ = false;
 };
 
@@ -184,11 +213,12 @@ std::string chromium_binary() {
 }
 
 ProbeResult probe_page(const std::string& browser, const fs::path& page, const fs::path& profile,
-                       const std::string& expression, int timeout_s) {
+                       const std::string& expression, int timeout_s,
+                       const std::vector<std::string>& extra_args) {
   const SigpipeBlocked no_sigpipe;
   const auto deadline = Clock::now() + std::chrono::seconds(timeout_s);
   ProbeResult out;
-  Browser chromium(browser, profile);
+  Browser chromium(browser, profile, extra_args);
   const auto created = chromium.call(
       {{"method", "Target.createTarget"}, {"params", {{"url", "about:blank"}}}}, 1, deadline);
   if (!created || !created->contains("result")) {
@@ -205,6 +235,8 @@ ProbeResult probe_page(const std::string& browser, const fs::path& page, const f
   }
   const json session = (*attached)["result"]["sessionId"];
   chromium.call({{"method", "Page.enable"}, {"sessionId", session}}, 3, deadline);
+  chromium.call({{"method", "Runtime.enable"}, {"sessionId", session}}, 7, deadline);
+  chromium.call({{"method", "Log.enable"}, {"sessionId", session}}, 8, deadline);
   if (!chromium.send({{"id", 4},
                       {"method", "Page.navigate"},
                       {"sessionId", session},
@@ -220,6 +252,7 @@ ProbeResult probe_page(const std::string& browser, const fs::path& page, const f
       return out;
     }
     loaded = message->value("method", "") == "Page.loadEventFired";
+    chromium.note(*message);
   }
   const auto reply = chromium.call(
       {{"method", "Runtime.evaluate"},
@@ -238,6 +271,7 @@ ProbeResult probe_page(const std::string& browser, const fs::path& page, const f
   } else {
     out.error = describe_failure(*reply);
   }
+  out.console_errors = chromium.take_errors();
   if (chromium.send({{"id", 6}, {"method", "Browser.close"}})) chromium.mark_closed();
   return out;
 }

@@ -1,0 +1,159 @@
+#include "figures/motion_viewer.hpp"
+
+#include <openssl/evp.h>
+
+#include <array>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+#include "figures/viewer_script.hpp"
+#include "gltf/motion_glb.hpp"
+#include "options/animation_options.hpp"
+#include "physics/sampling.hpp"
+#include "pipeline/render_job.hpp"
+#include "scene/scene_motion.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+#include "viz/camera.hpp"
+#include "viz/hud.hpp"
+#include "viz/traced_axis.hpp"
+
+namespace toptrace::figures {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+// Debian's libjs-three (r111): the classic-script builds, which run from file://.
+struct LibraryFile {
+  const char* installed;
+  const char* copy;  // relative to the set's folder
+};
+constexpr std::array kThreeFiles = {
+    LibraryFile{"/usr/share/javascript/three/three.min.js", "three/three.min.js"},
+    LibraryFile{"/usr/share/javascript/three/examples/js/loaders/GLTFLoader.js",
+                "three/GLTFLoader.js"},
+    LibraryFile{"/usr/share/javascript/three/examples/js/controls/OrbitControls.js",
+                "three/OrbitControls.js"},
+    LibraryFile{"/usr/share/doc/libjs-three/copyright", "three/LICENSE"},  // MIT, with authors
+};
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  std::string text(4 * ((bytes.size() + 2) / 3) + 1, '\0');
+  const int n = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(text.data()), bytes.data(),
+                                static_cast<int>(bytes.size()));
+  text.resize(static_cast<std::size_t>(n));
+  return text;
+}
+
+json vec(const glm::dvec3& v) {
+  return json::array({v.x, v.y, v.z});
+}
+
+std::string hex(const Color& c) {
+  const auto byte = [](float x) {
+    return static_cast<int>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255));
+  };
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return text;
+}
+
+// θ, φ̇, ψ̇ of the traced axis at each frame of the scene's video, as its HUD shows them.
+json hud_samples(const scene::Scene& s, const physics::Trajectory& trajectory) {
+  const options::AnimationOptions& a = s.rendering.animation;
+  const double span = scene::animation_span(s);
+  const glm::dvec3 axis = viz::traced_axis(trajectory.model()).body;
+  json t = json::array(), theta = t, phi_dot = t, psi_dot = t;
+  const std::int64_t frames = options::frame_count(span, a.fps, a.speed);
+  for (std::int64_t k = 0; k < frames; ++k) {
+    const double time = options::frame_time(k, span, a.fps, a.speed);
+    const viz::HudValues v = viz::hud_values(trajectory.model(), trajectory.at(time), axis);
+    t.push_back(time);
+    theta.push_back(v.theta_deg);
+    phi_dot.push_back(v.phi_dot_rev_s);
+    psi_dot.push_back(v.psi_dot_rev_s);
+  }
+  return {{"t", t}, {"theta_deg", theta}, {"phi_dot_rev_s", phi_dot}, {"psi_dot_rev_s", psi_dot}};
+}
+
+json view_data(const scene::Scene& s, const physics::Trajectory& trajectory,
+               const std::vector<std::uint8_t>& glb) {
+  const options::ViewOptions& view = s.rendering.view;
+  const viz::Camera camera = viz::Camera::from_options(view.camera);
+  const Eigen::Vector3d& k = trajectory.model().k;
+  return {{"glb", base64(glb)},
+          {"lab_node", gltf::kLabNodeName},
+          {"body_node", gltf::kBodyNodeName},
+          {"trace_node", "trace"},
+          {"duration", scene::animation_span(s)},
+          {"speed", s.rendering.animation.speed},
+          {"tail", view.trace.tail_seconds},
+          {"camera",
+           {{"eye", vec(camera.eye)},
+            {"target", vec(camera.target)},
+            {"up", vec(camera.up)},
+            {"fov_deg", camera.fov_deg},
+            {"orthographic", camera.orthographic},
+            {"ortho_half_height", camera.ortho_half_height},
+            {"near", camera.near_plane},
+            {"far", camera.far_plane}}},
+          {"k", json::array({k.x(), k.y(), k.z()})},
+          {"light",
+           {{"direction", vec(view.light.direction)},
+            {"ambient", view.light.ambient},
+            {"diffuse", view.light.diffuse}}},
+          {"background", hex(view.style.background)},
+          {"hud", hud_samples(s, trajectory)}};
+}
+
+std::string read_installed(const char* path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in.good() && !in.eof())
+    throw RuntimeError(std::string(path) +
+                       ": cannot read it (the page's 3D view needs three.js: "
+                       "install the Debian package libjs-three)");
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& renderer,
+                                           const std::string& name, const fs::path& dir,
+                                           std::string& summary) {
+  const std::string glb_file = name + ".glb", script_file = name + ".viewer.js";
+  const gltf::Glb glb = renderer.gltf({dir / glb_file, dir});
+  summary = gltf::describe(glb.stats);
+  const json data = view_data(renderer.scene(), renderer.trajectory(), glb.bytes);
+  write_bytes_atomically(dir / script_file,
+                         "// The 3D view of " + name + " (toptrace figures): " + glb_file +
+                             " in base64 and the numbers the page shows.\n"
+                             "window.toptraceModels = window.toptraceModels || {};\n"
+                             "window.toptraceModels[" +
+                             json(name).dump() + "] = " + data.dump() + ";\n",
+                         dir);
+  return {glb_file, script_file};
+}
+
+void check_viewer_library() {
+  for (const LibraryFile& f : kThreeFiles)
+    if (!fs::is_regular_file(f.installed))
+      throw RuntimeError(std::string(f.installed) +
+                         ": not found; the page's 3D view of each video needs three.js r111: "
+                         "install the Debian package libjs-three");
+}
+
+std::vector<std::string> write_viewer_scripts(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const LibraryFile& f : kThreeFiles) {
+    write_bytes_atomically(dir / f.copy, read_installed(f.installed), dir);
+    files.push_back(f.copy);
+  }
+  write_bytes_atomically(dir / "viewer.js", viewer_script(), dir);
+  files.push_back("viewer.js");
+  return files;
+}
+
+}  // namespace toptrace::figures
