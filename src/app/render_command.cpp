@@ -10,7 +10,7 @@ void add_render_command(CLI::App& root, Runner<RenderFlags> run) {
   auto f = std::make_shared<RenderFlags>();
   CLI::App* cmd = root.add_subcommand(
       "render",
-      "Render a scene: stills (PNG), animations (MP4, PNG frames) and its motion as glTF");
+      "Render a scene: stills (PNG) and animations (MP4, PNG frames), and its motion as glTF");
   cmd->add_option("scenes", f->scenes, "Scene files (TOML); each renders its [[output]] list")
       ->required()
       ->check(CLI::ExistingFile);

@@ -178,6 +178,7 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
     plan.memory_limit = memory_limit(f);
     return plan;
   }
+  require_input(f.at.empty() || !f.png.empty(), "--at: only with --png");
   pipeline::RenderPlan plan;
   plan.memory_limit = memory_limit(f);
   const bool inside = f.output_dir_option->count() > 0;

@@ -1,7 +1,8 @@
 // `toptrace render --gltf` and `[[output]] kind = "gltf"` through the binary: the Khronos glTF
 // Validator finds no error and no warning in the file of any shipped scene; the body node's
-// rotation, interpolated as glTF says (slerp, written out here), equals R(t) of `toptrace
-// simulate` at five times; a 30 s motion's file size; the flags and paths checked as --png's.
+// rotation, interpolated as glTF says (slerp, written out in gltf_reading.hpp), equals R(t) of
+// `toptrace simulate` at five times; a 30 s motion's file size; the flags and paths checked as
+// --png's.
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
@@ -15,6 +16,7 @@
 #include <regex>
 
 #include "csv_rows.hpp"
+#include "gltf_reading.hpp"
 #include "gltf_validator.hpp"
 #include "subprocess.hpp"
 
@@ -23,7 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kScenes = fs::path(TOPTRACE_SOURCE_DIR) / "scenes";
-constexpr double kDeg = 180 / std::numbers::pi;
 
 #define SKIP_WITHOUT_VALIDATOR()                                                        \
   if (const std::string why = toptrace::testing::why_no_gltf_validator(); !why.empty()) \
@@ -38,13 +39,7 @@ tinygltf::Model load_glb(const fs::path& file) {
 }
 
 std::vector<float> floats(const tinygltf::Model& m, int accessor) {
-  const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(accessor));
-  const tinygltf::BufferView& v = m.bufferViews.at(static_cast<std::size_t>(a.bufferView));
-  std::vector<float> out(a.count *
-                         static_cast<std::size_t>(tinygltf::GetNumComponentsInType(a.type)));
-  std::memcpy(out.data(), m.buffers[0].data.data() + v.byteOffset + a.byteOffset,
-              out.size() * sizeof(float));
-  return out;
+  return toptrace::testing::read_accessor<float>(m, accessor);
 }
 
 // The body node's rotation at t, as the glTF specification interpolates a LINEAR rotation
@@ -56,17 +51,11 @@ Eigen::Matrix3d body_rotation(const tinygltf::Model& m, double t) {
       std::clamp<std::ptrdiff_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin(), 1,
                                  static_cast<std::ptrdiff_t>(times.size()) - 1));
   const double u = (t - times[i - 1]) / (times[i] - times[i - 1]);
-  const Eigen::Vector4d a(q[4 * i - 4], q[4 * i - 3], q[4 * i - 2], q[4 * i - 1]);
-  const Eigen::Vector4d b(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-  const double omega = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
-  const Eigen::Vector4d r =
-      omega < 1e-12 ? a
-                    : (std::sin((1 - u) * omega) * a + std::sin(u * omega) * b) / std::sin(omega);
-  return Eigen::Quaterniond(r[3], r[0], r[1], r[2]).normalized().toRotationMatrix();
-}
-
-double angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return std::acos(std::clamp(((a.transpose() * b).trace() - 1) / 2, -1.0, 1.0)) * kDeg;
+  const Eigen::Quaterniond a(q[4 * i - 1], q[4 * i - 4], q[4 * i - 3], q[4 * i - 2]);
+  const Eigen::Quaterniond b(q[4 * i + 3], q[4 * i], q[4 * i + 1], q[4 * i + 2]);
+  return toptrace::testing::spec_slerp(a.normalized(), b.normalized(), u)
+      .normalized()
+      .toRotationMatrix();
 }
 
 // "slerp within 0.083° of R(t)" in the command's output.
@@ -121,7 +110,8 @@ TEST_P(BodyRotation, EqualsSimulatesRAtFiveTimes) {
     Eigen::Matrix3d R;
     R << x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9];
     // 0.1°: the keys' promise; float32 keys and times add < 1e-4°.
-    EXPECT_LE(angle_deg(body_rotation(m, x[0]), R), 0.1 + 1e-4) << "t = " << x[0];
+    EXPECT_LE(toptrace::testing::rotation_angle_deg(body_rotation(m, x[0]), R), 0.1 + 1e-4)
+        << "t = " << x[0];
     ++compared;
   }
   EXPECT_EQ(compared, 5);
@@ -204,6 +194,7 @@ TEST(GltfCommand, FlagsAndPathsAreCheckedAsPngAndMp4s) {
       {"--gltf link/m.glb" + o, "symbolic link"},
       {"--gltf m.glb --segment 1/2 --mp4 a.mp4" + o, "--segment: only with --mp4 (and without"},
       {"--gltf m.glb --duration 9000" + o, "--duration: found 9000"},
+      {"--gltf m.glb --at 0.5" + o, "--at: only with --png"},
       {top + " --gltf m.glb" + o, "--png, --mp4, --frames and --gltf take one scene; found 2"},
   };
   for (const Case& c : cases) {

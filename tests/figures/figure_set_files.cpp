@@ -1,5 +1,7 @@
 #include "figure_set_files.hpp"
 
+#include <openssl/evp.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +38,18 @@ double mark(const nlohmann::json& figure, const std::string& panel, const std::s
   for (const nlohmann::json& m : figure.at("marks"))
     if (m.at("panel") == panel && m.at("name") == name) return m.at("value").get<double>();
   throw std::runtime_error("no mark " + name + " of panel '" + panel + "'");
+}
+
+std::string base64_decode(const std::string& base64) {
+  std::string bytes(base64.size(), '\0');
+  const int n = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(bytes.data()),
+                                reinterpret_cast<const unsigned char*>(base64.data()),
+                                static_cast<int>(base64.size()));
+  if (n < 0) throw std::runtime_error("not base64: " + base64.substr(0, 40));
+  // EVP_DecodeBlock counts each '=' of padding as a zero byte.
+  const std::size_t padding = base64.size() - base64.find_last_not_of('=') - 1;
+  bytes.resize(static_cast<std::size_t>(n) - padding);
+  return bytes;
 }
 
 }  // namespace toptrace::figures::testing

@@ -25,4 +25,7 @@ nlohmann::json read_json(const std::filesystem::path& file);
 const nlohmann::json& figure_entry(const nlohmann::json& manifest, const std::string& name);
 double mark(const nlohmann::json& figure, const std::string& panel, const std::string& name);
 
+// The bytes `base64` encodes (OpenSSL's decoder): the page's 3D models, a canvas's data URL.
+std::string base64_decode(const std::string& base64);
+
 }  // namespace toptrace::figures::testing

@@ -3,7 +3,6 @@
 // computed here independently (paper_top.hpp), against Table 1's integration, or against the
 // geometry each motion must keep.
 #include <gtest/gtest.h>
-#include <openssl/evp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -118,13 +117,7 @@ TEST(FigureSet, EveryVideoHasItsMotionAsGltfForThePage) {
     ASSERT_NE(open, std::string::npos) << glb;
     const nlohmann::json data =
         nlohmann::json::parse(script.substr(open + 3, close + 1 - open - 3));
-    const std::string base64 = data.at("glb");
-    std::string bytes(base64.size(), '\0');
-    const int n = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(bytes.data()),
-                                  reinterpret_cast<const unsigned char*>(base64.data()),
-                                  static_cast<int>(base64.size()));
-    const auto padding = base64.size() - base64.find_last_not_of('=') - 1;
-    bytes.resize(static_cast<std::size_t>(n) - padding);
+    const std::string bytes = testing::base64_decode(data.at("glb"));
     EXPECT_EQ(bytes, slurp(glb)) << glb;
     const std::size_t frames = data.at("hud").at("t").size();
     const nlohmann::json figure =

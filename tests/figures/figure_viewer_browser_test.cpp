@@ -5,7 +5,6 @@
 // by (6.3)); the page logs no error. Skips, saying why, only where Chromium is not installed or
 // WebGL cannot start. The canvases at both times are kept in <build>/figure-viewer/ to look at.
 #include <gtest/gtest.h>
-#include <openssl/evp.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -104,17 +103,6 @@ const std::map<std::string, std::string> kVideoScenes = {{"awakened", "video-awa
                                                          {"horizontal", "video-horizontal.toml"},
                                                          {"inclined", "video-inclined.toml"}};
 
-std::vector<std::uint8_t> from_data_url(const std::string& url) {
-  const std::string base64 = url.substr(url.find(',') + 1);
-  std::vector<std::uint8_t> bytes(base64.size());
-  const int n = EVP_DecodeBlock(bytes.data(), reinterpret_cast<const unsigned char*>(base64.data()),
-                                static_cast<int>(base64.size()));
-  // EVP_DecodeBlock counts each '=' of padding as a zero byte.
-  const auto padding = static_cast<int>(base64.size() - base64.find_last_not_of('=') - 1);
-  bytes.resize(static_cast<std::size_t>(std::max(n - padding, 0)));
-  return bytes;
-}
-
 struct Hud {
   double theta_deg, phi_dot_rev_s, psi_dot_rev_s;
 };
@@ -200,10 +188,8 @@ TEST(FigureViewer, EveryVideosViewDrawsTheMotionWithSimulatesNumbers) {
     } else if (kind == "PNG") {
       std::string t, url;
       words >> t >> url;
-      const std::vector<std::uint8_t> png = from_data_url(url);
       std::ofstream(shots / (name + "-t" + t.substr(0, 6) + ".png"), std::ios::binary)
-          .write(reinterpret_cast<const char*>(png.data()),
-                 static_cast<std::streamsize>(png.size()));
+          << testing::base64_decode(url.substr(url.find(',') + 1));
     }
   }
   for (const auto& [name, scene] : kVideoScenes) {

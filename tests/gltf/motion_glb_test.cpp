@@ -13,6 +13,7 @@
 #include <numbers>
 #include <set>
 
+#include "gltf_reading.hpp"
 #include "physics/sampling.hpp"
 #include "render/unit_meshes.hpp"
 #include "scene/scene.hpp"
@@ -50,16 +51,7 @@ int node_named(const tinygltf::Model& m, const std::string& name) {
   return -1;
 }
 
-template <typename T>
-std::vector<T> read_accessor(const tinygltf::Model& m, int index) {
-  const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(index));
-  const tinygltf::BufferView& v = m.bufferViews.at(static_cast<std::size_t>(a.bufferView));
-  const std::size_t n =
-      a.count * static_cast<std::size_t>(tinygltf::GetNumComponentsInType(a.type));
-  std::vector<T> out(n);
-  std::memcpy(out.data(), m.buffers[0].data.data() + v.byteOffset + a.byteOffset, n * sizeof(T));
-  return out;
-}
+using toptrace::testing::read_accessor;
 
 std::vector<std::uint32_t> read_indices(const tinygltf::Model& m, int index) {
   const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(index));

@@ -1,7 +1,7 @@
 // The body's rotation keys against the dense output they are made from: at least 8 keys per
 // revolution of the fastest rotation, and glTF's slerp between them within 0.1° of R(t),
 // re-measured here on a grid 9× finer than the keys' own checks, with slerp written out as
-// the glTF specification defines it (not Eigen's).
+// the glTF specification defines it (gltf_reading.hpp, not Eigen's).
 #include "gltf/rotation_keys.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gltf_reading.hpp"
 #include "physics/sampling.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
@@ -23,22 +24,6 @@ constexpr double kDeg = 180 / std::numbers::pi;
 Quat key(const RotationKeys& k, std::size_t i) {
   const auto& q = k.rotations[i];
   return Quat(q[3], q[0], q[1], q[2]);
-}
-
-// slerp(a, b, s) = a (a⁻¹ b)^s for unit quaternions with a · b ≥ 0 (the keys' promise).
-Quat slerp(const Quat& a, const Quat& b, double s) {
-  const double dot = std::clamp(a.dot(b), -1.0, 1.0);
-  const double omega = std::acos(dot);
-  if (omega < 1e-12) return a;
-  const double wa = std::sin((1 - s) * omega) / std::sin(omega);
-  const double wb = std::sin(s * omega) / std::sin(omega);
-  return Quat(wa * a.w() + wb * b.w(), wa * a.x() + wb * b.x(), wa * a.y() + wb * b.y(),
-              wa * a.z() + wb * b.z());
-}
-
-double angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const double c = std::clamp(((a.transpose() * b).trace() - 1) / 2, -1.0, 1.0);
-  return std::acos(c) * kDeg;
 }
 
 struct Measured {
@@ -56,9 +41,11 @@ Measured measure(const RotationKeys& k, const physics::Trajectory& trajectory) {
           std::min(m.fewest_per_revolution, 2 * std::numbers::pi / (k.max_omega * (b - a)));
     for (int j = 1; j < 64; ++j) {
       const double s = j / 64.0;
-      const Quat q = slerp(key(k, i - 1).normalized(), key(k, i).normalized(), s);
-      m.worst_deg = std::max(m.worst_deg, angle_deg(q.normalized().toRotationMatrix(),
-                                                    trajectory.at(a + s * (b - a)).R));
+      const Quat q =
+          toptrace::testing::spec_slerp(key(k, i - 1).normalized(), key(k, i).normalized(), s);
+      m.worst_deg = std::max(
+          m.worst_deg, toptrace::testing::rotation_angle_deg(q.normalized().toRotationMatrix(),
+                                                             trajectory.at(a + s * (b - a)).R));
     }
   }
   return m;
@@ -139,7 +126,7 @@ TEST(RotationKeys, TheFirstKeyIsROfZeroWhateverItIs) {
                                        s.simulation.integrator, 1.0);
   const RotationKeys k = rotation_keys(trajectory, 1.0);
   expect_well_formed(k, 1.0);
-  EXPECT_LT(angle_deg(key(k, 0).toRotationMatrix(), start.R), 1e-4);
+  EXPECT_LT(toptrace::testing::rotation_angle_deg(key(k, 0).toRotationMatrix(), start.R), 1e-4);
   EXPECT_LE(measure(k, trajectory).worst_deg, kMaxSlerpErrorDeg * 1.05);
 }
 
