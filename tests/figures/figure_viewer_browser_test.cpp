@@ -2,7 +2,8 @@
 // opens index.html from its folder; every video's view must load its model, draw a picture that
 // is not blank, draw the top differently at two slider times, and show at a slider time the
 // HUD numbers that `toptrace simulate` gives there (θ, φ̇, ψ̇ computed here from its R and Ω
-// by (6.3)); the page logs no error. Skips, saying why, only where Chromium is not installed or
+// by (6.3)); its controls (look down k, reset view, play at a speed, pause) do what they say;
+// the page logs no error. Skips, saying why, only where Chromium is not installed or
 // WebGL cannot start. The canvases at both times are kept in <build>/figure-viewer/ to look at.
 #include <gtest/gtest.h>
 
@@ -89,6 +90,28 @@ constexpr const char* kProbe = R"js((async () => {
             b.pixels.data[i + 1]) + Math.abs(a.pixels.data[i + 2] - b.pixels.data[i + 2]) > 30) ++changed;
       }
     lines.push('PIXELS ' + name + ' ' + w * h + ' ' + drawn + ' ' + boxed + ' ' + changed);
+    // The controls: "Look down k" puts the eye on k looking at the fixed point, "Reset view" puts
+    // the scene's camera back, Play runs simulated time at the speed chosen, Pause stops it.
+    v.querySelector('.mv-down-k').click();
+    const look = new THREE.Vector3();
+    viewer.camera.getWorldDirection(look);
+    const downDeg = look.angleTo(new THREE.Vector3().fromArray(viewer.data.k).negate()) * 180 / Math.PI;
+    v.querySelector('.mv-reset').click();
+    const eyeMoved = viewer.camera.position.distanceTo(new THREE.Vector3().fromArray(viewer.data.camera.eye));
+    slider.value = '0';
+    slider.dispatchEvent(new Event('input'));
+    const speed = v.querySelector('.mv-speed'), play = v.querySelector('.mv-play');
+    speed.value = '0.25';
+    speed.dispatchEvent(new Event('change'));
+    const started = performance.now();
+    play.click();
+    const playingLabel = play.textContent;
+    await wait(400);
+    play.click();
+    const wall = (performance.now() - started) / 1000, ran = viewer.t;
+    await wait(150);
+    lines.push('CONTROLS ' + name + ' ' + downDeg + ' ' + eyeMoved + ' ' + wall + ' ' + ran + ' ' +
+               (viewer.t - ran) + ' ' + playingLabel + ' ' + play.textContent);
     for (const s of shots) {
       lines.push('HUD ' + name + ' ' + s.t.toPrecision(17) + ' ' + s.hud);
       lines.push('PNG ' + name + ' ' + s.t.toPrecision(17) + ' ' + s.pixels.url);
@@ -141,7 +164,7 @@ TEST(FigureViewer, EveryVideosViewDrawsTheMotionWithSimulatesNumbers) {
   const std::string browser = toptrace::testing::chromium_binary();
   if (browser.empty())
     GTEST_SKIP() << "Chromium is not installed (Debian package chromium, which "
-                    "scripts/install-deps.sh installs); the 3D views were not opened";
+                    "scripts/install-deps.sh test installs); the 3D views were not opened";
   const toptrace::testing::TempDir dir("figure-viewer");
   const auto found = toptrace::testing::probe_page(
       browser, fs::absolute(testing::set_dir() / "index.html"), dir.path() / "profile", kProbe, 300,
@@ -153,7 +176,7 @@ TEST(FigureViewer, EveryVideosViewDrawsTheMotionWithSimulatesNumbers) {
   const fs::path shots = fs::path(TOPTRACE_BINARY_DIR) / "figure-viewer";
   fs::remove_all(shots);
   fs::create_directories(shots);
-  std::map<std::string, int> views_ready, huds;
+  std::map<std::string, int> views_ready, huds, controls;
   for (std::string line; std::getline(lines, line);) {
     std::istringstream words(line);
     std::string kind, name;
@@ -172,6 +195,24 @@ TEST(FigureViewer, EveryVideosViewDrawsTheMotionWithSimulatesNumbers) {
       EXPECT_GT(boxed, 400) << name << ": the body is not on the canvas (" << line << ")";
       EXPECT_GT(changed, boxed / 50)
           << name << ": the top looks the same at both times (" << line << ")";
+    } else if (kind == "CONTROLS") {
+      double down_deg = 0, eye_moved = 0, wall = 0, ran = 0, after_pause = 0;
+      std::string playing_label, paused_label;
+      words >> down_deg >> eye_moved >> wall >> ran >> after_pause >> playing_label >> paused_label;
+      ASSERT_FALSE(words.fail()) << line;
+      // Where k is the camera's up axis the eye sits 1e-3 rad (0.057°) off it, by design.
+      EXPECT_LT(down_deg, 0.06) << name << ": \"Look down k\" does not look down k (" << line
+                                << ")";
+      EXPECT_LT(eye_moved, 1e-6) << name << ": \"Reset view\" does not restore the eye (" << line
+                                 << ")";
+      // At 0.25 simulated seconds a second, the first animation frame only starting the clock.
+      EXPECT_GT(ran, 0) << name << ": Play did not run (" << line << ")";
+      EXPECT_LE(ran, 0.25 * wall + 1e-9)
+          << name << ": Play ran faster than its speed (" << line << ")";
+      EXPECT_EQ(after_pause, 0) << name << ": Pause did not stop (" << line << ")";
+      EXPECT_EQ(playing_label, "Pause") << line;
+      EXPECT_EQ(paused_label, "Play") << line;
+      ++controls[name];
     } else if (kind == "HUD") {
       double t = 0, shown_t = 0, theta = 0, phi_dot = 0, psi_dot = 0;
       words >> t >> shown_t >> theta >> phi_dot >> psi_dot;
@@ -195,6 +236,7 @@ TEST(FigureViewer, EveryVideosViewDrawsTheMotionWithSimulatesNumbers) {
   for (const auto& [name, scene] : kVideoScenes) {
     EXPECT_EQ(views_ready[name], 1) << name << ": no 3D view on the page";
     EXPECT_EQ(huds[name], 2) << name;
+    EXPECT_EQ(controls[name], 1) << name;
   }
   for (const std::string& e : found.console_errors) ADD_FAILURE() << "the page logged: " << e;
 }
