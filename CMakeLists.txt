@@ -20,6 +20,7 @@ add_library(toptrace_warnings INTERFACE)
 target_compile_options(toptrace_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${TOPTRACE_WERROR}>:-Werror>)
 include(cmake/sanitizers.cmake)  # TOPTRACE_SANITIZE=address,undefined
+include(cmake/unity.cmake)  # TOPTRACE_UNITY_BUILD=ON: sources compiled in batches
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

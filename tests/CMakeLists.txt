@@ -10,8 +10,10 @@ include(GoogleTest)
 # a ctest test (PROPERTIES are added to every one of them, e.g. FIXTURES_REQUIRED).
 # gtest.h costs ~2.8 s of CPU to parse in every test file: each test binary precompiles it once
 # (docs/performance.md, "Build time"). Off by default under ccache, which does not cache a compile
-# that uses a precompiled header unless its sloppiness allows (pch_defines,time_macros).
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+# that uses a precompiled header unless its sloppiness allows (pch_defines,time_macros), and in a
+# unity build, where a test binary is one batch that parses gtest.h once anyway (a precompile would
+# only add its own step).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR TOPTRACE_UNITY_BUILD)
   set(_pch_default OFF)
 else()
   set(_pch_default ON)

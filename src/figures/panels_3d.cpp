@@ -12,15 +12,13 @@
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
+#include "util/angle_units.hpp"
 #include "util/atomic_file.hpp"
 #include "viz/animation_frames.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::figures {
 namespace {
-
-constexpr double kDeg = 180 / std::numbers::pi;
-constexpr double kRev = 1 / (2 * std::numbers::pi);
 
 const physics::AwakenedTop* awakened(const scene::Scene& s) {
   return std::get_if<physics::AwakenedTop>(&s.closed_form);
@@ -30,7 +28,7 @@ const physics::AwakenedTop* awakened(const scene::Scene& s) {
 std::string default_title(const FigureInput& in, std::size_t i) {
   const scene::Scene& v = in.variants[i];
   if (const physics::AwakenedTop* top = awakened(v))
-    return fmt::format("n = {:g} rev/s,  θₘₐₓ = {:.2f}°", top->psi_dot0 * kRev,
+    return fmt::format("n = {:g} rev/s,  θₘₐₓ = {:.2f}°", top->psi_dot0 * kRevPerRad,
                        top->theta_max() * kDeg);
   if (in.variants.size() == 1) return "";
   return in.def().variants[i].describe();

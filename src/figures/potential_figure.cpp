@@ -9,14 +9,13 @@
 #include "figures/plots_2d.hpp"
 #include "physics/closed_forms.hpp"
 #include "plot/output.hpp"
+#include "util/angle_units.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::figures {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
-constexpr double kRev = 1 / (2 * std::numbers::pi);
 constexpr double kStepDeg = 0.25;  // θ grid of the curves and the CSV
 
 // The curves in order of spin, dark blue to orange (matplotlib's "plasma", 0 … 0.85): the
@@ -48,7 +47,7 @@ std::vector<double> theta_grid_deg() {
 }
 
 std::string spin_label(const physics::AwakenedTop& top) {
-  return fmt::format("n = {:g}", top.psi_dot0 * kRev);
+  return fmt::format("n = {:g}", top.psi_dot0 * kRevPerRad);
 }
 
 }  // namespace
@@ -109,7 +108,7 @@ FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& 
       const physics::AwakenedTop& top = awakened_of(in, i);
       for (double th : theta_grid_deg())
         out << fmt::format(
-            "{:g},{:g},{:.17g}\n", top.psi_dot0 * kRev, th,
+            "{:g},{:g},{:.17g}\n", top.psi_dot0 * kRevPerRad, th,
             th < 180 ? top.U_eff(th / kDeg) : std::numeric_limits<double>::infinity());
     }
   });
@@ -123,7 +122,7 @@ FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& 
     r.marks.push_back({n, "theta_max_deg (an19)", top.theta_max() * kDeg});
   }
   const physics::AwakenedTop& first = awakened_of(in, 0);
-  const double n_star = physics::awakened_least_at_vertical_spin(first.p) * kRev;
+  const double n_star = physics::awakened_least_at_vertical_spin(first.p) * kRevPerRad;
   r.marks.push_back({"", "least_at_vertical_from_n_rev_s", n_star});
   r.notes.push_back(fmt::format(
       "U_eff is least at cos θ = −1 + √(γ/b) while γ < 4b, that is below ψ̇0 = {:.2f} rev/s; "

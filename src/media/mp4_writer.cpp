@@ -21,7 +21,7 @@ extern "C" {
 namespace toptrace::media {
 namespace {
 
-constexpr std::array<std::string_view, 10> kPresets = {
+constexpr std::array<std::string_view, 10> kPresetNames = {
     "ultrafast", "superfast", "veryfast", "faster",   "fast",
     "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
@@ -40,7 +40,7 @@ void validate(const std::filesystem::path& path, const Mp4Options& o) {
                                                     std::to_string(o.fps.den));
   require_input(o.crf >= 0 && o.crf <= 51,
                 where + "crf must be in 0..51, got " + std::to_string(o.crf));
-  require_input(std::find(kPresets.begin(), kPresets.end(), o.preset) != kPresets.end(),
+  require_input(std::find(kPresetNames.begin(), kPresetNames.end(), o.preset) != kPresetNames.end(),
                 where + "unknown x264 preset '" + o.preset +
                     "', expected one of ultrafast, superfast, veryfast, faster, fast, medium, "
                     "slow, slower, veryslow, placebo");

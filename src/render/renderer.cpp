@@ -46,10 +46,6 @@ constexpr int kMaxTilePx = 512;
 constexpr int kAtlasPx = 1024;
 constexpr int kTileAlignPx = 2;  // tiles at even places: each 2×2 quad the same as in the image
 
-struct LineUniforms {
-  GLint view_projection, viewport, half_width, dim_back, back_alpha, eye;
-};
-
 GLint uniform(const GlApi& gl, const GlProgram& p, const char* name) {
   return gl.GetUniformLocation(p.get(), name);
 }
@@ -61,6 +57,12 @@ const void* byte_offset(std::size_t bytes) {
 }  // namespace
 
 struct Renderer::Impl {
+  // (A member type, not one of the anonymous namespace: Impl has external linkage, and in a
+  // unity batch this file is not the main file, so GCC warns -Wsubobject-linkage.)
+  struct LineUniforms {
+    GLint view_projection, viewport, half_width, dim_back, back_alpha, eye;
+  };
+
   options::RenderOptions options;
   std::unique_ptr<GlContext> context;  // first member: destroyed last
   GlApi gl;

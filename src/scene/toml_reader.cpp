@@ -19,7 +19,7 @@ std::string expected_for(Quantity q) {
          "\"; units: " + accepted_units(q) + ")";
 }
 
-std::string quoted(std::string_view s) {
+std::string quoted_excerpt(std::string_view s) {
   constexpr std::size_t kMax = 40;  // keep messages one line
   std::string out = "\"";
   out += s.size() > kMax ? std::string(s.substr(0, kMax)) + "..." : std::string(s);
@@ -41,7 +41,7 @@ toml::table parse_toml(std::string_view text, std::string_view file) {
 std::string describe_node(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::string:
-      return "the string " + quoted(*node.value<std::string_view>());
+      return "the string " + quoted_excerpt(*node.value<std::string_view>());
     case toml::node_type::integer:
       return "the integer " + std::to_string(*node.value<std::int64_t>());
     case toml::node_type::floating_point:

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "util/angle_units.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -15,7 +16,6 @@ namespace toptrace::sweep {
 namespace {
 
 using Json = nlohmann::ordered_json;
-constexpr double kDeg = 180 / std::numbers::pi;
 
 std::string slurp(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

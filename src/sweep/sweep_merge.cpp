@@ -9,6 +9,7 @@
 #include "media/png.hpp"
 #include "sweep/job_result.hpp"
 #include "sweep/sweep_run.hpp"
+#include "util/angle_units.hpp"
 #include "util/atomic_file.hpp"
 #include "util/html.hpp"
 
@@ -16,7 +17,6 @@ namespace toptrace::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = 180 / std::numbers::pi;
 
 // A CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
 std::string csv_field(const std::string& text) {

@@ -6,11 +6,9 @@
 #include <numbers>
 
 #include "physics/observables.hpp"
+#include "util/angle_units.hpp"
 
 namespace toptrace::viz {
-namespace {
-constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
-}  // namespace
 
 std::string hud_text(const physics::Model& model, const physics::State& state, double t,
                      double relative_energy_error, const glm::dvec3& axis) {

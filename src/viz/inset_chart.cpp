@@ -9,6 +9,7 @@
 #include "physics/sampling.hpp"
 #include "plot/figure.hpp"
 #include "plot/reveal.hpp"
+#include "util/angle_units.hpp"
 
 namespace toptrace::viz {
 namespace {
@@ -17,7 +18,6 @@ constexpr double kWidthPt = 420;               // the chart at 720 px of image h
 constexpr double kAxesPt = 40, kStripPt = 55;  // x axis with its labels; one strip
 constexpr double kFontPt = 10.5;               // 14 px text at 720 px: legible in a video
 constexpr std::size_t kMaxPoints = 1500;       // per curve: ~3 per pixel column
-constexpr double kRevPerRad = 1 / (2 * std::numbers::pi);
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 plot::Color plot_color(const Color& c, double alpha) {

@@ -19,6 +19,7 @@ namespace toptrace::app::testing {
 namespace {
 
 namespace fs = std::filesystem;
+using toptrace::testing::shell_quoted;
 
 // The daemons live in /usr/sbin, which a test's PATH may lack.
 std::string find_program(const std::string& name) {
@@ -53,13 +54,6 @@ std::string short_hostname() {
 std::string user_name() {
   const passwd* pw = ::getpwuid(::getuid());
   return pw ? pw->pw_name : "root";
-}
-
-std::string shell_quoted(const fs::path& p) {
-  std::string s = "'";
-  s += p.string();
-  s += "'";
-  return s;
 }
 
 // True while `pid` is a live process (a zombie left to an init that does not reap counts as gone).

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A small, fast scene: awakened cone, 2 s, with a still and an animation listed.
-std::string scene_text(const std::string& outputs, const std::string& animation = "") {
+std::string render_scene_text(const std::string& outputs, const std::string& animation = "") {
   return "title = \"render test\"\n"
          "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
          "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\ntheta_dot = \"0.2 rad/s\"\n"
@@ -32,7 +32,7 @@ std::string scene_text(const std::string& outputs, const std::string& animation 
 
 TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
   TempDir dir("render_still");
-  const fs::path scene = dir.write("s.toml", scene_text(""));
+  const fs::path scene = dir.write("s.toml", render_scene_text(""));
   const fs::path png = dir.path() / "still.png";
   const RunResult r = run_toptrace("render " + scene.string() + " --png " + png.string() +
                                    " --at 0.6 --size 200x100");
@@ -60,10 +60,10 @@ TEST(RenderCommand, StillFromFlagsHasTheSizeAndTheWhiteBackground) {
 
 TEST(RenderCommand, SceneOutputsGoIntoTheOutputFolder) {
   TempDir dir("render_outputs");
-  const fs::path scene =
-      dir.write("s.toml", scene_text("[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = 0.5\n"
-                                     "[[output]]\nkind = \"mp4\"\npath = \"a.mp4\"\n"
-                                     "[[output]]\nkind = \"frames\"\npath = \"frames\"\n"));
+  const fs::path scene = dir.write(
+      "s.toml", render_scene_text("[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = 0.5\n"
+                                  "[[output]]\nkind = \"mp4\"\npath = \"a.mp4\"\n"
+                                  "[[output]]\nkind = \"frames\"\npath = \"frames\"\n"));
   const fs::path out = dir.path() / "out";
   const RunResult r = run_toptrace("render " + scene.string() + " -o " + out.string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -101,7 +101,7 @@ TEST(RenderCommand, SceneOutputsGoIntoTheOutputFolder) {
 
 TEST(RenderCommand, BadArgumentsExitWith2AndSayWhatIsExpected) {
   TempDir dir("render_bad");
-  const fs::path scene = dir.write("s.toml", scene_text(""));
+  const fs::path scene = dir.write("s.toml", render_scene_text(""));
   const std::string base = "render " + scene.string() + " --png " + (dir.path() / "x.png").string();
   struct Case {
     std::string args;
@@ -228,8 +228,8 @@ Image columns(const Image& image, int x0, int x1) {
 // its own title and HUD (different pixels from a frame without them).
 TEST(RenderCommand, SideBySideVideoHasBothScenesOnOneClock) {
   TempDir dir("render_side_by_side");
-  const fs::path a = dir.write("a.toml", scene_text("", "hud = true\n"));
-  std::string right = scene_text("", "hud = true\nplot = [\"theta\"]\n");
+  const fs::path a = dir.write("a.toml", render_scene_text("", "hud = true\n"));
+  std::string right = render_scene_text("", "hud = true\nplot = [\"theta\"]\n");
   right.replace(right.find("10 rev/s"), 8, "20 rev/s");
   right.replace(right.find("render test"), 11, "right side");
   const fs::path b = dir.write("b.toml", right);
@@ -264,8 +264,8 @@ TEST(RenderCommand, SideBySideVideoHasBothScenesOnOneClock) {
 
 TEST(RenderCommand, SideBySideRefusesTwoClocksAndBadUse) {
   TempDir dir("render_side_by_side_bad");
-  const fs::path a = dir.write("a.toml", scene_text(""));
-  std::string other = scene_text("");
+  const fs::path a = dir.write("a.toml", render_scene_text(""));
+  std::string other = render_scene_text("");
   other.replace(other.find("fps = 10"), 8, "fps = 12");
   const fs::path b = dir.write("b.toml", other);
   const fs::path out = dir.path() / "ab.mp4";
@@ -288,7 +288,7 @@ TEST(RenderCommand, SideBySideRefusesTwoClocksAndBadUse) {
   // The scene key: beside = a scene with another clock is refused the same way.
   const fs::path c = dir.write(
       "c.toml",
-      scene_text("[[output]]\nkind = \"mp4\"\npath = \"c.mp4\"\n", "beside = \"b.toml\"\n"));
+      render_scene_text("[[output]]\nkind = \"mp4\"\npath = \"c.mp4\"\n", "beside = \"b.toml\"\n"));
   r = run_toptrace("render " + c.string() + " -o " + (dir.path() / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("expected the same fps and speed"), std::string::npos) << r.err;
@@ -297,7 +297,7 @@ TEST(RenderCommand, SideBySideRefusesTwoClocksAndBadUse) {
 
 TEST(RenderCommand, ShutterAndPlotFlagsAreCheckedLikeTheirKeys) {
   TempDir dir("render_shutter_plot");
-  const fs::path s = dir.write("s.toml", scene_text(""));
+  const fs::path s = dir.write("s.toml", render_scene_text(""));
   const std::string base = "render " + s.string() + " --mp4 " + (dir.path() / "x.mp4").string();
   struct Case {
     std::string args, message;

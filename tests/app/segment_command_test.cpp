@@ -15,13 +15,13 @@ namespace toptrace::app {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kScene =
+const fs::path kSegmentedScene =
     fs::path(TOPTRACE_SOURCE_DIR) / "tests" / "sweep" / "data" / "small_scene.toml";
 // 30 fps for 3.4 s: 103 frames, GOPs of 60, so two segments of 60 and 43 frames.
 const std::string kFlags = " --duration 3.4 --fps 30 -q";
 
 std::string render(const fs::path& mp4, const std::string& extra = "") {
-  return "render " + kScene.string() + " --mp4 " + mp4.string() + kFlags + extra;
+  return "render " + kSegmentedScene.string() + " --mp4 " + mp4.string() + kFlags + extra;
 }
 
 TEST(SegmentCommand, MergedSegmentsDecodeToTheFramesOfOneRender) {
@@ -111,7 +111,7 @@ TEST(SegmentCommand, BadSegmentsAreRefusedWritingNothing) {
                        "GOPs of 60 frames"),
             std::string::npos)
       << r.err;
-  r = run_toptrace("render " + kScene.string() + " --frames " + (dir / "f").string() +
+  r = run_toptrace("render " + kSegmentedScene.string() + " --frames " + (dir / "f").string() +
                    " --segment 1/2" + kFlags);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--segment: only with --mp4"), std::string::npos) << r.err;

@@ -57,7 +57,7 @@ std::string vec(const Eigen::Vector3d& v) {
   return out;
 }
 
-std::string scene_text(const Body& b, const std::string& integrator) {
+std::string scene_of_body(const Body& b, const std::string& integrator) {
   std::string rows;
   for (int i = 0; i < 3; ++i) rows += (i ? ", " : "") + vec(b.I.row(i).transpose());
   return "# asymmetric body, off-axis centre of mass\n[body]\ninertia_tensor = [" + rows +
@@ -103,7 +103,7 @@ TEST_P(SimulateIndependent, MatchesRk4OfHb8Hb9To1e8) {
   ASSERT_GT(b.com.head<2>().norm(), 0.01);
 
   const TempDir dir("independent");
-  const std::string scene = dir.write("asym.toml", scene_text(b, GetParam())).string();
+  const std::string scene = dir.write("asym.toml", scene_of_body(b, GetParam())).string();
   const RunResult r = run_toptrace("simulate " + scene);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Csv csv = parse_csv(r.out);

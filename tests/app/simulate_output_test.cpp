@@ -20,7 +20,7 @@ constexpr const char* kHeader =
 constexpr double kI2 = 918e-6, kI3 = 108e-6, kB = 9.8 * 0.1 * 0.09;
 constexpr double kW1 = 0.2, kW3 = 66.76;
 
-std::string scene_text(const std::string& simulation_extra) {
+std::string cone_scene_text(const std::string& simulation_extra) {
   return "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n[gravity]\ng = 9.8\n"
          "[initial]\nomega = [0.2, 0.0, 66.76]\n[simulation]\nduration = 1.0\n"
          "tolerance = 1e-10\n" +
@@ -30,7 +30,7 @@ std::string scene_text(const std::string& simulation_extra) {
 class SimulateOutput : public ::testing::Test {
  protected:
   TempDir dir{"simulate_output"};
-  std::string scene = dir.write("top.toml", scene_text("")).string();
+  std::string scene = dir.write("top.toml", cone_scene_text("")).string();
 };
 
 TEST_F(SimulateOutput, CsvHeaderTimesAndFirstRow) {
@@ -71,7 +71,7 @@ TEST_F(SimulateOutput, SampleCountFollowsDtAndDuration) {
   const auto uneven = rows(scene + " --dt 0.3");  // 0, 0.3, 0.6, 0.9 <= 1
   ASSERT_EQ(uneven.size(), 4u);
   EXPECT_DOUBLE_EQ(uneven.back()[0], 0.9);
-  const std::string with_dt = dir.write("dt.toml", scene_text("dt = \"250 ms\"\n")).string();
+  const std::string with_dt = dir.write("dt.toml", cone_scene_text("dt = \"250 ms\"\n")).string();
   EXPECT_EQ(rows(with_dt).size(), 5u);                // the scene's dt
   EXPECT_EQ(rows(with_dt + " --dt 0.5").size(), 3u);  // --dt wins
 }

@@ -23,10 +23,11 @@ namespace toptrace::app {
 namespace {
 
 namespace fs = std::filesystem;
+using toptrace::testing::shell_quoted;
 
 const fs::path kBin = TOPTRACE_BIN;
 const fs::path kModule = kBin.parent_path() / kDrawModuleFile;
-const std::string kScene = std::string(TOPTRACE_SOURCE_DIR) + "/scenes/sleeping.toml";
+const std::string kSleepingScene = std::string(TOPTRACE_SOURCE_DIR) + "/scenes/sleeping.toml";
 
 // The libraries only drawing needs: none of them may be loaded by the light commands.
 const std::vector<std::string> kDrawingLibraries = {
@@ -46,13 +47,6 @@ RunResult run_shell(const std::string& command_line) {
   r.out = read_file(out);
   r.err = read_file(err);
   return r;
-}
-
-std::string shell_quoted(const fs::path& p) {
-  std::string q = "'";  // (not "'" + p.string() + "'": GCC 12's false -Wrestrict warning)
-  q += p.string();
-  q += '\'';
-  return q;
 }
 
 // The file names of the shared libraries the dynamic loader initialised while `toptrace args`
@@ -97,8 +91,9 @@ struct Install {
 TEST(Startup, LightCommandsLoadNoDrawingLibrary) {
   const TempDir dir("startup-light");
   for (const std::string& args :
-       {std::string("--help"), "check " + kScene, "simulate " + kScene + " --duration 0.2",
-        std::string("table1"), "table1 --format json -o " + shell_quoted(dir / "t.json")}) {
+       {std::string("--help"), "check " + kSleepingScene,
+        "simulate " + kSleepingScene + " --duration 0.2", std::string("table1"),
+        "table1 --format json -o " + shell_quoted(dir / "t.json")}) {
     const LoadedRun r = loaded_by(args);
     EXPECT_EQ(r.run.exit_code, 0) << args << "\n" << r.run.err;
     // The log was read: the C++ runtime is always there.
@@ -132,15 +127,15 @@ TEST(Startup, HelpOfEveryCommandNeedsNoModule) {
 
 TEST(Startup, DrawingCommandsLoadTheModuleAndItsLibraries) {
   const TempDir dir("startup-render");
-  const LoadedRun r = loaded_by("render " + kScene + " --png " + shell_quoted(dir / "s.png") +
-                                " --size 160x120 --at 0.1");
+  const LoadedRun r = loaded_by("render " + kSleepingScene + " --png " +
+                                shell_quoted(dir / "s.png") + " --size 160x120 --at 0.1");
   ASSERT_EQ(r.run.exit_code, 0) << r.run.err;
   EXPECT_GT(fs::file_size(dir / "s.png"), 100u);
   for (const char* lib : {"toptrace-draw.so", "libOSMesa.so", "libLLVM-", "libEGL.so",
                           "libcairo.so", "libplplot.so", "libavcodec.so", "libcrypto.so"})
     EXPECT_TRUE(has_library(r.libraries, lib)) << lib;
   // An argument the module refuses keeps its exit code and message.
-  const RunResult bad = run_toptrace("render " + kScene + " --png x.png --fps 300");
+  const RunResult bad = run_toptrace("render " + kSleepingScene + " --png x.png --fps 300");
   EXPECT_EQ(bad.exit_code, kExitBadInput);
   EXPECT_NE(bad.err.find("toptrace: error: --fps: found 300, expected 0 < fps <= 240"),
             std::string::npos)
@@ -171,8 +166,8 @@ TEST(Startup, VersionLoadsTheModuleForTheLibrariesVersions) {
 
 TEST(Startup, WithoutTheModuleDrawingFailsClearlyAndTheRestWorks) {
   const Install install;
-  const RunResult render = run_shell(shell_quoted(install.exe) + " render " + kScene + " --png " +
-                                     shell_quoted(install.dir / "x.png"));
+  const RunResult render = run_shell(shell_quoted(install.exe) + " render " + kSleepingScene +
+                                     " --png " + shell_quoted(install.dir / "x.png"));
   EXPECT_EQ(render.exit_code, kExitFailure);
   EXPECT_EQ(render.err,
             "toptrace: error: render: needs the drawing module toptrace-draw.so (OpenGL, Cairo, "
@@ -182,17 +177,19 @@ TEST(Startup, WithoutTheModuleDrawingFailsClearlyAndTheRestWorks) {
                 "); build it with `cmake --build build --target toptrace_draw_module`, or "
                 "reinstall toptrace\n");
   EXPECT_FALSE(fs::exists(install.dir / "x.png"));
-  const RunResult hash = run_shell(shell_quoted(install.exe) + " hash " + shell_quoted(kScene));
+  const RunResult hash =
+      run_shell(shell_quoted(install.exe) + " hash " + shell_quoted(kSleepingScene));
   EXPECT_EQ(hash.exit_code, kExitFailure);
   EXPECT_NE(hash.err.find("toptrace: error: hash: needs the drawing module"), std::string::npos)
       << hash.err;
   // Bad arguments are still refused before the module is looked for.
-  EXPECT_EQ(run_shell(shell_quoted(install.exe) + " render " + kScene + " --msaa x").exit_code,
-            kExitBadInput);
+  EXPECT_EQ(
+      run_shell(shell_quoted(install.exe) + " render " + kSleepingScene + " --msaa x").exit_code,
+      kExitBadInput);
 
-  const RunResult check = run_shell(shell_quoted(install.exe) + " check " + kScene);
+  const RunResult check = run_shell(shell_quoted(install.exe) + " check " + kSleepingScene);
   EXPECT_EQ(check.exit_code, 0) << check.err;
-  EXPECT_EQ(check.out.rfind("ok: " + kScene, 0), 0u) << check.out;
+  EXPECT_EQ(check.out.rfind("ok: " + kSleepingScene, 0), 0u) << check.out;
   const RunResult table = run_shell(shell_quoted(install.exe) + " table1 --format csv");
   EXPECT_EQ(table.exit_code, 0) << table.err;
   EXPECT_GT(table.out.size(), 200u);
@@ -202,7 +199,8 @@ TEST(Startup, ABrokenModuleIsNamed) {
   const Install install;
   std::ofstream(install.bin / "toptrace-draw.so")
       << "This is not a shared object, only a text file that is longer than an ELF header.\n";
-  const RunResult r = run_shell(shell_quoted(install.exe) + " render " + kScene + " --png x.png");
+  const RunResult r =
+      run_shell(shell_quoted(install.exe) + " render " + kSleepingScene + " --png x.png");
   EXPECT_EQ(r.exit_code, kExitFailure);
   const std::string module = (install.bin / "toptrace-draw.so").string();
   EXPECT_EQ(r.err, "toptrace: error: render: cannot load the drawing module " + module +
@@ -213,7 +211,7 @@ TEST(Startup, ABrokenModuleIsNamed) {
   fs::copy_file(fs::canonical("/usr/lib/x86_64-linux-gnu/libstdc++.so.6"),
                 install.bin / "toptrace-draw.so", fs::copy_options::overwrite_existing);
   const RunResult other =
-      run_shell(shell_quoted(install.exe) + " render " + kScene + " --png x.png");
+      run_shell(shell_quoted(install.exe) + " render " + kSleepingScene + " --png x.png");
   EXPECT_EQ(other.exit_code, kExitFailure);
   EXPECT_NE(other.err.find("toptrace: error: render: the drawing module " + module +
                            " has no entry point toptrace_draw_main: "),
@@ -227,8 +225,9 @@ TEST(Startup, ABrokenModuleIsNamed) {
   fs::create_directories(fake);
   std::ofstream(fake / "libffi.so.8").flush();
   fs::copy_file(kModule, install.bin / "toptrace-draw.so", fs::copy_options::overwrite_existing);
-  const RunResult lib = run_shell("LD_LIBRARY_PATH=" + shell_quoted(fake) + " " +
-                                  shell_quoted(install.exe) + " render " + kScene + " --png x.png");
+  const RunResult lib =
+      run_shell("LD_LIBRARY_PATH=" + shell_quoted(fake) + " " + shell_quoted(install.exe) +
+                " render " + kSleepingScene + " --png x.png");
   EXPECT_EQ(lib.exit_code, kExitFailure);
   EXPECT_NE(lib.err.find("libffi.so.8: file too short; scripts/install-deps.sh installs every "
                          "library toptrace needs\n"),
@@ -244,8 +243,8 @@ TEST(Startup, ABrokenLibraryIsNamedWithItsPackage) {
   fs::create_directories(fake);
   std::ofstream(fake / "libavcodec.so.59").flush();  // empty
   const std::string env = "LD_LIBRARY_PATH=" + shell_quoted(fake) + " ";
-  const RunResult r = run_shell(env + shell_quoted(install.exe) + " render " + kScene + " --mp4 " +
-                                shell_quoted(install.dir / "x.mp4"));
+  const RunResult r = run_shell(env + shell_quoted(install.exe) + " render " + kSleepingScene +
+                                " --mp4 " + shell_quoted(install.dir / "x.mp4"));
   EXPECT_EQ(r.exit_code, kExitFailure);
   EXPECT_NE(r.err.find("toptrace: error: render: cannot load the drawing module"),
             std::string::npos)
@@ -256,7 +255,7 @@ TEST(Startup, ABrokenLibraryIsNamedWithItsPackage) {
       << r.err;
   EXPECT_FALSE(fs::exists(install.dir / "x.mp4"));
   // The light commands do not need it.
-  EXPECT_EQ(run_shell(env + shell_quoted(install.exe) + " check " + kScene).exit_code, 0);
+  EXPECT_EQ(run_shell(env + shell_quoted(install.exe) + " check " + kSleepingScene).exit_code, 0);
 }
 
 TEST(Startup, TheInstalledModuleIsFoundBesideTheInstalledExecutable) {
@@ -271,7 +270,7 @@ TEST(Startup, TheInstalledModuleIsFoundBesideTheInstalledExecutable) {
   ASSERT_EQ(paths.size(), 2u);
   EXPECT_FALSE(fs::exists(paths[0]));
   EXPECT_TRUE(fs::exists(paths[1])) << paths[1];
-  const RunResult r = run_shell(shell_quoted(exe) + " render " + kScene + " --png " +
+  const RunResult r = run_shell(shell_quoted(exe) + " render " + kSleepingScene + " --png " +
                                 shell_quoted(prefix / "s.png") + " --size 160x120 -q");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(fs::file_size(prefix / "s.png"), 100u);

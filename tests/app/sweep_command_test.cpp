@@ -11,13 +11,13 @@ namespace toptrace::app {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData = fs::path(TOPTRACE_SOURCE_DIR) / "tests" / "sweep" / "data";
+const fs::path kSweepInputs = fs::path(TOPTRACE_SOURCE_DIR) / "tests" / "sweep" / "data";
 
 struct SweepDir {
   TempDir dir{"sweep-command"};
   SweepDir() {
-    fs::copy_file(kData / "small_scene.toml", dir / "small_scene.toml");
-    fs::copy_file(kData / "small_sweep.toml", dir / "small_sweep.toml");
+    fs::copy_file(kSweepInputs / "small_scene.toml", dir / "small_scene.toml");
+    fs::copy_file(kSweepInputs / "small_sweep.toml", dir / "small_sweep.toml");
   }
   std::string sweep() const { return (dir / "small_sweep.toml").string(); }
   fs::path out() const { return dir / "out"; }

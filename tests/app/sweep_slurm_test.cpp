@@ -17,15 +17,9 @@ namespace toptrace::app {
 namespace {
 
 namespace fs = std::filesystem;
+using toptrace::testing::shell_quoted;
 const fs::path kRoot = TOPTRACE_SOURCE_DIR;
-const fs::path kData = kRoot / "tests" / "sweep" / "data";
-
-std::string shell_quoted(const fs::path& p) {
-  std::string s = "'";
-  s += p.string();
-  s += "'";
-  return s;
-}
+const fs::path kSlurmSweepInputs = kRoot / "tests" / "sweep" / "data";
 
 class OnSlurm : public ::testing::Test {
  protected:
@@ -50,8 +44,8 @@ std::unique_ptr<testing::LocalSlurm> OnSlurm::slurm_;
 
 TEST_F(OnSlurm, AFourTaskArrayRunsOneShardEachAndTheMergeIsComplete) {
   const TempDir dir("slurm-sweep");
-  fs::copy_file(kData / "small_scene.toml", dir / "small_scene.toml");
-  fs::copy_file(kData / "small_sweep.toml", dir / "small_sweep.toml");
+  fs::copy_file(kSlurmSweepInputs / "small_scene.toml", dir / "small_scene.toml");
+  fs::copy_file(kSlurmSweepInputs / "small_sweep.toml", dir / "small_sweep.toml");
   const fs::path out = dir / "out";
   std::string log;
   const int status = submit("--array=0-3 --output=" + shell_quoted(dir / "slurm-%A_%a.out"),
@@ -89,16 +83,16 @@ TEST_F(OnSlurm, SegmentsOfOneAnimationAreRenderedByAnArrayAndJoinedByADependentM
   // As docs/cluster.md submits it; then wait until the array and the merge have left the queue.
   const int status = slurm_->client(
       "cd " + shell_quoted(kRoot) + " && TOPTRACE=" + shell_quoted(TOPTRACE_BIN) +
-          " sweeps/submit_segments.sh " + shell_quoted(kData / "small_scene.toml") + " " +
-          shell_quoted(out) + " 2" + flags +
+          " sweeps/submit_segments.sh " + shell_quoted(kSlurmSweepInputs / "small_scene.toml") +
+          " " + shell_quoted(out) + " 2" + flags +
           " && for i in $(seq 300); do [ -z \"$(squeue -h)\" ] && exit 0; sleep 1; done; exit 1",
       log);
   ASSERT_EQ(status, 0) << log;
   ASSERT_TRUE(fs::exists(out)) << log << read_file(dir / "joined.parts" / "seg-1.mp4");
   EXPECT_TRUE(fs::exists(dir / "joined.parts" / "seg-1.mp4"));
   EXPECT_TRUE(fs::exists(dir / "joined.parts" / "seg-2.mp4"));
-  const RunResult r = run_toptrace("render " + (kData / "small_scene.toml").string() + " --mp4 " +
-                                   whole.string() + flags + " -q");
+  const RunResult r = run_toptrace("render " + (kSlurmSweepInputs / "small_scene.toml").string() +
+                                   " --mp4 " + whole.string() + flags + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto a = media::testing::decode_mp4(whole), b = media::testing::decode_mp4(out);
   ASSERT_EQ(a.rgba.size(), 103u);

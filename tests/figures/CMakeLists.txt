@@ -6,13 +6,16 @@ set(figure_set_dir ${CMAKE_BINARY_DIR}/figure-set-test)
 add_test(NAME figure_set.generate
          COMMAND sh -c "rm -rf '${figure_set_dir}' && '$<TARGET_FILE:toptrace>' figures -o '${figure_set_dir}' --quiet"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(figure_set.generate PROPERTIES FIXTURES_SETUP figure_set TIMEOUT 1200)
+# normal_pass_only: scripts/sanitize.sh does not run the full-size figure set again (its code runs
+# under the sanitizers in the golden and app tests; CI's first pass has just run it).
+set_tests_properties(figure_set.generate PROPERTIES FIXTURES_SETUP figure_set TIMEOUT 1200
+                     LABELS normal_pass_only)
 
 toptrace_add_test(figure_set_tests
   SOURCES figure_set_test.cpp figure_page_browser_test.cpp figure_set_files.cpp
           ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_media_testing nlohmann_json::nlohmann_json
-  PROPERTIES FIXTURES_REQUIRED figure_set)
+  PROPERTIES FIXTURES_REQUIRED figure_set LABELS normal_pass_only)
 target_compile_definitions(figure_set_tests PRIVATE
   TOPTRACE_FIGURE_SET_DIR="${figure_set_dir}" TOPTRACE_BIN="$<TARGET_FILE:toptrace>")
 add_dependencies(figure_set_tests toptrace)

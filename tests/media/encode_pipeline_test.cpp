@@ -24,20 +24,15 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 320, kH = 240;
+constexpr int kPipelineW = 320, kPipelineH = 240;
 
 Mp4Options options() {
   Mp4Options o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kPipelineW;
+  o.height = kPipelineH;
   o.fps = {25, 1};
   o.title = "pipeline";
   return o;
-}
-
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // Delays each frame by a random 0-3 ms before passing it on: a slow, jittery consumer.
@@ -83,10 +78,10 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
   constexpr int kFrames = 40;
   {
     Mp4Writer direct(dir / "direct.mp4", options());
-    for (int k = 0; k < kFrames; ++k) direct.write(moving_disc_frame(kW, kH, k));
+    for (int k = 0; k < kFrames; ++k) direct.write(moving_disc_frame(kPipelineW, kPipelineH, k));
     direct.finish();
   }
-  const std::string expected = bytes_of(dir / "direct.mp4");
+  const std::string expected = toptrace::testing::read_file(dir / "direct.mp4");
   struct Case {
     const char* name;
     std::size_t capacity;
@@ -99,15 +94,16 @@ TEST(AsyncSink, OutputIsByteIdenticalToADirectEncodeHoweverThreadsInterleave) {
     const auto path = dir / (std::string(c.name) + ".mp4");
     std::unique_ptr<FrameSink> inner = std::make_unique<Mp4Sink>(path, options());
     if (c.slow_consumer) inner = std::make_unique<JitterSink>(std::move(inner), 7);
-    AsyncSink sink(std::move(inner), c.capacity * kW * kH * 4);
+    AsyncSink sink(std::move(inner), c.capacity * kPipelineW * kPipelineH * 4);
     std::mt19937 random(11);
     for (int k = 0; k < kFrames; ++k) {
       if (c.slow_producer) std::this_thread::sleep_for(std::chrono::microseconds(random() % 3000));
-      sink.write(moving_disc_frame(kW, kH, k));
+      sink.write(moving_disc_frame(kPipelineW, kPipelineH, k));
     }
     sink.finish();
     EXPECT_EQ(sink.frames_written(), kFrames) << c.name;
-    EXPECT_TRUE(bytes_of(path) == expected) << c.name << " differs from the direct encode";
+    EXPECT_TRUE(toptrace::testing::read_file(path) == expected)
+        << c.name << " differs from the direct encode";
   }
 }
 
@@ -146,7 +142,7 @@ class SlowCountingSink final : public FrameSink {
 };
 
 TEST(AsyncSink, QueueIsMeasuredInBytes) {
-  const std::size_t frame = kW * kH * 4;
+  const std::size_t frame = kPipelineW * kPipelineH * 4;
   for (const auto& [queue_bytes, most] :
        {std::pair{3 * frame, 3 + 1}, std::pair{frame / 2, 0 + 1}}) {
     // After write() returns at most `queue_bytes` of frames wait, plus the one being written
@@ -154,7 +150,7 @@ TEST(AsyncSink, QueueIsMeasuredInBytes) {
     AsyncSink sink(std::make_unique<SlowCountingSink>(), queue_bytes);
     std::int64_t ahead = 0;
     for (int k = 0; k < 40; ++k) {
-      sink.write(moving_disc_frame(kW, kH, k));
+      sink.write(moving_disc_frame(kPipelineW, kPipelineH, k));
       ahead = std::max(ahead, k + 1 - sink.frames_written());
     }
     sink.finish();
@@ -170,28 +166,30 @@ TEST(AsyncSink, HandsSpentFramesBackForReuse) {
   for (int k = 0; k < 30; ++k) {
     Image image = sink.take_spent_frame();
     if (!image.rgba.empty()) ++reused;
-    image = moving_disc_frame(kW, kH, k);  // what rendering into it does
+    image = moving_disc_frame(kPipelineW, kPipelineH, k);  // what rendering into it does
     sink.write(std::move(image));
   }
   sink.finish();
   EXPECT_GT(reused, 0);
   const auto mp4 = testing::decode_mp4(dir / "reuse.mp4");
   ASSERT_EQ(mp4.luma.size(), 30u);
-  const auto last = testing::bt709_limited_luma(moving_disc_frame(kW, kH, 29));
+  const auto last = testing::bt709_limited_luma(moving_disc_frame(kPipelineW, kPipelineH, 29));
   EXPECT_GE(testing::psnr(last.data(), mp4.luma.back().data(), last.size(), 1), 35.0);
 }
 
 TEST(AsyncSink, AbortLeavesNoMp4AndNoTemporary) {
   TempDir dir;
   {
-    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4 * kW * kH * 4);
-    for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kW, kH, k));
+    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()),
+                   4 * kPipelineW * kPipelineH * 4);
+    for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kPipelineW, kPipelineH, k));
     sink.abort();
     EXPECT_TRUE(dir.entries().empty());
   }
   {
-    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()), 4 * kW * kH * 4);
-    for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kW, kH, k));
+    AsyncSink sink(std::make_unique<Mp4Sink>(dir / "out.mp4", options()),
+                   4 * kPipelineW * kPipelineH * 4);
+    for (int k = 0; k < 20; ++k) sink.write(moving_disc_frame(kPipelineW, kPipelineH, k));
   }  // destroyed without finish()
   EXPECT_TRUE(dir.entries().empty());
 }
@@ -203,10 +201,10 @@ TEST(AsyncSink, SigintMidStreamFinishesAPlayableMp4WithTheFramesSoFar) {
   std::int64_t kept = 0;
   {
     InterruptGuard guard;
-    AsyncSink sink(std::make_unique<Mp4Sink>(path, options()), 4 * kW * kH * 4);
+    AsyncSink sink(std::make_unique<Mp4Sink>(path, options()), 4 * kPipelineW * kPipelineH * 4);
     for (int k = 0; k < kPlanned; ++k) {
       if (interrupted()) break;  // what the animation loop does per frame
-      sink.write(moving_disc_frame(kW, kH, k));
+      sink.write(moving_disc_frame(kPipelineW, kPipelineH, k));
       if (k + 1 == kInterruptAfter) ::raise(SIGINT);
     }
     EXPECT_TRUE(interrupted());
@@ -227,7 +225,8 @@ TEST(AsyncSink, SigintMidStreamFinishesAPlayableMp4WithTheFramesSoFar) {
   EXPECT_LT(std::find(atoms.begin(), atoms.end(), "moov"),
             std::find(atoms.begin(), atoms.end(), "mdat"));
   // The last kept frame is frame 22.
-  const auto last = testing::bt709_limited_luma(moving_disc_frame(kW, kH, kInterruptAfter - 1));
+  const auto last =
+      testing::bt709_limited_luma(moving_disc_frame(kPipelineW, kPipelineH, kInterruptAfter - 1));
   EXPECT_GE(testing::psnr(last.data(), mp4.luma.back().data(), last.size(), 1), 35.0);
 }
 
@@ -268,11 +267,12 @@ TEST(TeeSink, WritesMp4AndPngsFromTheSameFrames) {
   std::vector<std::unique_ptr<FrameSink>> sinks;
   sinks.push_back(std::make_unique<Mp4Sink>(dir / "both.mp4", options()));
   sinks.push_back(std::make_unique<PngSequenceSink>(dir / "frames"));
-  AsyncSink sink(std::make_unique<TeeSink>(std::move(sinks)), 4 * kW * kH * 4);
-  for (int k = 0; k < 12; ++k) sink.write(moving_disc_frame(kW, kH, k));
+  AsyncSink sink(std::make_unique<TeeSink>(std::move(sinks)), 4 * kPipelineW * kPipelineH * 4);
+  for (int k = 0; k < 12; ++k) sink.write(moving_disc_frame(kPipelineW, kPipelineH, k));
   sink.finish();
   EXPECT_EQ(testing::decode_mp4(dir / "both.mp4").luma.size(), 12u);
-  EXPECT_EQ(read_png(dir / "frames" / "frame_00011.png").rgba, moving_disc_frame(kW, kH, 11).rgba);
+  EXPECT_EQ(read_png(dir / "frames" / "frame_00011.png").rgba,
+            moving_disc_frame(kPipelineW, kPipelineH, 11).rgba);
   EXPECT_FALSE(std::filesystem::exists(dir / "frames" / "frame_00012.png"));
 }
 

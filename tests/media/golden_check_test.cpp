@@ -13,7 +13,7 @@ namespace {
 
 using namespace toptrace::media::testing;
 
-constexpr int kW = 640, kH = 480;
+constexpr int kGoldenW = 640, kGoldenH = 480;
 
 GoldenVerdict against(const Image& baseline, const Image& result) {
   const ImageHashes h = hash_image(baseline);
@@ -25,7 +25,7 @@ GoldenVerdict against(const Image& baseline, const Image& result) {
 }
 
 TEST(GoldenCheck, PassesForUnitNoiseOnEveryPixel) {
-  const Image baseline = trace_figure(kW, kH);
+  const Image baseline = trace_figure(kGoldenW, kGoldenH);
   for (std::uint32_t seed = 0; seed < 5; ++seed) {
     const GoldenVerdict v = against(baseline, with_unit_noise(baseline, seed));
     EXPECT_TRUE(v.pass) << v.reason;
@@ -34,13 +34,13 @@ TEST(GoldenCheck, PassesForUnitNoiseOnEveryPixel) {
 }
 
 TEST(GoldenCheck, PassesForLlvmpipeLikeEdgeJitter) {
-  const Image baseline = trace_figure(kW, kH);
+  const Image baseline = trace_figure(kGoldenW, kGoldenH);
   const GoldenVerdict v = against(baseline, with_edge_jitter(baseline, 3, 1));
   EXPECT_TRUE(v.pass) << v.reason;
 }
 
 TEST(GoldenCheck, FailsForChangesAReaderNotices) {
-  const Image baseline = trace_figure(kW, kH);
+  const Image baseline = trace_figure(kGoldenW, kGoldenH);
   struct Case {
     const char* name;
     FigureOptions options;
@@ -55,20 +55,20 @@ TEST(GoldenCheck, FailsForChangesAReaderNotices) {
   };
   for (const Case& c : cases) {
     std::printf("%-26s", c.name);
-    const GoldenVerdict v = against(baseline, trace_figure(kW, kH, c.options));
+    const GoldenVerdict v = against(baseline, trace_figure(kGoldenW, kGoldenH, c.options));
     EXPECT_FALSE(v.pass) << c.name;
     EXPECT_FALSE(v.reason.empty()) << c.name;
-    EXPECT_FALSE(looks_same(trace_figure(kW, kH, c.options), baseline)) << c.name;
+    EXPECT_FALSE(looks_same(trace_figure(kGoldenW, kGoldenH, c.options), baseline)) << c.name;
   }
   std::printf("%-26s", "shifted by 1 pixel");
   EXPECT_FALSE(against(baseline, shifted(baseline, 1)).pass);
 }
 
 TEST(GoldenCheck, ThumbnailOfAnotherSizeFailsWithAReason) {
-  const Image baseline = trace_figure(kW, kH);
+  const Image baseline = trace_figure(kGoldenW, kGoldenH);
   const ImageHashes h = hash_image(baseline);
   const GoldenVerdict v =
-      check_golden(trace_figure(kW, kH + 40), h.phash, h.dhash, thumbnail(baseline));
+      check_golden(trace_figure(kGoldenW, kGoldenH + 40), h.phash, h.dhash, thumbnail(baseline));
   EXPECT_FALSE(v.pass);
   EXPECT_EQ(v.reason, "thumbnail is 160x130, baseline thumbnail 160x120");
 }
@@ -112,7 +112,7 @@ TEST(Thumbnail, IgnoresTheColourUnderAlphaZero) {
 // Transparent backgrounds: white or black under alpha 0 look the same (renderers differ in what
 // they leave there); a visible change still fails.
 TEST(GoldenCheck, TransparentBackgroundComparesOnlyWhatShows) {
-  Image white_under = trace_figure(kW, kH);
+  Image white_under = trace_figure(kGoldenW, kGoldenH);
   for (std::size_t i = 0; i < white_under.rgba.size(); i += 4)
     if (white_under.rgba[i] == 255 && white_under.rgba[i + 1] == 255 &&
         white_under.rgba[i + 2] == 255)

@@ -19,11 +19,12 @@ namespace {
 using toptrace::testing::read_file;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 320, kH = 240;
-const Environment kHere{"0.1.0", "22.3.6", "llvmpipe", "4.5 Mesa 22.3.6", "AuthenticAMD", "osmesa"};
+constexpr int kFoldersW = 320, kFoldersH = 240;
+const Environment kFoldersHere{"0.1.0",           "22.3.6",       "llvmpipe",
+                               "4.5 Mesa 22.3.6", "AuthenticAMD", "osmesa"};
 
 Image figure(const testing::FigureOptions& o = {}) {
-  return testing::trace_figure(kW, kH, o);
+  return testing::trace_figure(kFoldersW, kFoldersH, o);
 }
 Image red() {
   return figure({.trace_rgb = {200, 30, 30}});
@@ -36,7 +37,7 @@ void put(const std::filesystem::path& p, const Image& image) {
 
 RecordOptions here(bool append = false) {
   RecordOptions o;
-  o.environment = kHere;
+  o.environment = kFoldersHere;
   o.append = append;
   return o;
 }
@@ -53,7 +54,7 @@ const CheckedEntry& entry(const FolderCheck& c, const std::string& id) {
   throw std::runtime_error("no entry " + id);
 }
 
-FolderCheck check(const TempDir& dir, const CheckOptions& o = {}) {
+FolderCheck check_figs_folder(const TempDir& dir, const CheckOptions& o = {}) {
   const auto lib = dir / "lib.json";
   return check_folders(lib, read_hash_library(lib), {dir / "figs"}, o);
 }
@@ -74,7 +75,7 @@ TEST(HashFolders, RecordsEveryPictureWithItsHashesThumbnailAndEnvironment) {
   EXPECT_EQ(r.entries, 2u);
   EXPECT_EQ(r.new_entries, 2u);
   const HashLibrary l = read_hash_library(dir / "lib.json");
-  ASSERT_EQ(l.environments, std::vector<Environment>{kHere});
+  ASSERT_EQ(l.environments, std::vector<Environment>{kFoldersHere});
   ASSERT_EQ(l.entries.size(), 2u);
   const LibraryEntry& b = l.entries.at("sub/b.png");
   EXPECT_EQ(b.file, "sub/b.png");
@@ -84,7 +85,7 @@ TEST(HashFolders, RecordsEveryPictureWithItsHashesThumbnailAndEnvironment) {
   EXPECT_EQ(b.baselines[0].sha256, h.sha256);
   EXPECT_EQ(b.baselines[0].phash, h.phash);
   EXPECT_EQ(b.baselines[0].dhash, h.dhash);
-  EXPECT_EQ(b.baselines[0].width, kW);
+  EXPECT_EQ(b.baselines[0].width, kFoldersW);
   EXPECT_EQ(b.baselines[0].thumbnail, "lib.thumbs/" + h.sha256 + ".png");
   EXPECT_EQ(read_png(dir / b.baselines[0].thumbnail).rgba, thumbnail(red()).rgba);
   EXPECT_EQ(thumbs(dir).size(), 2u);
@@ -96,14 +97,14 @@ TEST(HashFolders, CheckSaysWhatMatchesDiffersIsMissingNewOrUnreadable) {
   put(dir / "figs/b.png", figure({.camera_turn_deg = 10}));
   put(dir / "figs/c.png", figure({.sectors = false}));
   record_library(dir / "lib.json", {dir / "figs"}, here());
-  EXPECT_EQ(check(dir).exit_code(), 0);
+  EXPECT_EQ(check_figs_folder(dir).exit_code(), 0);
 
   put(dir / "figs/a.png", testing::with_unit_noise(figure(), 1));  // passes
   put(dir / "figs/b.png", red());                                  // differs
   std::filesystem::remove(dir / "figs/c.png");                     // missing
   put(dir / "figs/d.png", figure());                               // new
   dir.write("figs/e.png", "\x89PNG\r\n\x1a\n truncated");          // unreadable
-  FolderCheck c = check(dir);
+  FolderCheck c = check_figs_folder(dir);
   EXPECT_EQ(statuses(c), (std::map<std::string, EntryStatus>{{"a.png", EntryStatus::Match},
                                                              {"b.png", EntryStatus::Differs},
                                                              {"c.png", EntryStatus::Missing},
@@ -115,7 +116,7 @@ TEST(HashFolders, CheckSaysWhatMatchesDiffersIsMissingNewOrUnreadable) {
   EXPECT_NE(entry(c, "b.png").message.find("looks different"), std::string::npos);
   EXPECT_EQ(entry(c, "a.png").check->best.kind, CheckKind::Perceptual);
   std::filesystem::remove(dir / "figs/e.png");
-  EXPECT_EQ(check(dir).exit_code(), 1);
+  EXPECT_EQ(check_figs_folder(dir).exit_code(), 1);
 }
 
 TEST(HashFolders, AMovedFileIsNewWithTheMissingEntrysPixels) {
@@ -124,7 +125,7 @@ TEST(HashFolders, AMovedFileIsNewWithTheMissingEntrysPixels) {
   record_library(dir / "lib.json", {dir / "figs"}, here());
   std::filesystem::create_directories(dir / "figs/new");
   std::filesystem::rename(dir / "figs/old/a.png", dir / "figs/new/a.png");
-  const FolderCheck c = check(dir);
+  const FolderCheck c = check_figs_folder(dir);
   EXPECT_EQ(entry(c, "old/a.png").status, EntryStatus::Missing);
   EXPECT_EQ(entry(c, "new/a.png").message,
             "not in the library; the same pixels as the missing entry old/a.png (moved?)");
@@ -136,7 +137,7 @@ TEST(HashFolders, AppendAddsABaselineOnlyForPixelsNoBaselineHas) {
   put(dir / "figs/b.png", figure({.sectors = false}));
   record_library(dir / "lib.json", {dir / "figs"}, here());
   put(dir / "figs/a.png", red());
-  EXPECT_EQ(check(dir).exit_code(), 1);
+  EXPECT_EQ(check_figs_folder(dir).exit_code(), 1);
   RecordOptions elsewhere = here(true);
   elsewhere.environment.cpu_vendor = "GenuineIntel";
   const RecordResult r = record_library(dir / "lib.json", {dir / "figs"}, elsewhere);
@@ -147,9 +148,9 @@ TEST(HashFolders, AppendAddsABaselineOnlyForPixelsNoBaselineHas) {
   ASSERT_EQ(l.entries.at("a.png").baselines.size(), 2u);
   EXPECT_EQ(l.entries.at("a.png").baselines[1].environment, 1);
   EXPECT_EQ(l.environments.size(), 2u);
-  EXPECT_EQ(check(dir).exit_code(), 0);  // the red one is accepted now
+  EXPECT_EQ(check_figs_folder(dir).exit_code(), 0);  // the red one is accepted now
   put(dir / "figs/a.png", figure());
-  EXPECT_EQ(check(dir).exit_code(), 0);  // and the first still is
+  EXPECT_EQ(check_figs_folder(dir).exit_code(), 0);  // and the first still is
 
   // Again: nothing new. A picture gone is kept, a new one added.
   std::filesystem::remove(dir / "figs/b.png");
@@ -214,7 +215,7 @@ TEST(HashFolders, TheReportShowsEveryProblemWithRelativeLinksOnly) {
   dir.write("report/keep.txt", "not ours");
   CheckOptions o;
   o.report = dir / "report";
-  check(dir, o);
+  check_figs_folder(dir, o);
   const std::string html = read_file(dir / "report/index.html");
   EXPECT_NE(html.find("3 of 4 entries do not match"), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"differs\"><th>a.png"), std::string::npos);

@@ -17,13 +17,13 @@ namespace {
 using toptrace::testing::read_file;
 using toptrace::testing::TempDir;
 
-const Environment kHere{
+const Environment kLibraryHere{
     "0.1.0",        "22.3.6", "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile) Mesa 22.3.6",
     "AuthenticAMD", "osmesa"};
 
 HashLibrary sample() {
   HashLibrary l;
-  l.environments = {kHere, kHere};
+  l.environments = {kLibraryHere, kLibraryHere};
   l.environments[1].cpu_vendor = "GenuineIntel";
   const Baseline a{1920,
                    1080,
@@ -45,7 +45,7 @@ HashLibrary sample() {
   return l;
 }
 
-std::string error_of(const std::filesystem::path& file) {
+std::string library_error_of(const std::filesystem::path& file) {
   try {
     read_hash_library(file);
   } catch (const InputError& e) {
@@ -125,12 +125,13 @@ TEST(HashLibraryFile, RefusesANewerVersionSayingSo) {
   std::string json = to_json(sample());
   json.replace(json.find("\"version\": 2"), 12, "\"version\": 3");
   dir.write("v3.json", json);
-  EXPECT_EQ(error_of(dir / "v3.json"),
+  EXPECT_EQ(library_error_of(dir / "v3.json"),
             (dir / "v3.json").string() +
                 ": library version 3 was written by a newer toptrace; this one reads versions 1 "
                 "to 2: update toptrace, or record the library again");
   dir.write("v0.json", R"({"version": 0})");
-  EXPECT_EQ(error_of(dir / "v0.json"), (dir / "v0.json").string() + ": unknown library version 0");
+  EXPECT_EQ(library_error_of(dir / "v0.json"),
+            (dir / "v0.json").string() + ": unknown library version 0");
 }
 
 TEST(HashLibraryFile, RefusesBadFilesNamingTheFileAndTheKey) {
@@ -159,10 +160,12 @@ TEST(HashLibraryFile, RefusesBadFilesNamingTheFileAndTheKey) {
   };
   for (const auto& [text, message] : cases) {
     dir.write("bad.json", text);
-    EXPECT_EQ(error_of(dir / "bad.json").rfind((dir / "bad.json").string() + ": " + message, 0), 0u)
-        << error_of(dir / "bad.json");
+    EXPECT_EQ(
+        library_error_of(dir / "bad.json").rfind((dir / "bad.json").string() + ": " + message, 0),
+        0u)
+        << library_error_of(dir / "bad.json");
   }
-  EXPECT_EQ(error_of(dir / "absent.json"),
+  EXPECT_EQ(library_error_of(dir / "absent.json"),
             (dir / "absent.json").string() + ": cannot read the hash library");
 }
 
@@ -189,13 +192,13 @@ TEST(HashLibraryIds, EveryIdOnceSortedWithItsEntryAndItsIndexNow) {
 }
 
 TEST(HashEnvironment, ExactPixelsOnlyInTheSameKnownEnvironment) {
-  EXPECT_TRUE(exact_applies(kHere, kHere));
-  Environment other = kHere;
+  EXPECT_TRUE(exact_applies(kLibraryHere, kLibraryHere));
+  Environment other = kLibraryHere;
   other.cpu_vendor = "GenuineIntel";  // llvmpipe's pixels differ across CPU vendors
-  EXPECT_FALSE(exact_applies(kHere, other));
-  other = kHere;
+  EXPECT_FALSE(exact_applies(kLibraryHere, other));
+  other = kLibraryHere;
   other.toptrace = "0.2.0";
-  EXPECT_FALSE(exact_applies(kHere, other));
+  EXPECT_FALSE(exact_applies(kLibraryHere, other));
   const Environment unknown = environment_without_gl("0.1.0");
   EXPECT_EQ(unknown.gl_renderer, "unknown");
   EXPECT_EQ(unknown.mesa, "unknown");

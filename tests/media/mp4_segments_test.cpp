@@ -22,9 +22,10 @@ namespace fs = std::filesystem;
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 96, kH = 64, kGop = 10, kFrames = 47;  // 5 GOPs, the last one short
+constexpr int kSegmentW = 96, kSegmentH = 64, kGop = 10,
+              kFrames = 47;  // 5 GOPs, the last one short
 
-std::string error_of(const std::function<void()>& f) {
+std::string error_thrown_by(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -35,8 +36,8 @@ std::string error_of(const std::function<void()>& f) {
 
 Mp4Options options_for(const std::string& description = "") {
   Mp4Options o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kSegmentW;
+  o.height = kSegmentH;
   o.fps = {30, 1};
   o.gop_frames = kGop;
   o.title = "segments";
@@ -45,10 +46,10 @@ Mp4Options options_for(const std::string& description = "") {
 }
 
 // Frames [first, end) of the synthetic animation.
-void encode(const fs::path& path, const Mp4Options& o, std::int64_t first, std::int64_t end) {
+void encode_range(const fs::path& path, const Mp4Options& o, std::int64_t first, std::int64_t end) {
   Mp4Writer writer(path, o);
   for (std::int64_t k = first; k < end; ++k)
-    writer.write(moving_disc_frame(kW, kH, static_cast<int>(k)));
+    writer.write(moving_disc_frame(kSegmentW, kSegmentH, static_cast<int>(k)));
   writer.finish();
 }
 
@@ -57,8 +58,9 @@ fs::path segment(const TempDir& dir, std::size_t i, std::size_t n,
                  const std::string& render = "abc123") {
   const FrameRange r = segment_frames(kFrames, kGop, i, n);
   const fs::path path = dir.path() / ("seg" + std::to_string(i) + ".mp4");
-  encode(path, options_for(format_segment_tag({i, n, r.first, r.end - r.first, kFrames, render})),
-         r.first, r.end);
+  encode_range(path,
+               options_for(format_segment_tag({i, n, r.first, r.end - r.first, kFrames, render})),
+               r.first, r.end);
   return path;
 }
 
@@ -79,7 +81,7 @@ TEST(SegmentFrames, CoverEveryFrameOnceStartingOnGopBoundaries) {
 }
 
 TEST(SegmentFrames, MoreSegmentsThanGopsAreRefused) {
-  const std::string e = error_of([] { segment_frames(kFrames, kGop, 1, 6); });
+  const std::string e = error_thrown_by([] { segment_frames(kFrames, kGop, 1, 6); });
   EXPECT_NE(e.find("--segment: found 6 segments, but the animation's 47 frames make only 5 GOPs "
                    "of 10 frames"),
             std::string::npos)
@@ -108,7 +110,7 @@ TEST(SegmentTag, RoundTripsAndRefusesOtherText) {
 
 TEST(MergeSegments, DecodesToTheFramesOfTheVideoWrittenWhole) {
   const TempDir dir("segments");
-  encode(dir.path() / "whole.mp4", options_for(), 0, kFrames);
+  encode_range(dir.path() / "whole.mp4", options_for(), 0, kFrames);
   std::vector<fs::path> parts;
   for (std::size_t i = 1; i <= 3; ++i) parts.push_back(segment(dir, i, 3));
   std::reverse(parts.begin(), parts.end());  // any order: each segment says which it is
@@ -136,8 +138,8 @@ TEST(MergeSegments, DecodesToTheFramesOfTheVideoWrittenWhole) {
 TEST(MergeSegments, EveryGopStartsOnAKeyFrameOfItsOwn) {
   // A GOP encoded after others gives the same frames as one encoded first: what segments rely on.
   const TempDir dir("gops");
-  encode(dir.path() / "whole.mp4", options_for(), 0, kFrames);
-  encode(dir.path() / "tail.mp4", options_for(), 2 * kGop, kFrames);
+  encode_range(dir.path() / "whole.mp4", options_for(), 0, kFrames);
+  encode_range(dir.path() / "tail.mp4", options_for(), 2 * kGop, kFrames);
   const auto whole = testing::decode_mp4(dir.path() / "whole.mp4");
   const auto tail = testing::decode_mp4(dir.path() / "tail.mp4");
   ASSERT_EQ(tail.rgba.size(), static_cast<std::size_t>(kFrames - 2 * kGop));
@@ -150,7 +152,7 @@ TEST(MergeSegments, RefusesIncompleteForeignAndUntaggedSetsWritingNothing) {
   const fs::path s1 = segment(dir, 1, 3), s2 = segment(dir, 2, 3), s3 = segment(dir, 3, 3);
   const fs::path out = dir.path() / "out.mp4";
   auto refused = [&](const std::vector<fs::path>& parts) {
-    return error_of([&] { merge_segments(out, parts); });
+    return error_thrown_by([&] { merge_segments(out, parts); });
   };
   std::string e = refused({s1, s3});
   EXPECT_NE(e.find("missing segment 2/3 of render abc123"), std::string::npos) << e;
@@ -163,7 +165,7 @@ TEST(MergeSegments, RefusesIncompleteForeignAndUntaggedSetsWritingNothing) {
   EXPECT_NE(e.find(foreign.string() + ": segment 2/3 of render fff000"), std::string::npos) << e;
   EXPECT_NE(e.find("segments of different renders cannot be joined"), std::string::npos) << e;
 
-  encode(dir.path() / "plain.mp4", options_for(), 0, 5);
+  encode_range(dir.path() / "plain.mp4", options_for(), 0, 5);
   e = refused({s1, dir.path() / "plain.mp4"});
   EXPECT_NE(e.find("plain.mp4: not a toptrace segment (no segment tag"), std::string::npos) << e;
 

@@ -19,39 +19,34 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 320, kH = 240;
+constexpr int kWriterW = 320, kWriterH = 240;
 
 Mp4Options small_options() {
   Mp4Options o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kWriterW;
+  o.height = kWriterH;
   o.fps = {30, 1};
   o.title = "Lagrange top: sleeping";
   return o;
 }
 
-void encode(const std::filesystem::path& path, const Mp4Options& o, int frames) {
+void encode_moving_disc(const std::filesystem::path& path, const Mp4Options& o, int frames) {
   Mp4Writer writer(path, o);
   for (int k = 0; k < frames; ++k) writer.write(moving_disc_frame(o.width, o.height, k));
   writer.finish();
 }
 
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 TEST(Mp4Writer, DecodesBackAsH264Yuv420pWithEveryFrameAndTheTitle) {
   TempDir dir;
   const auto path = dir / "out.mp4";
-  encode(path, small_options(), 45);
+  encode_moving_disc(path, small_options(), 45);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.mp4"});  // no temporary left
 
   const auto mp4 = testing::decode_mp4(path);
   EXPECT_EQ(mp4.codec, "h264");
   EXPECT_EQ(mp4.pix_fmt, "yuv420p");
-  EXPECT_EQ(mp4.width, kW);
-  EXPECT_EQ(mp4.height, kH);
+  EXPECT_EQ(mp4.width, kWriterW);
+  EXPECT_EQ(mp4.height, kWriterH);
   EXPECT_EQ(mp4.color_space, "bt709");
   EXPECT_EQ(mp4.color_primaries, "bt709");
   EXPECT_EQ(mp4.color_trc, "bt709");
@@ -70,7 +65,7 @@ TEST(Mp4Writer, DecodesBackAsH264Yuv420pWithEveryFrameAndTheTitle) {
 TEST(Mp4Writer, DurationIsExactlyFramesOverFps) {
   TempDir dir;
   const auto path = dir / "out.mp4";
-  encode(path, small_options(), 45);  // 45 / 30 = 1.5 s
+  encode_moving_disc(path, small_options(), 45);  // 45 / 30 = 1.5 s
   const auto mp4 = testing::decode_mp4(path);
   // Stream: duration * tb == 45/30 exactly, in integers.
   EXPECT_EQ(mp4.stream_duration * mp4.stream_tb_num * 30, 45LL * mp4.stream_tb_den);
@@ -84,7 +79,7 @@ TEST(Mp4Writer, NtscRateKeepsExactRationalDuration) {
   const auto path = dir / "ntsc.mp4";
   Mp4Options o = small_options();
   o.fps = {30000, 1001};
-  encode(path, o, 10);  // 10 * 1001 / 30000 s
+  encode_moving_disc(path, o, 10);  // 10 * 1001 / 30000 s
   const auto mp4 = testing::decode_mp4(path);
   EXPECT_EQ(mp4.luma.size(), 10u);
   EXPECT_EQ(mp4.stream_duration * mp4.stream_tb_num * 30000, 10LL * 1001 * mp4.stream_tb_den);
@@ -95,7 +90,7 @@ TEST(Mp4Writer, NtscRateKeepsExactRationalDuration) {
 TEST(Mp4Writer, MoovAtomPrecedesMdat) {
   TempDir dir;
   const auto path = dir / "out.mp4";
-  encode(path, small_options(), 20);
+  encode_moving_disc(path, small_options(), 20);
   const auto atoms = testing::top_level_atoms(path);
   const auto moov = std::find(atoms.begin(), atoms.end(), "moov");
   const auto mdat = std::find(atoms.begin(), atoms.end(), "mdat");
@@ -109,12 +104,12 @@ TEST(Mp4Writer, EveryDecodedFrameMatchesItsSourceAbove35dB) {
   TempDir dir;
   const auto path = dir / "out.mp4";
   constexpr int kFrames = 30;
-  encode(path, small_options(), kFrames);
+  encode_moving_disc(path, small_options(), kFrames);
   const auto mp4 = testing::decode_mp4(path);
   ASSERT_EQ(mp4.luma.size(), static_cast<std::size_t>(kFrames));
   double worst_luma = 1e9, worst_rgb = 1e9;
   for (int k = 0; k < kFrames; ++k) {
-    const Image source = moving_disc_frame(kW, kH, k);
+    const Image source = moving_disc_frame(kWriterW, kWriterH, k);
     const auto expected_luma = testing::bt709_limited_luma(source);
     const double luma =
         testing::psnr(expected_luma.data(), mp4.luma[k].data(), expected_luma.size(), 1);
@@ -126,7 +121,8 @@ TEST(Mp4Writer, EveryDecodedFrameMatchesItsSourceAbove35dB) {
     EXPECT_GE(luma, 35.0) << "frame " << k;
     EXPECT_GE(rgb, 35.0) << "frame " << k << " (worst RGB channel)";
     // The frame is k, not a neighbour: its own source fits clearly better than frame k+1's.
-    const auto next_luma = testing::bt709_limited_luma(moving_disc_frame(kW, kH, k + 1));
+    const auto next_luma =
+        testing::bt709_limited_luma(moving_disc_frame(kWriterW, kWriterH, k + 1));
     EXPECT_GT(luma, testing::psnr(next_luma.data(), mp4.luma[k].data(), next_luma.size(), 1) + 3)
         << "frame " << k;
     worst_luma = std::min(worst_luma, luma);
@@ -140,9 +136,10 @@ TEST(Mp4Writer, EveryDecodedFrameMatchesItsSourceAbove35dB) {
 
 TEST(Mp4Writer, TwoEncodesOfTheSameFramesAreByteIdentical) {
   TempDir dir;
-  encode(dir / "a.mp4", small_options(), 40);
-  encode(dir / "b.mp4", small_options(), 40);
-  const std::string a = bytes_of(dir / "a.mp4"), b = bytes_of(dir / "b.mp4");
+  encode_moving_disc(dir / "a.mp4", small_options(), 40);
+  encode_moving_disc(dir / "b.mp4", small_options(), 40);
+  const std::string a = toptrace::testing::read_file(dir / "a.mp4"),
+                    b = toptrace::testing::read_file(dir / "b.mp4");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "sizes " << a.size() << " and " << b.size();
 }
@@ -180,9 +177,9 @@ TEST(Mp4Writer, BadOptionsAreInputErrors) {
 TEST(Mp4Writer, FrameOfTheWrongSizeIsAnInputErrorAndLeavesNothing) {
   TempDir dir;
   Mp4Writer writer(dir / "out.mp4", small_options());
-  writer.write(moving_disc_frame(kW, kH, 0));
+  writer.write(moving_disc_frame(kWriterW, kWriterH, 0));
   try {
-    writer.write(moving_disc_frame(kW, kH + 2, 1));
+    writer.write(moving_disc_frame(kWriterW, kWriterH + 2, 1));
     FAIL() << "wrong size accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("frame 1 is 320x242, expected 320x240"), std::string::npos)
@@ -195,19 +192,19 @@ TEST(Mp4Writer, FrameOfTheWrongSizeIsAnInputErrorAndLeavesNothing) {
 TEST(Mp4Writer, AbortLeavesNeitherFileNorTemporary) {
   TempDir dir;
   Mp4Writer writer(dir / "out.mp4", small_options());
-  for (int k = 0; k < 10; ++k) writer.write(moving_disc_frame(kW, kH, k));
+  for (int k = 0; k < 10; ++k) writer.write(moving_disc_frame(kWriterW, kWriterH, k));
   EXPECT_EQ(dir.entries().size(), 1u);  // the temporary exists while writing
   EXPECT_NE(dir.entries().front(), "out.mp4");
   writer.abort();
   EXPECT_TRUE(dir.entries().empty());
-  EXPECT_THROW(writer.write(moving_disc_frame(kW, kH, 10)), RuntimeError);
+  EXPECT_THROW(writer.write(moving_disc_frame(kWriterW, kWriterH, 10)), RuntimeError);
 }
 
 TEST(Mp4Writer, DestructorWithoutFinishLeavesNothing) {
   TempDir dir;
   {
     Mp4Writer writer(dir / "out.mp4", small_options());
-    for (int k = 0; k < 10; ++k) writer.write(moving_disc_frame(kW, kH, k));
+    for (int k = 0; k < 10; ++k) writer.write(moving_disc_frame(kWriterW, kWriterH, k));
   }
   EXPECT_TRUE(dir.entries().empty());
 }
@@ -238,7 +235,7 @@ TEST(Mp4Writer, WriteErrorNamesThePathAndLeavesNothing) {
       o.crf = 0;  // lossless: ~100 kB per frame, past the limit within a few frames
       Mp4Writer writer(path, o);
       for (int k = 0; k < 300; ++k)
-        writer.write(testing::with_unit_noise(moving_disc_frame(kW, kH, k), k));
+        writer.write(testing::with_unit_noise(moving_disc_frame(kWriterW, kWriterH, k), k));
       writer.finish();
     } catch (const RuntimeError& e) {
       message = e.what();
@@ -255,7 +252,7 @@ TEST(Mp4Writer, ErrorAtTrailerTimeLeavesNothing) {
   TempDir dir;
   const auto path = dir / "late.mp4";
   Mp4Writer writer(path, small_options());
-  for (int k = 0; k < 60; ++k) writer.write(moving_disc_frame(kW, kH, k));
+  for (int k = 0; k < 60; ++k) writer.write(moving_disc_frame(kWriterW, kWriterH, k));
   std::string message;
   {
     FileSizeLimit limit(8 * 1024);

@@ -26,7 +26,7 @@ void png(const std::filesystem::path& p) {
   write_png(p, testing::moving_disc_frame(32, 24, 0));
 }
 
-std::string error_of(const std::vector<std::filesystem::path>& dirs) {
+std::string find_error_of(const std::vector<std::filesystem::path>& dirs) {
   try {
     find_picture_files(dirs, {});
   } catch (const InputError& e) {
@@ -63,7 +63,7 @@ TEST(PictureFiles, SeveralFoldersShareOneIdSpace) {
   // The same folder twice (however written) is one folder.
   EXPECT_EQ(find_picture_files({dir / "one", dir / "two/../one/"}, {}).size(), 1u);
   png(dir / "two/a.png");
-  EXPECT_EQ(error_of({dir / "one", dir / "two"}),
+  EXPECT_EQ(find_error_of({dir / "one", dir / "two"}),
             "a.png is under both " + (dir / "one/a.png").string() + " and " +
                 (dir / "two/a.png").string() + ": the folders' pictures would share an id");
 }
@@ -71,8 +71,8 @@ TEST(PictureFiles, SeveralFoldersShareOneIdSpace) {
 TEST(PictureFiles, AFolderThatIsNotThereIsBadInput) {
   const TempDir dir;
   dir.write("file.png", "");
-  EXPECT_EQ(error_of({dir / "absent"}), (dir / "absent").string() + ": no such folder");
-  EXPECT_EQ(error_of({dir / "file.png"}), (dir / "file.png").string() + ": not a folder");
+  EXPECT_EQ(find_error_of({dir / "absent"}), (dir / "absent").string() + ": no such folder");
+  EXPECT_EQ(find_error_of({dir / "file.png"}), (dir / "file.png").string() + ": not a folder");
 }
 
 TEST(PictureFiles, AVideoGivesItsFirstMiddleAndLastFrameAsIds) {

@@ -25,20 +25,15 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 160, kH = 120;
+constexpr int kSinkW = 160, kSinkH = 120;
 
 // Frame k: noisy (slow to compress) when k % 3 == 0, smooth otherwise, with alpha varying, so
 // that on several threads later frames are often encoded before earlier ones.
 Image frame(int k) {
-  Image image = moving_disc_frame(kW, kH, k);
+  Image image = moving_disc_frame(kSinkW, kSinkH, k);
   if (k % 3 == 0) image = testing::with_unit_noise(image, static_cast<std::uint32_t>(k));
-  for (int x = 0; x < kW; ++x) image.pixel(x, k % kH)[3] = static_cast<std::uint8_t>(x + k);
+  for (int x = 0; x < kSinkW; ++x) image.pixel(x, k % kSinkH)[3] = static_cast<std::uint8_t>(x + k);
   return image;
-}
-
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 std::vector<std::string> frame_names(int n) {
@@ -87,7 +82,7 @@ TEST(PngSequenceSink, FramesOnSeveralThreadsArriveInOrderAndExact) {
   ASSERT_TRUE(log.ok());
   constexpr int kFrames = 60;
   {
-    PngSequenceSink sink(folder, {.threads = 4, .queue_bytes = 16 * kW * kH * 4});
+    PngSequenceSink sink(folder, {.threads = 4, .queue_bytes = 16 * kSinkW * kSinkH * 4});
     for (int k = 0; k < kFrames; ++k) sink.write(frame(k));
     sink.finish();
     EXPECT_EQ(sink.frames_written(), kFrames);
@@ -111,8 +106,12 @@ TEST(PngSequenceSink, FilesDoNotDependOnTheThreadCount) {
   for (int k = 0; k < 12; ++k) {
     const std::string name = PngSequenceSink::frame_name(k);
     const std::vector<std::uint8_t> expected = encode_png(frame(k));
-    EXPECT_EQ(bytes_of(dir / "t1" / name), std::string(expected.begin(), expected.end())) << name;
-    EXPECT_EQ(bytes_of(dir / "t3" / name), bytes_of(dir / "t1" / name)) << name;
+    EXPECT_EQ(toptrace::testing::read_file(dir / "t1" / name),
+              std::string(expected.begin(), expected.end()))
+        << name;
+    EXPECT_EQ(toptrace::testing::read_file(dir / "t3" / name),
+              toptrace::testing::read_file(dir / "t1" / name))
+        << name;
   }
 }
 
@@ -120,7 +119,7 @@ TEST(PngSequenceSink, AcceptsNoMoreThanItsQueueAhead) {
   TempDir dir;
   // Two threads and room for three frames' bytes: after write() returns, at most three frames
   // are accepted but not yet on disk.
-  PngSequenceSink sink(dir / "frames", {.threads = 2, .queue_bytes = 3 * kW * kH * 4});
+  PngSequenceSink sink(dir / "frames", {.threads = 2, .queue_bytes = 3 * kSinkW * kSinkH * 4});
   std::int64_t most_ahead = 0;
   for (int k = 0; k < 40; ++k) {
     sink.write(frame(k));
@@ -143,13 +142,13 @@ TEST(PngSequenceSink, BorrowedFramesAreCopiedAndSpentBuffersComeBack) {
     if (k == 19) break;
     const Image buffer = sink.take_spent_frame();
     if (!buffer.rgba.empty()) {
-      EXPECT_EQ(buffer.rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
+      EXPECT_EQ(buffer.rgba.size(), static_cast<std::size_t>(kSinkW) * kSinkH * 4);
     }
   }
   sink.finish();
   // The last frame's buffer comes back after the last write, and nothing takes buffers after it:
   // after finish() one is there whatever the timing was.
-  EXPECT_EQ(sink.take_spent_frame().rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
+  EXPECT_EQ(sink.take_spent_frame().rgba.size(), static_cast<std::size_t>(kSinkW) * kSinkH * 4);
   for (int k = 0; k < 20; ++k)
     EXPECT_TRUE(read_png(dir / "frames" / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }

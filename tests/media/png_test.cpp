@@ -44,11 +44,6 @@ Image with_transparency(int w, int h, std::uint32_t seed) {
   return image;
 }
 
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::uint32_t big_endian(const std::uint8_t* p) {
   return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 | p[3];
 }
@@ -219,7 +214,7 @@ TEST(Png, ReplacesAnExistingFileWhole) {
   write_png(path, second);
   EXPECT_TRUE(read_png(path).rgba == second.rgba);
   const std::vector<std::uint8_t> expected = encode_png(second);
-  EXPECT_EQ(bytes_of(path), std::string(expected.begin(), expected.end()));
+  EXPECT_EQ(toptrace::testing::read_file(path), std::string(expected.begin(), expected.end()));
 }
 
 }  // namespace

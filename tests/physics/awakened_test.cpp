@@ -10,9 +10,8 @@
 
 namespace toptrace::physics {
 namespace {
-constexpr double kPi = std::numbers::pi;
 AwakenedTop top_n(int n) {
-  return AwakenedTop{lagrange_params(testing::cone_model()), 0.2, 2 * kPi * n};
+  return AwakenedTop{lagrange_params(testing::cone_model()), 0.2, 2 * std::numbers::pi * n};
 }
 }  // namespace
 

@@ -13,13 +13,12 @@ namespace {
 using testing::cone_model;
 using testing::max_rotation_error;
 
-constexpr double kPi = std::numbers::pi;
 const IntegratorOptions kTight{Method::Adaptive, 1e-14};
 constexpr double kT = 5.0;
 constexpr double kRTol = 1e-9;
 
 Eigen::Vector3d k_inclined(double deg_from_vertical) {
-  const double a = deg_from_vertical * kPi / 180;
+  const double a = deg_from_vertical * std::numbers::pi / 180;
   return {0, std::sin(a), std::cos(a)};
 }
 
@@ -27,7 +26,7 @@ Eigen::Vector3d k_inclined(double deg_from_vertical) {
 
 TEST(ClosedForms, SleepingTopAn4) {
   const Model m = cone_model();
-  const SleepingTop top{2 * kPi * 30};
+  const SleepingTop top{2 * std::numbers::pi * 30};
   EXPECT_LT(
       max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }),
       kRTol);
@@ -35,8 +34,9 @@ TEST(ClosedForms, SleepingTopAn4) {
 
 TEST(ClosedForms, HorizontalPrecessionAn23) {
   const Model m = cone_model(Eigen::Vector3d::UnitY());  // k = e2 (an20)
-  const HorizontalTop top{lagrange_params(m), 2 * kPi * 20};
-  EXPECT_NEAR(top.theta_dot0(), m.b / (m.inertia(2, 2) * 2 * kPi * 20), 1e-15);  // (an24)
+  const HorizontalTop top{lagrange_params(m), 2 * std::numbers::pi * 20};
+  EXPECT_NEAR(top.theta_dot0(), m.b / (m.inertia(2, 2) * 2 * std::numbers::pi * 20),
+              1e-15);  // (an24)
   EXPECT_LT(
       max_rotation_error(m, top.initial(), kTight, kT, 0.01, [&](double t) { return top.R(t); }),
       kRTol);

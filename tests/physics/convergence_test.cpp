@@ -8,12 +8,11 @@
 
 namespace toptrace::physics {
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 // Horizontal precession (an23) for 1 s: the error of R at t = 1.
 double horizontal_error(const IntegratorOptions& o) {
   const Model m = testing::cone_model(Eigen::Vector3d::UnitY());
-  const HorizontalTop top{lagrange_params(m), 2 * kPi * 5};
+  const HorizontalTop top{lagrange_params(m), 2 * std::numbers::pi * 5};
   const State s = testing::integrate_to(m, top.initial(), o, 1.0);
   return (s.R - top.R(1.0)).cwiseAbs().maxCoeff();
 }

@@ -11,7 +11,6 @@
 
 namespace toptrace::physics {
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 struct Window {
   double t0 = 0, t1 = 0;
@@ -26,7 +25,7 @@ Window find_window(const std::vector<State>& states, double dt) {
   w.t0 = w.t1 = static_cast<double>(i) * dt;
   for (; i < states.size(); ++i) {
     const double th = std::acos(states[i].R(2, 2));
-    if (th < 0.2 || th > kPi - 0.2 || static_cast<double>(i) * dt > w.t0 + 1.0) break;
+    if (th < 0.2 || th > std::numbers::pi - 0.2 || static_cast<double>(i) * dt > w.t0 + 1.0) break;
     w.t1 = static_cast<double>(i) * dt;
   }
   return w;
@@ -75,7 +74,7 @@ State perturbed(State s) {
 
 TEST(EulerForms, PaperFormMatchesFrameFreeForAnInclinedK) {
   const Model m = testing::cone_model(Eigen::Vector3d::UnitY());
-  const HorizontalTop top{lagrange_params(m), 2 * kPi * 20};
+  const HorizontalTop top{lagrange_params(m), 2 * std::numbers::pi * 20};
   double window = 0;
   const double d = max_difference(m, perturbed(top.initial()), EulerForm::Paper, &window);
   EXPECT_GT(window, 0.2);
@@ -84,7 +83,7 @@ TEST(EulerForms, PaperFormMatchesFrameFreeForAnInclinedK) {
 
 TEST(EulerForms, TextbookFormMatchesFrameFreeWhenKIsE3) {
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 3.0, 2 * kPi * 10};
+  const AwakenedTop top{lagrange_params(m), 3.0, 2 * std::numbers::pi * 10};
   double window = 0;
   const double d = max_difference(m, top.initial(), EulerForm::Textbook, &window);
   EXPECT_GT(window, 0.2);
@@ -94,7 +93,7 @@ TEST(EulerForms, TextbookFormMatchesFrameFreeWhenKIsE3) {
 // The paper's point (Sect. IV): with k ≠ e3 the textbook potential b cosθ gives another motion.
 TEST(EulerForms, TextbookFormDepartsFromFrameFreeForAnInclinedK) {
   const Model m = testing::cone_model(Eigen::Vector3d::UnitY());
-  const HorizontalTop top{lagrange_params(m), 2 * kPi * 20};
+  const HorizontalTop top{lagrange_params(m), 2 * std::numbers::pi * 20};
   double window = 0;
   const double d = max_difference(m, perturbed(top.initial()), EulerForm::Textbook, &window);
   EXPECT_GT(d, 1e-2);
@@ -109,7 +108,7 @@ namespace {
 // equations and the textbook ones in a frame with e3 = k give the frame-free motion to
 // integration accuracy; the textbook potential in the paper's frame gives another motion.
 TEST(EulerEquivalence, TextbookInTheKFrameIsTheSameMotion) {
-  const double beta = kPi / 3;
+  const double beta = std::numbers::pi / 3;
   const Model m = testing::cone_model(Eigen::Vector3d(0, std::sin(beta), std::cos(beta)));
   const InclinedTop top{lagrange_params(m), std::sin(beta), std::cos(beta), 3.0};
   const EquivalenceReport r = compare_euler_forms(m, perturbed(top.initial()));

@@ -8,13 +8,11 @@
 #include "physics_test_util.hpp"
 
 namespace toptrace::physics {
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
+namespace {}
 
 TEST(Invariants, AdaptiveKeepsEnergyOfAnAwakenedTopOver100s) {
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 10};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 10};
   auto integrator = make_integrator(m, top.initial(), {Method::Adaptive, 1e-13});
   InvariantTracker tracker(m, top.initial());
   while (integrator->t_end() < 100) {

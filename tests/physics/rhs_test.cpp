@@ -6,7 +6,7 @@
 
 namespace toptrace::physics {
 namespace {
-Model asymmetric_model() {
+Model asymmetric_rhs_model() {
   BodyDef body;
   body.inertia = Eigen::Vector3d(2.0e-3, 1.3e-3, 0.7e-3).asDiagonal();
   body.mass = 0.3;
@@ -17,7 +17,7 @@ Model asymmetric_model() {
 
 // (hb14, hb15) written out in components must equal the vector form (hb10, hb11) we integrate.
 TEST(Rhs, ReducedSystemMatchesComponentFormHb14Hb15) {
-  const Model m = asymmetric_model();
+  const Model m = asymmetric_rhs_model();
   const double I1 = m.inertia(0, 0), I2 = m.inertia(1, 1), I3 = m.inertia(2, 2);
   const Eigen::Vector3d z = m.z0;
   const Eigen::Vector3d W(3.0, -1.5, 20.0);
@@ -38,7 +38,7 @@ TEST(Rhs, ReducedSystemMatchesComponentFormHb14Hb15) {
 
 // K = Rᵀk evolves by (hb11) when R evolves by (hb9), and Ω̇ agrees between the two systems.
 TEST(Rhs, FullAndReducedSystemsAgree) {
-  const Model m = asymmetric_model();
+  const Model m = asymmetric_rhs_model();
   State s;
   s.R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   s.omega = {1.0, -2.0, 15.0};

@@ -16,10 +16,8 @@
 namespace toptrace::physics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // An asymmetric body with its centre of mass off every axis: no closed form, every integrator.
-Model asymmetric_model() {
+Model asymmetric_robust_model() {
   BodyDef body;
   body.inertia = Eigen::Vector3d(1e-3, 2e-3, 2.6e-3).asDiagonal();
   body.mass = 0.2;
@@ -47,7 +45,7 @@ TEST_P(BlowUp, NonFiniteStateStopsWithTheTimeReached) {
   o.method = GetParam();
   State s;
   s.omega = Eigen::Vector3d(1e160, -1e160, 1e160);
-  auto integrator = make_integrator(asymmetric_model(), s, o);
+  auto integrator = make_integrator(asymmetric_robust_model(), s, o);
   try {
     step_until(*integrator, 1.0, 100000);
     FAIL() << method_name(o.method) << ": reached t = " << integrator->t_end()
@@ -75,7 +73,7 @@ TEST(Robustness, AdaptiveStepCollapseStopsInsteadOfCrawling) {
     o.step = 1e-7;
     State s;
     s.omega = Eigen::Vector3d(1e9, 3e8, -7e8);
-    auto integrator = make_integrator(asymmetric_model(), s, o);
+    auto integrator = make_integrator(asymmetric_robust_model(), s, o);
     try {
       const double t = step_until(*integrator, 1e-3, 100000);
       FAIL() << method_name(m) << ": no error after 100000 steps, at t = " << t << " s";
@@ -92,7 +90,7 @@ TEST(Robustness, NormalRunsStayFarAboveTheStepFloor) {
   // The floor must never stop a real scene: a fast top (50 rev/s) at the tightest tolerance the
   // scene files allow takes steps many orders of magnitude above it.
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 50};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 50};
   IntegratorOptions o;
   o.tolerance = 1e-14;
   auto integrator = make_integrator(m, top.initial(), o);
@@ -108,7 +106,7 @@ TEST(Robustness, NormalRunsStayFarAboveTheStepFloor) {
 
 TEST(Robustness, StepBudgetStopsAtItsLimitNamingTheTime) {
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 10};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 10};
   IntegratorOptions o;
   o.max_step = 1e-3;
   o.max_steps = 500;
@@ -158,7 +156,7 @@ TEST(Robustness, EventRootFinderAtItsIterationCapFallsBackToBisection) {
   // TOMS 748 stopped after 2 evaluations leaves a wide bracket; the event time must still be
   // located to the same accuracy as with the full budget, and match the closed form (an16).
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 16};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 16};
   const auto height_rate = [&](const State& s) { return axis_height_rate(m, s); };
   auto full = make_integrator(m, top.initial(), {Method::Adaptive, 1e-12});
   const auto reference = find_first_rising(*full, height_rate, 10.0);
@@ -191,7 +189,7 @@ TEST(Robustness, EventFunctionThatIsNotFiniteIsAnErrorNamingTheTime) {
 
 TEST(Robustness, InclinationOfExactly90DegreesIsTheHorizontalCase) {
   const LagrangeParams p = lagrange_params(testing::cone_model());
-  const double k3 = std::cos(kPi / 2);  // 6.1e-17, not 0
+  const double k3 = std::cos(std::numbers::pi / 2);  // 6.1e-17, not 0
   ASSERT_NE(k3, 0.0);
   const InclinedAnalysis a = analyse_inclined(p, k3);
   EXPECT_EQ(a.case_letter, 'H') << a.description;

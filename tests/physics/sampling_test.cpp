@@ -7,13 +7,11 @@
 #include "physics_test_util.hpp"
 
 namespace toptrace::physics {
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
+namespace {}
 
 TEST(Sampling, SamplesAtExactTimesFromDenseOutput) {
   const Model m = testing::cone_model(Eigen::Vector3d::UnitY());
-  const HorizontalTop top{lagrange_params(m), 2 * kPi * 10};
+  const HorizontalTop top{lagrange_params(m), 2 * std::numbers::pi * 10};
   for (Method method : {Method::Adaptive, Method::Dopri5}) {
     auto integrator = make_integrator(m, top.initial(), {method, 1e-12});
     const std::vector<double> times{0.0, 0.0123, 0.5, 0.5, 1.777, 2.0};
@@ -34,7 +32,7 @@ TEST(Sampling, RefusesDecreasingTimes) {
 
 TEST(Sampling, TrajectoryInterpolatesBetweenSamplesToIntegrationAccuracy) {
   const Model m = testing::cone_model(Eigen::Vector3d::UnitY());
-  const HorizontalTop top{lagrange_params(m), 2 * kPi * 20};
+  const HorizontalTop top{lagrange_params(m), 2 * std::numbers::pi * 20};
   const Trajectory traj(m, top.initial(), {Method::Adaptive, 1e-12}, 2.0);
   EXPECT_GT(traj.times().size(), 100u);
   double err = 0;
@@ -47,7 +45,7 @@ TEST(Sampling, TrajectoryInterpolatesBetweenSamplesToIntegrationAccuracy) {
 
 TEST(Sampling, FirstRisingEventFindsTheNutationMaximum) {
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 16};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 16};
   auto integrator = make_integrator(m, top.initial(), {Method::Adaptive, 1e-12});
   const auto ev = find_first_rising(
       *integrator, [&](const State& s) { return axis_height_rate(m, s); }, 10.0);
@@ -83,11 +81,11 @@ static void expect_bounds_hold(const Model& m, const State& initial, double dura
 TEST(Sampling, SpeedBoundsHoldForTheLagrangeTop) {
   const Model m = testing::cone_model();
   // A fast top's axis nutates slowly: its bound is far below |Ω| (ω3 is constant).
-  const AwakenedTop fast{lagrange_params(m), 0.3, 2 * kPi * 20};
+  const AwakenedTop fast{lagrange_params(m), 0.3, 2 * std::numbers::pi * 20};
   expect_bounds_hold(m, fast.initial(), 2.0, Eigen::Vector3d::UnitZ(), 1.05, "fast top");
   EXPECT_LT(speed_bound(m, fast.initial(), Eigen::Vector3d::UnitZ()).axis,
             0.2 * speed_bound(m, fast.initial(), Eigen::Vector3d::UnitZ()).omega);
-  const AwakenedTop slow{lagrange_params(m), 0.8, 2 * kPi * 1.5};
+  const AwakenedTop slow{lagrange_params(m), 0.8, 2 * std::numbers::pi * 1.5};
   expect_bounds_hold(m, slow.initial(), 3.0, Eigen::Vector3d::UnitZ(), 2.0, "slow top");
 }
 

@@ -20,7 +20,7 @@ using testing::distance_to_polyline;
 using testing::pixel_text;
 using toptrace::testing::SyntheticTop;
 
-constexpr int kW = 640, kH = 360;
+constexpr int kContentW = 640, kContentH = 360;
 constexpr double kT = 4.2;  // the top leans sideways as seen from the default camera
 
 // Unlit colours (ambient 1): what a pixel shows is exactly the base colour.
@@ -45,8 +45,8 @@ struct Scene {
 
 Renderer make_renderer(int msaa = 4, options::Backend backend = options::Backend::OSMesa) {
   options::RenderOptions ro;
-  ro.width = kW;
-  ro.height = kH;
+  ro.width = kContentW;
+  ro.height = kContentH;
   ro.msaa = msaa;
   ro.backend = backend;
   return Renderer(ro);
@@ -56,29 +56,30 @@ TEST(RenderContent, BackgroundCornersAndImageSize) {
   Scene s;
   auto r = make_renderer();
   const Image image = r.render(s.build(options::ViewOptions{}));
-  ASSERT_EQ(image.width, kW);
-  ASSERT_EQ(image.height, kH);
+  ASSERT_EQ(image.width, kContentW);
+  ASSERT_EQ(image.height, kContentH);
   const Color white(1.0f);
-  for (const glm::dvec2 c : {glm::dvec2(0.5, 0.5), glm::dvec2(kW - 0.5, 0.5),
-                             glm::dvec2(0.5, kH - 0.5), glm::dvec2(kW - 0.5, kH - 0.5)})
+  for (const glm::dvec2 c :
+       {glm::dvec2(0.5, 0.5), glm::dvec2(kContentW - 0.5, 0.5), glm::dvec2(0.5, kContentH - 0.5),
+        glm::dvec2(kContentW - 0.5, kContentH - 0.5)})
     EXPECT_EQ(color_error(image, c, white), 0) << pixel_text(image, c);
 }
 
 TEST(RenderContent, TransparentBackgroundHasZeroAlphaAndOpaqueCone) {
   Scene s;
   options::RenderOptions ro;
-  ro.width = kW;
-  ro.height = kH;
+  ro.width = kContentW;
+  ro.height = kContentH;
   ro.transparent = true;
   Renderer r(ro);
   const options::ViewOptions o = flat_view();
   const viz::FrameScene f = s.build(o);
   const Image image = r.render(f);
   EXPECT_EQ(image.pixel(0, 0)[3], 0);
-  EXPECT_EQ(image.pixel(kW - 1, kH - 1)[3], 0);
+  EXPECT_EQ(image.pixel(kContentW - 1, kContentH - 1)[3], 0);
   const glm::dvec3 mid_cone = 0.6 * o.geometry.cone_height * s.top.axis(kT);
-  EXPECT_EQ(image.pixel(static_cast<int>(f.camera.project(mid_cone, kW, kH).x),
-                        static_cast<int>(f.camera.project(mid_cone, kW, kH).y))[3],
+  EXPECT_EQ(image.pixel(static_cast<int>(f.camera.project(mid_cone, kContentW, kContentH).x),
+                        static_cast<int>(f.camera.project(mid_cone, kContentW, kContentH).y))[3],
             255);
 }
 
@@ -90,8 +91,8 @@ TEST(RenderContent, TransparentImageOverTheBackgroundIsTheOpaqueImage) {
   o.show.labels = false;  // labels lose their halo over a see-through background
   const viz::FrameScene f = s.build(o);
   options::RenderOptions ro;
-  ro.width = kW;
-  ro.height = kH;
+  ro.width = kContentW;
+  ro.height = kContentH;
   Renderer opaque_renderer(ro);
   ro.transparent = true;
   Renderer clear_renderer(ro);
@@ -141,7 +142,7 @@ TEST(RenderContent, ConeSectorsHaveTheirColoursAndTurnWithTheBody) {
     const glm::dvec3 p = cone_point(R, o, angle, 0.65);
     const glm::dvec3 normal = glm::normalize(R * glm::dvec3(std::cos(angle), std::sin(angle), -1));
     if (glm::dot(normal, f.camera.toward_viewer(p)) < 0.35) continue;  // far side or grazing
-    const glm::dvec2 px = f.camera.project(p, kW, kH);
+    const glm::dvec2 px = f.camera.project(p, kContentW, kContentH);
     const Color expected = o.style.cone_colors[static_cast<std::size_t>(i) % 2];
     EXPECT_LE(color_error(image, px, expected), 3)
         << "sector " << i << " " << pixel_text(image, px);
@@ -169,7 +170,7 @@ TEST(RenderContent, LitConeIsShadedNotFlat) {
     const glm::dvec3 p = cone_point(R, o, angle, 0.6);
     const glm::dvec3 normal = glm::normalize(R * glm::dvec3(std::cos(angle), std::sin(angle), -1));
     if (glm::dot(normal, f.camera.toward_viewer(p)) < 0.3) continue;
-    const glm::dvec2 px = f.camera.project(p, kW, kH);
+    const glm::dvec2 px = f.camera.project(p, kContentW, kContentH);
     const std::uint8_t* c = image.pixel(static_cast<int>(px.x), static_cast<int>(px.y));
     EXPECT_GT(c[0], c[2]) << "orange stays orange";
     lo = std::min(lo, c[0] + c[1] + c[2]);
@@ -185,7 +186,7 @@ TEST(RenderContent, TipOfR3AndTracePointsHaveTheTraceColour) {
     auto r = make_renderer(msaa);
     const viz::FrameScene f = s.build(o);
     const Image image = r.render(f);
-    const glm::dvec2 tip = f.camera.project(s.top.axis(kT), kW, kH);
+    const glm::dvec2 tip = f.camera.project(s.top.axis(kT), kContentW, kContentH);
     EXPECT_LE(color_error(image, tip, o.style.trace), 3) << pixel_text(image, tip);
 
     // Only the trace and its head: nothing can hide a trace point, so each front point shows the
@@ -200,7 +201,7 @@ TEST(RenderContent, TipOfR3AndTracePointsHaveTheTraceColour) {
     for (std::size_t i = 0; i < s.trace.size(); i += 50) {
       const glm::dvec3 p = s.trace[i];
       if (glm::dot(p, g.camera.toward_viewer(p)) < 0.2) continue;
-      const glm::dvec2 px = g.camera.project(p, kW, kH);
+      const glm::dvec2 px = g.camera.project(p, kContentW, kContentH);
       EXPECT_LE(color_error(trace_only, px, o.style.trace), 3)
           << "msaa " << msaa << " point " << i << " " << pixel_text(trace_only, px);
       ++front;
@@ -211,7 +212,7 @@ TEST(RenderContent, TipOfR3AndTracePointsHaveTheTraceColour) {
 
 std::vector<glm::dvec2> projected(const viz::FrameScene& f, std::span<const glm::dvec3> points) {
   std::vector<glm::dvec2> out;
-  for (const auto& p : points) out.push_back(f.camera.project(p, kW, kH));
+  for (const auto& p : points) out.push_back(f.camera.project(p, kContentW, kContentH));
   return out;
 }
 
@@ -280,7 +281,7 @@ TEST(RenderContent, LabelsAreDrawnAtTheirAnchors) {
   for (const auto& px : changed) {
     bool near_label = false;
     for (const auto& l : f.labels) {
-      const glm::dvec2 at = f.camera.project(l.anchor, kW, kH) + l.offset_px;
+      const glm::dvec2 at = f.camera.project(l.anchor, kContentW, kContentH) + l.offset_px;
       near_label |= std::abs(px.x + 0.5 - at.x) < 1.5 * l.size_px &&
                     std::abs(px.y + 0.5 - at.y) < 0.9 * l.size_px;
     }
@@ -288,12 +289,12 @@ TEST(RenderContent, LabelsAreDrawnAtTheirAnchors) {
   }
   // And each label produced dark ink near its anchor.
   for (const auto& l : f.labels) {
-    const glm::dvec2 at = f.camera.project(l.anchor, kW, kH) + l.offset_px;
+    const glm::dvec2 at = f.camera.project(l.anchor, kContentW, kContentH) + l.offset_px;
     int dark = 0;
     for (int dy = -8; dy <= 8; ++dy)
       for (int dx = -12; dx <= 12; ++dx) {
         const int x = static_cast<int>(at.x) + dx, y = static_cast<int>(at.y) + dy;
-        if (x >= 0 && y >= 0 && x < kW && y < kH && a.pixel(x, y)[0] < 80) ++dark;
+        if (x >= 0 && y >= 0 && x < kContentW && y < kContentH && a.pixel(x, y)[0] < 80) ++dark;
       }
     EXPECT_GT(dark, 5) << "label " << l.text;
   }

@@ -15,7 +15,7 @@
 namespace toptrace::render {
 namespace {
 
-constexpr int kW = 640, kH = 360;
+constexpr int kHudW = 640, kHudH = 360;
 constexpr double kAdvanceEm = 1233.0 / 2048.0;
 constexpr double kLineEm = (1901.0 + 483.0) / 2048.0;
 
@@ -67,8 +67,8 @@ Box ink(const Image& image, const Box& within, int level) {
 
 options::RenderOptions options(bool labels = true) {
   options::RenderOptions o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kHudW;
+  o.height = kHudH;
   o.labels = labels;
   return o;
 }
@@ -202,14 +202,14 @@ TEST(RenderHud, OtherCornersMeasureInwardFromTheirCorner) {
   const Image plain = fx.renderer.render(fx.plain);
   const int m = static_cast<int>(fx.margin());
   const Box br = difference(plain, fx.with(kHud, 15.0f, viz::ScreenText::Anchor::BottomRight));
-  EXPECT_EQ(br.x1, kW - 1 - m);
-  EXPECT_EQ(br.y1, kH - 1 - m);
+  EXPECT_EQ(br.x1, kHudW - 1 - m);
+  EXPECT_EQ(br.y1, kHudH - 1 - m);
   const Box tr = difference(plain, fx.with(kHud, 15.0f, viz::ScreenText::Anchor::TopRight));
-  EXPECT_EQ(tr.x1, kW - 1 - m);
+  EXPECT_EQ(tr.x1, kHudW - 1 - m);
   EXPECT_EQ(tr.y0, m);
   const Box bl = difference(plain, fx.with(kHud, 15.0f, viz::ScreenText::Anchor::BottomLeft));
   EXPECT_EQ(bl.x0, m);
-  EXPECT_EQ(bl.y1, kH - 1 - m);
+  EXPECT_EQ(bl.y1, kHudH - 1 - m);
 }
 
 TEST(RenderHud, NotDrawnWhenTextIsOffOrEmpty) {

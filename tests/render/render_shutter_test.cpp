@@ -17,7 +17,7 @@
 namespace toptrace::render {
 namespace {
 
-constexpr int kW = 320, kH = 240;
+constexpr int kShutterW = 320, kShutterH = 240;
 
 struct SleepingTop {
   explicit SleepingTop(double rev_per_s) : trajectory(make(rev_per_s)) {
@@ -38,8 +38,8 @@ struct SleepingTop {
 
 options::RenderOptions small() {
   options::RenderOptions o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kShutterW;
+  o.height = kShutterH;
   return o;
 }
 
@@ -56,9 +56,9 @@ std::vector<double> mean_of(const std::vector<Image>& images) {
 std::vector<bool> body_mask(Renderer& r, const SleepingTop& top, double t) {
   options::ViewOptions bare = top.view;
   bare.show.cone = false;
-  const Image with = r.render(viz::still_frame(top.trajectory, top.view, t, kH));
-  const Image without = r.render(viz::still_frame(top.trajectory, bare, t, kH));
-  std::vector<bool> mask(static_cast<std::size_t>(kW) * kH);
+  const Image with = r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH));
+  const Image without = r.render(viz::still_frame(top.trajectory, bare, t, kShutterH));
+  std::vector<bool> mask(static_cast<std::size_t>(kShutterW) * kShutterH);
   for (std::size_t p = 0; p < mask.size(); ++p)
     for (int c = 0; c < 3; ++c)
       if (with.rgba[4 * p + c] != without.rgba[4 * p + c]) mask[p] = true;
@@ -100,7 +100,7 @@ std::vector<double> brute_force(Renderer& r, const SleepingTop& top, double t, d
   std::vector<Image> instants;
   for (int i = 0; i < n; ++i) {
     const double ti = t + ((i + 0.5) / n - 0.5) * span;
-    instants.push_back(r.render(viz::still_frame(top.trajectory, top.view, ti, kH)));
+    instants.push_back(r.render(viz::still_frame(top.trajectory, top.view, ti, kShutterH)));
   }
   return mean_of(instants);
 }
@@ -115,12 +115,12 @@ TEST(RenderShutter, BlurEqualsTheBruteForceAverageOverTheShutter) {
   ASSERT_NEAR(viz::shown_sweep_rad(2 * 2 * std::numbers::pi, e, std::numbers::pi / 2),
               2 * 2 * std::numbers::pi / 60, 1e-12);  // not widened
   const std::vector<bool> mask = body_mask(r, top, t);
-  const Image blurred = r.render(viz::still_frame(top.trajectory, top.view, t, kH, e));
+  const Image blurred = r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH, e));
   const Difference d = compare(brute_force(r, top, t, e.seconds, 96), blurred, mask);
   EXPECT_GT(d.pixels, 1000);
   EXPECT_LE(d.mean_levels, 2.0) << d.over_8;
   // And it is a blur: the instant differs from the average more than the blur does.
-  const Image instant = r.render(viz::still_frame(top.trajectory, top.view, t, kH));
+  const Image instant = r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH));
   const Difference sharp = compare(brute_force(r, top, t, e.seconds, 96), instant, mask);
   EXPECT_GT(sharp.mean_levels, 2 * d.mean_levels);
 }
@@ -138,16 +138,17 @@ TEST(RenderShutter, FastSpinIsAveragedOverWholePeriodsLikeTheBruteForceAverage) 
   const double sweep = viz::shown_sweep_rad(2 * std::numbers::pi * rev, e, period);
   ASSERT_NEAR(sweep, 3 * period, 1e-9);
   const std::vector<bool> mask = body_mask(r, top, t);
-  const Image blurred = r.render(viz::still_frame(top.trajectory, top.view, t, kH, e));
+  const Image blurred = r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH, e));
   const double span = sweep / (2 * std::numbers::pi * rev);
   const Difference d = compare(brute_force(r, top, t, span, 96), blurred, mask);
   EXPECT_LE(d.mean_levels, 2.0);
   // Visibly not the instant over most of the spinning body.
-  const Image instant = r.render(viz::still_frame(top.trajectory, top.view, t, kH));
+  const Image instant = r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH));
   const Difference from_instant = compare(as_doubles(instant), blurred, mask);
   EXPECT_GT(from_instant.over_8, 0.5) << from_instant.mean_levels;
   // No pattern left: frames a quarter of a frame apart are the same picture.
-  const Image later = r.render(viz::still_frame(top.trajectory, top.view, t + 0.25 / 30, kH, e));
+  const Image later =
+      r.render(viz::still_frame(top.trajectory, top.view, t + 0.25 / 30, kShutterH, e));
   EXPECT_LE(compare(as_doubles(blurred), later, mask).mean_levels, 1.0);
 }
 
@@ -157,8 +158,8 @@ TEST(RenderShutter, SlowSpinMatchesTheInstant) {
   const double t = 0.5;
   const std::vector<bool> mask = body_mask(r, top, t);
   const Image blurred =
-      r.render(viz::still_frame(top.trajectory, top.view, t, kH, {1.0 / 60, 1.0 / 30}));
-  const Image instant = r.render(viz::still_frame(top.trajectory, top.view, t, kH));
+      r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH, {1.0 / 60, 1.0 / 30}));
+  const Image instant = r.render(viz::still_frame(top.trajectory, top.view, t, kShutterH));
   const Difference d = compare(as_doubles(instant), blurred, mask);
   EXPECT_LE(d.mean_levels, 0.5);
   EXPECT_LE(d.over_8, 0.01);

@@ -15,7 +15,7 @@
 namespace toptrace::render {
 namespace {
 
-constexpr int kW = 1280, kH = 720;
+constexpr int kTilesW = 1280, kTilesH = 720;
 
 TEST(SplitRect, TilesCoverTheRectangleExactlyAndRespectTheLimit) {
   const PixelRect r{37, 11, 37 + 1100, 11 + 513};
@@ -111,8 +111,8 @@ viz::FrameScene big_sphere(double scale = 1.2) {
 
 Image render(const viz::FrameScene& f, int msaa) {
   options::RenderOptions ro;
-  ro.width = kW;
-  ro.height = kH;
+  ro.width = kTilesW;
+  ro.height = kTilesH;
   ro.msaa = msaa;
   ro.labels = false;
   return Renderer(ro).render(f);
@@ -130,8 +130,8 @@ int max_channel_difference(const Image& a, const Image& b, int x, int y) {
 void expect_multisampled_matches_single_sample(const viz::FrameScene& f, double edge_px) {
   const Image single = render(f, 1), multi = render(f, 4);
   long differing = 0, changed_colour = 0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
+  for (int y = 0; y < kTilesH; ++y)
+    for (int x = 0; x < kTilesW; ++x) {
       const int d = max_channel_difference(single, multi, x, y);
       differing += d > 2;
       changed_colour += d > 200;
@@ -142,7 +142,8 @@ void expect_multisampled_matches_single_sample(const viz::FrameScene& f, double 
 
 TEST(RenderTiles, SphereSpanningSeveralTilesMatchesTheSingleSampleRenderAwayFromEdges) {
   const viz::FrameScene f = big_sphere();
-  const auto [rects, owner] = mesh_rects(f.meshes, f.camera.view_projection(kW, kH), kW, kH);
+  const auto [rects, owner] =
+      mesh_rects(f.meshes, f.camera.view_projection(kTilesW, kTilesH), kTilesW, kTilesH);
   ASSERT_EQ(rects.size(), 1u);
   ASSERT_GT(split_rect(rects[0], 512, 512).size(), 1u) << "the test needs several tiles";
   const double radius_px = 0.5 * (rects[0].x1 - rects[0].x0);
@@ -152,18 +153,19 @@ TEST(RenderTiles, SphereSpanningSeveralTilesMatchesTheSingleSampleRenderAwayFrom
 
 TEST(RenderTiles, SphereSpanningSeveralBatchesMatchesTheSingleSampleRender) {
   const viz::FrameScene f = big_sphere(2.5);
-  const auto [rects, owner] = mesh_rects(f.meshes, f.camera.view_projection(kW, kH), kW, kH);
+  const auto [rects, owner] =
+      mesh_rects(f.meshes, f.camera.view_projection(kTilesW, kTilesH), kTilesW, kTilesH);
   ASSERT_EQ(rects.size(), 1u);
   const auto tiles = split_rect(rects[0], 512, 512);
   ASSERT_GT(pack_tiles(tiles, 1024, 1024, 2).batches.size(), 1u) << "the test needs 2 batches";
   // Sector edges across the whole image, no silhouette inside it.
-  expect_multisampled_matches_single_sample(f, 4 * 2.0 * (kW + kH));
+  expect_multisampled_matches_single_sample(f, 4 * 2.0 * (kTilesW + kTilesH));
 }
 
 TEST(RenderTiles, GrowingTheTileBufferLeavesSmallerFramesUnchanged) {
   options::RenderOptions ro;
-  ro.width = kW;
-  ro.height = kH;
+  ro.width = kTilesW;
+  ro.height = kTilesH;
   ro.labels = false;  // as render() below
   Renderer r(ro);
   const viz::FrameScene small = viz::build_frame(glm::dmat3(1.0), {0, 0, 1}, {}, {});

@@ -8,7 +8,7 @@
 namespace toptrace::scene {
 namespace {
 
-std::string refusal(std::string_view relative) {
+std::string output_path_refusal(std::string_view relative) {
   try {
     resolve_output_path("/tmp/out", relative, "scene.toml:7:8: output[0].file");
   } catch (const InputError& e) {
@@ -26,21 +26,21 @@ TEST(OutputPath, JoinsRelativePaths) {
 }
 
 TEST(OutputPath, RefusesAbsolutePaths) {
-  const std::string m = refusal("/etc/passwd");
+  const std::string m = output_path_refusal("/etc/passwd");
   EXPECT_EQ(m.rfind("scene.toml:7:8: output[0].file: found \"/etc/passwd\"", 0), 0u) << m;
   EXPECT_NE(m.find("relative to the output folder"), std::string::npos) << m;
 }
 
 TEST(OutputPath, RefusesParentComponents) {
   for (std::string_view p : {"../x.png", "a/../../x.png", "a/..", ".."}) {
-    const std::string m = refusal(p);
+    const std::string m = output_path_refusal(p);
     EXPECT_NE(m.find("no '..' component"), std::string::npos) << m;
     EXPECT_NE(m.find("output[0].file"), std::string::npos) << m;
   }
 }
 
 TEST(OutputPath, RefusesEmpty) {
-  EXPECT_NE(refusal("").find("found an empty path"), std::string::npos);
+  EXPECT_NE(output_path_refusal("").find("found an empty path"), std::string::npos);
 }
 
 }  // namespace

@@ -12,10 +12,10 @@ namespace toptrace::scene {
 namespace {
 
 constexpr double kDeg = 180 / std::numbers::pi;
-const std::string kCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
+const std::string kRenderCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
 const std::string kRest = "[initial]\nomega = [0.2, 0.0, 66.76]\n[simulation]\nduration = 2.0\n";
 
-Scene parse(const std::string& sections, const std::string& body = kCone) {
+Scene parse_render(const std::string& sections, const std::string& body = kRenderCone) {
   return parse_scene(body + kRest + sections, "test.toml");
 }
 
@@ -27,7 +27,7 @@ void expect_color(const Color& c, float r, float g, float b, float a) {
 }
 
 TEST(RenderAccept, NoSectionsGiveTheDefaults) {
-  const Scene s = parse("");
+  const Scene s = parse_render("");
   const options::ViewOptions defaults;
   const RenderSettings& r = s.rendering;
   EXPECT_EQ(r.view.camera.azimuth_deg, defaults.camera.azimuth_deg);
@@ -51,7 +51,7 @@ TEST(RenderAccept, NoSectionsGiveTheDefaults) {
 
 // The cone of (an17) is twice as high as wide: 0.8 high, 0.4 wide in world units.
 TEST(RenderAccept, ConeIsDrawnWithItsProportions) {
-  const Scene s = parse("");
+  const Scene s = parse_render("");
   ASSERT_TRUE(s.cone.has_value());
   EXPECT_DOUBLE_EQ(s.cone->mass, 0.1);
   EXPECT_DOUBLE_EQ(s.cone->height, 0.12);
@@ -62,27 +62,28 @@ TEST(RenderAccept, ConeIsDrawnWithItsProportions) {
 
 // The low top of cases A and D (h = 2 cm, r = 8 cm) is drawn low: 0.2 high, 0.8 wide.
 TEST(RenderAccept, LowConeLooksLow) {
-  const Scene s = parse("", "[body.cone]\nmass = 0.1\nheight = \"2 cm\"\nradius = \"8 cm\"\n");
+  const Scene s =
+      parse_render("", "[body.cone]\nmass = 0.1\nheight = \"2 cm\"\nradius = \"8 cm\"\n");
   EXPECT_DOUBLE_EQ(s.rendering.view.geometry.cone_height, 0.8 * 0.02 / 0.08);
   EXPECT_DOUBLE_EQ(s.rendering.view.geometry.cone_radius, 0.8);
 }
 
 TEST(RenderAccept, GeometryOverridesProportionsKeyByKey) {
-  const Scene s = parse("[view.geometry]\ncone_height = 0.5\n");
+  const Scene s = parse_render("[view.geometry]\ncone_height = 0.5\n");
   EXPECT_DOUBLE_EQ(s.rendering.view.geometry.cone_height, 0.5);
   EXPECT_DOUBLE_EQ(s.rendering.view.geometry.cone_radius, 0.4);  // still from the proportions
 }
 
 TEST(RenderAccept, GeneralBodyKeepsVizGeometry) {
   const Scene s =
-      parse("", "[body]\ninertia = [2e-3, 3e-3, 4e-3]\nmass = 0.1\ncom = [0.01, 0, 0.05]\n");
+      parse_render("", "[body]\ninertia = [2e-3, 3e-3, 4e-3]\nmass = 0.1\ncom = [0.01, 0, 0.05]\n");
   EXPECT_FALSE(s.cone.has_value());
   EXPECT_EQ(s.rendering.view.geometry.cone_height, options::GeometryOptions{}.cone_height);
   EXPECT_EQ(s.rendering.view.geometry.cone_radius, options::GeometryOptions{}.cone_radius);
 }
 
 TEST(RenderAccept, CameraOrbit) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.camera]\nazimuth = \"120 deg\"\nelevation = \"-10 deg\"\ndistance = 7\n"
       "target = [0.1, 0, 0]\nup = [0, 1, 0]\nfov = \"40 deg\"\northographic = true\n"
       "ortho_half_height = 2\n");
@@ -101,20 +102,20 @@ TEST(RenderAccept, CameraOrbit) {
 TEST(RenderAccept, CameraAnglesInRadiansAndInlineTable) {
   // An inline table must come before the first [header].
   const Scene s = parse_scene(
-      "view = { camera = { azimuth = 1.0, elevation = \"0.5 rad\" } }\n" + kCone + kRest,
+      "view = { camera = { azimuth = 1.0, elevation = \"0.5 rad\" } }\n" + kRenderCone + kRest,
       "test.toml");
   EXPECT_NEAR(s.rendering.view.camera.azimuth_deg, kDeg, 1e-12);
   EXPECT_NEAR(s.rendering.view.camera.elevation_deg, 0.5 * kDeg, 1e-12);
 }
 
 TEST(RenderAccept, CameraExplicitPosition) {
-  const Scene s = parse("[view.camera]\nposition = [4, -2, 1.5]\n");
+  const Scene s = parse_render("[view.camera]\nposition = [4, -2, 1.5]\n");
   ASSERT_TRUE(s.rendering.view.camera.position.has_value());
   EXPECT_EQ(*s.rendering.view.camera.position, glm::dvec3(4, -2, 1.5));
 }
 
 TEST(RenderAccept, Light) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.light]\ndirection = [0, 1, 1]\nambient = 0\ndiffuse = 1\nspecular = 0.5\n"
       "shininess = 8\n");
   const options::LightOptions& l = s.rendering.view.light;
@@ -126,7 +127,7 @@ TEST(RenderAccept, Light) {
 }
 
 TEST(RenderAccept, StyleColoursInEveryForm) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.style]\nbackground = \"#000000\"\nlab_axes = \"#FF8000\"\nk_vector = \"#ff800080\"\n"
       "gravity = [1, 0.5, 0]\nbody_axes = [0, 0, 1, 0.25]\nfixed_point = \"#102030\"\n"
       "trace = \"#112233\"\ntrace_old = \"#445566\"\nsphere_grid = \"#778899aa\"\n"
@@ -149,7 +150,7 @@ TEST(RenderAccept, StyleColoursInEveryForm) {
 }
 
 TEST(RenderAccept, StyleConeColoursWidthsAndFont) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.style]\ncone_colors = [\"#ff0000\", [0, 1, 0], \"#0000ff80\"]\ncone_sectors = 0\n"
       "trace_width = 4.5\ngrid_width = 1\narrow_width = 0\nlabel_size = 200\n"
       "font = \"DejaVu Serif\"\n");
@@ -167,7 +168,7 @@ TEST(RenderAccept, StyleConeColoursWidthsAndFont) {
 }
 
 TEST(RenderAccept, ShowSwitchesAndSphereStyles) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.show]\ncone = false\nfixed_point = false\nground = true\nlab_axes = false\n"
       "k_vector = false\ngravity_vector = false\nbody_axes = true\nr3_axis = false\n"
       "trace = false\nlabels = false\nsphere = \"shell\"\n");
@@ -183,14 +184,14 @@ TEST(RenderAccept, ShowSwitchesAndSphereStyles) {
   EXPECT_FALSE(sh.trace);
   EXPECT_FALSE(sh.labels);
   EXPECT_EQ(sh.sphere, options::SphereStyle::Shell);
-  EXPECT_EQ(parse("[view.show]\nsphere = \"none\"\n").rendering.view.show.sphere,
+  EXPECT_EQ(parse_render("[view.show]\nsphere = \"none\"\n").rendering.view.show.sphere,
             options::SphereStyle::None);
-  EXPECT_EQ(parse("[view.show]\nsphere = \"grid\"\n").rendering.view.show.sphere,
+  EXPECT_EQ(parse_render("[view.show]\nsphere = \"grid\"\n").rendering.view.show.sphere,
             options::SphereStyle::Grid);
 }
 
 TEST(RenderAccept, Trace) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.trace]\ncoloring = \"fade\"\ntail = \"500 ms\"\nfade_min_alpha = 0\n"
       "back_alpha = 1\ndim_back = false\n");
   const options::TraceOptions& tr = s.rendering.view.trace;
@@ -199,12 +200,12 @@ TEST(RenderAccept, Trace) {
   EXPECT_EQ(tr.fade_min_alpha, 0.0f);
   EXPECT_EQ(tr.back_alpha, 1.0f);
   EXPECT_FALSE(tr.dim_back);
-  EXPECT_EQ(parse("[view.trace]\ncoloring = \"solid\"\n").rendering.view.trace.coloring,
+  EXPECT_EQ(parse_render("[view.trace]\ncoloring = \"solid\"\n").rendering.view.trace.coloring,
             options::TraceColoring::Solid);
 }
 
 TEST(RenderAccept, EveryGeometryKey) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[view.geometry]\ncone_height = 0.7\ncone_radius = 0.2\nlab_axis_length = 1.1\n"
       "k_length = 1.4\ngravity_length = 0.4\ngravity_anchor = [1.2, 0, -0.5]\n"
       "body_axis_length = 0.5\nshaft_radius = 0.01\nhead_length = 0.08\nhead_radius = 0.02\n"
@@ -226,7 +227,7 @@ TEST(RenderAccept, EveryGeometryKey) {
 }
 
 TEST(RenderAccept, RenderSection) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[render]\nsize = \"1920x1080\"\nmsaa = 8\nbackend = \"egl\"\ntransparent = true\n"
       "labels = false\n");
   const options::RenderOptions& r = s.rendering.render;
@@ -236,7 +237,7 @@ TEST(RenderAccept, RenderSection) {
   EXPECT_EQ(r.backend, options::Backend::EGL);
   EXPECT_TRUE(r.transparent);
   EXPECT_FALSE(r.labels);
-  const Scene t = parse("[render]\nsize = [640, 2]\nmsaa = 1\nbackend = \"osmesa\"\n");
+  const Scene t = parse_render("[render]\nsize = [640, 2]\nmsaa = 1\nbackend = \"osmesa\"\n");
   EXPECT_EQ(t.rendering.render.width, 640);
   EXPECT_EQ(t.rendering.render.height, 2);
   EXPECT_EQ(t.rendering.render.msaa, 1);
@@ -244,7 +245,7 @@ TEST(RenderAccept, RenderSection) {
 }
 
 TEST(RenderAccept, Animation) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[animation]\nfps = 24\nspeed = 0.25\nduration = \"1.5 s\"\norbit = \"10 deg/s\"\n"
       "hud = false\ncrf = 0\npreset = \"placebo\"\n");
   const options::AnimationOptions& a = s.rendering.animation;
@@ -256,7 +257,7 @@ TEST(RenderAccept, Animation) {
   EXPECT_EQ(a.crf, 0);
   EXPECT_EQ(a.preset, "placebo");
   // The whole simulation, a plain orbit in rad/s, the largest crf and fps.
-  const Scene t = parse("[animation]\nduration = 2\norbit = -0.1\ncrf = 51\nfps = 240\n");
+  const Scene t = parse_render("[animation]\nduration = 2\norbit = -0.1\ncrf = 51\nfps = 240\n");
   EXPECT_EQ(t.rendering.animation.duration, 2.0);
   EXPECT_NEAR(t.rendering.animation.orbit_deg_per_s, -0.1 * kDeg, 1e-12);
   EXPECT_EQ(t.rendering.animation.crf, 51);
@@ -264,7 +265,7 @@ TEST(RenderAccept, Animation) {
 }
 
 TEST(RenderAccept, OutputsInOrder) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[[output]]\nkind = \"png\"\npath = \"stills/first.png\"\nat = \"600 ms\"\n"
       "[[output]]\nkind = \"png\"\npath = \"./last.png\"\nsize = \"640x360\"\n"
       "[[output]]\nkind = \"mp4\"\npath = \"movie.mp4\"\nsize = [1920, 1080]\n"
@@ -288,7 +289,7 @@ TEST(RenderAccept, OutputsInOrder) {
 }
 
 TEST(RenderAccept, StillAtBothEndsOfTheSimulation) {
-  const Scene s = parse(
+  const Scene s = parse_render(
       "[[output]]\nkind = \"png\"\npath = \"a.png\"\nat = 0\n"
       "[[output]]\nkind = \"png\"\npath = \"b.png\"\nat = \"2 s\"\n");
   EXPECT_EQ(s.rendering.outputs[0].at, 0.0);

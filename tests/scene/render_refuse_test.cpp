@@ -11,13 +11,14 @@ namespace toptrace::scene {
 namespace {
 
 // A valid scene of 2 simulated seconds; each case appends its rendering section.
-const std::string kBase =
+const std::string kRefusedRenderBase =
     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
     "[initial]\nomega = [0.2, 0.0, 66.76]\n[simulation]\nduration = 2.0\n";
 
 Refusal in(std::string name, std::string section, std::string at, std::string key,
            std::vector<std::string> says) {
-  return {std::move(name), kBase + section, std::move(at), std::move(key), std::move(says)};
+  return {std::move(name), kRefusedRenderBase + section, std::move(at), std::move(key),
+          std::move(says)};
 }
 
 class RenderRefuse : public ::testing::TestWithParam<Refusal> {};
@@ -26,7 +27,7 @@ TEST_P(RenderRefuse, NamesFileLineKeyAndExpectation) {
   expect_refused(GetParam());
 }
 
-std::vector<Refusal> refusals() {
+std::vector<Refusal> render_refusals() {
   return {
       // top level
       in("root_key_typo", "[[outputs]]\nkind = \"png\"\n", "[[outputs]]", "outputs",
@@ -228,7 +229,7 @@ std::vector<Refusal> refusals() {
   };
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, RenderRefuse, ::testing::ValuesIn(refusals()),
+INSTANTIATE_TEST_SUITE_P(Cases, RenderRefuse, ::testing::ValuesIn(render_refusals()),
                          [](const ::testing::TestParamInfo<Refusal>& info) {
                            return info.param.name;
                          });

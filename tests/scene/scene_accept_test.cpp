@@ -11,20 +11,20 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // The cone of (an17): I1 = I2 = 3/5 μ (r²/4 + h²), I3 = 3/10 μ r², L = 3h/4.
 constexpr double kI2 = 0.6 * 0.1 * (0.06 * 0.06 / 4 + 0.12 * 0.12);
 constexpr double kI3 = 0.3 * 0.1 * 0.06 * 0.06;
 constexpr double kB = 9.8 * 0.1 * 0.09;
-constexpr const char* kCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
-constexpr const char* kSim = "[simulation]\nduration = 5.0\n";
+constexpr const char* kAcceptCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
+constexpr const char* kAcceptSim = "[simulation]\nduration = 5.0\n";
 
-Scene parse(const std::string& text) {
+Scene parse_text(const std::string& text) {
   return parse_scene(text, "test.toml");
 }
 
 TEST(SceneAccept, IssueExampleWithDefaults) {
-  const Scene s = parse(std::string(kCone) + "[initial]\nomega = [0.2, 0.0, 66.76]\n" + kSim);
+  const Scene s =
+      parse_text(std::string(kAcceptCone) + "[initial]\nomega = [0.2, 0.0, 66.76]\n" + kAcceptSim);
   EXPECT_EQ(s.title, "test");
   EXPECT_EQ(s.source, std::filesystem::path("test.toml"));
   EXPECT_NEAR(s.body.inertia(0, 0), 918e-6, 1e-15);
@@ -45,35 +45,35 @@ TEST(SceneAccept, IssueExampleWithDefaults) {
 }
 
 TEST(SceneAccept, ConeAsHeaderTableAndUnits) {
-  const Scene s = parse(
+  const Scene s = parse_text(
       "title = \"units\"\n[body.cone]\nmass = \"100 g\"\nheight = \"12 cm\"\nradius = \"60 mm\"\n"
       "[gravity]\ng = \"9.8 m/s^2\"\n[initial]\nomega = [\"11 deg/s\", 0, \"600 rpm\"]\n"
       "[simulation]\nduration = \"120 ms\"\ndt = \"10 ms\"\n");
   EXPECT_EQ(s.title, "units");
   EXPECT_NEAR(s.body.inertia(0, 0), kI2, 1e-18);
   EXPECT_NEAR(s.body.inertia(2, 2), kI3, 1e-18);
-  EXPECT_NEAR(s.initial.omega.x(), 11 * kPi / 180, 1e-15);
-  EXPECT_NEAR(s.initial.omega.z(), 20 * kPi, 1e-12);
+  EXPECT_NEAR(s.initial.omega.x(), 11 * std::numbers::pi / 180, 1e-15);
+  EXPECT_NEAR(s.initial.omega.z(), 20 * std::numbers::pi, 1e-12);
   EXPECT_DOUBLE_EQ(s.simulation.duration, 0.12);
   EXPECT_DOUBLE_EQ(*s.simulation.dt, 0.01);
 }
 
 TEST(SceneAccept, PrincipalInertiaWithMassAndCom) {
-  const Scene s = parse(
+  const Scene s = parse_text(
       "[body]\ninertia = [9.18e-4, 9.18e-4, 1.08e-4]\nmass = 0.1\ncom = [0.0, 0.0, 0.09]\n"
       "[initial]\nomega = [0, 0, 1]\n" +
-      std::string(kSim));
+      std::string(kAcceptSim));
   EXPECT_EQ(s.body.inertia,
             Eigen::Vector3d(9.18e-4, 9.18e-4, 1.08e-4).asDiagonal().toDenseMatrix());
   EXPECT_EQ(s.body.com, Eigen::Vector3d(0, 0, 0.09));
 }
 
 TEST(SceneAccept, FullTensorWithOffAxisCom) {
-  const Scene s = parse(
+  const Scene s = parse_text(
       "[body]\ninertia_tensor = [[2e-3, 1e-4, 0], [1e-4, 3e-3, -2e-4], [0, -2e-4, 2.5e-3]]\n"
       "mass = 0.2\ncom = [0.01, -0.02, 0.05]\n[gravity]\nk = [0, 0.6, 0.8]\n"
       "[initial]\nomega = [1, 2, 30]\n" +
-      std::string(kSim));
+      std::string(kAcceptSim));
   EXPECT_DOUBLE_EQ(s.body.inertia(0, 1), 1e-4);
   EXPECT_DOUBLE_EQ(s.body.inertia(2, 1), -2e-4);
   EXPECT_EQ(s.body.com, Eigen::Vector3d(0.01, -0.02, 0.05));
@@ -81,29 +81,32 @@ TEST(SceneAccept, FullTensorWithOffAxisCom) {
 }
 
 TEST(SceneAccept, NearlyUnitKIsNormalised) {
-  const Scene s = parse(std::string(kCone) +
-                        "[gravity]\nk = [0, 0, 1.0000005]\n[initial]\nomega = [0, 0, 1]\n" + kSim);
+  const Scene s =
+      parse_text(std::string(kAcceptCone) +
+                 "[gravity]\nk = [0, 0, 1.0000005]\n[initial]\nomega = [0, 0, 1]\n" + kAcceptSim);
   EXPECT_NEAR(s.gravity.k.norm(), 1.0, 1e-15);
   EXPECT_EQ(s.gravity.k.z(), 1.0);
 }
 
 TEST(SceneAccept, SleepingPreset) {
-  const Scene s = parse(std::string(kCone) +
-                        "[initial]\nmotion = \"sleeping\"\nomega3 = \"30 rev/s\"\n" + kSim);
+  const Scene s =
+      parse_text(std::string(kAcceptCone) +
+                 "[initial]\nmotion = \"sleeping\"\nomega3 = \"30 rev/s\"\n" + kAcceptSim);
   EXPECT_EQ(s.motion, Motion::Sleeping);
   EXPECT_EQ(motion_name(s.motion), "sleeping");
   ASSERT_TRUE(std::holds_alternative<physics::SleepingTop>(s.closed_form));
-  EXPECT_NEAR(std::get<physics::SleepingTop>(s.closed_form).omega0, 60 * kPi, 1e-12);
-  EXPECT_NEAR((s.initial.omega - Eigen::Vector3d(0, 0, 60 * kPi)).norm(), 0, 1e-12);  // (an1)
+  EXPECT_NEAR(std::get<physics::SleepingTop>(s.closed_form).omega0, 60 * std::numbers::pi, 1e-12);
+  EXPECT_NEAR((s.initial.omega - Eigen::Vector3d(0, 0, 60 * std::numbers::pi)).norm(), 0,
+              1e-12);  // (an1)
   EXPECT_EQ(s.gravity.k, Eigen::Vector3d::UnitZ());
 }
 
 TEST(SceneAccept, AwakenedPresetFollowsAn10) {
-  const Scene s = parse(std::string(kCone) +
-                        "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\n"
-                        "theta_dot = \"0.2 rad/s\"\n" +
-                        kSim);
-  const double psi_dot = 20 * kPi;
+  const Scene s = parse_text(std::string(kAcceptCone) +
+                             "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\n"
+                             "theta_dot = \"0.2 rad/s\"\n" +
+                             kAcceptSim);
+  const double psi_dot = 20 * std::numbers::pi;
   const double phi_dot = kI3 / (2 * kI2 - kI3) * psi_dot;  // (an10)
   EXPECT_EQ(s.motion, Motion::Awakened);
   ASSERT_TRUE(std::holds_alternative<physics::AwakenedTop>(s.closed_form));
@@ -118,9 +121,10 @@ TEST(SceneAccept, AwakenedPresetFollowsAn10) {
 }
 
 TEST(SceneAccept, HorizontalPresetSetsKToE2) {
-  const Scene s = parse(std::string(kCone) +
-                        "[initial]\nmotion = \"horizontal\"\npsi_dot = \"20 rev/s\"\n" + kSim);
-  const double psi_dot = 40 * kPi;
+  const Scene s =
+      parse_text(std::string(kAcceptCone) +
+                 "[initial]\nmotion = \"horizontal\"\npsi_dot = \"20 rev/s\"\n" + kAcceptSim);
+  const double psi_dot = 40 * std::numbers::pi;
   EXPECT_EQ(s.gravity.k, Eigen::Vector3d::UnitY());  // (an20)
   EXPECT_NEAR(s.initial.omega.x(), 0, 1e-12);
   EXPECT_NEAR(s.initial.omega.y(), kB / (kI3 * psi_dot), 1e-10);  // (an24)
@@ -128,9 +132,9 @@ TEST(SceneAccept, HorizontalPresetSetsKToE2) {
 }
 
 TEST(SceneAccept, InclinedPresetFromInclination) {
-  const Scene s =
-      parse(std::string(kCone) +
-            "[initial]\nmotion = \"inclined\"\ngamma = 2.0\ninclination = \"30 deg\"\n" + kSim);
+  const Scene s = parse_text(
+      std::string(kAcceptCone) +
+      "[initial]\nmotion = \"inclined\"\ngamma = 2.0\ninclination = \"30 deg\"\n" + kAcceptSim);
   const double k2 = 0.5, k3 = std::sqrt(3.0) / 2, gamma = 2.0;
   EXPECT_NEAR((s.gravity.k - Eigen::Vector3d(0, k2, k3)).norm(), 0, 1e-15);
   ASSERT_TRUE(std::holds_alternative<physics::InclinedTop>(s.closed_form));
@@ -142,24 +146,26 @@ TEST(SceneAccept, InclinedPresetFromInclination) {
 }
 
 TEST(SceneAccept, InclinedPresetFromGravityK) {
-  const Scene s = parse(std::string(kCone) + "[gravity]\nk = [0, -0.6, 0.8]\n" +
-                        "[initial]\nmotion = \"inclined\"\ngamma = \"1 rev/s\"\n" + kSim);
+  const Scene s =
+      parse_text(std::string(kAcceptCone) + "[gravity]\nk = [0, -0.6, 0.8]\n" +
+                 "[initial]\nmotion = \"inclined\"\ngamma = \"1 rev/s\"\n" + kAcceptSim);
   const auto& top = std::get<physics::InclinedTop>(s.closed_form);
   EXPECT_NEAR(top.k2, -0.6, 1e-15);
   EXPECT_NEAR(top.k3, 0.8, 1e-15);
-  EXPECT_NEAR(top.gamma, 2 * kPi, 1e-15);
+  EXPECT_NEAR(top.gamma, 2 * std::numbers::pi, 1e-15);
 }
 
 TEST(SceneAccept, PresetAcceptsMatchingK) {
-  const Scene s = parse(std::string(kCone) + "[gravity]\nk = [0, 0, 1]\n" +
-                        "[initial]\nmotion = \"sleeping\"\nomega3 = 100\n" + kSim);
+  const Scene s = parse_text(std::string(kAcceptCone) + "[gravity]\nk = [0, 0, 1]\n" +
+                             "[initial]\nmotion = \"sleeping\"\nomega3 = 100\n" + kAcceptSim);
   EXPECT_EQ(s.motion, Motion::Sleeping);
 }
 
 TEST(SceneAccept, SimulationOptions) {
-  const Scene s = parse(std::string(kCone) + "[initial]\nomega = [0, 0, 1]\n" +
-                        "[simulation]\nduration = 2\nintegrator = \"geometric\"\nstep = \"1 ms\"\n"
-                        "order = 4\nmax_step = 0.01\ntolerance = 1e-12\ndt = \"50 ms\"\n");
+  const Scene s =
+      parse_text(std::string(kAcceptCone) + "[initial]\nomega = [0, 0, 1]\n" +
+                 "[simulation]\nduration = 2\nintegrator = \"geometric\"\nstep = \"1 ms\"\n"
+                 "order = 4\nmax_step = 0.01\ntolerance = 1e-12\ndt = \"50 ms\"\n");
   EXPECT_EQ(s.simulation.integrator.method, physics::Method::Geometric);
   EXPECT_DOUBLE_EQ(s.simulation.integrator.step, 1e-3);
   EXPECT_EQ(s.simulation.integrator.order, 4);
@@ -167,17 +173,17 @@ TEST(SceneAccept, SimulationOptions) {
   EXPECT_DOUBLE_EQ(s.simulation.integrator.tolerance, 1e-12);
   EXPECT_DOUBLE_EQ(*s.simulation.dt, 0.05);
   for (const char* name : {"adaptive", "dopri5", "rk4"}) {
-    const Scene t = parse(std::string(kCone) + "[initial]\nomega = [0, 0, 1]\n" +
-                          "[simulation]\nduration = 2\nintegrator = \"" + name + "\"\n");
+    const Scene t = parse_text(std::string(kAcceptCone) + "[initial]\nomega = [0, 0, 1]\n" +
+                               "[simulation]\nduration = 2\nintegrator = \"" + name + "\"\n");
     EXPECT_EQ(physics::method_name(t.simulation.integrator.method), name);
   }
 }
 
 TEST(SceneAccept, GravityFreeAndFreeBodyAllowed) {
-  const Scene s = parse(
+  const Scene s = parse_text(
       "[body]\ninertia = [1e-3, 2e-3, 2.5e-3]\nmass = 0.1\ncom = [0, 0, 0]\n[gravity]\ng = 0\n"
       "[initial]\nomega = [0, 10, 0.01]\n" +
-      std::string(kSim));
+      std::string(kAcceptSim));
   EXPECT_EQ(s.gravity.a, 0.0);
   EXPECT_EQ(s.body.com, Eigen::Vector3d::Zero());
 }
@@ -189,7 +195,8 @@ TEST(SceneAccept, LoadSceneReadsFileAndNamesItInErrors) {
   {
     std::FILE* f = std::fopen(file.c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fputs((std::string(kCone) + "[initial]\nomega = [0, 0, 1]\n" + kSim).c_str(), f);
+    std::fputs((std::string(kAcceptCone) + "[initial]\nomega = [0, 0, 1]\n" + kAcceptSim).c_str(),
+               f);
     std::fclose(f);
   }
   const Scene s = load_scene(file);

@@ -11,8 +11,8 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr const char* kCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
-constexpr const char* kSim = "[simulation]\nduration = 2.0\n";
+constexpr const char* kLimitsCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
+constexpr const char* kLimitsSim = "[simulation]\nduration = 2.0\n";
 // A Lagrange top given by its moments, with the centre of mass at the fixed point.
 constexpr const char* kCentred =
     "[body]\ninertia = [9.18e-4, 9.18e-4, 1.08e-4]\nmass = 0.1\ncom = [0, 0, 0]\n";
@@ -24,7 +24,8 @@ TEST(ScenePhysicsLimits, GravityDrivenPresetsRefuseGZeroAtTheKey) {
       "motion = \"inclined\"\ngamma = 2.0\ninclination = \"30 deg\"\n",
   };
   for (const std::string& preset : presets) {
-    const std::string text = std::string(kCone) + "[gravity]\ng = 0\n[initial]\n" + preset + kSim;
+    const std::string text =
+        std::string(kLimitsCone) + "[gravity]\ng = 0\n[initial]\n" + preset + kLimitsSim;
     expect_refused({"g = 0 with " + preset,
                     text,
                     "g = 0",
@@ -36,7 +37,7 @@ TEST(ScenePhysicsLimits, GravityDrivenPresetsRefuseGZeroAtTheKey) {
 TEST(ScenePhysicsLimits, GravityDrivenPresetsRefuseACentredBodyAtCom) {
   const std::string text = std::string(kCentred) +
                            "[initial]\nmotion = \"awakened\"\npsi_dot = 60\ntheta_dot = 0.2\n" +
-                           kSim;
+                           kLimitsSim;
   expect_refused({"com at the fixed point",
                   text,
                   "com = [0, 0, 0]",
@@ -45,8 +46,8 @@ TEST(ScenePhysicsLimits, GravityDrivenPresetsRefuseACentredBodyAtCom) {
 }
 
 TEST(ScenePhysicsLimits, NegativeGIsRefusedAtTheKey) {
-  const std::string text =
-      std::string(kCone) + "[gravity]\ng = -9.8\n[initial]\nomega = [0, 0, 60]\n" + kSim;
+  const std::string text = std::string(kLimitsCone) +
+                           "[gravity]\ng = -9.8\n[initial]\nomega = [0, 0, 60]\n" + kLimitsSim;
   expect_refused({"g < 0", text, "g = -9.8", "gravity.g", {"found -9.8", "expected 0 <= g"}});
 }
 
@@ -54,12 +55,13 @@ TEST(ScenePhysicsLimits, FreeBodiesAndTheSleepingTopMayHaveNoGravity) {
   // A free body (custom Ω) and a sleeping top (an4) need no torque: their formulas never divide
   // by b, and the shipped tumbling_free.toml is one.
   const Scene custom = parse_scene(
-      std::string(kCone) + "[gravity]\ng = 0\n[initial]\nomega = [1, 2, 3]\n" + kSim, "free.toml");
+      std::string(kLimitsCone) + "[gravity]\ng = 0\n[initial]\nomega = [1, 2, 3]\n" + kLimitsSim,
+      "free.toml");
   EXPECT_EQ(custom.gravity.a, 0.0);
-  const Scene sleeping =
-      parse_scene(std::string(kCone) +
-                      "[gravity]\ng = 0\n[initial]\nmotion = \"sleeping\"\nomega3 = 30\n" + kSim,
-                  "sleeping.toml");
+  const Scene sleeping = parse_scene(
+      std::string(kLimitsCone) +
+          "[gravity]\ng = 0\n[initial]\nmotion = \"sleeping\"\nomega3 = 30\n" + kLimitsSim,
+      "sleeping.toml");
   EXPECT_EQ(sleeping.gravity.a, 0.0);
   EXPECT_EQ(sleeping.initial.omega, Eigen::Vector3d(0, 0, 30));
 }
@@ -67,9 +69,10 @@ TEST(ScenePhysicsLimits, FreeBodiesAndTheSleepingTopMayHaveNoGravity) {
 TEST(ScenePhysicsLimits, InclinationOf90DegreesIsExactlyHorizontal) {
   for (const std::string inclination :
        {"inclination = \"90 deg\"\n", "inclination = 1.5707963267948966\n"}) {
-    const Scene s = parse_scene(
-        std::string(kCone) + "[initial]\nmotion = \"inclined\"\ngamma = 2.0\n" + inclination + kSim,
-        "ninety.toml");
+    const Scene s =
+        parse_scene(std::string(kLimitsCone) + "[initial]\nmotion = \"inclined\"\ngamma = 2.0\n" +
+                        inclination + kLimitsSim,
+                    "ninety.toml");
     EXPECT_EQ(s.gravity.k, Eigen::Vector3d(0, 1, 0)) << inclination;
     const auto& top = std::get<physics::InclinedTop>(s.closed_form);
     EXPECT_EQ(top.k3, 0.0);
@@ -78,15 +81,15 @@ TEST(ScenePhysicsLimits, InclinationOf90DegreesIsExactlyHorizontal) {
   }
   // Given as k with the cosine's round-off, the same.
   const Scene s =
-      parse_scene(std::string(kCone) + "[gravity]\nk = [0, 1, 6.123233995736766e-17]\n" +
-                      "[initial]\nmotion = \"inclined\"\ngamma = 2.0\n" + kSim,
+      parse_scene(std::string(kLimitsCone) + "[gravity]\nk = [0, 1, 6.123233995736766e-17]\n" +
+                      "[initial]\nmotion = \"inclined\"\ngamma = 2.0\n" + kLimitsSim,
                   "k.toml");
   EXPECT_EQ(s.gravity.k, Eigen::Vector3d(0, 1, 0));
   // 91° stays inclined (below the horizon: k3 < 0).
-  const Scene below = parse_scene(std::string(kCone) +
+  const Scene below = parse_scene(std::string(kLimitsCone) +
                                       "[initial]\nmotion = \"inclined\"\ngamma = 2.0\n"
                                       "inclination = \"91 deg\"\n" +
-                                      kSim,
+                                      kLimitsSim,
                                   "below.toml");
   EXPECT_NEAR(below.gravity.k.z(), -0.0174524064, 1e-9);
 }

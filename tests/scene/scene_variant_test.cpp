@@ -10,13 +10,13 @@
 namespace toptrace::scene {
 namespace {
 
-const std::string kBase =
+const std::string kVariantBase =
     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
     "[initial]\nomega = [0, 0, 10]\n[simulation]\nduration = 1.0\n"
     "[figure]\nname = \"x\"\nkind = \"trace-panels\"\n";
 
 TEST(SceneVariant, SetsWholeTablesAndNestedKeys) {
-  const Scene s = parse_scene(kBase +
+  const Scene s = parse_scene(kVariantBase +
                                   "[figure.vary]\n\"body\" = [{ inertia = [2e-3, 2.5e-3, 1.5e-3], "
                                   "mass = 0.2, com = [0, 0, 0.05] }]\n"
                                   "\"render.size\" = [\"320x240\"]\n",
@@ -24,7 +24,7 @@ TEST(SceneVariant, SetsWholeTablesAndNestedKeys) {
   ASSERT_TRUE(s.figure);
   ASSERT_EQ(s.figure->variants.size(), 1u);
   EXPECT_EQ(s.figure->variants[0].keys(), (std::vector<std::string>{"body", "render.size"}));
-  const Scene v = parse_scene(kBase +
+  const Scene v = parse_scene(kVariantBase +
                                   "[figure.vary]\n\"body\" = [{ inertia = [2e-3, 2.5e-3, 1.5e-3], "
                                   "mass = 0.2, com = [0, 0, 0.05] }]\n"
                                   "\"render.size\" = [\"320x240\"]\n",
@@ -36,7 +36,7 @@ TEST(SceneVariant, SetsWholeTablesAndNestedKeys) {
 
 TEST(SceneVariant, RefusalsPointAtTheVariantsValue) {
   const std::string text =
-      kBase +
+      kVariantBase +
       "[figure.vary]\n\"body\" = [{ cone = { mass = -1, height = 0.12, radius = 0.06 } }]\n";
   const Scene s = parse_scene(text, "v.toml");
   try {
@@ -49,9 +49,10 @@ TEST(SceneVariant, RefusalsPointAtTheVariantsValue) {
         << e.what();
   }
   try {
-    parse_scene(kBase + "[figure.vary]\n\"initial.omega.x\" = [1]\n", "w.toml");
-    const Scene w = parse_scene(kBase + "[figure.vary]\n\"initial.omega.x\" = [1]\n", "w.toml");
-    parse_scene(kBase + "[figure.vary]\n\"initial.omega.x\" = [1]\n", "w.toml",
+    parse_scene(kVariantBase + "[figure.vary]\n\"initial.omega.x\" = [1]\n", "w.toml");
+    const Scene w =
+        parse_scene(kVariantBase + "[figure.vary]\n\"initial.omega.x\" = [1]\n", "w.toml");
+    parse_scene(kVariantBase + "[figure.vary]\n\"initial.omega.x\" = [1]\n", "w.toml",
                 w.figure->variants[0]);
     FAIL();
   } catch (const InputError& e) {

@@ -21,7 +21,7 @@ struct Files {
   std::filesystem::path sweep(const std::string& text) { return dir.write("s.toml", text); }
 };
 
-std::string refusal(const std::filesystem::path& file) {
+std::string sweep_file_refusal(const std::filesystem::path& file) {
   try {
     load_sweep(file);
   } catch (const InputError& e) {
@@ -57,41 +57,45 @@ TEST(SweepFile, ZipTakesTheIthValueOfEveryList) {
 
 TEST(SweepFile, RefusesBadSweepsNamingFileLineKeyAndJob) {
   Files f;
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n"))
+  EXPECT_NE(sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n"))
                 .find("s.toml:2:1: vary: found an empty sweep"),
             std::string::npos);
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\n")).find("missing required key 'vary'"),
-            std::string::npos);
-  EXPECT_NE(refusal(f.sweep("scene = \"nope.toml\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
-                .find("s.toml:1:9: scene: found \"nope.toml\", which names no file"),
-            std::string::npos);
+  EXPECT_NE(
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n")).find("missing required key 'vary'"),
+      std::string::npos);
+  EXPECT_NE(
+      sweep_file_refusal(f.sweep("scene = \"nope.toml\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
+          .find("s.toml:1:9: scene: found \"nope.toml\", which names no file"),
+      std::string::npos);
   // A key the scene does not have, at the value's line in the sweep file.
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"))
-                .find("s.toml:3:23: initial.psi_dott: unknown key 'psi_dott' (did you mean "
-                      "'psi_dot'?)"),
-            std::string::npos)
-      << refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"));
+  EXPECT_NE(
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"))
+          .find("s.toml:3:23: initial.psi_dott: unknown key 'psi_dott' (did you mean "
+                "'psi_dot'?)"),
+      std::string::npos)
+      << sweep_file_refusal(
+             f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"));
   // A value the scene refuses: where it is written, its key, and the job.
-  const std::string bad = refusal(f.sweep(
+  const std::string bad = sweep_file_refusal(f.sweep(
       "scene = \"scene.toml\"\n[vary]\n\"initial.psi_dot\" = [\"10 rev/s\", \"-5 furlongs\"]\n"));
   EXPECT_NE(bad.find("s.toml:3:34: initial.psi_dot: found the string \"-5 furlongs\""),
             std::string::npos)
       << bad;
   EXPECT_NE(bad.find("(job 1 of 2: initial.psi_dot = \"-5 furlongs\")"), std::string::npos) << bad;
   // zip with lists of different lengths.
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\ncombine = \"zip\"\n[vary]\n"
-                            "\"initial.psi_dot\" = [\"10 rev/s\", \"16 rev/s\"]\n"
-                            "\"initial.theta_dot\" = [0.1]\n"))
+  EXPECT_NE(sweep_file_refusal(f.sweep("scene = \"scene.toml\"\ncombine = \"zip\"\n[vary]\n"
+                                       "\"initial.psi_dot\" = [\"10 rev/s\", \"16 rev/s\"]\n"
+                                       "\"initial.theta_dot\" = [0.1]\n"))
                 .find("initial.theta_dot: found 1 value, expected 2 like \"initial.psi_dot\""),
             std::string::npos);
   EXPECT_NE(
-      refusal(
+      sweep_file_refusal(
           f.sweep("scene = \"scene.toml\"\ncombine = \"all\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
           .find("combine: found \"all\", expected one of: \"product\", \"zip\""),
       std::string::npos);
-  EXPECT_NE(
-      refusal(f.sweep("scene = \"scene.toml\"\nvary = 3\n")).find("vary: found the integer 3"),
-      std::string::npos);
+  EXPECT_NE(sweep_file_refusal(f.sweep("scene = \"scene.toml\"\nvary = 3\n"))
+                .find("vary: found the integer 3"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -8,8 +8,6 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 double si(std::string_view text, Quantity q) {
   const QuantityParse p = parse_quantity(text, q);
   EXPECT_TRUE(p.value.has_value()) << text << ": " << p.problem;
@@ -23,13 +21,13 @@ std::string problem(std::string_view text, Quantity q) {
 }
 
 TEST(Units, AnglesAndRates) {
-  EXPECT_DOUBLE_EQ(si("30 deg", Quantity::Angle), kPi / 6);
+  EXPECT_DOUBLE_EQ(si("30 deg", Quantity::Angle), std::numbers::pi / 6);
   EXPECT_DOUBLE_EQ(si("0.5 rad", Quantity::Angle), 0.5);
-  EXPECT_DOUBLE_EQ(si("11 deg/s", Quantity::AngularVelocity), 11 * kPi / 180);
-  EXPECT_DOUBLE_EQ(si("10 rev/s", Quantity::AngularVelocity), 20 * kPi);
-  EXPECT_DOUBLE_EQ(si("600 rpm", Quantity::AngularVelocity), 20 * kPi);
+  EXPECT_DOUBLE_EQ(si("11 deg/s", Quantity::AngularVelocity), 11 * std::numbers::pi / 180);
+  EXPECT_DOUBLE_EQ(si("10 rev/s", Quantity::AngularVelocity), 20 * std::numbers::pi);
+  EXPECT_DOUBLE_EQ(si("600 rpm", Quantity::AngularVelocity), 20 * std::numbers::pi);
   EXPECT_DOUBLE_EQ(si("0.2 rad/s", Quantity::AngularVelocity), 0.2);
-  EXPECT_DOUBLE_EQ(si("-3 rev/s", Quantity::AngularVelocity), -6 * kPi);
+  EXPECT_DOUBLE_EQ(si("-3 rev/s", Quantity::AngularVelocity), -6 * std::numbers::pi);
 }
 
 TEST(Units, TimesLengthsMassesAndOthers) {

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers every test layer shares (namespace toptrace::testing): a fresh folder per test, and
-// reading a file whole.
+// reading a file whole, quoting a path for a shell.
 #include <unistd.h>
 
 #include <algorithm>
@@ -60,6 +60,14 @@ inline std::string read_file(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A path in single quotes for a shell command line (the tests' paths hold no quote).
+inline std::string shell_quoted(const std::filesystem::path& p) {
+  std::string q = "'";  // (not "'" + p.string() + "'": GCC 12's false -Wrestrict warning)
+  q += p.string();
+  q += '\'';
+  return q;
 }
 
 }  // namespace toptrace::testing
