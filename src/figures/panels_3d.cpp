@@ -3,18 +3,18 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "figures/image_sheet.hpp"
+#include "figures/run_record.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
-#include "physics/invariants.hpp"
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
-#include "util/angle_units.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "viz/animation_frames.hpp"
+#include "viz/traced_axis.hpp"
 #include "viz/trajectory_trace.hpp"
 
 namespace toptrace::figures {
@@ -29,7 +29,7 @@ std::string default_title(const FigureInput& in, std::size_t i) {
   const scene::Scene& v = in.variants[i];
   if (const physics::AwakenedTop* top = awakened(v))
     return fmt::format("n = {:g} rev/s,  θₘₐₓ = {:.2f}°", top->psi_dot0 * kRevPerRad,
-                       top->theta_max() * kDeg);
+                       top->theta_max() * kDegPerRad);
   if (in.variants.size() == 1) return "";
   return in.def().variants[i].describe();
 }
@@ -73,13 +73,11 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   const double t = still_time(in.def(), v);
   const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
   Panel p;
-  p.run.title = in.title(i, default_title(in, i));
-  p.run.integrator = std::string(physics::method_name(v.simulation.integrator.method));
-  p.run.duration = t;
-  physics::InvariantTracker tracker(trajectory.model(), trajectory.states().front());
-  for (const physics::State& s : trajectory.states()) tracker.add(s);
-  p.run.drift = tracker.drift();
-  p.trace = viz::trace_points(trajectory, 0, t);
+  p.run = make_run_record(in.title(i, default_title(in, i)), v, trajectory, t);
+  // The trace the picture draws: of the traced axis (R3, or z(t) for a body whose centre of
+  // mass is off R3, or [view.trace].axis), not always R3.
+  const viz::TracedAxis axis = viz::traced_axis(trajectory.model(), v.rendering.view.trace.axis);
+  p.trace = viz::trace_points(trajectory, 0, t, 0.5, axis.body);
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 
   const std::string tag =
@@ -114,7 +112,7 @@ Image sheet_of(const FigureInput& in, const std::vector<Panel>& panels) {
 }
 
 double angle_deg(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kDeg;
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kDegPerRad;
 }
 
 }  // namespace
@@ -137,13 +135,13 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
   const std::string png = r.name + ".png", csv = r.name + ".csv";
   media::write_png(dir / png, sheet_of(in, panels));
   write_file_atomically(dir / csv, [&](std::ostream& out) {
-    out << "panel,t_s,x,y,z,angle_to_k_deg\n";
+    out << "panel,t_s,x,y,z,angle_to_k_deg,axis\n";
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];
       for (std::size_t j = 0; j < p.trace.points.size(); ++j) {
         const glm::dvec3& x = p.trace.points[j];
-        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", i, p.trace.times[j], x.x,
-                           x.y, x.z, angle_deg(x, p.k));
+        out << fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", i, p.trace.times[j],
+                           x.x, x.y, x.z, angle_deg(x, p.k), p.run.traced_axis);
       }
     }
   });
@@ -164,7 +162,7 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
           {p.run.title, "trace_end_angle_to_k_deg", angle_deg(p.trace.points.back(), p.k)});
     }
     if (const physics::AwakenedTop* top = awakened(in.variants[i])) {
-      r.marks.push_back({p.run.title, "theta_max_deg (an19)", top->theta_max() * kDeg});
+      r.marks.push_back({p.run.title, "theta_max_deg (an19)", top->theta_max() * kDegPerRad});
       r.marks.push_back({p.run.title, "t_theta_max_s (an16)", top->time_to_theta_max()});
     }
   }

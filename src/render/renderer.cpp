@@ -9,9 +9,9 @@
 
 #include "options/checks.hpp"
 #include "options/limits.hpp"
+#include "render/chart_overlay.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_objects.hpp"
-#include "render/image_overlay.hpp"
 #include "render/label_overlay.hpp"
 #include "render/line_packing.hpp"
 #include "render/mesh_programs.hpp"
@@ -20,8 +20,9 @@
 #include "render/sector_blur.hpp"
 #include "render/shader_source.hpp"
 #include "render/unit_meshes.hpp"
+#include "util/angles.hpp"
 #include "util/error.hpp"
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 
 namespace toptrace::render {
 
@@ -82,6 +83,7 @@ struct Renderer::Impl {
   std::vector<viz::Polyline> shafts;
   std::vector<LineDraw> line_draws;
   LabelOverlay labels;
+  ChartOverlay charts;
   FrameTimings timings;
 
   explicit Impl(const options::RenderOptions& o) : options(o) {
@@ -170,7 +172,7 @@ struct Renderer::Impl {
   // The sweep in sectors a mesh is blurred over; 0 when it is drawn as an instant.
   static double sweep_sectors(const viz::MeshInstance& m) {
     if (m.sectors <= 0 || m.sector_colors.empty()) return 0;
-    const double d = m.sector_sweep_rad * m.sectors / (2 * 3.14159265358979323846);
+    const double d = m.sector_sweep_rad * m.sectors / kRadPerRev;
     return d >= kMinSweepSectors ? d : 0;
   }
 
@@ -431,10 +433,10 @@ struct Renderer::Impl {
     if (!top_down) flip(image);
     if (options.transparent) unpremultiply(image);
     mark(timings.copy_ms, since);
-    if (options.labels)
-      labels.draw(image, scene, !options.transparent);
-    else
-      draw_image_overlays(image, scene);  // an inset chart is a picture, not a label
+    if (options.labels) labels.draw_labels(image, scene, !options.transparent);
+    // An inset chart is a picture, not a label: drawn without labels too.
+    charts.draw(image, scene);
+    if (options.labels) labels.draw_screen_texts(image, scene);
     mark(timings.labels_ms, since);
     if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
       throw RuntimeError("OpenGL error " + std::to_string(error) + " while rendering a frame");

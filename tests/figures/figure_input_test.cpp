@@ -12,7 +12,7 @@
 namespace toptrace::figures {
 namespace {
 
-constexpr const char* kHead = "# Fig. \"Awak_1\": \"Trajectory.\"\n# Shows: the trace.\n";
+constexpr const char* kInputHead = "# Fig. \"Awak_1\": \"Trajectory.\"\n# Shows: the trace.\n";
 constexpr const char* kScene =
     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
     "[initial]\nmotion = \"awakened\"\npsi_dot = \"10 rev/s\"\ntheta_dot = 0.2\n"
@@ -22,7 +22,7 @@ constexpr const char* kScene =
 TEST(FigureInput, EachVariantIsTheSceneWithItsValues) {
   const toptrace::testing::TempDir dir("figure-input");
   const auto file =
-      dir.write("a.toml", std::string(kHead) + kScene +
+      dir.write("a.toml", std::string(kInputHead) + kScene +
                               "[figure.vary]\n\"initial.psi_dot\" = [\"1 rev/s\", \"26 rev/s\"]\n"
                               "\"view.camera.elevation\" = [\"10 deg\", \"40 deg\"]\n");
   const FigureInput in = read_figure_input(file, "a.toml");
@@ -40,7 +40,7 @@ TEST(FigureInput, EachVariantIsTheSceneWithItsValues) {
 // A bad value in [figure.vary] is refused where it was written, with the scene key it sets.
 TEST(FigureInput, ABadVariantValueNamesItsLineAndKey) {
   const toptrace::testing::TempDir dir("figure-input");
-  const auto file = dir.write("b.toml", std::string(kHead) + kScene +
+  const auto file = dir.write("b.toml", std::string(kInputHead) + kScene +
                                             "[figure.vary]\n\"initial.psi_dot\" = [\"1 rev/s\",\n"
                                             "  \"26 furlongs\"]\n");
   try {
@@ -65,19 +65,20 @@ TEST(FigureInput, RefusesMixedLengthsAndUnknownKeysAndNoFigure) {
     }
   };
   refused("mixed.toml",
-          std::string(kHead) + kScene +
+          std::string(kInputHead) + kScene +
               "[figure.vary]\n\"initial.psi_dot\" = [\"1 rev/s\", \"2 rev/s\"]\n"
               "\"initial.theta_dot\" = [0.1]\n",
           "found 1 values, expected 2 like \"initial.psi_dot\"");
-  refused("unknown.toml",
-          std::string(kHead) + kScene + "[figure.vary]\n\"initial.psi_dott\" = [\"1 rev/s\"]\n",
-          "unknown key 'psi_dott' (did you mean 'psi_dot'?)");
+  refused(
+      "unknown.toml",
+      std::string(kInputHead) + kScene + "[figure.vary]\n\"initial.psi_dott\" = [\"1 rev/s\"]\n",
+      "unknown key 'psi_dott' (did you mean 'psi_dot'?)");
   refused("plain.toml",
-          std::string(kHead) +
+          std::string(kInputHead) +
               "[body]\ncone = { mass = 0.1, height = 0.1, radius = 0.05 }\n"
               "[initial]\nomega = [0, 0, 1]\n[simulation]\nduration = 1\n",
           "expected a [figure] table");
-  refused("name.toml", std::string(kHead) + kScene + "name2 = 1\n", "unknown key 'name2'");
+  refused("name.toml", std::string(kInputHead) + kScene + "name2 = 1\n", "unknown key 'name2'");
 }
 
 }  // namespace

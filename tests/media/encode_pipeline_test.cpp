@@ -6,13 +6,12 @@
 
 #include <atomic>
 #include <chrono>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <thread>
 
 #include "media/png.hpp"
 #include "mp4_probe.hpp"
+#include "small_mp4.hpp"
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
@@ -24,15 +23,10 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kPipelineW = 320, kPipelineH = 240;
+constexpr int kPipelineW = testing::kSmallWidth, kPipelineH = testing::kSmallHeight;
 
 Mp4Options options() {
-  Mp4Options o;
-  o.width = kPipelineW;
-  o.height = kPipelineH;
-  o.fps = {25, 1};
-  o.title = "pipeline";
-  return o;
+  return testing::small_mp4_options(25, "pipeline");
 }
 
 // Delays each frame by a random 0-3 ms before passing it on: a slow, jittery consumer.

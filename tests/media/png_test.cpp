@@ -8,9 +8,7 @@
 
 #include <array>
 #include <cstring>
-#include <fstream>
 #include <future>
-#include <iterator>
 #include <random>
 #include <string>
 

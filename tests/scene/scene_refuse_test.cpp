@@ -12,7 +12,7 @@ namespace {
 const std::string kRefuseCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
 const std::string kOmega = "[initial]\nomega = [0.2, 0.0, 66.76]\n";
 const std::string kRefuseSim = "[simulation]\nduration = 5.0\n";
-const std::string kAsym =
+const std::string kRefuseAsym =
     "[body]\ninertia = [2e-3, 3e-3, 4e-3]\nmass = 0.1\ncom = [0.01, 0, 0.05]\n";
 
 class SceneRefuse : public ::testing::TestWithParam<Refusal> {};
@@ -314,7 +314,7 @@ std::vector<Refusal> scene_refusals() {
        "initial.omega3",
        {"missing required key 'omega3'"}},
       {"awakened_needs_lagrange_top",
-       kAsym +
+       kRefuseAsym +
            "[initial]\nmotion = \"awakened\"\npsi_dot = 10\n"
            "theta_dot = 0.2\n" +
            kRefuseSim,
