@@ -9,6 +9,7 @@
 #include "media/png.hpp"
 #include "sweep/job_result.hpp"
 #include "sweep/sweep_run.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "util/confined_dir.hpp"
 #include "util/html.hpp"
@@ -18,7 +19,6 @@ namespace toptrace::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = 180 / std::numbers::pi;
 
 // A CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
 std::string csv_field(const std::string& text) {
@@ -48,9 +48,9 @@ std::vector<std::string> result_fields(const JobResult& r) {
           number(p.drift.K_norm_abs),
           number(p.drift.orthogonality),
           p.drift.omega3_invariant ? number(p.drift.omega3_abs) : "",  // no drift: Ω3 moves
-          number(p.theta_min * kDeg),
-          number(p.theta_max * kDeg),
-          m ? number(m->theta * kDeg) : "",
+          number(p.theta_min * kDegPerRad),
+          number(p.theta_max * kDegPerRad),
+          m ? number(m->theta * kDegPerRad) : "",
           m ? number(m->t) : "",
           r.theta_axis};
 }
@@ -129,9 +129,9 @@ MergeResult merge_sweep(const scene::Sweep& sweep, const fs::path& dir) {
         thumb.empty() ? "(no picture)"
                       : fmt::format("<img src=\"{}\" alt=\"{}\">", html_escape(thumb),
                                     html_escape(job.folder)),
-        r.report.drift.energy_rel, html_escape(r.theta_axis), r.report.theta_min * kDeg,
-        r.report.theta_max * kDeg,
-        max ? fmt::format("<br>first θmax {:.3f}° at {:.4f} s", max->theta * kDeg, max->t) : "",
+        r.report.drift.energy_rel, html_escape(r.theta_axis), r.report.theta_min * kDegPerRad,
+        r.report.theta_max * kDegPerRad,
+        max ? fmt::format("<br>first θmax {:.3f}° at {:.4f} s", max->theta * kDegPerRad, max->t) : "",
         html_escape(job.folder + "/result.json"), html_escape(job.folder));
   }
   throw_if_interrupted("summary.csv and index.html were not written");

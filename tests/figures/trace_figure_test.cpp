@@ -22,7 +22,7 @@ namespace toptrace::figures {
 namespace {
 
 constexpr double kDeg = 180 / std::numbers::pi;
-constexpr const char* kHead = "# Fig. \"T\": \"A trace.\"\n# Shows: the traced axis.\n";
+constexpr const char* kTraceHead = "# Fig. \"T\": \"A trace.\"\n# Shows: the traced axis.\n";
 constexpr const char* kRender = "[render]\nsize = \"160x120\"\nmsaa = 1\n";
 constexpr const char* kAsym =
     "[body]\ninertia_tensor = [[2.0e-3, 1.0e-4, -5.0e-5], [1.0e-4, 3.0e-3, 2.0e-4], "
@@ -51,7 +51,7 @@ std::vector<TraceRow> read_trace(const std::filesystem::path& file, std::string&
 FigureRecord make(const toptrace::testing::TempDir& dir, const std::string& scene,
                   FigureInput& in) {
   const auto file =
-      dir.write("f.toml", std::string(kHead) + scene + kRender +
+      dir.write("f.toml", std::string(kTraceHead) + scene + kRender +
                               "[figure]\nname = \"fig-t\"\nkind = \"trace-panels\"\n");
   in = read_figure_input(file, "f.toml");
   return make_3d_panels(in, dir.path());

@@ -15,8 +15,7 @@
 namespace toptrace::physics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = 180 / kPi;
+constexpr double kDeg = 180 / std::numbers::pi;
 // The tolerance, 1e-7° = 1.7e-9 rad: the integration at 1e-13 and the event location
 // (2^-49 in t) are both far below it.
 constexpr double kBoundsTolDeg = 1e-7;
@@ -44,13 +43,22 @@ struct Start {
 // tilted so R(0) ≠ 1 and the cubic's momenta are not those of the start's frame.
 TEST(NutationBounds, LagrangeTopIntegratedExtremesAreTheRootsOfTheCubic) {
   const std::vector<Start> starts = {
-      {"inside the band", Eigen::Vector3d::UnitZ(), {0.3, 0.5, 0.0}, {0.5, 1.0, 2 * kPi * 10}},
-      {"cusps", Eigen::Vector3d::UnitZ(), {0.0, kPi / 6, 0.0}, {0.0, 0.0, 2 * kPi * 6}},
+      {"inside the band",
+       Eigen::Vector3d::UnitZ(),
+       {0.3, 0.5, 0.0},
+       {0.5, 1.0, 2 * std::numbers::pi * 10}},
+      {"cusps",
+       Eigen::Vector3d::UnitZ(),
+       {0.0, std::numbers::pi / 6, 0.0},
+       {0.0, 0.0, 2 * std::numbers::pi * 6}},
       {"tilted k",
        Eigen::Vector3d(0.4, -0.2, 0.89).normalized(),
        {1.0, 1.2, -0.7},
-       {-0.8, 2.0, 2 * kPi * 5}},
-      {"below the horizontal", Eigen::Vector3d::UnitZ(), {0.0, 2.4, 0.0}, {0.6, -0.5, 2 * kPi * 3}},
+       {-0.8, 2.0, 2 * std::numbers::pi * 5}},
+      {"below the horizontal",
+       Eigen::Vector3d::UnitZ(),
+       {0.0, 2.4, 0.0},
+       {0.6, -0.5, 2 * std::numbers::pi * 3}},
   };
   for (const Start& st : starts) {
     SCOPED_TRACE(st.name);
@@ -78,7 +86,7 @@ TEST(NutationBounds, AwakenedTopReachesTheClosedFormThetaMax) {
   const Model m = testing::cone_model();
   for (int n : {1, 10, 20, 26}) {
     SCOPED_TRACE(n);
-    const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * n};
+    const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * n};
     const AngleRange cubic = *lagrange_nutation_bounds(m, top.initial());
     EXPECT_EQ(cubic.min, 0.0);
     EXPECT_NEAR(cubic.max * kDeg, top.theta_max() * kDeg, 1e-9);
@@ -95,11 +103,11 @@ TEST(NutationBounds, PrecessionsWithoutNutationHaveOneCircle) {
   EXPECT_EQ(asleep.min, 0.0);
   EXPECT_EQ(asleep.max, 0.0);
   const Model h = testing::cone_model(Eigen::Vector3d::UnitY());
-  const HorizontalTop horizontal{lagrange_params(h), 2 * kPi * 20};
+  const HorizontalTop horizontal{lagrange_params(h), 2 * std::numbers::pi * 20};
   const AngleRange flat = *lagrange_nutation_bounds(h, horizontal.initial());
   EXPECT_NEAR(flat.min * kDeg, 90.0, 1e-6);
   EXPECT_NEAR(flat.max * kDeg, 90.0, 1e-6);
-  const double beta = 30 * kPi / 180;
+  const double beta = 30 * std::numbers::pi / 180;
   const Model im = testing::cone_model(Eigen::Vector3d(0, std::sin(beta), std::cos(beta)));
   const InclinedTop inclined{lagrange_params(im), std::sin(beta), std::cos(beta), 3.0};
   const AngleRange cone = *lagrange_nutation_bounds(im, inclined.initial());
@@ -166,7 +174,7 @@ TEST(NutationBounds, Omega3IsConservedOnlyForBodiesSymmetricAboutR3) {
 // falls short of θmax, the report's maximum does not.
 TEST(NutationBounds, RunReportRangeComesFromEventsNotSamples) {
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 10};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 10};
   const RunReport r = report_run(m, top.initial(), {Method::Adaptive, 1e-12}, 3.0, 0.01);
   EXPECT_NEAR(r.theta_max * kDeg, top.theta_max() * kDeg, kBoundsTolDeg);
   EXPECT_EQ(r.theta_min, 0.0);

@@ -17,7 +17,7 @@
 namespace toptrace::render {
 namespace {
 
-constexpr int kW = 640, kH = 360;
+constexpr int kHudW = 640, kHudH = 360;
 constexpr double kAdvanceEm = 1233.0 / 2048.0;
 constexpr double kLineEm = (1901.0 + 483.0) / 2048.0;
 
@@ -66,14 +66,14 @@ Box ink(const Image& image, const Box& within, int level) {
   return box;
 }
 
-options::RenderOptions options(bool labels = true) {
-  return testing::sized_options(kW, kH, labels);
+options::RenderOptions hud_options(bool labels = true) {
+  return testing::sized_options(kHudW, kHudH, labels);
 }
 
 struct Fixture {
   options::ViewOptions view;
   viz::FrameScene plain;
-  Renderer renderer{options()};
+  Renderer renderer{hud_options()};
   Fixture() {
     view.style.hud_box = rgb(0xc8d8f0, 0.8f);  // visibly not the white background
     const toptrace::testing::SyntheticTop top;
@@ -199,21 +199,21 @@ TEST(RenderHud, OtherCornersMeasureInwardFromTheirCorner) {
   const Image plain = fx.renderer.render(fx.plain);
   const int m = static_cast<int>(fx.margin());
   const Box br = difference(plain, fx.with(kHud, 15.0f, viz::ScreenText::Anchor::BottomRight));
-  EXPECT_EQ(br.x1, kW - 1 - m);
-  EXPECT_EQ(br.y1, kH - 1 - m);
+  EXPECT_EQ(br.x1, kHudW - 1 - m);
+  EXPECT_EQ(br.y1, kHudH - 1 - m);
   const Box tr = difference(plain, fx.with(kHud, 15.0f, viz::ScreenText::Anchor::TopRight));
-  EXPECT_EQ(tr.x1, kW - 1 - m);
+  EXPECT_EQ(tr.x1, kHudW - 1 - m);
   EXPECT_EQ(tr.y0, m);
   const Box bl = difference(plain, fx.with(kHud, 15.0f, viz::ScreenText::Anchor::BottomLeft));
   EXPECT_EQ(bl.x0, m);
-  EXPECT_EQ(bl.y1, kH - 1 - m);
+  EXPECT_EQ(bl.y1, kHudH - 1 - m);
 }
 
 TEST(RenderHud, NotDrawnWhenTextIsOffOrEmpty) {
   Fixture fx;
   const Image plain = fx.renderer.render(fx.plain);
   EXPECT_TRUE(difference(plain, fx.with("")).empty());
-  Renderer no_text(options(false));
+  Renderer no_text(hud_options(false));
   viz::FrameScene f = fx.plain;
   viz::add_hud(f, kHud, fx.view);
   viz::FrameScene g = fx.plain;
@@ -244,11 +244,11 @@ TEST(RenderHud, AStackedPanelStandsItsGapBeyondThePanelBeforeIt) {
   ASSERT_FALSE(caption_box.empty());
   ASSERT_FALSE(title_box.empty());
   EXPECT_EQ(caption_box.x0, m);
-  EXPECT_EQ(caption_box.y1, kH - 1 - m);
+  EXPECT_EQ(caption_box.y1, kHudH - 1 - m);
   EXPECT_NEAR(caption_box.height(), expected_height(1, 16.5f) + 2 * 7.7f - 16.5f, 1.5);
   EXPECT_EQ(title_box.x0, m);
   EXPECT_EQ(caption_box.y0 - title_box.y1 - 1, 6);  // the gap, in whole pixels
-  EXPECT_EQ(alone_box.y1, kH - 1 - m);              // nothing below it: at its position
+  EXPECT_EQ(alone_box.y1, kHudH - 1 - m);           // nothing below it: at its position
   EXPECT_EQ(alone_box.height(), title_box.height());
 }
 

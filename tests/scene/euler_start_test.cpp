@@ -24,7 +24,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const std::string kCone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
 const std::string kSim = "[simulation]\nduration = 2.0\ntolerance = 1e-12\n";
-const std::string kAsym =
+const std::string kEulerAsym =
     "[body]\ninertia_tensor = [[2.0e-3, 1.0e-4, -5.0e-5], [1.0e-4, 3.0e-3, 2.0e-4], "
     "[-5.0e-5, 2.0e-4, 1.6e-3]]\nmass = 0.2\ncom = [0.01, -0.02, 0.05]\n";
 
@@ -70,7 +70,7 @@ TEST(EulerStart, SetsRotationAndOmegaByTheTextbookConvention) {
   EXPECT_LT((s.initial.omega - omega).cwiseAbs().maxCoeff(), 1e-13);
   // φ and ψ default to 0; any body may be started so.
   const Scene plain =
-      parse_scene(kAsym +
+      parse_scene(kEulerAsym +
                       "[initial]\nmotion = \"euler\"\ntheta = 0.5\ntheta_dot = 0\nphi_dot = 1\n"
                       "psi_dot = 2\n" +
                       kSim,
@@ -80,7 +80,7 @@ TEST(EulerStart, SetsRotationAndOmegaByTheTextbookConvention) {
 
 // θ, φ̇, ψ̇ (and θ̇, φ, ψ) of the sample at t = 0 are the ones the scene gave.
 TEST(EulerStart, ReadsBackTheGivenAnglesAndRatesAtTheStart) {
-  for (const std::string& body : {kCone, kAsym}) {
+  for (const std::string& body : {kCone, kEulerAsym}) {
     const Scene s = parse_scene(body + euler_initial() + kSim, "e.toml");
     const physics::Model m = physics::make_model(s.body, s.gravity);
     std::vector<std::size_t> cols;
@@ -102,7 +102,7 @@ TEST(EulerStart, ReadsBackTheGivenAnglesAndRatesAtTheStart) {
 // Relative to k both are one motion: K = Rᵀk and Ω agree along the run (adaptive at 1e-12, so
 // to ~1e-9 over 2 s), and so do θ, φ̇, ψ̇ about k.
 TEST(EulerStart, SameMotionRelativeToKAsOmegaWithATiltedK) {
-  for (const std::string& body : {kCone, kAsym}) {
+  for (const std::string& body : {kCone, kEulerAsym}) {
     SCOPED_TRACE(body);
     const Scene e = parse_scene(body + euler_initial() + kSim, "e.toml");
     const Eigen::Vector3d k = e.initial.R.transpose() * Eigen::Vector3d::UnitZ();

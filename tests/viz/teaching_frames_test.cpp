@@ -25,11 +25,9 @@
 namespace toptrace::viz {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 struct Awakened {
   physics::Model model = physics::make_model(physics::cone_body(0.1, 0.12, 0.06), {});
-  physics::AwakenedTop top{physics::lagrange_params(model), 0.2, 2 * kPi * 10};
+  physics::AwakenedTop top{physics::lagrange_params(model), 0.2, 2 * std::numbers::pi * 10};
   physics::Trajectory trajectory{model, top.initial(), physics::IntegratorOptions{}, 1.0};
   options::ViewOptions view;
   options::AnimationOptions animation = [] {
@@ -66,13 +64,13 @@ TEST(Shutter, ExposureAndSweepFollowTheShutterAngle) {
   EXPECT_DOUBLE_EQ(e.frame_interval_s, 0.5 / 30);
   EXPECT_EQ(sector_period(8, 2), 2);
   EXPECT_EQ(sector_period(8, 3), 8);
-  const double period = kPi / 2;  // 2 of 8 sectors
+  const double period = std::numbers::pi / 2;  // 2 of 8 sectors
   // 0.2 periods per frame: the plain shutter, |ω| · exposure.
   const double slow = 0.2 * period / e.frame_interval_s;
   EXPECT_DOUBLE_EQ(shown_sweep_rad(slow, e, period), slow * e.seconds);
   EXPECT_DOUBLE_EQ(shown_sweep_rad(-slow, e, period), slow * e.seconds);
   // 50 rev/s (fast_top.toml): 3.33 periods per frame, 1.67 swept, shown as 2 whole periods.
-  EXPECT_NEAR(shown_sweep_rad(2 * kPi * 50, e, period), 2 * period, 1e-12);
+  EXPECT_NEAR(shown_sweep_rad(2 * std::numbers::pi * 50, e, period), 2 * period, 1e-12);
   // Between 0.3 and 0.5 periods per frame the sweep grows continuously to one period.
   const auto at = [&](double turn) {
     return shown_sweep_rad(turn * period / e.frame_interval_s, e, period) / period;
@@ -83,7 +81,7 @@ TEST(Shutter, ExposureAndSweepFollowTheShutterAngle) {
   EXPECT_LT(at(0.4), 1.0);
   EXPECT_NEAR(at(0.3 + 1e-7), at(0.3), 1e-6);
   a.shutter_deg = 0;
-  EXPECT_EQ(shown_sweep_rad(2 * kPi * 50, exposure_of(a), period), 0.0);
+  EXPECT_EQ(shown_sweep_rad(2 * std::numbers::pi * 50, exposure_of(a), period), 0.0);
 }
 
 TEST(Shutter, AnimationFramesCarryTheSweepOfTheirSpin) {
@@ -92,11 +90,11 @@ TEST(Shutter, AnimationFramesCarryTheSweepOfTheirSpin) {
   AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 320, 240);
   // Ω3 = ψ̇0 + φ̇0 = 10.625 rev/s (an10) is constant: 0.124 rev = 0.496 periods per frame, in the
   // widening band: between the plain sweep (0.124 periods) and one period.
-  const double omega3 = 2 * kPi * 10.625;
+  const double omega3 = 2 * std::numbers::pi * 10.625;
   const double plain = omega3 * 0.25 * 0.35 / 30;
   const double sweep = frames.spin_sweep(5);
   EXPECT_GT(sweep, plain);
-  EXPECT_LT(sweep, kPi / 2 + 1e-9);
+  EXPECT_LT(sweep, std::numbers::pi / 2 + 1e-9);
   const FrameScene f = frames.frame(5);
   ASSERT_FALSE(f.meshes.empty());
   bool cone = false;
@@ -227,7 +225,7 @@ TEST(InsetChart, DescribesItsStripsAsDataSharedByEveryFrame) {
     const physics::State st = s.trajectory.at(d.times[i]);
     const Eigen::Vector3d r3 = st.R.col(2);
     // The angle of R3 to k = e3, in degrees; 1e-9 deg: the two ways round differ in rounding.
-    const double expected = std::atan2(std::hypot(r3.x(), r3.y()), r3.z()) * 180 / kPi;
+    const double expected = std::atan2(std::hypot(r3.x(), r3.y()), r3.z()) * 180 / std::numbers::pi;
     EXPECT_NEAR(theta.y[i], expected, 1e-9) << "t = " << d.times[i];
   }
   for (double v : theta.y) {
