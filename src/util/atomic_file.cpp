@@ -233,10 +233,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::filesys
 void write_bytes_atomically(const std::filesystem::path& path, std::string_view bytes,
                             const OutputRoot& root) {
   AtomicFile file = make_atomic_file(path, root);
-  std::ofstream out(file.temp_path(), std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();  // a full disk shows here at the latest
-  if (!out) throw RuntimeError("cannot write " + path.string() + ": " + std::strerror(errno));
+  file.write(bytes);  // the reason of a failure (a full disk) in its message
   file.commit();
 }
 

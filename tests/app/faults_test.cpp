@@ -16,6 +16,7 @@
 #include "media/frame_sink.hpp"
 #include "media/png.hpp"
 #include "subprocess.hpp"
+#include "temp_dir.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::app {
@@ -39,9 +40,7 @@ RunResult run_under(const std::string& prefix, const std::string& args) {
   return r;
 }
 
-bool contains(const std::string& text, const std::string& piece) {
-  return text.find(piece) != std::string::npos;
-}
+using testing::contains;
 
 // An awakened cone, animated at 10 fps for `seconds` of simulated time at half speed.
 std::string animated_scene(const std::string& size, double seconds, const std::string& extra) {

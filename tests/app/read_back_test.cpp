@@ -16,38 +16,30 @@
 #include "media/png.hpp"
 #include "mp4_probe.hpp"
 #include "subprocess.hpp"
+#include "temp_dir.hpp"
 
 namespace toptrace::app {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-const fs::path kSource = TOPTRACE_SOURCE_DIR;
 
-// Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
-std::string quoted(const fs::path& p) {
-  std::string text = "'";
-  text += p.string();
-  text += "'";
-  return text;
-}
-
-bool contains(const std::string& text, const std::string& piece) {
-  return text.find(piece) != std::string::npos;
-}
+using testing::contains;
+using testing::kSourceDir;
 
 // The small sweep of tests/sweep/data, two jobs, run into DIR/out.
 struct Sweep {
   TempDir dir{"readback-sweep"};
   fs::path out = dir / "out";
   Sweep() {
-    fs::copy_file(kSource / "tests/sweep/data/small_scene.toml", dir / "small_scene.toml");
+    fs::copy_file(kSourceDir / "tests/sweep/data/small_scene.toml", dir / "small_scene.toml");
     dir.write("sweep.toml",
               "scene = \"small_scene.toml\"\n[vary]\n\"initial.psi_dot\" = [\"1 rev/s\", "
               "\"10 rev/s\"]\n");
   }
   RunResult run(const std::string& flags = " -q") const {
-    return run_toptrace("sweep " + quoted(dir / "sweep.toml") + " -o " + quoted(out) + flags);
+    return run_toptrace("sweep " + testing::shell_quoted(dir / "sweep.toml") + " -o " +
+                        testing::shell_quoted(out) + flags);
   }
   fs::path result(int job) const { return out / ("job-000" + std::to_string(job)) / "result.json"; }
 };
@@ -145,12 +137,12 @@ std::pair<std::string, std::string> sigterm_once_written(const TempDir& dir,
                                                          const std::string& args,
                                                          const fs::path& folder,
                                                          const std::string& temp) {
-  const std::string cmd = "cd " + quoted(kSource) + " && ('" + std::string(TOPTRACE_BIN) + "' " +
-                          args + " 2>" + quoted(dir / "err") +
-                          " & pid=$!; for i in $(seq 600); do ls " + quoted(folder) +
-                          " | grep -q '" + temp +
-                          "' && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >" +
-                          quoted(dir / "code") + ")";
+  const std::string cmd =
+      "cd " + testing::shell_quoted(kSourceDir) + " && ('" + std::string(TOPTRACE_BIN) + "' " +
+      args + " 2>" + testing::shell_quoted(dir / "err") + " & pid=$!; for i in $(seq 600); do ls " +
+      testing::shell_quoted(folder) + " | grep -q '" + temp +
+      "' && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >" +
+      testing::shell_quoted(dir / "code") + ")";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   return {read_file(dir / "code"), read_file(dir / "err")};
 }
@@ -159,7 +151,7 @@ std::pair<std::string, std::string> sigterm_once_written(const TempDir& dir,
 fs::path one_figure(const TempDir& dir, const std::string& edit_from = "",
                     const std::string& edit_to = "") {
   fs::create_directories(dir / "scenes");
-  std::string text = read_file(kSource / "scenes/paper/fig-frequency-a.toml");
+  std::string text = read_file(kSourceDir / "scenes/paper/fig-frequency-a.toml");
   if (!edit_from.empty()) text.replace(text.find(edit_from), edit_from.size(), edit_to);
   std::ofstream(dir / "scenes" / "fig-frequency-a.toml") << text;
   return dir / "scenes";
@@ -170,8 +162,8 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
     const TempDir dir("readback-figure-name");
     const fs::path scenes =
         one_figure(dir, "name = \"fig-frequency-a\"", "name = \"" + name + "\"");
-    const RunResult r =
-        run_toptrace("figures --scenes " + quoted(scenes) + " -o " + quoted(dir / "out") + " -q");
+    const RunResult r = run_toptrace("figures --scenes " + testing::shell_quoted(scenes) + " -o " +
+                                     testing::shell_quoted(dir / "out") + " -q");
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "fig-frequency-a.toml: figure.name: found \"" + name +
                                     "\", the name of the figure set's own " + name + "."))
@@ -181,8 +173,8 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
   const TempDir dir("readback-figure-long");
   const fs::path scenes =
       one_figure(dir, "name = \"fig-frequency-a\"", "name = \"" + std::string(300, 'a') + "\"");
-  const RunResult r =
-      run_toptrace("figures --scenes " + quoted(scenes) + " -o " + quoted(dir / "out") + " -q");
+  const RunResult r = run_toptrace("figures --scenes " + testing::shell_quoted(scenes) + " -o " +
+                                   testing::shell_quoted(dir / "out") + " -q");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "figure.name: found \"aaaa")) << r.err;
   EXPECT_TRUE(contains(r.err, "(300 characters), expected a file stem of 1 to 100 characters"))
@@ -193,16 +185,17 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
 TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesNoPage) {
   const TempDir dir("readback-figures-rerun");
   fs::create_directories(dir / "scenes");
-  fs::copy_file(kSource / "scenes/paper/fig-frequency-a.toml", dir / "scenes/fig-frequency-a.toml");
+  fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml",
+                dir / "scenes/fig-frequency-a.toml");
   // The paper's sleeping-top video, smaller: 4 s at 30 fps, 320x240 (about a second to render).
-  std::string video = read_file(kSource / "scenes/paper/video-sleeping.toml");
+  std::string video = read_file(kSourceDir / "scenes/paper/video-sleeping.toml");
   for (const auto& [from, to] :
        {std::pair{"duration = 10.0", "duration = 4.0"},
         std::pair{"size = \"1280x720\"", "size = \"320x240\""}, std::pair{"fps = 60", "fps = 30"}})
     video.replace(video.find(from), std::string(from).size(), to);
   std::ofstream(dir / "scenes/video-sleeping.toml") << video;
-  const std::string args =
-      "figures --scenes " + quoted(dir / "scenes") + " -o " + quoted(dir / "out") + " --quiet";
+  const std::string args = "figures --scenes " + testing::shell_quoted(dir / "scenes") + " -o " +
+                           testing::shell_quoted(dir / "out") + " --quiet";
   ASSERT_EQ(run_toptrace(args).exit_code, 0);
   ASSERT_TRUE(fs::exists(dir / "out" / "index.html"));
   const std::string whole = read_file(dir / "out" / "sleeping.mp4");
@@ -220,19 +213,20 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
   const TempDir dir("readback-report");
   const fs::path figs = dir / "figs";
   fs::create_directories(figs);
-  const fs::path scene = kSource / "tests/sweep/data/small_scene.toml";
-  ASSERT_EQ(run_toptrace("render " + quoted(scene) + " --png " + quoted(figs / "a.png") + " -q")
+  const fs::path scene = kSourceDir / "tests/sweep/data/small_scene.toml";
+  ASSERT_EQ(run_toptrace("render " + testing::shell_quoted(scene) + " --png " +
+                         testing::shell_quoted(figs / "a.png") + " -q")
                 .exit_code,
             0);
   std::ofstream(figs / "notes.diff.png") << "the user's";  // named like a report file
-  const std::string lib = quoted(dir / "lib.json");
-  ASSERT_EQ(run_toptrace("hash --record " + lib + " " + quoted(figs)).exit_code, 2)
+  const std::string lib = testing::shell_quoted(dir / "lib.json");
+  ASSERT_EQ(run_toptrace("hash --record " + lib + " " + testing::shell_quoted(figs)).exit_code, 2)
       << "notes.diff.png is no PNG";
   fs::remove(figs / "notes.diff.png");
-  ASSERT_EQ(run_toptrace("hash --record " + lib + " " + quoted(figs)).exit_code, 0);
+  ASSERT_EQ(run_toptrace("hash --record " + lib + " " + testing::shell_quoted(figs)).exit_code, 0);
   media::write_png(figs / "notes.diff.png", media::read_png(figs / "a.png"));
-  const RunResult same =
-      run_toptrace("hash --check " + lib + " " + quoted(figs) + " --report " + quoted(figs));
+  const RunResult same = run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) +
+                                      " --report " + testing::shell_quoted(figs));
   EXPECT_EQ(same.exit_code, 2) << same.err;
   EXPECT_TRUE(contains(same.err, "--report: " + figs.string() + " is a folder being checked"))
       << same.err;
@@ -241,8 +235,8 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
   const fs::path mine = dir / "mine";
   fs::create_directories(mine);
   std::ofstream(mine / "index.html") << "my page";
-  const RunResult foreign =
-      run_toptrace("hash --check " + lib + " " + quoted(figs) + " --report " + quoted(mine));
+  const RunResult foreign = run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) +
+                                         " --report " + testing::shell_quoted(mine));
   EXPECT_EQ(foreign.exit_code, 2) << foreign.err;
   EXPECT_TRUE(contains(foreign.err,
                        "holds files with a report's names that no report of "
@@ -251,12 +245,14 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
   EXPECT_EQ(read_file(mine / "index.html"), "my page");
   // A report folder of its own is written, and a second report replaces only its own files.
   const fs::path report = dir / "report";
-  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + quoted(figs) + " --report " + quoted(report))
+  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) + " --report " +
+                         testing::shell_quoted(report))
                 .exit_code,
             1);  // notes.diff.png is new
   EXPECT_TRUE(fs::exists(report / "notes.diff.png.result.png"));
   fs::remove(figs / "notes.diff.png");
-  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + quoted(figs) + " --report " + quoted(report))
+  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) + " --report " +
+                         testing::shell_quoted(report))
                 .exit_code,
             0);
   EXPECT_FALSE(fs::exists(report / "notes.diff.png.result.png"));  // the old report's, removed
@@ -265,16 +261,16 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
 
 TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   const TempDir dir("readback-record");
-  const fs::path scene = kSource / "tests/sweep/data/small_scene.toml";
+  const fs::path scene = kSourceDir / "tests/sweep/data/small_scene.toml";
   // The folder recorded is itself named like the library's thumbnails: refused, kept.
   const fs::path originals = dir / "lib.thumbs";
   fs::create_directories(originals);
-  ASSERT_EQ(
-      run_toptrace("render " + quoted(scene) + " --png " + quoted(originals / "a.png") + " -q")
-          .exit_code,
-      0);
-  const RunResult named =
-      run_toptrace("hash --record " + quoted(dir / "lib.json") + " " + quoted(originals));
+  ASSERT_EQ(run_toptrace("render " + testing::shell_quoted(scene) + " --png " +
+                         testing::shell_quoted(originals / "a.png") + " -q")
+                .exit_code,
+            0);
+  const RunResult named = run_toptrace("hash --record " + testing::shell_quoted(dir / "lib.json") +
+                                       " " + testing::shell_quoted(originals));
   EXPECT_EQ(named.exit_code, 2) << named.err;
   EXPECT_TRUE(contains(named.err, "is the library's thumbnail folder")) << named.err;
   EXPECT_TRUE(fs::exists(originals / "a.png"));
@@ -282,15 +278,18 @@ TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   const fs::path figs = dir / "figs";
   fs::create_directories(figs);
   fs::copy_file(originals / "a.png", figs / "a.png");
-  ASSERT_EQ(
-      run_toptrace("hash --record " + quoted(dir / "lib.json") + " " + quoted(figs)).exit_code, 0);
+  ASSERT_EQ(run_toptrace("hash --record " + testing::shell_quoted(dir / "lib.json") + " " +
+                         testing::shell_quoted(figs))
+                .exit_code,
+            0);
   EXPECT_TRUE(fs::exists(originals / "a.png"));
   // A linked thumbnail folder is refused and its target untouched.
   const fs::path elsewhere = dir / "elsewhere";
   fs::create_directories(elsewhere);
   fs::create_directory_symlink(elsewhere, dir / "other.thumbs");
   const RunResult linked =
-      run_toptrace("hash --record " + quoted(dir / "other.json") + " " + quoted(figs));
+      run_toptrace("hash --record " + testing::shell_quoted(dir / "other.json") + " " +
+                   testing::shell_quoted(figs));
   EXPECT_EQ(linked.exit_code, 2) << linked.err;
   EXPECT_TRUE(contains(
       linked.err, "refusing to write through the symbolic link " + (dir / "other.thumbs").string()))
@@ -299,8 +298,8 @@ TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   EXPECT_FALSE(fs::exists(dir / "other.json"));
   // A file that is not a library is not replaced by one.
   std::ofstream(dir / "data.json") << "{\"mine\": true}\n";
-  const RunResult json =
-      run_toptrace("hash --record " + quoted(dir / "data.json") + " " + quoted(figs));
+  const RunResult json = run_toptrace("hash --record " + testing::shell_quoted(dir / "data.json") +
+                                      " " + testing::shell_quoted(figs));
   EXPECT_EQ(json.exit_code, 2) << json.err;
   EXPECT_TRUE(contains(json.err, "--record replaces only a hash library")) << json.err;
   EXPECT_EQ(read_file(dir / "data.json"), "{\"mine\": true}\n");
@@ -310,12 +309,16 @@ TEST(ReadBack, AForgedHashLibraryIsRefusedByKey) {
   const TempDir dir("readback-library");
   const fs::path figs = dir / "figs";
   fs::create_directories(figs);
-  ASSERT_EQ(run_toptrace("render " + quoted(kSource / "tests/sweep/data/small_scene.toml") +
-                         " --png " + quoted(figs / "a.png") + " -q")
+  ASSERT_EQ(run_toptrace("render " +
+                         testing::shell_quoted(kSourceDir / "tests/sweep/data/small_scene.toml") +
+                         " --png " + testing::shell_quoted(figs / "a.png") + " -q")
                 .exit_code,
             0);
   const fs::path lib = dir / "lib.json";
-  ASSERT_EQ(run_toptrace("hash --record " + quoted(lib) + " " + quoted(figs)).exit_code, 0);
+  ASSERT_EQ(run_toptrace("hash --record " + testing::shell_quoted(lib) + " " +
+                         testing::shell_quoted(figs))
+                .exit_code,
+            0);
   const Json good = Json::parse(read_file(lib));
   struct Case {
     std::string key, value, says;
@@ -330,8 +333,9 @@ TEST(ReadBack, AForgedHashLibraryIsRefusedByKey) {
     Json forged = good;
     forged["entries"]["a.png"]["baselines"][0][c.key] = c.value;
     std::ofstream(lib) << forged.dump(2);
-    const RunResult r = run_toptrace("hash --check " + quoted(lib) + " " + quoted(figs) +
-                                     " --report " + quoted(dir / "report"));
+    const RunResult r = run_toptrace("hash --check " + testing::shell_quoted(lib) + " " +
+                                     testing::shell_quoted(figs) + " --report " +
+                                     testing::shell_quoted(dir / "report"));
     EXPECT_EQ(r.exit_code, 2) << c.value << "\n" << r.err;
     EXPECT_TRUE(contains(r.err, lib.string() + ": ")) << r.err;
     EXPECT_TRUE(contains(r.err, c.says)) << r.err;
@@ -341,8 +345,9 @@ TEST(ReadBack, AForgedHashLibraryIsRefusedByKey) {
 
 // The small scene at 30 fps for `seconds`: 30 s + 1 frames, GOPs of 60.
 std::string render_args(const fs::path& mp4, double seconds) {
-  return "render " + quoted(kSource / "tests/sweep/data/small_scene.toml") + " --mp4 " +
-         quoted(mp4) + " --fps 30 --duration " + std::to_string(seconds) + " -q";
+  return "render " + testing::shell_quoted(kSourceDir / "tests/sweep/data/small_scene.toml") +
+         " --mp4 " + testing::shell_quoted(mp4) + " --fps 30 --duration " +
+         std::to_string(seconds) + " -q";
 }
 
 TEST(ReadBack, SegmentsWhoseLastGopIsALoneFrameAreJoined) {
@@ -354,8 +359,9 @@ TEST(ReadBack, SegmentsWhoseLastGopIsALoneFrameAreJoined) {
                            " --segment " + std::to_string(i) + "/2")
                   .exit_code,
               0);
-  const RunResult m = run_toptrace("merge " + quoted(dir / "j.mp4") + " " + quoted(dir / "s1.mp4") +
-                                   " " + quoted(dir / "s2.mp4"));
+  const RunResult m = run_toptrace("merge " + testing::shell_quoted(dir / "j.mp4") + " " +
+                                   testing::shell_quoted(dir / "s1.mp4") + " " +
+                                   testing::shell_quoted(dir / "s2.mp4"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_TRUE(contains(m.err, "(2 segments, 121 frames, 4.033 s)")) << m.err;
   const auto whole = media::testing::decode_mp4(dir / "whole.mp4");
@@ -373,10 +379,11 @@ TEST(ReadBack, ATruncatedOrForgedSegmentIsRefusedByNameBeforeAnyWork) {
                   .exit_code,
               0);
   const std::string s2 = read_file(dir / "s2.mp4");
-  const std::string join = "merge " + quoted(dir / "j.mp4") + " " + quoted(dir / "s1.mp4") + " ";
+  const std::string join = "merge " + testing::shell_quoted(dir / "j.mp4") + " " +
+                           testing::shell_quoted(dir / "s1.mp4") + " ";
   // Its last bytes cut off: the index (moov, at the front) is whole, the data is not.
   dir.write("cut.mp4", s2.substr(0, s2.size() - 100));
-  RunResult r = run_toptrace(join + quoted(dir / "cut.mp4"));
+  RunResult r = run_toptrace(join + testing::shell_quoted(dir / "cut.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, (dir / "cut.mp4").string() + ": segment 2/2 is not whole")) << r.err;
   EXPECT_FALSE(fs::exists(dir / "j.mp4"));
@@ -386,22 +393,24 @@ TEST(ReadBack, ATruncatedOrForgedSegmentIsRefusedByNameBeforeAnyWork) {
   ASSERT_NE(forged.find(tag), std::string::npos);
   forged.replace(forged.find(tag), tag.size(), "segment 2/1000000000000 frames 0+1");
   dir.write("forged.mp4", forged);
-  r = run_toptrace(join + quoted(dir / "forged.mp4"));
+  r = run_toptrace(join + testing::shell_quoted(dir / "forged.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, (dir / "forged.mp4").string() + ": its segment tag")) << r.err;
   EXPECT_LT(r.peak_kib, 400 * 1024) << "a forged count must not make 10^12 of anything";
   EXPECT_FALSE(fs::exists(dir / "j.mp4"));
   // Merging onto an input, or into a folder, is refused before any work; the input stays.
   const std::string s1 = read_file(dir / "s1.mp4");
-  r = run_toptrace("merge " + quoted(dir / "s1.mp4") + " " + quoted(dir / "s1.mp4") + " " +
-                   quoted(dir / "s2.mp4"));
+  r = run_toptrace("merge " + testing::shell_quoted(dir / "s1.mp4") + " " +
+                   testing::shell_quoted(dir / "s1.mp4") + " " +
+                   testing::shell_quoted(dir / "s2.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "merge: " + (dir / "s1.mp4").string() + " is also an input"))
       << r.err;
   EXPECT_EQ(read_file(dir / "s1.mp4"), s1);
   fs::create_directories(dir / "folder.mp4");
-  r = run_toptrace("merge " + quoted(dir / "folder.mp4") + " " + quoted(dir / "s1.mp4") + " " +
-                   quoted(dir / "s2.mp4"));
+  r = run_toptrace("merge " + testing::shell_quoted(dir / "folder.mp4") + " " +
+                   testing::shell_quoted(dir / "s1.mp4") + " " +
+                   testing::shell_quoted(dir / "s2.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "is a folder, expected the joined MP4's file name")) << r.err;
 }
@@ -420,16 +429,22 @@ TEST(ReadBack, SigtermDuringASegmentLeavesNoSegment) {
 
 TEST(ReadBack, ARefusedRenderMakesNoFolderAndARerunLeavesNoStaleFrames) {
   const TempDir dir("readback-render");
-  const fs::path scene = kSource / "tests/sweep/data/small_scene.toml";
-  const RunResult refused = run_toptrace("render " + quoted(scene) + " -o " + quoted(dir / "out") +
-                                         " --max-memory 1M -q");
+  const fs::path scene = kSourceDir / "tests/sweep/data/small_scene.toml";
+  const RunResult refused =
+      run_toptrace("render " + testing::shell_quoted(scene) + " -o " +
+                   testing::shell_quoted(dir / "out") + " --max-memory 1M -q");
   EXPECT_EQ(refused.exit_code, 2) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "out")) << "a refused render made its output folder";
-  const std::string frames = " --frames frames --fps 10 -q -o " + quoted(dir / "out");
-  ASSERT_EQ(run_toptrace("render " + quoted(scene) + frames + " --duration 0.8").exit_code, 0);
+  const std::string frames =
+      " --frames frames --fps 10 -q -o " + testing::shell_quoted(dir / "out");
+  ASSERT_EQ(
+      run_toptrace("render " + testing::shell_quoted(scene) + frames + " --duration 0.8").exit_code,
+      0);
   ASSERT_TRUE(fs::exists(dir / "out/frames/frame_00008.png"));
   std::ofstream(dir / "out/frames/frame_00009.png") << "the user's, not a recorded frame";
-  ASSERT_EQ(run_toptrace("render " + quoted(scene) + frames + " --duration 0.4").exit_code, 0);
+  ASSERT_EQ(
+      run_toptrace("render " + testing::shell_quoted(scene) + frames + " --duration 0.4").exit_code,
+      0);
   EXPECT_TRUE(fs::exists(dir / "out/frames/frame_00004.png"));
   for (int k = 5; k <= 8; ++k)
     EXPECT_FALSE(fs::exists(dir / "out/frames" / ("frame_0000" + std::to_string(k) + ".png")))
@@ -438,7 +453,8 @@ TEST(ReadBack, ARefusedRenderMakesNoFolderAndARerunLeavesNoStaleFrames) {
   // A render onto its own scene file is refused.
   const fs::path copy = dir / "s.toml";
   fs::copy_file(scene, copy);
-  const RunResult onto = run_toptrace("render " + quoted(copy) + " --png " + quoted(copy));
+  const RunResult onto = run_toptrace("render " + testing::shell_quoted(copy) + " --png " +
+                                      testing::shell_quoted(copy));
   EXPECT_EQ(onto.exit_code, 2) << onto.err;
   EXPECT_TRUE(contains(onto.err, "is also an input")) << onto.err;
   EXPECT_EQ(read_file(copy), read_file(scene));
@@ -456,8 +472,9 @@ TEST(ReadBack, SweepFlagsAndSlurmVariablesThatContradictThemselvesAreRefused) {
         "SLURM_ARRAY_TASK_MAX=1",
         "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_MIN=0"}) {
     const std::string cmd = "env " + env + " '" + std::string(TOPTRACE_BIN) + "' sweep " +
-                            quoted(s.dir / "sweep.toml") + " -o " + quoted(s.out) + " -q 2>" +
-                            (s.dir / "err").string() + "; echo $? >" + (s.dir / "code").string();
+                            testing::shell_quoted(s.dir / "sweep.toml") + " -o " +
+                            testing::shell_quoted(s.out) + " -q 2>" + (s.dir / "err").string() +
+                            "; echo $? >" + (s.dir / "code").string();
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_EQ(read_file(s.dir / "code"), "2\n") << env << ": " << read_file(s.dir / "err");
     EXPECT_TRUE(contains(read_file(s.dir / "err"), "SLURM_ARRAY_TASK_"))
@@ -472,12 +489,12 @@ TEST(ReadBack, SweepFlagsAndSlurmVariablesThatContradictThemselvesAreRefused) {
                   "scene = \"small_scene.toml\"\ncombine = \"zip\"\n[vary]\n\"initial.theta_dot\" "
                   "= [" +
                       values + "]\n");
-  r = run_toptrace("sweep " + quoted(zip) + " --list");
+  r = run_toptrace("sweep " + testing::shell_quoted(zip) + " --list");
   EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 400);
   EXPECT_TRUE(contains(r.err, "expected at most 100000 jobs")) << r.err.substr(0, 400);
   const fs::path made = s.dir.write(
       "made.toml", "scene = \"small_scene.toml\"\n[vary]\n\"figure.kind\" = [\"video\"]\n");
-  r = run_toptrace("sweep " + quoted(made) + " --list");
+  r = run_toptrace("sweep " + testing::shell_quoted(made) + " --list");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   // [figure] is made by the sweep (the scene has none); its missing name is the sweep file's.
   EXPECT_TRUE(contains(r.err, made.string() + ":3:")) << r.err;

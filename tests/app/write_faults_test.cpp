@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "subprocess.hpp"
+#include "temp_dir.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -27,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Files = std::map<std::string, std::string>;  // relative path -> bytes
 
-const fs::path kSource = TOPTRACE_SOURCE_DIR;
+using testing::kSourceDir;
 
 // Every regular file under `dir`, by path relative to it.
 Files snapshot(const fs::path& dir) {
@@ -80,8 +81,8 @@ Run run_failing(const fs::path& work, const fs::path& out, const std::string& ar
 #ifdef TOPTRACE_SANITIZED
   env += " ASAN_OPTIONS=verify_asan_link_order=0";  // the shim is preloaded before ASan
 #endif
-  const std::string command = "cd '" + kSource.string() + "' && env " + env + " '" + TOPTRACE_BIN +
-                              "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const std::string command = "cd '" + kSourceDir.string() + "' && env " + env + " '" +
+                              TOPTRACE_BIN + "' " + args + " >/dev/null 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   Run r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -213,14 +214,6 @@ void expect_whole_after_faults(const TempDir& dir, const Case& c, bool interrupt
   restore(out, ref.before);
 }
 
-// Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
-std::string quoted(const fs::path& p) {
-  std::string text = "'";
-  text += p.string();
-  text += "'";
-  return text;
-}
-
 // A small scene with every kind of output: a still, an MP4 and its frames (5 frames, 64x48).
 fs::path write_scene(const TempDir& dir, const std::string& outputs) {
   return dir.write("in.toml",
@@ -237,7 +230,9 @@ TEST(WriteFaults, RenderOfAStillAVideoAndItsFrames) {
                                      "[[output]]\nkind = \"png\"\npath = \"still.png\"\n"
                                      "[[output]]\nkind = \"mp4\"\npath = \"video/v.mp4\"\n"
                                      "[[output]]\nkind = \"frames\"\npath = \"frames\"\n");
-  expect_whole_after_faults(dir, {"render " + quoted(scene) + " -o " + quoted(dir / "out") + " -q"},
+  expect_whole_after_faults(dir,
+                            {"render " + testing::shell_quoted(scene) + " -o " +
+                             testing::shell_quoted(dir / "out") + " -q"},
                             false);
 }
 
@@ -246,20 +241,22 @@ TEST(WriteFaults, RenderOfASegmentAndTheirMerge) {
   const fs::path scene = write_scene(dir, "");
   // 41 frames at 10 fps in GOPs of 20: three GOPs, two segments.
   const std::string flags = " --duration 4 --fps 10 -q";
-  const Case segment{"render " + quoted(scene) + " --mp4 " + quoted(dir / "out" / "seg1.mp4") +
-                     " --segment 1/2" + flags};
+  const Case segment{"render " + testing::shell_quoted(scene) + " --mp4 " +
+                     testing::shell_quoted(dir / "out" / "seg1.mp4") + " --segment 1/2" + flags};
   expect_whole_after_faults(dir, segment);
   fs::create_directories(dir / "in");
   for (int i = 1; i <= 2; ++i)
-    ASSERT_EQ(run_toptrace("render " + quoted(scene) + " --mp4 " +
-                           quoted(dir / "in" / ("seg" + std::to_string(i) + ".mp4")) +
-                           " --segment " + std::to_string(i) + "/2" + flags)
-                  .exit_code,
-              0);
+    ASSERT_EQ(
+        run_toptrace("render " + testing::shell_quoted(scene) + " --mp4 " +
+                     testing::shell_quoted(dir / "in" / ("seg" + std::to_string(i) + ".mp4")) +
+                     " --segment " + std::to_string(i) + "/2" + flags)
+            .exit_code,
+        0);
   fs::remove_all(dir / "out");
   fs::create_directories(dir / "out");
-  const Case merge{"merge -q " + quoted(dir / "out" / "joined.mp4") + " " +
-                   quoted(dir / "in" / "seg1.mp4") + " " + quoted(dir / "in" / "seg2.mp4")};
+  const Case merge{"merge -q " + testing::shell_quoted(dir / "out" / "joined.mp4") + " " +
+                   testing::shell_quoted(dir / "in" / "seg1.mp4") + " " +
+                   testing::shell_quoted(dir / "in" / "seg2.mp4")};
   expect_whole_after_faults(dir, merge);
 }
 
@@ -269,7 +266,8 @@ TEST(WriteFaults, SweepJobsAndTheirMerge) {
   const fs::path sweep =
       dir.write("sweep.toml",
                 "scene = \"in.toml\"\n[vary]\n\"initial.omega3\" = [\"1 rev/s\", \"10 rev/s\"]\n");
-  const std::string base = "sweep " + quoted(sweep) + " -o " + quoted(dir / "out");
+  const std::string base =
+      "sweep " + testing::shell_quoted(sweep) + " -o " + testing::shell_quoted(dir / "out");
   expect_whole_after_faults(dir, {base + " -q"});
   ASSERT_EQ(run_toptrace(base + " -q").exit_code, 0);  // the jobs, for the merge
   expect_whole_after_faults(dir, {base + " --merge"});
@@ -279,9 +277,9 @@ TEST(WriteFaults, SweepJobsAndTheirMerge) {
 void pictures(const TempDir& dir) {
   const fs::path scene = write_scene(dir, "");
   for (const char* at : {"0.1", "0.3"})
-    ASSERT_EQ(run_toptrace("render " + quoted(scene) + " --png " +
-                           quoted(dir / "figs" / (std::string("at") + at + ".png")) + " --at " +
-                           at + " -q")
+    ASSERT_EQ(run_toptrace("render " + testing::shell_quoted(scene) + " --png " +
+                           testing::shell_quoted(dir / "figs" / (std::string("at") + at + ".png")) +
+                           " --at " + at + " -q")
                   .exit_code,
               0);
 }
@@ -290,44 +288,48 @@ TEST(WriteFaults, HashRecordCheckReportAndCompare) {
   const TempDir dir("faults-hash");
   fs::create_directories(dir / "figs");
   pictures(dir);
-  const Case record{"hash --record " + quoted(dir / "out" / "lib.json") + " " +
-                    quoted(dir / "figs")};
+  const Case record{"hash --record " + testing::shell_quoted(dir / "out" / "lib.json") + " " +
+                    testing::shell_quoted(dir / "figs")};
   expect_whole_after_faults(dir, record);
-  ASSERT_EQ(run_toptrace("hash --record " + quoted(dir / "lib.json") + " " + quoted(dir / "figs"))
+  ASSERT_EQ(run_toptrace("hash --record " + testing::shell_quoted(dir / "lib.json") + " " +
+                         testing::shell_quoted(dir / "figs"))
                 .exit_code,
             0);
   fs::remove(dir / "figs" / "at0.1.png");  // one entry missing, one new: the report shows both
   fs::copy_file(dir / "figs" / "at0.3.png", dir / "figs" / "new.png");
   fs::remove_all(dir / "out");
-  const Case check{"hash --check " + quoted(dir / "lib.json") + " " + quoted(dir / "figs") +
-                       " --report " + quoted(dir / "out" / "report"),
+  const Case check{"hash --check " + testing::shell_quoted(dir / "lib.json") + " " +
+                       testing::shell_quoted(dir / "figs") + " --report " +
+                       testing::shell_quoted(dir / "out" / "report"),
                    1};
   expect_whole_after_faults(dir, check);
   fs::remove_all(dir / "out");
-  expect_whole_after_faults(
-      dir,
-      {"hash --compare " + quoted(dir / "figs" / "at0.3.png") + " " +
-       quoted(dir / "figs" / "new.png") + " --diff " + quoted(dir / "out" / "diff.png")},
-      false);
+  expect_whole_after_faults(dir,
+                            {"hash --compare " + testing::shell_quoted(dir / "figs" / "at0.3.png") +
+                             " " + testing::shell_quoted(dir / "figs" / "new.png") + " --diff " +
+                             testing::shell_quoted(dir / "out" / "diff.png")},
+                            false);
 }
 
 TEST(WriteFaults, SimulateAndTable1) {
   const TempDir dir("faults-simulate");
   const fs::path scene = write_scene(dir, "");
-  const Case simulate{"simulate " + quoted(scene) + " --dt 0.001 -o " +
-                      quoted(dir / "out" / "s.csv")};
+  const Case simulate{"simulate " + testing::shell_quoted(scene) + " --dt 0.001 -o " +
+                      testing::shell_quoted(dir / "out" / "s.csv")};
   expect_whole_after_faults(dir, simulate);
   fs::remove_all(dir / "out");
-  expect_whole_after_faults(dir, {"table1 -o " + quoted(dir / "out" / "t.md")}, false);
+  expect_whole_after_faults(dir, {"table1 -o " + testing::shell_quoted(dir / "out" / "t.md")},
+                            false);
 }
 
 // One plot figure (PNG, PDF, SVG and CSV through Cairo and the writer), Table 1, the page.
 TEST(WriteFaults, AFigureSet) {
   const TempDir dir("faults-figures");
   fs::create_directories(dir / "scenes");
-  fs::copy_file(kSource / "scenes/paper/fig-frequency-a.toml", dir / "scenes/fig-frequency-a.toml");
-  const Case figures{"figures --scenes " + quoted(dir / "scenes") + " -o " + quoted(dir / "out") +
-                     " --quiet"};
+  fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml",
+                dir / "scenes/fig-frequency-a.toml");
+  const Case figures{"figures --scenes " + testing::shell_quoted(dir / "scenes") + " -o " +
+                     testing::shell_quoted(dir / "out") + " --quiet"};
   expect_whole_after_faults(dir, figures);
 }
 

@@ -42,7 +42,7 @@ std::vector<std::string> frame_names(int n) {
 }
 
 // A folder's listing: the frames and the record of them (util/file_record.hpp), which sorts first.
-std::vector<std::string> recorded(std::vector<std::string> names) {
+std::vector<std::string> with_record(std::vector<std::string> names) {
   names.insert(names.begin(), FileRecord::kFileName);
   return names;
 }
@@ -96,7 +96,7 @@ TEST(PngSequenceSink, FramesOnSeveralThreadsArriveInOrderAndExact) {
   arrived.push_back(FileRecord::kFileName);                 // and their record, when all are
   EXPECT_EQ(log.names(), arrived);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"frames"});
-  EXPECT_EQ(TempDir::entries_of(folder), recorded(frame_names(kFrames)));  // no temporaries left
+  EXPECT_EQ(TempDir::entries_of(folder), with_record(frame_names(kFrames)));  // no temporaries left
   for (int k = 0; k < kFrames; ++k) {
     const Image back = read_png(folder / PngSequenceSink::frame_name(k));
     EXPECT_TRUE(back.rgba == frame(k).rgba) << "frame " << k;
@@ -180,8 +180,8 @@ TEST(PngSequenceSink, WriteErrorMidSequenceReachesTheCallerAndLeavesNoGap) {
   EXPECT_NE(message.find((folder / PngSequenceSink::frame_name(7)).string()), std::string::npos)
       << message;
   EXPECT_EQ(written, 7);
-  std::vector<std::string> expected = recorded(frame_names(8));  // 0..6 and the blocking "7"
-  EXPECT_EQ(TempDir::entries_of(folder), expected);              // nothing after it, no temporaries
+  std::vector<std::string> expected = with_record(frame_names(8));  // 0..6 and the blocking "7"
+  EXPECT_EQ(TempDir::entries_of(folder), expected);  // nothing after it, no temporaries
   for (int k = 0; k < 7; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -203,7 +203,7 @@ TEST(PngSequenceSink, SigintKeepsWholeFilesOnly) {
     kept = sink.frames_written();
   }
   EXPECT_EQ(kept, kInterruptAfter);
-  EXPECT_EQ(TempDir::entries_of(folder), recorded(frame_names(kInterruptAfter)));
+  EXPECT_EQ(TempDir::entries_of(folder), with_record(frame_names(kInterruptAfter)));
   for (int k = 0; k < kInterruptAfter; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -219,7 +219,7 @@ TEST(PngSequenceSink, AbortKeepsAGaplessRunOfWholeFiles) {
     kept = sink.frames_written();
     EXPECT_THROW(sink.write(frame(30)), RuntimeError);
   }
-  EXPECT_EQ(TempDir::entries_of(folder), recorded(frame_names(static_cast<int>(kept))));
+  EXPECT_EQ(TempDir::entries_of(folder), with_record(frame_names(static_cast<int>(kept))));
   for (int k = 0; k < kept; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -247,7 +247,7 @@ TEST(PngSequenceSink, ARerunWithFewerFramesRemovesTheStaleFramesItRecorded) {
     for (int k = 0; k < 4; ++k) sink.write(frame(k + 100));
     sink.finish();
   }
-  std::vector<std::string> expected = recorded(frame_names(4));
+  std::vector<std::string> expected = with_record(frame_names(4));
   expected.push_back(PngSequenceSink::frame_name(12));
   EXPECT_EQ(TempDir::entries_of(folder), expected);
   const FileRecord record(folder, folder);

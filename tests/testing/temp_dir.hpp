@@ -62,6 +62,16 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
+// Whether `piece` occurs in `text` (an expected message, a line of a page).
+inline bool contains(const std::string& text, const std::string& piece) {
+  return text.find(piece) != std::string::npos;
+}
+
+#ifdef TOPTRACE_SOURCE_DIR
+// The repository's root, where tests find the shipped scenes and their data.
+inline const std::filesystem::path kSourceDir = TOPTRACE_SOURCE_DIR;
+#endif
+
 // A path in single quotes for a shell command line (the tests' paths hold no quote).
 inline std::string shell_quoted(const std::filesystem::path& p) {
   std::string q = "'";  // (not "'" + p.string() + "'": GCC 12's false -Wrestrict warning)

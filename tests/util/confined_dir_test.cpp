@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-std::string refusal(const fs::path& path, const fs::path& root) {
+std::string atomic_file_refusal(const fs::path& path, const fs::path& root) {
   try {
     AtomicFile file(path, root);
   } catch (const InputError& e) {
@@ -51,7 +51,7 @@ TEST(ConfinedDir, ALinkedFolderInsideTheRootIsRefused) {
   fs::create_directories(dir / "out");
   fs::create_directories(dir / "elsewhere");
   fs::create_directory_symlink(dir / "elsewhere", dir / "out" / "link");
-  const std::string e = refusal(dir / "out" / "link" / "escape.png", dir / "out");
+  const std::string e = atomic_file_refusal(dir / "out" / "link" / "escape.png", dir / "out");
   EXPECT_NE(e.find("refusing to write through the symbolic link " +
                    (dir / "out" / "link").string() + " (-> " + (dir / "elsewhere").string() + ")"),
             std::string::npos)
@@ -64,7 +64,7 @@ TEST(ConfinedDir, ALinkedFileIsRefusedAndItsTargetUntouched) {
   fs::create_directories(dir / "out");
   std::ofstream(dir / "target.png") << "precious";
   fs::create_symlink(dir / "target.png", dir / "out" / "escape.png");
-  const std::string e = refusal(dir / "out" / "escape.png", dir / "out");
+  const std::string e = atomic_file_refusal(dir / "out" / "escape.png", dir / "out");
   EXPECT_NE(e.find("refusing to write through the symbolic link"), std::string::npos) << e;
   EXPECT_EQ(contents(dir / "target.png"), "precious");
 }
@@ -105,7 +105,7 @@ TEST(ConfinedDir, AFileSwappedForALinkAfterTheCheckIsReplacedNotFollowed) {
 TEST(ConfinedDir, PathsOutsideTheRootAreRefused) {
   const TempDir dir("confined-outside");
   fs::create_directories(dir / "out");
-  const std::string e = refusal(dir / "other.txt", dir / "out");
+  const std::string e = atomic_file_refusal(dir / "other.txt", dir / "out");
   EXPECT_NE(e.find("not inside the output folder"), std::string::npos) << e;
 }
 
