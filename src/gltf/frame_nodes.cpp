@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "viz/placement.hpp"
+#include "viz/shape_transforms.hpp"
 
 namespace toptrace::gltf {
 namespace {

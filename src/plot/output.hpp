@@ -24,7 +24,7 @@ struct WriteOptions {
   std::string pdf_creation_date = "2000-01-01T00:00:00Z";  // ISO 8601, written into the PDF
   // The output folder the files are confined to (util/atomic_file.hpp): no symbolic link inside
   // it is followed. Empty: the stem as given.
-  std::filesystem::path confined_to;
+  std::filesystem::path confined_to = {};
 };
 
 // Writes STEM.png, STEM.pdf and/or STEM.svg (the extension is appended to the stem), each

@@ -40,7 +40,7 @@ RunResult run_under(const std::string& prefix, const std::string& args) {
   return r;
 }
 
-using testing::contains;
+using toptrace::testing::contains;
 
 // An awakened cone, animated at 10 fps for `seconds` of simulated time at half speed.
 std::string animated_scene(const std::string& size, double seconds, const std::string& extra) {

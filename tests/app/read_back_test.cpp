@@ -24,8 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-using testing::contains;
-using testing::kSourceDir;
+using toptrace::testing::contains;
+using toptrace::testing::kSourceDir;
 
 // The small sweep of tests/sweep/data, two jobs, run into DIR/out.
 struct Sweep {
@@ -38,8 +38,8 @@ struct Sweep {
               "\"10 rev/s\"]\n");
   }
   RunResult run(const std::string& flags = " -q") const {
-    return run_toptrace("sweep " + testing::shell_quoted(dir / "sweep.toml") + " -o " +
-                        testing::shell_quoted(out) + flags);
+    return run_toptrace("sweep " + toptrace::testing::shell_quoted(dir / "sweep.toml") + " -o " +
+                        toptrace::testing::shell_quoted(out) + flags);
   }
   fs::path result(int job) const { return out / ("job-000" + std::to_string(job)) / "result.json"; }
 };
@@ -137,12 +137,13 @@ std::pair<std::string, std::string> sigterm_once_written(const TempDir& dir,
                                                          const std::string& args,
                                                          const fs::path& folder,
                                                          const std::string& temp) {
-  const std::string cmd =
-      "cd " + testing::shell_quoted(kSourceDir) + " && ('" + std::string(TOPTRACE_BIN) + "' " +
-      args + " 2>" + testing::shell_quoted(dir / "err") + " & pid=$!; for i in $(seq 600); do ls " +
-      testing::shell_quoted(folder) + " | grep -q '" + temp +
-      "' && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >" +
-      testing::shell_quoted(dir / "code") + ")";
+  const std::string cmd = "cd " + toptrace::testing::shell_quoted(kSourceDir) + " && ('" +
+                          std::string(TOPTRACE_BIN) + "' " + args + " 2>" +
+                          toptrace::testing::shell_quoted(dir / "err") +
+                          " & pid=$!; for i in $(seq 600); do ls " +
+                          toptrace::testing::shell_quoted(folder) + " | grep -q '" + temp +
+                          "' && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >" +
+                          toptrace::testing::shell_quoted(dir / "code") + ")";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   return {read_file(dir / "code"), read_file(dir / "err")};
 }
@@ -162,8 +163,8 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
     const TempDir dir("readback-figure-name");
     const fs::path scenes =
         one_figure(dir, "name = \"fig-frequency-a\"", "name = \"" + name + "\"");
-    const RunResult r = run_toptrace("figures --scenes " + testing::shell_quoted(scenes) + " -o " +
-                                     testing::shell_quoted(dir / "out") + " -q");
+    const RunResult r = run_toptrace("figures --scenes " + toptrace::testing::shell_quoted(scenes) +
+                                     " -o " + toptrace::testing::shell_quoted(dir / "out") + " -q");
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "fig-frequency-a.toml: figure.name: found \"" + name +
                                     "\", the name of the figure set's own " + name + "."))
@@ -173,8 +174,8 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
   const TempDir dir("readback-figure-long");
   const fs::path scenes =
       one_figure(dir, "name = \"fig-frequency-a\"", "name = \"" + std::string(300, 'a') + "\"");
-  const RunResult r = run_toptrace("figures --scenes " + testing::shell_quoted(scenes) + " -o " +
-                                   testing::shell_quoted(dir / "out") + " -q");
+  const RunResult r = run_toptrace("figures --scenes " + toptrace::testing::shell_quoted(scenes) +
+                                   " -o " + toptrace::testing::shell_quoted(dir / "out") + " -q");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "figure.name: found \"aaaa")) << r.err;
   EXPECT_TRUE(contains(r.err, "(300 characters), expected a file stem of 1 to 100 characters"))
@@ -194,8 +195,8 @@ TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesNoPage) {
         std::pair{"size = \"1280x720\"", "size = \"320x240\""}, std::pair{"fps = 60", "fps = 30"}})
     video.replace(video.find(from), std::string(from).size(), to);
   std::ofstream(dir / "scenes/video-sleeping.toml") << video;
-  const std::string args = "figures --scenes " + testing::shell_quoted(dir / "scenes") + " -o " +
-                           testing::shell_quoted(dir / "out") + " --quiet";
+  const std::string args = "figures --scenes " + toptrace::testing::shell_quoted(dir / "scenes") +
+                           " -o " + toptrace::testing::shell_quoted(dir / "out") + " --quiet";
   ASSERT_EQ(run_toptrace(args).exit_code, 0);
   ASSERT_TRUE(fs::exists(dir / "out" / "index.html"));
   const std::string whole = read_file(dir / "out" / "sleeping.mp4");
@@ -214,19 +215,24 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
   const fs::path figs = dir / "figs";
   fs::create_directories(figs);
   const fs::path scene = kSourceDir / "tests/sweep/data/small_scene.toml";
-  ASSERT_EQ(run_toptrace("render " + testing::shell_quoted(scene) + " --png " +
-                         testing::shell_quoted(figs / "a.png") + " -q")
+  ASSERT_EQ(run_toptrace("render " + toptrace::testing::shell_quoted(scene) + " --png " +
+                         toptrace::testing::shell_quoted(figs / "a.png") + " -q")
                 .exit_code,
             0);
   std::ofstream(figs / "notes.diff.png") << "the user's";  // named like a report file
-  const std::string lib = testing::shell_quoted(dir / "lib.json");
-  ASSERT_EQ(run_toptrace("hash --record " + lib + " " + testing::shell_quoted(figs)).exit_code, 2)
+  const std::string lib = toptrace::testing::shell_quoted(dir / "lib.json");
+  ASSERT_EQ(
+      run_toptrace("hash --record " + lib + " " + toptrace::testing::shell_quoted(figs)).exit_code,
+      2)
       << "notes.diff.png is no PNG";
   fs::remove(figs / "notes.diff.png");
-  ASSERT_EQ(run_toptrace("hash --record " + lib + " " + testing::shell_quoted(figs)).exit_code, 0);
+  ASSERT_EQ(
+      run_toptrace("hash --record " + lib + " " + toptrace::testing::shell_quoted(figs)).exit_code,
+      0);
   media::write_png(figs / "notes.diff.png", media::read_png(figs / "a.png"));
-  const RunResult same = run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) +
-                                      " --report " + testing::shell_quoted(figs));
+  const RunResult same =
+      run_toptrace("hash --check " + lib + " " + toptrace::testing::shell_quoted(figs) +
+                   " --report " + toptrace::testing::shell_quoted(figs));
   EXPECT_EQ(same.exit_code, 2) << same.err;
   EXPECT_TRUE(contains(same.err, "--report: " + figs.string() + " is a folder being checked"))
       << same.err;
@@ -235,8 +241,9 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
   const fs::path mine = dir / "mine";
   fs::create_directories(mine);
   std::ofstream(mine / "index.html") << "my page";
-  const RunResult foreign = run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) +
-                                         " --report " + testing::shell_quoted(mine));
+  const RunResult foreign =
+      run_toptrace("hash --check " + lib + " " + toptrace::testing::shell_quoted(figs) +
+                   " --report " + toptrace::testing::shell_quoted(mine));
   EXPECT_EQ(foreign.exit_code, 2) << foreign.err;
   EXPECT_TRUE(contains(foreign.err,
                        "holds files with a report's names that no report of "
@@ -245,14 +252,14 @@ TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {
   EXPECT_EQ(read_file(mine / "index.html"), "my page");
   // A report folder of its own is written, and a second report replaces only its own files.
   const fs::path report = dir / "report";
-  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) + " --report " +
-                         testing::shell_quoted(report))
+  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + toptrace::testing::shell_quoted(figs) +
+                         " --report " + toptrace::testing::shell_quoted(report))
                 .exit_code,
             1);  // notes.diff.png is new
   EXPECT_TRUE(fs::exists(report / "notes.diff.png.result.png"));
   fs::remove(figs / "notes.diff.png");
-  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + testing::shell_quoted(figs) + " --report " +
-                         testing::shell_quoted(report))
+  EXPECT_EQ(run_toptrace("hash --check " + lib + " " + toptrace::testing::shell_quoted(figs) +
+                         " --report " + toptrace::testing::shell_quoted(report))
                 .exit_code,
             0);
   EXPECT_FALSE(fs::exists(report / "notes.diff.png.result.png"));  // the old report's, removed
@@ -265,12 +272,13 @@ TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   // The folder recorded is itself named like the library's thumbnails: refused, kept.
   const fs::path originals = dir / "lib.thumbs";
   fs::create_directories(originals);
-  ASSERT_EQ(run_toptrace("render " + testing::shell_quoted(scene) + " --png " +
-                         testing::shell_quoted(originals / "a.png") + " -q")
+  ASSERT_EQ(run_toptrace("render " + toptrace::testing::shell_quoted(scene) + " --png " +
+                         toptrace::testing::shell_quoted(originals / "a.png") + " -q")
                 .exit_code,
             0);
-  const RunResult named = run_toptrace("hash --record " + testing::shell_quoted(dir / "lib.json") +
-                                       " " + testing::shell_quoted(originals));
+  const RunResult named =
+      run_toptrace("hash --record " + toptrace::testing::shell_quoted(dir / "lib.json") + " " +
+                   toptrace::testing::shell_quoted(originals));
   EXPECT_EQ(named.exit_code, 2) << named.err;
   EXPECT_TRUE(contains(named.err, "is the library's thumbnail folder")) << named.err;
   EXPECT_TRUE(fs::exists(originals / "a.png"));
@@ -278,8 +286,8 @@ TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   const fs::path figs = dir / "figs";
   fs::create_directories(figs);
   fs::copy_file(originals / "a.png", figs / "a.png");
-  ASSERT_EQ(run_toptrace("hash --record " + testing::shell_quoted(dir / "lib.json") + " " +
-                         testing::shell_quoted(figs))
+  ASSERT_EQ(run_toptrace("hash --record " + toptrace::testing::shell_quoted(dir / "lib.json") +
+                         " " + toptrace::testing::shell_quoted(figs))
                 .exit_code,
             0);
   EXPECT_TRUE(fs::exists(originals / "a.png"));
@@ -288,8 +296,8 @@ TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   fs::create_directories(elsewhere);
   fs::create_directory_symlink(elsewhere, dir / "other.thumbs");
   const RunResult linked =
-      run_toptrace("hash --record " + testing::shell_quoted(dir / "other.json") + " " +
-                   testing::shell_quoted(figs));
+      run_toptrace("hash --record " + toptrace::testing::shell_quoted(dir / "other.json") + " " +
+                   toptrace::testing::shell_quoted(figs));
   EXPECT_EQ(linked.exit_code, 2) << linked.err;
   EXPECT_TRUE(contains(
       linked.err, "refusing to write through the symbolic link " + (dir / "other.thumbs").string()))
@@ -298,8 +306,9 @@ TEST(ReadBack, RecordingNeverRemovesOrWritesThroughWhatIsNotTheLibrarys) {
   EXPECT_FALSE(fs::exists(dir / "other.json"));
   // A file that is not a library is not replaced by one.
   std::ofstream(dir / "data.json") << "{\"mine\": true}\n";
-  const RunResult json = run_toptrace("hash --record " + testing::shell_quoted(dir / "data.json") +
-                                      " " + testing::shell_quoted(figs));
+  const RunResult json =
+      run_toptrace("hash --record " + toptrace::testing::shell_quoted(dir / "data.json") + " " +
+                   toptrace::testing::shell_quoted(figs));
   EXPECT_EQ(json.exit_code, 2) << json.err;
   EXPECT_TRUE(contains(json.err, "--record replaces only a hash library")) << json.err;
   EXPECT_EQ(read_file(dir / "data.json"), "{\"mine\": true}\n");
@@ -309,14 +318,15 @@ TEST(ReadBack, AForgedHashLibraryIsRefusedByKey) {
   const TempDir dir("readback-library");
   const fs::path figs = dir / "figs";
   fs::create_directories(figs);
-  ASSERT_EQ(run_toptrace("render " +
-                         testing::shell_quoted(kSourceDir / "tests/sweep/data/small_scene.toml") +
-                         " --png " + testing::shell_quoted(figs / "a.png") + " -q")
+  ASSERT_EQ(run_toptrace(
+                "render " +
+                toptrace::testing::shell_quoted(kSourceDir / "tests/sweep/data/small_scene.toml") +
+                " --png " + toptrace::testing::shell_quoted(figs / "a.png") + " -q")
                 .exit_code,
             0);
   const fs::path lib = dir / "lib.json";
-  ASSERT_EQ(run_toptrace("hash --record " + testing::shell_quoted(lib) + " " +
-                         testing::shell_quoted(figs))
+  ASSERT_EQ(run_toptrace("hash --record " + toptrace::testing::shell_quoted(lib) + " " +
+                         toptrace::testing::shell_quoted(figs))
                 .exit_code,
             0);
   const Json good = Json::parse(read_file(lib));
@@ -333,9 +343,9 @@ TEST(ReadBack, AForgedHashLibraryIsRefusedByKey) {
     Json forged = good;
     forged["entries"]["a.png"]["baselines"][0][c.key] = c.value;
     std::ofstream(lib) << forged.dump(2);
-    const RunResult r = run_toptrace("hash --check " + testing::shell_quoted(lib) + " " +
-                                     testing::shell_quoted(figs) + " --report " +
-                                     testing::shell_quoted(dir / "report"));
+    const RunResult r = run_toptrace("hash --check " + toptrace::testing::shell_quoted(lib) + " " +
+                                     toptrace::testing::shell_quoted(figs) + " --report " +
+                                     toptrace::testing::shell_quoted(dir / "report"));
     EXPECT_EQ(r.exit_code, 2) << c.value << "\n" << r.err;
     EXPECT_TRUE(contains(r.err, lib.string() + ": ")) << r.err;
     EXPECT_TRUE(contains(r.err, c.says)) << r.err;
@@ -345,8 +355,9 @@ TEST(ReadBack, AForgedHashLibraryIsRefusedByKey) {
 
 // The small scene at 30 fps for `seconds`: 30 s + 1 frames, GOPs of 60.
 std::string render_args(const fs::path& mp4, double seconds) {
-  return "render " + testing::shell_quoted(kSourceDir / "tests/sweep/data/small_scene.toml") +
-         " --mp4 " + testing::shell_quoted(mp4) + " --fps 30 --duration " +
+  return "render " +
+         toptrace::testing::shell_quoted(kSourceDir / "tests/sweep/data/small_scene.toml") +
+         " --mp4 " + toptrace::testing::shell_quoted(mp4) + " --fps 30 --duration " +
          std::to_string(seconds) + " -q";
 }
 
@@ -359,9 +370,9 @@ TEST(ReadBack, SegmentsWhoseLastGopIsALoneFrameAreJoined) {
                            " --segment " + std::to_string(i) + "/2")
                   .exit_code,
               0);
-  const RunResult m = run_toptrace("merge " + testing::shell_quoted(dir / "j.mp4") + " " +
-                                   testing::shell_quoted(dir / "s1.mp4") + " " +
-                                   testing::shell_quoted(dir / "s2.mp4"));
+  const RunResult m = run_toptrace("merge " + toptrace::testing::shell_quoted(dir / "j.mp4") + " " +
+                                   toptrace::testing::shell_quoted(dir / "s1.mp4") + " " +
+                                   toptrace::testing::shell_quoted(dir / "s2.mp4"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_TRUE(contains(m.err, "(2 segments, 121 frames, 4.033 s)")) << m.err;
   const auto whole = media::testing::decode_mp4(dir / "whole.mp4");
@@ -379,11 +390,11 @@ TEST(ReadBack, ATruncatedOrForgedSegmentIsRefusedByNameBeforeAnyWork) {
                   .exit_code,
               0);
   const std::string s2 = read_file(dir / "s2.mp4");
-  const std::string join = "merge " + testing::shell_quoted(dir / "j.mp4") + " " +
-                           testing::shell_quoted(dir / "s1.mp4") + " ";
+  const std::string join = "merge " + toptrace::testing::shell_quoted(dir / "j.mp4") + " " +
+                           toptrace::testing::shell_quoted(dir / "s1.mp4") + " ";
   // Its last bytes cut off: the index (moov, at the front) is whole, the data is not.
   dir.write("cut.mp4", s2.substr(0, s2.size() - 100));
-  RunResult r = run_toptrace(join + testing::shell_quoted(dir / "cut.mp4"));
+  RunResult r = run_toptrace(join + toptrace::testing::shell_quoted(dir / "cut.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, (dir / "cut.mp4").string() + ": segment 2/2 is not whole")) << r.err;
   EXPECT_FALSE(fs::exists(dir / "j.mp4"));
@@ -393,24 +404,24 @@ TEST(ReadBack, ATruncatedOrForgedSegmentIsRefusedByNameBeforeAnyWork) {
   ASSERT_NE(forged.find(tag), std::string::npos);
   forged.replace(forged.find(tag), tag.size(), "segment 2/1000000000000 frames 0+1");
   dir.write("forged.mp4", forged);
-  r = run_toptrace(join + testing::shell_quoted(dir / "forged.mp4"));
+  r = run_toptrace(join + toptrace::testing::shell_quoted(dir / "forged.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, (dir / "forged.mp4").string() + ": its segment tag")) << r.err;
   EXPECT_LT(r.peak_kib, 400 * 1024) << "a forged count must not make 10^12 of anything";
   EXPECT_FALSE(fs::exists(dir / "j.mp4"));
   // Merging onto an input, or into a folder, is refused before any work; the input stays.
   const std::string s1 = read_file(dir / "s1.mp4");
-  r = run_toptrace("merge " + testing::shell_quoted(dir / "s1.mp4") + " " +
-                   testing::shell_quoted(dir / "s1.mp4") + " " +
-                   testing::shell_quoted(dir / "s2.mp4"));
+  r = run_toptrace("merge " + toptrace::testing::shell_quoted(dir / "s1.mp4") + " " +
+                   toptrace::testing::shell_quoted(dir / "s1.mp4") + " " +
+                   toptrace::testing::shell_quoted(dir / "s2.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "merge: " + (dir / "s1.mp4").string() + " is also an input"))
       << r.err;
   EXPECT_EQ(read_file(dir / "s1.mp4"), s1);
   fs::create_directories(dir / "folder.mp4");
-  r = run_toptrace("merge " + testing::shell_quoted(dir / "folder.mp4") + " " +
-                   testing::shell_quoted(dir / "s1.mp4") + " " +
-                   testing::shell_quoted(dir / "s2.mp4"));
+  r = run_toptrace("merge " + toptrace::testing::shell_quoted(dir / "folder.mp4") + " " +
+                   toptrace::testing::shell_quoted(dir / "s1.mp4") + " " +
+                   toptrace::testing::shell_quoted(dir / "s2.mp4"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "is a folder, expected the joined MP4's file name")) << r.err;
 }
@@ -431,19 +442,21 @@ TEST(ReadBack, ARefusedRenderMakesNoFolderAndARerunLeavesNoStaleFrames) {
   const TempDir dir("readback-render");
   const fs::path scene = kSourceDir / "tests/sweep/data/small_scene.toml";
   const RunResult refused =
-      run_toptrace("render " + testing::shell_quoted(scene) + " -o " +
-                   testing::shell_quoted(dir / "out") + " --max-memory 1M -q");
+      run_toptrace("render " + toptrace::testing::shell_quoted(scene) + " -o " +
+                   toptrace::testing::shell_quoted(dir / "out") + " --max-memory 1M -q");
   EXPECT_EQ(refused.exit_code, 2) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "out")) << "a refused render made its output folder";
   const std::string frames =
-      " --frames frames --fps 10 -q -o " + testing::shell_quoted(dir / "out");
+      " --frames frames --fps 10 -q -o " + toptrace::testing::shell_quoted(dir / "out");
   ASSERT_EQ(
-      run_toptrace("render " + testing::shell_quoted(scene) + frames + " --duration 0.8").exit_code,
+      run_toptrace("render " + toptrace::testing::shell_quoted(scene) + frames + " --duration 0.8")
+          .exit_code,
       0);
   ASSERT_TRUE(fs::exists(dir / "out/frames/frame_00008.png"));
   std::ofstream(dir / "out/frames/frame_00009.png") << "the user's, not a recorded frame";
   ASSERT_EQ(
-      run_toptrace("render " + testing::shell_quoted(scene) + frames + " --duration 0.4").exit_code,
+      run_toptrace("render " + toptrace::testing::shell_quoted(scene) + frames + " --duration 0.4")
+          .exit_code,
       0);
   EXPECT_TRUE(fs::exists(dir / "out/frames/frame_00004.png"));
   for (int k = 5; k <= 8; ++k)
@@ -453,8 +466,8 @@ TEST(ReadBack, ARefusedRenderMakesNoFolderAndARerunLeavesNoStaleFrames) {
   // A render onto its own scene file is refused.
   const fs::path copy = dir / "s.toml";
   fs::copy_file(scene, copy);
-  const RunResult onto = run_toptrace("render " + testing::shell_quoted(copy) + " --png " +
-                                      testing::shell_quoted(copy));
+  const RunResult onto = run_toptrace("render " + toptrace::testing::shell_quoted(copy) +
+                                      " --png " + toptrace::testing::shell_quoted(copy));
   EXPECT_EQ(onto.exit_code, 2) << onto.err;
   EXPECT_TRUE(contains(onto.err, "is also an input")) << onto.err;
   EXPECT_EQ(read_file(copy), read_file(scene));
@@ -472,9 +485,9 @@ TEST(ReadBack, SweepFlagsAndSlurmVariablesThatContradictThemselvesAreRefused) {
         "SLURM_ARRAY_TASK_MAX=1",
         "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_MIN=0"}) {
     const std::string cmd = "env " + env + " '" + std::string(TOPTRACE_BIN) + "' sweep " +
-                            testing::shell_quoted(s.dir / "sweep.toml") + " -o " +
-                            testing::shell_quoted(s.out) + " -q 2>" + (s.dir / "err").string() +
-                            "; echo $? >" + (s.dir / "code").string();
+                            toptrace::testing::shell_quoted(s.dir / "sweep.toml") + " -o " +
+                            toptrace::testing::shell_quoted(s.out) + " -q 2>" +
+                            (s.dir / "err").string() + "; echo $? >" + (s.dir / "code").string();
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_EQ(read_file(s.dir / "code"), "2\n") << env << ": " << read_file(s.dir / "err");
     EXPECT_TRUE(contains(read_file(s.dir / "err"), "SLURM_ARRAY_TASK_"))
@@ -489,12 +502,12 @@ TEST(ReadBack, SweepFlagsAndSlurmVariablesThatContradictThemselvesAreRefused) {
                   "scene = \"small_scene.toml\"\ncombine = \"zip\"\n[vary]\n\"initial.theta_dot\" "
                   "= [" +
                       values + "]\n");
-  r = run_toptrace("sweep " + testing::shell_quoted(zip) + " --list");
+  r = run_toptrace("sweep " + toptrace::testing::shell_quoted(zip) + " --list");
   EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 400);
   EXPECT_TRUE(contains(r.err, "expected at most 100000 jobs")) << r.err.substr(0, 400);
   const fs::path made = s.dir.write(
       "made.toml", "scene = \"small_scene.toml\"\n[vary]\n\"figure.kind\" = [\"video\"]\n");
-  r = run_toptrace("sweep " + testing::shell_quoted(made) + " --list");
+  r = run_toptrace("sweep " + toptrace::testing::shell_quoted(made) + " --list");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   // [figure] is made by the sweep (the scene has none); its missing name is the sweep file's.
   EXPECT_TRUE(contains(r.err, made.string() + ":3:")) << r.err;

@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Files = std::map<std::string, std::string>;  // relative path -> bytes
 
-using testing::kSourceDir;
+using toptrace::testing::kSourceDir;
 
 // Every regular file under `dir`, by path relative to it.
 Files snapshot(const fs::path& dir) {
@@ -231,8 +231,8 @@ TEST(WriteFaults, RenderOfAStillAVideoAndItsFrames) {
                                      "[[output]]\nkind = \"mp4\"\npath = \"video/v.mp4\"\n"
                                      "[[output]]\nkind = \"frames\"\npath = \"frames\"\n");
   expect_whole_after_faults(dir,
-                            {"render " + testing::shell_quoted(scene) + " -o " +
-                             testing::shell_quoted(dir / "out") + " -q"},
+                            {"render " + toptrace::testing::shell_quoted(scene) + " -o " +
+                             toptrace::testing::shell_quoted(dir / "out") + " -q"},
                             false);
 }
 
@@ -241,22 +241,23 @@ TEST(WriteFaults, RenderOfASegmentAndTheirMerge) {
   const fs::path scene = write_scene(dir, "");
   // 41 frames at 10 fps in GOPs of 20: three GOPs, two segments.
   const std::string flags = " --duration 4 --fps 10 -q";
-  const Case segment{"render " + testing::shell_quoted(scene) + " --mp4 " +
-                     testing::shell_quoted(dir / "out" / "seg1.mp4") + " --segment 1/2" + flags};
+  const Case segment{"render " + toptrace::testing::shell_quoted(scene) + " --mp4 " +
+                     toptrace::testing::shell_quoted(dir / "out" / "seg1.mp4") + " --segment 1/2" +
+                     flags};
   expect_whole_after_faults(dir, segment);
   fs::create_directories(dir / "in");
   for (int i = 1; i <= 2; ++i)
-    ASSERT_EQ(
-        run_toptrace("render " + testing::shell_quoted(scene) + " --mp4 " +
-                     testing::shell_quoted(dir / "in" / ("seg" + std::to_string(i) + ".mp4")) +
-                     " --segment " + std::to_string(i) + "/2" + flags)
-            .exit_code,
-        0);
+    ASSERT_EQ(run_toptrace("render " + toptrace::testing::shell_quoted(scene) + " --mp4 " +
+                           toptrace::testing::shell_quoted(dir / "in" /
+                                                           ("seg" + std::to_string(i) + ".mp4")) +
+                           " --segment " + std::to_string(i) + "/2" + flags)
+                  .exit_code,
+              0);
   fs::remove_all(dir / "out");
   fs::create_directories(dir / "out");
-  const Case merge{"merge -q " + testing::shell_quoted(dir / "out" / "joined.mp4") + " " +
-                   testing::shell_quoted(dir / "in" / "seg1.mp4") + " " +
-                   testing::shell_quoted(dir / "in" / "seg2.mp4")};
+  const Case merge{"merge -q " + toptrace::testing::shell_quoted(dir / "out" / "joined.mp4") + " " +
+                   toptrace::testing::shell_quoted(dir / "in" / "seg1.mp4") + " " +
+                   toptrace::testing::shell_quoted(dir / "in" / "seg2.mp4")};
   expect_whole_after_faults(dir, merge);
 }
 
@@ -266,8 +267,8 @@ TEST(WriteFaults, SweepJobsAndTheirMerge) {
   const fs::path sweep =
       dir.write("sweep.toml",
                 "scene = \"in.toml\"\n[vary]\n\"initial.omega3\" = [\"1 rev/s\", \"10 rev/s\"]\n");
-  const std::string base =
-      "sweep " + testing::shell_quoted(sweep) + " -o " + testing::shell_quoted(dir / "out");
+  const std::string base = "sweep " + toptrace::testing::shell_quoted(sweep) + " -o " +
+                           toptrace::testing::shell_quoted(dir / "out");
   expect_whole_after_faults(dir, {base + " -q"});
   ASSERT_EQ(run_toptrace(base + " -q").exit_code, 0);  // the jobs, for the merge
   expect_whole_after_faults(dir, {base + " --merge"});
@@ -277,8 +278,9 @@ TEST(WriteFaults, SweepJobsAndTheirMerge) {
 void pictures(const TempDir& dir) {
   const fs::path scene = write_scene(dir, "");
   for (const char* at : {"0.1", "0.3"})
-    ASSERT_EQ(run_toptrace("render " + testing::shell_quoted(scene) + " --png " +
-                           testing::shell_quoted(dir / "figs" / (std::string("at") + at + ".png")) +
+    ASSERT_EQ(run_toptrace("render " + toptrace::testing::shell_quoted(scene) + " --png " +
+                           toptrace::testing::shell_quoted(dir / "figs" /
+                                                           (std::string("at") + at + ".png")) +
                            " --at " + at + " -q")
                   .exit_code,
               0);
@@ -288,38 +290,39 @@ TEST(WriteFaults, HashRecordCheckReportAndCompare) {
   const TempDir dir("faults-hash");
   fs::create_directories(dir / "figs");
   pictures(dir);
-  const Case record{"hash --record " + testing::shell_quoted(dir / "out" / "lib.json") + " " +
-                    testing::shell_quoted(dir / "figs")};
+  const Case record{"hash --record " + toptrace::testing::shell_quoted(dir / "out" / "lib.json") +
+                    " " + toptrace::testing::shell_quoted(dir / "figs")};
   expect_whole_after_faults(dir, record);
-  ASSERT_EQ(run_toptrace("hash --record " + testing::shell_quoted(dir / "lib.json") + " " +
-                         testing::shell_quoted(dir / "figs"))
+  ASSERT_EQ(run_toptrace("hash --record " + toptrace::testing::shell_quoted(dir / "lib.json") +
+                         " " + toptrace::testing::shell_quoted(dir / "figs"))
                 .exit_code,
             0);
   fs::remove(dir / "figs" / "at0.1.png");  // one entry missing, one new: the report shows both
   fs::copy_file(dir / "figs" / "at0.3.png", dir / "figs" / "new.png");
   fs::remove_all(dir / "out");
-  const Case check{"hash --check " + testing::shell_quoted(dir / "lib.json") + " " +
-                       testing::shell_quoted(dir / "figs") + " --report " +
-                       testing::shell_quoted(dir / "out" / "report"),
+  const Case check{"hash --check " + toptrace::testing::shell_quoted(dir / "lib.json") + " " +
+                       toptrace::testing::shell_quoted(dir / "figs") + " --report " +
+                       toptrace::testing::shell_quoted(dir / "out" / "report"),
                    1};
   expect_whole_after_faults(dir, check);
   fs::remove_all(dir / "out");
-  expect_whole_after_faults(dir,
-                            {"hash --compare " + testing::shell_quoted(dir / "figs" / "at0.3.png") +
-                             " " + testing::shell_quoted(dir / "figs" / "new.png") + " --diff " +
-                             testing::shell_quoted(dir / "out" / "diff.png")},
-                            false);
+  expect_whole_after_faults(
+      dir,
+      {"hash --compare " + toptrace::testing::shell_quoted(dir / "figs" / "at0.3.png") + " " +
+       toptrace::testing::shell_quoted(dir / "figs" / "new.png") + " --diff " +
+       toptrace::testing::shell_quoted(dir / "out" / "diff.png")},
+      false);
 }
 
 TEST(WriteFaults, SimulateAndTable1) {
   const TempDir dir("faults-simulate");
   const fs::path scene = write_scene(dir, "");
-  const Case simulate{"simulate " + testing::shell_quoted(scene) + " --dt 0.001 -o " +
-                      testing::shell_quoted(dir / "out" / "s.csv")};
+  const Case simulate{"simulate " + toptrace::testing::shell_quoted(scene) + " --dt 0.001 -o " +
+                      toptrace::testing::shell_quoted(dir / "out" / "s.csv")};
   expect_whole_after_faults(dir, simulate);
   fs::remove_all(dir / "out");
-  expect_whole_after_faults(dir, {"table1 -o " + testing::shell_quoted(dir / "out" / "t.md")},
-                            false);
+  expect_whole_after_faults(
+      dir, {"table1 -o " + toptrace::testing::shell_quoted(dir / "out" / "t.md")}, false);
 }
 
 // One plot figure (PNG, PDF, SVG and CSV through Cairo and the writer), Table 1, the page.
@@ -328,8 +331,8 @@ TEST(WriteFaults, AFigureSet) {
   fs::create_directories(dir / "scenes");
   fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml",
                 dir / "scenes/fig-frequency-a.toml");
-  const Case figures{"figures --scenes " + testing::shell_quoted(dir / "scenes") + " -o " +
-                     testing::shell_quoted(dir / "out") + " --quiet"};
+  const Case figures{"figures --scenes " + toptrace::testing::shell_quoted(dir / "scenes") +
+                     " -o " + toptrace::testing::shell_quoted(dir / "out") + " --quiet"};
   expect_whole_after_faults(dir, figures);
 }
 

@@ -244,7 +244,7 @@ TEST(HashFolders, TheReportShowsEveryProblemWithRelativeLinksOnly) {
   // folder before any work rather than remove or replace it.
   dir.write("report/mine.diff.png", "the user's");
   try {
-    check(dir, o);
+    check_figs_folder(dir, o);
     ADD_FAILURE() << "a folder with the user's report-like file was written";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no report of toptrace wrote (mine.diff.png)"),

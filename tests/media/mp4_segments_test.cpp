@@ -134,7 +134,7 @@ TEST(VerifySegment, AWholeSegmentPassesAndOneCutShortIsNamed) {
   const FrameRange r = segment_frames(kFrames, kGop, 2, 3);
   EXPECT_NO_THROW(
       verify_segment(s2, SegmentTag{2, 3, r.first, r.end - r.first, kFrames, "abc123"}));
-  EXPECT_NE(error_of([&] {
+  EXPECT_NE(error_thrown_by([&] {
               verify_segment(s2, SegmentTag{2, 3, r.first, r.end - r.first, kFrames, "abc124"});
             }).find("its tag reads"),
             std::string::npos);
@@ -143,15 +143,15 @@ TEST(VerifySegment, AWholeSegmentPassesAndOneCutShortIsNamed) {
   const std::string bytes = toptrace::testing::read_file(s2);
   for (const std::size_t cut : {std::size_t{1}, std::size_t{200}, bytes.size() / 3}) {
     const fs::path short_one = dir.write("short.mp4", bytes.substr(0, bytes.size() - cut));
-    const std::string e = error_of([&] { verify_segment(short_one); });
+    const std::string e = error_thrown_by([&] { verify_segment(short_one); });
     EXPECT_NE(e.find(short_one.string() + ": segment 2/3 is not whole"), std::string::npos)
         << cut << ": " << e;
   }
   // A segment whose tag claims more frames than it holds.
   const fs::path liar = dir.path() / "liar.mp4";
-  encode(liar, options_for(format_segment_tag({2, 3, r.first, r.end - r.first, kFrames, "ab"})),
+  encode_range(liar, options_for(format_segment_tag({2, 3, r.first, r.end - r.first, kFrames, "ab"})),
          r.first, r.end - 1);
-  const std::string e = error_of([&] { verify_segment(liar); });
+  const std::string e = error_thrown_by([&] { verify_segment(liar); });
   EXPECT_NE(e.find("is not whole: its index lists " + std::to_string(r.end - r.first - 1) +
                    " frames (its tag says " + std::to_string(r.end - r.first) + " frames"),
             std::string::npos)
@@ -164,7 +164,7 @@ TEST(MergeSegments, ASegmentCutShortIsRefusedByNameWritingNothing) {
   const std::string bytes = toptrace::testing::read_file(s2);
   dir.write("seg2.mp4", bytes.substr(0, bytes.size() - 64));
   const fs::path out = dir.path() / "out.mp4";
-  const std::string e = error_of([&] { merge_segments(out, {s1, s2}); });
+  const std::string e = error_thrown_by([&] { merge_segments(out, {s1, s2}); });
   EXPECT_NE(e.find(s2.string() + ": segment 2/2 is not whole"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(out));
 }

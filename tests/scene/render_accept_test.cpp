@@ -243,7 +243,7 @@ TEST(RenderAccept, RenderSection) {
   EXPECT_EQ(t.rendering.render.msaa, 1);
   EXPECT_EQ(t.rendering.render.backend, options::Backend::OSMesa);
   // The x of either case, as --size takes it.
-  const Scene u = parse("[render]\nsize = \"1280X720\"\n");
+  const Scene u = parse_render("[render]\nsize = \"1280X720\"\n");
   EXPECT_EQ(u.rendering.render.width, 1280);
   EXPECT_EQ(u.rendering.render.height, 720);
 }

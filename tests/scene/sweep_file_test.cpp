@@ -108,7 +108,7 @@ TEST(SweepFile, AProductOverTheJobCapIsRefusedAtVary) {
     return values + "]";
   };
   const std::string product =
-      refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
                       "\n\"initial.psi_dot\" = " + list(400) + "\n"));
   EXPECT_NE(product.find("s.toml:2:1: vary: found 160000 jobs, expected at most 100000"),
             std::string::npos)
@@ -120,11 +120,11 @@ TEST(SweepFile, AProductOverTheJobCapIsRefusedAtVary) {
 TEST(SweepFile, ARefusalOfATableTheSweepMadePointsIntoTheSweepFile) {
   Files f;
   const std::string unknown =
-      refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"trace.width\" = [2]\n"));
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"trace.width\" = [2]\n"));
   EXPECT_NE(unknown.find("s.toml:3:18: trace: unknown key 'trace'"), std::string::npos) << unknown;
   EXPECT_EQ(unknown.find("scene.toml:1:"), std::string::npos) << unknown;
   const std::string inner =
-      refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"gravity.gee\" = [9.81]\n"));
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"gravity.gee\" = [9.81]\n"));
   EXPECT_NE(inner.find("s.toml:3:18: gravity.gee: unknown key 'gee'"), std::string::npos) << inner;
 }
 

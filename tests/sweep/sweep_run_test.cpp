@@ -136,10 +136,10 @@ TEST(SweepMerge, SummarisesCompleteJobsAndNamesTheRest) {
   };
   EXPECT_NE(omega3_cell(1), "");
   EXPECT_LT(std::stod(omega3_cell(1)), 1e-6);
-  JobResult moved = *read_result(out / "job-0001" / "result.json");
+  JobResult moved = *read_result(out, s.jobs[1]);
   moved.report.drift.omega3_invariant = false;
   moved.report.drift.omega3_abs = 25;
-  write_result(out / "job-0001" / "result.json", moved);
+  write_result(out, moved);
   merge_sweep(s, out);
   EXPECT_EQ(omega3_cell(1), "");
 }
