@@ -206,8 +206,11 @@ TEST(FigureViewer, EveryVideosViewDrawsTheMotionWithSimulatesNumbers) {
       EXPECT_LT(eye_moved, 1e-6) << name << ": \"Reset view\" does not restore the eye (" << line
                                  << ")";
       // At 0.25 simulated seconds a second, the first animation frame only starting the clock.
+      // The clock runs on requestAnimationFrame's timestamps, each the start of its frame: the
+      // first may lie up to a frame before the click that `wall` counts from (seen: 11 ms on a
+      // loaded machine), so the bound allows 50 ms (three 60 Hz frames) of wall time more.
       EXPECT_GT(ran, 0) << name << ": Play did not run (" << line << ")";
-      EXPECT_LE(ran, 0.25 * wall + 1e-9)
+      EXPECT_LE(ran, 0.25 * (wall + 0.05))
           << name << ": Play ran faster than its speed (" << line << ")";
       EXPECT_EQ(after_pause, 0) << name << ": Pause did not stop (" << line << ")";
       EXPECT_EQ(playing_label, "Pause") << line;
