@@ -21,13 +21,14 @@ load() { cut -d' ' -f1-3 /proc/loadavg; }
 # step NAME DIR COMMAND...: runs it in DIR, prints "NAME: wall W s, CPU C s".
 step() {
   local name="$1" dir="$2"
+  local file="$work/${name//[\/ ]/_}"  # "scripts/build.sh" names no folder
   shift 2
-  (cd "$dir" && /usr/bin/time -o "$work/$name.time" -f '%e %U %S' "$@" >"$work/$name.log" 2>&1) || {
-    tail -n 30 "$work/$name.log" >&2
+  (cd "$dir" && /usr/bin/time -o "$file.time" -f '%e %U %S' "$@" >"$file.log" 2>&1) || {
+    tail -n 30 "$file.log" >&2
     echo "clean_clone_timing: $name failed" >&2
     exit 1
   }
-  read -r wall user sys <"$work/$name.time"
+  read -r wall user sys <"$file.time"
   printf '%-28s wall %7.1f s   CPU %7.1f s (user %.1f + sys %.1f)\n' "$name:" "$wall" \
     "$(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }')" "$user" "$sys"
 }
@@ -45,6 +46,6 @@ fi
 if [ "$only" != "build" ]; then
   clone b
   step "scripts/test.sh" "$work/b" ./scripts/test.sh
-  grep -E '^[0-9]+% tests passed|tests failed out of' "$work/scripts/test.sh.log" | sed 's/^/  /'
+  grep -E '^[0-9]+% tests passed|tests failed out of' "$work/scripts_test.sh.log" | sed 's/^/  /'
 fi
 echo "load average after: $(load)"
