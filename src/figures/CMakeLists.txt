@@ -4,18 +4,18 @@
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# Table 1 as text: physics and fmt only, so the `toptrace` executable prints it without linking
-# anything that draws.
-add_library(toptrace_figures_text STATIC table1_text.cpp)
+# What the `toptrace` executable needs of the figure set without linking anything that draws:
+# Table 1 as text, and a figure scene read and validated as `figures` reads it (its caption, its
+# variants, its kind's checks), so that `toptrace check` refuses what `figures` refuses.
+add_library(toptrace_figures_text STATIC table1_text.cpp scene_caption.cpp figure_input.cpp)
 target_link_libraries(toptrace_figures_text
-  PUBLIC toptrace_physics toptrace_util
+  PUBLIC toptrace_scene toptrace_physics toptrace_util
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
 
 add_library(toptrace_figures STATIC
-  scene_caption.cpp
-  figure_input.cpp
   image_sheet.cpp
   run_record.cpp
+  title_band.cpp
   panels_3d.cpp
   potential_figure.cpp
   frequency_figure.cpp
@@ -24,6 +24,8 @@ add_library(toptrace_figures STATIC
   page.cpp
   figure_set.cpp
   figure_picture.cpp
+  figure_kinds.cpp
+  observable_figure.cpp
 )
 target_link_libraries(toptrace_figures
   PUBLIC toptrace_figures_text toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz

@@ -29,6 +29,15 @@ struct Mark {
   double value = 0;
 };
 
+// What a plot of observables shows along its axes (figures.json "axes"): names as the
+// observable registry has them, units as plotted.
+struct PlotAxes {
+  std::string panel;      // the panel: its y observable ("theta"), or "theta_dot(theta)"
+  std::string x, x_unit;  // "t", "s"
+  std::string y, y_unit;  // "theta", "deg"
+  bool x_log = false, y_log = false;
+};
+
 struct FigureRecord {
   std::string name;     // "fig-awakened": the stem of its files
   std::string label;    // the paper's label, e.g. "Awak_1"
@@ -40,6 +49,7 @@ struct FigureRecord {
   std::vector<RunRecord> runs;
   std::vector<Mark> marks;
   std::vector<std::string> notes;  // sentences for the page, beyond `shows`
+  std::vector<PlotAxes> axes;      // plots of observables only
 };
 
 }  // namespace toptrace::figures

@@ -8,14 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "figures/equivalence_file.hpp"
 #include "figures/figure_input.hpp"
+#include "figures/figure_kinds.hpp"
 #include "figures/page.hpp"
-#include "figures/panels_3d.hpp"
-#include "figures/plots_2d.hpp"
 #include "figures/table1_text.hpp"
-#include "figures/video_figure.hpp"
 #include "physics/table1.hpp"
+#include "scene/figure_set_file.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -24,14 +22,13 @@ namespace toptrace::figures {
 namespace {
 
 namespace fs = std::filesystem;
-using Kind = scene::FigureDef::Kind;
 using Clock = std::chrono::steady_clock;
 
 // Reads every scene; refuses the lot, naming each bad file, if any is bad or two share a name.
-std::vector<FigureInput> read_all(const fs::path& scenes_dir) {
+std::vector<FigureInput> read_all(const fs::path& scenes_dir, const scene::FigureSetFile& set,
+                                  const std::vector<fs::path>& files) {
   std::vector<FigureInput> inputs;
   std::vector<std::string> errors;
-  const std::vector<fs::path> files = figure_scene_files(scenes_dir);
   std::set<std::string> names;
   for (const fs::path& file : files) {
     try {
@@ -45,6 +42,13 @@ std::vector<FigureInput> read_all(const fs::path& scenes_dir) {
       errors.push_back(e.what());
     }
   }
+  for (const scene::FigureSetFile::Entry& e : set.order)
+    if (e.name == "table1" ? !set.table1 : !names.count(e.name))
+      errors.push_back(e.where + ": found \"" + e.name + "\", " +
+                       (e.name == "table1"
+                            ? std::string("but table1 = false")
+                            : "which no scene in " + scenes_dir.string() + " names") +
+                       ", expected the name of a figure of the set");
   if (!errors.empty()) {
     std::string message;
     for (const std::string& e : errors) message += e + "\n";
@@ -64,23 +68,6 @@ void require_writable(const fs::path& dir) {
   write_file_atomically(
       dir / ".toptrace-write-check", [](std::ostream& out) { out << "ok\n"; }, "output folder");
   fs::remove(dir / ".toptrace-write-check", ec);
-}
-
-FigureRecord make_one(const FigureInput& in, const fs::path& dir, bool quiet, bool& interrupted) {
-  switch (in.def().kind) {
-    case Kind::BodyDiagram:
-    case Kind::TracePanels:
-      return make_3d_panels(in, dir);
-    case Kind::Potential:
-      return make_potential(in, dir);
-    case Kind::Frequency:
-      return make_frequency(in, dir);
-    case Kind::Video:
-      return make_video(in, dir, quiet, interrupted);
-    case Kind::Equivalence:
-      return make_equivalence(in, dir);
-  }
-  throw RuntimeError("unknown figure kind");
 }
 
 nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
@@ -103,37 +90,72 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
                       {"theta_bounds_from", r.bounds_from_cubic ? "cubic" : "integrated"}});
     for (const Mark& m : f.marks)
       marks.push_back({{"panel", m.figure_panel}, {"name", m.name}, {"value", m.value}});
-    all.push_back({{"name", f.name},
-                   {"kind", scene::kFigureKindNames[static_cast<std::size_t>(f.kind)]},
-                   {"label", f.label},
-                   {"caption", f.caption},
-                   {"shows", f.shows},
-                   {"scene", f.scene},
-                   {"files", f.files},
-                   {"runs", runs},
-                   {"marks", marks},
-                   {"notes", f.notes}});
+    nlohmann::ordered_json entry = {{"name", f.name},   {"kind", scene::figure_kind_name(f.kind)},
+                                    {"label", f.label}, {"caption", f.caption},
+                                    {"shows", f.shows}, {"scene", f.scene},
+                                    {"files", f.files}, {"runs", runs},
+                                    {"marks", marks},   {"notes", f.notes}};
+    if (!f.axes.empty()) {
+      nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+      for (const PlotAxes& a : f.axes)
+        axes.push_back({{"panel", a.panel},
+                        {"x", a.x},
+                        {"x_unit", a.x_unit},
+                        {"x_log", a.x_log},
+                        {"y", a.y},
+                        {"y_unit", a.y_unit},
+                        {"y_log", a.y_log}});
+      entry["axes"] = axes;
+    }
+    all.push_back(std::move(entry));
   }
   return {{"figures", all}};
 }
 
 }  // namespace
 
-std::vector<fs::path> figure_scene_files(const fs::path& scenes_dir) {
+std::vector<fs::path> figure_scene_files(const fs::path& scenes_dir,
+                                         std::vector<fs::path>* in_subfolders) {
   std::vector<fs::path> files;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(scenes_dir, ec))
-    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(scenes_dir, ec)) {
+    if (e.is_regular_file() && e.path().extension() == ".toml" &&
+        e.path().filename() != scene::kFigureSetFileName)
+      files.push_back(e.path());
+    if (in_subfolders && e.is_directory()) {
+      std::error_code sub_ec;
+      for (const auto& f : fs::recursive_directory_iterator(e.path(), sub_ec))
+        if (f.is_regular_file() && f.path().extension() == ".toml" &&
+            f.path().filename() != scene::kFigureSetFileName)
+          in_subfolders->push_back(f.path());
+    }
+  }
   if (ec)
     throw InputError(scenes_dir.string() + ": cannot read the scenes folder (" + ec.message() +
                      ")");
   if (files.empty()) throw InputError(scenes_dir.string() + ": no scene files (*.toml) in it");
   std::sort(files.begin(), files.end());
+  if (in_subfolders) std::sort(in_subfolders->begin(), in_subfolders->end());
   return files;
 }
 
+// "scenes/paper" as the user named it, without a trailing '/'.
+std::string folder_text(const fs::path& dir) {
+  std::string text = dir.generic_string();
+  while (text.size() > 1 && text.back() == '/') text.pop_back();
+  return text;
+}
+
 FigureSetResult make_figure_set(const FigureSetOptions& o) {
-  const std::vector<FigureInput> inputs = read_all(o.scenes_dir);
+  std::vector<fs::path> in_subfolders;
+  const std::vector<fs::path> files = figure_scene_files(o.scenes_dir, &in_subfolders);
+  for (const fs::path& file : in_subfolders)
+    std::cerr << "figures: warning: " << file.string() << " is in a subfolder of "
+              << o.scenes_dir.string()
+              << " and not part of this set (a folder is a set of its own: --scenes "
+              << file.parent_path().string() << ")\n";
+  const scene::FigureSetFile set = scene::load_figure_set_file(o.scenes_dir);
+  const std::vector<FigureInput> inputs = read_all(o.scenes_dir, set, files);
   require_writable(o.out_dir);
   InterruptGuard guard;
   FigureSetResult result;
@@ -143,13 +165,15 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
   // Videos last: they take most of the time, and an interrupt then still leaves every figure.
   std::vector<const FigureInput*> order;
   for (const FigureInput& in : inputs) order.push_back(&in);
-  std::stable_partition(order.begin(), order.end(),
-                        [](const FigureInput* in) { return in->def().kind != Kind::Video; });
+  std::stable_partition(order.begin(), order.end(), [](const FigureInput* in) {
+    return figure_kind_drawer(in->def().kind).role != PageRole::Video;
+  });
   for (const FigureInput* in : order) {
     if (interrupted()) break;
     const auto t0 = Clock::now();
-    bool stopped = false;
-    FigureRecord r = make_one(*in, o.out_dir, o.quiet, stopped);
+    FigureMakeContext context{.quiet = o.quiet};
+    FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, o.out_dir, context);
+    const bool stopped = context.interrupted;
     r.label = in->caption.label;
     r.caption = in->caption.caption;
     r.shows = in->caption.shows;
@@ -165,16 +189,23 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     result.interrupted = true;
     return result;
   }
-  const std::vector<physics::Table1Row> table1 = physics::compute_table1();
-  for (const auto& [file, text] :
-       {std::pair{"table1.md", table1_markdown(table1)},
-        std::pair{"table1.csv", table1_csv(table1)}, std::pair{"table1.json", table1_json(table1)},
-        std::pair{"figures.json", manifest(result.figures).dump(2) + "\n"},
-        std::pair{"index.html", figure_set_page(result.figures, table1)}}) {
+  const std::vector<physics::Table1Row> table1 =
+      set.table1 ? physics::compute_table1() : std::vector<physics::Table1Row>{};
+  std::vector<std::pair<std::string, std::string>> set_files;
+  if (set.table1)
+    set_files = {{"table1.md", table1_markdown(table1)},
+                 {"table1.csv", table1_csv(table1)},
+                 {"table1.json", table1_json(table1)}};
+  set_files.emplace_back("figures.json", manifest(result.figures).dump(2) + "\n");
+  set_files.emplace_back("index.html",
+                         figure_set_page(result.figures, table1, {set, folder_text(o.scenes_dir)}));
+  std::vector<std::string> names;
+  for (const auto& [file, text] : set_files) {
     write_file_atomically(o.out_dir / file, [&](std::ostream& out) { out << text; });
     result.files.push_back(file);
+    names.push_back(file);
   }
-  note("figures: table1.md, table1.csv, table1.json, figures.json, index.html");
+  note(fmt::format("figures: {}", fmt::join(names, ", ")));
   return result;
 }
 

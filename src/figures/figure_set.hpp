@@ -1,6 +1,7 @@
 #pragma once
-// `toptrace figures`: the paper's figure set from the scene files in scenes/paper/ — every
-// figure and video they name, Table 1, figures.json (the files and the numbers each figure
+// `toptrace figures`: a figure set from the scene files of one folder (scenes/paper/ by
+// default) and its figures.toml — every figure and video they name, Table 1 where the set has
+// it, figures.json (the files and the numbers each figure
 // marks) and index.html — written into one folder. It composes; the numbers come from physics.
 #include <filesystem>
 #include <string>
@@ -26,7 +27,10 @@ struct FigureSetResult {
 // refused), and the folder is made and checked writable before any work (InputError).
 FigureSetResult make_figure_set(const FigureSetOptions& options);
 
-// The scene files of the set, sorted; InputError when the folder has none.
-std::vector<std::filesystem::path> figure_scene_files(const std::filesystem::path& scenes_dir);
+// The scene files of the set (every *.toml but figures.toml), sorted; InputError when the folder
+// has none. `in_subfolders`: the scene files found below it, which are not part of the set.
+std::vector<std::filesystem::path> figure_scene_files(
+    const std::filesystem::path& scenes_dir,
+    std::vector<std::filesystem::path>* in_subfolders = nullptr);
 
 }  // namespace toptrace::figures

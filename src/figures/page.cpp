@@ -3,15 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <compare>
 
+#include "figures/figure_kinds.hpp"
 #include "figures/table1_text.hpp"
 #include "toptrace/version.hpp"
 #include "util/html.hpp"
 
 namespace toptrace::figures {
 namespace {
-
-using Kind = scene::FigureDef::Kind;
 
 constexpr const char* kStyle = R"(
 body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1a1a1a;
@@ -30,15 +30,23 @@ td.flagged { background: #ffd8a8; font-weight: bold; }
 nav a { margin-right: 1em; }
 )";
 
-// The order of the paper: Fig. Heavy, PotE (with Table 1 after it), Awak_1, Horiz, Inclin,
-// frequency; then the equivalence check and the videos.
-int rank(const FigureRecord& f) {
-  static const char* order[] = {"Heavy", "PotE", "Awak_1", "Horiz", "Inclin", "frequency"};
-  for (int i = 0; i < 6; ++i)
-    if (f.label == order[i]) return i;
-  if (f.kind == Kind::Equivalence) return 10;
-  if (f.kind == Kind::Video) return 11;
-  return 9;
+// Where a figure goes on the page: the ones figures.toml's order lists, as listed; then the
+// other pictures, the Data kinds and the videos, each group by name.
+struct PagePlace {
+  std::size_t listed;  // its index in order, or past the end
+  PageRole role;
+  std::string_view name;
+  auto operator<=>(const PagePlace&) const = default;
+};
+
+std::size_t listed_index(const scene::FigureSetFile& set, std::string_view name) {
+  for (std::size_t i = 0; i < set.order.size(); ++i)
+    if (set.order[i].name == name) return i;
+  return set.order.size();
+}
+
+PageRole role_of(const FigureRecord& f) {
+  return figure_kind_drawer(f.kind).role;
 }
 
 // |ΔΩ3| is a drift only where Ω3 is an integral (hb16); elsewhere Ω3 moves as it should.
@@ -96,25 +104,31 @@ std::string files_line(const FigureRecord& f) {
 }
 
 std::string heading(const FigureRecord& f) {
-  if (f.kind == Kind::Video) return "Video: " + html_escape(f.name);
-  if (f.kind == Kind::Equivalence) return "The textbook Lagrangian (ss7.1): one motion, three ways";
+  if (role_of(f) == PageRole::Video) return "Video: " + html_escape(f.name);
+  if (role_of(f) == PageRole::Data)
+    return html_escape(std::string(figure_kind_drawer(f.kind).heading));
   return fmt::format("Fig. “{}” <small>({})</small>", html_escape(f.label), html_escape(f.name));
 }
 
-std::string section(const FigureRecord& f) {
+// What introduces a caption: the source it is quoted from, else the scene file's own.
+std::string caption_intro(const scene::FigureSetFile& set) {
+  return set.source ? "<cite>" + html_escape(*set.source) + "</cite>:" : "Caption:";
+}
+
+std::string section(const FigureRecord& f, const scene::FigureSetFile& set) {
   std::string out =
       fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n", html_escape(f.name), heading(f));
   const std::string& first = f.files.front();
-  if (f.kind == Kind::Video) {
+  if (role_of(f) == PageRole::Video) {
     out += fmt::format(
         "<figure><video controls preload=\"metadata\" width=\"640\" src=\"{0}\"></video>"
         "<figcaption>{1}</figcaption></figure>\n",
         html_escape(first), html_escape(f.caption));
-  } else if (f.kind != Kind::Equivalence) {
+  } else if (role_of(f) == PageRole::Picture) {
     out += fmt::format(
-        "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>The paper’s "
-        "caption: “{1}”</figcaption></figure>\n",
-        html_escape(first), html_escape(f.caption));
+        "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>{2} "
+        "“{1}”</figcaption></figure>\n",
+        html_escape(first), html_escape(f.caption), caption_intro(set));
   }
   out += "<p>" + html_escape(f.shows) + "</p>\n";
   for (const std::string& note : f.notes)
@@ -142,42 +156,57 @@ std::string table1_section(const std::vector<physics::Table1Row>& rows) {
 }  // namespace
 
 std::string figure_set_page(const std::vector<FigureRecord>& figures,
-                            const std::vector<physics::Table1Row>& table1) {
+                            const std::vector<physics::Table1Row>& table1, const PageInfo& info) {
+  const scene::FigureSetFile& set = info.set;
+  auto place = [&](const FigureRecord& f) {
+    const std::size_t listed = listed_index(set, f.name);
+    return PagePlace{listed, listed < set.order.size() ? PageRole::Picture : role_of(f),
+                     listed < set.order.size() ? std::string_view() : std::string_view(f.name)};
+  };
   std::vector<const FigureRecord*> order;
   for (const FigureRecord& f : figures) order.push_back(&f);
-  std::stable_sort(order.begin(), order.end(), [](const FigureRecord* a, const FigureRecord* b) {
-    return rank(*a) != rank(*b) ? rank(*a) < rank(*b) : a->name < b->name;
+  std::stable_sort(order.begin(), order.end(), [&](const FigureRecord* a, const FigureRecord* b) {
+    return place(*a) < place(*b);
   });
   std::string nav = "<nav>";
   for (const FigureRecord* f : order)
     nav += fmt::format("<a href=\"#{0}\">{0}</a>", html_escape(f->name));
-  nav += "<a href=\"#table1\">table1</a></nav>\n";
+  if (set.table1) nav += "<a href=\"#table1\">table1</a>";
+  nav += "</nav>\n";
 
+  // Table 1 where the order lists it, else after the figures (before the data and videos).
+  const std::size_t table_listed = listed_index(set, "table1");
+  const PagePlace table_place = table_listed < set.order.size()
+                                    ? PagePlace{table_listed, PageRole::Picture, ""}
+                                    : PagePlace{set.order.size(), PageRole::Data, ""};
   std::string body;
-  bool table_done = false;
+  bool table_done = !set.table1;
   for (const FigureRecord* f : order) {
-    if (!table_done && rank(*f) > 1) {  // Table 1 follows Fig. PotE, as in the paper
+    if (!table_done && table_place < place(*f)) {
       body += table1_section(table1);
       table_done = true;
     }
-    body += section(*f);
+    body += section(*f, set);
   }
   if (!table_done) body += table1_section(table1);
 
+  const std::string title =
+      set.title ? *set.title : "The figures of the scene files in " + info.scenes_dir + "/";
+  const std::string about =
+      set.intro ? html_escape(*set.intro) + " "
+      : set.path.empty()
+          ? "These figures are the folder’s own: it has no figures.toml naming a source they "
+            "reproduce. "
+          : "";
   return fmt::format(
       "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-      "<title>The paper's figures — toptrace</title>\n<style>{}</style>\n</head>\n<body>\n"
-      "<h1>The figures of A. A. Deriglazov, “Lagrange top: integrability according to Liouville "
-      "and examples of analytic solutions”</h1>\n"
-      "<p>Regenerated by toptrace {} from the scene files in <code>scenes/paper/</code> with "
-      "<code>toptrace figures</code>. Curves come from the paper’s closed forms, which toptrace’s "
-      "tests check against integration of the Euler–Poisson equations (hb8, hb9); every 3D "
-      "picture and video is drawn from that integration, and the table under each shows how well "
-      "it kept the invariants. Each figure’s data is beside it (CSV); the 2D figures are also "
-      "PDF and SVG.</p>\n{}{}<p class=\"note\">figures.json lists every file and the numbers each "
-      "figure marks.</p>\n</body>\n</html>\n",
-      kStyle, kVersion, nav, body);
+      "<title>{0} — toptrace</title>\n<style>{1}</style>\n</head>\n<body>\n<h1>{0}</h1>\n"
+      "<p>Regenerated by toptrace {2} from the scene files in <code>{3}/</code> with "
+      "<code>toptrace figures</code>. {4}Each figure’s data is beside it (CSV); the 2D figures "
+      "are also PDF and SVG.</p>\n{5}{6}<p class=\"note\">figures.json lists every file and the "
+      "numbers each figure marks.</p>\n</body>\n</html>\n",
+      html_escape(title), kStyle, kVersion, html_escape(info.scenes_dir), about, nav, body);
 }
 
 }  // namespace toptrace::figures

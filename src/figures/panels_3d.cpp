@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "figures/image_sheet.hpp"
 #include "figures/run_record.hpp"
+#include "figures/title_band.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/sampling.hpp"
@@ -37,28 +39,34 @@ std::string default_title(const FigureInput& in, std::size_t i) {
   return in.def().variants[i].describe();
 }
 
-// The band above a panel: its title centred, its tag (a), (b), … at the left, in the scene's
-// label style, drawn by the renderer like any screen text so the 3D picture stays whole.
-Image title_band(const std::string& title, const std::string& tag,
-                 const options::StyleOptions& style, const options::RenderOptions& ro) {
+// The band above a panel, `height` px: its title centred, its tag (a), (b), … at the left, in
+// the scene's label style (placed by layout_title_band so that neither overlaps), drawn by the
+// renderer like any screen text so the 3D picture stays whole.
+Image title_band(const TitleBandLayout& layout, int height, const options::StyleOptions& style,
+                 const options::RenderOptions& ro) {
   viz::FrameScene band;
   band.background = style.background;
-  auto text = [&](const std::string& s, viz::ScreenText::Anchor anchor, double x) {
+  auto text = [&](const std::string& s, viz::ScreenText::Anchor anchor, double x, double y,
+                  double size) {
     viz::ScreenText t;
     t.anchor = anchor;
-    t.position_px = {x, 0.45 * style.label_size_px};
+    t.position_px = {x, y};
     t.text = s;
     t.color = style.label;
     t.box = Color(0.0f);
-    t.size_px = 1.05f * style.label_size_px;
+    t.size_px = static_cast<float>(size);
     t.padding_px = 0;
     t.font_family = style.font_family;
     band.screen_texts.push_back(std::move(t));
   };
-  if (!title.empty()) text(title, viz::ScreenText::Anchor::TopCenter, 0);
-  if (!tag.empty()) text(tag, viz::ScreenText::Anchor::TopLeft, 0.8 * style.label_size_px);
+  for (std::size_t k = 0; k < layout.lines.size(); ++k)
+    text(layout.lines[k], viz::ScreenText::Anchor::TopCenter, 0, layout.line_boxes[k].y0,
+         layout.title_size_px);
+  if (!layout.tag_box.empty())
+    text(layout.tag, viz::ScreenText::Anchor::TopLeft, layout.tag_box.x0, layout.tag_box.y0,
+         layout.tag_size_px);
   options::RenderOptions o = ro;
-  o.height = 2 * static_cast<int>(std::lround(1.1 * style.label_size_px));  // even
+  o.height = height;
   o.msaa = 1;
   render::Renderer renderer(o);
   return renderer.render(band);
@@ -71,7 +79,12 @@ struct Panel {
   glm::dvec3 k{0.0};
 };
 
-Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
+std::string panel_tag(const FigureInput& in, std::size_t i) {
+  return in.variants.size() > 1 ? fmt::format("({})", static_cast<char>('a' + i)) : "";
+}
+
+Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height,
+                 const TitleBandLayout& band, int band_height) {
   const scene::Scene& v = in.variants[i];
   const double t = still_time(in.def(), v);
   const physics::Trajectory trajectory = scene::trajectory_for_pictures(v, t);
@@ -83,26 +96,34 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height) {
   p.trace = viz::trace_points(trajectory, 0, t, 0.5, axis.body);
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 
-  const std::string tag =
-      in.variants.size() > 1 ? fmt::format("({})", static_cast<char>('a' + i)) : "";
   options::RenderOptions ro = v.rendering.render;
   if (width > 0) ro.width = width;
   if (height > 0) ro.height = height;
   render::Renderer renderer(ro);
   const Image picture =
       renderer.render(viz::still_frame(trajectory, v.rendering.view, t, ro.height));
-  if (p.run.title.empty() && tag.empty()) {
+  if (p.run.title.empty() && band.tag.empty()) {
     p.image = picture;
   } else {
-    p.image = stack(title_band(p.run.title, tag, v.rendering.view.style, ro), picture);
+    p.image = stack(title_band(band, band_height, v.rendering.view.style, ro), picture);
   }
   return p;
 }
 
 std::vector<Panel> draw_panels(const FigureInput& in, int width, int height) {
+  // The titles first: every band of the sheet as high as the highest.
+  std::vector<TitleBandLayout> bands;
+  int band_height = 0;
+  for (std::size_t i = 0; i < in.variants.size(); ++i) {
+    const scene::Scene& v = in.variants[i];
+    bands.push_back(layout_title_band(in.title(i, default_title(in, i)), panel_tag(in, i),
+                                      width > 0 ? width : v.rendering.render.width,
+                                      v.rendering.view.style.label_size_px));
+    band_height = std::max(band_height, bands.back().height_px);
+  }
   std::vector<Panel> panels;
   for (std::size_t i = 0; i < in.variants.size(); ++i)
-    panels.push_back(draw_panel(in, i, width, height));
+    panels.push_back(draw_panel(in, i, width, height, bands[i], band_height));
   return panels;
 }
 

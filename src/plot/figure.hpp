@@ -44,7 +44,8 @@ struct LineStyle {
 };
 
 // y(x) as a polyline. A NaN (or ±inf) in x or y breaks the line there, so branches and
-// asymptotes can be drawn as one curve. On a log axis, values ≤ 0 break it too.
+// asymptotes can be drawn as one curve. A log axis refuses values ≤ 0 (validate_figure says
+// which): leave them out, or write NaN where the curve is to break.
 struct Curve {
   std::vector<double> x{}, y{};  // the same length
   LineStyle style;

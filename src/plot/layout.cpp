@@ -16,11 +16,12 @@ namespace {
 constexpr int kMaxLayoutPasses = 8;
 
 // Space around the parts, in units of the label font size.
-constexpr double kPad = 0.35;       // to the page edge (each side of a panel's cell)
-constexpr double kLabelGap = 0.35;  // tick labels to axis label
-constexpr double kTitleGap = 0.45;  // top of the plot (or its tick labels) to the title
-constexpr double kLegendGap = 0.8;  // plot to an outside legend
-constexpr double kColumnGap = 0.6;  // between the cells of neighbouring panels
+constexpr double kPad = 0.35;        // to the page edge (each side of a panel's cell)
+constexpr double kLabelGap = 0.35;   // tick labels to axis label
+constexpr double kTitleGap = 0.45;   // top of the plot (or its tick labels) to the title
+constexpr double kTitleSpace = 0.5;  // the tag to the title, at least
+constexpr double kLegendGap = 0.8;   // plot to an outside legend
+constexpr double kColumnGap = 0.6;   // between the cells of neighbouring panels
 constexpr double kRowGap = 0.5;
 // PLplot writes x tick labels centred 1.5 character heights below the axis, and y tick labels
 // ('v': horizontal, right-justified) 0.5 character heights left of it.
@@ -159,6 +160,25 @@ AxisLayout initial_axis(const Panel& panel, Direction d, const std::string& wher
   return axis;
 }
 
+// The title centred over the plot at the label size, or smaller where it would reach the tag
+// (at the cell's left) or past the cell's sides: it never overlaps the tag nor, since cells are
+// apart, another panel's title.
+void place_title(const Panel& p, const PanelTexts& t, const Fonts& fonts, const Margins& m,
+                 PanelLayout& pl) {
+  const double f = fonts.label, centre = 0.5 * (pl.map.plot.x0 + pl.map.plot.x1);
+  const double y = pl.map.plot.y0 - m.title_centre;
+  const double tag_x0 = pl.cell.x0 + kPad * f;
+  if (!p.tag.empty()) pl.tag_box = {tag_x0, y - t.tag.above, tag_x0 + t.tag.width, y + t.tag.below};
+  if (p.title.empty()) return;
+  const double left = p.tag.empty() ? tag_x0 : pl.tag_box.x1 + kTitleSpace * f;
+  const double half_room = std::max(0.0, std::min(centre - left, pl.cell.x1 - kPad * f - centre));
+  const double half = 0.5 * t.title.width;
+  if (half > half_room) pl.title_scale = half > 0 ? 0.99 * half_room / half : 1.0;
+  const double s = pl.title_scale;
+  pl.title_box = {centre - s * half, y - s * t.title.above, centre + s * half,
+                  y + s * t.title.below};
+}
+
 }  // namespace
 
 Layout compute_layout(const Figure& figure, PlplotSession& session, const PixelGrid& pixels) {
@@ -233,6 +253,7 @@ Layout compute_layout(const Figure& figure, PlplotSession& session, const PixelG
     pl.y.title_disp = margins[i].ylabel_centre / label_chr;
     pl.title_disp = margins[i].title_centre / label_chr;
     pl.tag_pos = (pl.cell.x0 + kPad * fonts.label - pl.map.plot.x0) / pl.map.plot.width();
+    place_title(p, texts[i], fonts, margins[i], pl);
     Obstacles obstacles = data_obstacles(p, pl.map, 1.5);
     place_texts(p, fonts, figure.foreground, measure, pl, obstacles);
     place_legend(p, fonts, pl, obstacles);

@@ -89,6 +89,9 @@ struct PanelLayout {
   std::string title, tag;  // PLplot escapes
   double title_disp = 0.0;
   double tag_pos = 0.0;           // plmtex position along the top edge (negative: left of the plot)
+  double title_scale = 1.0;       // × the label font: shrunk where the title would reach the tag
+                                  // or leave its cell (so never another panel's title)
+  Rect title_box, tag_box;        // where they are drawn (empty when there is none)
   std::vector<PlacedText> texts;  // ref line labels, marker labels, notes
   LegendLayout legend;
 };

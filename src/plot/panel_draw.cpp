@@ -158,8 +158,13 @@ void draw_axes(PlplotSession& session, ColorTable& colors, const Figure& figure,
   if (!pl.y.title.empty()) plmtex("l", pl.y.title_disp, 0.5, 0.5, pl.y.title.c_str());
 }
 
-void draw_titles(const Panel& panel, const PanelLayout& pl) {
-  if (!panel.title.empty()) plmtex("t", pl.title_disp, 0.5, 0.5, pl.title.c_str());
+void draw_titles(const Panel& panel, const Layout& layout, const PanelLayout& pl) {
+  if (!panel.title.empty()) {
+    // plmtex's displacement is in character heights: the same line at a shrunk size.
+    if (pl.title_scale != 1.0) plschr(char_height_mm(layout.fonts.label * pl.title_scale), 1.0);
+    plmtex("t", pl.title_disp / pl.title_scale, 0.5, 0.5, pl.title.c_str());
+    if (pl.title_scale != 1.0) plschr(char_height_mm(layout.fonts.label), 1.0);
+  }
   if (!panel.tag.empty()) plmtex("t", pl.title_disp, pl.tag_pos, 0.0, pl.tag.c_str());
 }
 
@@ -182,7 +187,7 @@ void draw_panel(PlplotSession& session, ColorTable& colors, const Figure& figure
   }
   draw_axes(session, colors, figure, layout, pl);
   plcol0(colors.index(figure.foreground));
-  draw_titles(panel, pl);
+  draw_titles(panel, layout, pl);
   use_page_viewport(layout, pl);
   draw_texts(colors, pl);
   use_plot_viewport(layout, pl);

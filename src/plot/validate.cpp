@@ -63,6 +63,23 @@ void check_axis(const Axis& a, const std::string& where) {
               std::to_string(a.minor) + " is out of range [0, 20]");
 }
 
+// A finite value ≤ 0 has no place on a log axis: refused, not silently dropped (a NaN breaks a
+// curve where a caller means to leave a value out).
+void check_log_value(bool log, double v, const std::string& where) {
+  check_range(!log || !std::isfinite(v) || v > 0, where,
+              num(v) +
+                  " on a log axis, which shows values > 0 only (leave it out, or NaN to break "
+                  "the curve there)");
+}
+
+void check_log_curve(const Panel& p, const Curve& c, const std::string& where) {
+  if (!p.x.log && !p.y.log) return;
+  for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
+    check_log_value(p.x.log, c.x[i], where + ".x[" + std::to_string(i) + "]");
+    check_log_value(p.y.log, c.y[i], where + ".y[" + std::to_string(i) + "]");
+  }
+}
+
 void check_panel(const Panel& p, const std::string& where) {
   check_axis(p.x, where + ".x");
   check_axis(p.y, where + ".y");
@@ -76,11 +93,14 @@ void check_panel(const Panel& p, const std::string& where) {
         "x has " + std::to_string(c.x.size()) + " values but y has " + std::to_string(c.y.size()));
     check_style(c.style, w + ".style");
     check_text(c.legend, w + ".legend");
+    check_log_curve(p, c, w);
   }
   for (std::size_t i = 0; i < p.markers.size(); ++i) {
     const Marker& m = p.markers[i];
     const std::string w = where + ".markers[" + std::to_string(i) + "]";
     check_range(std::isfinite(m.x) && std::isfinite(m.y), w, "position must be finite");
+    check_log_value(p.x.log, m.x, w + ".x");
+    check_log_value(p.y.log, m.y, w + ".y");
     check_color(m.color, w + ".color");
     check_number(m.size_pt, 0.5, 50.0, w + ".size_pt");
     check_text(m.label, w + ".label");
@@ -90,6 +110,8 @@ void check_panel(const Panel& p, const std::string& where) {
     const RefLine& l = p.lines[i];
     const std::string w = where + ".lines[" + std::to_string(i) + "]";
     check_range(std::isfinite(l.value), w + ".value", "must be finite");
+    check_log_value(l.orientation == RefLine::Orientation::Vertical ? p.x.log : p.y.log, l.value,
+                    w + ".value");
     check_style(l.style, w + ".style");
     check_number(l.label_at, 0.0, 1.0, w + ".label_at");
     check_text(l.label, w + ".label");

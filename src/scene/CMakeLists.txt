@@ -27,6 +27,8 @@ add_library(toptrace_scene STATIC
   scene_motion.cpp
   scene_variant.cpp
   figure_section.cpp
+  figure_kinds.cpp
+  figure_set_file.cpp
   sweep_file.cpp
 )
 target_link_libraries(toptrace_scene

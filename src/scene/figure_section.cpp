@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "options/names.hpp"
+#include "physics/observable_registry.hpp"
+#include "scene/edit_distance.hpp"
 #include "scene/scene_variant_impl.hpp"
 #include "scene/sections.hpp"
 #include "scene/value_readers.hpp"
@@ -13,12 +15,98 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr std::array<std::string_view, 6> kFigureKeys = {"name",    "kind",   "at",
-                                                         "columns", "titles", "vary"};
-constexpr std::array kFigureKinds = {FigureDef::Kind::BodyDiagram, FigureDef::Kind::TracePanels,
-                                     FigureDef::Kind::Potential,   FigureDef::Kind::Frequency,
-                                     FigureDef::Kind::Video,       FigureDef::Kind::Equivalence};
 constexpr std::size_t kMaxVariants = 16;
+constexpr std::size_t kMaxSeriesPanels = 8;
+
+std::vector<std::string_view> kind_names() {
+  std::vector<std::string_view> names;
+  for (const FigureKindSpec& k : figure_kind_specs()) names.push_back(k.name);
+  return names;
+}
+
+// Refuses a key the kind does not take: one another kind takes is named as such (not a typo),
+// anything else gets the did-you-mean of refuse_unknown_keys.
+void refuse_keys_of_other_kinds(const TableReader& t, const FigureKindSpec& kind) {
+  std::vector<std::string_view> known = {"name", "kind"};
+  known.insert(known.end(), kind.keys.begin(), kind.keys.end());
+  for (auto&& [key, value] : t.table()) {
+    const std::string_view k = key.str();
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    std::vector<std::string_view> takers;
+    for (const FigureKindSpec& other : figure_kind_specs())
+      if (std::find(other.keys.begin(), other.keys.end(), k) != other.keys.end())
+        takers.push_back(other.name);
+    if (takers.empty()) continue;
+    t.fail(k, "kind = \"" + std::string(kind.name) + "\" takes no key \"" + std::string(k) +
+                  "\" (it is a key of kind " + options::quoted_list(takers) +
+                  "); expected one of: " + options::quoted_list(known));
+  }
+  t.refuse_unknown_keys(known);
+}
+
+// An observable's name (physics/observable_registry.hpp), refused with the names it could be a
+// misspelling of, or the whole list.
+std::string observable_at(const TableReader& t, const toml::node& n, const std::string& path) {
+  const std::optional<std::string_view> text = n.value<std::string_view>();
+  if (!text) t.fail_node(n, path, "found " + describe_node(n) + ", expected an observable's name");
+  if (physics::find_observable(*text)) return std::string(*text);
+  std::vector<std::string_view> names;
+  for (const physics::ObservableSpec& o : physics::observable_specs()) names.push_back(o.name);
+  const std::vector<std::string_view> near = misspelt_key_candidates(*text, names);
+  std::string message =
+      "found \"" + std::string(*text) + "\", expected one of: " + physics::observable_names();
+  if (!near.empty()) message += " (did you mean " + options::quoted_list(near) + "?)";
+  t.fail_node(n, path, message);
+}
+
+// A list of 1 to `most` strings, `want` of them when given.
+std::vector<std::string> string_list(const TableReader& t, std::string_view key, std::size_t most,
+                                     std::optional<std::size_t> want, const std::string& what) {
+  const toml::node* n = t.node(key);
+  const toml::array* list = n->as_array();
+  const bool ok = list && !list->empty() && list->size() <= most &&
+                  list->is_homogeneous(toml::node_type::string) && (!want || list->size() == *want);
+  if (!ok)
+    t.fail(key, "found " + describe_node(*n) + ", expected " +
+                    (want ? std::to_string(*want) : "1 to " + std::to_string(most)) + " strings, " +
+                    what);
+  std::vector<std::string> out;
+  for (const toml::node& s : *list) out.emplace_back(*s.value<std::string_view>());
+  return out;
+}
+
+std::vector<std::string> observables(const TableReader& t, std::string_view key) {
+  const toml::node* n = t.node(key);
+  const toml::array* list = n->as_array();
+  if (!list || list->empty() || list->size() > kMaxSeriesPanels)
+    t.fail(key, "found " + describe_node(*n) + ", expected a list of 1 to " +
+                    std::to_string(kMaxSeriesPanels) +
+                    " observables' names, one panel each, e.g. [\"theta\", \"phi_dot\"]");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < list->size(); ++i)
+    out.push_back(observable_at(t, (*list)[i], t.key_path(key) + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+std::string one_observable(const TableReader& t, std::string_view key, std::string_view example) {
+  const toml::node* n = t.node(key);
+  if (!n) t.fail_missing(key, "an observable's name, e.g. \"" + std::string(example) + "\"");
+  return observable_at(t, *n, t.key_path(key));
+}
+
+// The figure set's own files: a figure may not take their stems as its name.
+void refuse_set_file_stem(const TableReader& t, const std::string& name) {
+  std::vector<std::string_view> clashes;
+  for (const std::string_view file : kFigureSetFiles)
+    if (file.substr(0, file.find('.')) == name) clashes.push_back(file);
+  if (clashes.empty()) return;
+  std::string own, all;
+  for (const std::string_view c : clashes) own += (own.empty() ? "" : ", ") + std::string(c);
+  for (const std::string_view f : kFigureSetFiles)
+    all += (all.empty() ? "" : ", ") + std::string(f);
+  t.fail("name", "found \"" + name + "\", the name of the figure set's own " + own +
+                     " (the set writes " + all + "), expected another name");
+}
 
 std::vector<SceneVariant> read_vary(const TableReader& vary) {
   std::size_t count = 0;
@@ -58,7 +146,6 @@ std::vector<SceneVariant> read_vary(const TableReader& vary) {
 void read_figure(const TableReader& root, Scene& scene) {
   const std::optional<TableReader> t = root.optional_table("figure");
   if (!t) return;
-  t->refuse_unknown_keys(kFigureKeys);
   FigureDef f;
   f.name = t->optional_string("name").value_or("");
   const bool name_ok = !f.name.empty() && std::all_of(f.name.begin(), f.name.end(), [](char c) {
@@ -71,8 +158,12 @@ void read_figure(const TableReader& root, Scene& scene) {
                               "\", expected a file stem of a-z, 0-9 and '-', e.g. "
                               "\"fig-awakened\"")
         : t->fail_missing("name", "the stem of the figure's files, e.g. \"fig-awakened\"");
-  if (!t->has("kind")) t->fail_missing("kind", "one of: " + options::quoted_list(kFigureKindNames));
-  f.kind = kFigureKinds[*optional_choice(*t, "kind", kFigureKindNames)];
+  refuse_set_file_stem(*t, f.name);
+  const std::vector<std::string_view> names = kind_names();
+  if (!t->has("kind")) t->fail_missing("kind", "one of: " + options::quoted_list(names));
+  const FigureKindSpec& spec = figure_kind_specs()[*optional_choice(*t, "kind", names)];
+  f.kind = spec.kind;
+  refuse_keys_of_other_kinds(*t, spec);
   if (t->has("at")) {
     f.at = t->optional_number("at", Quantity::Time);
     if (!(*f.at >= 0 && *f.at <= scene.simulation.duration))
@@ -83,13 +174,22 @@ void read_figure(const TableReader& root, Scene& scene) {
     f.columns = static_cast<int>(*columns);
   if (const std::optional<TableReader> vary = t->optional_table("vary"))
     f.variants = read_vary(*vary);
-  if (const toml::node* n = t->node("titles")) {
-    const toml::array* list = n->as_array();
-    const std::size_t want = std::max<std::size_t>(1, f.variants.size());
-    if (!list || list->size() != want || !list->is_homogeneous(toml::node_type::string))
-      t->fail("titles", "found " + describe_node(*n) + ", expected " + std::to_string(want) +
-                            " strings, one title per panel");
-    for (const toml::node& title : *list) f.titles.emplace_back(*title.value<std::string_view>());
+  const std::size_t curves = std::max<std::size_t>(1, f.variants.size());
+  if (spec.kind == FigureKind::Series) {
+    if (!t->has("y"))
+      t->fail_missing("y", "a list of observables' names, one panel each, e.g. [\"theta\"]");
+    f.y = observables(*t, "y");
+  } else if (spec.kind == FigureKind::Phase) {
+    f.x = one_observable(*t, "x", "theta");
+    f.y = {one_observable(*t, "y", "theta_dot")};
+  }
+  if (t->has("labels"))
+    f.labels = string_list(*t, "labels", kMaxVariants, curves, "one label per curve (variant)");
+  if (t->has("titles")) {
+    const std::size_t panels = spec.panels == FigurePanels::PerVariant      ? curves
+                               : spec.panels == FigurePanels::PerObservable ? f.y.size()
+                                                                            : 1;
+    f.titles = string_list(*t, "titles", panels, panels, "one title per panel");
   }
   scene.figure = std::move(f);
 }

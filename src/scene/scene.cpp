@@ -57,9 +57,11 @@ Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant)
 }
 
 std::vector<Scene> load_figure_variants(const Scene& scene) {
-  if (!scene.figure || scene.figure->variants.empty()) return {scene};
+  if (!scene.figure) return {scene};
   std::vector<Scene> out;
   for (const SceneVariant& v : scene.figure->variants) out.push_back(load_scene(scene.source, v));
+  if (out.empty()) out.push_back(scene);
+  if (const auto check = figure_kind_spec(scene.figure->kind).check_variants) check(scene, out);
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "physics/closed_forms.hpp"
 #include "physics/integrator.hpp"
 #include "physics/state.hpp"
+#include "scene/figure_kinds.hpp"
 #include "scene/render_settings.hpp"
 #include "scene/scene_variant.hpp"
 
@@ -49,16 +50,10 @@ struct Simulation {
 // |‖k‖ − 1| accepted in [gravity].k (then k is normalised).
 inline constexpr double kUnitTolerance = 1e-6;
 
-// [figure]: what the paper's figure set makes of this scene (`toptrace figures`).
+// [figure]: what the figure set (`toptrace figures`) makes of this scene. The keys a kind takes
+// are its FigureKindSpec's (scene/figure_kinds.hpp); the others stay empty.
 struct FigureDef {
-  enum class Kind {
-    BodyDiagram,  // 3D stills at t = at of the body with its axes, centre of mass and gravity
-    TracePanels,  // 3D stills of the trace of R3 from t = 0 to `at`, one panel per variant
-    Potential,    // U_eff(θ) of (an18), one curve per variant (an awakened top)
-    Frequency,    // α(γ) of (an33), one panel per variant (an inclined top)
-    Video,        // the animation as <name>.mp4, with [animation] and [render]
-    Equivalence,  // <name>.json: the motion by (hb8, hb9), (ss6) and (ss7.1) in a k frame
-  };
+  using Kind = FigureKind;
   Kind kind = Kind::TracePanels;
   std::string name;                    // the files' stem in the figure set folder: [a-z0-9-]+
   std::optional<double> at;            // the stills' time, s; none: the duration, or for an
@@ -66,9 +61,10 @@ struct FigureDef {
   int columns = 0;                     // panels per row (0: all in one row)
   std::vector<std::string> titles;     // one per panel, or empty (the figure names them)
   std::vector<SceneVariant> variants;  // [figure.vary]: one per panel or curve; empty: this scene
+  std::vector<std::string> y;          // series: observables, one panel each; phase: one
+  std::string x;                       // phase: the observable along x
+  std::vector<std::string> labels;     // one per curve (variant), or empty: the varied values
 };
-inline constexpr std::array<std::string_view, 6> kFigureKindNames = {
-    "body-diagram", "trace-panels", "potential", "frequency", "video", "equivalence"};
 
 // [body].cone as written, SI: pictures draw the cone with these proportions.
 struct ConeShape {
@@ -98,7 +94,8 @@ Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant 
 Scene parse_scene(std::string_view text, std::string_view source_name,
                   const SceneVariant& variant = {});
 // Each of scene.figure's variants read from the scene's file (the scene itself when it has
-// none): what a figure draws, every panel validated like a scene of its own.
+// none): what a figure draws, every panel validated like a scene of its own, then the lot by
+// its kind (FigureKindSpec::check_variants).
 std::vector<Scene> load_figure_variants(const Scene& scene);
 
 }  // namespace toptrace::scene

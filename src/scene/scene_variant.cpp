@@ -56,6 +56,16 @@ std::string SceneVariant::describe() const {
   return text;
 }
 
+std::string SceneVariant::values() const {
+  std::string text;
+  for (const Impl::Setting& s : impl_->settings) {
+    if (!text.empty()) text += ", ";
+    const std::optional<std::string_view> plain = s.value->value<std::string_view>();
+    text += plain ? std::string(*plain) : toml_value_text(*s.value);
+  }
+  return text;
+}
+
 SceneVariant::Impl::Setting make_setting(std::string key, const toml::node& value,
                                          const std::string& file, std::string where) {
   SceneVariant::Impl::Setting s{std::move(key), nullptr, {}, std::move(where)};

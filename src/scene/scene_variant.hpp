@@ -24,6 +24,8 @@ class SceneVariant {
   std::vector<std::string> keys() const;
   // "initial.psi_dot = \"10 rev/s\", body.cone.height = 0.03": for titles, lists and messages.
   std::string describe() const;
+  // The values alone, strings unquoted: "10 rev/s, 0.03", for legends.
+  std::string values() const;
   const Impl& impl() const { return *impl_; }
 
  private:

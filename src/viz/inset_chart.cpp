@@ -123,7 +123,7 @@ InsetChart::InsetChart(const physics::Trajectory& trajectory, const TracedAxis& 
           double worst = kNaN;
           for (; j < times.size() && times[j] <= end; ++j)
             worst = std::isnan(worst) ? energy_error[j] : std::max(worst, energy_error[j]);
-          c.y[i] = worst;
+          c.y[i] = worst > 0 ? worst : kNaN;  // the log axis shows values > 0 only
           break;
         }
       }

@@ -82,11 +82,13 @@ TEST(Cli, FailuresNotCausedByInputExitWith1) {
   EXPECT_NE(r.err.find("toptrace: error: cannot write"), std::string::npos) << r.err;
 }
 
+// Every scene in scenes/ and its figure sets (scenes/paper/, scenes/textbook/: each figure
+// scene checked as `figures` reads it, and each folder's figures.toml).
 TEST(Cli, CheckAcceptsEveryShippedScene) {
   const std::filesystem::path scenes = std::filesystem::path(TOPTRACE_SOURCE_DIR) / "scenes";
   std::string args = "check";
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(scenes)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(scenes)) {
     if (entry.path().extension() != ".toml") continue;
     args += " '" + entry.path().string() + "'";
     ++files;

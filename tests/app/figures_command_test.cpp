@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "media/png.hpp"
 #include "subprocess.hpp"
@@ -43,6 +46,72 @@ TEST(FiguresCommand, ABrokenSceneIsRefusedByNameAndNothingIsWritten) {
       << r.err;
   EXPECT_NE(r.err.find("2 of 3 scene files"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// One validation path: every bad figure scene `figures` refuses, `check` refuses with the same
+// message (file:line:column: key: ...), each in a folder of its own; a scene in a subfolder of
+// --scenes is named in a warning, and figures.toml is checked by both.
+TEST(FiguresCommand, CheckRefusesEveryFigureSceneThatFiguresRefusesWithTheSameMessage) {
+  const TempDir dir("figures_check_same");
+  const std::string head = "# Fig. \"K\": \"A kind.\"\n# Shows: it.\n";
+  const std::string top =
+      "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+      "[initial]\nmotion = \"euler\"\ntheta = \"30 deg\"\ntheta_dot = 0\nphi_dot = 0\n"
+      "psi_dot = \"10 rev/s\"\n[simulation]\nduration = 0.5\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"caption", top + "[figure]\nname = \"f\"\nkind = \"series\"\ny = [\"theta\"]\n"},
+      {"kind", head + top + "[figure]\nname = \"f\"\nkind = \"serie\"\n"},
+      {"observable", head + top + "[figure]\nname = \"f\"\nkind = \"series\"\ny = [\"thetaa\"]\n"},
+      {"other-kinds-key",
+       head + top + "[figure]\nname = \"f\"\nkind = \"video\"\ny = [\"theta\"]\n"},
+      {"variants", head + top + "[figure]\nname = \"f\"\nkind = \"frequency\"\n"},
+      {"titles", head + top +
+                     "[figure]\nname = \"f\"\nkind = \"series\"\ny = [\"theta\", \"phi\"]\n"
+                     "titles = [\"one\"]\n"},
+      {"set-name", head + top +
+                       "[figure]\nname = \"table1\"\nkind = \"phase\"\nx = \"theta\"\n"
+                       "y = \"theta_dot\"\n"}};
+  for (const auto& [name, text] : bad) {
+    const fs::path scenes = dir.path() / name;
+    fs::create_directories(scenes);
+    const fs::path file = scenes / (name + ".toml");
+    std::ofstream(file) << text;
+    const RunResult checked = run_toptrace("check " + file.string());
+    const RunResult figured = run_toptrace("figures --scenes " + scenes.string() + " -o " +
+                                           (dir.path() / "out").string() + " --quiet");
+    EXPECT_EQ(checked.exit_code, 2) << name << ": " << checked.out << checked.err;
+    EXPECT_EQ(figured.exit_code, 2) << name << ": " << figured.err;
+    // check's line: "toptrace: error: MESSAGE"; figures lists MESSAGE among the refusals.
+    const std::string prefix = "toptrace: error: ";
+    ASSERT_EQ(checked.err.rfind(prefix, 0), 0u) << name << ": " << checked.err;
+    const std::string message =
+        checked.err.substr(prefix.size(), checked.err.find('\n') - prefix.size());
+    EXPECT_NE(message.find(file.string()), std::string::npos) << name << ": " << message;
+    EXPECT_NE(figured.err.find(message + "\n"), std::string::npos)
+        << name << ": check said\n  " << message << "\nfigures said\n  " << figured.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+
+  // figures.toml: an unknown key refused by both, a scene in a subfolder named.
+  const fs::path set = dir.path() / "set";
+  fs::create_directories(set / "more");
+  std::ofstream(set / "figures.toml") << "title = \"T\"\ntable = true\n";
+  std::ofstream(set / "a.toml") << head + top +
+                                       "[figure]\nname = \"a\"\nkind = \"series\"\n"
+                                       "y = [\"theta\"]\n";
+  std::ofstream(set / "more" / "b.toml") << head + top;
+  const RunResult checked = run_toptrace("check " + (set / "figures.toml").string());
+  const RunResult figured = run_toptrace("figures --scenes " + set.string() + " -o " +
+                                         (dir.path() / "out").string() + " --quiet");
+  EXPECT_EQ(checked.exit_code, 2);
+  EXPECT_EQ(figured.exit_code, 2);
+  const std::string key = (set / "figures.toml").string() + ":2:1: table: unknown key 'table'";
+  EXPECT_NE(checked.err.find(key), std::string::npos) << checked.err;
+  EXPECT_NE(figured.err.find(key), std::string::npos) << figured.err;
+  EXPECT_NE(figured.err.find("figures: warning: " + (set / "more" / "b.toml").string() +
+                             " is in a subfolder of " + set.string() + " and not part of this set"),
+            std::string::npos)
+      << figured.err;
 }
 
 TEST(FiguresCommand, AnOutputFolderThatCannotBeMadeIsRefusedBeforeAnyWork) {

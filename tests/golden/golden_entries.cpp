@@ -35,7 +35,9 @@ std::vector<std::filesystem::path> golden_scene_files(const std::filesystem::pat
     const std::filesystem::path folder = source_dir / dir;
     if (!std::filesystem::is_directory(folder)) continue;
     for (const auto& e : std::filesystem::directory_iterator(folder))
-      if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
+      if (e.is_regular_file() && e.path().extension() == ".toml" &&
+          e.path().filename() != "figures.toml")  // a figure set's file, not a scene
+        files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -65,12 +67,13 @@ std::vector<EntrySpec> entries_of(const scene::Scene& s, const std::string& rela
   }
   const auto png = std::find_if(outputs.begin(), outputs.end(),
                                 [](const scene::OutputDef& o) { return o.kind == Kind::Png; });
-  if (!s.figure) entries.push_back({stem + ".still",
-                     relative,
-                     "still",
-                     png != outputs.end() ? png->at : s.simulation.duration,
-                     -1,
-                     {}});
+  if (!s.figure)
+    entries.push_back({stem + ".still",
+                       relative,
+                       "still",
+                       png != outputs.end() ? png->at : s.simulation.duration,
+                       -1,
+                       {}});
 
   const bool animated =
       s.figure || std::any_of(outputs.begin(), outputs.end(), [](const scene::OutputDef& o) {

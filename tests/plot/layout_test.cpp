@@ -10,6 +10,7 @@
 #include "plot/placement.hpp"
 #include "plot_test_util.hpp"
 #include "sample_figures.hpp"
+#include "util/error.hpp"
 
 namespace toptrace::plot {
 namespace {
@@ -128,6 +129,54 @@ TEST(Layout, PanelsOfAColumnShareTheirLeftEdge) {
   EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.x0, layout.panels[2].map.plot.x0);
   EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.x0, layout.panels[4].map.plot.x0);
   EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.y0, layout.panels[1].map.plot.y0);
+}
+
+}  // namespace
+}  // namespace toptrace::plot
+
+namespace toptrace::plot {
+namespace {
+
+// Titles never overlap the panel's tag, each other or leave their cells: too wide ones are
+// shrunk. Checked from the widest figure down to the smallest one the layout accepts.
+TEST(Layout, TitlesNeverOverlapTagsOrEachOtherAtAnySize) {
+  Figure f;
+  f.rows = 2;
+  f.cols = 2;
+  f.height_pt = 300;
+  for (int i = 0; i < 4; ++i) {
+    Panel p;
+    p.x.min = 0, p.x.max = 1, p.y.min = 0, p.y.max = 1;
+    p.title = i == 3 ? "short" : "a title far too long for a narrow panel of a two-column figure";
+    p.tag = std::string("(") + static_cast<char>('a' + i) + ")";
+    p.curves.push_back({{0.0, 1.0}, {0.0, 1.0}});
+    f.panels.push_back(p);
+  }
+  int smallest = 0;
+  for (int width = 720; width >= 36; width -= 12) {
+    f.width_pt = width;
+    Layout layout;
+    try {
+      layout = layout_figure(f);
+    } catch (const InputError&) {
+      break;  // too small for its labels: refused, not drawn
+    }
+    smallest = width;
+    for (std::size_t i = 0; i < layout.panels.size(); ++i) {
+      const PanelLayout& pl = layout.panels[i];
+      SCOPED_TRACE("width " + std::to_string(width) + " pt, panel " + std::to_string(i));
+      EXPECT_FALSE(pl.title_box.overlaps(pl.tag_box));
+      EXPECT_TRUE(pl.title_box.inside(pl.cell));
+      EXPECT_GT(pl.title_box.width(), 0.0);
+      for (std::size_t j = i + 1; j < layout.panels.size(); ++j) {
+        EXPECT_FALSE(pl.title_box.overlaps(layout.panels[j].title_box)) << j;
+        EXPECT_FALSE(pl.title_box.overlaps(layout.panels[j].tag_box)) << j;
+      }
+    }
+    if (width == 720) EXPECT_DOUBLE_EQ(layout.panels[3].title_scale, 1.0);  // "short" fits
+  }
+  EXPECT_GT(smallest, 0);
+  EXPECT_LT(smallest, 400) << "the layout should accept a narrow figure";
 }
 
 }  // namespace

@@ -210,7 +210,7 @@ Figure strip_chart() {
           c.y.push_back(62.8 - 0.5 * std::cos(4.2 * t));
           break;
         default:
-          c.y.push_back(i == 0 ? 0.0 : 1e-13 * (1 + 40 * t) * (1.3 + std::sin(7 * t)));
+          c.y.push_back(i == 0 ? std::nan("") : 1e-13 * (1 + 40 * t) * (1.3 + std::sin(7 * t)));
           break;
       }
     }
