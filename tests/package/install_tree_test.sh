@@ -33,7 +33,8 @@ for piece in $'\ncommit ' "drawing module $prefix/$moduledir/toptrace-draw.so" $
   $'\nlibavcodec ' $'\nx264 core ' $'\nPLplot '; do
   expect_contains "$v" "$piece" "toptrace --version (installed)"
 done
-"$exe" check "$prefix/$datadir"/scenes/*.toml "$prefix/$datadir"/scenes/paper/*.toml >"$tmp/check.log" ||
+"$exe" check "$prefix/$datadir"/scenes/*.toml "$prefix/$datadir"/scenes/paper/*.toml \
+  "$prefix/$datadir"/scenes/textbook/*.toml >"$tmp/check.log" ||
   fail "toptrace check of the installed scenes: $(cat "$tmp/check.log")"
 n_scenes="$(grep -c '^ok: ' "$tmp/check.log")"
 [ "$n_scenes" -eq "$(wc -l <<<"$installed")" ] || fail "check said ok to $n_scenes scenes"

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "plot/figure_draw.hpp"
 #include "plot/mapping.hpp"
 #include "plot/output.hpp"
 #include "plot/placement.hpp"
+#include "plot/validate.hpp"
 #include "plot_test_util.hpp"
 #include "sample_figures.hpp"
 #include "util/error.hpp"
@@ -177,6 +180,28 @@ TEST(Layout, TitlesNeverOverlapTagsOrEachOtherAtAnySize) {
   }
   EXPECT_GT(smallest, 0);
   EXPECT_LT(smallest, 400) << "the layout should accept a narrow figure";
+}
+
+// A log axis refuses data ≤ 0 with a message saying so (a NaN breaks the curve and passes).
+TEST(Validate, LogAxesRefuseNonPositiveDataWithAMessageSayingSo) {
+  Figure f;
+  Panel p;
+  p.y.log = true;
+  p.curves.push_back({{0.0, 1.0, 2.0}, {std::nan(""), 1e-9, 2e-9}});
+  f.panels.push_back(p);
+  EXPECT_NO_THROW(validate_figure(f));
+  f.panels[0].curves[0].y[2] = 0.0;
+  try {
+    validate_figure(f);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "figure.panels[0].curves[0].y[2]: 0 on a log axis, which shows values > 0 only "
+                 "(leave it out, or NaN to break the curve there)");
+  }
+  f.panels[0].curves[0].y[2] = 3e-9;
+  f.panels[0].markers.push_back({.x = 1.0, .y = -1.0});
+  EXPECT_THROW(validate_figure(f), InputError);
 }
 
 }  // namespace
