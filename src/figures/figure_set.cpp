@@ -12,6 +12,7 @@
 #include "figures/figure_kinds.hpp"
 #include "figures/page.hpp"
 #include "figures/table1_text.hpp"
+#include "physics/drift_json.hpp"
 #include "physics/table1.hpp"
 #include "scene/figure_set_file.hpp"
 #include "util/atomic_file.hpp"
@@ -78,13 +79,7 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
       runs.push_back({{"title", r.title},
                       {"integrator", r.integrator},
                       {"duration_s", r.duration},
-                      {"drift",
-                       {{"energy_rel", r.drift.energy_rel},
-                        {"k_dot_m_abs", r.drift.k_dot_m_abs},
-                        {"K_norm_abs", r.drift.K_norm_abs},
-                        {"orthogonality", r.drift.orthogonality},
-                        {"omega3_abs", r.drift.omega3_abs},
-                        {"omega3_invariant", r.drift.omega3_invariant}}},
+                      {"drift", physics::drift_json(r.drift)},
                       {"traced_axis", r.traced_axis},
                       {"theta_bounds_deg", r.theta_bounds_deg},
                       {"theta_bounds_from", r.bounds_from_cubic ? "cubic" : "integrated"}});

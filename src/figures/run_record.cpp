@@ -1,10 +1,10 @@
 #include "figures/run_record.hpp"
 
-#include <numbers>
-
+#include "physics/integrator.hpp"
 #include "physics/invariants.hpp"
 #include "physics/nutation_bounds.hpp"
 #include "physics/sampling.hpp"
+#include "util/angles.hpp"
 #include "viz/traced_axis.hpp"
 
 namespace toptrace::figures {
@@ -24,8 +24,7 @@ RunRecord make_run_record(const std::string& title, const scene::Scene& scene,
   run.traced_axis = axis.key;
   const physics::NutationBounds bounds =
       physics::nutation_bounds(trajectory, Eigen::Vector3d(axis.body.x, axis.body.y, axis.body.z));
-  constexpr double kDeg = 180 / std::numbers::pi;
-  run.theta_bounds_deg = {bounds.range.min * kDeg, bounds.range.max * kDeg};
+  run.theta_bounds_deg = {bounds.range.min * util::kDegPerRad, bounds.range.max * util::kDegPerRad};
   run.bounds_from_cubic = bounds.from_cubic;
   return run;
 }

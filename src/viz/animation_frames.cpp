@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <numbers>
 
 #include "physics/invariants.hpp"
 #include "physics/nutation_bounds.hpp"
 #include "physics/sampling.hpp"
+#include "util/angles.hpp"
 #include "viz/build_frame.hpp"
 #include "viz/hud.hpp"
 #include "viz/image_scale.hpp"
@@ -20,7 +20,7 @@ namespace {
 // v turned by `deg` degrees about the axis `axis` (Rodrigues' formula).
 glm::dvec3 turned_about(const glm::dvec3& v, const glm::dvec3& axis, double deg) {
   const glm::dvec3 u = glm::normalize(axis);
-  const double a = deg * std::numbers::pi / 180, c = std::cos(a), s = std::sin(a);
+  const double a = deg * kRadPerDeg, c = std::cos(a), s = std::sin(a);
   return v * c + glm::cross(u, v) * s + u * glm::dot(u, v) * (1 - c);
 }
 
@@ -53,8 +53,8 @@ double sweep_of(const physics::State& s, const TracedAxis& axis, const Exposure&
   if (style.cone_sectors <= 0 || style.cone_colors.size() < 2) return 0;
   const double spin =
       s.omega.x() * axis.drawn.x + s.omega.y() * axis.drawn.y + s.omega.z() * axis.drawn.z;
-  const double period_rad = sector_period(style.cone_sectors, style.cone_colors.size()) * 2 *
-                            std::numbers::pi / style.cone_sectors;
+  const double period_rad =
+      sector_period(style.cone_sectors, style.cone_colors.size()) * kRadPerRev / style.cone_sectors;
   return shown_sweep_rad(spin, exposure, period_rad);
 }
 
@@ -176,7 +176,7 @@ FrameScene AnimationFrames::frame(std::int64_t k) {
   FrameScene frame = build_frame(
       rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
       axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style), bounds_));
-  if (inset_) frame.images.push_back(inset_->overlay(t));
+  if (inset_) frame.charts.push_back(inset_->at(t));
   if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;
 }
