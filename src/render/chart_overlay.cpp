@@ -70,7 +70,7 @@ plot::Figure chart_figure(const viz::StripChartData& chart) {
     plot::Curve c;
     c.x = chart.times;
     c.y = strip.y;
-    if (strip.log)  // a log axis refuses values ≤ 0: none of energy error (t = 0) is a gap
+    if (strip.log)  // a log axis refuses values ≤ 0: zeros (energy error at t = 0) are gaps
       for (double& y : c.y)
         if (!(y > 0)) y = std::numeric_limits<double>::quiet_NaN();
     c.style.width_pt = chart.line_width_pt;
