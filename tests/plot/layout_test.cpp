@@ -152,7 +152,7 @@ TEST(Layout, TitlesNeverOverlapTagsOrEachOtherAtAnySize) {
     p.x.min = 0, p.x.max = 1, p.y.min = 0, p.y.max = 1;
     p.title = i == 3 ? "short" : "a title far too long for a narrow panel of a two-column figure";
     p.tag = std::string("(") + static_cast<char>('a' + i) + ")";
-    p.curves.push_back({{0.0, 1.0}, {0.0, 1.0}});
+    p.curves.push_back({.x = {0.0, 1.0}, .y = {0.0, 1.0}, .style = {}, .legend = ""});
     f.panels.push_back(p);
   }
   int smallest = 0;
@@ -176,7 +176,9 @@ TEST(Layout, TitlesNeverOverlapTagsOrEachOtherAtAnySize) {
         EXPECT_FALSE(pl.title_box.overlaps(layout.panels[j].tag_box)) << j;
       }
     }
-    if (width == 720) EXPECT_DOUBLE_EQ(layout.panels[3].title_scale, 1.0);  // "short" fits
+    if (width == 720) {
+      EXPECT_DOUBLE_EQ(layout.panels[3].title_scale, 1.0);  // "short" fits
+    }
   }
   EXPECT_GT(smallest, 0);
   EXPECT_LT(smallest, 400) << "the layout should accept a narrow figure";
@@ -187,7 +189,8 @@ TEST(Validate, LogAxesRefuseNonPositiveDataWithAMessageSayingSo) {
   Figure f;
   Panel p;
   p.y.log = true;
-  p.curves.push_back({{0.0, 1.0, 2.0}, {std::nan(""), 1e-9, 2e-9}});
+  p.curves.push_back(
+      {.x = {0.0, 1.0, 2.0}, .y = {std::nan(""), 1e-9, 2e-9}, .style = {}, .legend = ""});
   f.panels.push_back(p);
   EXPECT_NO_THROW(validate_figure(f));
   f.panels[0].curves[0].y[2] = 0.0;
