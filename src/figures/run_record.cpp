@@ -24,7 +24,7 @@ RunRecord make_run_record(const std::string& title, const scene::Scene& scene,
   run.traced_axis = axis.key;
   const physics::NutationBounds bounds =
       physics::nutation_bounds(trajectory, Eigen::Vector3d(axis.body.x, axis.body.y, axis.body.z));
-  run.theta_bounds_deg = {bounds.range.min * util::kDegPerRad, bounds.range.max * util::kDegPerRad};
+  run.theta_bounds_deg = {bounds.range.min * kDegPerRad, bounds.range.max * kDegPerRad};
   run.bounds_from_cubic = bounds.from_cubic;
   return run;
 }
