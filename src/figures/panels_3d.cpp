@@ -108,16 +108,25 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height,
 }
 
 std::vector<Panel> draw_panels(const FigureInput& in, int width, int height) {
-  // The titles first: every band of the sheet as high as the highest.
-  std::vector<TitleBandLayout> bands;
+  // The titles first, all at the size of the smallest, every band as high as the highest.
+  auto layout_bands = [&](double most_size) {
+    std::vector<TitleBandLayout> bands;
+    for (std::size_t i = 0; i < in.variants.size(); ++i) {
+      const scene::Scene& v = in.variants[i];
+      bands.push_back(layout_title_band(in.title(i, default_title(in, i)), panel_tag(in, i),
+                                        width > 0 ? width : v.rendering.render.width,
+                                        v.rendering.view.style.label_size_px, most_size));
+    }
+    return bands;
+  };
+  std::vector<TitleBandLayout> bands = layout_bands(0);
+  double smallest = 0;
+  for (const TitleBandLayout& b : bands)
+    if (!b.lines.empty())
+      smallest = smallest > 0 ? std::min(smallest, b.title_size_px) : b.title_size_px;
+  if (smallest > 0) bands = layout_bands(smallest);
   int band_height = 0;
-  for (std::size_t i = 0; i < in.variants.size(); ++i) {
-    const scene::Scene& v = in.variants[i];
-    bands.push_back(layout_title_band(in.title(i, default_title(in, i)), panel_tag(in, i),
-                                      width > 0 ? width : v.rendering.render.width,
-                                      v.rendering.view.style.label_size_px));
-    band_height = std::max(band_height, bands.back().height_px);
-  }
+  for (const TitleBandLayout& b : bands) band_height = std::max(band_height, b.height_px);
   std::vector<Panel> panels;
   for (std::size_t i = 0; i < in.variants.size(); ++i)
     panels.push_back(draw_panel(in, i, width, height, bands[i], band_height));

@@ -24,18 +24,21 @@ struct Split {
   double widest = 0;  // px at the size measured
 };
 
-// The title on one line, or at the space that makes its longer half shortest.
+// The title on one line, or in two: after a comma where both halves fit (a title reads in its
+// clauses), else at the space that makes the longer half shortest.
 Split best_lines(const plot::TextMeasurer& m, const std::string& title, double size_px,
                  double room) {
   Split one{{title}, width_of(m, title, size_px)};
   if (one.widest <= room) return one;
-  Split best = one;
+  Split best = one, best_comma = one;
   for (std::size_t at = title.find(' '); at != std::string::npos; at = title.find(' ', at + 1)) {
     const std::string a = title.substr(0, at), b = title.substr(at + 1);
     const double widest = std::max(width_of(m, a, size_px), width_of(m, b, size_px));
     if (widest < best.widest) best = {{a, b}, widest};
+    if (a.ends_with(',') && widest <= room && widest < best_comma.widest)
+      best_comma = {{a, b}, widest};
   }
-  return best;
+  return best_comma.lines.size() == 2 ? best_comma : best;
 }
 
 }  // namespace
@@ -46,7 +49,7 @@ int title_band_height(std::size_t lines, double title_size_px, double label_size
 }
 
 TitleBandLayout layout_title_band(const std::string& title, const std::string& tag, int width_px,
-                                  double label_size_px) {
+                                  double label_size_px, double most_title_size_px) {
   const plot::TextMeasurer measure;
   TitleBandLayout b;
   b.tag = tag;
@@ -64,6 +67,7 @@ TitleBandLayout layout_title_band(const std::string& title, const std::string& t
   const double side = tag.empty() ? 0.4 * label_size_px : b.tag_box.x1 + kGapOfSize * b.tag_size_px;
   const double room = std::max(0.0, w - 2 * side);
   b.title_size_px = kSizeOfLabel * label_size_px;
+  if (most_title_size_px > 0) b.title_size_px = std::min(b.title_size_px, most_title_size_px);
   if (!title.empty()) {
     Split split = best_lines(measure, title, b.title_size_px, room);
     // Still too wide: shrink until the widest line fits (text extents scale with the size,

@@ -24,9 +24,10 @@ struct TitleBandLayout {
   int height_px = 0;                // the band's height: even, enough for every line
 };
 
-// `label_size_px`: the scene's [view.style].label_size.
+// `label_size_px`: the scene's [view.style].label_size. `most_title_size_px` > 0: the title no
+// larger than that (the panels of one sheet share the smallest).
 TitleBandLayout layout_title_band(const std::string& title, const std::string& tag, int width_px,
-                                  double label_size_px);
+                                  double label_size_px, double most_title_size_px = 0);
 
 // The band's height for `lines` lines of a title of `title_size_px`.
 int title_band_height(std::size_t lines, double title_size_px, double label_size_px);
