@@ -20,6 +20,7 @@ add_library(toptrace_warnings INTERFACE)
 target_compile_options(toptrace_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${TOPTRACE_WERROR}>:-Werror>)
 include(cmake/sanitizers.cmake)  # TOPTRACE_SANITIZE=address,undefined
+include(cmake/unity.cmake)  # TOPTRACE_UNITY_BUILD=ON: sources compiled in batches
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -31,7 +32,7 @@ include(cmake/install.cmake)  # where the program, its module, data, man page an
 # Every layer, in dependency order. A developer may build a subset while other layers are in
 # flux, e.g. -DTOPTRACE_LAYERS="util;physics"; empty (the default) builds all, so a build folder
 # made before a layer was added still builds the new one.
-set(TOPTRACE_ALL_LAYERS util options physics plot viz scene render media pipeline figures sweep app)
+set(TOPTRACE_ALL_LAYERS util options physics plot viz scene render media gltf pipeline figures sweep app)
 set(TOPTRACE_LAYERS "" CACHE STRING "Layers to build (empty: all), in dependency order")
 if(NOT TOPTRACE_LAYERS)
   set(TOPTRACE_LAYERS ${TOPTRACE_ALL_LAYERS})

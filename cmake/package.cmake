@@ -53,10 +53,11 @@ a display: PNG stills, H.264 MP4 animations and 2D plots (PNG, PDF, SVG).
 It reproduces the figure set of A. A. Deriglazov's paper on the Lagrange top
 (toptrace figures), runs parameter sweeps and segmented renders on Slurm
 clusters, and records and checks hash libraries of pictures.")
-# Depends: what dpkg-shlibdeps finds the ELF files need, and the two things they load by name
-# instead of linking: the DejaVu fonts (fontconfig) and PLplot's cairo driver (a plugin).
+# Depends: what dpkg-shlibdeps finds the ELF files need, and the things they load by name
+# instead of linking: the DejaVu fonts (fontconfig), PLplot's cairo driver (a plugin) and
+# three.js, which `toptrace figures` copies beside the page for its 3D views.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, plplot-driver-cairo")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, plplot-driver-cairo, libjs-three")
 # --backend egl: Mesa's EGL vendor library and its software drivers, loaded by libglvnd.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0, libgl1-mesa-dri")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)

@@ -38,9 +38,17 @@ if [ "${INSTALL_DEPS_DRY_RUN:-0}" = "1" ]; then
   printf '%s\n' "${wanted[@]}"
   exit 0
 fi
+# A name is present when a package of that name is installed or an installed one provides it
+# (NodeSource's nodejs provides npm and conflicts with Debian's: asking apt for npm there would
+# remove node).
+mapfile -t present < <(dpkg-query -W -f='${Status}\t${Package}, ${Provides}\n' 2>/dev/null |
+  awk -F'\t' '$1 == "install ok installed" { print $2 }' | tr ',' '\n' |
+  sed -e 's/([^)]*)//g' -e 's/:.*//' -e 's/[[:space:]]//g' | awk 'NF && !seen[$0]++')
+declare -A is_present=()
+for name in "${present[@]}"; do is_present[$name]=1; done
 missing=()
 for pkg in "${wanted[@]}"; do
-  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
+  [ -n "${is_present[$pkg]:-}" ] || missing+=("$pkg")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#wanted[@]} packages of $* present"

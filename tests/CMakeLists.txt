@@ -10,8 +10,10 @@ include(GoogleTest)
 # a ctest test (PROPERTIES are added to every one of them, e.g. FIXTURES_REQUIRED).
 # gtest.h costs ~2.8 s of CPU to parse in every test file: each test binary precompiles it once
 # (docs/performance.md, "Build time"). Off by default under ccache, which does not cache a compile
-# that uses a precompiled header unless its sloppiness allows (pch_defines,time_macros).
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+# that uses a precompiled header unless its sloppiness allows (pch_defines,time_macros), and in a
+# unity build, where a test binary is one batch that parses gtest.h once anyway (a precompile would
+# only add its own step).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR TOPTRACE_UNITY_BUILD)
   set(_pch_default OFF)
 else()
   set(_pch_default ON)
@@ -31,6 +33,9 @@ function(toptrace_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
+# Tools the tests run through node (the glTF Validator), as the fixture gltf_validator.
+add_subdirectory(tools)
+
 # A folder is built when every layer it needs is.
 set(_needs_util util)
 set(_needs_options util options)
@@ -40,19 +45,20 @@ set(_needs_scene util options physics scene)
 set(_needs_render util options physics viz render)
 set(_needs_media util media)
 set(_needs_plot util plot)
-set(_needs_pipeline util options physics viz scene render media pipeline)
-set(_needs_figures util options physics viz scene render media plot pipeline figures)
-set(_needs_sweep util options physics viz scene render media pipeline sweep)
-set(_needs_app util options physics viz scene render media plot pipeline figures sweep app)
-set(_needs_golden util options physics viz scene render media plot pipeline figures)
+set(_needs_gltf util options physics viz scene render gltf)
+set(_needs_pipeline util options physics viz scene render media gltf pipeline)
+set(_needs_figures util options physics viz scene render media plot gltf pipeline figures)
+set(_needs_sweep util options physics viz scene render media gltf pipeline sweep)
+set(_needs_app util options physics viz scene render media plot gltf pipeline figures sweep app)
+set(_needs_golden util options physics viz scene render media plot gltf pipeline figures)
 set(_needs_architecture util)
-# the fuzzers' inputs replayed (scene loader, PNG reader); valgrind runs the binary
-set(_needs_fuzz util options physics scene media)
-set(_needs_valgrind util options physics viz scene render media plot pipeline figures sweep app)
+# the fuzzers' inputs replayed (scene loader, PNG reader, what is read back); valgrind runs the binary
+set(_needs_fuzz util options physics viz scene render media gltf pipeline sweep)
+set(_needs_valgrind util options physics viz scene render media plot gltf pipeline figures sweep app)
 # the install tree, the man page, the completion and the .deb (cmake/install.cmake, package.cmake)
-set(_needs_package util options physics viz scene render media plot pipeline figures sweep app)
-foreach(folder util options physics viz scene render media plot figures golden pipeline sweep app
-               architecture fuzz valgrind package)
+set(_needs_package util options physics viz scene render media plot gltf pipeline figures sweep app)
+foreach(folder util options physics viz scene render media plot gltf figures golden pipeline sweep
+               app architecture fuzz valgrind package)
   set(_have TRUE)
   foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)

@@ -33,6 +33,7 @@
 #include "util/available_memory.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
+#include "util/same_file.hpp"
 
 namespace toptrace::app {
 namespace {
@@ -148,12 +149,25 @@ std::string render_id(const RenderFlags& f, const scene::Scene& s) {
   return media::sha256_hex(text).substr(0, 16);
 }
 
-// A path from a flag: as written, or with -o DIR inside DIR (which is made), checked like a
-// scene's output path (relative, no "..").
+// A path from a flag: as written, or with -o DIR inside DIR (made by the writer once a file is
+// whole), checked like a scene's output path (relative, no "..").
 std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, const char* flag) {
   if (f.output_dir_option->count() == 0) return p;
-  std::filesystem::create_directories(f.output_dir);
   return scene::resolve_output_path(f.output_dir, p, flag);
+}
+
+// Before any work: no output of the plan is one of the scene files it reads.
+void refuse_outputs_among_inputs(const pipeline::RenderPlan& plan,
+                                 const std::vector<std::filesystem::path>& inputs) {
+  for (const pipeline::StillJob& still : plan.stills)
+    refuse_output_among_inputs(still.path, inputs, "render");
+  if (plan.animation) {
+    if (!plan.animation->mp4.empty())
+      refuse_output_among_inputs(plan.animation->mp4, inputs, "render");
+    if (!plan.animation->frames_dir.empty())
+      refuse_output_among_inputs(plan.animation->frames_dir, inputs, "render");
+  }
+  if (plan.gltf) refuse_output_among_inputs(plan.gltf->path, inputs, "render");
 }
 
 // --max-memory, when given.
@@ -163,17 +177,19 @@ std::optional<AvailableMemory> memory_limit(const RenderFlags& f) {
                          "--max-memory " + f.max_memory};
 }
 
-// From the flags when --png, --mp4 or --frames is given (paths as the user wrote them, or inside
-// -o DIR), else the scene's [[output]] list inside the output folder.
+// From the flags when --png, --mp4, --frames or --gltf is given (paths as the user wrote them, or
+// inside -o DIR), else the scene's [[output]] list inside the output folder.
 pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
-  if (f.png.empty() && f.mp4.empty() && f.frames.empty()) {
+  if (f.png.empty() && f.mp4.empty() && f.frames.empty() && f.gltf.empty()) {
     require_input(f.at.empty(), "--at: only with --png");
-    require_input(f.segment.empty(), "--segment: only with --mp4 (and without --png or --frames)");
+    require_input(f.segment.empty(),
+                  "--segment: only with --mp4 (and without --png, --frames or --gltf)");
     pipeline::RenderPlan plan =
         pipeline::plan_scene_outputs(s, f.output_dir, f.size.empty(), f.quiet);
     plan.memory_limit = memory_limit(f);
     return plan;
   }
+  require_input(f.at.empty() || !f.png.empty(), "--at: only with --png");
   pipeline::RenderPlan plan;
   plan.memory_limit = memory_limit(f);
   const bool inside = f.output_dir_option->count() > 0;
@@ -184,10 +200,17 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
     // A still is an instant unless --shutter asks for an exposure.
     if (!f.shutter.empty()) plan.stills.back().shutter_deg = s.rendering.animation.shutter_deg;
   }
+  if (!f.gltf.empty()) {
+    require_input(std::filesystem::path(f.gltf).extension() == ".glb",
+                  fmt::format("--gltf: found \"{}\", expected a file name ending in .glb (binary "
+                              "glTF 2.0)",
+                              f.gltf));
+    plan.gltf_job(s, path(f.gltf, "--gltf"));
+  }
   if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
   if (!f.segment.empty()) {
-    require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty(),
-                  "--segment: only with --mp4 (and without --png or --frames)");
+    require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty() && f.gltf.empty(),
+                  "--segment: only with --mp4 (and without --png, --frames or --gltf)");
     pipeline::AnimationJob& job = plan.animation_job(s, f.quiet);
     job.segment = options::parse_part(f.segment, "--segment");
     job.render = render_id(f, s);
@@ -212,8 +235,17 @@ int print_estimate(const scene::Scene& s, const pipeline::RenderPlan& plan,
 
 int report(const pipeline::AnimationResult& r) {
   if (r.interrupted) {
-    std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
-                             interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
+    if (r.frames_planned == 0)  // between stills
+      std::cerr << fmt::format("render: interrupted by {}; kept {}\n", interrupt_signal_name(),
+                               r.summary);
+    else if (r.discarded)
+      std::cerr << fmt::format(
+          "render: interrupted by {} after {} of {} frames; wrote nothing: "
+          "a segment is written whole or not at all\n",
+          interrupt_signal_name(), r.frames, r.frames_planned);
+    else
+      std::cerr << fmt::format("render: interrupted by {} after {} of {} frames; kept {}\n",
+                               interrupt_signal_name(), r.frames, r.frames_planned, r.summary);
     return kExitInterrupted;
   }
   return kExitSuccess;
@@ -241,6 +273,9 @@ int run_one(const RenderFlags& f, const std::string& file) {
   if (plan.animation && !s.rendering.animation.beside.empty())
     right = load_right(f, s.rendering.animation.beside, s);
   if (f.estimate_memory) return print_estimate(s, plan, right ? &*right : nullptr);
+  std::vector<std::filesystem::path> inputs = {s.source};
+  if (right) inputs.push_back(right->source);
+  refuse_outputs_among_inputs(plan, inputs);
   return report(pipeline::run_plan(s, plan, say, right ? &*right : nullptr));
 }
 
@@ -250,8 +285,8 @@ int run_side_by_side(const RenderFlags& f) {
                 fmt::format("--side-by-side: found {} scene{}, expected two scenes (left and "
                             "right)",
                             f.scenes.size(), f.scenes.size() == 1 ? "" : "s"));
-  require_input(f.png.empty() && f.mp4.empty(),
-                "--side-by-side: expected no --png or --mp4 with it (it is the video)");
+  require_input(f.png.empty() && f.mp4.empty() && f.gltf.empty(),
+                "--side-by-side: expected no --png, --mp4 or --gltf with it (it is the video)");
   require_input(std::filesystem::path(f.side_by_side).extension() == ".mp4",
                 fmt::format("--side-by-side: found \"{}\", expected a file name ending in .mp4",
                             f.side_by_side));
@@ -267,6 +302,7 @@ int run_side_by_side(const RenderFlags& f) {
   if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
   if (f.output_dir_option->count() > 0) plan.confine_to(f.output_dir);
   if (f.estimate_memory) return print_estimate(left, plan, &right);
+  refuse_outputs_among_inputs(plan, {left.source, right.source});
   return report(pipeline::run_plan(left, plan, say, &right));
 }
 
@@ -274,9 +310,10 @@ int run_side_by_side(const RenderFlags& f) {
 
 int run_command(const RenderFlags& f) {
   if (!f.side_by_side.empty()) return run_side_by_side(f);
-  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty();
-  require_input(!single || f.scenes.size() == 1,
-                fmt::format("--png, --mp4 and --frames take one scene; found {}", f.scenes.size()));
+  const bool single = !f.png.empty() || !f.mp4.empty() || !f.frames.empty() || !f.gltf.empty();
+  require_input(
+      !single || f.scenes.size() == 1,
+      fmt::format("--png, --mp4, --frames and --gltf take one scene; found {}", f.scenes.size()));
   for (const std::string& file : f.scenes) {
     const int code = run_one(f, file);
     if (code != kExitSuccess) return code;

@@ -22,6 +22,8 @@
 #include "scene/scene.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
+#include "util/same_file.hpp"
 #include "util/sample_grid.hpp"
 
 namespace toptrace::app {
@@ -96,7 +98,7 @@ void apply_overrides(const SimulateOptions& o, scene::Scene& s, double& dt) {
 }
 
 void simulate(const scene::Scene& s, double dt, SampleFormat format,
-              const std::vector<std::size_t>& columns, std::ostream& out) {
+              const std::vector<std::size_t>& columns, std::ostream& out, const std::string& kept) {
   const physics::Model model = physics::make_model(s.body, s.gravity);
   const std::unique_ptr<physics::Integrator> integrator =
       physics::make_integrator(model, s.initial, s.simulation.integrator);
@@ -119,6 +121,7 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format,
   std::vector<double> times;
   times.reserve(kChunk);
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    throw_if_interrupted(kept);
     times.clear();
     for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i)
       times.push_back(sample_time(i, dt, duration));
@@ -143,12 +146,17 @@ void run_simulate(const SimulateOptions& o) {
   const std::vector<std::size_t> columns = parse_columns(o);
   try {
     if (o.output.empty()) {
-      simulate(s, dt, format, columns, std::cout);
+      simulate(s, dt, format, columns, std::cout, "the samples so far went to stdout");
       if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
       return;
     }
+    refuse_output_among_inputs(o.output, {o.scene}, "-o");
     write_file_atomically(
-        o.output, [&](std::ostream& out) { simulate(s, dt, format, columns, out); }, "-o");
+        o.output,
+        [&](std::ostream& out) {
+          simulate(s, dt, format, columns, out, "nothing was written to " + o.output);
+        },
+        "-o");
   } catch (const physics::IntegrationError& e) {  // -o leaves nothing; stdout has what came
     throw RuntimeError(o.scene + ": " + e.what() +
                        fmt::format(" (of {:g} s)", s.simulation.duration));

@@ -1,8 +1,10 @@
 #include "figures/figure_set.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,14 +12,17 @@
 
 #include "figures/figure_input.hpp"
 #include "figures/figure_kinds.hpp"
+#include "figures/motion_viewer.hpp"
 #include "figures/page.hpp"
 #include "figures/table1_text.hpp"
 #include "physics/drift_json.hpp"
 #include "physics/table1.hpp"
 #include "scene/figure_set_file.hpp"
 #include "util/atomic_file.hpp"
+#include "util/confined_dir.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
+#include "util/json_input.hpp"
 
 namespace toptrace::figures {
 namespace {
@@ -71,7 +76,25 @@ void require_writable(const fs::path& dir) {
   fs::remove(dir / ".toptrace-write-check", ec);
 }
 
-nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
+// The page and the manifest of an earlier set go first (the page first), so that a set that
+// does not complete leaves no page linking a file this run replaced or never wrote. They are
+// removed only when figures.json reads as a figure set's manifest: then both are the set's own.
+void remove_previous_page(const fs::path& dir) {
+  if (!confined_file_exists(dir, "figures.json")) return;
+  try {
+    const JsonInput manifest(
+        read_confined_file(dir, "figures.json", dir / "figures.json", std::size_t{64} << 20),
+        (dir / "figures.json").string());
+    manifest.array(manifest.root(), "figures", "", 10000);
+  } catch (const InputError&) {
+    return;  // not a figure set's: left alone, replaced only when the set is whole
+  }
+  remove_confined_file(dir, "index.html");
+  remove_confined_file(dir, "figures.json");
+}
+
+nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures,
+                                const std::vector<std::string>& files) {
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   for (const FigureRecord& f : figures) {
     nlohmann::ordered_json runs = nlohmann::ordered_json::array(), marks = runs;
@@ -104,7 +127,7 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures) {
     }
     all.push_back(std::move(entry));
   }
-  return {{"figures", all}};
+  return {{"figures", all}, {"files", files}};
 }
 
 }  // namespace
@@ -151,8 +174,13 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
               << file.parent_path().string() << ")\n";
   const scene::FigureSetFile set = scene::load_figure_set_file(o.scenes_dir);
   const std::vector<FigureInput> inputs = read_all(o.scenes_dir, set, files);
+  const bool videos = std::any_of(inputs.begin(), inputs.end(), [](const FigureInput& in) {
+    return figure_kind_drawer(in.def().kind).role == PageRole::Video;
+  });
+  if (videos) check_viewer_library();  // the page's 3D views: before any work
   require_writable(o.out_dir);
   InterruptGuard guard;
+  remove_previous_page(o.out_dir);
   FigureSetResult result;
   auto note = [&](const std::string& line) {
     if (!o.quiet) std::cerr << line << "\n";
@@ -184,6 +212,11 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     result.interrupted = true;
     return result;
   }
+  if (videos) {
+    const std::vector<std::string> scripts = write_viewer_scripts(o.out_dir);
+    result.files.insert(result.files.end(), scripts.begin(), scripts.end());
+    note(fmt::format("figures: {}", fmt::join(scripts, ", ")));
+  }
   const std::vector<physics::Table1Row> table1 =
       set.table1 ? physics::compute_table1() : std::vector<physics::Table1Row>{};
   std::vector<std::pair<std::string, std::string>> set_files;
@@ -191,12 +224,19 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     set_files = {{"table1.md", table1_markdown(table1)},
                  {"table1.csv", table1_csv(table1)},
                  {"table1.json", table1_json(table1)}};
-  set_files.emplace_back("figures.json", manifest(result.figures).dump(2) + "\n");
+  std::vector<std::string> all = result.files;
+  for (const auto& [file, text] : set_files) all.push_back(file);
+  all.insert(all.end(), {"figures.json", "index.html"});
+  set_files.emplace_back("figures.json", manifest(result.figures, all).dump(2) + "\n");
   set_files.emplace_back("index.html",
                          figure_set_page(result.figures, table1, {set, folder_text(o.scenes_dir)}));
   std::vector<std::string> names;
   for (const auto& [file, text] : set_files) {
-    write_file_atomically(o.out_dir / file, [&](std::ostream& out) { out << text; });
+    if (interrupted()) {  // the page and the manifest only for a whole set
+      result.interrupted = true;
+      return result;
+    }
+    write_file_atomically(o.out_dir / file, o.out_dir, [&](std::ostream& out) { out << text; });
     result.files.push_back(file);
     names.push_back(file);
   }

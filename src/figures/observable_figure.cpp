@@ -225,10 +225,11 @@ FigureRecord make_observable_figure(const FigureInput& in, const fs::path& dir) 
   FigureRecord r;
   r.name = in.def().name;
   const std::vector<PanelData> data = panel_data(in);
-  for (const auto& path : plot::write_figure(figure_of(data, in), dir / r.name))
+  for (const auto& path :
+       plot::write_figure(figure_of(data, in), dir / r.name, kPlotFormats, {.confined_to = dir}))
     r.files.push_back(path.filename().string());
   const std::string csv = r.name + ".csv";
-  write_file_atomically(dir / csv, [&](std::ostream& out) {
+  write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
     out << "panel,curve,x,y\n";
     for (const PanelData& d : data)
       for (const plot::Curve& c : d.curves)

@@ -21,7 +21,7 @@ extern "C" {
 namespace toptrace::media {
 namespace {
 
-constexpr std::array<std::string_view, 10> kPresets = {
+constexpr std::array<std::string_view, 10> kPresetNames = {
     "ultrafast", "superfast", "veryfast", "faster",   "fast",
     "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
@@ -40,7 +40,7 @@ void validate(const std::filesystem::path& path, const Mp4Options& o) {
                                                     std::to_string(o.fps.den));
   require_input(o.crf >= 0 && o.crf <= 51,
                 where + "crf must be in 0..51, got " + std::to_string(o.crf));
-  require_input(std::find(kPresets.begin(), kPresets.end(), o.preset) != kPresets.end(),
+  require_input(std::find(kPresetNames.begin(), kPresetNames.end(), o.preset) != kPresetNames.end(),
                 where + "unknown x264 preset '" + o.preset +
                     "', expected one of ultrafast, superfast, veryfast, faster, fast, medium, "
                     "slow, slower, veryslow, placebo");
@@ -286,6 +286,7 @@ void Mp4Writer::finish() {
     if (m.format->pb->error < 0) av::check(m.format->pb->error, m.name() + ": writing the MP4");
     av::check(avio_closep(&m.format->pb), m.name() + ": closing the MP4 file");
     m.format.reset();
+    if (m.options.verify) m.options.verify(m.file->temp_path());
     m.file->commit();
     m.committed = true;
     m.open = false;

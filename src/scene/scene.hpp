@@ -55,7 +55,8 @@ inline constexpr double kUnitTolerance = 1e-6;
 struct FigureDef {
   using Kind = FigureKind;
   Kind kind = Kind::TracePanels;
-  std::string name;                    // the files' stem in the figure set folder: [a-z0-9-]+
+  std::string name;                    // the files' stem in the figure set folder: [a-z0-9-]+,
+                                       // at most kMaxFigureName characters
   std::optional<double> at;            // the stills' time, s; none: the duration, or for an
                                        // awakened top the time of θmax (an16)
   int columns = 0;                     // panels per row (0: all in one row)
@@ -65,6 +66,9 @@ struct FigureDef {
   std::string x;                       // phase: the observable along x
   std::vector<std::string> labels;     // one per curve (variant), or empty: the varied values
 };
+// The longest figure name: its files (<name>.png, .csv, ..., with a temporary suffix while
+// written) stay far inside a file system's 255 bytes.
+inline constexpr std::size_t kMaxFigureName = 100;
 
 // [body].cone as written, SI: pictures draw the cone with these proportions.
 struct ConeShape {

@@ -15,6 +15,7 @@
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
+#include "util/file_record.hpp"
 #include "util/interrupt.hpp"
 
 namespace toptrace::media {
@@ -23,20 +24,26 @@ namespace {
 using testing::moving_disc_frame;
 using toptrace::testing::TempDir;
 
-constexpr int kW = 160, kH = 120;
+constexpr int kSinkW = 160, kSinkH = 120;
 
 // Frame k: noisy (slow to compress) when k % 3 == 0, smooth otherwise, with alpha varying, so
 // that on several threads later frames are often encoded before earlier ones.
 Image frame(int k) {
-  Image image = moving_disc_frame(kW, kH, k);
+  Image image = moving_disc_frame(kSinkW, kSinkH, k);
   if (k % 3 == 0) image = testing::with_unit_noise(image, static_cast<std::uint32_t>(k));
-  for (int x = 0; x < kW; ++x) image.pixel(x, k % kH)[3] = static_cast<std::uint8_t>(x + k);
+  for (int x = 0; x < kSinkW; ++x) image.pixel(x, k % kSinkH)[3] = static_cast<std::uint8_t>(x + k);
   return image;
 }
 
 std::vector<std::string> frame_names(int n) {
   std::vector<std::string> names;
   for (int k = 0; k < n; ++k) names.push_back(PngSequenceSink::frame_name(k));
+  return names;
+}
+
+// A folder's listing: the frames and the record of them (util/file_record.hpp), which sorts first.
+std::vector<std::string> with_record(std::vector<std::string> names) {
+  names.insert(names.begin(), FileRecord::kFileName);
   return names;
 }
 
@@ -80,14 +87,16 @@ TEST(PngSequenceSink, FramesOnSeveralThreadsArriveInOrderAndExact) {
   ASSERT_TRUE(log.ok());
   constexpr int kFrames = 60;
   {
-    PngSequenceSink sink(folder, {.threads = 4, .queue_bytes = 16 * kW * kH * 4});
+    PngSequenceSink sink(folder, {.threads = 4, .queue_bytes = 16 * kSinkW * kSinkH * 4});
     for (int k = 0; k < kFrames; ++k) sink.write(frame(k));
     sink.finish();
     EXPECT_EQ(sink.frames_written(), kFrames);
   }
-  EXPECT_EQ(log.names(), frame_names(kFrames));  // renamed into place as 0, 1, 2, ...
+  std::vector<std::string> arrived = frame_names(kFrames);  // renamed into place as 0, 1, 2, ...
+  arrived.push_back(FileRecord::kFileName);                 // and their record, when all are
+  EXPECT_EQ(log.names(), arrived);
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"frames"});
-  EXPECT_EQ(TempDir::entries_of(folder), frame_names(kFrames));  // no temporaries left
+  EXPECT_EQ(TempDir::entries_of(folder), with_record(frame_names(kFrames)));  // no temporaries left
   for (int k = 0; k < kFrames; ++k) {
     const Image back = read_png(folder / PngSequenceSink::frame_name(k));
     EXPECT_TRUE(back.rgba == frame(k).rgba) << "frame " << k;
@@ -117,7 +126,7 @@ TEST(PngSequenceSink, AcceptsNoMoreThanItsQueueAhead) {
   TempDir dir;
   // Two threads and room for three frames' bytes: after write() returns, at most three frames
   // are accepted but not yet on disk.
-  PngSequenceSink sink(dir / "frames", {.threads = 2, .queue_bytes = 3 * kW * kH * 4});
+  PngSequenceSink sink(dir / "frames", {.threads = 2, .queue_bytes = 3 * kSinkW * kSinkH * 4});
   std::int64_t most_ahead = 0;
   for (int k = 0; k < 40; ++k) {
     sink.write(frame(k));
@@ -140,13 +149,13 @@ TEST(PngSequenceSink, BorrowedFramesAreCopiedAndSpentBuffersComeBack) {
     if (k == 19) break;
     const Image buffer = sink.take_spent_frame();
     if (!buffer.rgba.empty()) {
-      EXPECT_EQ(buffer.rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
+      EXPECT_EQ(buffer.rgba.size(), static_cast<std::size_t>(kSinkW) * kSinkH * 4);
     }
   }
   sink.finish();
   // The last frame's buffer comes back after the last write, and nothing takes buffers after it:
   // after finish() one is there whatever the timing was.
-  EXPECT_EQ(sink.take_spent_frame().rgba.size(), static_cast<std::size_t>(kW) * kH * 4);
+  EXPECT_EQ(sink.take_spent_frame().rgba.size(), static_cast<std::size_t>(kSinkW) * kSinkH * 4);
   for (int k = 0; k < 20; ++k)
     EXPECT_TRUE(read_png(dir / "frames" / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -162,17 +171,17 @@ TEST(PngSequenceSink, WriteErrorMidSequenceReachesTheCallerAndLeavesNoGap) {
     try {
       for (int k = 0; k < 30; ++k) sink.write(frame(k));
       sink.finish();
-    } catch (const RuntimeError& e) {
+    } catch (const InputError& e) {  // a folder where frame 7 goes: refused, not replaced
       message = e.what();
     }
     written = sink.frames_written();
-    EXPECT_THROW(sink.finish(), RuntimeError);  // never silently succeeds afterwards
+    EXPECT_THROW(sink.finish(), std::runtime_error);  // never silently succeeds afterwards
   }
   EXPECT_NE(message.find((folder / PngSequenceSink::frame_name(7)).string()), std::string::npos)
       << message;
   EXPECT_EQ(written, 7);
-  std::vector<std::string> expected = frame_names(8);  // 0..6 and the blocking folder "7"
-  EXPECT_EQ(TempDir::entries_of(folder), expected);    // nothing after it, no temporaries
+  std::vector<std::string> expected = with_record(frame_names(8));  // 0..6 and the blocking "7"
+  EXPECT_EQ(TempDir::entries_of(folder), expected);  // nothing after it, no temporaries
   for (int k = 0; k < 7; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -194,7 +203,7 @@ TEST(PngSequenceSink, SigintKeepsWholeFilesOnly) {
     kept = sink.frames_written();
   }
   EXPECT_EQ(kept, kInterruptAfter);
-  EXPECT_EQ(TempDir::entries_of(folder), frame_names(kInterruptAfter));
+  EXPECT_EQ(TempDir::entries_of(folder), with_record(frame_names(kInterruptAfter)));
   for (int k = 0; k < kInterruptAfter; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
 }
@@ -210,9 +219,39 @@ TEST(PngSequenceSink, AbortKeepsAGaplessRunOfWholeFiles) {
     kept = sink.frames_written();
     EXPECT_THROW(sink.write(frame(30)), RuntimeError);
   }
-  EXPECT_EQ(TempDir::entries_of(folder), frame_names(static_cast<int>(kept)));
+  EXPECT_EQ(TempDir::entries_of(folder), with_record(frame_names(static_cast<int>(kept))));
   for (int k = 0; k < kept; ++k)
     EXPECT_TRUE(read_png(folder / PngSequenceSink::frame_name(k)).rgba == frame(k).rgba);
+}
+
+}  // namespace
+}  // namespace toptrace::media
+
+namespace toptrace::media {
+namespace {
+
+// Issue 20: a rerun that writes fewer frames left the old render's last frames in the folder, so
+// the sequence on disk was no single render. The record says which frames a sequence wrote;
+// the next one removes those beyond its own last, and nothing it did not record.
+TEST(PngSequenceSink, ARerunWithFewerFramesRemovesTheStaleFramesItRecorded) {
+  TempDir dir;
+  const auto folder = dir / "frames";
+  {
+    PngSequenceSink sink(folder, {.threads = 2});
+    for (int k = 0; k < 10; ++k) sink.write(frame(k));
+    sink.finish();
+  }
+  std::ofstream(folder / PngSequenceSink::frame_name(12)) << "the user's";
+  {
+    PngSequenceSink sink(folder, {.threads = 2});
+    for (int k = 0; k < 4; ++k) sink.write(frame(k + 100));
+    sink.finish();
+  }
+  std::vector<std::string> expected = with_record(frame_names(4));
+  expected.push_back(PngSequenceSink::frame_name(12));
+  EXPECT_EQ(TempDir::entries_of(folder), expected);
+  const FileRecord record(folder, folder);
+  EXPECT_EQ(std::vector<std::string>(record.names().begin(), record.names().end()), frame_names(4));
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ deb="$tmp/cpack/toptrace_${version}_${arch}.deb"
 depends="$(dpkg-deb -f "$deb" Depends)"
 # From dpkg-shlibdeps: the libraries the program and its module link, with versions.
 for lib in "libc6 (>=" "libstdc++6 (>=" "libosmesa6 (>=" "libavcodec59 (>=" "libplplot17 (>=" \
-  "libcairo2 (>=" "fonts-dejavu-core" "plplot-driver-cairo"; do
+  "libcairo2 (>=" "libtinygltf2d (>=" "fonts-dejavu-core" "plplot-driver-cairo" "libjs-three"; do
   expect_contains "$depends" "$lib" "Depends of the .deb"
 done
 listing="$(dpkg-deb -c "$deb")"

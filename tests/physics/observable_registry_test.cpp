@@ -17,8 +17,6 @@
 namespace toptrace::physics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 std::vector<std::size_t> columns_of(const std::vector<std::string>& names) {
   std::vector<std::size_t> out;
   for (const std::string& n : names) out.push_back(*find_observable(n));
@@ -76,7 +74,7 @@ TEST(ObservableRegistry, EulerAnglesAndRatesReadBackAtTheStartAboutATiltedK) {
 // θ = φ = ψ = 0, θ̇ = θ̇0 and the pole limits φ̇0 (an10), ψ̇0 at t = 0.
 TEST(ObservableRegistry, AtThePoleTheAwakenedTopReadsItsClosedForm) {
   const Model m = testing::cone_model();
-  const AwakenedTop top{lagrange_params(m), 0.2, 2 * kPi * 10};
+  const AwakenedTop top{lagrange_params(m), 0.2, 2 * std::numbers::pi * 10};
   ObservableReader reader(m, top.initial(), columns_of(kEuler));
   std::vector<double> v;
   reader.read(0, top.initial(), v);
@@ -110,7 +108,8 @@ TEST(ObservableRegistry, UnwrappedAnglesAreContinuousAndTheRatesAreTheirDerivati
   const Eigen::Vector3d k(0, std::sin(0.35), std::cos(0.35));
   const Model m = testing::cone_model(k);
   State start;
-  start.omega = Eigen::Vector3d(0, 0, 2 * kPi * 8);  // fast spin, let go tilted: many loops
+  start.omega =
+      Eigen::Vector3d(0, 0, 2 * std::numbers::pi * 8);  // fast spin, let go tilted: many loops
   const IntegratorOptions o{Method::Adaptive, 1e-12};
   auto integrator = make_integrator(m, start, o);
   const double dt = 0.004;  // ψ turns 0.2 rad a sample
@@ -128,8 +127,9 @@ TEST(ObservableRegistry, UnwrappedAnglesAreContinuousAndTheRatesAreTheirDerivati
     EXPECT_NEAR(b[1] - a[1], 0.5 * (a[4] + b[4]) * dt, 1e-2) << times[i];
     EXPECT_NEAR(b[2] - a[2], 0.5 * (a[5] + b[5]) * dt, 1e-2) << times[i];
   }
-  EXPECT_GT(rows.back()[2] - rows.front()[2], 2 * kPi * 70);  // ψ ran on past ±π many times
-  EXPECT_GT(rows.back()[1] - rows.front()[1], 2 * kPi);       // φ: more than a turn about k
+  EXPECT_GT(rows.back()[2] - rows.front()[2],
+            2 * std::numbers::pi * 70);  // ψ ran on past ±π many times
+  EXPECT_GT(rows.back()[1] - rows.front()[1], 2 * std::numbers::pi);  // φ: more than a turn about k
   // Rates as derivatives: (x(t + h) - x(t - h)) / 2h, whose own error h² x'''/6 is ~1e-6 rad/s.
   const double h = 1e-5;
   for (double t : {0.3, 2.71, 6.5}) {

@@ -51,7 +51,7 @@ viz::FrameScene with_chart(std::shared_ptr<const viz::StripChartData> data, doub
   return f;
 }
 
-options::RenderOptions options(bool labels = true) {
+options::RenderOptions chart_options(bool labels = true) {
   return testing::sized_options(kW, kH, labels);
 }
 
@@ -62,7 +62,7 @@ bool same(const Image& a, const Image& b, int x, int y) {
 constexpr int kLeft = kW - kMargin - kChartW, kTop = kH - kMargin - kChartH;  // chart origin
 
 TEST(RenderChart, FillsItsRectangleInTheBottomRightCornerAtItsMargin) {
-  Renderer renderer(options());
+  Renderer renderer(chart_options());
   viz::FrameScene plain;
   plain.background = rgb(0xffffff);
   const Image without = renderer.render(plain);
@@ -90,7 +90,7 @@ TEST(RenderChart, ShowsTheCurvesUpToTheCursorOnly) {
   const std::vector<plot::PanelMapping> maps =
       plot::pixel_mappings(chart_figure(*data), kChartW, kChartH);
   ASSERT_EQ(maps.size(), 2u);
-  Renderer renderer(options());
+  Renderer renderer(chart_options());
   const Image early = renderer.render(with_chart(data, 0.5));
   const Image late = renderer.render(with_chart(data, 1.5));
   for (const plot::PanelMapping& m : maps) {
@@ -121,7 +121,7 @@ TEST(RenderChart, ShowsTheCurvesUpToTheCursorOnly) {
 
 TEST(RenderChart, IsDrawnWithLabelsOffToo) {
   const auto data = sine_chart();
-  Renderer labelled(options(true)), bare(options(false));
+  Renderer labelled(chart_options(true)), bare(chart_options(false));
   EXPECT_EQ(labelled.render(with_chart(data, 1.0)).rgba, bare.render(with_chart(data, 1.0)).rgba);
 }
 
@@ -129,11 +129,11 @@ TEST(RenderChart, IsDrawnWithLabelsOffToo) {
 // same place, with equal sizes — is drawn afresh, and the first data again gives its own pixels.
 TEST(RenderChart, OtherDataIsNeverShownFromTheLastDraw) {
   const auto blue = sine_chart(), green = sine_chart(rgb(0x009E73));
-  Renderer renderer(options());
+  Renderer renderer(chart_options());
   const Image a = renderer.render(with_chart(blue, 1.0));
   const Image b = renderer.render(with_chart(green, 1.0));
   const Image c = renderer.render(with_chart(blue, 1.0));
-  const Image fresh = Renderer(options()).render(with_chart(sine_chart(), 1.0));
+  const Image fresh = Renderer(chart_options()).render(with_chart(sine_chart(), 1.0));
   EXPECT_NE(a.rgba, b.rgba);
   EXPECT_EQ(a.rgba, c.rgba);
   EXPECT_EQ(a.rgba, fresh.rgba);  // equal data drawn by another renderer: the same pixels

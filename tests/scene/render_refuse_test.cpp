@@ -11,13 +11,14 @@ namespace toptrace::scene {
 namespace {
 
 // A valid scene of 2 simulated seconds; each case appends its rendering section.
-const std::string kBase =
+const std::string kRefusedRenderBase =
     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
     "[initial]\nomega = [0.2, 0.0, 66.76]\n[simulation]\nduration = 2.0\n";
 
 Refusal in(std::string name, std::string section, std::string at, std::string key,
            std::vector<std::string> says) {
-  return {std::move(name), kBase + section, std::move(at), std::move(key), std::move(says)};
+  return {std::move(name), kRefusedRenderBase + section, std::move(at), std::move(key),
+          std::move(says)};
 }
 
 class RenderRefuse : public ::testing::TestWithParam<Refusal> {};
@@ -26,7 +27,7 @@ TEST_P(RenderRefuse, NamesFileLineKeyAndExpectation) {
   expect_refused(GetParam());
 }
 
-std::vector<Refusal> refusals() {
+std::vector<Refusal> render_refusals() {
   return {
       // top level
       in("root_key_typo", "[[outputs]]\nkind = \"png\"\n", "[[outputs]]", "outputs",
@@ -230,10 +231,25 @@ std::vector<Refusal> refusals() {
          "# second", "output[1].kind",
          {"found a second output of kind = \"mp4\"",
           "expected at most one mp4 and one frames output per scene"}),
+      in("gltf_not_glb", "[[output]]\nkind = \"gltf\"\npath = \"top.gltf\"\n", "path",
+         "output[0].path",
+         {"found \"top.gltf\" for kind = \"gltf\", expected a file name ending in .glb"}),
+      in("gltf_outside", "[[output]]\nkind = \"gltf\"\npath = \"../top.glb\"\n", "path",
+         "output[0].path", {"expected a path inside the output folder (no '..' component)"}),
+      in("gltf_with_size", "[[output]]\nkind = \"gltf\"\npath = \"a.glb\"\nsize = \"640x480\"\n",
+         "size", "output[0].size",
+         {"found 'size' with kind = \"gltf\"", "(a glTF file has no image size)"}),
+      in("gltf_with_at", "[[output]]\nkind = \"gltf\"\npath = \"a.glb\"\nat = 1\n",
+         "at =", "output[0].at", {"found 'at' with kind = \"gltf\""}),
+      in("two_gltf_outputs",
+         "[[output]]\nkind = \"gltf\"\npath = \"a.glb\"\n[[output]]\nkind = \"gltf\" # second\n"
+         "path = \"b.glb\"\n",
+         "# second", "output[1].kind",
+         {"found a second output of kind = \"gltf\"", "expected at most one gltf output"}),
   };
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, RenderRefuse, ::testing::ValuesIn(refusals()),
+INSTANTIATE_TEST_SUITE_P(Cases, RenderRefuse, ::testing::ValuesIn(render_refusals()),
                          [](const ::testing::TestParamInfo<Refusal>& info) {
                            return info.param.name;
                          });

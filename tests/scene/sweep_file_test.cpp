@@ -21,7 +21,7 @@ struct Files {
   std::filesystem::path sweep(const std::string& text) { return dir.write("s.toml", text); }
 };
 
-std::string refusal(const std::filesystem::path& file) {
+std::string sweep_file_refusal(const std::filesystem::path& file) {
   try {
     load_sweep(file);
   } catch (const InputError& e) {
@@ -57,41 +57,75 @@ TEST(SweepFile, ZipTakesTheIthValueOfEveryList) {
 
 TEST(SweepFile, RefusesBadSweepsNamingFileLineKeyAndJob) {
   Files f;
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n"))
+  EXPECT_NE(sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n"))
                 .find("s.toml:2:1: vary: found an empty sweep"),
             std::string::npos);
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\n")).find("missing required key 'vary'"),
-            std::string::npos);
-  EXPECT_NE(refusal(f.sweep("scene = \"nope.toml\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
-                .find("s.toml:1:9: scene: found \"nope.toml\", which names no file"),
-            std::string::npos);
+  EXPECT_NE(
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n")).find("missing required key 'vary'"),
+      std::string::npos);
+  EXPECT_NE(
+      sweep_file_refusal(f.sweep("scene = \"nope.toml\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
+          .find("s.toml:1:9: scene: found \"nope.toml\", which names no file"),
+      std::string::npos);
   // A key the scene does not have, at the value's line in the sweep file.
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"))
-                .find("s.toml:3:23: initial.psi_dott: unknown key 'psi_dott' (did you mean "
-                      "'psi_dot'?)"),
-            std::string::npos)
-      << refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"));
+  EXPECT_NE(
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"))
+          .find("s.toml:3:23: initial.psi_dott: unknown key 'psi_dott' (did you mean "
+                "'psi_dot'?)"),
+      std::string::npos)
+      << sweep_file_refusal(
+             f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"));
   // A value the scene refuses: where it is written, its key, and the job.
-  const std::string bad = refusal(f.sweep(
+  const std::string bad = sweep_file_refusal(f.sweep(
       "scene = \"scene.toml\"\n[vary]\n\"initial.psi_dot\" = [\"10 rev/s\", \"-5 furlongs\"]\n"));
   EXPECT_NE(bad.find("s.toml:3:34: initial.psi_dot: found the string \"-5 furlongs\""),
             std::string::npos)
       << bad;
   EXPECT_NE(bad.find("(job 1 of 2: initial.psi_dot = \"-5 furlongs\")"), std::string::npos) << bad;
   // zip with lists of different lengths.
-  EXPECT_NE(refusal(f.sweep("scene = \"scene.toml\"\ncombine = \"zip\"\n[vary]\n"
-                            "\"initial.psi_dot\" = [\"10 rev/s\", \"16 rev/s\"]\n"
-                            "\"initial.theta_dot\" = [0.1]\n"))
+  EXPECT_NE(sweep_file_refusal(f.sweep("scene = \"scene.toml\"\ncombine = \"zip\"\n[vary]\n"
+                                       "\"initial.psi_dot\" = [\"10 rev/s\", \"16 rev/s\"]\n"
+                                       "\"initial.theta_dot\" = [0.1]\n"))
                 .find("initial.theta_dot: found 1 value, expected 2 like \"initial.psi_dot\""),
             std::string::npos);
   EXPECT_NE(
-      refusal(
+      sweep_file_refusal(
           f.sweep("scene = \"scene.toml\"\ncombine = \"all\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
           .find("combine: found \"all\", expected one of: \"product\", \"zip\""),
       std::string::npos);
-  EXPECT_NE(
-      refusal(f.sweep("scene = \"scene.toml\"\nvary = 3\n")).find("vary: found the integer 3"),
-      std::string::npos);
+  EXPECT_NE(sweep_file_refusal(f.sweep("scene = \"scene.toml\"\nvary = 3\n"))
+                .find("vary: found the integer 3"),
+            std::string::npos);
+}
+
+// A product over the job cap is refused at [vary] before a scene is built (zip's cap is tested
+// through the binary: ReadBack.SweepFlagsAndSlurmVariablesThatContradictThemselvesAreRefused).
+TEST(SweepFile, AProductOverTheJobCapIsRefusedAtVary) {
+  Files f;
+  const auto list = [](std::size_t n) {
+    std::string values = "[0.1";
+    for (std::size_t i = 1; i < n; ++i) values += ", 0.1";
+    return values + "]";
+  };
+  const std::string product =
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
+                      "\n\"initial.psi_dot\" = " + list(400) + "\n"));
+  EXPECT_NE(product.find("s.toml:2:1: vary: found 160000 jobs, expected at most 100000"),
+            std::string::npos)
+      << product.substr(0, 300);
+}
+
+// A setting whose table the scene lacks makes that table; a refusal of it points at the setting
+// in the sweep file, not at line 1 of the scene (issue 20).
+TEST(SweepFile, ARefusalOfATableTheSweepMadePointsIntoTheSweepFile) {
+  Files f;
+  const std::string unknown =
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"trace.width\" = [2]\n"));
+  EXPECT_NE(unknown.find("s.toml:3:18: trace: unknown key 'trace'"), std::string::npos) << unknown;
+  EXPECT_EQ(unknown.find("scene.toml:1:"), std::string::npos) << unknown;
+  const std::string inner =
+      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"gravity.gee\" = [9.81]\n"));
+  EXPECT_NE(inner.find("s.toml:3:18: gravity.gee: unknown key 'gee'"), std::string::npos) << inner;
 }
 
 }  // namespace

@@ -21,8 +21,6 @@
 namespace toptrace::viz {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // The cone let go at 30° with 12 rev/s (scenes/textbook_top.toml), k tilted so R(0) ≠ 1.
 struct TextbookTop {
   Eigen::Vector3d k = Eigen::Vector3d(0.0, std::sin(0.4), std::cos(0.4));
@@ -30,9 +28,9 @@ struct TextbookTop {
       physics::make_model(physics::cone_body(0.1, 0.12, 0.06), physics::Gravity{9.8, k});
   physics::State start = [this] {
     physics::State s;
-    const physics::EulerAngles e{0.0, kPi / 6, 0.0};
+    const physics::EulerAngles e{0.0, std::numbers::pi / 6, 0.0};
     s.R = physics::frame_along_k(k) * physics::rotation_from_euler(e);
-    s.omega = physics::omega_from_euler_rates(e, {0.0, 0.0, 2 * kPi * 12});
+    s.omega = physics::omega_from_euler_rates(e, {0.0, 0.0, 2 * std::numbers::pi * 12});
     return s;
   }();
   physics::Trajectory trajectory{model, start, physics::IntegratorOptions{}, 1.2};
@@ -81,7 +79,7 @@ TEST(TraceAxisChoice, HudNamesTheAxisItsThetaIsOf) {
   EXPECT_NE(r3.find("\nθ      = "), std::string::npos) << r3;
   const std::string z = hud_text(s.model, st, 0.5, 1e-12, {1, 0, 0}, "R₁");
   EXPECT_NE(z.find("\nθ(R₁)  = "), std::string::npos) << z;
-  const double theta1 = angle_to(glm_of(st.R.col(0)), glm_of(s.k)) * 180 / kPi;
+  const double theta1 = angle_to(glm_of(st.R.col(0)), glm_of(s.k)) * 180 / std::numbers::pi;
   char expected[32];
   std::snprintf(expected, sizeof expected, "= %6.2f°", theta1);
   EXPECT_NE(z.find(expected), std::string::npos) << z << "\nexpected " << expected;
@@ -98,7 +96,7 @@ TEST(BoundCircles, AreDashedCirclesAboutKAtTheRootsOfTheCubic) {
   view.trace.bounds = true;
   const FrameScene f = still_frame(s.trajectory, view, 1.0, 720);
   const physics::AngleRange roots = *physics::lagrange_nutation_bounds(s.model, s.start);
-  EXPECT_NEAR(roots.min, kPi / 6, 1e-9);
+  EXPECT_NEAR(roots.min, std::numbers::pi / 6, 1e-9);
   EXPECT_GT(roots.max, roots.min + 0.1);
   std::vector<const Polyline*> dashes;
   for (const Polyline& line : f.lines)
