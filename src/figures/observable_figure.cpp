@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "figures/plots_2d.hpp"
 #include "figures/run_record.hpp"
@@ -13,6 +12,7 @@
 #include "physics/sampling.hpp"
 #include "plot/output.hpp"
 #include "scene/scene_motion.hpp"
+#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 
 namespace toptrace::figures {
@@ -20,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using physics::ObservableKind;
-constexpr double kDeg = 180 / std::numbers::pi;
 constexpr int kDefaultSamples = 1000;  // sample intervals over the duration without a dt
 
 // How an observable is plotted: its axis label (plot markup) and unit, and the factor from SI.
@@ -60,7 +59,7 @@ Plotted plotted(std::string_view name) {
   Plotted p{std::string(name), symbol_of(name), std::string(physics::si_unit(spec.kind))};
   if (spec.kind == ObservableKind::Angle) {
     p.unit = "deg";
-    p.scale = kDeg;
+    p.scale = kDegPerRad;
   }
   p.log = spec.kind == ObservableKind::Dimensionless;
   p.label = p.unit.empty() ? p.label : p.label + " (" + p.unit + ")";
@@ -180,7 +179,7 @@ std::vector<PanelData> panel_data(const FigureInput& in) {
   return panels;
 }
 
-plot::Panel panel_of(const PanelData& d, const FigureInput& in, std::size_t i, bool last) {
+plot::Panel observable_panel(const PanelData& d, const FigureInput& in, std::size_t i, bool last) {
   plot::Panel p;
   p.title = in.title(i, "");
   p.x.label = last ? d.x.label : "";
@@ -195,13 +194,13 @@ plot::Panel panel_of(const PanelData& d, const FigureInput& in, std::size_t i, b
   return p;
 }
 
-plot::Figure figure_of(const std::vector<PanelData>& data, const FigureInput& in) {
+plot::Figure observable_plot(const std::vector<PanelData>& data, const FigureInput& in) {
   plot::Figure f;
   f.width_pt = 430;
   f.rows = static_cast<int>(data.size());
   f.height_pt = std::round(data.size() == 1 ? 280 : 60 + 110 * static_cast<double>(data.size()));
   for (std::size_t i = 0; i < data.size(); ++i) {
-    plot::Panel p = panel_of(data[i], in, i, i + 1 == data.size());
+    plot::Panel p = observable_panel(data[i], in, i, i + 1 == data.size());
     if (in.def().kind == scene::FigureKind::Series) {  // the time axis, shared
       p.x.min = 0.0;
       p.x.max = in.scene.simulation.duration;
@@ -225,8 +224,8 @@ FigureRecord make_observable_figure(const FigureInput& in, const fs::path& dir) 
   FigureRecord r;
   r.name = in.def().name;
   const std::vector<PanelData> data = panel_data(in);
-  for (const auto& path :
-       plot::write_figure(figure_of(data, in), dir / r.name, kPlotFormats, {.confined_to = dir}))
+  for (const auto& path : plot::write_figure(observable_plot(data, in), dir / r.name, kPlotFormats,
+                                             {.confined_to = dir}))
     r.files.push_back(path.filename().string());
   const std::string csv = r.name + ".csv";
   write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
@@ -258,7 +257,7 @@ FigureRecord make_observable_figure(const FigureInput& in, const fs::path& dir) 
 }  // namespace
 
 plot::Figure series_plot(const FigureInput& in) {
-  return figure_of(panel_data(in), in);
+  return observable_plot(panel_data(in), in);
 }
 
 FigureRecord make_series(const FigureInput& in, const fs::path& dir) {
@@ -266,7 +265,7 @@ FigureRecord make_series(const FigureInput& in, const fs::path& dir) {
 }
 
 plot::Figure phase_plot(const FigureInput& in) {
-  return figure_of(panel_data(in), in);
+  return observable_plot(panel_data(in), in);
 }
 
 FigureRecord make_phase(const FigureInput& in, const fs::path& dir) {

@@ -19,30 +19,30 @@
 #include "physics/integrator.hpp"
 #include "physics/sampling.hpp"
 #include "temp_dir.hpp"
+#include "util/angles.hpp"
 
 namespace toptrace::figures {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
-constexpr const char* kHead = "# Fig. \"S\": \"A series.\"\n# Shows: observables.\n";
+constexpr const char* kSeriesHead = "# Fig. \"S\": \"A series.\"\n# Shows: observables.\n";
 // The cone of (an17), tilted 30° from k and let go at rest spinning at 10 rev/s.
-constexpr const char* kTop =
+constexpr const char* kLetGoTop =
     "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
     "[initial]\nmotion = \"euler\"\ntheta = \"30 deg\"\ntheta_dot = 0\nphi_dot = 0\n"
     "psi_dot = \"10 rev/s\"\n";
 
-struct Row {
+struct CurveRow {
   std::string panel, curve;
   double x = 0, y = 0;
 };
 
-std::vector<Row> read_rows(const std::filesystem::path& file, std::string& header) {
+std::vector<CurveRow> read_curve_rows(const std::filesystem::path& file, std::string& header) {
   std::ifstream in(file);
   std::getline(in, header);
-  std::vector<Row> rows;
+  std::vector<CurveRow> rows;
   for (std::string line; std::getline(in, line);) {
     std::stringstream s(line);
-    Row r;
+    CurveRow r;
     std::string x, y;
     std::getline(s, r.panel, ',');
     std::getline(s, r.curve, ',');
@@ -55,8 +55,8 @@ std::vector<Row> read_rows(const std::filesystem::path& file, std::string& heade
   return rows;
 }
 
-FigureInput input(const toptrace::testing::TempDir& dir, const std::string& text) {
-  return read_figure_input(dir.write("s.toml", std::string(kHead) + text), "s.toml");
+FigureInput series_input(const toptrace::testing::TempDir& dir, const std::string& text) {
+  return read_figure_input(dir.write("s.toml", std::string(kSeriesHead) + text), "s.toml");
 }
 
 // θ(t) of the series is the angle between R3 and k of the scene integrated here — the same
@@ -67,15 +67,15 @@ FigureInput input(const toptrace::testing::TempDir& dir, const std::string& text
 // φ̇ is in rad/s: at the cusps (θ = 30°, let go at rest) it is 0, and it is ≥ 0 throughout.
 TEST(SeriesFigure, ThetaIsTheIntegratedAngleAtTheSampleTimes) {
   const toptrace::testing::TempDir dir("series");
-  const FigureInput in = input(dir, std::string(kTop) +
-                                        "[simulation]\nduration = 0.5\ntolerance = 1e-11\n"
-                                        "dt = \"10 ms\"\n[figure]\nname = \"fig-s\"\n"
-                                        "kind = \"series\"\ny = [\"theta\", \"phi_dot\"]\n");
+  const FigureInput in = series_input(dir, std::string(kLetGoTop) +
+                                               "[simulation]\nduration = 0.5\ntolerance = 1e-11\n"
+                                               "dt = \"10 ms\"\n[figure]\nname = \"fig-s\"\n"
+                                               "kind = \"series\"\ny = [\"theta\", \"phi_dot\"]\n");
   const FigureRecord r = make_series(in, dir.path());
   EXPECT_EQ(r.files,
             (std::vector<std::string>{"fig-s.png", "fig-s.pdf", "fig-s.svg", "fig-s.csv"}));
   std::string header;
-  const std::vector<Row> rows = read_rows(dir.path() / "fig-s.csv", header);
+  const std::vector<CurveRow> rows = read_curve_rows(dir.path() / "fig-s.csv", header);
   EXPECT_EQ(header, "panel,curve,x,y");
   ASSERT_EQ(rows.size(), 2u * 51u);
 
@@ -87,10 +87,10 @@ TEST(SeriesFigure, ThetaIsTheIntegratedAngleAtTheSampleTimes) {
   const std::vector<physics::State> states = physics::sample_at(*integrator, times);
   const Eigen::Vector3d k(0, 0, 1);  // motion = "euler" puts e3 along k
   for (int i = 0; i <= 50; ++i) {
-    const Row& row = rows[i];
+    const CurveRow& row = rows[i];
     ASSERT_EQ(row.panel, "theta");
     EXPECT_NEAR(row.x, times[i], 1e-15);
-    const double theta = std::acos(std::clamp((states[i].R.col(2)).dot(k), -1.0, 1.0)) * kDeg;
+    const double theta = std::acos(std::clamp((states[i].R.col(2)).dot(k), -1.0, 1.0)) * kDegPerRad;
     EXPECT_NEAR(row.y, theta, 1e-8) << "t = " << times[i];
   }
   EXPECT_NEAR(rows[0].y, 30.0, 1e-12);
@@ -113,13 +113,14 @@ TEST(SeriesFigure, ThetaIsTheIntegratedAngleAtTheSampleTimes) {
 // the first (in degrees and rad/s).
 TEST(PhaseFigure, ALagrangeTopsPortraitClosesOnItself) {
   const toptrace::testing::TempDir dir("phase");
-  const FigureInput in = input(dir, std::string(kTop) +
-                                        "[simulation]\nduration = 0.6\ntolerance = 1e-12\n"
-                                        "dt = \"0.2 ms\"\n[figure]\nname = \"fig-p\"\n"
-                                        "kind = \"phase\"\nx = \"theta\"\ny = \"theta_dot\"\n");
+  const FigureInput in =
+      series_input(dir, std::string(kLetGoTop) +
+                            "[simulation]\nduration = 0.6\ntolerance = 1e-12\n"
+                            "dt = \"0.2 ms\"\n[figure]\nname = \"fig-p\"\n"
+                            "kind = \"phase\"\nx = \"theta\"\ny = \"theta_dot\"\n");
   const FigureRecord r = make_phase(in, dir.path());
   std::string header;
-  const std::vector<Row> rows = read_rows(dir.path() / "fig-p.csv", header);
+  const std::vector<CurveRow> rows = read_curve_rows(dir.path() / "fig-p.csv", header);
   ASSERT_EQ(rows.size(), 3001u);
   EXPECT_EQ(rows.front().panel, "theta_dot(theta)");
   EXPECT_NEAR(rows.front().x, 30.0, 1e-12);
@@ -152,17 +153,17 @@ TEST(PhaseFigure, ALagrangeTopsPortraitClosesOnItself) {
 // labelled; the samples where it is 0 (t = 0) are left out and the page says so.
 TEST(SeriesFigure, TwoIntegratorsEnergyErrorOnALogAxis) {
   const toptrace::testing::TempDir dir("series-energy");
-  const FigureInput in =
-      input(dir, std::string(kTop) +
-                     "[simulation]\nduration = 0.2\nintegrator = \"rk4\"\nstep = \"1 ms\"\n"
-                     "dt = \"10 ms\"\n[figure]\nname = \"fig-e\"\nkind = \"series\"\n"
-                     "y = [\"energy_error\"]\nlabels = [\"RK4\", \"geometric\"]\n"
-                     "[figure.vary]\n\"simulation.integrator\" = [\"rk4\", \"geometric\"]\n");
+  const FigureInput in = series_input(
+      dir, std::string(kLetGoTop) +
+               "[simulation]\nduration = 0.2\nintegrator = \"rk4\"\nstep = \"1 ms\"\n"
+               "dt = \"10 ms\"\n[figure]\nname = \"fig-e\"\nkind = \"series\"\n"
+               "y = [\"energy_error\"]\nlabels = [\"RK4\", \"geometric\"]\n"
+               "[figure.vary]\n\"simulation.integrator\" = [\"rk4\", \"geometric\"]\n");
   const FigureRecord r = make_series(in, dir.path());
   std::string header;
-  const std::vector<Row> rows = read_rows(dir.path() / "fig-e.csv", header);
+  const std::vector<CurveRow> rows = read_curve_rows(dir.path() / "fig-e.csv", header);
   std::map<std::string, int> per_curve;
-  for (const Row& row : rows) {
+  for (const CurveRow& row : rows) {
     ++per_curve[row.curve];
     EXPECT_GT(row.y, 0.0);
     EXPECT_LT(row.y, 1e-3);
