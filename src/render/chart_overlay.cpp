@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "plot/reveal.hpp"
 #include "render/text_panel.hpp"
@@ -69,6 +70,9 @@ plot::Figure chart_figure(const viz::StripChartData& chart) {
     plot::Curve c;
     c.x = chart.times;
     c.y = strip.y;
+    if (strip.log)  // a log axis refuses values ≤ 0: zeros (energy error at t = 0) are gaps
+      for (double& y : c.y)
+        if (!(y > 0)) y = std::numeric_limits<double>::quiet_NaN();
     c.style.width_pt = chart.line_width_pt;
     c.style.color = plot_color(strip.color);
     p.curves.push_back(std::move(c));

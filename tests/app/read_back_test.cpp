@@ -166,7 +166,9 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
     const RunResult r = run_toptrace("figures --scenes " + toptrace::testing::shell_quoted(scenes) +
                                      " -o " + toptrace::testing::shell_quoted(dir / "out") + " -q");
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "fig-frequency-a.toml: figure.name: found \"" + name +
+    // Refused where the name is written (the scene layer's rule, which `check` applies too).
+    EXPECT_TRUE(contains(r.err, "fig-frequency-a.toml:"));
+    EXPECT_TRUE(contains(r.err, ": figure.name: found \"" + name +
                                     "\", the name of the figure set's own " + name + "."))
         << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));

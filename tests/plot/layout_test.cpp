@@ -4,12 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "plot/figure_draw.hpp"
 #include "plot/mapping.hpp"
 #include "plot/output.hpp"
 #include "plot/placement.hpp"
+#include "plot/validate.hpp"
 #include "plot_test_util.hpp"
 #include "sample_figures.hpp"
+#include "util/error.hpp"
 
 namespace toptrace::plot {
 namespace {
@@ -128,6 +132,79 @@ TEST(Layout, PanelsOfAColumnShareTheirLeftEdge) {
   EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.x0, layout.panels[2].map.plot.x0);
   EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.x0, layout.panels[4].map.plot.x0);
   EXPECT_DOUBLE_EQ(layout.panels[0].map.plot.y0, layout.panels[1].map.plot.y0);
+}
+
+}  // namespace
+}  // namespace toptrace::plot
+
+namespace toptrace::plot {
+namespace {
+
+// Titles never overlap the panel's tag, each other or leave their cells: too wide ones are
+// shrunk. Checked from the widest figure down to the smallest one the layout accepts.
+TEST(Layout, TitlesNeverOverlapTagsOrEachOtherAtAnySize) {
+  Figure f;
+  f.rows = 2;
+  f.cols = 2;
+  f.height_pt = 300;
+  for (int i = 0; i < 4; ++i) {
+    Panel p;
+    p.x.min = 0, p.x.max = 1, p.y.min = 0, p.y.max = 1;
+    p.title = i == 3 ? "short" : "a title far too long for a narrow panel of a two-column figure";
+    p.tag = std::string("(") + static_cast<char>('a' + i) + ")";
+    p.curves.push_back({.x = {0.0, 1.0}, .y = {0.0, 1.0}, .style = {}, .legend = ""});
+    f.panels.push_back(p);
+  }
+  int smallest = 0;
+  for (int width = 720; width >= 36; width -= 12) {
+    f.width_pt = width;
+    Layout layout;
+    try {
+      layout = layout_figure(f);
+    } catch (const InputError&) {
+      break;  // too small for its labels: refused, not drawn
+    }
+    smallest = width;
+    for (std::size_t i = 0; i < layout.panels.size(); ++i) {
+      const PanelLayout& pl = layout.panels[i];
+      SCOPED_TRACE("width " + std::to_string(width) + " pt, panel " + std::to_string(i));
+      EXPECT_FALSE(pl.title_box.overlaps(pl.tag_box));
+      EXPECT_TRUE(pl.title_box.inside(pl.cell));
+      EXPECT_GT(pl.title_box.width(), 0.0);
+      for (std::size_t j = i + 1; j < layout.panels.size(); ++j) {
+        EXPECT_FALSE(pl.title_box.overlaps(layout.panels[j].title_box)) << j;
+        EXPECT_FALSE(pl.title_box.overlaps(layout.panels[j].tag_box)) << j;
+      }
+    }
+    if (width == 720) {
+      EXPECT_DOUBLE_EQ(layout.panels[3].title_scale, 1.0);  // "short" fits
+    }
+  }
+  EXPECT_GT(smallest, 0);
+  EXPECT_LT(smallest, 400) << "the layout should accept a narrow figure";
+}
+
+// A log axis refuses data ≤ 0 with a message saying so (a NaN breaks the curve and passes).
+TEST(Validate, LogAxesRefuseNonPositiveDataWithAMessageSayingSo) {
+  Figure f;
+  Panel p;
+  p.y.log = true;
+  p.curves.push_back(
+      {.x = {0.0, 1.0, 2.0}, .y = {std::nan(""), 1e-9, 2e-9}, .style = {}, .legend = ""});
+  f.panels.push_back(p);
+  EXPECT_NO_THROW(validate_figure(f));
+  f.panels[0].curves[0].y[2] = 0.0;
+  try {
+    validate_figure(f);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "figure.panels[0].curves[0].y[2]: 0 on a log axis, which shows values > 0 only "
+                 "(leave it out, or NaN to break the curve there)");
+  }
+  f.panels[0].curves[0].y[2] = 3e-9;
+  f.panels[0].markers.push_back({.x = 1.0, .y = -1.0});
+  EXPECT_THROW(validate_figure(f), InputError);
 }
 
 }  // namespace
