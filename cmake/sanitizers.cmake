@@ -17,9 +17,17 @@ if(TOPTRACE_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(toptrace_sanitize INTERFACE -Wno-maybe-uninitialized)
   endif()
-  target_sources(toptrace_sanitize INTERFACE ${PROJECT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
-  target_compile_definitions(toptrace_sanitize INTERFACE
+  # The defaults as one object file of their own, linked into every target: never part of a
+  # unity batch, where a static library's batch would carry a second copy into the link beside
+  # the program's (multiple definition of __asan_default_options); as a lone archive member
+  # it is pulled by nothing once the program defines the symbols.
+  add_library(toptrace_sanitizer_defaults OBJECT
+              ${PROJECT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
+  set_target_properties(toptrace_sanitizer_defaults PROPERTIES UNITY_BUILD OFF
+                        POSITION_INDEPENDENT_CODE ON)
+  target_compile_definitions(toptrace_sanitizer_defaults PRIVATE
     TOPTRACE_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+  target_sources(toptrace_sanitize INTERFACE $<TARGET_OBJECTS:toptrace_sanitizer_defaults>)
   message(STATUS "toptrace: sanitizers ${TOPTRACE_SANITIZE}")
 endif()
 target_link_libraries(toptrace_warnings INTERFACE toptrace_sanitize)
