@@ -63,10 +63,11 @@ constexpr std::array<FigureKindDrawer, scene::kFigureKindCount> kDrawers = {{
     {FigureKind::Phase, make_plain<make_phase>, plot_picture<phase_plot>, PageRole::Picture, ""},
 }};
 
+// (Not `make != nullptr` too: under -fsanitize=undefined GCC does not fold a function's address
+// compared with null, so that check is the FigureKinds test's.)
 constexpr bool drawers_follow_the_enum() {
   for (std::size_t i = 0; i < kDrawers.size(); ++i)
-    if (static_cast<std::size_t>(kDrawers[i].kind) != i || kDrawers[i].make == nullptr)
-      return false;
+    if (static_cast<std::size_t>(kDrawers[i].kind) != i) return false;
   return true;
 }
 static_assert(drawers_follow_the_enum(),
