@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "options/names.hpp"
 #include "physics/drift_json.hpp"
 #include "util/angles.hpp"
 #include "util/atomic_file.hpp"
@@ -152,9 +154,10 @@ JobResult parse_result(std::string_view text, const std::string& name) {
   r.theta_axis = in.optional_member(theta, "axis", "theta_deg")
                      ? in.text(theta, "axis", "theta_deg", kMaxTextBytes)
                      : std::string("R3");
-  if (r.theta_axis != "R1" && r.theta_axis != "R2" && r.theta_axis != "R3" && r.theta_axis != "com")
-    in.fail(JsonInput::at("theta_deg", "axis"),
-            "found \"" + r.theta_axis + "\", expected \"R1\", \"R2\", \"R3\" or \"com\"");
+  if (std::find(options::kTraceAxisNames.begin(), options::kTraceAxisNames.end(), r.theta_axis) ==
+      options::kTraceAxisNames.end())
+    in.fail(JsonInput::at("theta_deg", "axis"), "found \"" + r.theta_axis + "\", expected one of " +
+                                                    options::quoted_list(options::kTraceAxisNames));
   if (const Json& f = in.member(j, "first_theta_max", ""); !f.is_null())
     p.first_maximum =
         physics::RunReport::Maximum{in.number(f, "t_s", "first_theta_max"),
