@@ -51,14 +51,14 @@ class Bench:
         self.toptrace = build / "toptrace"
         self.tmp = Path(tempfile.mkdtemp(prefix="toptrace-bench-"))
 
-    def render(self, w, h, frames, out_flag, name):
+    def render(self, w, h, frames, out_flag, name, toptrace=None):
         """toptrace render of `frames` frames at 60 fps: (wall s, peak MB)."""
         out = self.tmp / name
         if out.is_dir():
             shutil.rmtree(out)
         duration = (frames - 1) / 60
-        return timed([self.toptrace, "render", SCENE, out_flag, out, "--fps", "60", "--speed", "1",
-                      "--duration", f"{duration:.6f}", "--size", f"{w}x{h}", "-q"])
+        return timed([toptrace or self.toptrace, "render", SCENE, out_flag, out, "--fps", "60",
+                      "--speed", "1", "--duration", f"{duration:.6f}", "--size", f"{w}x{h}", "-q"])
 
     # -- per stage -------------------------------------------------------------------------
     def stages(self):
@@ -110,14 +110,35 @@ class Bench:
         # CLI11 answers --help for an unknown word with the main help: look for the command's own.
         if help_text.returncode != 0 or not re.search(r"Usage: \S+ figures", help_text.stdout):
             return None
-        walls = []
+        return median([self.figure_set()[0] for _ in range(self.runs)])
+
+    def figure_set(self, toptrace=None):
+        """One `toptrace figures` of scenes/paper into a fresh folder: (wall s, peak MB)."""
+        out = Path(tempfile.mkdtemp(prefix="figures", dir=self.tmp))
+        cmd = [toptrace or self.toptrace, "figures", "-o", out, "--quiet", "--scenes",
+               ROOT / "scenes" / "paper"]
+        try:
+            return timed(cmd, cwd=out)
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+
+    # -- two builds, alternating -----------------------------------------------------------
+    def compare(self, a, b):
+        """The main jobs (720p and 1080p MP4 of 601 frames, 4K of 60, the figure set) with
+        executable A and B in turn, A B A B ..., --runs times each: {job: {exe: [(wall, peak)]}}."""
+        jobs = {"720p MP4, 601 frames": lambda exe: self.render(1280, 720, 601, "--mp4", "c.mp4", exe),
+                "1080p MP4, 601 frames": lambda exe: self.render(1920, 1080, 601, "--mp4", "c.mp4", exe),
+                "4K MP4, 60 frames": lambda exe: self.render(3840, 2160, 60, "--mp4", "c.mp4", exe),
+                "the figure set": self.figure_set}
+        results = {job: {"A": [], "B": []} for job in jobs}
         for i in range(self.runs):
-            out = self.tmp / f"figures{i}"
-            out.mkdir()
-            cmd = [self.toptrace, "figures", "-o", out, "--quiet", "--scenes",
-                   ROOT / "scenes" / "paper"]
-            walls.append(timed(cmd, cwd=out)[0])
-        return median(walls)
+            for job, run in jobs.items():
+                for name, exe in (("A", a), ("B", b)):
+                    results[job][name].append(run(exe))
+                    wall, peak = results[job][name][-1]
+                    log(f"run {i + 1} {job} {name}: {wall:.2f} s, {peak:.0f} MB "
+                        f"(load {Path('/proc/loadavg').read_text().split()[0]})")
+        return results
 
     # -- the matplotlib peer ---------------------------------------------------------------
     def peer(self):
@@ -223,6 +244,27 @@ def startup_rows(startup):
     return out
 
 
+def compare_table(results, startup, runs, load):
+    """Medians, the range of the runs and B's median over A's, per job; then start-up."""
+    def cell(values):
+        walls = [w for w, _ in values]
+        return (f"{median(walls):.2f} s ({min(walls):.2f}–{max(walls):.2f}), "
+                f"{median([p for _, p in values]):.0f} MB")
+
+    out = [f"| job (median of {runs}, range, peak) | A | B | B / A |", "|---|---|---|---|"]
+    for job, r in results.items():
+        ratio = median([w for w, _ in r["B"]]) / median([w for w, _ in r["A"]])
+        out.append(f"| {job} | {cell(r['A'])} | {cell(r['B'])} | {ratio:.3f} |")
+    for name in startup["A"]:
+        if name != "runs":
+            a, b = startup["A"][name], startup["B"][name]
+            out.append(f"| start-up `toptrace {name}` (median of {startup['A']['runs']}) | "
+                       f"{a[0]:.1f} ms, {a[1]:.1f} MB, {a[2]} libraries | "
+                       f"{b[0]:.1f} ms, {b[1]:.1f} MB, {b[2]} libraries | {b[0] / a[0]:.3f} |")
+    out.append(f"| load average before / after | {load[0]} / {load[1]} | | |")
+    return "\n".join(out)
+
+
 def table(stages, e2e, png, figures, peer, wp, load, runs, startup=None):
     def cells(values):
         return " | ".join(values)
@@ -270,8 +312,23 @@ def main():
                     help="only the start-up rows (--help, --version, check, simulate, table1)")
     ap.add_argument("--toptrace", type=Path, help="with --startup-only: this executable "
                     "instead of BUILD/toptrace (e.g. an older one, to compare)")
+    ap.add_argument("--compare", type=Path, nargs=2, metavar=("A", "B"),
+                    help="the main jobs (720p, 1080p and 4K MP4, the figure set) with two "
+                    "toptrace executables, alternating run by run, and start-up for each")
     args = ap.parse_args()
     bench = Bench(args.build.resolve(), args.runs, args.quick)
+    if args.compare:
+        a, b = (p.resolve() for p in args.compare)
+        load_before = " ".join(Path("/proc/loadavg").read_text().split()[:3])
+        try:
+            results = bench.compare(a, b)
+            startup = {"A": bench.startup(a), "B": bench.startup(b)}
+        finally:
+            shutil.rmtree(bench.tmp, ignore_errors=True)
+        load_after = " ".join(Path("/proc/loadavg").read_text().split()[:3])
+        print(f"toptrace, two builds alternating — {machine()}\nA: {a}\nB: {b}\n")
+        print(compare_table(results, startup, args.runs, (load_before, load_after)))
+        return
     if args.startup_only:
         try:
             rows = bench.startup(args.toptrace)

@@ -1,13 +1,13 @@
-# App: the `toptrace` command line (CLI11). Two parts (drawing_commands.hpp, draw_module.hpp):
-#  - toptrace_app_core: the definition of every command (subcommand, options, help), and the work
-#    of those that draw nothing (check, simulate, table1): the `toptrace` executable links only
-#    this, the layers below it that draw nothing, fmt and CLI11;
-#  - toptrace_app: the work of the drawing commands (render, figures, sweep, hash: GL, Cairo,
-#    PLplot, libav, OpenSSL), linked into the module toptrace-draw.so, which the executable
+# App: the `toptrace` command line (CLI11). A command is <name>_command.hpp (its flags and help,
+# as data: command_spec.hpp), <name>_command.cpp (its work) and one entry in commands.hpp, the
+# list both parts below make their subcommands from (command_cli.hpp; docs/adding-a-command.md):
+#  - toptrace_app_core: the root of the command line, and the work of the commands that draw
+#    nothing (check, simulate, table1): the `toptrace` executable links only this, the layers
+#    below it that draw nothing, fmt and CLI11;
+#  - toptrace_app: the work of the drawing commands (render, figures, sweep, merge, hash: GL,
+#    Cairo, PLplot, libav, OpenSSL), linked into the module toptrace-draw.so, which the executable
 #    dlopen()s beside itself (or from the install tree) when such a command runs.
-# Tests link toptrace_app, which has both. A new command that draws nothing:
-# add_<name>_command(CLI::App&) in <name>_command.cpp, in toptrace_app_core, called from main.cpp;
-# one that draws: see drawing_commands.hpp.
+# Tests link toptrace_app, which has both. A command's .cpp goes into the part its kRunsIn names.
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -22,16 +22,10 @@ file(RELATIVE_PATH data_reldir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
 
 add_library(toptrace_app_core STATIC
   cli.cpp
-  command_runner.cpp
   check_command.cpp
   simulate_command.cpp
   sample_writer.cpp
   table1_command.cpp
-  render_command.cpp
-  figures_command.cpp
-  sweep_command.cpp
-  merge_command.cpp
-  hash_command.cpp
   draw_module.cpp
   huge_page_restart.cpp
   version_text.cpp
@@ -45,11 +39,11 @@ target_link_libraries(toptrace_app_core
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} toptrace_warnings)
 
 add_library(toptrace_app STATIC
-  run_render.cpp
-  run_figures.cpp
-  run_sweep.cpp
-  run_hash.cpp
-  run_merge.cpp
+  render_command.cpp
+  figures_command.cpp
+  sweep_command.cpp
+  merge_command.cpp
+  hash_command.cpp
   hash_library_command.cpp
   library_versions.cpp
 )

@@ -1,25 +1,19 @@
 #include "app/check_command.hpp"
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
+#include "app/exit_codes.hpp"
 #include "figures/figure_input.hpp"
 #include "scene/figure_set_file.hpp"
 #include "scene/scene.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::app {
-namespace {
 
-struct CheckOptions {
-  std::vector<std::string> scenes;
-};
-
-void run_check(const CheckOptions& options) {
+int CheckCommand::run(const CheckFlags& options) {
   int refused = 0;
   for (const std::string& path : options.scenes) {
     try {
@@ -54,23 +48,7 @@ void run_check(const CheckOptions& options) {
   if (refused > 0)
     throw InputError(std::to_string(refused) + " of " + std::to_string(options.scenes.size()) +
                      " scene files refused");
-}
-
-}  // namespace
-
-void add_check_command(CLI::App& root) {
-  auto options = std::make_shared<CheckOptions>();
-  CLI::App* cmd = root.add_subcommand("check", "Validate scene files (nothing is simulated)");
-  cmd->add_option("scenes", options->scenes, "Scene files (TOML, see docs/scenes.md)")->required();
-  cmd->footer(
-      "Prints 'ok: FILE' for each good file and 'FILE:LINE:COLUMN: key: found ..., expected ...'\n"
-      "for each bad one; exits 2 when any file is refused.\n"
-      "Examples:\n"
-      "  toptrace check scenes/sleeping.toml\n"
-      "  toptrace check scenes/*.toml\n"
-      "  toptrace check scenes/textbook/*.toml   (figure scenes and figures.toml: everything\n"
-      "                                          `toptrace figures` checks of each file)\n");
-  cmd->callback([options] { run_check(*options); });
+  return kExitSuccess;
 }
 
 }  // namespace toptrace::app

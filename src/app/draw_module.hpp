@@ -6,9 +6,9 @@
 //
 // Its two entry points have C linkage, so that dlsym() finds them by name:
 //   int toptrace_draw_main(int argc, const char* const* argv);
-// parses argv as `toptrace` does (the drawing commands only: the executable has already checked
-// it), runs the command, prints its errors as "toptrace: error: ..." and returns the exit code
-// (app/exit_codes.hpp);
+// parses argv as `toptrace` does, from the same list of commands (app/commands.hpp; the
+// executable has already checked it), runs the command, prints its errors as
+// "toptrace: error: ..." and returns the exit code (app/exit_codes.hpp);
 //   size_t toptrace_draw_versions(char* buffer, size_t size);
 // writes the versions of the libraries it runs with (library_versions.hpp) into buffer, at most
 // size - 1 characters and a NUL, as snprintf does, and returns the whole text's length (call

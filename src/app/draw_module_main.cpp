@@ -1,5 +1,5 @@
-// toptrace-draw.so's entry points (draw_module.hpp): the drawing commands, run in this process,
-// and the versions of the libraries they run with.
+// toptrace-draw.so's entry points (draw_module.hpp): the commands of app/commands.hpp, run in this
+// process, and the versions of the libraries they run with.
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
@@ -10,8 +10,9 @@
 #include <type_traits>
 
 #include "app/cli.hpp"
+#include "app/command_cli.hpp"
+#include "app/commands.hpp"
 #include "app/draw_module.hpp"
-#include "app/drawing_commands.hpp"
 #include "app/exit_codes.hpp"
 #include "app/library_versions.hpp"
 #include "media/mp4_writer.hpp"
@@ -32,7 +33,7 @@ extern "C" __attribute__((visibility("default"))) int toptrace_draw_main(int arg
     media::quiet_libav_log();
     CLI::App root;
     app::configure_root(root);
-    app::add_drawing_commands(root, app::run_here);
+    app::add_commands(root, app::Commands{});
     return app::run_cli(root, argc, argv);
   } catch (...) {
     return app::kExitFailure;

@@ -1,10 +1,9 @@
 #pragma once
-// `toptrace figures`: the paper's figure set, from scenes/paper/ into one folder with index.html.
-// The options are defined in the executable (figures_command.cpp), the work is done in the
-// drawing module (run_figures.cpp).
+// `toptrace figures`: a figure set (the paper's by default), from a folder of scenes into one
+// folder with index.html. Its work (figures_command.cpp) runs in the drawing module.
 #include <string>
 
-#include "app/command_runner.hpp"
+#include "app/command_spec.hpp"
 
 namespace toptrace::app {
 
@@ -14,10 +13,33 @@ struct FiguresFlags {
   bool quiet = false;
 };
 
-// Registers `figures` on `root`; `run` does the work.
-void add_figures_command(CLI::App& root, Runner<FiguresFlags> run);
+struct FiguresCommand {
+  using Flags = FiguresFlags;
+  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
 
-// Writes the figure set (in toptrace-draw.so and the tests). Returns the exit code.
-int run_command(const FiguresFlags& flags);
+  static CommandSpec<Flags> spec() {
+    CommandSpec<Flags> c("figures",
+                         "A figure set (the paper's by default): figures, data, "
+                         "videos and index.html in one folder");
+    c.add("-o,--output-dir", &Flags::output_dir, "Folder for the figure set").show_default();
+    c.add("--scenes", &Flags::scenes_dir,
+          "Folder of the set's scene files; default: the paper's scenes installed with toptrace "
+          "(PREFIX/share/toptrace/scenes/paper), else scenes/paper");
+    c.add("-q,--quiet", &Flags::quiet, "No progress output");
+    c.footer =
+        "Every scene in the scenes folder names one figure or video ([figure] in docs/scenes.md) "
+        "and\nopens with its caption; the folder's figures.toml names the page, its source and "
+        "the\norder. All are read and checked before anything is written.\n"
+        "Examples:\n"
+        "  toptrace figures                       # into output/paper, then open index.html\n"
+        "  toptrace figures -o /tmp/paper --quiet\n"
+        "  toptrace figures --scenes scenes/textbook -o output/textbook\n"
+        "Ctrl-C stops after the current figure (a video keeps its frames so far; exit code 130).";
+    return c;
+  }
+
+  // Writes the figure set. Returns the exit code (130 when interrupted).
+  static int run(const Flags& flags);
+};
 
 }  // namespace toptrace::app

@@ -3,13 +3,13 @@
 // perceptual hashes of PNGs, and how two PNGs differ (algorithms: src/media/image_hash.hpp).
 // `toptrace hash --record LIB DIR...` and `toptrace hash --check LIB DIR...`: a hash library
 // of the pictures under some folders, and those folders checked against it
-// (hash_library_command.hpp, src/media/hash_folders.hpp). The options are defined in the
-// executable (hash_command.cpp), the work is done in the drawing module (run_hash.cpp).
+// (hash_library_command.hpp, src/media/hash_folders.hpp). Its work (hash_command.cpp) runs in
+// the drawing module.
 #include <iosfwd>
 #include <string>
 #include <vector>
 
-#include "app/command_runner.hpp"
+#include "app/command_spec.hpp"
 
 namespace toptrace::app {
 
@@ -27,16 +27,66 @@ struct HashOptions {
   std::string report;               // --check: HTML report folder ("" = none)
 };
 
-// Registers `hash` on `root`; `run` does the work.
-void add_hash_command(CLI::App& root, Runner<HashOptions> run);
-
-// run_hash(options, std::cout) (in toptrace-draw.so and the tests).
-int run_command(const HashOptions& options);
-
 // What the command does, writing its report to `out`; returns the exit code (--check: 1 when an
 // entry differs, is missing or is new). Throws InputError for unreadable PNGs, sizes that
 // differ under --compare, a wrong number of images, flags of another mode, and (--record,
 // --check) a bad library or folder or files under it that do not decode.
 int run_hash(const HashOptions& options, std::ostream& out);
+
+struct HashCommand {
+  using Flags = HashOptions;
+  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
+
+  static CommandSpec<Flags> spec() {
+    CommandSpec<Flags> c("hash",
+                         "Exact and perceptual hashes of PNG images; record and "
+                         "check a folder's pictures");
+    c.add("images", &Flags::images, "PNG files; with --record or --check the folders to hash");
+    c.add("--format", &Flags::format, "Output format").one_of({"text", "json"}).show_default();
+    c.add("--compare", &Flags::compare,
+          "Compare two images: hash distances and per-pixel differences");
+    c.add("--threshold", &Flags::threshold,
+          "With --compare: a pixel differs when a channel differs by more than this; with "
+          "--check: the same for the pixels of the 160-px thumbnails")
+        .range(0, 255)
+        .show_default()
+        .record_given(&Flags::threshold_given);
+    c.add("--diff", &Flags::diff_png,
+          "With --compare: write a diff PNG (grey, red where over the threshold)");
+    c.add("--record", &Flags::record,
+          "Hash every PNG (and the first, middle and last frame of every MP4) under the folders "
+          "into the hash library LIB (JSON), thumbnails in LIB.thumbs/")
+        .type_name("LIB");
+    c.add("--append", &Flags::append,
+          "With --record: keep LIB and add pictures unlike every baseline of their entry as "
+          "further accepted baselines");
+    c.add("--check", &Flags::check,
+          "Check the pictures under the folders against the hash library LIB: exit 0 all "
+          "match, 1 one differs, is missing or is new, 2 bad input")
+        .type_name("LIB");
+    c.add("--exact", &Flags::exact,
+          "With --check: also require equal pixels (SHA-256) where the entry was recorded in "
+          "this environment (toptrace, Mesa, GL renderer, CPU vendor)");
+    c.add("--report", &Flags::report,
+          "With --check: write an HTML report (baseline, result, diff) into this folder")
+        .type_name("OUT");
+    c.footer =
+        "sha256 hashes the decoded RGBA8 pixels (rows top-down), not the PNG bytes; phash (DCT)\n"
+        "and dhash (gradient) are 64-bit perceptual hashes; see the README for the algorithms.\n"
+        "Examples:\n"
+        "  toptrace hash out/*.png --format json\n"
+        "  toptrace hash --compare baseline.png result.png --threshold 8 --diff diff.png\n"
+        "  toptrace hash --record ci/figures.json output\n"
+        "  toptrace hash --check ci/figures.json output --report hash-report\n"
+        "--check is perceptual (pHash and dHash distance <= 4, at most 0.1 % of thumbnail "
+        "pixels\nmore than --threshold levels off); --exact adds equal pixels where the "
+        "environment is\nthe recorded one. Accept a change: --record --append (another baseline) "
+        "or --record.";
+    return c;
+  }
+
+  // run_hash(flags, std::cout).
+  static int run(const Flags& flags);
+};
 
 }  // namespace toptrace::app

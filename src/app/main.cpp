@@ -1,26 +1,22 @@
-// The `toptrace` executable: every command's definition, registered here. check, simulate and
-// table1 run in this process; the drawing commands run in toptrace-draw.so, loaded only then
-// (drawing_commands.hpp, draw_module.hpp), so that this executable links no GL, Cairo, PLplot
-// or libav and starts in a few milliseconds.
+// The `toptrace` executable: every command of app/commands.hpp. check, simulate and table1 run in
+// this process; a command that draws has its flags checked here and then runs in toptrace-draw.so,
+// loaded only then (draw_module.hpp), so that this executable links no GL, Cairo, PLplot or libav
+// and starts in a few milliseconds.
 #include <CLI/CLI.hpp>
+#include <string_view>
 
-#include "app/check_command.hpp"
 #include "app/cli.hpp"
+#include "app/command_cli.hpp"
+#include "app/commands.hpp"
 #include "app/draw_module.hpp"
-#include "app/drawing_commands.hpp"
-#include "app/simulate_command.hpp"
-#include "app/table1_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace toptrace;
   CLI::App root;
   app::configure_root(root);
-  app::add_check_command(root);
-  app::add_simulate_command(root);
-  app::add_table1_command(root);
-  // Whichever drawing command was chosen: the whole command line again, in the module.
-  app::add_drawing_commands(root, [&root, argc, argv](const auto&) {
-    return app::run_in_draw_module(root.get_subcommands().at(0)->get_name(), argc, argv);
+  // A command that draws: the whole command line again, in the module.
+  app::add_commands(root, app::Commands{}, [argc, argv](std::string_view command) {
+    return app::run_in_draw_module(command, argc, argv);
   });
   return app::run_cli(root, argc, argv);
 }

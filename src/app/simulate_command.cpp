@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/exit_codes.hpp"
 #include "app/sample_writer.hpp"
 #include "options/checks.hpp"
 #include "physics/body.hpp"
@@ -29,23 +29,11 @@
 namespace toptrace::app {
 namespace {
 
-struct SimulateOptions {
-  std::string scene;
-  double dt = 0;        // s; used when --dt was given
-  double duration = 0;  // s; used when --duration was given
-  std::string format = "csv";
-  std::string output;   // empty: stdout
-  std::string columns;  // --columns LIST; empty: the default columns
-  CLI::Option* dt_option = nullptr;
-  CLI::Option* duration_option = nullptr;
-  CLI::Option* columns_option = nullptr;
-};
-
 // The columns of --columns LIST (names of physics::observable_specs(), comma-separated, each
 // once), or the default ones. Refuses an unknown name with the nearest known one.
-std::vector<std::size_t> parse_columns(const SimulateOptions& o) {
+std::vector<std::size_t> parse_columns(const SimulateFlags& o) {
   const std::string_view list =
-      o.columns_option->count() > 0 ? std::string_view(o.columns) : physics::kDefaultSampleColumns;
+      o.columns_given ? std::string_view(o.columns) : physics::kDefaultSampleColumns;
   std::vector<std::string_view> known;
   for (const physics::ObservableSpec& spec : physics::observable_specs())
     known.push_back(spec.name);
@@ -77,11 +65,11 @@ constexpr std::size_t kChunk = 4096;  // samples integrated and written at a tim
 
 // The run's span and sample interval: the scene's, overridden by --duration and --dt, each
 // through the validator its scene key passes ([simulation].duration, .dt, the step count).
-void apply_overrides(const SimulateOptions& o, scene::Scene& s, double& dt) {
+void apply_overrides(const SimulateFlags& o, scene::Scene& s, double& dt) {
   const auto refuse = [](const std::string& where, const options::Problem& problem) {
     if (problem) throw InputError(where + ": " + *problem);
   };
-  if (o.duration_option->count() > 0) {
+  if (o.duration_given) {
     refuse("--duration", options::check_range("duration", o.duration, options::kDuration));
     s.simulation.duration = o.duration;
     if (physics::is_fixed_step(s.simulation.integrator.method))
@@ -90,7 +78,7 @@ void apply_overrides(const SimulateOptions& o, scene::Scene& s, double& dt) {
   }
   dt = s.simulation.dt.value_or(options::kDefaultSampleInterval);
   std::string where = s.simulation.dt ? s.source.string() + ": simulation.dt" : "default dt";
-  if (o.dt_option->count() > 0) {
+  if (o.dt_given) {
     dt = o.dt;
     where = "--dt";
   }
@@ -138,7 +126,9 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format,
   if (!tracker.summary().empty() && tracker.summary().back() != '\n') std::cerr << "\n";
 }
 
-void run_simulate(const SimulateOptions& o) {
+}  // namespace
+
+int SimulateCommand::run(const SimulateFlags& o) {
   scene::Scene s = scene::load_scene(o.scene);
   double dt = 0;
   apply_overrides(o, s, dt);
@@ -148,7 +138,7 @@ void run_simulate(const SimulateOptions& o) {
     if (o.output.empty()) {
       simulate(s, dt, format, columns, std::cout, "the samples so far went to stdout");
       if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
-      return;
+      return kExitSuccess;
     }
     refuse_output_among_inputs(o.output, {o.scene}, "-o");
     write_file_atomically(
@@ -161,39 +151,7 @@ void run_simulate(const SimulateOptions& o) {
     throw RuntimeError(o.scene + ": " + e.what() +
                        fmt::format(" (of {:g} s)", s.simulation.duration));
   }
-}
-
-}  // namespace
-
-void add_simulate_command(CLI::App& root) {
-  auto o = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = root.add_subcommand(
-      "simulate", "Integrate a scene and write samples of R, Omega, energy and (k, m)");
-  cmd->add_option("scene", o->scene, "Scene file (TOML, see docs/scenes.md)")->required();
-  o->dt_option =
-      cmd->add_option("--dt", o->dt, "Sample interval, s (default: the scene's dt, else 0.01)");
-  o->duration_option =
-      cmd->add_option("--duration", o->duration, "Simulated time, s (default: the scene's)");
-  cmd->add_option("--format", o->format, "Output format")
-      ->check(CLI::IsMember({"csv", "json"}))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "Write to FILE (atomically) instead of stdout");
-  o->columns_option =
-      cmd->add_option("--columns", o->columns,
-                      "Comma-separated columns, in this order (default: the header below): " +
-                          physics::observable_names());
-  cmd->footer(
-      "Samples at t = 0, dt, 2dt, ... <= duration from the integrator's dense output. CSV header:\n"
-      "  t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m\n"
-      "--columns picks others: theta, phi, psi are the z-x-z Euler angles of the body about k\n"
-      "(rad; phi and psi unwrapped), theta_dot, phi_dot, psi_dot their rates (rad/s),\n"
-      "energy_error = |E - E0|/|E0|.\n"
-      "The drift of the invariants (energy, (k, m), |K|, R^T R - 1, Omega3) goes to stderr.\n"
-      "Examples:\n"
-      "  toptrace simulate scenes/sleeping.toml --dt 0.1 --duration 2\n"
-      "  toptrace simulate scenes/awakened_n10.toml --format json -o awakened_n10.json\n"
-      "  toptrace simulate scenes/textbook_top.toml --columns t,theta,phi_dot,psi_dot\n");
-  cmd->callback([o] { run_simulate(*o); });
+  return kExitSuccess;
 }
 
 }  // namespace toptrace::app

@@ -22,6 +22,7 @@ toptrace_add_test(app_tests
     read_back_test.cpp
     memory_limit_test.cpp
     huge_page_restart_test.cpp
+    command_registry_test.cpp
     subprocess.cpp
     ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
@@ -34,7 +35,8 @@ target_compile_options(toptrace_write_fault_shim PRIVATE -Wall -Wextra -Wpedanti
 target_compile_definitions(app_tests PRIVATE TOPTRACE_BIN="$<TARGET_FILE:toptrace>"
   TOPTRACE_BINARY_DIR="${CMAKE_BINARY_DIR}" CMAKE_COMMAND="${CMAKE_COMMAND}"
   WRITE_FAULT_SHIM="$<TARGET_FILE:toptrace_write_fault_shim>")
-add_dependencies(app_tests toptrace toptrace_draw_module toptrace_write_fault_shim)
+add_dependencies(app_tests toptrace toptrace_draw_module toptrace_write_fault_shim
+  toptrace_help_files)  # command_registry_test.cpp reads the man page and the completion
 if(TOPTRACE_SANITIZE)
   target_compile_definitions(app_tests PRIVATE TOPTRACE_SANITIZED=1)
 endif()

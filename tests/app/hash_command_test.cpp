@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/drawing_commands.hpp"
+#include "app/command_cli.hpp"
 #include "media/image_hash.hpp"
 #include "media/png.hpp"
 #include "synthetic_frames.hpp"
@@ -138,7 +138,7 @@ TEST(HashCommand, RegistersWithCli11) {
   const auto a = (dir / "a.png").string();
   media::write_png(a, media::testing::moving_disc_frame(32, 32, 0));
   CLI::App root;
-  add_hash_command(root, run_here);
+  add_command<HashCommand>(root);
   std::ostringstream captured;
   auto* old = std::cout.rdbuf(captured.rdbuf());
   const char* argv[] = {"toptrace", "hash", a.c_str(), "--format", "json"};
@@ -147,7 +147,7 @@ TEST(HashCommand, RegistersWithCli11) {
   EXPECT_NE(captured.str().find("\"sha256\": \""), std::string::npos) << captured.str();
 
   CLI::App bad;
-  add_hash_command(bad, run_here);
+  add_command<HashCommand>(bad);
   const char* xml[] = {"toptrace", "hash", a.c_str(), "--format", "xml"};
   EXPECT_THROW(bad.parse(5, xml), CLI::ParseError);
 }

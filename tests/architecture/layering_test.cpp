@@ -3,7 +3,7 @@
 // drawing code (options, physics, viz) neither include nor link a GL, Cairo, PLplot or libav
 // library or a layer that rasterises (plot, render, media); viz hands the renderer no pixels. The
 // `toptrace` executable itself (toptrace_app_core and main.cpp) draws nothing either: the drawing
-// commands' work is in toptrace-draw.so (app/drawing_commands.hpp).
+// commands' work is in toptrace-draw.so (app/commands.hpp, app/command_spec.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -245,7 +245,7 @@ TEST(Layering, TheExecutableIncludesNothingThatDraws) {
       if (m[1] != "\"" || !fs::exists(kSrc / header)) continue;  // not one of ours
       EXPECT_TRUE(core_may_include(header))
           << file << ":" << n << ": the toptrace executable includes " << header
-          << ", a layer that draws: move the work into toptrace-draw.so (drawing_commands.hpp)";
+          << ", a layer that draws: move the work into toptrace-draw.so (command_spec.hpp: RunsIn)";
       todo.push_back(kSrc / header);
     }
   }
