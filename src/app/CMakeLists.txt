@@ -27,7 +27,6 @@ add_library(toptrace_app_core STATIC
   sample_writer.cpp
   table1_command.cpp
   draw_module.cpp
-  huge_page_restart.cpp
   version_text.cpp
   data_dir.cpp
 )

@@ -12,10 +12,7 @@ struct CheckFlags {
   std::vector<std::string> scenes;
 };
 
-struct CheckCommand {
-  using Flags = CheckFlags;
-  static constexpr RunsIn kRunsIn = RunsIn::Executable;
-
+struct CheckCommand : Command<CheckFlags, RunsIn::Executable> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("check", "Validate scene files (nothing is simulated)");
     c.add("scenes", &Flags::scenes, "Scene files (TOML, see docs/scenes.md)").required();

@@ -65,32 +65,32 @@ CLI::App* add_spec_subcommand(CLI::App& root, const CommandSpec<Flags>& spec,
   return cmd;
 }
 
-// Registers Command on `root`. Choosing it runs Command::run on its flags, or forward(its name)
+// Registers the command Cmd on `root`. Choosing it runs Cmd::run on its flags, or forward(its name)
 // when `forward` is not RunHere and the command runs in the drawing module. A non-zero exit code
 // leaves the parse as CLI::RuntimeError, which run_cli() returns.
-template <class Command, class Forward = RunHere>
+template <class Cmd, class Forward = RunHere>
 void add_command(CLI::App& root, const Forward& forward = {}) {
-  using Flags = typename Command::Flags;
+  using Flags = typename Cmd::Flags;
   constexpr bool forwarded =
-      !std::is_same_v<Forward, RunHere> && Command::kRunsIn == RunsIn::DrawModule;
+      !std::is_same_v<Forward, RunHere> && Cmd::kRunsIn == RunsIn::DrawModule;
   static_assert(std::is_same_v<Forward, RunHere> ||
                 std::is_invocable_r_v<int, const Forward&, std::string_view>);
   auto bound = std::make_shared<BoundFlags<Flags>>();
-  CLI::App* cmd = add_spec_subcommand(root, Command::spec(), *bound);
+  CLI::App* cmd = add_spec_subcommand(root, Cmd::spec(), *bound);
   cmd->callback([bound, forward, name = cmd->get_name()] {
     int code = kExitSuccess;
     if constexpr (forwarded)
       code = forward(name);
     else
-      code = Command::run(bound->parsed());
+      code = Cmd::run(bound->parsed());
     if (code != kExitSuccess) throw CLI::RuntimeError(code);
   });
 }
 
 // Registers every command of the list on `root`, in its order, run as add_command says.
-template <class... Command, class Forward = RunHere>
-void add_commands(CLI::App& root, CommandList<Command...>, const Forward& forward = {}) {
-  (add_command<Command>(root, forward), ...);
+template <class... Cmd, class Forward = RunHere>
+void add_commands(CLI::App& root, CommandList<Cmd...>, const Forward& forward = {}) {
+  (add_command<Cmd>(root, forward), ...);
 }
 
 }  // namespace toptrace::app

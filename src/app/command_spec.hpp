@@ -2,9 +2,8 @@
 // A command of `toptrace` as data: its name, its one-line description, its arguments, options and
 // flags with their help, and the footer of its --help. A command is one struct in
 // <name>_command.hpp,
-//   struct NameCommand {
-//     using Flags = NameFlags;                          // what its options fill in
-//     static constexpr RunsIn kRunsIn = RunsIn::...;    // where its work runs
+//   struct NameCommand : Command<NameFlags, RunsIn::...> {  // what its options fill in, where
+//                                                           // its work runs
 //     static CommandSpec<Flags> spec();                 // its options and help, inline
 //     static int run(const Flags& flags);               // its work, in <name>_command.cpp
 //   };
@@ -27,6 +26,14 @@ namespace toptrace::app {
 // command's .cpp is a source of toptrace_app_core or of toptrace_app (src/app/CMakeLists.txt)
 // accordingly; the other way round does not link.
 enum class RunsIn { Executable, DrawModule };
+
+// What every command struct derives from: Flags, what its options fill in (a plain struct, each
+// member initialised to its default), and kRunsIn, where its work runs.
+template <class FlagsType, RunsIn where>
+struct Command {
+  using Flags = FlagsType;
+  static constexpr RunsIn kRunsIn = where;
+};
 
 // The member of Flags an argument, option or flag fills in; its type gives CLI11's (TEXT, FLOAT,
 // INT, ...). A bool is a flag (no value); a name without a dash is a positional argument.
@@ -104,13 +111,13 @@ struct CommandSpec {
 };
 
 // The commands, in --help order (app/commands.hpp has the one such list).
-template <class... Command>
+template <class... Cmd>
 struct CommandList {};
 
 // Their names, in that order.
-template <class... Command>
-std::vector<std::string> command_names(CommandList<Command...>) {
-  return {Command::spec().name...};
+template <class... Cmd>
+std::vector<std::string> command_names(CommandList<Cmd...>) {
+  return {Cmd::spec().name...};
 }
 
 }  // namespace toptrace::app

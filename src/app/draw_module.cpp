@@ -6,7 +6,6 @@
 #include <array>
 #include <system_error>
 
-#include "app/huge_page_restart.hpp"
 #include "util/error.hpp"
 
 #ifndef TOPTRACE_DRAW_MODULE_RELDIR
@@ -142,7 +141,6 @@ int run_in_draw_module(std::string_view command, int argc, const char* const* ar
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec)
     throw RuntimeError(fmt::format("{}: cannot find this toptrace: {}", command, ec.message()));
-  restart_with_huge_pages(self, argv);  // returns when it does not restart
   return DrawModule::load(self, command).run(argc, argv);
 }
 

@@ -65,9 +65,9 @@ class DrawModule {
   std::filesystem::path path_;
 };
 
-// The runner of every drawing command in the `toptrace` executable: starts again on huge pages
-// when that helps (huge_page_restart.hpp), loads the module beside /proc/self/exe and runs the
-// whole command line there. Returns its exit code.
+// What the `toptrace` executable does for a command that runs in the module: loads the module
+// beside /proc/self/exe (or installed) and runs the whole command line there, in this process.
+// Returns its exit code.
 int run_in_draw_module(std::string_view command, int argc, const char* const* argv);
 
 }  // namespace toptrace::app

@@ -13,10 +13,7 @@ struct FiguresFlags {
   bool quiet = false;
 };
 
-struct FiguresCommand {
-  using Flags = FiguresFlags;
-  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
-
+struct FiguresCommand : Command<FiguresFlags, RunsIn::DrawModule> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("figures",
                          "A figure set (the paper's by default): figures, data, "

@@ -33,10 +33,7 @@ struct HashOptions {
 // --check) a bad library or folder or files under it that do not decode.
 int run_hash(const HashOptions& options, std::ostream& out);
 
-struct HashCommand {
-  using Flags = HashOptions;
-  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
-
+struct HashCommand : Command<HashOptions, RunsIn::DrawModule> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("hash",
                          "Exact and perceptual hashes of PNG images; record and "

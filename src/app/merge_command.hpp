@@ -14,10 +14,7 @@ struct MergeFlags {
   bool quiet = false;
 };
 
-struct MergeCommand {
-  using Flags = MergeFlags;
-  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
-
+struct MergeCommand : Command<MergeFlags, RunsIn::DrawModule> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("merge",
                          "Join the segment MP4s of `render --segment I/N` into "

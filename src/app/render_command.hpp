@@ -33,10 +33,7 @@ struct RenderFlags {
   bool quiet = false;
 };
 
-struct RenderCommand {
-  using Flags = RenderFlags;
-  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
-
+struct RenderCommand : Command<RenderFlags, RunsIn::DrawModule> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("render",
                          "Render a scene: stills (PNG) and animations (MP4, PNG "

@@ -20,10 +20,7 @@ struct SimulateFlags {
   bool columns_given = false;
 };
 
-struct SimulateCommand {
-  using Flags = SimulateFlags;
-  static constexpr RunsIn kRunsIn = RunsIn::Executable;
-
+struct SimulateCommand : Command<SimulateFlags, RunsIn::Executable> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("simulate",
                          "Integrate a scene and write samples of R, Omega, energy "

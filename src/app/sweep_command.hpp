@@ -19,10 +19,7 @@ struct SweepFlags {
   bool quiet = false;
 };
 
-struct SweepCommand {
-  using Flags = SweepFlags;
-  static constexpr RunsIn kRunsIn = RunsIn::DrawModule;
-
+struct SweepCommand : Command<SweepFlags, RunsIn::DrawModule> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("sweep",
                          "Run the jobs of a sweep file (one scene, some of its "

@@ -12,10 +12,7 @@ struct Table1Flags {
   std::string output;  // empty: stdout
 };
 
-struct Table1Command {
-  using Flags = Table1Flags;
-  static constexpr RunsIn kRunsIn = RunsIn::Executable;
-
+struct Table1Command : Command<Table1Flags, RunsIn::Executable> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("table1",
                          "Recompute the paper's Table 1 from the closed forms and "

@@ -25,8 +25,9 @@ struct MemoryEstimate {
   std::string describe() const;
 };
 
-// The drawing commands themselves: OSMesa with LLVM, libav, Cairo, measured at 117 MiB (~8 MiB
-// more on huge pages, app/huge_page_restart.hpp: the heap grows in 2 MiB steps).
+// The drawing commands themselves: OSMesa with LLVM, libav, Cairo, measured at 117 MiB, and ~8 MiB
+// that glibc's heap took while the drawing commands ran on huge pages (it grew in 2 MiB steps; that
+// restart was dropped in issue 21), kept as margin.
 inline constexpr std::uint64_t kProgramBytes = 133'000'000;
 
 // The peak of run_plan(s, plan, ., beside) on a machine with `cores` cores.

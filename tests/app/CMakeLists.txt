@@ -21,7 +21,6 @@ toptrace_add_test(app_tests
     write_faults_test.cpp
     read_back_test.cpp
     memory_limit_test.cpp
-    huge_page_restart_test.cpp
     command_registry_test.cpp
     subprocess.cpp
     ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp

@@ -63,8 +63,8 @@ struct RegisteredCommand {
   std::string description;
   std::vector<std::string> flag_names;  // "-o", "--output-dir", "scenes", ...
 };
-template <class... Command>
-std::vector<RegisteredCommand> registered(CommandList<Command...>) {
+template <class... Cmd>
+std::vector<RegisteredCommand> registered(CommandList<Cmd...>) {
   std::vector<RegisteredCommand> out;
   const auto add = [&out](const auto& spec) {
     RegisteredCommand c{spec.name, spec.description, {}};
@@ -74,7 +74,7 @@ std::vector<RegisteredCommand> registered(CommandList<Command...>) {
     }
     out.push_back(c);
   };
-  (add(Command::spec()), ...);
+  (add(Cmd::spec()), ...);
   return out;
 }
 

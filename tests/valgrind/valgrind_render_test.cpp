@@ -134,10 +134,8 @@ TEST(Valgrind, ShortStillAndMp4HaveNoMemcheckErrorInOurCode) {
   ASSERT_EQ(std::system("valgrind --version >/dev/null 2>&1"), 0)
       << "valgrind is not installed (deps/debian-packages.txt lists it: apt-get install valgrind)";
   const fs::path xml = dir / "memcheck.xml", out = dir / "out";
-  // TOPTRACE_HUGE_PAGES=0: no restart on huge pages (app/huge_page_restart.hpp), which would
-  // leave valgrind behind (it does not follow exec unless asked).
   std::string command =
-      "TOPTRACE_HUGE_PAGES=0 LD_PRELOAD='" TOPTRACE_HWY_SHIM "' valgrind --tool=memcheck --xml=yes";
+      "LD_PRELOAD='" TOPTRACE_HWY_SHIM "' valgrind --tool=memcheck --xml=yes";
   command += " --xml-file='" + xml.string() + "' --error-exitcode=99 --leak-check=full";
   command += " --show-leak-kinds=definite --errors-for-leak-kinds=definite --num-callers=40";
   command += " --suppressions='" TOPTRACE_SOURCE_DIR "/tests/valgrind/valgrind.supp'";
