@@ -1,6 +1,6 @@
 // Fault injection through the real binary (issue 20): every command that writes is run once to
-// count its writes, then once with each of its 1st, 2nd, ..., n-th writes failing — ENOSPC from
-// there on (a full disk stays full) and EIO just once (a failing disk), taking turns — by an
+// count its writes, then with each of its 1st, 2nd, ..., n-th writes failing — ENOSPC from
+// there on (a full disk stays full), and EIO just once (a failing disk) — by an
 // LD_PRELOAD shim (write_fault_shim.cpp) that fails writes under the output folder only. After
 // each run: exit code 1, the reason in the message, no temporary file, and every file there is a
 // whole one: byte for byte the file the faultless run wrote, or the one that was there before.
@@ -144,9 +144,8 @@ struct Injection {
   Fault fault;
 };
 
-// Which writes fail: every one of them once, the two errors taking turns (ENOSPC from the 1st,
-// 3rd, ... write on, EIO at the 2nd, 4th, ... alone; both when there is one write), so that each
-// run costs one process and the whole test a few seconds. The sanitizer pass, several times
+// Which writes fail: every one of them with each error (ENOSPC from there on, EIO at that write
+// alone), two processes a write, the whole test some seconds. The sanitizer pass, several times
 // slower, fails the middle write (ENOSPC) and the last (EIO): the error paths' leaks and
 // undefined behaviour are what it adds.
 std::vector<Injection> failures(long writes) {
@@ -155,8 +154,10 @@ std::vector<Injection> failures(long writes) {
   plan.push_back({(writes + 1) / 2, Fault::Enospc});
   plan.push_back({writes, Fault::Eio});
 #else
-  for (long n = 1; n <= writes; ++n) plan.push_back({n, n % 2 ? Fault::Enospc : Fault::Eio});
-  if (writes == 1) plan.push_back({1, Fault::Eio});
+  for (long n = 1; n <= writes; ++n) {
+    plan.push_back({n, Fault::Enospc});
+    plan.push_back({n, Fault::Eio});
+  }
 #endif
   return plan;
 }
@@ -214,7 +215,8 @@ void expect_whole_after_faults(const TempDir& dir, const Case& c, bool interrupt
   restore(out, ref.before);
 }
 
-// A small scene with every kind of output: a still, an MP4 and its frames (5 frames, 64x48).
+// A small scene with every kind of output: a still, an MP4, its frames (5 frames, 64x48) and
+// the motion as glTF.
 fs::path write_scene(const TempDir& dir, const std::string& outputs) {
   return dir.write("in.toml",
                    "title = \"Faults\"\n[body]\ncone = { mass = 0.1, height = 0.12, radius = "
@@ -224,12 +226,13 @@ fs::path write_scene(const TempDir& dir, const std::string& outputs) {
                        outputs);
 }
 
-TEST(WriteFaults, RenderOfAStillAVideoAndItsFrames) {
+TEST(WriteFaults, RenderOfEveryOutputKind) {
   const TempDir dir("faults-render");
   const fs::path scene = write_scene(dir,
                                      "[[output]]\nkind = \"png\"\npath = \"still.png\"\n"
                                      "[[output]]\nkind = \"mp4\"\npath = \"video/v.mp4\"\n"
-                                     "[[output]]\nkind = \"frames\"\npath = \"frames\"\n");
+                                     "[[output]]\nkind = \"frames\"\npath = \"frames\"\n"
+                                     "[[output]]\nkind = \"gltf\"\npath = \"motion.glb\"\n");
   expect_whole_after_faults(dir,
                             {"render " + toptrace::testing::shell_quoted(scene) + " -o " +
                              toptrace::testing::shell_quoted(dir / "out") + " -q"},
