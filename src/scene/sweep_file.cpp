@@ -66,8 +66,10 @@ Sweep parse_sweep(std::string_view text, const std::filesystem::path& file, std:
   sweep.file = file;
   const std::string scene = root.required_string("scene");
   sweep.scene = (file.parent_path() / scene).lexically_normal();
-  if (!std::filesystem::is_regular_file(sweep.scene))
+  std::error_code looked_up;  // a name too long or a loop is the user's input, not a crash
+  if (!std::filesystem::is_regular_file(sweep.scene, looked_up))
     root.fail("scene", "found \"" + scene + "\", which names no file (" + sweep.scene.string() +
+                           (looked_up ? ": " + looked_up.message() : std::string()) +
                            "), expected a scene file relative to the sweep file");
   if (auto i = optional_choice(root, "combine", kCombineNames))
     sweep.combine = *i == 0 ? Sweep::Combine::Product : Sweep::Combine::Zip;

@@ -67,6 +67,16 @@ TEST(SweepFile, RefusesBadSweepsNamingFileLineKeyAndJob) {
       sweep_file_refusal(f.sweep("scene = \"nope.toml\"\n[vary]\n\"initial.psi_dot\" = [1]\n"))
           .find("s.toml:1:9: scene: found \"nope.toml\", which names no file"),
       std::string::npos);
+  // A name longer than the file system allows is refused the same way, with the reason (the
+  // sweep fuzzer's crash: the file-system query threw).
+  const std::string long_name(300, 'a');
+  const std::string refusal = sweep_file_refusal(
+      f.sweep("scene = \"" + long_name + ".toml\"\n[vary]\n\"initial.psi_dot\" = [1]\n"));
+  EXPECT_NE(
+      refusal.find("s.toml:1:9: scene: found \"" + long_name + ".toml\", which names no file"),
+      std::string::npos)
+      << refusal;
+  EXPECT_NE(refusal.find("File name too long"), std::string::npos) << refusal;
   // A key the scene does not have, at the value's line in the sweep file.
   EXPECT_NE(
       sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.psi_dott\" = [1, 2]\n"))
@@ -107,9 +117,9 @@ TEST(SweepFile, AProductOverTheJobCapIsRefusedAtVary) {
     for (std::size_t i = 1; i < n; ++i) values += ", 0.1";
     return values + "]";
   };
-  const std::string product =
-      sweep_file_refusal(f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
-                      "\n\"initial.psi_dot\" = " + list(400) + "\n"));
+  const std::string product = sweep_file_refusal(
+      f.sweep("scene = \"scene.toml\"\n[vary]\n\"initial.theta_dot\" = " + list(400) +
+              "\n\"initial.psi_dot\" = " + list(400) + "\n"));
   EXPECT_NE(product.find("s.toml:2:1: vary: found 160000 jobs, expected at most 100000"),
             std::string::npos)
       << product.substr(0, 300);
