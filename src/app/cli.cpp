@@ -1,9 +1,11 @@
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <string>
 #include <system_error>
 
 #include "app/exit_codes.hpp"
@@ -12,6 +14,37 @@
 #include "util/interrupt.hpp"
 
 namespace toptrace::app {
+namespace {
+
+// The errors a path's own shape or the folders on it cause, not the disk.
+bool is_bad_path(const std::error_code& code) {
+  if (code.category() != std::generic_category() && code.category() != std::system_category())
+    return false;
+  switch (code.value()) {
+    case ENAMETOOLONG:
+    case ELOOP:
+    case ENOTDIR:
+    case ENOENT:
+    case EACCES:
+    case EPERM:
+    case EEXIST:
+    case EISDIR:
+    case EROFS:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// "PATH: reason" (and the second path, where there is one), not libstdc++'s "filesystem error:
+// status: reason [PATH]".
+std::string filesystem_error_text(const std::filesystem::filesystem_error& e) {
+  std::string text = e.path1().empty() ? std::string("a path") : e.path1().string();
+  if (!e.path2().empty()) text += " -> " + e.path2().string();
+  return text + ": " + e.code().message();
+}
+
+}  // namespace
 
 void configure_root(CLI::App& root) {
   root.description(
@@ -60,6 +93,11 @@ int run_cli(CLI::App& root, int argc, const char* const* argv) {
   } catch (const Interrupted& e) {
     std::cerr << "toptrace: " << e.what() << "\n";
     return kExitInterrupted;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user named that cannot be looked up or made (too long a name, a link loop, a
+    // file where a folder should be): said as "PATH: reason", and bad input; a failing disk not.
+    std::cerr << "toptrace: error: " << filesystem_error_text(e) << "\n";
+    return is_bad_path(e.code()) ? kExitBadInput : kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "toptrace: error: " << e.what() << "\n";
     return kExitFailure;

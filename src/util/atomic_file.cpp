@@ -49,6 +49,10 @@ AtomicFile::AtomicFile(std::filesystem::path final_path) : final_(std::move(fina
   name_ = final_.filename().string();
   require_input(!name_.empty() && name_ != "." && name_ != "..",
                 final_.string() + ": expected a file name, found a folder");
+  // Refused before any work, not at the rename after it (the temporary name is shortened).
+  require_input(name_.size() <= kMaxNameBytes,
+                final_.string() + ": a file name of " + std::to_string(name_.size()) +
+                    " bytes, expected at most " + std::to_string(kMaxNameBytes));
   const std::filesystem::path parent = final_.parent_path();
   const std::string folder = parent.empty() ? "." : parent.string();
   temp_dir_ = UniqueFd(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));

@@ -22,6 +22,7 @@ toptrace_add_test(app_tests
     read_back_test.cpp
     memory_limit_test.cpp
     huge_page_restart_test.cpp
+    unreachable_path_test.cpp
     subprocess.cpp
     ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen
