@@ -46,8 +46,12 @@ TEST(UnreachablePaths, EveryCommandRefusesThemAsBadInputNamingThePath) {
                            " --segment " + i + "/2 --duration 2 --fps 10 -q")
                   .exit_code,
               0);
-  const std::string segments =
-      " " + shell_quoted(d / "figs/seg1.mp4") + " " + shell_quoted(d / "figs/seg2.mp4");
+  // Appended in steps: `" " + shell_quoted(...)` draws GCC 12's false -Wrestrict (PR 105329) in a
+  // build that is not unity.
+  std::string segments = " ";
+  segments += shell_quoted(d / "figs/seg1.mp4");
+  segments += " ";
+  segments += shell_quoted(d / "figs/seg2.mp4");
   const std::string q = shell_quoted(d);  // the folder, quoted: cases are shell words
   const std::vector<Unreachable> bad = {
       {(d / std::string(300, 'x')).string(), "255"},
