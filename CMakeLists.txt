@@ -32,7 +32,7 @@ include(cmake/install.cmake)  # where the program, its module, data, man page an
 # Every layer, in dependency order. A developer may build a subset while other layers are in
 # flux, e.g. -DTOPTRACE_LAYERS="util;physics"; empty (the default) builds all, so a build folder
 # made before a layer was added still builds the new one.
-set(TOPTRACE_ALL_LAYERS util options physics plot viz scene render media gltf pipeline figures sweep app)
+set(TOPTRACE_ALL_LAYERS util options physics plot viz scene render media regression gltf pipeline figures sweep app)
 set(TOPTRACE_LAYERS "" CACHE STRING "Layers to build (empty: all), in dependency order")
 if(NOT TOPTRACE_LAYERS)
   set(TOPTRACE_LAYERS ${TOPTRACE_ALL_LAYERS})

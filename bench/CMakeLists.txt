@@ -8,7 +8,7 @@ function(toptrace_add_bench name)
   target_compile_definitions(${name} PRIVATE TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(layer physics render media plot app)
+foreach(layer physics render media regression plot app)
   if(layer IN_LIST TOPTRACE_LAYERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

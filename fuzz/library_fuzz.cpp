@@ -8,17 +8,17 @@
 #include <cstdint>
 #include <string_view>
 
-#include "media/hash_library.hpp"
 #include "media/png.hpp"
+#include "regression/hash_library.hpp"
 #include "util/error.hpp"
 #include "util/relative_path.hpp"
 
 namespace {
 
-void check_read(const toptrace::media::HashLibrary& library) {
+void check_read(const toptrace::regression::HashLibrary& library) {
   for (const auto& [id, entry] : library.entries) {
     if (id.empty() || entry.baselines.empty()) __builtin_trap();
-    for (const toptrace::media::Baseline& b : entry.baselines) {
+    for (const toptrace::regression::Baseline& b : entry.baselines) {
       const bool ok =
           b.width > 0 && b.height > 0 &&
           static_cast<std::int64_t>(b.width) * b.height <= toptrace::media::kMaxPngPixels &&
@@ -36,7 +36,7 @@ void check_read(const toptrace::media::HashLibrary& library) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    check_read(toptrace::media::parse_hash_library(text, "fuzz.json"));
+    check_read(toptrace::regression::parse_hash_library(text, "fuzz.json"));
   } catch (const toptrace::InputError&) {
     // refused: the expected outcome for almost every input
   }

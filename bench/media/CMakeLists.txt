@@ -1,4 +1,3 @@
-# Media benchmarks: MP4 encode throughput, hashing and comparison at 1080p.
-toptrace_add_bench(media_bench SOURCES media_bench.cpp LIBS toptrace_media)
-# `toptrace hash --check` on 100 PNGs at 1080p, and what one picture costs.
-toptrace_add_bench(hash_folder_bench SOURCES hash_folder_bench.cpp LIBS toptrace_media)
+# Media benchmarks: MP4 encode throughput, thumbnails; and the regression layer's hashing and
+# comparison at 1080p, timed beside the encoder they are weighed against.
+toptrace_add_bench(media_bench SOURCES media_bench.cpp LIBS toptrace_regression toptrace_media)

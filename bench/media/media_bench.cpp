@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "media/encode_pipeline.hpp"
-#include "media/image_compare.hpp"
-#include "media/image_hash.hpp"
 #include "media/mp4_writer.hpp"
+#include "regression/image_compare.hpp"
+#include "regression/image_hash.hpp"
 
 namespace {
 
 using toptrace::Image;
 namespace media = toptrace::media;
+namespace regression = toptrace::regression;
 
 // A shaded background with a moving disc: smooth areas and sharp edges, like a render.
 Image frame(int w, int h, int k) {
@@ -90,17 +91,17 @@ const Image& hd() {
 }
 
 void BM_HashImage1080p(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(media::hash_image(hd()));
+  for (auto _ : state) benchmark::DoNotOptimize(regression::hash_image(hd()));
 }
 BENCHMARK(BM_HashImage1080p)->Unit(benchmark::kMillisecond);
 
 void BM_PixelSha256_1080p(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(media::pixel_sha256(hd()));
+  for (auto _ : state) benchmark::DoNotOptimize(regression::pixel_sha256(hd()));
 }
 BENCHMARK(BM_PixelSha256_1080p)->Unit(benchmark::kMillisecond);
 
 void BM_Phash1080p(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(media::phash(hd()));
+  for (auto _ : state) benchmark::DoNotOptimize(regression::phash(hd()));
 }
 BENCHMARK(BM_Phash1080p)->Unit(benchmark::kMillisecond);
 
@@ -111,23 +112,23 @@ BENCHMARK(BM_Thumbnail1080p)->Unit(benchmark::kMillisecond);
 
 void BM_Compare1080p(benchmark::State& state) {
   const Image other = frame(1920, 1080, 4);
-  for (auto _ : state) benchmark::DoNotOptimize(media::compare(hd(), other, 8));
+  for (auto _ : state) benchmark::DoNotOptimize(regression::compare(hd(), other, 8));
 }
 BENCHMARK(BM_Compare1080p)->Unit(benchmark::kMillisecond);
 
 void BM_LooksSame1080p(benchmark::State& state) {
   const Image other = frame(1920, 1080, 4);
-  for (auto _ : state) benchmark::DoNotOptimize(media::looks_same(hd(), other));
+  for (auto _ : state) benchmark::DoNotOptimize(regression::looks_same(hd(), other));
 }
 BENCHMARK(BM_LooksSame1080p)->Unit(benchmark::kMillisecond);
 
 // What one golden entry's comparison costs at the golden size (tests/golden: 320x240).
 void BM_CheckGolden320x240(benchmark::State& state) {
   const Image result = frame(320, 240, 3);
-  const media::ImageHashes base = media::hash_image(frame(320, 240, 4));
+  const regression::ImageHashes base = regression::hash_image(frame(320, 240, 4));
   const Image base_thumb = media::thumbnail(frame(320, 240, 4));
   for (auto _ : state)
-    benchmark::DoNotOptimize(media::check_golden(result, base.phash, base.dhash, base_thumb));
+    benchmark::DoNotOptimize(regression::check_golden(result, base.phash, base.dhash, base_thumb));
 }
 BENCHMARK(BM_CheckGolden320x240)->Unit(benchmark::kMicrosecond);
 

@@ -54,7 +54,7 @@ add_library(toptrace_app STATIC
   library_versions.cpp
 )
 target_link_libraries(toptrace_app
-  PUBLIC toptrace_app_core toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_media toptrace_options toptrace_util CLI11::CLI11
+  PUBLIC toptrace_app_core toptrace_sweep toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_render toptrace_viz toptrace_regression toptrace_media toptrace_options toptrace_util CLI11::CLI11
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)
 
 # toptrace-draw.so: only toptrace_draw_main is exported (the layers' symbols stay inside), and

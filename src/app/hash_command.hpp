@@ -1,10 +1,11 @@
 #pragma once
 // `toptrace hash IMAGE... [--format text|json]` and `toptrace hash --compare A B`: exact and
-// perceptual hashes of PNGs, and how two PNGs differ (algorithms: src/media/image_hash.hpp).
+// perceptual hashes of PNGs, and how two PNGs differ (algorithms: src/regression/image_hash.hpp).
 // `toptrace hash --record LIB DIR...` and `toptrace hash --check LIB DIR...`: a hash library
 // of the pictures under some folders, and those folders checked against it
-// (hash_library_command.hpp, src/media/hash_folders.hpp). The options are defined in the
-// executable (hash_command.cpp), the work is done in the drawing module (run_hash.cpp).
+// (hash_library_command.hpp, src/regression/library_record.hpp and folder_check.hpp). The options
+// are defined in the executable (hash_command.cpp), the work is done in the drawing module
+// (run_hash.cpp).
 #include <iosfwd>
 #include <string>
 #include <vector>

@@ -1,16 +1,11 @@
 #pragma once
 // The --record and --check modes of `toptrace hash` (README "Image hashes"): the command-line
-// side of media/hash_folders.hpp, and the environment a library records.
+// side of regression/folder_check.hpp, and the environment a library records.
 #include <iosfwd>
 
 #include "app/hash_command.hpp"
-#include "media/hash_environment.hpp"
 
 namespace toptrace::app {
-
-// This toptrace's version and the GL that `toptrace render` would use (OSMesa), read from a
-// 2x2 renderer; the GL fields are "unknown" when no context can be made.
-media::Environment current_environment();
 
 // `hash --record LIB DIR... [--append]`: writes LIB and LIB.thumbs/, prints what it recorded.
 // Returns 0; throws InputError (nothing written) for a bad folder or library, or files that do

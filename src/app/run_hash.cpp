@@ -7,9 +7,9 @@
 #include "app/exit_codes.hpp"
 #include "app/hash_command.hpp"
 #include "app/hash_library_command.hpp"
-#include "media/image_compare.hpp"
-#include "media/image_hash.hpp"
 #include "media/png.hpp"
+#include "regression/image_compare.hpp"
+#include "regression/image_hash.hpp"
 #include "util/error.hpp"
 #include "util/same_file.hpp"
 
@@ -29,18 +29,18 @@ void print_hashes(const HashOptions& options, std::ostream& out) {
   Json all = Json::array();
   for (const std::string& path : options.images) {
     const Image image = media::read_png(path);
-    const media::ImageHashes h = media::hash_image(image);
+    const regression::ImageHashes h = regression::hash_image(image);
     if (json) {
       all.push_back({{"file", path},
                      {"width", image.width},
                      {"height", image.height},
                      {"sha256", h.sha256},
-                     {"phash", media::hash_hex(h.phash)},
-                     {"dhash", media::hash_hex(h.dhash)}});
+                     {"phash", regression::hash_hex(h.phash)},
+                     {"dhash", regression::hash_hex(h.dhash)}});
     } else {
-      out << "sha256:" << h.sha256 << " phash:" << media::hash_hex(h.phash)
-          << " dhash:" << media::hash_hex(h.dhash) << " size:" << image.width << "x" << image.height
-          << "  " << path << "\n";
+      out << "sha256:" << h.sha256 << " phash:" << regression::hash_hex(h.phash)
+          << " dhash:" << regression::hash_hex(h.dhash) << " size:" << image.width << "x"
+          << image.height << "  " << path << "\n";
     }
   }
   if (json) out << all.dump(2) << "\n";
@@ -55,13 +55,13 @@ void print_comparison(const HashOptions& options, std::ostream& out) {
                 "cannot compare " + path_a + " (" + std::to_string(a.width) + "x" +
                     std::to_string(a.height) + ") with " + path_b + " (" + std::to_string(b.width) +
                     "x" + std::to_string(b.height) + "): sizes differ");
-  const media::ImageHashes ha = media::hash_image(a), hb = media::hash_image(b);
+  const regression::ImageHashes ha = regression::hash_image(a), hb = regression::hash_image(b);
   // Bits either picture is sure of (image_hash.hpp): noise no one sees moves neither distance.
-  const int dp = media::perceptual_distance(ha.phash, ha.phash_sure | hb.phash_sure, hb.phash);
-  const int dd = media::perceptual_distance(ha.dhash, ha.dhash_sure | hb.dhash_sure, hb.dhash);
-  const media::PixelDiff diff = media::compare(a, b, options.threshold);
-  const media::GoldenVerdict golden =
-      media::check_golden(b, ha.phash, ha.dhash, media::thumbnail(a));
+  const int dp = regression::perceptual_distance(ha.phash, ha.phash_sure | hb.phash_sure, hb.phash);
+  const int dd = regression::perceptual_distance(ha.dhash, ha.dhash_sure | hb.dhash_sure, hb.dhash);
+  const regression::PixelDiff diff = regression::compare(a, b, options.threshold);
+  const regression::GoldenVerdict golden =
+      regression::check_golden(b, ha.phash, ha.dhash, media::thumbnail(a));
   if (!options.diff_png.empty()) {
     refuse_output_among_inputs(options.diff_png, {path_a, path_b}, "--diff");
     media::write_png(options.diff_png, diff.diff);
@@ -87,10 +87,10 @@ void print_comparison(const HashOptions& options, std::ostream& out) {
   }
   out << path_a << " vs " << path_b << " (" << a.width << "x" << a.height << ")\n"
       << "identical pixels: " << (ha.sha256 == hb.sha256 ? "yes" : "no") << "\n"
-      << "phash distance: " << dp << " of 64 (" << media::hash_hex(ha.phash) << " vs "
-      << media::hash_hex(hb.phash) << ")\n"
-      << "dhash distance: " << dd << " of 64 (" << media::hash_hex(ha.dhash) << " vs "
-      << media::hash_hex(hb.dhash) << ")\n"
+      << "phash distance: " << dp << " of 64 (" << regression::hash_hex(ha.phash) << " vs "
+      << regression::hash_hex(hb.phash) << ")\n"
+      << "dhash distance: " << dd << " of 64 (" << regression::hash_hex(ha.dhash) << " vs "
+      << regression::hash_hex(hb.dhash) << ")\n"
       << "max channel difference: " << diff.max_abs_diff << " levels\n"
       << "rms difference: " << fixed(diff.rms, 4) << " levels\n"
       << "pixels over threshold " << diff.threshold << ": " << diff.pixels_over << " of "

@@ -15,7 +15,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/render_command.hpp"
-#include "media/image_hash.hpp"
+#include "media/sha256.hpp"
 #include "options/byte_size.hpp"
 #include "options/checks.hpp"
 #include "options/image_size.hpp"

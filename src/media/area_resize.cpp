@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace toptrace::media::detail {
+namespace toptrace::media {
 
 std::vector<Span> area_spans(int in, int out) {
   std::vector<Span> spans(out);
@@ -29,18 +29,18 @@ Image area_resize(const Image& image, int w, int h) {
     for (std::size_t i = 0; i < row.size(); ++i) row[i] = p[i];
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 4; ++c)
-        rows[(static_cast<std::size_t>(y) * w + x) * 4 + c] = apply(xs[x], row.data() + c, 4);
+        rows[(static_cast<std::size_t>(y) * w + x) * 4 + c] = span_mean(xs[x], row.data() + c, 4);
   }
   Image out(w, h);
   const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(w) * 4;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 4; ++c) {
-        const float v = apply(ys[y], rows.data() + x * 4 + c, stride);
+        const float v = span_mean(ys[y], rows.data() + x * 4 + c, stride);
         out.pixel(x, y)[c] =
             static_cast<std::uint8_t>(std::lround(std::fmin(255.0f, std::fmax(0.0f, v))));
       }
   return out;
 }
 
-}  // namespace toptrace::media::detail
+}  // namespace toptrace::media

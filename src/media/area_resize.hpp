@@ -1,12 +1,12 @@
 #pragma once
-// Exact area averaging (box filter), shared by the perceptual hashes and thumbnails.
-// Internal to media.
+// Exact area averaging (box filter): thumbnails (thumbnail.hpp) and the grey images of the
+// perceptual hashes (regression/image_hash.hpp) are resized by it.
 #include <cstddef>
 #include <vector>
 
 #include "util/image.hpp"
 
-namespace toptrace::media::detail {
+namespace toptrace::media {
 
 // The input pixels [first, last] an output cell covers, with the weights of the two partial
 // end pixels; interior pixels weigh `inner`. Weights of one cell sum to 1 (a mean).
@@ -24,7 +24,7 @@ std::vector<Span> area_spans(int in, int out);
 
 // The mean of the samples v[first*stride .. last*stride] with the span's weights.
 template <typename T>
-T apply(const Span& s, const T* v, std::ptrdiff_t stride) {
+T span_mean(const Span& s, const T* v, std::ptrdiff_t stride) {
   if (s.first == s.last) return v[s.first * stride];
   T inner = 0;
   for (int i = s.first + 1; i < s.last; ++i) inner += v[i * stride];
@@ -35,4 +35,4 @@ T apply(const Span& s, const T* v, std::ptrdiff_t stride) {
 // `image` resized to w x h by area averaging, each RGBA channel separately, rounded.
 Image area_resize(const Image& image, int w, int h);
 
-}  // namespace toptrace::media::detail
+}  // namespace toptrace::media

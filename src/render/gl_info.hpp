@@ -1,6 +1,6 @@
 #pragma once
 // What GL a renderer runs on, as plain strings: for the environment a hash library records
-// (media::environment_from_gl), since exact pixels repeat only on the same GL.
+// (regression::environment_from_gl), since exact pixels repeat only on the same GL.
 #include <optional>
 #include <string>
 

@@ -5,14 +5,15 @@
 #include <cmath>
 #include <numbers>
 
-#include "media/image_compare.hpp"
 #include "media/png.hpp"
+#include "media/thumbnail.hpp"
 #include "sweep/job_result.hpp"
 #include "sweep/sweep_run.hpp"
 #include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 #include "util/confined_dir.hpp"
 #include "util/html.hpp"
+#include "util/html_page.hpp"
 #include "util/interrupt.hpp"
 
 namespace toptrace::sweep {
@@ -131,22 +132,24 @@ MergeResult merge_sweep(const scene::Sweep& sweep, const fs::path& dir) {
                                     html_escape(job.folder)),
         r.report.drift.energy_rel, html_escape(r.theta_axis), r.report.theta_min * kDegPerRad,
         r.report.theta_max * kDegPerRad,
-        max ? fmt::format("<br>first θmax {:.3f}° at {:.4f} s", max->theta * kDegPerRad, max->t) : "",
+        max ? fmt::format("<br>first θmax {:.3f}° at {:.4f} s", max->theta * kDegPerRad, max->t)
+            : "",
         html_escape(job.folder + "/result.json"), html_escape(job.folder));
   }
   throw_if_interrupted("summary.csv and index.html were not written");
   write_file_atomically(dir / "summary.csv", dir, [&](std::ostream& out) { out << csv; });
   std::string head = "<th>job</th>";
   for (const std::string& key : sweep.keys) head += fmt::format("<th>{}</th>", html_escape(key));
-  const std::string page = fmt::format(
-      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Sweep {0}</title>"
-      "<style>body{{font-family:sans-serif;margin:2em}} table{{border-collapse:collapse}} "
-      "td,th{{border:1px solid #ccc;padding:.3em .6em}} tr.failed{{background:#fdd}} "
-      "tr.unreadable{{background:#fdd}} tr.missing{{background:#eee}}</style></head><body>\n"
-      "<h1>Sweep {0}</h1>\n<p>{1} of {2} jobs complete; <a href=\"summary.csv\">summary.csv</a>."
-      "</p>\n<table><thead><tr>{3}<th>picture</th><th>numbers</th><th>result</th></tr></thead>"
-      "<tbody>\n{4}</tbody></table>\n</body></html>\n",
-      html_escape(sweep.file.filename().string()), m.complete, sweep.jobs.size(), head, rows);
+  const std::string name = sweep.file.filename().string();
+  const std::string page = html_page(
+      {"Sweep " + name, "Sweep " + name,
+       "body{font-family:sans-serif;margin:2em} table{border-collapse:collapse} "
+       "td,th{border:1px solid #ccc;padding:.3em .6em} tr.failed{background:#fdd} "
+       "tr.unreadable{background:#fdd} tr.missing{background:#eee}",
+       fmt::format("<p>{} of {} jobs complete; <a href=\"summary.csv\">summary.csv</a>.</p>\n"
+                   "<table><thead><tr>{}<th>picture</th><th>numbers</th><th>result</th></tr>"
+                   "</thead><tbody>\n{}</tbody></table>\n",
+                   m.complete, sweep.jobs.size(), head, rows)});
   write_file_atomically(dir / "index.html", dir, [&](std::ostream& out) { out << page; });
   return m;
 }

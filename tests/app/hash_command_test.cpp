@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "app/drawing_commands.hpp"
-#include "media/image_hash.hpp"
 #include "media/png.hpp"
+#include "regression/image_hash.hpp"
 #include "synthetic_frames.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
@@ -44,9 +44,9 @@ TEST(HashCommand, TextLinePerImageWithHashesOfTheDecodedPixels) {
   const std::string text = run(hash_options({a, b}));
   for (const auto& path : {a, b}) {
     const Image image = media::read_png(path);
-    const media::ImageHashes h = media::hash_image(image);
-    const std::string line = "sha256:" + h.sha256 + " phash:" + media::hash_hex(h.phash) +
-                             " dhash:" + media::hash_hex(h.dhash) +
+    const regression::ImageHashes h = regression::hash_image(image);
+    const std::string line = "sha256:" + h.sha256 + " phash:" + regression::hash_hex(h.phash) +
+                             " dhash:" + regression::hash_hex(h.dhash) +
                              " size:" + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + "  " + path + "\n";
     EXPECT_NE(text.find(line), std::string::npos) << text;
@@ -58,14 +58,14 @@ TEST(HashCommand, JsonListsEveryImage) {
   TempDir dir;
   const auto a = (dir / "a \"quoted\".png").string();
   media::write_png(a, media::testing::moving_disc_frame(64, 48, 0));
-  const media::ImageHashes h = media::hash_image(media::read_png(a));
+  const regression::ImageHashes h = regression::hash_image(media::read_png(a));
   const nlohmann::json json = nlohmann::json::parse(run(hash_options({a}, "json")));
   ASSERT_TRUE(json.is_array());
   ASSERT_EQ(json.size(), 1u);
   EXPECT_EQ(json[0].at("file"), a);  // the quotes survive the round trip
   EXPECT_EQ(json[0].at("sha256"), h.sha256);
-  EXPECT_EQ(json[0].at("phash"), media::hash_hex(h.phash));
-  EXPECT_EQ(json[0].at("dhash"), media::hash_hex(h.dhash));
+  EXPECT_EQ(json[0].at("phash"), regression::hash_hex(h.phash));
+  EXPECT_EQ(json[0].at("dhash"), regression::hash_hex(h.dhash));
   EXPECT_EQ(json[0].at("width"), 64);
   EXPECT_EQ(json[0].at("height"), 48);
 }

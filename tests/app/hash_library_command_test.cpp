@@ -9,11 +9,11 @@
 #include <regex>
 
 #include "golden_render.hpp"
-#include "media/hash_environment.hpp"
-#include "media/image_compare.hpp"
-#include "media/image_hash.hpp"
 #include "media/png.hpp"
 #include "mp4_probe.hpp"
+#include "regression/hash_environment.hpp"
+#include "regression/image_compare.hpp"
+#include "regression/image_hash.hpp"
 #include "scene/scene.hpp"
 #include "subprocess.hpp"
 #include "synthetic_frames.hpp"
@@ -54,7 +54,7 @@ class Renders {
       if (label.text == "e₁") label.text = "x₁";
     return renderer_.render(frame);
   }
-  const media::Environment& environment() const { return renderer_.environment(); }
+  const regression::Environment& environment() const { return renderer_.environment(); }
 
  private:
   double t() const { return frames_.scene().simulation.duration; }
@@ -128,7 +128,7 @@ TEST(HashRecord, WritesEveryPngAndThreeFramesOfEveryMp4WithThumbnailsAndEnvironm
   EXPECT_EQ(env.at("toptrace"), kVersion);
   EXPECT_EQ(env.at("gl_renderer"), renders().environment().gl_renderer);
   EXPECT_EQ(env.at("mesa"), renders().environment().mesa);
-  EXPECT_EQ(env.at("cpu_vendor"), media::cpu_vendor());
+  EXPECT_EQ(env.at("cpu_vendor"), regression::cpu_vendor());
   std::vector<std::string> ids;
   for (const auto& [id, e] : lib.at("entries").items()) ids.push_back(id);
   EXPECT_EQ(ids, (std::vector<std::string>{"still.png", "sub/turned.png", "talk.mp4#frame0",
@@ -148,10 +148,10 @@ TEST(HashRecord, WritesEveryPngAndThreeFramesOfEveryMp4WithThumbnailsAndEnvironm
     const Json& e = lib.at("entries").at(id);
     ASSERT_EQ(e.at("baselines").size(), 1u);
     const Json& b = e.at("baselines")[0];
-    const media::ImageHashes h = media::hash_image(image);
+    const regression::ImageHashes h = regression::hash_image(image);
     EXPECT_EQ(b.at("sha256"), h.sha256);
-    EXPECT_EQ(b.at("phash"), media::hash_hex(h.phash));
-    EXPECT_EQ(b.at("dhash"), media::hash_hex(h.dhash));
+    EXPECT_EQ(b.at("phash"), regression::hash_hex(h.phash));
+    EXPECT_EQ(b.at("dhash"), regression::hash_hex(h.dhash));
     EXPECT_EQ(b.at("width"), image.width);
     EXPECT_EQ(b.at("height"), image.height);
     EXPECT_EQ(b.at("thumbnail"), "lib.thumbs/" + h.sha256 + ".png");
@@ -257,8 +257,8 @@ TEST(HashRecord, AppendAcceptsTheCurrentPictureAsAnotherBaseline) {
   const Json lib = set.library();
   const Json& baselines = lib.at("entries").at("a.png").at("baselines");
   ASSERT_EQ(baselines.size(), 2u);
-  EXPECT_EQ(baselines[0].at("sha256"), media::pixel_sha256(base));
-  EXPECT_EQ(baselines[1].at("sha256"), media::pixel_sha256(red));
+  EXPECT_EQ(baselines[0].at("sha256"), regression::pixel_sha256(base));
+  EXPECT_EQ(baselines[1].at("sha256"), regression::pixel_sha256(red));
   EXPECT_EQ(set.check().exit_code, 0) << set.check().out;  // the new picture is accepted
   set.put("a.png", base);
   const RunResult first = set.check("--exact");
@@ -335,8 +335,8 @@ TEST(HashCheck, TheReportShowsBaselineResultAndDiffReadableFromItsFolder) {
   EXPECT_EQ(media::read_png(out / "plots~2Fa.png.result.png").rgba, red.rgba);
   EXPECT_EQ(media::read_png(out / "plots~2Fa.png.result-thumb.png").rgba,
             media::thumbnail(red).rgba);
-  const media::PixelDiff expected =
-      media::compare(media::thumbnail(base), media::thumbnail(red), 8);
+  const regression::PixelDiff expected =
+      regression::compare(media::thumbnail(base), media::thumbnail(red), 8);
   EXPECT_EQ(media::read_png(out / "plots~2Fa.png.diff.png").rgba, expected.diff.rgba);
   EXPECT_GT(expected.pixels_over, 19);
 }

@@ -1,4 +1,4 @@
-# Architecture: the layering drawn in DESIGN.md, checked on the sources and the CMake files.
+# Architecture: the layering drawn in docs/style.md, checked on the sources and the CMake files.
 toptrace_add_test(architecture_tests SOURCES layering_test.cpp LIBS toptrace_util)
 # The unity-build rule (docs/style.md, "Unity builds"): no file-local name defined twice in a
 # target, checked on the compile database of this build folder, unity or not.

@@ -1,9 +1,9 @@
-// The layers are one-way (DESIGN.md): each src/<layer> includes headers only from itself and the
-// layers below it, its CMake target links only those, and the layers that must stay free of
-// drawing code (options, physics, viz) neither include nor link a GL, Cairo, PLplot or libav
-// library or a layer that rasterises (plot, render, media); viz hands the renderer no pixels. The
-// `toptrace` executable itself (toptrace_app_core and main.cpp) draws nothing either: the drawing
-// commands' work is in toptrace-draw.so (app/drawing_commands.hpp).
+// The layers are one-way (docs/style.md, "Layers"): each src/<layer> includes headers only from
+// itself and the layers below it, its CMake target links only those, and the layers that must stay
+// free of drawing code (options, physics, viz) neither include nor link a GL, Cairo, PLplot or
+// libav library or a layer that rasterises (plot, render, media); viz hands the renderer no pixels.
+// The `toptrace` executable itself (toptrace_app_core and main.cpp) draws nothing either: the
+// drawing commands' work is in toptrace-draw.so (app/drawing_commands.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,6 +31,9 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"scene", {"util", "options", "physics"}},
       {"render", {"util", "options", "viz", "plot"}},  // plot: the frames' strip charts
       {"media", {"util", "toptrace"}},
+      // Hashes, hash libraries, folder checks and their reports: above the files they read
+      // (media) and the GL whose environment they record (render).
+      {"regression", {"util", "toptrace", "options", "render", "media"}},
       {"gltf", {"util", "toptrace", "options", "physics", "viz", "render"}},
       {"plot", {"util"}},
       {"pipeline", {"util", "options", "physics", "viz", "scene", "render", "media", "gltf"}},
@@ -39,8 +42,8 @@ const std::map<std::string, std::set<std::string>>& allowed() {
         "pipeline"}},
       {"sweep", {"util", "options", "physics", "scene", "media", "pipeline"}},
       {"app",
-       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "plot", "gltf",
-        "pipeline", "figures", "sweep"}},
+       {"util", "toptrace", "options", "physics", "viz", "scene", "render", "media", "regression",
+        "plot", "gltf", "pipeline", "figures", "sweep"}},
   };
   return layers;
 }
@@ -52,7 +55,7 @@ const std::vector<std::string> kDrawingHeaders = {
     "libavutil/", "libswscale/", "stb_image", "toml++",   "tiny_gltf"};
 const std::set<std::string> kPlainLayers = {"options", "physics", "viz"};
 // The layers that make pixels or files; a plain layer uses none of them, whatever allowed() says.
-const std::set<std::string> kDrawingLayers = {"plot", "render", "media"};
+const std::set<std::string> kDrawingLayers = {"plot", "render", "media", "regression"};
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -90,7 +93,7 @@ TEST(Layering, EveryLayerFolderIsKnown) {
   for (const auto& e : fs::directory_iterator(kSrc)) {
     if (!e.is_directory()) continue;
     EXPECT_TRUE(allowed().count(e.path().filename().string()))
-        << e.path() << ": a new layer needs its place in this test and in DESIGN.md";
+        << e.path() << ": a new layer needs its place in this test and in docs/style.md";
   }
 }
 
@@ -146,7 +149,8 @@ TEST(Layering, PlainLayersLinkNothingThatDraws) {
     for (const std::string& name : linked_names(read(cmake))) {
       ++checked;
       // Every drawing or file-format library comes through pkg-config here (OSMesa, EGL, Cairo,
-      // PLplot, libav, libdeflate); the layers that draw are toptrace_plot, _render, _media.
+      // PLplot, libav, libdeflate); the layers that draw are toptrace_plot, _render, _media and
+      // _regression.
       EXPECT_FALSE(name.starts_with("PkgConfig::")) << cmake << ": " << layer << " links " << name;
       EXPECT_FALSE(name.starts_with("toptrace_") && kDrawingLayers.count(name.substr(9)))
           << cmake << ": " << layer << " links " << name << ", a layer that draws";

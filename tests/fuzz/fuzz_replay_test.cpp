@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "media/hash_library.hpp"
 #include "media/mp4_segments.hpp"
 #include "media/png.hpp"
 #include "physics/body.hpp"
+#include "regression/hash_library.hpp"
 #include "scene/scene.hpp"
 #include "scene/sweep_file.hpp"
 #include "sweep/job_result.hpp"
@@ -91,9 +91,9 @@ std::string replay_png(const fs::path& path) {
 
 std::string replay_library(const fs::path& path) {
   return replay_reader(
-      path, "fuzz.json", media::parse_hash_library, [](const media::HashLibrary& l) {
+      path, "fuzz.json", regression::parse_hash_library, [](const regression::HashLibrary& l) {
         for (const auto& [id, e] : l.entries)
-          for (const media::Baseline& b : e.baselines)
+          for (const regression::Baseline& b : e.baselines)
             if (b.width <= 0 || b.sha256.size() != 64 || relative_path_problem(b.thumbnail) ||
                 b.environment < 0 || b.environment >= static_cast<int>(l.environments.size()))
               return false;

@@ -11,9 +11,10 @@ add_library(toptrace_golden STATIC
 )
 target_include_directories(toptrace_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                   ${PROJECT_SOURCE_DIR}/tests/testing)
-# Below the app: golden pictures come from the layers that make them (scene, viz, render, media).
+# Below the app: golden pictures come from the layers that make them (scene, viz, render, media),
+# checked by the regression layer.
 target_link_libraries(toptrace_golden
-  PUBLIC toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_viz toptrace_render toptrace_media toptrace_util fmt::fmt
+  PUBLIC toptrace_figures toptrace_pipeline toptrace_scene toptrace_physics toptrace_viz toptrace_render toptrace_regression toptrace_media toptrace_util fmt::fmt
   PRIVATE nlohmann_json::nlohmann_json toptrace_warnings)
 target_compile_definitions(toptrace_golden PUBLIC TOPTRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "media/image_hash.hpp"
+#include "regression/image_hash.hpp"
 
 namespace toptrace::golden {
 
@@ -17,14 +17,14 @@ std::filesystem::path library_file(const std::filesystem::path& source_dir) {
   return golden_dir(source_dir) / "golden.json";
 }
 
-media::GoldenTolerance golden_tolerance() {
-  return media::GoldenTolerance{};
+regression::GoldenTolerance golden_tolerance() {
+  return regression::GoldenTolerance{};
 }
 
-media::LibraryEntry golden_entry(const EntrySpec& spec, const Image& image,
-                                 const std::optional<std::string>& text) {
-  const media::ImageHashes h = media::hash_image(image);
-  const media::Baseline baseline{
+regression::LibraryEntry golden_entry(const EntrySpec& spec, const Image& image,
+                                      const std::optional<std::string>& text) {
+  const regression::ImageHashes h = regression::hash_image(image);
+  const regression::Baseline baseline{
       image.width, image.height, h.sha256, h.phash, h.dhash, thumbnail_name(spec.id), 0};
   return {spec.scene, spec.kind, spec.frame, spec.t, {baseline}, text};
 }

@@ -1,7 +1,8 @@
 // The golden machinery itself: which entries a scene gets, how a render becomes an entry, the
-// bookkeeping messages that ask for an update, the committed library read by media, and the
+// bookkeeping messages that ask for an update, the committed library read by regression, and the
 // environment a golden renderer reports. (The library format, the check and the failure report
-// are media's: tests/media/hash_library_test.cpp, hash_check_test.cpp, hash_report_test.cpp.)
+// are the regression layer's: tests/regression/hash_library_test.cpp, baseline_check_test.cpp,
+// report_rows_test.cpp.)
 #include "golden_library.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 #include "golden_entries.hpp"
 #include "golden_reconcile.hpp"
 #include "golden_render.hpp"
-#include "media/image_hash.hpp"
+#include "regression/image_hash.hpp"
 #include "scene/scene.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
@@ -91,8 +92,8 @@ TEST(GoldenEntries, ASceneThatDoesNotLoadGivesAnEntryWithItsError) {
   EXPECT_TRUE(e[1].error.empty());
 }
 
-media::LibraryEntry entry(const std::string& scene, const std::string& kind, double t,
-                          std::int64_t frame, const std::string& thumbnail) {
+regression::LibraryEntry entry(const std::string& scene, const std::string& kind, double t,
+                               std::int64_t frame, const std::string& thumbnail) {
   return {scene,       kind, frame, t, {{320, 240, std::string(64, 'a'), 0, 0, thumbnail, 0}},
           std::nullopt};
 }
@@ -101,8 +102,8 @@ TEST(GoldenReconcile, AsksForAnUpdateForStaleMissingOrMovedEntries) {
   const TempDir dir;
   write_text(dir / "scenes/kept.toml", scene_text(false));
   write_text(dir / "tests/golden/thumbs/kept.still.png", "");
-  media::HashLibrary l;
-  const media::LibraryEntry kept =
+  regression::HashLibrary l;
+  const regression::LibraryEntry kept =
       entry("scenes/kept.toml", "still", 2.0, -1, "thumbs/kept.still.png");
   l.entries["kept.still"] = kept;
   l.entries["gone.still"] = entry("scenes/gone.toml", "still", 1, -1, "thumbs/x.png");
@@ -147,13 +148,13 @@ TEST(GoldenEntry, HoldsTheSpecAndOneBaselineOfTheRender) {
   Image image(64, 48);
   for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<std::uint8_t>(i);
   const EntrySpec spec{"a.frame00010", "scenes/a.toml", "frame", 1.0, 10, {}};
-  const media::LibraryEntry e = golden_entry(spec, image);
+  const regression::LibraryEntry e = golden_entry(spec, image);
   EXPECT_EQ(e.file, "scenes/a.toml");
   EXPECT_EQ(e.kind, "frame");
   EXPECT_EQ(e.t, 1.0);
   EXPECT_EQ(e.frame, 10);
   ASSERT_EQ(e.baselines.size(), 1u);
-  const media::ImageHashes h = media::hash_image(image);
+  const regression::ImageHashes h = regression::hash_image(image);
   EXPECT_EQ(e.baselines[0].sha256, h.sha256);
   EXPECT_EQ(e.baselines[0].phash, h.phash);
   EXPECT_EQ(e.baselines[0].dhash, h.dhash);
@@ -165,7 +166,8 @@ TEST(GoldenEntry, HoldsTheSpecAndOneBaselineOfTheRender) {
 // The committed library reads through media's reader with the golden fields intact: every
 // entry names its scene, has a time, frames have an index, and the id says the kind.
 TEST(GoldenLibraryFile, TheCommittedLibraryReadsWithItsGoldenFields) {
-  const media::HashLibrary l = media::read_hash_library(library_file(TOPTRACE_SOURCE_DIR));
+  const regression::HashLibrary l =
+      regression::read_hash_library(library_file(TOPTRACE_SOURCE_DIR));
   ASSERT_FALSE(l.entries.empty());
   for (const auto& [id, e] : l.entries) {
     EXPECT_EQ(e.file.rfind(".toml"), e.file.size() - 5) << id;
@@ -179,13 +181,13 @@ TEST(GoldenLibraryFile, TheCommittedLibraryReadsWithItsGoldenFields) {
 TEST(GoldenEnvironment, IsTheRenderersGlWithoutAToptraceVersion) {
   const scene::Scene s = scene::parse_scene(scene_text(false), "b.toml");
   const GoldenRenderer renderer(s);
-  const media::Environment& e = renderer.environment();
+  const regression::Environment& e = renderer.environment();
   EXPECT_EQ(e.backend, "osmesa");
   EXPECT_EQ(e.toptrace, "");
   EXPECT_FALSE(e.gl_renderer.empty());
   EXPECT_FALSE(e.mesa.empty());  // OSMesa
   EXPECT_NE(e.gl_version.find("Mesa " + e.mesa), std::string::npos) << e.gl_version;
-  EXPECT_EQ(e.cpu_vendor, media::cpu_vendor());
+  EXPECT_EQ(e.cpu_vendor, regression::cpu_vendor());
 }
 
 }  // namespace

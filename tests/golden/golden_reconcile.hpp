@@ -1,7 +1,7 @@
 #pragma once
 // The library against what the scenes ask for now: one case per id found in either
-// (media::match_ids), and the bookkeeping problems (a stale entry, a missing one, a moved time,
-// a missing thumbnail) that need an update.
+// (regression::match_ids), and the bookkeeping problems (a stale entry, a missing one, a moved
+// time, a missing thumbnail) that need an update.
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -15,8 +15,8 @@ namespace toptrace::golden {
 
 struct Case {
   std::string id;
-  std::optional<EntrySpec> spec;                // what the scenes ask for now
-  std::optional<media::LibraryEntry> baseline;  // what the library holds
+  std::optional<EntrySpec> spec;                     // what the scenes ask for now
+  std::optional<regression::LibraryEntry> baseline;  // what the library holds
 };
 
 // gtest prints parameters in failure lines and ctest names: the id, not the bytes.
@@ -25,7 +25,8 @@ inline void PrintTo(const Case& c, std::ostream* os) {
 }
 
 // Sorted by id.
-std::vector<Case> reconcile(const media::HashLibrary& library, const std::vector<EntrySpec>& specs);
+std::vector<Case> reconcile(const regression::HashLibrary& library,
+                            const std::vector<EntrySpec>& specs);
 
 // Why this case cannot be compared, telling the maintainer to run the update; empty when it
 // can. `golden_dir` holds the thumbnails, `source_dir` the scenes.

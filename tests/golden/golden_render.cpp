@@ -9,7 +9,7 @@
 #include "figures/figure_input.hpp"
 #include "figures/figure_picture.hpp"
 #include "pipeline/render_plan.hpp"
-#include "render/gl_info.hpp"
+#include "regression/gl_environment.hpp"
 #include "render/renderer.hpp"
 #include "render/side_by_side_renderer.hpp"
 #include "scene/scene_motion.hpp"
@@ -135,9 +135,8 @@ void turn_camera(options::CameraOptions& camera, double deg) {
   camera.position = camera.target + turned;
 }
 
-media::Environment golden_environment(const render::Renderer& renderer) {
-  const render::GlInfo gl = render::gl_info(renderer);
-  return media::environment_from_gl("", gl.backend, gl.renderer, gl.version);
+regression::Environment golden_environment(const render::Renderer& renderer) {
+  return regression::renderer_environment(renderer, "");
 }
 
 }  // namespace toptrace::golden

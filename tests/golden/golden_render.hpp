@@ -8,9 +8,9 @@
 #include <string>
 
 #include "golden_entries.hpp"
-#include "media/hash_environment.hpp"
 #include "options/render_options.hpp"
 #include "options/view_options.hpp"
+#include "regression/hash_environment.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
 #include "viz/frame_scene.hpp"
@@ -83,12 +83,12 @@ class GoldenRenderer {
   ~GoldenRenderer();
   Image render(const viz::FrameScene& frame);
   Image render(const viz::FrameScene& left, const viz::FrameScene& right);
-  const media::Environment& environment() const { return environment_; }
+  const regression::Environment& environment() const { return environment_; }
 
  private:
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::SideBySideRenderer> beside_;
-  media::Environment environment_;
+  regression::Environment environment_;
 };
 
 // The camera turned by `deg` about its up direction through the target: the orbit azimuth, or
@@ -106,6 +106,6 @@ Image render_entry(const EntrySpec& spec, const SceneFrames& frames, GoldenRende
 
 // The environment of a golden renderer: its GL (render::gl_info) and CPU vendor; no toptrace
 // version, since the library belongs to the source tree it sits in.
-media::Environment golden_environment(const render::Renderer& renderer);
+regression::Environment golden_environment(const render::Renderer& renderer);
 
 }  // namespace toptrace::golden

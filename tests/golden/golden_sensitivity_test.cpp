@@ -6,8 +6,8 @@
 
 #include "golden_library.hpp"
 #include "golden_render.hpp"
-#include "media/image_compare.hpp"
-#include "media/image_hash.hpp"
+#include "regression/image_compare.hpp"
+#include "regression/image_hash.hpp"
 #include "synthetic_frames.hpp"
 #include "viz/build_frame.hpp"
 
@@ -37,9 +37,9 @@ class GoldenSensitivity : public ::testing::TestWithParam<const char*> {
   options::ViewOptions view() const { return frames_->scene().rendering.view; }
 
   // The verdict of the golden suite for `result` against the baseline render, printed.
-  media::GoldenVerdict verdict(const Image& result, const char* what) const {
-    const media::ImageHashes h = media::hash_image(baseline_);
-    const media::GoldenVerdict v = media::check_golden(
+  regression::GoldenVerdict verdict(const Image& result, const char* what) const {
+    const regression::ImageHashes h = regression::hash_image(baseline_);
+    const regression::GoldenVerdict v = regression::check_golden(
         result, h.phash, h.dhash, media::thumbnail(baseline_), golden_tolerance());
     std::printf("%-20s pHash %2d dHash %2d, thumbnail pixels over: %4lld of %lld  %s\n", what,
                 v.hashes.phash, v.hashes.dhash, static_cast<long long>(v.thumbnail_pixels_over),
@@ -54,15 +54,15 @@ class GoldenSensitivity : public ::testing::TestWithParam<const char*> {
 
 TEST_P(GoldenSensitivity, TheSameRenderPassesExactly) {
   const Image again = renderer_->render(still());
-  EXPECT_EQ(media::pixel_sha256(again), media::pixel_sha256(baseline_));
-  const media::GoldenVerdict v = verdict(again, "same render");
+  EXPECT_EQ(regression::pixel_sha256(again), regression::pixel_sha256(baseline_));
+  const regression::GoldenVerdict v = verdict(again, "same render");
   EXPECT_TRUE(v.pass) << v.reason;
   EXPECT_EQ(v.thumbnail_pixels_over, 0);
 }
 
 TEST_P(GoldenSensitivity, PassesForUnitNoiseOnEveryPixel) {
   for (std::uint32_t seed = 0; seed < 5; ++seed) {
-    const media::GoldenVerdict v =
+    const regression::GoldenVerdict v =
         verdict(media::testing::with_unit_noise(baseline_, seed), "±1 noise");
     EXPECT_TRUE(v.pass) << "seed " << seed << ": " << v.reason;
   }
@@ -70,7 +70,7 @@ TEST_P(GoldenSensitivity, PassesForUnitNoiseOnEveryPixel) {
 
 TEST_P(GoldenSensitivity, PassesForLlvmpipeLikeEdgeJitter) {
   for (int levels = 1; levels <= 3; ++levels) {
-    const media::GoldenVerdict v =
+    const regression::GoldenVerdict v =
         verdict(media::testing::with_edge_jitter(baseline_, levels, 7), "edge jitter ±1..3");
     EXPECT_TRUE(v.pass) << "±" << levels << ": " << v.reason;
   }

@@ -14,8 +14,8 @@
 #include "golden_library.hpp"
 #include "golden_reconcile.hpp"
 #include "golden_render.hpp"
-#include "media/hash_report.hpp"
 #include "media/png.hpp"
+#include "regression/failure_report.hpp"
 
 namespace toptrace::golden {
 namespace {
@@ -31,9 +31,9 @@ struct Cases {
 const Cases& all_cases() {
   static const Cases cached = [] {
     Cases c;
-    media::HashLibrary library;
+    regression::HashLibrary library;
     try {
-      library = media::read_hash_library(kLibraryFile);
+      library = regression::read_hash_library(kLibraryFile);
     } catch (const std::exception& e) {
       c.library_error = e.what();
     }
@@ -51,7 +51,7 @@ std::string test_name(const ::testing::TestParamInfo<Case>& info) {
 }
 
 // The first baseline's thumbnail, to show.
-std::optional<Image> baseline_thumbnail(const media::LibraryEntry& baseline) {
+std::optional<Image> baseline_thumbnail(const regression::LibraryEntry& baseline) {
   const std::filesystem::path file = kGoldenDir / baseline.baselines.front().thumbnail;
   if (!std::filesystem::exists(file)) return std::nullopt;
   return media::read_png(file);
@@ -59,7 +59,7 @@ std::optional<Image> baseline_thumbnail(const media::LibraryEntry& baseline) {
 
 class GoldenImage : public ::testing::TestWithParam<Case> {
  protected:
-  const media::FailureReport report_{
+  const regression::FailureReport report_{
       TOPTRACE_GOLDEN_FAILURES, "Golden image failures",
       "<p>Baseline thumbnails come from tests/golden/thumbs/. If a change is intended, run "
       "<code>scripts/update-golden.sh</code> and commit tests/golden/.</p>"};
@@ -72,8 +72,9 @@ class GoldenImage : public ::testing::TestWithParam<Case> {
 
   void fail(const Case& c, const std::string& message, std::optional<Image> result,
             std::optional<Image> thumb, const std::string& check = "") {
-    const media::ReportRow row{c.id, c.spec ? c.spec->scene : (c.baseline ? c.baseline->file : ""),
-                               "failed", check, message};
+    const regression::ReportRow row{c.id,
+                                    c.spec ? c.spec->scene : (c.baseline ? c.baseline->file : ""),
+                                    "failed", check, message};
     const std::filesystem::path index =
         report_.add(row, {std::move(result), std::nullopt, std::move(thumb),
                           golden_tolerance().thumbnail_threshold});
@@ -98,24 +99,25 @@ TEST_P(GoldenImage, LooksAsRecorded) {
     return;
   }
   const EntrySpec& spec = *c.spec;
-  const media::LibraryEntry& baseline = *c.baseline;
+  const regression::LibraryEntry& baseline = *c.baseline;
   SceneFrames frames(scene::load_scene(kSource / spec.scene));
   GoldenRenderer renderer(frames.scene(), frames.right_scene());
   const Image result = render_entry(spec, frames, renderer, kSource);
   // Texts are exact: a thumbnail cannot show a wrong sign, exponent or label.
   const std::string text = text_problem(baseline.text, frames.text_of(spec));
   std::vector<Image> thumbs;
-  for (const media::Baseline& b : baseline.baselines)
+  for (const regression::Baseline& b : baseline.baselines)
     thumbs.push_back(media::read_png(kGoldenDir / b.thumbnail));
 
-  const media::HashLibrary library = media::read_hash_library(kLibraryFile);
-  const media::EntryCheck check = media::check_entry(
-      baseline, thumbs, media::digest(result, golden_tolerance().thumbnail_side), kGoldenCheckMode,
-      renderer.environment(), library.environments, golden_tolerance());
+  const regression::HashLibrary library = regression::read_hash_library(kLibraryFile);
+  const regression::EntryCheck check = regression::check_entry(
+      baseline, thumbs, regression::digest(result, golden_tolerance().thumbnail_side),
+      kGoldenCheckMode, renderer.environment(), library.environments, golden_tolerance());
   std::cout << c.id << ": " << check.message << "\n";
-  if (check.best.kind != media::CheckKind::Exact)
-    std::cout << "  environment: " << media::describe(renderer.environment()) << "; recorded with "
-              << media::describe(library.environments.at(
+  if (check.best.kind != regression::CheckKind::Exact)
+    std::cout << "  environment: " << regression::describe(renderer.environment())
+              << "; recorded with "
+              << regression::describe(library.environments.at(
                      static_cast<std::size_t>(baseline.baselines[check.best.baseline].environment)))
               << ", so the exact hash is not required\n";
   if (!text.empty()) std::cout << "  " << text << "\n";
@@ -130,13 +132,13 @@ TEST_P(GoldenImage, LooksAsRecorded) {
   fail(c,
        check.message +
            (check.best.perceptual.pass ? "" : std::string(". If intended: ") + kUpdateHint),
-       result, thumbs[check.best.baseline], media::check_kind_name(check.best.kind));
+       result, thumbs[check.best.baseline], regression::check_kind_name(check.best.kind));
 }
 
 INSTANTIATE_TEST_SUITE_P(Library, GoldenImage, ::testing::ValuesIn(all_cases().cases), test_name);
 
 TEST(GoldenLibrary, RecordsItsEnvironmentAndEveryThumbnail) {
-  const media::HashLibrary library = media::read_hash_library(kLibraryFile);
+  const regression::HashLibrary library = regression::read_hash_library(kLibraryFile);
   ASSERT_EQ(library.environments.size(), 1u);
   EXPECT_FALSE(library.environments[0].gl_renderer.empty());
   EXPECT_FALSE(library.environments[0].cpu_vendor.empty());

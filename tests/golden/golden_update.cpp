@@ -15,8 +15,8 @@
 #include "golden_entries.hpp"
 #include "golden_library.hpp"
 #include "golden_render.hpp"
-#include "media/hash_check.hpp"
 #include "media/png.hpp"
+#include "regression/baseline_check.hpp"
 
 using namespace toptrace;
 using namespace toptrace::golden;
@@ -24,7 +24,7 @@ using namespace toptrace::golden;
 namespace {
 
 struct Rendered {
-  media::HashLibrary library;
+  regression::HashLibrary library;
   std::map<std::string, Image> images;
   std::map<std::string, Image> thumbnails;
 };
@@ -54,22 +54,23 @@ Rendered render_all(const std::filesystem::path& source, const std::vector<Entry
   return out;
 }
 
-bool thumbnails_exist(const media::LibraryEntry& e, const std::filesystem::path& golden_dir) {
-  for (const media::Baseline& b : e.baselines)
+bool thumbnails_exist(const regression::LibraryEntry& e, const std::filesystem::path& golden_dir) {
+  for (const regression::Baseline& b : e.baselines)
     if (!std::filesystem::exists(golden_dir / b.thumbnail)) return false;
   return true;
 }
 
-std::string change_of(const media::LibraryEntry& before, const media::HashLibrary& old,
+std::string change_of(const regression::LibraryEntry& before, const regression::HashLibrary& old,
                       const std::filesystem::path& golden_dir, const Image& result,
-                      const media::Environment& now, const std::optional<std::string>& now_text) {
+                      const regression::Environment& now,
+                      const std::optional<std::string>& now_text) {
   if (!thumbnails_exist(before, golden_dir)) return "its thumbnail is missing";
   std::vector<Image> thumbs;
-  for (const media::Baseline& b : before.baselines)
+  for (const regression::Baseline& b : before.baselines)
     thumbs.push_back(media::read_png(golden_dir / b.thumbnail));
-  const media::EntryCheck c =
-      media::check_entry(before, thumbs, media::digest(result, golden_tolerance().thumbnail_side),
-                         kGoldenCheckMode, now, old.environments, golden_tolerance());
+  const regression::EntryCheck c = regression::check_entry(
+      before, thumbs, regression::digest(result, golden_tolerance().thumbnail_side),
+      kGoldenCheckMode, now, old.environments, golden_tolerance());
   const std::string text = text_problem(before.text, now_text);
   return fmt::format(
       "{} [{}]{}", c.message,
@@ -77,25 +78,26 @@ std::string change_of(const media::LibraryEntry& before, const media::HashLibrar
       text.empty() ? "" : "; " + text);
 }
 
-std::string describe_all(const std::vector<media::Environment>& environments) {
+std::string describe_all(const std::vector<regression::Environment>& environments) {
   std::string text;
-  for (const auto& e : environments) text += (text.empty() ? "" : "; ") + media::describe(e);
+  for (const auto& e : environments) text += (text.empty() ? "" : "; ") + regression::describe(e);
   return text;
 }
 
 // Prints every difference; returns how many entries were added, removed or changed.
-int report_changes(const std::optional<media::HashLibrary>& old, const Rendered& now,
+int report_changes(const std::optional<regression::HashLibrary>& old, const Rendered& now,
                    const std::filesystem::path& golden_dir) {
   int added = 0, removed = 0, changed = 0, same = 0;
   const bool same_environment = old && old->environments == now.library.environments;
   if (old && !same_environment)
     std::printf("environment: %s -> %s\n", describe_all(old->environments).c_str(),
                 describe_all(now.library.environments).c_str());
-  const media::Environment now_env =
-      now.library.environments.empty() ? media::Environment{} : now.library.environments.front();
+  const regression::Environment now_env = now.library.environments.empty()
+                                              ? regression::Environment{}
+                                              : now.library.environments.front();
   for (const auto& [id, e] : now.library.entries) {
-    const auto it =
-        old ? old->entries.find(id) : std::map<std::string, media::LibraryEntry>::const_iterator{};
+    const auto it = old ? old->entries.find(id)
+                        : std::map<std::string, regression::LibraryEntry>::const_iterator{};
     if (!old || it == old->entries.end()) {
       std::printf("added    %s (%s, t = %g s)\n", id.c_str(), e.file.c_str(), e.t.value_or(0));
       ++added;
@@ -114,7 +116,7 @@ int report_changes(const std::optional<media::HashLibrary>& old, const Rendered&
         std::printf("removed  %s (%s)\n", id.c_str(), e.file.c_str());
         ++removed;
       }
-  const bool old_format = old && old->version != media::kHashLibraryVersion;
+  const bool old_format = old && old->version != regression::kHashLibraryVersion;
   std::printf("%zu entries: %d added, %d removed, %d changed, %d unchanged%s%s\n",
               now.library.entries.size(), added, removed, changed, same,
               old && !same_environment ? " (new environment)" : "",
@@ -124,14 +126,14 @@ int report_changes(const std::optional<media::HashLibrary>& old, const Rendered&
 
 // Thumbnails of new and changed entries, stale ones removed, then golden.json.
 void write_files(const std::filesystem::path& golden_dir,
-                 const std::optional<media::HashLibrary>& old, const Rendered& now) {
+                 const std::optional<regression::HashLibrary>& old, const Rendered& now) {
   std::filesystem::create_directories(golden_dir / "thumbs");
   std::set<std::filesystem::path> named;
   for (const auto& [id, e] : now.library.entries) {
     const std::string& thumb = e.baselines.front().thumbnail;
     named.insert(std::filesystem::path(thumb).filename());
-    const auto it =
-        old ? old->entries.find(id) : std::map<std::string, media::LibraryEntry>::const_iterator{};
+    const auto it = old ? old->entries.find(id)
+                        : std::map<std::string, regression::LibraryEntry>::const_iterator{};
     const bool same =
         old && it != old->entries.end() && it->second == e && thumbnails_exist(e, golden_dir);
     if (!same) media::write_png(golden_dir / thumb, now.thumbnails.at(id));
@@ -139,7 +141,7 @@ void write_files(const std::filesystem::path& golden_dir,
   // Thumbnails of removed entries, or left by hand or by an interrupted run.
   for (const auto& f : std::filesystem::directory_iterator(golden_dir / "thumbs"))
     if (!named.count(f.path().filename())) std::filesystem::remove(f.path());
-  media::write_hash_library(golden_dir / "golden.json", now.library);
+  regression::write_hash_library(golden_dir / "golden.json", now.library);
 }
 
 }  // namespace
@@ -165,16 +167,16 @@ int main(int argc, char** argv) {
   }
   try {
     const std::filesystem::path dir = golden_dir(source);
-    std::optional<media::HashLibrary> old;
+    std::optional<regression::HashLibrary> old;
     if (std::filesystem::exists(library_file(source)))
-      old = media::read_hash_library(library_file(source));
+      old = regression::read_hash_library(library_file(source));
 
     if (convert) {
       if (!old) throw std::runtime_error(library_file(source).string() + " does not exist");
       std::printf("%s: version %d -> %d, %zu entries; no hash or thumbnail changed\n",
-                  library_file(source).string().c_str(), old->version, media::kHashLibraryVersion,
-                  old->entries.size());
-      if (!dry_run) media::write_hash_library(library_file(source), *old);
+                  library_file(source).string().c_str(), old->version,
+                  regression::kHashLibraryVersion, old->entries.size());
+      if (!dry_run) regression::write_hash_library(library_file(source), *old);
       return 0;
     }
 

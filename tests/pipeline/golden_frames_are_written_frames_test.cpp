@@ -7,9 +7,9 @@
 
 #include "golden_entries.hpp"
 #include "golden_render.hpp"
-#include "media/image_hash.hpp"
 #include "media/png.hpp"
 #include "pipeline/render_job.hpp"
+#include "regression/image_hash.hpp"
 #include "scene/scene.hpp"
 #include "temp_dir.hpp"
 
@@ -47,7 +47,8 @@ TEST(GoldenMatchesApp, StillAndAnimationFramesHaveTheAppsPixels) {
 
   const toptrace::testing::TempDir dir;
   const SceneRenderer writer(s, golden::simulated_until(s));
-  writer.still({entries[0].t, dir / "still.png", golden::kGoldenWidth, golden::kGoldenHeight, 0, {}});
+  writer.still(
+      {entries[0].t, dir / "still.png", golden::kGoldenWidth, golden::kGoldenHeight, 0, {}});
   AnimationJob job;
   job.frames_dir = dir / "frames";
   job.width = golden::kGoldenWidth;
@@ -65,11 +66,11 @@ TEST(GoldenMatchesApp, StillAndAnimationFramesHaveTheAppsPixels) {
         e.kind == "still" ? dir / "still.png" : dir / "frames" / name;
     const Image written = media::read_png(file);
     const Image drawn = renderer.render(frames.frame_of(e));
-    EXPECT_EQ(media::pixel_sha256(drawn), media::pixel_sha256(written)) << file;
+    EXPECT_EQ(regression::pixel_sha256(drawn), regression::pixel_sha256(written)) << file;
   }
   // The frames differ from each other (trace grows, camera turns, HUD time changes).
-  EXPECT_NE(media::pixel_sha256(renderer.render(frames.frame_of(entries[1]))),
-            media::pixel_sha256(renderer.render(frames.frame_of(entries[3]))));
+  EXPECT_NE(regression::pixel_sha256(renderer.render(frames.frame_of(entries[1]))),
+            regression::pixel_sha256(renderer.render(frames.frame_of(entries[3]))));
 }
 
 }  // namespace

@@ -3,4 +3,4 @@
 find_package(nlohmann_json 3 REQUIRED)
 toptrace_add_test(sweep_tests
   SOURCES shard_test.cpp sweep_run_test.cpp
-  LIBS toptrace_sweep toptrace_media_testing nlohmann_json::nlohmann_json)
+  LIBS toptrace_sweep toptrace_regression toptrace_media_testing nlohmann_json::nlohmann_json)

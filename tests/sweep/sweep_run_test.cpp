@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "media/image_hash.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
 #include "pipeline/render_plan.hpp"
+#include "regression/image_hash.hpp"
 #include "sweep/job_result.hpp"
 #include "sweep/sweep_merge.hpp"
 #include "temp_dir.hpp"
@@ -48,8 +48,8 @@ TEST(SweepRun, EachJobIsTheSceneRenderedAndMeasured) {
   const scene::Scene job_scene = scene::load_scene(s.scene, s.jobs[1].variant);
   const fs::path lone = c.dir / "lone";
   pipeline::run_plan(job_scene, pipeline::plan_scene_outputs(job_scene, lone, true, true), quiet);
-  EXPECT_EQ(media::pixel_sha256(media::read_png(out / "job-0001" / "end.png")),
-            media::pixel_sha256(media::read_png(lone / "end.png")));
+  EXPECT_EQ(regression::pixel_sha256(media::read_png(out / "job-0001" / "end.png")),
+            regression::pixel_sha256(media::read_png(lone / "end.png")));
   // result.json: the parameters, and the first θmax of the 20 rev/s top (an19) at (an16).
   const JobResult r = *read_result(out, s.jobs[3]);
   EXPECT_EQ(r.parameters.at(0).first, "initial.psi_dot");
