@@ -4,18 +4,9 @@
 #include <regex>
 
 #include "util/error.hpp"
+#include "util/trim.hpp"
 
 namespace toptrace::figures {
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  const auto b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-}  // namespace
-
 SceneCaption read_scene_caption(const std::filesystem::path& scene_file) {
   std::ifstream in(scene_file);
   if (!in) throw InputError(scene_file.string() + ": cannot open the scene file");
@@ -37,8 +28,8 @@ SceneCaption read_scene_caption(const std::filesystem::path& scene_file) {
                      first.substr(0, 60) + "\"");
   }
   for (std::string line; std::getline(in, line) && !line.empty() && line[0] == '#';) {
-    std::string text = trim(line.substr(1));
-    if (text.rfind("Shows:", 0) == 0) text = trim(text.substr(6));
+    std::string text = trimmed(line.substr(1));
+    if (text.rfind("Shows:", 0) == 0) text = trimmed(text.substr(6));
     if (text.empty()) continue;
     if (!c.shows.empty()) c.shows += ' ';
     c.shows += text;

@@ -3,17 +3,9 @@
 #include <fstream>
 #include <utility>
 
+#include "util/trim.hpp"
+
 namespace toptrace::regression {
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t");
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
-}
-
-}  // namespace
-
 Environment environment_from_gl(std::string toptrace_version, std::string backend,
                                 std::string gl_renderer, std::string gl_version) {
   Environment env;
@@ -23,7 +15,7 @@ Environment environment_from_gl(std::string toptrace_version, std::string backen
   env.gl_version = std::move(gl_version);
   env.cpu_vendor = cpu_vendor();
   if (const auto mesa = env.gl_version.find("Mesa "); mesa != std::string::npos)
-    env.mesa = trim(env.gl_version.substr(mesa + 5));
+    env.mesa = trimmed(env.gl_version.substr(mesa + 5));
   return env;
 }
 
@@ -47,7 +39,7 @@ std::string cpu_vendor() {
   while (std::getline(in, line))
     if (line.rfind("vendor_id", 0) == 0)
       if (const auto colon = line.find(':'); colon != std::string::npos)
-        return trim(line.substr(colon + 1));
+        return trimmed(line.substr(colon + 1));
   return kUnknown;
 }
 
