@@ -15,6 +15,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 target="${1:-}"
+layers="util;options;physics;scene;media"  # what the readers stand on (no drawing, mostly)
 seconds="${2:-600}"
 [ $# -gt 0 ] && shift
 [ $# -gt 0 ] && shift
@@ -30,6 +31,8 @@ case "$target" in
   library)
     seeds=("$here/fuzz/library_seeds")  # versions 1 and 2
     limits=(-max_len=8192)
+    # The hash library's reader is in the regression layer, which stands on render and media.
+    layers="util;options;physics;plot;viz;scene;render;media;regression"
     ;;
   result)
     seeds=("$here/fuzz/result_seeds")
@@ -62,7 +65,7 @@ fi
 
 build="$here/build-fuzz"
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER="$clang" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DTOPTRACE_LAYERS="util;options;physics;scene;media" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DTOPTRACE_LAYERS="$layers" \
   -DTOPTRACE_BUILD_TESTS=OFF -DTOPTRACE_BUILD_BENCH=OFF -DTOPTRACE_BUILD_FUZZ=ON \
   -DTOPTRACE_SANITIZE=fuzzer-no-link,address,undefined >/dev/null
 cmake --build "$build" -j2 --target "${target}_fuzz"
