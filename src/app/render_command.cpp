@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "app/exit_codes.hpp"
-#include "media/image_hash.hpp"
+#include "media/sha256.hpp"
 #include "options/byte_size.hpp"
 #include "options/checks.hpp"
 #include "options/image_size.hpp"
