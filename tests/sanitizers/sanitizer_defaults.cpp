@@ -7,10 +7,15 @@
 // NOLINTBEGIN(readability-identifier-naming)
 extern "C" {
 
-// Leaks are errors; a use after return is caught too.
+// Leaks are errors; a use after return is caught too. intercept_tls_get_addr=0: GCC 12's
+// runtime tracks the dynamic TLS of dlopen'ed libraries (the drawing module's thread_local, in
+// media/png.cpp) through __tls_get_addr, and on Debian 12's glibc 2.36 it records a bogus range
+// (seen: "DTLS 5 at 0x1a57-0x1000002b59"); LeakSanitizer's tracer then faults reading it at exit
+// ("Tracer caught signal 11", exit 1) after a whole, correct run. Off, the tracer does not scan
+// dynamic TLS, which holds no owning pointer of ours.
 const char* __asan_default_options() {
   return "detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:"
-         "check_initialization_order=1";
+         "check_initialization_order=1:intercept_tls_get_addr=0";
 }
 
 // Only leaks whose allocation stack is inside a third-party library are suppressed (the file
