@@ -134,8 +134,7 @@ TEST(Valgrind, ShortStillAndMp4HaveNoMemcheckErrorInOurCode) {
   ASSERT_EQ(std::system("valgrind --version >/dev/null 2>&1"), 0)
       << "valgrind is not installed (deps/debian-packages.txt lists it: apt-get install valgrind)";
   const fs::path xml = dir / "memcheck.xml", out = dir / "out";
-  std::string command =
-      "LD_PRELOAD='" TOPTRACE_HWY_SHIM "' valgrind --tool=memcheck --xml=yes";
+  std::string command = "LD_PRELOAD='" TOPTRACE_HWY_SHIM "' valgrind --tool=memcheck --xml=yes";
   command += " --xml-file='" + xml.string() + "' --error-exitcode=99 --leak-check=full";
   command += " --show-leak-kinds=definite --errors-for-leak-kinds=definite --num-callers=40";
   command += " --suppressions='" TOPTRACE_SOURCE_DIR "/tests/valgrind/valgrind.supp'";
