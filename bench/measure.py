@@ -113,6 +113,7 @@ class Bench:
         walls = []
         for i in range(self.runs):
             out = self.tmp / f"figures{i}"
+            shutil.rmtree(out, ignore_errors=True)  # a second call (compare_builds.py) starts clean
             out.mkdir()
             cmd = [self.toptrace, "figures", "-o", out, "--quiet", "--scenes",
                    ROOT / "scenes" / "paper"]
