@@ -60,11 +60,13 @@ std::string hex(const Color& c) {
   return text;
 }
 
-// θ, φ̇, ψ̇ of the traced axis at each frame of the scene's video, as its HUD shows them.
-json hud_samples(const scene::Scene& s, const physics::Trajectory& trajectory) {
+// θ, φ̇, ψ̇ of the traced axis ([view.trace].axis) at each frame of the scene's video, as its HUD
+// shows them.
+json hud_samples(const scene::Scene& s, const physics::Trajectory& trajectory,
+                 const viz::TracedAxis& traced) {
   const options::AnimationOptions& a = s.rendering.animation;
   const double span = scene::animation_span(s);
-  const glm::dvec3 axis = viz::traced_axis(trajectory.model()).body;
+  const glm::dvec3 axis = traced.body;
   json t = json::array(), theta = t, phi_dot = t, psi_dot = t;
   const std::int64_t frames = options::frame_count(span, a.fps, a.speed);
   for (std::int64_t k = 0; k < frames; ++k) {
@@ -75,7 +77,12 @@ json hud_samples(const scene::Scene& s, const physics::Trajectory& trajectory) {
     phi_dot.push_back(v.phi_dot_rev_s);
     psi_dot.push_back(v.psi_dot_rev_s);
   }
-  return {{"t", t}, {"theta_deg", theta}, {"phi_dot_rev_s", phi_dot}, {"psi_dot_rev_s", psi_dot}};
+  return {{"axis", traced.key},
+          {"theta_symbol", viz::theta_symbol(traced)},
+          {"t", t},
+          {"theta_deg", theta},
+          {"phi_dot_rev_s", phi_dot},
+          {"psi_dot_rev_s", psi_dot}};
 }
 
 json view_data(const scene::Scene& s, const physics::Trajectory& trajectory,
@@ -83,10 +90,12 @@ json view_data(const scene::Scene& s, const physics::Trajectory& trajectory,
   const options::ViewOptions& view = s.rendering.view;
   const viz::Camera camera = viz::Camera::from_options(view.camera);
   const Eigen::Vector3d& k = trajectory.model().k;
+  // The axis the glTF traces and the video's HUD describes (one definition, viz::traced_axis).
+  const viz::TracedAxis axis = viz::traced_axis(trajectory.model(), view.trace.axis);
   return {{"glb", base64(glb)},
           {"lab_node", gltf::kLabNodeName},
           {"body_node", gltf::kBodyNodeName},
-          {"trace_node", "trace"},
+          {"trace_node", gltf::kTraceName},
           {"duration", scene::animation_span(s)},
           {"speed", s.rendering.animation.speed},
           {"tail", view.trace.tail_seconds},
@@ -105,7 +114,7 @@ json view_data(const scene::Scene& s, const physics::Trajectory& trajectory,
             {"ambient", view.light.ambient},
             {"diffuse", view.light.diffuse}}},
           {"background", hex(view.style.background)},
-          {"hud", hud_samples(s, trajectory)}};
+          {"hud", hud_samples(s, trajectory, axis)}};
 }
 
 std::string read_installed(const char* path) {

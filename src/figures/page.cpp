@@ -51,7 +51,7 @@ constexpr const char* kViewer = R"(<figure class="motion-viewer" data-model="{0}
 <div class="mv-stage"><canvas class="mv-canvas" width="640" height="360"></canvas>
 <div class="mv-labels"></div>
 <table class="mv-hud"><tr><td>t</td><td>=</td><td class="v" data-hud="t"></td><td>s</td></tr>
-<tr><td>θ</td><td>=</td><td class="v" data-hud="theta"></td><td>°</td></tr>
+<tr><td data-hud-symbol="theta">θ</td><td>=</td><td class="v" data-hud="theta"></td><td>°</td></tr>
 <tr><td>φ̇</td><td>=</td><td class="v" data-hud="phi_dot"></td><td>rev/s</td></tr>
 <tr><td>ψ̇</td><td>=</td><td class="v" data-hud="psi_dot"></td><td>rev/s</td></tr></table>
 <p class="mv-message">Loading the 3D view (it needs JavaScript and WebGL)…</p></div>

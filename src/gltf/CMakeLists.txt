@@ -1,5 +1,5 @@
 # glTF: a scene's motion as a binary glTF 2.0 file — the frame content viz builds, on the unit
-# meshes the renderer draws, and R(t) as an animation — written by tinygltf (Debian's
+# meshes the renderer draws (viz/unit_meshes.hpp: no GL here), and R(t) as an animation — written by tinygltf (Debian's
 # libtinygltf-dev, a shared library). tinygltf stays in this layer's .cpp files and document.hpp.
 find_package(glm REQUIRED)
 find_package(fmt REQUIRED)
@@ -13,5 +13,5 @@ add_library(toptrace_gltf STATIC
 )
 target_link_libraries(toptrace_gltf
   PUBLIC toptrace_options toptrace_util glm::glm
-  PRIVATE toptrace_render toptrace_viz toptrace_physics TinyGLTF::TinyGLTF Eigen3::Eigen fmt::fmt
+  PRIVATE toptrace_viz toptrace_physics TinyGLTF::TinyGLTF Eigen3::Eigen fmt::fmt
           toptrace_warnings)

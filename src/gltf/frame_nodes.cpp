@@ -6,12 +6,13 @@
 #include <numbers>
 #include <vector>
 
+#include "gltf/motion_glb.hpp"
 #include "viz/shape_transforms.hpp"
 
 namespace toptrace::gltf {
 namespace {
 
-constexpr int kFineSegments = 96;  // render::build_unit_meshes' tessellation, as drawn
+constexpr int kFineSegments = 96;  // viz::build_unit_meshes' tessellation, as drawn
 constexpr int kCoarseSegments = 24;
 constexpr double kCoarseBelow = 0.1;  // world units: smaller shapes (balls, heads) take the coarse
 
@@ -88,19 +89,19 @@ const viz::Label* label_of(const viz::Arrow& arrow, std::span<const viz::Label> 
 
 }  // namespace
 
-const render::UnitMeshes& FrameNodes::meshes(int segments) {
+const viz::UnitMeshes& FrameNodes::meshes(int segments) {
   auto it = meshes_.find(segments);
   if (it == meshes_.end())
-    it = meshes_.emplace(segments, render::build_unit_meshes(segments, kCoarseSegments)).first;
+    it = meshes_.emplace(segments, viz::build_unit_meshes(segments, kCoarseSegments)).first;
   return it->second;
 }
 
-const FrameNodes::Geometry& FrameNodes::geometry(viz::Shape shape, render::Detail detail,
+const FrameNodes::Geometry& FrameNodes::geometry(viz::Shape shape, viz::Detail detail,
                                                  int segments) {
   const auto key = std::tuple(static_cast<int>(shape), static_cast<int>(detail), segments);
   if (const auto it = geometry_.find(key); it != geometry_.end()) return it->second;
-  const render::UnitMeshes& unit = meshes(segments);
-  const render::MeshRange& range = unit.range(shape, detail);
+  const viz::UnitMeshes& unit = meshes(segments);
+  const viz::MeshRange& range = unit.range(shape, detail);
   const auto first = unit.indices.begin() + range.first_index;
   const std::span<const std::uint32_t> indices(&*first, range.index_count);
   Geometry g;
@@ -108,7 +109,7 @@ const FrameNodes::Geometry& FrameNodes::geometry(viz::Shape shape, render::Detai
   g.vertex_count = *std::max_element(indices.begin(), indices.end()) - g.first_vertex + 1;
   std::vector<float> positions, normals;
   for (std::uint32_t v = g.first_vertex; v < g.first_vertex + g.vertex_count; ++v) {
-    const render::MeshVertex& mv = unit.vertices[v];
+    const viz::MeshVertex& mv = unit.vertices[v];
     positions.insert(positions.end(), {mv.position.x, mv.position.y, mv.position.z});
     normals.insert(normals.end(), {mv.normal.x, mv.normal.y, mv.normal.z});
   }
@@ -117,12 +118,12 @@ const FrameNodes::Geometry& FrameNodes::geometry(viz::Shape shape, render::Detai
   return geometry_[key] = g;
 }
 
-int FrameNodes::indices_of(viz::Shape shape, render::Detail detail, int segments) {
+int FrameNodes::indices_of(viz::Shape shape, viz::Detail detail, int segments) {
   Geometry& g =
       geometry_.at(std::tuple(static_cast<int>(shape), static_cast<int>(detail), segments));
   if (g.indices < 0) {  // made on first use: a sectored cone has its own, per colour
-    const render::UnitMeshes& unit = meshes(segments);
-    const render::MeshRange& range = unit.range(shape, detail);
+    const viz::UnitMeshes& unit = meshes(segments);
+    const viz::MeshRange& range = unit.range(shape, detail);
     std::vector<std::uint32_t> local(unit.indices.begin() + range.first_index,
                                      unit.indices.begin() + range.first_index + range.index_count);
     for (std::uint32_t& i : local) i -= g.first_vertex;
@@ -131,7 +132,7 @@ int FrameNodes::indices_of(viz::Shape shape, render::Detail detail, int segments
   return g.indices;
 }
 
-int FrameNodes::mesh_of(const viz::MeshInstance& m, render::Detail detail) {
+int FrameNodes::mesh_of(const viz::MeshInstance& m, viz::Detail detail) {
   const Shading shading = m.lit ? Shading::Lit : Shading::Unlit;
   const bool sectored = m.shape == viz::Shape::Cone && m.sectors > 0 && !m.sector_colors.empty();
   const int segments = segments_for(m);
@@ -152,8 +153,8 @@ int FrameNodes::mesh_of(const viz::MeshInstance& m, render::Detail detail) {
   }
   // The sectors as the shader colours them: sector i covers the local angles atan2(y, x) in
   // [i, i + 1) · 2π / sectors and takes colour i mod (number of colours).
-  const render::UnitMeshes& unit = meshes(segments);
-  const render::MeshRange& range = unit.range(m.shape, detail);
+  const viz::UnitMeshes& unit = meshes(segments);
+  const viz::MeshRange& range = unit.range(m.shape, detail);
   const std::size_t colours = m.sector_colors.size();
   std::vector<std::vector<std::uint32_t>> by_colour(colours);
   for (std::uint32_t i = 0; i < range.index_count; i += 3) {
@@ -178,8 +179,8 @@ int FrameNodes::mesh_of(const viz::MeshInstance& m, render::Detail detail) {
 }
 
 void FrameNodes::add_instance(const viz::MeshInstance& m, int parent, const std::string& name) {
-  const render::Detail detail =
-      largest_axis(m.transform) < kCoarseBelow ? render::Detail::Coarse : render::Detail::Fine;
+  const viz::Detail detail =
+      largest_axis(m.transform) < kCoarseBelow ? viz::Detail::Coarse : viz::Detail::Fine;
   tinygltf::Node node;
   node.name = name.empty() ? shape_name(m) : name;
   node.mesh = mesh_of(m, detail);
@@ -200,6 +201,27 @@ void FrameNodes::add_grid(std::span<const viz::Polyline* const> circles, int par
   }
   tinygltf::Node node;
   node.name = "sphere grid";
+  node.mesh = doc_.add_mesh(std::move(mesh));
+  doc_.add_node(std::move(node), parent);
+}
+
+void FrameNodes::add_bounds(std::span<const viz::Polyline* const> dashes, int parent) {
+  // The dashes as they are drawn, each point to the next a segment (mode LINES), in one
+  // primitive: every vertex lies on the circle θ1 or θ2 about k.
+  std::vector<float> segments;
+  for (const viz::Polyline* dash : dashes)
+    for (std::size_t i = 1; i < dash->points.size(); ++i)
+      for (const glm::vec3& p : {dash->points[i - 1], dash->points[i]})
+        segments.insert(segments.end(), {p.x, p.y, p.z});
+  tinygltf::Primitive p;
+  p.mode = TINYGLTF_MODE_LINE;
+  p.attributes["POSITION"] = doc_.add_floats(segments, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  p.material = doc_.material(dashes.front()->colors.front(), Shading::Unlit);
+  tinygltf::Mesh mesh;
+  mesh.name = kBoundsName;
+  mesh.primitives.push_back(std::move(p));
+  tinygltf::Node node;
+  node.name = kBoundsName;
   node.mesh = doc_.add_mesh(std::move(mesh));
   doc_.add_node(std::move(node), parent);
 }
@@ -230,10 +252,10 @@ void FrameNodes::add_trace(const viz::Polyline& line, std::span<const double> ti
     p.attributes["_TIME"] = doc_.add_floats(t, 1, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   }
   tinygltf::Mesh mesh;
-  mesh.name = "trace";
+  mesh.name = kTraceName;
   mesh.primitives.push_back(std::move(p));
   tinygltf::Node node;
-  node.name = "trace";
+  node.name = kTraceName;
   node.mesh = doc_.add_mesh(std::move(mesh));
   doc_.add_node(std::move(node), parent);
 }
@@ -252,15 +274,18 @@ void FrameNodes::add(const viz::FrameScene& frame, int parent, std::span<const d
     for (const viz::MeshInstance& m : parts)
       add_instance(m, arrow, m.shape == viz::Shape::Cone ? "head" : "shaft");
   }
-  std::vector<const viz::Polyline*> circles;
+  std::vector<const viz::Polyline*> circles, dashes;
   for (const viz::Polyline& line : frame.lines) {
     if (line.points.size() < 2) continue;
-    if (line.closed)
+    if (line.bound)
+      dashes.push_back(&line);
+    else if (line.closed)
       circles.push_back(&line);
     else
       add_trace(line, times, parent);
   }
   if (!circles.empty()) add_grid(circles, parent);
+  if (!dashes.empty()) add_bounds(dashes, parent);
   for (const viz::Label& label : frame.labels) {
     tinygltf::Node node;
     node.name = "label " + label.text;

@@ -16,12 +16,13 @@ struct FrameParts {
   viz::FrameScene body;    // body axes: the cone or ellipsoid, the traced axis' rod and tip, the
                            // centre of mass, R1 R2 R3, with their labels
   viz::FrameScene lab;     // lab axes: the fixed point, e1 e2 e3, k, −k, the sphere's grid or
-                           // shell, the ground, the trace (one polyline, the last of lab.lines)
+                           // shell, the ground, the circles θ1, θ2 ([view.trace].bounds), the
+                           // trace (one polyline, the last of lab.lines)
   viz::TracePoints trace;  // the trace's points and times, one per point of that polyline
 };
 
 // The parts of `view` (its [view.show] switches kept) for the motion on [0, duration]; the trace
-// is whole (no tail), coloured by time over the animation.
+// is whole (no tail), coloured by time over the animation, of the axis [view.trace].axis names.
 FrameParts frame_parts(const physics::Trajectory& trajectory, const options::ViewOptions& view,
                        double duration);
 

@@ -1,9 +1,11 @@
 #pragma once
 // A scene's motion as a binary glTF 2.0 file (.glb), written by tinygltf: the body as the
 // renderer draws it (the cone with its sectors, or the ellipsoid; the traced axis' rod and tip),
-// the fixed point, the lab axes and k, the sphere's grid, the trace (each point with its time as
-// the custom attribute _TIME), the scene's camera and labels, and the motion as an animation of
-// the body node's rotation R(t) over the animation's span, in simulated seconds.
+// the fixed point, the lab axes and k, the sphere's grid, the trace of the axis [view.trace].axis
+// names (each point with its time as the custom attribute _TIME), with [view.trace].bounds the
+// circles θ1, θ2 it moves between (a mesh of lines, "bounds"), the scene's camera and labels, and
+// the motion as an animation of the body node's rotation R(t) over the animation's span, in
+// simulated seconds.
 //
 // Nodes: "lab frame" (a root turning the camera's up axis to glTF's +Y) holds the lab's parts,
 // the camera and "body", whose rotation is R(t) (R(0) at rest) and which holds the body's parts.
@@ -23,6 +25,8 @@ namespace toptrace::gltf {
 
 inline constexpr const char* kLabNodeName = "lab frame";
 inline constexpr const char* kBodyNodeName = "body";
+inline constexpr const char* kTraceName = "trace";    // the trace's node and mesh, with _TIME
+inline constexpr const char* kBoundsName = "bounds";  // the circles θ1, θ2 ([view.trace].bounds)
 
 struct GlbStats {
   std::size_t keys = 0;            // rotation keys of the body

@@ -28,7 +28,6 @@ add_library(toptrace_render STATIC
   render_targets.cpp
   screen_rects.cpp
   shader_source.cpp
-  unit_meshes.cpp
   line_packing.cpp
   mesh_programs.cpp
   cairo_text.cpp

@@ -19,10 +19,10 @@
 #include "render/screen_rects.hpp"
 #include "render/sector_blur.hpp"
 #include "render/shader_source.hpp"
-#include "render/unit_meshes.hpp"
 #include "util/angles.hpp"
 #include "util/error.hpp"
 #include "viz/shape_transforms.hpp"
+#include "viz/unit_meshes.hpp"
 
 namespace toptrace::render {
 
@@ -70,7 +70,7 @@ struct Renderer::Impl {
   std::unique_ptr<MeshPrograms> mesh_programs;
   GlProgram line_program;
   LineUniforms lu{};
-  UnitMeshes meshes;
+  viz::UnitMeshes meshes;
   GlVertexArray mesh_vao, line_vao;
   GlBuffer mesh_vertices, mesh_indices, line_vertices;
   std::size_t line_capacity = 0;  // records the line buffer holds
@@ -79,7 +79,7 @@ struct Renderer::Impl {
   std::vector<int> tile_owner;   // the mesh rectangle each tile belongs to
   std::vector<LineVertex> line_records;
   std::vector<viz::MeshInstance> opaque, translucent, backdrops;
-  std::vector<Detail> opaque_detail;
+  std::vector<viz::Detail> opaque_detail;
   std::vector<viz::Polyline> shafts;
   std::vector<LineDraw> line_draws;
   LabelOverlay labels;
@@ -120,25 +120,25 @@ struct Renderer::Impl {
   }
 
   void upload_meshes() {
-    meshes = build_unit_meshes();
+    meshes = viz::build_unit_meshes();
     mesh_vao = GlVertexArray(gl);
     mesh_vertices = GlBuffer(gl);
     mesh_indices = GlBuffer(gl);
     gl.BindVertexArray(mesh_vao.get());
     gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vertices.get());
     gl.BufferData(GL_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(meshes.vertices.size() * sizeof(MeshVertex)),
+                  static_cast<GLsizeiptr>(meshes.vertices.size() * sizeof(viz::MeshVertex)),
                   meshes.vertices.data(), GL_STATIC_DRAW);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_indices.get());
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(meshes.indices.size() * sizeof(std::uint32_t)),
                   meshes.indices.data(), GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                           byte_offset(offsetof(MeshVertex, position)));
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(viz::MeshVertex),
+                           byte_offset(offsetof(viz::MeshVertex, position)));
     gl.EnableVertexAttribArray(1);
-    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                           byte_offset(offsetof(MeshVertex, normal)));
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(viz::MeshVertex),
+                           byte_offset(offsetof(viz::MeshVertex, normal)));
     gl.BindVertexArray(0);
   }
 
@@ -186,7 +186,7 @@ struct Renderer::Impl {
     return f;
   }
 
-  void draw_mesh(const viz::MeshInstance& m, Detail detail, bool translucent = false,
+  void draw_mesh(const viz::MeshInstance& m, viz::Detail detail, bool translucent = false,
                  bool edge = false) {
     const MeshUniforms& u = mesh_programs->use(features_of(m, translucent, edge));
     const glm::mat4 model(m.transform);
@@ -208,7 +208,7 @@ struct Renderer::Impl {
         gl.Uniform4fv(u.cum2, static_cast<GLsizei>(b.cum2.size()), glm::value_ptr(b.cum2.front()));
       }
     }
-    const MeshRange& r = meshes.range(m.shape, detail);
+    const viz::MeshRange& r = meshes.range(m.shape, detail);
     gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.index_count), GL_UNSIGNED_INT,
                     byte_offset(r.first_index * sizeof(std::uint32_t)));
   }
@@ -264,7 +264,7 @@ struct Renderer::Impl {
     gl.DepthMask(GL_TRUE);
     gl.Enable(GL_BLEND);
     gl.Disable(GL_CULL_FACE);
-    for (const auto& m : backdrops) draw_mesh(m, Detail::Fine, false, true);
+    for (const auto& m : backdrops) draw_mesh(m, viz::Detail::Fine, false, true);
     gl.Disable(GL_BLEND);
   }
 
@@ -320,7 +320,7 @@ struct Renderer::Impl {
     // Front faces once, alpha rising toward the silhouette: the shell's shape at half the cost
     // of drawing its inside too (blending is what llvmpipe pays most for here).
     gl.CullFace(GL_BACK);
-    for (const auto& m : translucent) draw_mesh(m, Detail::Fine, true);
+    for (const auto& m : translucent) draw_mesh(m, viz::Detail::Fine, true);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_CULL_FACE);
   }
@@ -347,7 +347,7 @@ struct Renderer::Impl {
     }
     for (const auto& m : opaque) {
       const double extent = screen_extent_px(m, view_projection, options.width, options.height);
-      opaque_detail.push_back(extent < kCoarseBelowPx ? Detail::Coarse : Detail::Fine);
+      opaque_detail.push_back(extent < kCoarseBelowPx ? viz::Detail::Coarse : viz::Detail::Fine);
     }
   }
 

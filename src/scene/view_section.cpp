@@ -17,16 +17,18 @@ constexpr double kConeDrawnSize = 0.8;
 
 // Any other body as the ellipsoid with its principal moments I1, I2, I3 (a uniform ellipsoid of
 // the same mass has I1 = μ (b² + c²)/5, ...), scaled so its longest semi-axis is drawn 0.4 long,
-// about its centre of mass drawn 0.55 from the fixed point along z(0).
+// about its centre of mass drawn 0.55 from the fixed point along z(0), or about the fixed point
+// where the centre of mass is there.
 void default_body_picture(const physics::BodyDef& body, options::GeometryOptions& g) {
   const Eigen::Vector3d I = body.inertia.diagonal();
   Eigen::Vector3d r2;
   for (int i = 0; i < 3; ++i) r2[i] = std::max(1e-9, I[(i + 1) % 3] + I[(i + 2) % 3] - I[i]);
   const Eigen::Vector3d r = r2.cwiseSqrt() * (0.4 / r2.cwiseSqrt().maxCoeff());
   g.ellipsoid_radii = {r.x(), r.y(), r.z()};
+  // com = [0, 0, 0]: the centre of mass is the fixed point, and the body is drawn about it.
   const double L = body.com.norm();
-  const Eigen::Vector3d z0 = L > 0 ? Eigen::Vector3d(body.com / L) : Eigen::Vector3d::UnitZ();
-  g.center_of_mass = {0.55 * z0.x(), 0.55 * z0.y(), 0.55 * z0.z()};
+  const Eigen::Vector3d c = L > 0 ? Eigen::Vector3d(0.55 * body.com / L) : Eigen::Vector3d::Zero();
+  g.center_of_mass = {c.x(), c.y(), c.z()};
 }
 
 template <typename Options>

@@ -13,6 +13,7 @@ add_library(toptrace_viz STATIC
   image_scale.cpp
   shutter.cpp
   traced_axis.cpp
+  unit_meshes.cpp
   inset_chart.cpp
   animation_frames.cpp
   side_by_side.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <utility>
 
 #include "physics/invariants.hpp"
 #include "physics/nutation_bounds.hpp"
@@ -58,7 +59,9 @@ double sweep_of(const physics::State& s, const TracedAxis& axis, const Exposure&
   return shown_sweep_rad(spin, exposure, period_rad);
 }
 
-AxisView axis_view(const TracedAxis& axis, double sweep_rad, const std::vector<double>& bounds) {
+}  // namespace
+
+AxisView traced_axis_view(const TracedAxis& axis, double sweep_rad, std::vector<double> bounds) {
   AxisView v;
   v.body = axis.drawn;
   if (axis.body != axis.drawn) v.traced = axis.body;
@@ -66,11 +69,9 @@ AxisView axis_view(const TracedAxis& axis, double sweep_rad, const std::vector<d
   v.tip_label = axis.along_center_of_mass || v.traced ? axis_name(axis) : "";
   v.caption = axis_caption(axis);
   v.spin_sweep_rad = sweep_rad;
-  v.bound_angles = bounds;
+  v.bound_angles = std::move(bounds);
   return v;
 }
-
-}  // namespace
 
 std::vector<double> bound_angles(const physics::Trajectory& trajectory, const TracedAxis& axis,
                                  const options::TraceOptions& trace) {
@@ -88,8 +89,8 @@ FrameScene still_frame(const physics::Trajectory& trajectory, const options::Vie
   const physics::State state = trajectory.at(t);
   return build_frame(rotation_of(state), k_of(trajectory), trace.points,
                      scaled_for_image(view, image_height), trace.times,
-                     axis_view(axis, sweep_of(state, axis, exposure, view.style),
-                               bound_angles(trajectory, axis, view.trace)));
+                     traced_axis_view(axis, sweep_of(state, axis, exposure, view.style),
+                                      bound_angles(trajectory, axis, view.trace)));
 }
 
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory) {
@@ -175,7 +176,8 @@ FrameScene AnimationFrames::frame(std::int64_t k) {
   const options::ViewOptions view = frame_view(view_, animation_, k);
   FrameScene frame = build_frame(
       rotation_of(state), k_of(trajectory_), trace_.points, view, trace_.times,
-      axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style), bounds_));
+      traced_axis_view(axis_, sweep_of(state, axis_, exposure_of(animation_), view_.style),
+                       bounds_));
   if (inset_) frame.charts.push_back(inset_->at(t));
   if (animation_.hud) add_hud(frame, hud(k), view);
   return frame;

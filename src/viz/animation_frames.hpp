@@ -11,6 +11,7 @@
 
 #include "options/animation_options.hpp"
 #include "options/view_options.hpp"
+#include "viz/build_frame.hpp"
 #include "viz/frame_scene.hpp"
 #include "viz/shutter.hpp"
 #include "viz/traced_axis.hpp"
@@ -34,6 +35,13 @@ FrameScene still_frame(const physics::Trajectory& trajectory, const options::Vie
 // they coincide; none without): physics::nutation_bounds of the traced axis.
 std::vector<double> bound_angles(const physics::Trajectory& trajectory, const TracedAxis& axis,
                                  const options::TraceOptions& trace);
+
+// How every picture of a motion shows its traced axis (the still, the video, the glTF and the
+// page's 3D view: one definition): the body drawn along axis.drawn, the traced axis' rod and tip
+// where it is another, its name at the tip and in the caption where the picture must say it, the
+// sectors averaged over `sweep_rad`, the circles at `bounds` (bound_angles).
+AxisView traced_axis_view(const TracedAxis& axis, double sweep_rad = 0,
+                          std::vector<double> bounds = {});
 
 // |ΔE|/E of each of the trajectory's samples: the integrator's own states (not interpolated).
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory);

@@ -76,13 +76,18 @@ void add_center_of_mass(FrameScene& f, const glm::dmat3& R, const options::ViewO
   ball.color = o.style.center_of_mass;
   ball.transform = placed_ball(c, 1.6 * o.geometry.tip_radius);
   f.meshes.push_back(ball);
-  if (o.show.labels) {  // C, and O at the fixed point: the body diagram's two points
-    f.labels.push_back({c, glm::dvec2(-1.1 * o.style.label_size_px, 0.0), "C", o.style.label,
-                        o.style.label_size_px});
+  if (!o.show.labels) return;
+  const glm::dvec2 o_offset(-1.0 * o.style.label_size_px, 0.4 * o.style.label_size_px);
+  if (glm::length(c) < 1e-12) {  // com = [0, 0, 0]: one point, named once, clear of its ball
     f.labels.push_back({glm::dvec3(0.0),
-                        glm::dvec2(-1.0 * o.style.label_size_px, 0.4 * o.style.label_size_px), "O",
-                        o.style.label, o.style.label_size_px});
+                        glm::dvec2(-2.5 * o.style.label_size_px, 0.4 * o.style.label_size_px),
+                        "O = C", o.style.label, o.style.label_size_px});
+    return;
   }
+  // C, and O at the fixed point: the body diagram's two points.
+  f.labels.push_back({c, glm::dvec2(-1.1 * o.style.label_size_px, 0.0), "C", o.style.label,
+                      o.style.label_size_px});
+  f.labels.push_back({glm::dvec3(0.0), o_offset, "O", o.style.label, o.style.label_size_px});
 }
 
 void add_r3_axis(FrameScene& f, const glm::dvec3& r3, const options::ViewOptions& o) {
@@ -130,6 +135,7 @@ void add_bound_circle(FrameScene& f, const glm::dvec3& k, double theta,
     dash.width_px = o.style.bounds_width_px;
     dash.dim_back = o.trace.dim_back;
     dash.colors = {o.style.bounds};
+    dash.bound = true;
     for (int p = 0; p < kPointsPerDash; ++p) {
       const double phi =
           2 * std::numbers::pi / kDashes * (d + kDashFraction * p / (kPointsPerDash - 1));

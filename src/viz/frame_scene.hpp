@@ -57,6 +57,7 @@ struct Polyline {
   float width_px = 1.0f;
   bool closed = false;
   bool dim_back = false;  // fainter where the point is on the far side of the unit sphere
+  bool bound = false;     // a dash of a circle θ1 or θ2 ([view.trace].bounds), for exporters
 };
 
 // Text centred on the projection of `anchor`, moved by `offset_px` (x right, y down).

@@ -47,6 +47,10 @@ std::string axis_name(const TracedAxis& axis) {
   return axis.key == "R1" ? "R₁" : axis.key == "R2" ? "R₂" : "R₃";
 }
 
+std::string theta_symbol(const TracedAxis& axis) {
+  return axis.key == "R3" ? "θ" : "θ(" + axis_name(axis) + ")";
+}
+
 std::string axis_caption(const TracedAxis& axis) {
   if (!axis.unusual_body) return "";
   if (axis.along_center_of_mass) return "traced: z(t), toward the centre of mass C";

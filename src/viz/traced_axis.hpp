@@ -30,6 +30,8 @@ TracedAxis traced_axis(const physics::Model& model,
 
 // The axis' name in pictures: "R₁", "R₂", "R₃" or "z".
 std::string axis_name(const TracedAxis& axis);
+// θ's symbol where a view shows the angle of this axis to k: "θ" for R3, else "θ(R₂)", "θ(z)".
+std::string theta_symbol(const TracedAxis& axis);
 // The caption a picture naming its axis carries: "traced: z(t), toward the centre of mass C",
 // "traced: R₁(t)"; empty for a Lagrange top's R3.
 std::string axis_caption(const TracedAxis& axis);

@@ -34,7 +34,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       // Hashes, hash libraries, folder checks and their reports: above the files they read
       // (media) and the GL whose environment they record (render).
       {"regression", {"util", "toptrace", "options", "render", "media"}},
-      {"gltf", {"util", "toptrace", "options", "physics", "viz", "render"}},
+      {"gltf", {"util", "toptrace", "options", "physics", "viz"}},  // no render: GL-free
       {"plot", {"util"}},
       {"pipeline", {"util", "options", "physics", "viz", "scene", "render", "media", "gltf"}},
       {"figures",

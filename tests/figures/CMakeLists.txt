@@ -12,6 +12,7 @@ add_test(NAME figure_set.generate
 set_tests_properties(figure_set.generate PROPERTIES FIXTURES_SETUP figure_set TIMEOUT 1200
                      FIXTURES_REQUIRED gltf_validator LABELS normal_pass_only)
 
+find_package(TinyGLTF REQUIRED)  # motion_viewer_test.cpp reads the .glb back
 find_package(OpenSSL REQUIRED)  # base64 of the 3D models and of the views' pictures
 toptrace_add_test(figure_set_tests
   SOURCES figure_set_test.cpp figure_page_browser_test.cpp figure_viewer_browser_test.cpp
@@ -28,5 +29,5 @@ add_dependencies(figure_set_tests toptrace)
 toptrace_add_test(figures_tests
   SOURCES scene_caption_test.cpp image_sheet_test.cpp figure_input_test.cpp trace_figure_test.cpp
           observable_figure_test.cpp figure_kinds_test.cpp title_band_test.cpp
-          textbook_set_test.cpp
-  LIBS toptrace_figures nlohmann_json::nlohmann_json)
+          textbook_set_test.cpp motion_viewer_test.cpp
+  LIBS toptrace_figures nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF Eigen3::Eigen)

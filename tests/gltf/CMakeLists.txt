@@ -3,5 +3,5 @@
 find_package(TinyGLTF REQUIRED)
 toptrace_add_test(gltf_tests
   SOURCES rotation_keys_test.cpp motion_glb_test.cpp
-  LIBS toptrace_gltf toptrace_scene toptrace_physics toptrace_viz toptrace_render TinyGLTF::TinyGLTF
+  LIBS toptrace_gltf toptrace_scene toptrace_physics toptrace_viz TinyGLTF::TinyGLTF
        Eigen3::Eigen)

@@ -14,10 +14,12 @@
 #include <set>
 
 #include "gltf_reading.hpp"
+#include "physics/nutation_bounds.hpp"
 #include "physics/sampling.hpp"
-#include "render/unit_meshes.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
+#include "temp_dir.hpp"
+#include "viz/unit_meshes.hpp"
 
 namespace toptrace::gltf {
 namespace {
@@ -29,9 +31,9 @@ struct Loaded {
   tinygltf::Model model;
 };
 
-Loaded load(const std::string& scene_file) {
+Loaded load_path(const std::filesystem::path& scene_file) {
   Loaded l;
-  l.scene = scene::load_scene(std::string(TOPTRACE_SOURCE_DIR) + "/scenes/" + scene_file);
+  l.scene = scene::load_scene(scene_file);
   const double span = scene::animation_span(l.scene);
   l.trajectory =
       std::make_unique<physics::Trajectory>(scene::trajectory_for_pictures(l.scene, span));
@@ -43,6 +45,10 @@ Loaded load(const std::string& scene_file) {
       << err;
   EXPECT_EQ(warn, "");
   return l;
+}
+
+Loaded load(const std::string& scene_file) {
+  return load_path(std::string(TOPTRACE_SOURCE_DIR) + "/scenes/" + scene_file);
 }
 
 int node_named(const tinygltf::Model& m, const std::string& name) {
@@ -113,7 +119,7 @@ TEST(MotionGlb, ConeIsTheRenderersMeshWithOneColourPerSector) {
   ASSERT_EQ(cone.primitives.size(), style.cone_colors.size());
   const int sectors = style.cone_sectors;
   const int segments = sectors * ((96 + sectors - 1) / sectors);
-  const render::UnitMeshes unit = render::build_unit_meshes(segments, 24);
+  const viz::UnitMeshes unit = viz::build_unit_meshes(segments, 24);
   std::size_t triangles = 0;
   for (std::size_t c = 0; c < cone.primitives.size(); ++c) {
     const tinygltf::Primitive& p = cone.primitives[c];
@@ -210,6 +216,105 @@ TEST(MotionGlb, AnOffAxisBodyIsDrawnAndTracedAlongItsCentreOfMass) {
     EXPECT_TRUE(labels.count(text)) << text;
   for (const char* name : {"sphere grid", "trace", "fixed point", "scene camera"})
     EXPECT_GE(node_named(m, name), 0) << name;
+}
+
+}  // namespace
+}  // namespace toptrace::gltf
+
+namespace toptrace::gltf {
+namespace {
+
+// The free body of scenes/tumbling_free.toml (com = [0, 0, 0], drawn about the fixed point),
+// traced along `axis` with its bounding circles.
+Loaded traced_racket(const toptrace::testing::TempDir& dir, const std::string& axis,
+                     const std::string& more = "") {
+  return load_path(dir.write("racket.toml",
+                             "title = \"racket\"\n"
+                             "[body]\ninertia = [1.0e-3, 2.0e-3, 3.0e-3]\nmass = 0.1\n"
+                             "com = [0, 0, 0]\n[gravity]\ng = 0\n"
+                             "[initial]\nomega = [0.001, 10.0, 0.001]\n"
+                             "[simulation]\nduration = 3.0\ntolerance = 1e-12\n"
+                             "[view.trace]\naxis = \"" +
+                                 axis + "\"\nbounds = true\n" + more));
+}
+
+const tinygltf::Primitive& only_primitive(const tinygltf::Model& m, const std::string& node) {
+  const int n = node_named(m, node);
+  EXPECT_GE(n, 0) << node;
+  return m.meshes.at(static_cast<std::size_t>(m.nodes.at(static_cast<std::size_t>(n)).mesh))
+      .primitives.at(0);
+}
+
+class TracedAxisOfTheView : public ::testing::TestWithParam<int> {};
+
+// [view.trace].axis = "R1" / "R2": the trace is that column of R(t) at each point's _TIME (to
+// the float32 precision the file stores: positions within 2e-6 of the unit vector, as for R3
+// above), its tip is named, and the circles θ1, θ2 of that axis are the mesh "bounds".
+TEST_P(TracedAxisOfTheView, TraceAndBoundsAreThoseOfTheAxisTheSceneNames) {
+  const int column = GetParam();
+  const toptrace::testing::TempDir dir("glb-traced-axis");
+  const Loaded l = traced_racket(dir, column == 0 ? "R1" : "R2");
+  const tinygltf::Model& m = l.model;
+  const tinygltf::Primitive& trace = only_primitive(m, kTraceName);
+  const std::vector<float> pos = read_accessor<float>(m, trace.attributes.at("POSITION"));
+  const std::vector<float> times = read_accessor<float>(m, trace.attributes.at("_TIME"));
+  ASSERT_EQ(pos.size(), 3 * times.size());
+  ASSERT_GT(times.size(), 100u);
+  double worst = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const Eigen::Vector3d axis = l.trajectory->at(times[i]).R.col(column);
+    const Eigen::Vector3d p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+    worst = std::max(worst, (p - axis).norm());
+  }
+  EXPECT_LT(worst, 2e-6);
+  // The traced axis' tip carries its name, as in the video.
+  const std::string name = column == 0 ? "R₁" : "R₂";
+  EXPECT_GE(node_named(m, "label " + name), 0) << name;
+
+  // The bounds: every vertex on the circle θ1 or θ2 of the traced axis about k, both circles
+  // there (float32 positions: 1e-6 rad).
+  const physics::NutationBounds b =
+      physics::nutation_bounds(*l.trajectory, Eigen::Matrix3d::Identity().col(column));
+  ASSERT_GT(b.range.max - b.range.min, 0.1);
+  const tinygltf::Primitive& bounds = only_primitive(m, kBoundsName);
+  EXPECT_EQ(bounds.mode, TINYGLTF_MODE_LINE);
+  const std::vector<float> circle = read_accessor<float>(m, bounds.attributes.at("POSITION"));
+  ASSERT_GT(circle.size(), 6u);
+  const Eigen::Vector3d k = l.trajectory->model().k.normalized();
+  std::size_t near_min = 0, near_max = 0;
+  for (std::size_t i = 0; i < circle.size(); i += 3) {
+    const Eigen::Vector3d v(circle[i], circle[i + 1], circle[i + 2]);
+    const double theta = std::acos(std::clamp(v.normalized().dot(k), -1.0, 1.0));
+    const bool at_min = std::abs(theta - b.range.min) < 1e-6;
+    const bool at_max = std::abs(theta - b.range.max) < 1e-6;
+    EXPECT_TRUE(at_min || at_max) << "vertex " << i / 3 << " at " << theta;
+    near_min += at_min;
+    near_max += at_max;
+  }
+  EXPECT_GT(near_min, 0u);
+  EXPECT_GT(near_max, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(R1AndR2, TracedAxisOfTheView, ::testing::Values(0, 1));
+
+TEST(MotionGlb, NoBoundsMeshWithoutViewTraceBounds) {
+  const Loaded l = load("awakened_n10.toml");
+  EXPECT_FALSE(l.scene.rendering.view.trace.bounds);
+  EXPECT_EQ(node_named(l.model, kBoundsName), -1);
+  EXPECT_GE(node_named(l.model, kTraceName), 0);
+}
+
+// com = [0, 0, 0]: the ellipsoid is drawn about the fixed point, not 0.55 along R3.
+TEST(MotionGlb, ABodyWhoseCentreOfMassIsTheFixedPointIsDrawnAboutIt) {
+  const toptrace::testing::TempDir dir("glb-com-zero");
+  const Loaded l = traced_racket(dir, "R2", "[view.geometry]\nbody = \"ellipsoid\"\n");
+  const int ellipsoid = node_named(l.model, "ellipsoid");
+  ASSERT_GE(ellipsoid, 0);
+  const auto& t = l.model.nodes.at(static_cast<std::size_t>(ellipsoid)).matrix;
+  ASSERT_EQ(t.size(), 16u);
+  EXPECT_EQ(t[12], 0.0);
+  EXPECT_EQ(t[13], 0.0);
+  EXPECT_EQ(t[14], 0.0);
 }
 
 }  // namespace

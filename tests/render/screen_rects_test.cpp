@@ -6,9 +6,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/unit_meshes.hpp"
 #include "viz/build_frame.hpp"
 #include "viz/shape_transforms.hpp"
+#include "viz/unit_meshes.hpp"
 
 namespace toptrace::render {
 namespace {
@@ -23,11 +23,11 @@ TEST(ScreenRects, OwnersContainTheirMeshesAndRectanglesAreDisjoint) {
   const auto [rects, owner] = mesh_rects(meshes, vp, w, h);
   ASSERT_EQ(owner.size(), meshes.size());
   ASSERT_GT(rects.size(), 1u);  // the default figure's meshes are scattered, not one blob
-  const UnitMeshes unit = build_unit_meshes();
+  const viz::UnitMeshes unit = viz::build_unit_meshes();
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     ASSERT_GE(owner[k], 0);
     const PixelRect& r = rects[static_cast<std::size_t>(owner[k])];
-    const MeshRange& range = unit.range(meshes[k].shape);
+    const viz::MeshRange& range = unit.range(meshes[k].shape);
     for (std::uint32_t i = 0; i < range.index_count; ++i) {
       const glm::vec3 p = unit.vertices[unit.indices[range.first_index + i]].position;
       const glm::dvec4 c = vp * meshes[k].transform * glm::dvec4(glm::dvec3(p), 1.0);

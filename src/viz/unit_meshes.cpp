@@ -1,17 +1,17 @@
-#include "render/unit_meshes.hpp"
+#include "viz/unit_meshes.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
 #include <utility>
 
-namespace toptrace::render {
+namespace toptrace::viz {
 
 namespace {
 
-class MeshBuilder {
+class UnitMeshBuilder {
  public:
-  explicit MeshBuilder(UnitMeshes& m) : m_(m) {}
+  explicit UnitMeshBuilder(UnitMeshes& m) : m_(m) {}
   std::uint32_t vertex(glm::vec3 p, glm::vec3 n) {
     m_.vertices.push_back({p, glm::normalize(n)});
     return static_cast<std::uint32_t>(m_.vertices.size() - 1);
@@ -24,7 +24,7 @@ class MeshBuilder {
     if (glm::dot(face, n) < 0.0f) std::swap(b, c);
     m_.indices.insert(m_.indices.end(), {a, b, c});
   }
-  void begin(viz::Shape s, Detail d) {
+  void begin(Shape s, Detail d) {
     current_ = &m_.ranges[static_cast<std::size_t>(d)][static_cast<std::size_t>(s)];
     current_->first_index = static_cast<std::uint32_t>(m_.indices.size());
   }
@@ -37,21 +37,21 @@ class MeshBuilder {
   MeshRange* current_ = nullptr;
 };
 
-glm::vec3 ring(float angle, float radius, float z) {
+glm::vec3 ring_point(float angle, float radius, float z) {
   return {radius * std::cos(angle), radius * std::sin(angle), z};
 }
 
 // A flat disk of radius 1 at height z facing `up` (+1 or −1).
-void disk(MeshBuilder& b, int n, float z, float up) {
+void add_unit_disk(UnitMeshBuilder& b, int n, float z, float up) {
   const auto centre = b.vertex({0, 0, z}, {0, 0, up});
   for (int i = 0; i <= n; ++i) {
     const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / n;
-    const auto v = b.vertex(ring(a, 1.0f, z), {0, 0, up});
+    const auto v = b.vertex(ring_point(a, 1.0f, z), {0, 0, up});
     if (i > 0) b.triangle(centre, v - 1, v);
   }
 }
 
-void cone(MeshBuilder& b, int n) {
+void add_unit_cone(UnitMeshBuilder& b, int n) {
   // Surface r = z, 0 ≤ z ≤ 1: outward normal ∝ (cos a, sin a, −1). The vertex is split per
   // segment so each gets the normal of its own wedge.
   for (int i = 0; i < n; ++i) {
@@ -59,20 +59,20 @@ void cone(MeshBuilder& b, int n) {
     const float a1 = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i + 1) / n;
     const float am = 0.5f * (a0 + a1);
     const auto apex = b.vertex({0, 0, 0}, {std::cos(am), std::sin(am), -1});
-    const auto r0 = b.vertex(ring(a0, 1, 1), {std::cos(a0), std::sin(a0), -1});
-    const auto r1 = b.vertex(ring(a1, 1, 1), {std::cos(a1), std::sin(a1), -1});
+    const auto r0 = b.vertex(ring_point(a0, 1, 1), {std::cos(a0), std::sin(a0), -1});
+    const auto r1 = b.vertex(ring_point(a1, 1, 1), {std::cos(a1), std::sin(a1), -1});
     b.triangle(apex, r0, r1);
   }
-  disk(b, n, 1.0f, 1.0f);
+  add_unit_disk(b, n, 1.0f, 1.0f);
 }
 
-void cylinder(MeshBuilder& b, int n) {
+void add_unit_cylinder(UnitMeshBuilder& b, int n) {
   std::uint32_t prev_bottom = 0, prev_top = 0;
   for (int i = 0; i <= n; ++i) {
     const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / n;
     const glm::vec3 normal{std::cos(a), std::sin(a), 0};
-    const auto bottom = b.vertex(ring(a, 1, 0), normal);
-    const auto top = b.vertex(ring(a, 1, 1), normal);
+    const auto bottom = b.vertex(ring_point(a, 1, 0), normal);
+    const auto top = b.vertex(ring_point(a, 1, 1), normal);
     if (i > 0) {
       b.triangle(prev_bottom, bottom, top);
       b.triangle(prev_bottom, top, prev_top);
@@ -80,11 +80,11 @@ void cylinder(MeshBuilder& b, int n) {
     prev_bottom = bottom;
     prev_top = top;
   }
-  disk(b, n, 0.0f, -1.0f);
-  disk(b, n, 1.0f, 1.0f);
+  add_unit_disk(b, n, 0.0f, -1.0f);
+  add_unit_disk(b, n, 1.0f, 1.0f);
 }
 
-void sphere(MeshBuilder& b, int n) {
+void add_unit_sphere(UnitMeshBuilder& b, int n) {
   const int rings = n / 2;
   std::vector<std::uint32_t> previous, current;
   for (int j = 0; j <= rings; ++j) {
@@ -110,23 +110,23 @@ void sphere(MeshBuilder& b, int n) {
 
 UnitMeshes build_unit_meshes(int fine, int coarse) {
   UnitMeshes m;
-  MeshBuilder b(m);
+  UnitMeshBuilder b(m);
   for (const auto& [detail, n] :
        {std::pair{Detail::Fine, fine}, std::pair{Detail::Coarse, coarse}}) {
-    b.begin(viz::Shape::Cone, detail);
-    cone(b, n);
+    b.begin(Shape::Cone, detail);
+    add_unit_cone(b, n);
     b.end();
-    b.begin(viz::Shape::Cylinder, detail);
-    cylinder(b, n / 2);
+    b.begin(Shape::Cylinder, detail);
+    add_unit_cylinder(b, n / 2);
     b.end();
-    b.begin(viz::Shape::Sphere, detail);
-    sphere(b, n / 2);
+    b.begin(Shape::Sphere, detail);
+    add_unit_sphere(b, n / 2);
     b.end();
-    b.begin(viz::Shape::Disk, detail);
-    disk(b, n, 0.0f, 1.0f);
+    b.begin(Shape::Disk, detail);
+    add_unit_disk(b, n, 0.0f, 1.0f);
     b.end();
   }
   return m;
 }
 
-}  // namespace toptrace::render
+}  // namespace toptrace::viz

@@ -1,5 +1,6 @@
 #pragma once
-// Triangle meshes of viz::Shape's unit shapes, built once per renderer (CPU side, no GL).
+// Triangle meshes of Shape's unit shapes (CPU side, no GL): what the renderer uploads once and
+// the glTF export writes, so both draw the same triangles.
 #include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
@@ -7,7 +8,7 @@
 
 #include "viz/frame_scene.hpp"
 
-namespace toptrace::render {
+namespace toptrace::viz {
 
 struct MeshVertex {
   glm::vec3 position;  // local
@@ -26,8 +27,8 @@ enum class Detail { Fine = 0, Coarse = 1 };
 struct UnitMeshes {
   std::vector<MeshVertex> vertices;
   std::vector<std::uint32_t> indices;              // triangles, counter-clockwise seen from outside
-  std::array<std::array<MeshRange, 4>, 2> ranges;  // [detail][viz::Shape]
-  const MeshRange& range(viz::Shape s, Detail d = Detail::Fine) const {
+  std::array<std::array<MeshRange, 4>, 2> ranges;  // [detail][Shape]
+  const MeshRange& range(Shape s, Detail d = Detail::Fine) const {
     return ranges[static_cast<std::size_t>(d)][static_cast<std::size_t>(s)];
   }
 };
@@ -35,4 +36,4 @@ struct UnitMeshes {
 // `fine` and `coarse` segments around each axis of revolution (spheres get half as many rings).
 UnitMeshes build_unit_meshes(int fine = 96, int coarse = 24);
 
-}  // namespace toptrace::render
+}  // namespace toptrace::viz
