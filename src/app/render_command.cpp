@@ -104,11 +104,18 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
   if (f.speed) {
     refuse("--speed", options::check_range("speed", *f.speed, options::kSpeed));
     r.animation.speed = *f.speed;
+    r.animation.speed_written = true;
+  }
+  if (!f.length.empty()) {
+    const double length = parse_time(f.length, "--length");
+    refuse("--length", options::check_range("length", length, options::kLength));
+    r.animation.length = length;
   }
   if (!f.duration.empty()) {
     const double d = parse_time(f.duration, "--duration");
     refuse("--duration", options::check_range("duration", d, options::kDuration));
     r.animation.duration = d;
+    r.animation.duration_derived = false;
     s.simulation.duration = std::max(s.simulation.duration, d);
     if (physics::is_fixed_step(s.simulation.integrator.method))
       refuse("--duration",
@@ -126,6 +133,15 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
   if (f.msaa) {
     refuse("--msaa", options::check_msaa(*f.msaa));
     r.render.msaa = *f.msaa;
+  }
+  // Duration, speed and length related again, with the flags' values (resolve_length).
+  if (const auto problem = options::resolve_length(r.animation, s.simulation.duration)) {
+    const std::string flag = !f.length.empty()     ? "--length"
+                             : f.speed             ? "--speed"
+                             : !f.duration.empty() ? "--duration"
+                             : f.fps               ? "--fps"
+                                                   : "--length";
+    throw InputError(flag + ": " + problem->message);
   }
   if (const auto problem = options::check_animation(r.animation, s.simulation.duration)) {
     // Blame the flag most likely set too far, as the scene reader blames the key.
@@ -146,6 +162,7 @@ std::string render_id(const RenderFlags& f, const scene::Scene& s) {
                       f.size, f.fps ? fmt::format("{:.17g}", *f.fps) : "", f.duration,
                       f.speed ? fmt::format("{:.17g}", *f.speed) : "", f.backend,
                       f.msaa ? std::to_string(*f.msaa) : "", kVersion);
+  if (!f.length.empty()) text += " --length " + f.length;  // absent: the id is as before
   return media::sha256_hex(text).substr(0, 16);
 }
 

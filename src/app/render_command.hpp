@@ -22,6 +22,7 @@ struct RenderFlags {
   std::optional<double> fps;
   std::string duration;
   std::optional<double> speed;
+  std::string length;        // "6", "6 s": the video's length (exactly fps · length frames)
   std::string shutter;       // "180", "180 deg", "0"
   std::string plot;          // "theta,energy_error", "none"
   std::string side_by_side;  // the MP4 of two scenes side by side
@@ -59,6 +60,9 @@ struct RenderCommand : Command<RenderFlags, RunsIn::DrawModule> {
     c.add("--fps", &Flags::fps, "Video frames per second");
     c.add("--duration", &Flags::duration, "Simulated seconds to animate (s, or with a unit)");
     c.add("--speed", &Flags::speed, "Simulated seconds per video second (0.25: 4x slow motion)");
+    c.add("--length", &Flags::length,
+          "Video length (s, or with a unit): exactly fps x length frames spanning the animated "
+          "duration (speed follows; with --speed, the duration follows)");
     c.add("--shutter", &Flags::shutter,
           "Exposure per frame as an angle of the frame interval (degrees, or with a unit; "
           "default 180, 0: an instant); with --png, the still's exposure");

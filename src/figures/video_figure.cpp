@@ -40,7 +40,7 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
       fmt::format("{}×{}, {:g} fps, {} frames ({:.1f} s of video) showing {:g} s of motion{}.",
                   s.rendering.render.width, s.rendering.render.height, a.fps, result.frames,
                   static_cast<double>(result.frames) / a.fps, span,
-                  a.speed < 1 ? fmt::format(" ({:g}× slow motion)", 1 / a.speed) : ""));
+                  a.speed < 1 ? fmt::format(" ({:.3g}× slow motion)", 1 / a.speed) : ""));
   r.notes.push_back(
       fmt::format("{}.glb, the motion in 3D (the page’s view, Blender, any glTF "
                   "viewer): {}.",

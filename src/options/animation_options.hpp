@@ -1,6 +1,6 @@
 #pragma once
 // How simulated time becomes video time, and what an animation frame adds to a still
-// ([animation] in a scene file, or the command line's --fps, --speed, --duration).
+// ([animation] in a scene file, or the command line's --fps, --speed, --duration, --length).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -14,9 +14,15 @@ namespace toptrace::options {
 enum class PlotQuantity { Theta, PhiDot, PsiDot, EnergyError };
 
 struct AnimationOptions {
-  double fps = 30;                  // video frames per second, in kFps (limits.hpp)
-  double speed = 1;                 // simulated seconds per video second (0.25: 4× slow motion)
-  std::optional<double> duration;   // simulated seconds to show; default [simulation].duration
+  double fps = 30;                 // video frames per second, in kFps (limits.hpp)
+  double speed = 1;                // simulated seconds per video second (0.25: 4× slow motion)
+  std::optional<double> duration;  // simulated seconds to show; default [simulation].duration
+  // The video's length, s: exactly fps · length frames (a whole number), the first at t = 0 and
+  // the last at the end of the shown duration. With it, speed is derived from the duration (or,
+  // where speed is written, the duration from speed): resolve_length in checks.hpp.
+  std::optional<double> length;
+  bool speed_written = false;       // speed was written (the key or --speed), not derived
+  bool duration_derived = false;    // duration came from length and a written speed
   double orbit_deg_per_s = 0;       // camera azimuth turn per video second, deg/s
   bool hud = true;                  // t, θ, φ̇, ψ̇ and the relative energy error in a corner
   int crf = 18;                     // x264 constant rate factor, kMinCrf..kMaxCrf

@@ -77,6 +77,63 @@ std::optional<FieldProblem> check_animation(const AnimationOptions& a, double si
   return std::nullopt;
 }
 
+std::optional<FieldProblem> resolve_length(AnimationOptions& a, double simulation_duration) {
+  if (!a.length) return std::nullopt;
+  if (a.duration_derived) {  // derived before, from the length and speed then: again
+    a.duration.reset();
+    a.duration_derived = false;
+  }
+  const double exact = *a.length * a.fps;
+  const double frames = std::round(exact);
+  const std::string found = "found length = " + format_number(*a.length) + " s at " +
+                            format_number(a.fps) + " fps = " + format_number(exact) +
+                            (exact == 1 ? " frame" : " frames");
+  if (!(std::abs(exact - frames) <= kWholeFrameTolerance)) {
+    const double below = std::floor(exact), above = below + 1;
+    const auto option = [&](double n) {
+      return format_number(n / a.fps) + " s (" + format_number(n) + " frames)";
+    };
+    return FieldProblem{"length", found + ", expected a whole number of frames: " +
+                                      (below >= 2 ? option(below) + " or " : "") + option(above)};
+  }
+  if (frames < 2)
+    return FieldProblem{"length",
+                        found +
+                            ", expected at least 2 frames (the first shows t = 0, the last "
+                            "the end), e.g. " +
+                            format_number(2 / a.fps) + " s"};
+  if (frames > kMaxVideoFrames)
+    return FieldProblem{"length",
+                        found + ", expected at most " + format_number(kMaxVideoFrames) + " frames"};
+  const double intervals = frames - 1;
+  if (a.speed_written && a.duration) {
+    const std::int64_t n = frame_count(*a.duration, a.fps, a.speed);
+    if (static_cast<double>(n) != frames)
+      return FieldProblem{
+          "length", found + " with speed = " + format_number(a.speed) + " and duration = " +
+                        format_number(*a.duration) + " s, which give " + std::to_string(n) +
+                        " frames (" + format_number(static_cast<double>(n) / a.fps) +
+                        " s), expected two of duration, speed and length (the third follows) or "
+                        "three that agree"};
+  } else if (a.speed_written) {
+    a.duration = intervals * a.speed / a.fps;
+    a.duration_derived = true;
+    if (*a.duration > simulation_duration)
+      return FieldProblem{"length", found + " at speed = " + format_number(a.speed) +
+                                        ", which shows " + format_number(*a.duration) +
+                                        " s, expected at most [simulation].duration (" +
+                                        format_number(simulation_duration) + " s)"};
+  } else {
+    a.speed = shown_duration(a, simulation_duration) * a.fps / intervals;
+    if (const Problem p = check_range("speed", a.speed, kSpeed))
+      return FieldProblem{"length", found + " over " +
+                                        format_number(shown_duration(a, simulation_duration)) +
+                                        " s, which needs speed = " + format_number(a.speed) +
+                                        ", expected " + describe_range("speed", kSpeed)};
+  }
+  return std::nullopt;
+}
+
 Problem check_plot_name(std::string_view name) {
   if (plot_named(name)) return std::nullopt;
   return "found \"" + std::string(name) + "\", expected one of: " + quoted_list(kPlotNames);

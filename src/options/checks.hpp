@@ -31,10 +31,20 @@ Problem check_msaa(std::int64_t samples);
 // The cross-checks of an animation (each field already in its range): its duration within the
 // simulation's, and at most kMaxVideoFrames frames. `field` names what the problem is about.
 struct FieldProblem {
-  std::string_view field;  // "duration", "fps", "speed"
+  std::string_view field;  // "duration", "fps", "speed", "length", "frames"
   std::string message;
 };
 std::optional<FieldProblem> check_animation(const AnimationOptions& a, double simulation_duration);
+
+// How duration, speed and length relate (frames N = fps · length, at t_k = k · speed / fps,
+// k = 0 … N − 1, so duration = (N − 1) · speed / fps): with a length, a speed not written is
+// derived from the shown duration (speed = duration · fps / (N − 1)); a written speed without
+// an [animation] duration gives the duration; all three must agree (frame_count of duration,
+// fps and speed is N). fps · length must be a whole number of frames (within
+// kWholeFrameTolerance), at least 2. Sets a.speed or a.duration; again after a flag changed one
+// (it undoes what it derived before). Problems are about the field "length". Then
+// check_animation.
+std::optional<FieldProblem> resolve_length(AnimationOptions& a, double simulation_duration);
 
 // One strip of [animation].plot / --plot: one of kPlotNames ("found \"thetta\", expected one of:
 // \"theta\", ...").

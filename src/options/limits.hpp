@@ -35,8 +35,12 @@ inline constexpr double kDefaultSampleInterval = 0.01;  // s, when neither dt no
 inline constexpr int kMaxImageSide = 8192;  // px, width and height (even, ≥ 2)
 inline constexpr std::array<int, 4> kMsaaSamples = {1, 2, 4, 8};
 
-// [animation] and the command line's --fps, --speed, --duration.
+// [animation] and the command line's --fps, --speed, --duration, --length.
 inline constexpr Range kFps{0, 240, true, false};
+inline constexpr Range kLength{0, 36000, true, false, "s"};  // video seconds
+// A length · fps this close to a whole number of frames is that number (6.033333 s at 30 fps:
+// 181 frames); farther, it is refused.
+inline constexpr double kWholeFrameTolerance = 1e-3;
 inline constexpr Range kSpeed{0, 1000, true, false};  // simulated s per video s
 inline constexpr double kMaxVideoFrames = 1e6;        // fps · duration / speed + 1
 inline constexpr Range kOrbit{-360, 360, false, false, "deg/s"};

@@ -13,12 +13,13 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr std::array<std::string_view, 10> kAnimationKeys = {
-    "fps", "speed", "duration", "orbit", "hud", "crf", "preset", "shutter", "plot", "beside"};
+constexpr std::array<std::string_view, 11> kAnimationKeys = {
+    "fps", "speed",  "duration", "length", "orbit", "hud",
+    "crf", "preset", "shutter",  "plot",   "beside"};
 
 // The key a refusal of the frame count points at: the one the user most likely set too far.
 std::string_view frame_count_key(const TableReader& t) {
-  for (std::string_view key : {"speed", "duration", "fps"})
+  for (std::string_view key : {"speed", "duration", "length", "fps"})
     if (t.has(key)) return key;
   return "";
 }
@@ -73,9 +74,15 @@ void read_animation(const TableReader& root, Scene& scene) {
   if (!t) return;
   t->refuse_unknown_keys(kAnimationKeys);
   if (auto fps = optional_bounded(*t, "fps", Quantity::Dimensionless, options::kFps)) a.fps = *fps;
-  if (auto speed = optional_bounded(*t, "speed", Quantity::Dimensionless, options::kSpeed))
+  if (auto speed = optional_bounded(*t, "speed", Quantity::Dimensionless, options::kSpeed)) {
     a.speed = *speed;
+    a.speed_written = true;
+  }
   if (auto d = t->optional_number("duration", Quantity::Time)) a.duration = *d;
+  if (auto length = optional_bounded(*t, "length", Quantity::Time, options::kLength))
+    a.length = *length;
+  if (const auto problem = options::resolve_length(a, scene.simulation.duration))
+    t->fail(problem->field, problem->message);
   if (const auto problem = options::check_animation(a, scene.simulation.duration)) {
     const std::string_view key = problem->field == "frames" ? frame_count_key(*t) : problem->field;
     if (key.empty()) t->fail_table(problem->message);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "media/mp4_reader.hpp"
 #include "media/png.hpp"
 #include "mp4_probe.hpp"
 #include "subprocess.hpp"
@@ -104,6 +105,34 @@ TEST(RenderCommand, SceneOutputsGoIntoTheOutputFolder) {
   EXPECT_FALSE(has_temp_files(dir.path()));
 }
 
+// [animation] length and --length: a video of length L at F fps has exactly L · F frames, read
+// back by the MP4 reader the hash libraries use; the container says L seconds.
+TEST(RenderCommand, ALengthGivesExactlyFpsTimesLengthFrames) {
+  TempDir dir("render_length");
+  const std::string small = "[render]\nsize = \"64x48\"\nmsaa = 1\n";
+  struct Case {
+    std::string animation;  // [animation] keys
+    std::string flags;
+    std::int64_t frames;
+  };
+  for (const Case& c : {Case{"fps = 10\nlength = \"1.5 s\"\n", "", 15},
+                        Case{"fps = 10\nlength = \"1.5 s\"\n", " --length 2 --fps 12", 24},
+                        Case{"", " --length 2 --fps 10 --speed 0.25", 20},
+                        Case{"fps = 30\nspeed = 0.5\n", " --length 1", 30}}) {
+    const fs::path scene =
+        dir.write("s.toml", kMinimalScene + small + "[animation]\n" + c.animation);
+    const fs::path mp4 = dir.path() / "v.mp4";
+    const RunResult r =
+        run_toptrace("render " + scene.string() + " --mp4 " + mp4.string() + c.flags + " -q");
+    ASSERT_EQ(r.exit_code, 0) << c.animation << c.flags << ": " << r.err;
+    const std::vector<media::VideoFrame> frames = media::first_middle_last_frames(mp4);
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().index + 1, c.frames) << c.animation << c.flags;
+    const media::testing::DecodedMp4 decoded = media::testing::decode_mp4(mp4);
+    EXPECT_EQ(decoded.stream_nb_frames, c.frames) << c.animation << c.flags;
+  }
+}
+
 TEST(RenderCommand, BadArgumentsExitWith2AndSayWhatIsExpected) {
   TempDir dir("render_bad");
   const fs::path scene = dir.write("s.toml", render_scene_text(""));
@@ -129,6 +158,13 @@ TEST(RenderCommand, BadArgumentsExitWith2AndSayWhatIsExpected) {
         Case{" --fps 240 --speed 0.001 --duration 3600",
              "--speed: found fps * duration / speed + 1 = 864000001 frames, expected at most "
              "1000000"},
+        Case{" --length 6.01",
+             "--length: found length = 6.01 s at 10 fps = 60.1 frames, expected a whole number "
+             "of frames: 6 s (60 frames) or 6.1 s (61 frames)"},
+        Case{" --length 3",
+             "--length: found length = 3 s at 10 fps = 30 frames with speed = 0.5 and duration "
+             "= 1 s, which give 21 frames (2.1 s)"},
+        Case{" --length 2furlongs", "--length: found \"2furlongs\", expected a time"},
         Case{" --at 0.5furlongs", "--at"}}) {
     const RunResult r = run_toptrace(base + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args;
@@ -144,11 +180,14 @@ TEST(RenderCommand, FlagsAreRefusedInTheWordsOfTheirSceneKeys) {
     std::string flag;       // on the command line
     std::string scene_key;  // the same value in the scene
   };
-  for (const Case& c :
-       {Case{"--fps 300", "[animation]\nfps = 300\n"},
-        Case{"--speed 0", "[animation]\nspeed = 0\n"}, Case{"--msaa 3", "[render]\nmsaa = 3\n"},
-        Case{"--size 201x100", "[render]\nsize = \"201x100\"\n"},
-        Case{"--backend vulkan", "[render]\nbackend = \"vulkan\"\n"}}) {
+  for (const Case& c : {Case{"--fps 300", "[animation]\nfps = 300\n"},
+                        Case{"--speed 0", "[animation]\nspeed = 0\n"},
+                        Case{"--length 0", "[animation]\nlength = 0\n"},
+                        Case{"--length 6.01", "[animation]\nlength = \"6.01 s\"\n"},
+                        Case{"--length 3 --speed 1", "[animation]\nlength = 3\nspeed = 1\n"},
+                        Case{"--msaa 3", "[render]\nmsaa = 3\n"},
+                        Case{"--size 201x100", "[render]\nsize = \"201x100\"\n"},
+                        Case{"--backend vulkan", "[render]\nbackend = \"vulkan\"\n"}}) {
     const fs::path good = dir.write("good.toml", kMinimalScene);
     const fs::path bad = dir.write("bad.toml", kMinimalScene + c.scene_key);
     const RunResult by_flag = run_toptrace("render " + good.string() + " --png " +

@@ -62,6 +62,107 @@ TEST(CheckAnimation, BoundsTheDurationAndTheFrameCountAsTheFramesAreCounted) {
   EXPECT_TRUE(check_animation(a, 3600));
 }
 
+// [animation] length: exactly fps · length frames, the first at 0 and the last at the shown
+// duration's end; speed derived unless written, then the duration; all three must agree.
+TEST(ResolveLength, GivesExactlyFpsTimesLengthFrames) {
+  for (const double fps : {24.0, 25.0, 30.0, 60.0})
+    for (const double length : {1.0, 2.0, 6.0, 10.0})
+      for (const double duration : {0.3, 2.0, 40.0}) {
+        AnimationOptions a;
+        a.fps = fps;
+        a.length = length;
+        ASSERT_FALSE(resolve_length(a, duration)) << fps << " " << length << " " << duration;
+        ASSERT_FALSE(check_animation(a, duration));
+        EXPECT_EQ(frame_count(shown_duration(a, duration), a.fps, a.speed),
+                  std::llround(fps * length))
+            << fps << " fps, " << length << " s over " << duration << " s";
+        const std::int64_t n = std::llround(fps * length);
+        // The last frame shows the end (to round-off).
+        EXPECT_NEAR(frame_time(n - 1, duration, a.fps, a.speed), duration, 1e-12 * duration);
+        EXPECT_LT(frame_time(n - 2, duration, a.fps, a.speed), duration);
+      }
+  // The teacher: 6 s at 30 fps of a 6 s motion is 180 frames, speed 6 · 30 / 179.
+  AnimationOptions a;
+  a.length = 6;
+  ASSERT_FALSE(resolve_length(a, 6));
+  EXPECT_DOUBLE_EQ(a.speed, 6.0 * 30 / 179);
+  EXPECT_EQ(frame_count(6, a.fps, a.speed), 180);
+}
+
+TEST(ResolveLength, AWrittenSpeedGivesTheDurationAndThreeMustAgree) {
+  AnimationOptions a;
+  a.fps = 10;
+  a.speed = 0.5;
+  a.speed_written = true;
+  a.length = 2;  // 20 frames at t = 0, 0.05, …, 0.95 s
+  ASSERT_FALSE(resolve_length(a, 5));
+  ASSERT_TRUE(a.duration);
+  EXPECT_DOUBLE_EQ(*a.duration, 0.95);
+  EXPECT_TRUE(a.duration_derived);
+  EXPECT_EQ(frame_count(*a.duration, a.fps, a.speed), 20);
+  // Again with another fps (a flag): the derived duration is derived again, not kept.
+  a.fps = 20;
+  ASSERT_FALSE(resolve_length(a, 5));
+  EXPECT_DOUBLE_EQ(*a.duration, 39 * 0.5 / 20);
+  // Too long for the simulation.
+  a.length = 1000;
+  auto p = resolve_length(a, 5);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "length");
+  EXPECT_EQ(p->message,
+            "found length = 1000 s at 20 fps = 20000 frames at speed = 0.5, which shows 499.975 s, "
+            "expected at most [simulation].duration (5 s)");
+  // Duration, speed and length all written: they must agree.
+  AnimationOptions b;
+  b.fps = 10;
+  b.speed = 0.5;
+  b.speed_written = true;
+  b.duration = 1.0;  // 21 frames
+  b.length = 2.1;
+  EXPECT_FALSE(resolve_length(b, 5));
+  b.length = 2;
+  p = resolve_length(b, 5);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->message,
+            "found length = 2 s at 10 fps = 20 frames with speed = 0.5 and duration = 1 s, which "
+            "give 21 frames (2.1 s), expected two of duration, speed and length (the third "
+            "follows) or three that agree");
+}
+
+TEST(ResolveLength, RefusesALengthThatIsNoWholeNumberOfFrames) {
+  AnimationOptions a;
+  a.length = 6.01;
+  auto p = resolve_length(a, 10);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->field, "length");
+  EXPECT_EQ(p->message,
+            "found length = 6.01 s at 30 fps = 180.3 frames, expected a whole number of frames: "
+            "6 s (180 frames) or 6.033333333 s (181 frames)");
+  // The lengths it suggests are taken: within kWholeFrameTolerance of a whole number.
+  a.length = 6.033333333;
+  ASSERT_FALSE(resolve_length(a, 10));
+  EXPECT_EQ(frame_count(10, a.fps, a.speed), 181);
+  a.length = 0.04;  // 1.2 frames
+  p = resolve_length(a, 10);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->message,
+            "found length = 0.04 s at 30 fps = 1.2 frames, expected a whole number of frames: "
+            "0.06666666667 s (2 frames)");
+  a.length = 1.0 / 30;
+  p = resolve_length(a, 10);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->message,
+            "found length = 0.03333333333 s at 30 fps = 1 frame, expected at least 2 frames (the "
+            "first shows t = 0, the last the end), e.g. 0.06666666667 s");
+  // A derived speed out of range: 2 frames over an hour.
+  a.length = 2.0 / 30;
+  p = resolve_length(a, 3600);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->message,
+            "found length = 0.06666666667 s at 30 fps = 2 frames over 3600 s, which needs speed = "
+            "108000, expected 0 < speed <= 1000");
+}
+
 TEST(CheckSampleInterval, BoundsDtAndTheSampleCount) {
   EXPECT_FALSE(check_sample_interval(0.01, 1));
   EXPECT_EQ(check_sample_interval(0, 1), "found 0 s, expected 1e-06 s <= dt <= duration (1 s)");

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "options/animation_options.hpp"
 #include "scene/scene.hpp"
 
 namespace toptrace::scene {
@@ -266,6 +267,39 @@ TEST(RenderAccept, Animation) {
   EXPECT_NEAR(t.rendering.animation.orbit_deg_per_s, -0.1 * kDeg, 1e-12);
   EXPECT_EQ(t.rendering.animation.crf, 51);
   EXPECT_EQ(t.rendering.animation.fps, 240);
+}
+
+// length: exactly fps · length frames over the shown duration (speed derived), or with a speed
+// written, the duration derived from it.
+TEST(RenderAccept, AnimationLength) {
+  const options::AnimationOptions a =
+      parse_render("[animation]\nlength = \"6 s\"\n").rendering.animation;
+  EXPECT_EQ(a.length, 6.0);
+  EXPECT_FALSE(a.speed_written);
+  EXPECT_DOUBLE_EQ(a.speed, 2.0 * 30 / 179);  // the 2 s simulation in 180 frames
+  EXPECT_EQ(options::frame_count(2.0, a.fps, a.speed), 180);
+  const options::AnimationOptions b =
+      parse_render("[animation]\nfps = 10\nspeed = 0.5\nlength = 3\n").rendering.animation;
+  EXPECT_TRUE(b.speed_written);
+  EXPECT_EQ(b.speed, 0.5);
+  ASSERT_TRUE(b.duration);
+  EXPECT_DOUBLE_EQ(*b.duration, 29 * 0.5 / 10);
+  EXPECT_EQ(options::frame_count(*b.duration, b.fps, b.speed), 30);
+  // No length: as before, N = round(fps · duration / speed) + 1.
+  const options::AnimationOptions c = parse_render("[animation]\nfps = 10\n").rendering.animation;
+  EXPECT_FALSE(c.length);
+  EXPECT_EQ(c.speed, 1);
+  EXPECT_EQ(options::frame_count(2.0, c.fps, c.speed), 21);
+}
+
+// com = [0, 0, 0]: the body is drawn about the fixed point (elsewhere 0.55 along z(0)).
+TEST(RenderAccept, ABodyWhoseCentreOfMassIsTheFixedPointIsDrawnAboutIt) {
+  const Scene s =
+      parse_render("", "[body]\ninertia = [1e-3, 2e-3, 3e-3]\nmass = 0.1\ncom = [0, 0, 0]\n");
+  EXPECT_EQ(s.rendering.view.geometry.center_of_mass, glm::dvec3(0.0));
+  const Scene t =
+      parse_render("", "[body]\ninertia = [2e-3, 3e-3, 4e-3]\nmass = 0.1\ncom = [0, 0, 0.02]\n");
+  EXPECT_EQ(t.rendering.view.geometry.center_of_mass, glm::dvec3(0.0, 0.0, 0.55));
 }
 
 TEST(RenderAccept, OutputsInOrder) {

@@ -169,6 +169,16 @@ std::vector<Refusal> render_refusals() {
          {"found 2000, expected 0 < speed <= 1000"}),
       in("too_many_frames", "[animation]\nspeed = 1e-6\n", "speed", "animation.speed",
          {"found fps * duration / speed + 1 = 60000001 frames, expected at most 1000000"}),
+      in("length_not_whole_frames", "[animation]\nlength = \"6.01 s\"\n", "length",
+         "animation.length",
+         {"found length = 6.01 s at 30 fps = 180.3 frames, expected a whole number of frames: "
+          "6 s (180 frames) or 6.033333333 s (181 frames)"}),
+      in("length_zero", "[animation]\nlength = 0\n", "length", "animation.length",
+         {"found 0 s, expected 0 < length <= 36000 s"}),
+      in("length_speed_duration_disagree",
+         "[animation]\nspeed = 1\nduration = 1\nlength = \"2 s\"\n", "length", "animation.length",
+         {"found length = 2 s at 30 fps = 60 frames with speed = 1 and duration = 1 s, which give "
+          "31 frames (1.033333333 s), expected two of duration, speed and length"}),
       in("animation_beyond_simulation", "[animation]\nduration = \"3 s\"\n", "duration = \"3",
          "animation.duration", {"found 3 s, expected 0 < duration <= [simulation].duration (2 s)"}),
       in("orbit_plain_number_is_rad_per_s", "[animation]\norbit = 10\n", "orbit", "animation.orbit",
