@@ -83,7 +83,8 @@ int SweepCommand::run(const SweepFlags& f) {
   const auto say = [&](const std::string& line) {
     if (!f.quiet) std::cerr << line << "\n";
   };
-  const std::vector<sweep::JobOutcome> outcomes = sweep::run_jobs(sweep, dir, jobs, f.quiet, say);
+  const std::vector<sweep::JobOutcome> outcomes =
+      sweep::run_jobs(sweep, dir, jobs, f.quiet, say, f.still);
   int failed = 0, interrupted = 0;
   for (const sweep::JobOutcome& o : outcomes) {
     failed += o.status == sweep::JobOutcome::Status::Failed;

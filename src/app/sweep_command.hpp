@@ -16,6 +16,7 @@ struct SweepFlags {
   bool merge = false;
   std::string shard;
   std::optional<std::string> jobs;  // given (even empty) or not
+  bool still = false;
   bool quiet = false;
 };
 
@@ -36,8 +37,12 @@ struct SweepCommand : Command<SweepFlags, RunsIn::DrawModule> {
     c.add("--merge", &Flags::merge,
           "Gather the job folders into summary.csv and index.html; exit 1 if any job is missing "
           "or failed");
+    c.add("--still", &Flags::still,
+          "A scene without [[output]]: each job also writes the still `render` would (at the end, "
+          "named after the scene); without it such a job writes only result.json");
     c.add("-q,--quiet", &Flags::quiet, "No progress output");
     c.footer =
+        "Each job writes what the scene's [[output]] list names, and result.json.\n"
         "A job whose result.json is there (with its fingerprint) is skipped: resubmit to resume.\n"
         "Examples:\n"
         "  toptrace sweep sweeps/awakened_spins.toml --list\n"

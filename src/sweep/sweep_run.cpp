@@ -16,20 +16,26 @@ namespace {
 namespace fs = std::filesystem;
 
 JobResult run_one(const scene::Sweep& sweep, const fs::path& dir, const scene::SweepJob& job,
-                  bool quiet, bool& interrupted) {
+                  bool quiet, bool still, bool& interrupted) {
   const scene::Scene s = scene::load_scene(sweep.scene, job.variant);
   const fs::path folder = job_folder(dir, job);
   // The pictures: the scene's [[output]] list, as `toptrace render SCENE -o folder` writes it,
   // but confined to the sweep's folder, so a link at the job's folder is refused too; a video is
-  // whole or absent (an interrupted job is not complete, and leaves no part of one).
-  pipeline::RenderPlan plan = pipeline::plan_scene_outputs(s, folder, true, quiet);
+  // whole or absent (an interrupted job is not complete, and leaves no part of one). A scene
+  // without [[output]] gets render's default still only when asked (--still): a job writes what
+  // the scene names, and its numbers.
+  pipeline::RenderPlan plan;
+  if (!s.rendering.outputs.empty() || still)
+    plan = pipeline::plan_scene_outputs(s, folder, true, quiet);
   plan.confine_to(dir);
   if (plan.animation) plan.animation->whole_or_nothing = true;
   JobResult r;
-  const pipeline::AnimationResult a = pipeline::run_plan(s, plan, [&](const std::string& line) {
-    if (!quiet) std::fputs((line + "\n").c_str(), stderr);
-  });
-  interrupted = a.interrupted;
+  if (!plan.stills.empty() || plan.animation || plan.gltf) {
+    const pipeline::AnimationResult a = pipeline::run_plan(s, plan, [&](const std::string& line) {
+      if (!quiet) std::fputs((line + "\n").c_str(), stderr);
+    });
+    interrupted = a.interrupted;
+  }
   for (const pipeline::StillJob& still : plan.stills)
     r.outputs.push_back(still.path.lexically_relative(folder).generic_string());
   if (plan.gltf) r.outputs.push_back(plan.gltf->path.lexically_relative(folder).generic_string());
@@ -91,7 +97,7 @@ bool is_complete(const scene::Sweep& sweep, const fs::path& dir, const scene::Sw
 
 std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const fs::path& dir,
                                  const std::vector<std::size_t>& jobs, bool quiet,
-                                 const std::function<void(const std::string&)>& say) {
+                                 const std::function<void(const std::string&)>& say, bool still) {
   std::vector<JobOutcome> out;
   InterruptGuard guard;
   for (const std::size_t j : jobs) {
@@ -108,7 +114,7 @@ std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const fs::path& dir,
     remove_failure(dir, job);  // only a record this job left
     try {
       bool stopped = false;
-      const JobResult r = run_one(sweep, dir, job, quiet, stopped);
+      const JobResult r = run_one(sweep, dir, job, quiet, still, stopped);
       if (stopped) {  // its video is discarded; the job is not complete
         out.push_back({j, JobOutcome::Status::Interrupted, "interrupted"});
         continue;

@@ -1,6 +1,6 @@
 #pragma once
-// Running a sweep's jobs, each into its own folder: the scene's outputs as `toptrace render`
-// writes them (the same code), then result.json. A job whose result.json is there with its
+// Running a sweep's jobs, each into its own folder: the scene's [[output]] list as `toptrace
+// render` writes it (the same code), then result.json. A job whose result.json is there with its
 // fingerprint is skipped, so a resubmitted array resumes; one that fails leaves failed.json and
 // the others go on.
 #include <filesystem>
@@ -20,10 +20,14 @@ struct JobOutcome {
   std::string message;  // what was written, or why it failed
 };
 
-// Runs `jobs` (indices into sweep.jobs) into `dir`; `say` gets a line per job.
+// Runs `jobs` (indices into sweep.jobs) into `dir`; `say` gets a line per job. Each job writes
+// the scene's [[output]] list and result.json; a scene without [[output]] writes no picture
+// unless `still` (sweep --still): then the still `render` writes for it (at the end, named after
+// the scene).
 std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const std::filesystem::path& dir,
                                  const std::vector<std::size_t>& jobs, bool quiet,
-                                 const std::function<void(const std::string&)>& say);
+                                 const std::function<void(const std::string&)>& say,
+                                 bool still = false);
 
 // The job's folder, result file and failure file in `dir`.
 std::filesystem::path job_folder(const std::filesystem::path& dir, const scene::SweepJob& job);

@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "subprocess.hpp"
 
@@ -32,6 +35,33 @@ TEST(SweepCommand, ListsOneJobALine) {
             "1 job-0001 initial.psi_dot = \"10 rev/s\"\n"
             "2 job-0002 initial.psi_dot = \"20 rev/s\"\n"
             "3 job-0003 initial.psi_dot = \"26 rev/s\"\n");
+}
+
+// A scene without [[output]]: each job writes result.json and nothing unasked (no 1280x720
+// still); --still asks for the still `render` would write, named after the scene.
+TEST(SweepCommand, AJobWritesOnlyWhatTheSceneNamesOrStill) {
+  TempDir dir("sweep-no-outputs");
+  std::ifstream in(kSweepInputs / "small_scene.toml");
+  std::string scene{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  scene = scene.substr(0, scene.find("[[output]]"));
+  dir.write("plain.toml", scene);
+  const std::string sweep =
+      dir.write(
+             "sweep.toml",
+             "scene = \"plain.toml\"\n[vary]\n\"initial.psi_dot\" = [\"10 rev/s\", \"20 rev/s\"]\n")
+          .string();
+  RunResult r = run_toptrace("sweep " + sweep + " -o " + (dir / "a").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* job : {"job-0000", "job-0001"})
+    EXPECT_EQ(TempDir::entries_of(dir / "a" / job), std::vector<std::string>{"result.json"}) << job;
+  r = run_toptrace("sweep " + sweep + " -o " + (dir / "b").string() + " --still -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* job : {"job-0000", "job-0001"})
+    EXPECT_EQ(TempDir::entries_of(dir / "b" / job),
+              (std::vector<std::string>{"plain.png", "result.json"}))
+        << job;
+  r = run_toptrace("sweep --help");
+  EXPECT_NE(r.out.find("--still"), std::string::npos) << r.out;
 }
 
 TEST(SweepCommand, AShardThenMergeNamesTheRestAndJobsCompletesIt) {
