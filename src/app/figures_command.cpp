@@ -27,9 +27,9 @@ int FiguresCommand::run(const FiguresFlags& f) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (r.interrupted) {
     std::cerr << fmt::format(
-        "figures: interrupted by {} after {} figures; the {} files written are complete, "
-        "index.html was not written\n",
-        interrupt_signal_name(), r.figures.size(), r.files.size());
+        "figures: interrupted by {} after {} figures; nothing in {} was changed (a set goes "
+        "into place whole or not at all), index.html was not written\n",
+        interrupt_signal_name(), r.figures.size(), f.output_dir);
     return kExitInterrupted;
   }
   std::cerr << fmt::format("figures: wrote {} files into {} in {:.1f} s; open {}/index.html\n",

@@ -26,6 +26,7 @@ add_library(toptrace_figures STATIC
   equivalence_file.cpp
   page.cpp
   figure_set.cpp
+  set_folder.cpp
   figure_picture.cpp
   figure_kinds.cpp
   observable_figure.cpp

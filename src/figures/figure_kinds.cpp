@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "figures/equivalence_file.hpp"
+#include "figures/motion_viewer.hpp"
 #include "figures/observable_figure.hpp"
 #include "figures/panels_3d.hpp"
 #include "figures/plots_2d.hpp"
@@ -49,18 +50,44 @@ FigureRecord make_video_figure(const FigureInput& in, const fs::path& dir,
   return make_video(in, dir, context.quiet, context.interrupted);
 }
 
+// The files of each kind, as its make() names them: NAME and the extensions.
+std::vector<std::string> panels_files(const FigureInput& in) {
+  return {in.def().name + ".png", in.def().name + ".csv"};
+}
+
+std::vector<std::string> plot_files(const FigureInput& in) {
+  std::vector<std::string> files;
+  for (plot::Format format : kPlotFormats) files.push_back(in.def().name + plot::extension(format));
+  files.push_back(in.def().name + ".csv");
+  return files;
+}
+
+std::vector<std::string> video_files(const FigureInput& in) {
+  std::vector<std::string> files = {in.def().name + ".mp4"};
+  for (std::string& file : motion_view_files(in.def().name)) files.push_back(std::move(file));
+  return files;
+}
+
+std::vector<std::string> equivalence_files(const FigureInput& in) {
+  return {in.def().name + ".json"};
+}
+
 constexpr std::array<FigureKindDrawer, scene::kFigureKindCount> kDrawers = {{
-    {FigureKind::BodyDiagram, make_plain<make_3d_panels>, panels_picture, PageRole::Picture, ""},
-    {FigureKind::TracePanels, make_plain<make_3d_panels>, panels_picture, PageRole::Picture, ""},
-    {FigureKind::Potential, make_plain<make_potential>, plot_picture<potential_plot>,
+    {FigureKind::BodyDiagram, make_plain<make_3d_panels>, panels_files, panels_picture,
      PageRole::Picture, ""},
-    {FigureKind::Frequency, make_plain<make_frequency>, plot_picture<frequency_plot>,
+    {FigureKind::TracePanels, make_plain<make_3d_panels>, panels_files, panels_picture,
      PageRole::Picture, ""},
-    {FigureKind::Video, make_video_figure, nullptr, PageRole::Video, ""},
-    {FigureKind::Equivalence, make_plain<make_equivalence>, nullptr, PageRole::Data,
-     "The textbook Lagrangian (ss7.1): one motion, three ways"},
-    {FigureKind::Series, make_plain<make_series>, plot_picture<series_plot>, PageRole::Picture, ""},
-    {FigureKind::Phase, make_plain<make_phase>, plot_picture<phase_plot>, PageRole::Picture, ""},
+    {FigureKind::Potential, make_plain<make_potential>, plot_files, plot_picture<potential_plot>,
+     PageRole::Picture, ""},
+    {FigureKind::Frequency, make_plain<make_frequency>, plot_files, plot_picture<frequency_plot>,
+     PageRole::Picture, ""},
+    {FigureKind::Video, make_video_figure, video_files, nullptr, PageRole::Video, ""},
+    {FigureKind::Equivalence, make_plain<make_equivalence>, equivalence_files, nullptr,
+     PageRole::Data, "The textbook Lagrangian (ss7.1): one motion, three ways"},
+    {FigureKind::Series, make_plain<make_series>, plot_files, plot_picture<series_plot>,
+     PageRole::Picture, ""},
+    {FigureKind::Phase, make_plain<make_phase>, plot_files, plot_picture<phase_plot>,
+     PageRole::Picture, ""},
 }};
 
 // (Not `make != nullptr` too: under -fsanitize=undefined GCC does not fold a function's address

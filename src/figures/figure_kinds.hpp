@@ -5,7 +5,9 @@
 // add a kind: docs/figure-kinds.md.
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "figures/figure_input.hpp"
 #include "figures/figure_record.hpp"
@@ -27,6 +29,10 @@ struct FigureKindDrawer {
   // Writes the figure's files into `dir` and returns what it made.
   FigureRecord (*make)(const FigureInput& in, const std::filesystem::path& dir,
                        FigureMakeContext& context);
+  // The names of the files make() writes (its record's `files`, in that order), known before
+  // anything is drawn: the figure set plans its folder with them (make_figure_set refuses a set
+  // whose drawer wrote others).
+  std::vector<std::string> (*files)(const FigureInput& in);
   // The figure as one picture `width_px` wide, for the golden library; nullptr: not a picture.
   std::optional<Image> (*picture)(const FigureInput& in, int width_px);
   PageRole role;

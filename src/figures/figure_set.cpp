@@ -14,15 +14,14 @@
 #include "figures/figure_kinds.hpp"
 #include "figures/motion_viewer.hpp"
 #include "figures/page.hpp"
+#include "figures/set_folder.hpp"
 #include "figures/table1_text.hpp"
 #include "physics/drift_json.hpp"
 #include "physics/table1.hpp"
 #include "scene/figure_set_file.hpp"
 #include "util/atomic_file.hpp"
-#include "util/confined_dir.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
-#include "util/json_input.hpp"
 
 namespace toptrace::figures {
 namespace {
@@ -63,34 +62,6 @@ std::vector<FigureInput> read_all(const fs::path& scenes_dir, const scene::Figur
     throw InputError(message);
   }
   return inputs;
-}
-
-// Makes the folder and proves it takes a file, before any work.
-void require_writable(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw InputError(dir.string() + ": cannot create the output folder (" + ec.message() + ")");
-  write_file_atomically(
-      dir / ".toptrace-write-check", [](std::ostream& out) { out << "ok\n"; }, "output folder");
-  fs::remove(dir / ".toptrace-write-check", ec);
-}
-
-// The page and the manifest of an earlier set go first (the page first), so that a set that
-// does not complete leaves no page linking a file this run replaced or never wrote. They are
-// removed only when figures.json reads as a figure set's manifest: then both are the set's own.
-void remove_previous_page(const fs::path& dir) {
-  if (!confined_file_exists(dir, "figures.json")) return;
-  try {
-    const JsonInput manifest(
-        read_confined_file(dir, "figures.json", dir / "figures.json", std::size_t{64} << 20),
-        (dir / "figures.json").string());
-    manifest.array(manifest.root(), "figures", "", 10000);
-  } catch (const InputError&) {
-    return;  // not a figure set's: left alone, replaced only when the set is whole
-  }
-  remove_confined_file(dir, "index.html");
-  remove_confined_file(dir, "figures.json");
 }
 
 nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures,
@@ -178,24 +149,32 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     return figure_kind_drawer(in.def().kind).role == PageRole::Video;
   });
   if (videos) check_viewer_library();  // the page's 3D views: before any work
-  require_writable(o.out_dir);
-  InterruptGuard guard;
-  remove_previous_page(o.out_dir);
-  FigureSetResult result;
-  auto note = [&](const std::string& line) {
-    if (!o.quiet) std::cerr << line << "\n";
-  };
-  // Videos last: they take most of the time, and an interrupt then still leaves every figure.
+  // Videos last: they take most of the time.
   std::vector<const FigureInput*> order;
   for (const FigureInput& in : inputs) order.push_back(&in);
   std::stable_partition(order.begin(), order.end(), [](const FigureInput* in) {
     return figure_kind_drawer(in->def().kind).role != PageRole::Video;
   });
+  // Every file the set writes, known before anything is drawn: its folder refuses the user's.
+  std::vector<std::string> planned;
+  for (const FigureInput* in : order)
+    for (std::string& file : figure_kind_drawer(in->def().kind).files(*in))
+      planned.push_back(std::move(file));
+  if (videos)
+    for (std::string& file : viewer_script_files()) planned.push_back(std::move(file));
+  if (set.table1) planned.insert(planned.end(), {"table1.md", "table1.csv", "table1.json"});
+  planned.insert(planned.end(), {"figures.json", "index.html"});
+  SetFolder folder(o.out_dir, planned, {kViewerLibraryFolder});
+  const fs::path stage = folder.stage();
+  FigureSetResult result;
+  auto note = [&](const std::string& line) {
+    if (!o.quiet) std::cerr << line << "\n";
+  };
   for (const FigureInput* in : order) {
     if (interrupted()) break;
     const auto t0 = Clock::now();
     FigureMakeContext context{.quiet = o.quiet};
-    FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, o.out_dir, context);
+    FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, stage, context);
     const bool stopped = context.interrupted;
     r.label = in->caption.label;
     r.caption = in->caption.caption;
@@ -208,12 +187,15 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     result.figures.push_back(std::move(r));
     if (stopped) break;
   }
-  if (interrupted()) {
+  // Interrupted: nothing goes into place, the folder stays as it was (the staging folder goes).
+  const auto stop = [&]() {
     result.interrupted = true;
     return result;
-  }
+  };
+  if (interrupted()) return stop();
   if (videos) {
-    const std::vector<std::string> scripts = write_viewer_scripts(o.out_dir);
+    const std::vector<std::string> scripts =
+        write_viewer_scripts(stage, folder.stage(kViewerLibraryFolder));
     result.files.insert(result.files.end(), scripts.begin(), scripts.end());
     note(fmt::format("figures: {}", fmt::join(scripts, ", ")));
   }
@@ -232,14 +214,13 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
                          figure_set_page(result.figures, table1, {set, folder_text(o.scenes_dir)}));
   std::vector<std::string> names;
   for (const auto& [file, text] : set_files) {
-    if (interrupted()) {  // the page and the manifest only for a whole set
-      result.interrupted = true;
-      return result;
-    }
-    write_file_atomically(o.out_dir / file, o.out_dir, [&](std::ostream& out) { out << text; });
+    if (interrupted()) return stop();
+    write_file_atomically(stage / file, stage, [&](std::ostream& out) { out << text; });
     result.files.push_back(file);
     names.push_back(file);
   }
+  if (interrupted()) return stop();
+  folder.commit(result.files);  // the whole set into place, or nothing
   note(fmt::format("figures: {}", fmt::join(names, ", ")));
   return result;
 }

@@ -20,11 +20,13 @@ struct FigureSetOptions {
 struct FigureSetResult {
   std::vector<FigureRecord> figures;
   std::vector<std::string> files;  // everything written, relative to out_dir
-  bool interrupted = false;        // SIGINT/SIGTERM: the files so far are complete; no page
+  bool interrupted = false;        // SIGINT/SIGTERM: nothing was put into out_dir
 };
 
 // Every scene is read and validated before anything is written (InputError naming each file
-// refused), and the folder is made and checked writable before any work (InputError).
+// refused); the folder is made, every path of the set checked not to hold a file of the user's
+// (InputError naming each) and the folder proved writable before any work (set_folder.hpp). The
+// set goes into place whole: a set that fails or is interrupted leaves out_dir as it was.
 FigureSetResult make_figure_set(const FigureSetOptions& options);
 
 // The scene files of the set (every *.toml but figures.toml), sorted; InputError when the folder

@@ -28,16 +28,16 @@ using json = nlohmann::ordered_json;
 // Debian's libjs-three (r111): the classic-script builds, which run from file://.
 struct LibraryFile {
   const char* installed;
-  const char* copy;  // relative to the set's folder
+  const char* copy;  // in the set's three/
 };
 constexpr std::array kThreeFiles = {
-    LibraryFile{"/usr/share/javascript/three/three.min.js", "three/three.min.js"},
-    LibraryFile{"/usr/share/javascript/three/examples/js/loaders/GLTFLoader.js",
-                "three/GLTFLoader.js"},
+    LibraryFile{"/usr/share/javascript/three/three.min.js", "three.min.js"},
+    LibraryFile{"/usr/share/javascript/three/examples/js/loaders/GLTFLoader.js", "GLTFLoader.js"},
     LibraryFile{"/usr/share/javascript/three/examples/js/controls/OrbitControls.js",
-                "three/OrbitControls.js"},
-    LibraryFile{"/usr/share/doc/libjs-three/copyright", "three/LICENSE"},  // MIT, with authors
+                "OrbitControls.js"},
+    LibraryFile{"/usr/share/doc/libjs-three/copyright", "LICENSE"},  // MIT, with authors
 };
+constexpr const char* kViewerScriptFile = "viewer.js";
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
   std::string text(4 * ((bytes.size() + 2) / 3) + 1, '\0');
@@ -120,10 +120,15 @@ std::string read_installed(const char* path) {
 
 }  // namespace
 
+std::vector<std::string> motion_view_files(const std::string& name) {
+  return {name + ".glb", name + ".viewer.js"};
+}
+
 std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& renderer,
                                            const std::string& name, const fs::path& dir,
                                            std::string& summary) {
-  const std::string glb_file = name + ".glb", script_file = name + ".viewer.js";
+  const std::vector<std::string> files = motion_view_files(name);
+  const std::string &glb_file = files[0], &script_file = files[1];
   const gltf::Glb glb = renderer.gltf({dir / glb_file, dir});
   summary = gltf::describe(glb.stats);
   const json data = view_data(renderer.scene(), renderer.trajectory(), glb.bytes);
@@ -134,7 +139,7 @@ std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& render
                              "window.toptraceModels[" +
                              json(name).dump() + "] = " + data.dump() + ";\n",
                          dir);
-  return {glb_file, script_file};
+  return files;
 }
 
 void check_viewer_library() {
@@ -145,15 +150,19 @@ void check_viewer_library() {
                          "install the Debian package libjs-three");
 }
 
-std::vector<std::string> write_viewer_scripts(const fs::path& dir) {
+std::vector<std::string> viewer_script_files() {
   std::vector<std::string> files;
-  for (const LibraryFile& f : kThreeFiles) {
-    write_bytes_atomically(dir / f.copy, read_installed(f.installed), dir);
-    files.push_back(f.copy);
-  }
-  write_bytes_atomically(dir / "viewer.js", viewer_script(), dir);
-  files.push_back("viewer.js");
+  for (const LibraryFile& f : kThreeFiles)
+    files.push_back(std::string(kViewerLibraryFolder) + "/" + f.copy);
+  files.push_back(kViewerScriptFile);
   return files;
+}
+
+std::vector<std::string> write_viewer_scripts(const fs::path& dir, const fs::path& library_dir) {
+  for (const LibraryFile& f : kThreeFiles)
+    write_bytes_atomically(library_dir / f.copy, read_installed(f.installed), library_dir);
+  write_bytes_atomically(dir / kViewerScriptFile, viewer_script(), dir);
+  return viewer_script_files();
 }
 
 }  // namespace toptrace::figures

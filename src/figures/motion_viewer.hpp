@@ -13,6 +13,9 @@ class SceneRenderer;
 
 namespace toptrace::figures {
 
+// The names write_motion_view writes: NAME.glb, NAME.viewer.js.
+std::vector<std::string> motion_view_files(const std::string& name);
+
 // Writes NAME.glb and NAME.viewer.js into `dir` (each whole or not at all); returns their names
 // and, in `summary`, what the glTF holds (gltf::describe).
 std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& renderer,
@@ -23,8 +26,17 @@ std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& render
 // view needs is not installed. Checked before a figure set does any work.
 void check_viewer_library();
 
-// Copies three.js into dir/three/ (three.min.js, GLTFLoader.js, OrbitControls.js and its
-// licence as LICENSE) and writes dir/viewer.js; returns the files' names, relative to `dir`.
-std::vector<std::string> write_viewer_scripts(const std::filesystem::path& dir);
+// The folder of the set that holds the copy of three.js.
+inline constexpr const char* kViewerLibraryFolder = "three";
+
+// The names write_viewer_scripts writes, relative to the set's folder, in its order:
+// three/three.min.js, three/GLTFLoader.js, three/OrbitControls.js, three/LICENSE, viewer.js.
+std::vector<std::string> viewer_script_files();
+
+// Copies three.js into `library_dir` (the set's three/: three.min.js, GLTFLoader.js,
+// OrbitControls.js and its licence as LICENSE) and writes dir/viewer.js, each confined to its
+// folder; returns viewer_script_files().
+std::vector<std::string> write_viewer_scripts(const std::filesystem::path& dir,
+                                              const std::filesystem::path& library_dir);
 
 }  // namespace toptrace::figures

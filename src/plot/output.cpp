@@ -80,6 +80,13 @@ std::string bytes_of(const Figure& figure, const Layout& layout, Format format,
   return {};
 }
 
+void check_options(const WriteOptions& options) {
+  require_input(std::isfinite(options.dpi) && options.dpi >= 10 && options.dpi <= 2400,
+                "plot: dpi " + std::to_string(options.dpi) + " is out of range [10, 2400]");
+}
+
+}  // namespace
+
 const char* extension(Format format) {
   switch (format) {
     case Format::Png:
@@ -91,13 +98,6 @@ const char* extension(Format format) {
   }
   return "";
 }
-
-void check_options(const WriteOptions& options) {
-  require_input(std::isfinite(options.dpi) && options.dpi >= 10 && options.dpi <= 2400,
-                "plot: dpi " + std::to_string(options.dpi) + " is out of range [10, 2400]");
-}
-
-}  // namespace
 
 std::vector<std::filesystem::path> write_figure(const Figure& figure,
                                                 const std::filesystem::path& stem,

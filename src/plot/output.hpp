@@ -27,6 +27,9 @@ struct WriteOptions {
   std::filesystem::path confined_to = {};
 };
 
+// The extension write_figure appends to the stem for `format`: ".png", ".pdf", ".svg".
+const char* extension(Format format);
+
 // Writes STEM.png, STEM.pdf and/or STEM.svg (the extension is appended to the stem), each
 // atomically: a temporary file beside it, renamed when complete. InputError for an invalid
 // figure or when a file cannot be created (the message names the path; nothing is left at it);

@@ -27,9 +27,10 @@ std::optional<std::string> name_problem(const std::string& name) {
 
 }  // namespace
 
-FileRecord::FileRecord(std::filesystem::path root, std::filesystem::path folder)
-    : root_(root_of(root, folder)), folder_(std::move(folder)) {
-  const std::filesystem::path file = folder_ / kFileName;
+FileRecord::FileRecord(std::filesystem::path root, std::filesystem::path folder,
+                       std::string file_name)
+    : root_(root_of(root, folder)), folder_(std::move(folder)), file_name_(std::move(file_name)) {
+  const std::filesystem::path file = folder_ / file_name_;
   const std::filesystem::path relative = file.lexically_relative(root_);
   if (!confined_file_exists(root_, relative)) return;
   const JsonInput in(read_confined_file(root_, relative, file, kMaxRecordBytes), file.string());
@@ -61,7 +62,7 @@ void FileRecord::save() const {
   const nlohmann::json json = {
       {"written_by", "toptrace: the files it wrote into this folder under names of its own"},
       {"files", files}};
-  write_file_atomically(folder_ / kFileName, root_,
+  write_file_atomically(folder_ / file_name_, root_,
                         [&](std::ostream& out) { out << json.dump(1) << "\n"; });
 }
 

@@ -18,8 +18,11 @@ class FileRecord {
 
   // The record of `folder`, which lies inside the output folder `root` (or is it: confined, no
   // link inside root followed; `root` empty: the folder as given). No record file: an empty
-  // record. InputError naming the file and key when the file is not a record.
-  FileRecord(std::filesystem::path root, std::filesystem::path folder);
+  // record. InputError naming the file and key when the file is not a record. `file_name`: the
+  // record's own name in the folder (a command whose files must not mix with another's record,
+  // as a figure set's, names its own).
+  FileRecord(std::filesystem::path root, std::filesystem::path folder,
+             std::string file_name = kFileName);
 
   bool holds(const std::string& name) const { return names_.count(name) > 0; }
   const std::set<std::string>& names() const { return names_; }
@@ -33,10 +36,12 @@ class FileRecord {
   void save() const;
 
   const std::filesystem::path& folder() const { return folder_; }
+  const std::string& file_name() const { return file_name_; }
 
  private:
   std::filesystem::path root_;
   std::filesystem::path folder_;
+  std::string file_name_;
   std::set<std::string> names_;
 };
 

@@ -10,6 +10,7 @@ toptrace_add_test(app_tests
     render_command_test.cpp
     hash_command_test.cpp
     figures_command_test.cpp
+    figures_folder_safety_test.cpp
     hash_library_command_test.cpp
     sweep_command_test.cpp
     sweep_slurm_test.cpp

@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "media/png.hpp"
 #include "subprocess.hpp"
 
 namespace toptrace::app {
@@ -134,17 +133,21 @@ TEST(FiguresCommand, AnEmptyScenesFolderIsBadInput) {
 
 // SIGINT or SIGTERM mid-figure-set: exit 130, the files written so far complete (every PNG
 // decodes), no temporary file, and no index.html (the page of a set that is not whole).
-TEST(FiguresCommand, InterruptKeepsCompleteFilesAndWritesNoPage) {
+// SIGINT/SIGTERM once the set is under way (its first figure drawn, in the staging folder): exit
+// 130, and the folder as it was, here holding a file of the user's: a set is whole or absent.
+TEST(FiguresCommand, InterruptLeavesTheFolderAsItWas) {
   for (const char* signal : {"INT", "TERM"}) {
     const TempDir dir(std::string("figures_interrupt_") + signal);
     const fs::path out = dir / "paper", code = dir / "code";
+    fs::create_directories(out);
+    std::ofstream(out / "notes.txt") << "the user's";
     // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
     std::string cmd = "(cd ";
     cmd += TOPTRACE_SOURCE_DIR;
     cmd += " && ";
     cmd += TOPTRACE_BIN;
     cmd += " figures -o " + out.string() + " --quiet 2>" + (dir / "err").string();
-    // Signal once the first figure file is in place (the set is under way), at most after 60 s.
+    // Signal once the first figure file is drawn (the set is under way), at most after 60 s.
     cmd += " & pid=$!; for i in $(seq 600); do [ -n \"$(find " + out.string();
     cmd += " -name '*.png' 2>/dev/null)\" ] && break; sleep 0.1; done; kill -";
     cmd += signal;
@@ -154,16 +157,13 @@ TEST(FiguresCommand, InterruptKeepsCompleteFilesAndWritesNoPage) {
     const std::string err = read_file(dir / "err");
     EXPECT_NE(err.find(std::string("figures: interrupted by SIG") + signal), std::string::npos)
         << err;
+    EXPECT_NE(err.find("nothing in " + out.string() + " was changed"), std::string::npos) << err;
     EXPECT_NE(err.find("index.html was not written"), std::string::npos) << err;
-    EXPECT_FALSE(fs::exists(out / "index.html"));
-    EXPECT_FALSE(has_temp_files(out));
-    int pngs = 0;
+    std::vector<std::string> listing;
     for (const auto& e : fs::recursive_directory_iterator(out))
-      if (e.path().extension() == ".png") {
-        ++pngs;
-        EXPECT_NO_THROW(media::read_png(e.path())) << e.path();
-      }
-    EXPECT_GT(pngs, 0);
+      listing.push_back(e.path().lexically_relative(out).string());
+    EXPECT_EQ(listing, std::vector<std::string>{"notes.txt"});
+    EXPECT_EQ(read_file(out / "notes.txt"), "the user's");
   }
 }
 

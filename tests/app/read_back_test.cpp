@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -140,9 +141,10 @@ std::pair<std::string, std::string> sigterm_once_written(const TempDir& dir,
   const std::string cmd = "cd " + toptrace::testing::shell_quoted(kSourceDir) + " && ('" +
                           std::string(TOPTRACE_BIN) + "' " + args + " 2>" +
                           toptrace::testing::shell_quoted(dir / "err") +
-                          " & pid=$!; for i in $(seq 600); do ls " +
-                          toptrace::testing::shell_quoted(folder) + " | grep -q '" + temp +
-                          "' && break; sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? >" +
+                          " & pid=$!; for i in $(seq 600); do find " +
+                          toptrace::testing::shell_quoted(folder) + " -name '*" + temp +
+                          "*' 2>/dev/null | grep -q . && break; sleep 0.05; done; kill -TERM $pid; "
+                          "wait $pid; echo $? >" +
                           toptrace::testing::shell_quoted(dir / "code") + ")";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   return {read_file(dir / "code"), read_file(dir / "err")};
@@ -185,7 +187,7 @@ TEST(ReadBack, AFigureNamedLikeTheSetsOwnFilesOrTooLongIsRefusedBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesNoPage) {
+TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesTheEarlierSetAsItWas) {
   const TempDir dir("readback-figures-rerun");
   fs::create_directories(dir / "scenes");
   fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml",
@@ -201,15 +203,21 @@ TEST(ReadBack, AnInterruptedRerunOfAFigureSetLeavesNoPage) {
                            " -o " + toptrace::testing::shell_quoted(dir / "out") + " --quiet";
   ASSERT_EQ(run_toptrace(args).exit_code, 0);
   ASSERT_TRUE(fs::exists(dir / "out" / "index.html"));
-  const std::string whole = read_file(dir / "out" / "sleeping.mp4");
+  std::map<std::string, std::string> earlier;  // every file of the earlier set, with its bytes
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out"))
+    earlier[e.path().lexically_relative(dir / "out").string()] =
+        e.is_regular_file() ? read_file(e.path()) : "(folder)";
   // Again, with SIGTERM once the video is being encoded (its temporary file is there).
   const auto [code, err] = sigterm_once_written(dir, args, dir / "out", "sleeping.mp4.tmp-");
   EXPECT_EQ(code, "130\n") << err;
-  EXPECT_FALSE(fs::exists(dir / "out" / "index.html")) << "a page of a set that is not whole";
-  EXPECT_FALSE(fs::exists(dir / "out" / "figures.json"));
+  EXPECT_TRUE(contains(err, "nothing in " + (dir / "out").string() + " was changed")) << err;
+  // The earlier set, its page and its video as they were: a set goes into place whole or not.
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out"))
+    after[e.path().lexically_relative(dir / "out").string()] =
+        e.is_regular_file() ? read_file(e.path()) : "(folder)";
+  EXPECT_TRUE(after == earlier) << "the folder changed";
   EXPECT_FALSE(has_temp_files(dir / "out"));
-  // The video is the earlier whole one: not cut short by the interrupt.
-  EXPECT_EQ(read_file(dir / "out" / "sleeping.mp4"), whole);
 }
 
 TEST(ReadBack, TheReportFolderMustNotBeTheCheckedOneNorHoldTheUsersFiles) {

@@ -9,6 +9,7 @@
 // is whole. The scenes are 64x48 and a few frames, so that each test takes a few seconds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "subprocess.hpp"
@@ -105,7 +107,7 @@ void expect_whole_files(const fs::path& out, const Files& whole, const Files& be
   EXPECT_FALSE(has_temp_files(out));
   for (const auto& [name, bytes] : snapshot(out)) {
     const std::string file = fs::path(name).filename().string();
-    if (file == ".toptrace-files") {  // a record: whatever it lists, it is whole JSON
+    if (file == ".toptrace-files" || file == ".toptrace-figures") {  // a record: whole JSON
       EXPECT_TRUE(nlohmann::json::accept(bytes)) << name;
       continue;
     }
@@ -337,6 +339,116 @@ TEST(WriteFaults, AFigureSet) {
   const Case figures{"figures --scenes " + toptrace::testing::shell_quoted(dir / "scenes") +
                      " -o " + toptrace::testing::shell_quoted(dir / "out") + " --quiet"};
   expect_whole_after_faults(dir, figures);
+}
+
+// Every entry under `dir` (files, folders, links), by path relative to it.
+std::vector<std::string> entries_under(const fs::path& dir) {
+  std::vector<std::string> entries;
+  if (!fs::exists(dir)) return entries;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    entries.push_back(e.path().lexically_relative(dir).string());
+  std::sort(entries.begin(), entries.end());
+  return entries;
+}
+
+// A figure set of one plot figure and, with `video`, a tiny video (0.4 s at 10 fps, 64x48: its
+// MP4, glTF, NAME.viewer.js, viewer.js and three/) in `dir`/NAME.
+fs::path figure_set_scenes(const TempDir& dir, const std::string& name, bool video) {
+  const fs::path scenes = dir / name;
+  fs::create_directories(scenes);
+  fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml", scenes / "fig-frequency-a.toml");
+  if (video) {
+    std::string text = read_file(kSourceDir / "scenes/paper/video-sleeping.toml");
+    for (const auto& [from, to] :
+         {std::pair{"duration = 10.0", "duration = 0.4"},
+          std::pair{"size = \"1280x720\"", "size = \"64x48\""}, std::pair{"fps = 60", "fps = 10"}})
+      text.replace(text.find(from), std::string(from).size(), to);
+    std::ofstream(scenes / "video-sleeping.toml") << text;
+  }
+  return scenes;
+}
+
+bool is_record(const std::string& path) {
+  return fs::path(path).filename() == ".toptrace-figures";
+}
+
+// `figures` into `out` as it is now (the user's files, an earlier set, or no folder at all), with
+// every write failing (ENOSPC from there on, EIO once) and SIGINT at the first write, SIGTERM at
+// the middle one: a set is whole or absent. Refused, failed or stopped (exit 1 with the reason,
+// 130): the folder exactly as it was, every entry and every byte, no staging folder, no
+// temporary file, no folder made. Completed (a signal at the last writes; a failure when the
+// record's last update, after the set is in place, fails: the earlier set's files it no longer
+// writes then stay, still recorded): exit 0, the faultless run's files.
+void expect_figure_set_whole_or_absent(const TempDir& dir, const std::string& args) {
+  const fs::path out = dir / "out";
+  const bool absent = !fs::exists(out);
+  const Files before = snapshot(out);
+  const std::vector<std::string> entries_before = entries_under(out);
+  const Run ref = run_failing(dir.path(), out, args, 0, Fault::Enospc);
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  ASSERT_GT(ref.writes, 0) << "the shim saw no write (not preloaded?)";
+  const Files whole = snapshot(out);
+  std::printf("%ld writes: %s\n", ref.writes, args.c_str());
+  std::vector<Injection> plan = failures(ref.writes);
+  for (const Injection& i : signals(ref.writes)) plan.push_back(i);
+  for (const Injection& i : plan) {
+    const std::string reason = reason_of(i.fault);
+    SCOPED_TRACE(args + ": " + reason + " at write " + std::to_string(i.at) + " of " +
+                 std::to_string(ref.writes));
+    if (absent)
+      fs::remove_all(out);
+    else
+      restore(out, before);
+    ASSERT_EQ(entries_under(out), entries_before);
+    const Run r = run_failing(dir.path(), out, args, i.at, i.fault);
+    if (r.exit_code == 0) {
+      const Files now = snapshot(out);
+      for (const auto& [name, bytes] : whole)
+        if (!is_record(name)) {
+          EXPECT_TRUE(now.count(name) && now.at(name) == bytes) << name;
+        }
+      for (const auto& [name, bytes] : now)
+        if (!whole.count(name)) {
+          EXPECT_TRUE(before.count(name) && before.at(name) == bytes) << name;
+        }
+      EXPECT_FALSE(has_temp_files(out));
+      continue;
+    }
+    const bool signalled = i.fault == Fault::Sigterm || i.fault == Fault::Sigint;
+    EXPECT_EQ(r.exit_code, signalled ? 130 : 1) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    EXPECT_EQ(entries_under(out), entries_before);
+    EXPECT_TRUE(snapshot(out) == before) << "a file changed";
+    EXPECT_EQ(fs::exists(out), !absent);
+  }
+  if (absent)
+    fs::remove_all(out);
+  else
+    restore(out, before);
+}
+
+// The set into a folder holding the user's files, at none of its paths (at one: refused before
+// any write, figures_folder_safety_test.cpp); then over the set before it, with the user's files
+// beside it, the new set dropping the video (its files and three/ are the earlier set's to
+// remove); and into a folder that is not there yet.
+TEST(WriteFaults, AFigureSetIntoAFolderHoldingTheUsersFiles) {
+  const TempDir dir("faults-figures-users");
+  const fs::path with_video = figure_set_scenes(dir, "scenes", true);
+  const fs::path without = figure_set_scenes(dir, "scenes-no-video", false);
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "three");
+  std::ofstream(out / "notes.txt") << "the user's notes";
+  std::ofstream(out / ".toptrace-write-check") << "the user's, named like the old write probe";
+  std::ofstream(out / "three" / "mine.js") << "the user's script";
+  const auto figures = [&](const fs::path& scenes) {
+    return "figures --scenes " + toptrace::testing::shell_quoted(scenes) + " -o " +
+           toptrace::testing::shell_quoted(out) + " --quiet";
+  };
+  expect_figure_set_whole_or_absent(dir, figures(with_video));
+  ASSERT_EQ(run_toptrace(figures(with_video)).exit_code, 0);  // the earlier set
+  expect_figure_set_whole_or_absent(dir, figures(without));
+  fs::remove_all(out);
+  expect_figure_set_whole_or_absent(dir, figures(without));
 }
 
 }  // namespace
