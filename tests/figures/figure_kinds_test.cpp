@@ -38,6 +38,7 @@ TEST(FigureKinds, EveryKindNamedInSceneHasItsDrawer) {
   for (const scene::FigureKindSpec& spec : scene::figure_kind_specs()) {
     EXPECT_EQ(figure_kind_drawer(spec.kind).kind, spec.kind) << spec.name;
     EXPECT_NE(figure_kind_drawer(spec.kind).make, nullptr) << spec.name << ": no way to draw it";
+    EXPECT_NE(figure_kind_drawer(spec.kind).files, nullptr) << spec.name << ": no files planned";
     EXPECT_EQ(scene::figure_kind_name(spec.kind), spec.name);
   }
   EXPECT_EQ(scene::figure_kind_name(scene::FigureKind::Series), "series");

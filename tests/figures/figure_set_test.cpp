@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <regex>
 #include <set>
@@ -25,6 +26,7 @@ using testing::Awakened;
 using testing::Cone;
 using testing::mark;
 using testing::read_csv;
+using testing::read_json;
 using testing::set_dir;
 constexpr double kDeg = 180 / std::numbers::pi;
 
@@ -75,9 +77,9 @@ TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
                                        "viewer.js",
                                        "three"};
   // Beside them: data of the other figures and the manifest, nothing else (no temporaries).
-  const std::set<std::string> data = {"fig-heavy.csv",           "fig-awakened.csv",
-                                      "fig-horizontal.csv",      "fig-inclined.csv",
-                                      "fig-frequency-cases.csv", "figures.json"};
+  const std::set<std::string> data = {
+      "fig-heavy.csv",           "fig-awakened.csv", "fig-horizontal.csv", "fig-inclined.csv",
+      "fig-frequency-cases.csv", "figures.json",     ".toptrace-figures"};
   std::set<std::string> found;
   for (const auto& e : fs::directory_iterator(set_dir())) found.insert(e.path().filename());
   for (const std::string& name : named) EXPECT_TRUE(found.count(name)) << "missing " << name;
@@ -92,10 +94,44 @@ TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
   for (const auto& e : fs::directory_iterator(set_dir() / "three"))
     three.insert(e.path().filename());
   EXPECT_EQ(three, (std::set<std::string>{"three.min.js", "GLTFLoader.js", "OrbitControls.js",
-                                          "LICENSE"}));
+                                          "LICENSE", ".toptrace-figures"}));
   EXPECT_EQ(slurp(set_dir() / "three" / "three.min.js"),
             slurp("/usr/share/javascript/three/three.min.js"));
   EXPECT_NE(slurp(set_dir() / "three" / "LICENSE").find("MIT"), std::string::npos);
+}
+
+// What the set planned before drawing is what it wrote (make_figure_set refuses a set whose
+// drawers wrote other files): every file in the folder but the records is in figures.json's
+// "files", and each folder's record (.toptrace-figures) holds exactly the files there.
+void expect_set_is_its_record(const fs::path& dir) {
+  const nlohmann::json manifest = read_json(dir / "figures.json");
+  std::set<std::string> listed, on_disk;
+  std::map<std::string, std::set<std::string>> by_folder;  // "" or "three": the names there
+  for (const nlohmann::json& f : manifest.at("files")) {
+    const std::string path = f.get<std::string>();
+    EXPECT_TRUE(listed.insert(path).second) << path << " twice";
+    const std::size_t slash = path.find('/');
+    if (slash == std::string::npos)
+      by_folder[""].insert(path);
+    else
+      by_folder[path.substr(0, slash)].insert(path.substr(slash + 1));
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_directory()) continue;
+    const std::string path = e.path().lexically_relative(dir).generic_string();
+    if (e.path().filename() != ".toptrace-figures") on_disk.insert(path);
+  }
+  EXPECT_EQ(on_disk, listed) << dir;
+  for (const auto& [folder, names] : by_folder) {
+    const nlohmann::json record = read_json(dir / folder / ".toptrace-figures");
+    std::set<std::string> recorded;
+    for (const nlohmann::json& n : record.at("files")) recorded.insert(n.get<std::string>());
+    EXPECT_EQ(recorded, names) << folder;
+  }
+}
+
+TEST(FigureSet, WroteWhatItPlannedAndRecordedExactlyThat) {
+  expect_set_is_its_record(set_dir());
 }
 
 // Each video's motion in 3D: a .glb the Khronos glTF Validator passes (0 errors, 0 warnings),

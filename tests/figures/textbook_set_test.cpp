@@ -26,6 +26,21 @@ TEST(TextbookSet, RendersEveryFigureWithAPageOfItsOwn) {
   ASSERT_FALSE(r.interrupted);
   std::set<std::string> files;
   for (const auto& e : fs::directory_iterator(dir.path())) files.insert(e.path().filename());
+  // What it planned before drawing is what it wrote, and its record holds exactly that.
+  {
+    const nlohmann::json manifest =
+        nlohmann::json::parse(toptrace::testing::read_file(dir.path() / "figures.json"));
+    std::set<std::string> listed(r.files.begin(), r.files.end()), recorded;
+    for (const nlohmann::json& f : manifest.at("files")) EXPECT_TRUE(listed.count(f)) << f;
+    EXPECT_EQ(manifest.at("files").size(), r.files.size());
+    const nlohmann::json record =
+        nlohmann::json::parse(toptrace::testing::read_file(dir.path() / ".toptrace-figures"));
+    for (const nlohmann::json& f : record.at("files")) recorded.insert(f.get<std::string>());
+    std::set<std::string> on_disk = files;
+    on_disk.erase(".toptrace-figures");
+    EXPECT_EQ(recorded, listed);
+    EXPECT_EQ(on_disk, listed);
+  }
   for (const std::string stem : {"fig-angles", "fig-phase", "fig-energy", "fig-body-angles"})
     for (const std::string ext : {".png", ".pdf", ".svg", ".csv"})
       EXPECT_TRUE(files.count(stem + ext)) << stem + ext;
