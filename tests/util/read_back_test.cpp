@@ -124,6 +124,35 @@ TEST(FileRecord, RemovesOnlyTheFilesItRecordsAndNeverThroughALink) {
                 ": files[1]: found \"../escape\", expected a file name in the folder (no '/')");
 }
 
+// A record under a name of its own (a figure set's) and the default one in the same folder are
+// two records: neither holds, nor lets remove, what the other lists.
+TEST(FileRecord, ARecordUnderANameOfItsOwnIsSeparateFromTheFolderDefault) {
+  const TempDir dir;
+  const fs::path folder = dir / "out";
+  fs::create_directories(folder);
+  std::ofstream(folder / "frame.png") << "a";
+  std::ofstream(folder / "index.html") << "b";
+  {
+    FileRecord frames(folder, folder);
+    frames.add("frame.png");
+    frames.save();
+    FileRecord set(folder, folder, ".toptrace-figures");
+    set.add("index.html");
+    set.save();
+  }
+  EXPECT_TRUE(fs::is_regular_file(folder / ".toptrace-figures"));
+  FileRecord frames(folder, folder), set(folder, folder, ".toptrace-figures");
+  EXPECT_EQ(set.file_name(), ".toptrace-figures");
+  EXPECT_TRUE(frames.holds("frame.png"));
+  EXPECT_FALSE(frames.holds("index.html"));
+  EXPECT_FALSE(set.holds("frame.png"));
+  EXPECT_FALSE(set.remove("frame.png"));
+  EXPECT_FALSE(frames.remove("index.html"));
+  EXPECT_TRUE(fs::exists(folder / "frame.png"));
+  EXPECT_TRUE(set.remove("index.html"));
+  EXPECT_FALSE(fs::exists(folder / "index.html"));
+}
+
 TEST(SameFile, AnOutputThatIsAnInputIsRefusedHoweverItIsSpelled) {
   const TempDir dir;
   const fs::path a = dir.write("a.mp4", "x");
