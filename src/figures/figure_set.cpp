@@ -165,6 +165,7 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
   if (set.table1) planned.insert(planned.end(), {"table1.md", "table1.csv", "table1.json"});
   planned.insert(planned.end(), {"figures.json", "index.html"});
   SetFolder folder(o.out_dir, planned, {kViewerLibraryFolder});
+  InterruptGuard guard;
   const fs::path stage = folder.stage();
   FigureSetResult result;
   auto note = [&](const std::string& line) {
