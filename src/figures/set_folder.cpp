@@ -163,13 +163,12 @@ SetFolder::SetFolder(fs::path out, const std::vector<std::string>& planned,
     }
     if (!foreign.empty())
       throw InputError(fmt::format(
-          "figures: {} holds {} where the figure set writes, which no figure set recorded "
+          "figures: {} holds {} at paths the figure set writes that no figure set recorded "
           "there: {}; nothing was written. A set replaces only the files its record ({}) lists "
-          "(a set written by a toptrace that kept no record is not known either): move {} away, "
-          "or choose another -o",
-          out_.string(), foreign.size() == 1 ? "an entry of its own" : "entries of its own",
-          joined_paths(foreign), (out_ / kRecordName).string(),
-          foreign.size() == 1 ? "it" : "them"));
+          "(a set written by a toptrace that kept no record is not told apart from the user's "
+          "files): move {} away, or choose another -o",
+          out_.string(), foreign.size() == 1 ? "a file" : "files", joined_paths(foreign),
+          (out_ / kRecordName).string(), foreign.size() == 1 ? "it" : "them"));
     // The staging folders: the write probe, before any work.
     for (Part& part : parts_) {
       if (part.names.empty()) continue;
