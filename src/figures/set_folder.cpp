@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <linux/fs.h>  // RENAME_EXCHANGE, RENAME_NOREPLACE
 #include <sys/stat.h>
 #include <unistd.h>
 
