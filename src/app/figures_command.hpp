@@ -31,7 +31,10 @@ struct FiguresCommand : Command<FiguresFlags, RunsIn::DrawModule> {
         "  toptrace figures                       # into output/paper, then open index.html\n"
         "  toptrace figures -o /tmp/paper --quiet\n"
         "  toptrace figures --scenes scenes/textbook -o output/textbook\n"
-        "Ctrl-C stops after the current figure (a video keeps its frames so far; exit code 130).";
+        "The set goes beside the folder's other files and replaces or removes only its own (its\n"
+        "record .toptrace-figures lists them); a file of yours at one of its paths is refused by\n"
+        "name before any work. The set goes into place whole: a failure, or Ctrl-C (exit code\n"
+        "130), leaves the folder as it was.";
     return c;
   }
 
