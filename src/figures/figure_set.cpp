@@ -166,64 +166,77 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
   planned.insert(planned.end(), {"figures.json", "index.html"});
   SetFolder folder(o.out_dir, planned, {kViewerLibraryFolder});
   InterruptGuard guard;
-  const fs::path stage = folder.stage();
-  FigureSetResult result;
-  auto note = [&](const std::string& line) {
-    if (!o.quiet) std::cerr << line << "\n";
-  };
-  for (const FigureInput* in : order) {
-    if (interrupted()) break;
-    const auto t0 = Clock::now();
-    FigureMakeContext context{.quiet = o.quiet};
-    FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, stage, context);
-    const bool stopped = context.interrupted;
-    r.label = in->caption.label;
-    r.caption = in->caption.caption;
-    r.shows = in->caption.shows;
-    r.scene = in->relative_path;
-    r.kind = in->def().kind;
-    note(fmt::format("figures: {} ({:.1f} s)", fmt::join(r.files, ", "),
-                     std::chrono::duration<double>(Clock::now() - t0).count()));
-    result.files.insert(result.files.end(), r.files.begin(), r.files.end());
-    result.figures.push_back(std::move(r));
-    if (stopped) break;
-  }
-  // Interrupted: nothing goes into place, the folder stays as it was (the staging folder goes).
-  const auto stop = [&]() {
-    result.interrupted = true;
+  // Whatever stops the set before it is in place leaves the folder as it was: say so.
+  const std::string unchanged = "; nothing in " + o.out_dir.string() + " was changed";
+  const auto draw = [&]() -> FigureSetResult {
+    const fs::path stage = folder.stage();
+    FigureSetResult result;
+    auto note = [&](const std::string& line) {
+      if (!o.quiet) std::cerr << line << "\n";
+    };
+    for (const FigureInput* in : order) {
+      if (interrupted()) break;
+      const auto t0 = Clock::now();
+      FigureMakeContext context{.quiet = o.quiet};
+      FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, stage, context);
+      const bool stopped = context.interrupted;
+      r.label = in->caption.label;
+      r.caption = in->caption.caption;
+      r.shows = in->caption.shows;
+      r.scene = in->relative_path;
+      r.kind = in->def().kind;
+      note(fmt::format("figures: {} ({:.1f} s)", fmt::join(r.files, ", "),
+                       std::chrono::duration<double>(Clock::now() - t0).count()));
+      result.files.insert(result.files.end(), r.files.begin(), r.files.end());
+      result.figures.push_back(std::move(r));
+      if (stopped) break;
+    }
+    // Interrupted: nothing goes into place, the folder stays as it was (the staging folder goes).
+    const auto stop = [&]() {
+      result.interrupted = true;
+      return result;
+    };
+    if (interrupted()) return stop();
+    if (videos) {
+      const std::vector<std::string> scripts =
+          write_viewer_scripts(stage, folder.stage(kViewerLibraryFolder));
+      result.files.insert(result.files.end(), scripts.begin(), scripts.end());
+      note(fmt::format("figures: {}", fmt::join(scripts, ", ")));
+    }
+    const std::vector<physics::Table1Row> table1 =
+        set.table1 ? physics::compute_table1() : std::vector<physics::Table1Row>{};
+    std::vector<std::pair<std::string, std::string>> set_files;
+    if (set.table1)
+      set_files = {{"table1.md", table1_markdown(table1)},
+                   {"table1.csv", table1_csv(table1)},
+                   {"table1.json", table1_json(table1)}};
+    std::vector<std::string> all = result.files;
+    for (const auto& [file, text] : set_files) all.push_back(file);
+    all.insert(all.end(), {"figures.json", "index.html"});
+    set_files.emplace_back("figures.json", manifest(result.figures, all).dump(2) + "\n");
+    set_files.emplace_back(
+        "index.html", figure_set_page(result.figures, table1, {set, folder_text(o.scenes_dir)}));
+    std::vector<std::string> names;
+    for (const auto& [file, text] : set_files) {
+      if (interrupted()) return stop();
+      write_file_atomically(stage / file, stage, [&](std::ostream& out) { out << text; });
+      result.files.push_back(file);
+      names.push_back(file);
+    }
+    if (interrupted()) return stop();
+    folder.commit(result.files);  // the whole set into place, or nothing
+    note(fmt::format("figures: {}", fmt::join(names, ", ")));
     return result;
   };
-  if (interrupted()) return stop();
-  if (videos) {
-    const std::vector<std::string> scripts =
-        write_viewer_scripts(stage, folder.stage(kViewerLibraryFolder));
-    result.files.insert(result.files.end(), scripts.begin(), scripts.end());
-    note(fmt::format("figures: {}", fmt::join(scripts, ", ")));
+  try {
+    return draw();
+  } catch (const InputError& e) {
+    throw InputError(e.what() + unchanged);
+  } catch (const RuntimeError& e) {
+    throw RuntimeError(e.what() + unchanged);
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.what() + unchanged);
   }
-  const std::vector<physics::Table1Row> table1 =
-      set.table1 ? physics::compute_table1() : std::vector<physics::Table1Row>{};
-  std::vector<std::pair<std::string, std::string>> set_files;
-  if (set.table1)
-    set_files = {{"table1.md", table1_markdown(table1)},
-                 {"table1.csv", table1_csv(table1)},
-                 {"table1.json", table1_json(table1)}};
-  std::vector<std::string> all = result.files;
-  for (const auto& [file, text] : set_files) all.push_back(file);
-  all.insert(all.end(), {"figures.json", "index.html"});
-  set_files.emplace_back("figures.json", manifest(result.figures, all).dump(2) + "\n");
-  set_files.emplace_back("index.html",
-                         figure_set_page(result.figures, table1, {set, folder_text(o.scenes_dir)}));
-  std::vector<std::string> names;
-  for (const auto& [file, text] : set_files) {
-    if (interrupted()) return stop();
-    write_file_atomically(stage / file, stage, [&](std::ostream& out) { out << text; });
-    result.files.push_back(file);
-    names.push_back(file);
-  }
-  if (interrupted()) return stop();
-  folder.commit(result.files);  // the whole set into place, or nothing
-  note(fmt::format("figures: {}", fmt::join(names, ", ")));
-  return result;
 }
 
 }  // namespace toptrace::figures

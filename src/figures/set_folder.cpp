@@ -242,17 +242,15 @@ void SetFolder::commit(const std::vector<std::string>& written) {
       planned.push_back(part.sub.empty() ? name : part.sub + "/" + name);
   if (std::multiset<std::string>(written.begin(), written.end()) !=
       std::multiset<std::string>(planned.begin(), planned.end()))
-    throw RuntimeError(
-        fmt::format("figures: the set wrote {}, but planned {}; nothing in {} was changed",
-                    joined_paths(written), joined_paths(planned), out_.string()));
+    throw RuntimeError(fmt::format("figures: the set wrote {}, but planned {}",
+                                   joined_paths(written), joined_paths(planned)));
   // A file of the user's made at a planned path since the start is not replaced either.
   std::vector<std::string> foreign;
   for (const Part& part : parts_) {
     for (const std::string& name : part.names) {
       const auto staged = entry_at(part.stage_fd.get(), name);
       if (!staged || !S_ISREG(staged->st_mode))
-        throw RuntimeError(fmt::format("figures: {} was not written; nothing in {} was changed",
-                                       (part.dir / name).string(), out_.string()));
+        throw RuntimeError(fmt::format("figures: {} was not written", (part.dir / name).string()));
       if (const auto st = entry_at(part.fd.get(), name))
         if (!part.record->holds(name) || !S_ISREG(st->st_mode))
           foreign.push_back((part.dir / name).string());
@@ -260,9 +258,8 @@ void SetFolder::commit(const std::vector<std::string>& written) {
   }
   if (!foreign.empty())
     throw InputError(fmt::format(
-        "figures: {} appeared while the set was drawn, at the set's paths: nothing in {} was "
-        "changed",
-        joined_paths(foreign), out_.string()));
+        "figures: {} appeared while the set was drawn, at the set's paths, and is not replaced",
+        joined_paths(foreign)));
   // The record first: staged too, it goes into place before the files it adds, listing what
   // this run may put in place before it does (a run stopped by SIGKILL leaves them recorded).
   std::vector<std::set<std::string>> before;
@@ -294,9 +291,8 @@ void SetFolder::commit(const std::vector<std::string>& written) {
           for (const std::string& added : parts_[p].names)
             if (!before[p].count(added)) parts_[p].record->forget(added);
         throw RuntimeError(
-            fmt::format("figures: cannot move {} into place ({}); nothing in {} "
-                        "was changed",
-                        (part.dir / name).string(), std::strerror(error), out_.string()));
+            fmt::format("figures: cannot move {} into place ({}); every file moved was put back",
+                        (part.dir / name).string(), std::strerror(error)));
       }
       moved.emplace_back(&part, name);
       exchanged.push_back(replace);
