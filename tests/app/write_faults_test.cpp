@@ -417,6 +417,8 @@ void expect_figure_set_whole_or_absent(const TempDir& dir, const std::string& ar
     const bool signalled = i.fault == Fault::Sigterm || i.fault == Fault::Sigint;
     EXPECT_EQ(r.exit_code, signalled ? 130 : 1) << r.err;
     EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("nothing in " + out.string() + " was changed"), std::string::npos)
+        << r.err;
     EXPECT_EQ(entries_under(out), entries_before);
     EXPECT_TRUE(snapshot(out) == before) << "a file changed";
     EXPECT_EQ(fs::exists(out), !absent);
