@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
       options::AnimationOptions a = s.rendering.animation;
       a.shutter_deg = v.shutter;
       a.plot.clear();
-      if (v.plot) a.plot = {options::PlotQuantity::Theta, options::PlotQuantity::EnergyError};
+      if (v.plot) a.plot = {"theta", "energy_error"};
       Image image;
       double ms = 0;
       if (!v.beside) {

@@ -69,15 +69,15 @@ double parse_shutter(const std::string& text) {
 }
 
 // "theta,energy_error" (or "none"): each name and the list checked like [animation].plot.
-std::vector<options::PlotQuantity> parse_plot(const std::string& text) {
-  std::vector<options::PlotQuantity> strips;
+std::vector<std::string> parse_plot(const std::string& text) {
+  std::vector<std::string> strips;
   if (text == "none") return strips;
   std::size_t from = 0;
   while (from <= text.size()) {
     const std::size_t comma = std::min(text.find(',', from), text.size());
     const std::string name = text.substr(from, comma - from);
     refuse("--plot", options::check_plot_name(name));
-    strips.push_back(*options::plot_named(name));
+    strips.push_back(name);
     refuse("--plot", options::check_plot_list(strips));
     from = comma + 1;
   }

@@ -12,7 +12,6 @@
 #include "physics/sampling.hpp"
 #include "plot/output.hpp"
 #include "scene/scene_motion.hpp"
-#include "util/angles.hpp"
 #include "util/atomic_file.hpp"
 
 namespace toptrace::figures {
@@ -31,38 +30,14 @@ struct Plotted {
   bool log = false;  // a relative error spans decades
 };
 
-// The symbol an observable is drawn by; its registry name where it has none of its own.
-std::string symbol_of(std::string_view name) {
-  static constexpr std::pair<std::string_view, std::string_view> kSymbols[] = {
-      {"t", "t"},
-      {"theta", "θ"},
-      {"phi", "φ"},
-      {"psi", "ψ"},
-      {"theta_dot", "\\dot{θ}"},
-      {"phi_dot", "\\dot{φ}"},
-      {"psi_dot", "\\dot{ψ}"},
-      {"energy", "E"},
-      {"energy_error", "|E − E_0|/|E_0|"},
-      {"k_dot_m", "(k, m)"},
-      {"Omega1", "Ω_1"},
-      {"Omega2", "Ω_2"},
-      {"Omega3", "Ω_3"}};
-  for (const auto& [n, symbol] : kSymbols)
-    if (n == name) return std::string(symbol);
-  if (name.size() == 3 && name[0] == 'R') return fmt::format("R_{{{}}}", name.substr(1));
-  return std::string(name);
-}
-
+// The observable's axis label and unit as the registry gives them (physics::plotted_unit:
+// degrees for angles, SI otherwise).
 Plotted plotted(std::string_view name) {
-  const physics::ObservableSpec& spec =
-      physics::observable_specs()[*physics::find_observable(name)];
-  Plotted p{std::string(name), symbol_of(name), std::string(physics::si_unit(spec.kind))};
-  if (spec.kind == ObservableKind::Angle) {
-    p.unit = "deg";
-    p.scale = kDegPerRad;
-  }
+  const physics::ObservableSpec& spec = physics::observable(name);
+  const physics::UnitChoice unit = physics::plotted_unit(spec.kind);
+  Plotted p{std::string(name), physics::axis_label(spec, unit), std::string(unit.name)};
+  p.scale = unit.per_si;
   p.log = spec.kind == ObservableKind::Dimensionless;
-  p.label = p.unit.empty() ? p.label : p.label + " (" + p.unit + ")";
   return p;
 }
 

@@ -7,6 +7,7 @@
 
 #include "figures/figure_kinds.hpp"
 #include "figures/table1_text.hpp"
+#include "physics/observable_registry.hpp"
 #include "toptrace/version.hpp"
 #include "util/html.hpp"
 #include "util/html_page.hpp"
@@ -50,10 +51,7 @@ nav a { margin-right: 1em; }
 constexpr const char* kViewer = R"(<figure class="motion-viewer" data-model="{0}">
 <div class="mv-stage"><canvas class="mv-canvas" width="640" height="360"></canvas>
 <div class="mv-labels"></div>
-<table class="mv-hud"><tr><td>t</td><td>=</td><td class="v" data-hud="t"></td><td>s</td></tr>
-<tr><td>θ</td><td>=</td><td class="v" data-hud="theta"></td><td>°</td></tr>
-<tr><td>φ̇</td><td>=</td><td class="v" data-hud="phi_dot"></td><td>rev/s</td></tr>
-<tr><td>ψ̇</td><td>=</td><td class="v" data-hud="psi_dot"></td><td>rev/s</td></tr></table>
+<table class="mv-hud">{1}</table>
 <p class="mv-message">Loading the 3D view (it needs JavaScript and WebGL)…</p></div>
 <div class="mv-controls"><button type="button" class="mv-play">Play</button>
 <label>t (simulated s) <input type="range" class="mv-time" min="0" max="1" step="any" value="0"></label>
@@ -64,6 +62,23 @@ constexpr const char* kViewer = R"(<figure class="motion-viewer" data-model="{0}
 to zoom, right-drag or two fingers to pan; the slider is simulated time, and the HUD shows the
 numbers at the time shown. {0}.glb opens in Blender and any glTF viewer.</figcaption></figure>
 )";
+
+// The rows of the 3D view's HUD (viewer.js fills each data-hud cell from NAME.viewer.js): t, θ,
+// φ̇, ψ̇ by their registry names, symbols and units (the HUD's default units, as the viewer's
+// data: motion_viewer.cpp).
+std::string viewer_hud_rows() {
+  std::string rows;
+  for (const std::string_view name : {"t", "theta", "phi_dot", "psi_dot"}) {
+    const physics::ObservableSpec& spec = physics::observable(name);
+    std::string_view unit = physics::shown_unit(spec.kind, physics::kDefaultHudRateUnit).suffix;
+    if (unit.starts_with(' ')) unit.remove_prefix(1);
+    rows += fmt::format(
+        "{}<tr><td>{}</td><td>=</td><td class=\"v\" data-hud=\"{}\"></td><td>{}</td></tr>",
+        rows.empty() ? "" : "\n", html_escape(physics::plain_symbol(spec.symbol)), name,
+        html_escape(std::string(unit)));
+  }
+  return rows;
+}
 
 // Where a figure goes on the page: the ones figures.toml's order lists, as listed; then the
 // other pictures, the Data kinds and the videos, each group by name.
@@ -159,7 +174,7 @@ std::string section(const FigureRecord& f, const scene::FigureSetFile& set) {
         "<div class=\"video-pair\"><figure><video controls preload=\"metadata\" width=\"640\" "
         "src=\"{0}\"></video><figcaption>{1}</figcaption></figure>\n",
         html_escape(first), html_escape(f.caption));
-    out += fmt::format(kViewer, html_escape(f.name)) + "</div>\n";
+    out += fmt::format(kViewer, html_escape(f.name), viewer_hud_rows()) + "</div>\n";
   } else if (role_of(f) == PageRole::Picture) {
     out += fmt::format(
         "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>{2} "

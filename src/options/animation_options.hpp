@@ -9,10 +9,6 @@
 
 namespace toptrace::options {
 
-// What an inset strip chart may show ([animation].plot, --plot), one strip each, in this order
-// of kPlotNames (names.hpp): θ(t), φ̇(t), ψ̇(t) about k, and |ΔE|/E on a log scale.
-enum class PlotQuantity { Theta, PhiDot, PsiDot, EnergyError };
-
 struct AnimationOptions {
   double fps = 30;                  // video frames per second, in kFps (limits.hpp)
   double speed = 1;                 // simulated seconds per video second (0.25: 4× slow motion)
@@ -25,7 +21,9 @@ struct AnimationOptions {
   // shutter): the frame shows the average of the motion over shutter/360 · speed/fps simulated
   // seconds centred on its time; 0: an instant. In kShutter.
   double shutter_deg = 180;
-  std::vector<PlotQuantity> plot;  // an inset strip chart, growing with the video; empty: none
+  // An inset strip chart, growing with the video, one strip per name: observables of the
+  // registry (physics/observable_registry.hpp), those of kPlotNames (names.hpp); empty: none.
+  std::vector<std::string> plot;
   // Another scene drawn to the right of this one on the same clock (a scene file; relative
   // paths are relative to this scene's folder); empty: none.
   std::filesystem::path beside;

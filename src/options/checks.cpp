@@ -78,19 +78,18 @@ std::optional<FieldProblem> check_animation(const AnimationOptions& a, double si
 }
 
 Problem check_plot_name(std::string_view name) {
-  if (plot_named(name)) return std::nullopt;
+  if (plot_index(name)) return std::nullopt;
   return "found \"" + std::string(name) + "\", expected one of: " + quoted_list(kPlotNames);
 }
 
-Problem check_plot_list(std::span<const PlotQuantity> strips) {
+Problem check_plot_list(std::span<const std::string> strips) {
   if (strips.size() > kMaxPlotStrips)
     return "found " + std::to_string(strips.size()) + " strips, expected at most " +
            std::to_string(kMaxPlotStrips) + " (one each of " + quoted_list(kPlotNames) + ")";
   for (std::size_t i = 0; i < strips.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (strips[i] == strips[j])
-        return "found \"" + std::string(plot_name(strips[i])) +
-               "\" twice, expected each quantity at most once";
+        return "found \"" + strips[i] + "\" twice, expected each quantity at most once";
   return std::nullopt;
 }
 

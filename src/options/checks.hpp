@@ -40,7 +40,7 @@ std::optional<FieldProblem> check_animation(const AnimationOptions& a, double si
 // \"theta\", ...").
 Problem check_plot_name(std::string_view name);
 // The whole list: at most kMaxPlotStrips, each quantity once.
-Problem check_plot_list(std::span<const PlotQuantity> strips);
+Problem check_plot_list(std::span<const std::string> strips);
 
 // Two animations drawn side by side run on one clock: the same fps and speed. `left` and
 // `right` name them in the message (file names).

@@ -14,15 +14,9 @@ std::optional<Backend> backend_named(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view plot_name(PlotQuantity q) {
-  for (std::size_t i = 0; i < kPlotQuantities.size(); ++i)
-    if (kPlotQuantities[i] == q) return kPlotNames[i];
-  return "?";
-}
-
-std::optional<PlotQuantity> plot_named(std::string_view name) {
+std::optional<std::size_t> plot_index(std::string_view name) {
   for (std::size_t i = 0; i < kPlotNames.size(); ++i)
-    if (kPlotNames[i] == name) return kPlotQuantities[i];
+    if (kPlotNames[i] == name) return i;
   return std::nullopt;
 }
 

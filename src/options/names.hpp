@@ -24,14 +24,14 @@ inline constexpr std::array<std::string_view, 10> kX264Presets = {
     "ultrafast", "superfast", "veryfast", "faster",   "fast",
     "medium",    "slow",      "slower",   "veryslow", "placebo"};
 
-// [animation].plot and --plot: the strips an inset chart may show, in PlotQuantity's order.
+// [animation].plot and --plot: the observables (names of the registry, physics/
+// observable_registry.hpp, whose symbols, units and values the strips show) an inset chart may
+// show: θ(t), φ̇(t), ψ̇(t) of the traced axis about k and the energy error on a log scale. A
+// strip's colour is the palette's at its index here.
 inline constexpr std::array<std::string_view, 4> kPlotNames = {"theta", "phi_dot", "psi_dot",
                                                                "energy_error"};
-inline constexpr std::array kPlotQuantities = {PlotQuantity::Theta, PlotQuantity::PhiDot,
-                                               PlotQuantity::PsiDot, PlotQuantity::EnergyError};
-std::string_view plot_name(PlotQuantity q);
-// The quantity called `name`; nothing for an unknown name.
-std::optional<PlotQuantity> plot_named(std::string_view name);
+// Its index in kPlotNames; nothing for a name the inset does not show.
+std::optional<std::size_t> plot_index(std::string_view name);
 
 // [view.trace].axis: the axes a trace may follow, in TraceAxis's order after Automatic.
 inline constexpr std::array<std::string_view, 4> kTraceAxisNames = {"R1", "R2", "R3", "com"};

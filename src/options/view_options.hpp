@@ -146,6 +146,13 @@ struct GeometryOptions {
   double ground_radius = 1.3;                // ground disk
 };
 
+// [view.hud]: how the HUD and the inset chart write their numbers.
+struct HudOptions {
+  // The unit of rates (φ̇, ψ̇): a name of physics::unit_choices(Rate), "rad/s", "rev/s" or
+  // "deg/s" (checked by the scene layer against the registry).
+  std::string rate_unit = "rev/s";
+};
+
 struct ViewOptions {
   CameraOptions camera;
   LightOptions light;
@@ -153,6 +160,7 @@ struct ViewOptions {
   ShowOptions show;
   TraceOptions trace;
   GeometryOptions geometry;
+  HudOptions hud;
 };
 
 }  // namespace toptrace::options

@@ -3,10 +3,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "physics/euler_angles.hpp"
 #include "physics/invariants.hpp"
 #include "physics/observables.hpp"
+#include "util/angles.hpp"
 
 namespace toptrace::physics {
 namespace {
@@ -38,46 +40,76 @@ double omega_entry(const Sample& s) {
 }
 
 constexpr std::array kEntries = {
-    Entry{{"t", ObservableKind::Time, "time"}, Needs::Nothing, [](const Sample& s) { return s.t; }},
-    Entry{{"theta", ObservableKind::Angle, "nutation angle θ: between R3 and k, in [0, π]"},
+    Entry{{"t", ObservableKind::Time, "time", "t", false},
+          Needs::Nothing,
+          [](const Sample& s) { return s.t; }},
+    Entry{{"theta", ObservableKind::Angle, "nutation angle θ: between R3 and k, in [0, π]", "θ",
+           true},
           Needs::Euler,
           [](const Sample& s) { return s.euler.theta; }},
-    Entry{{"phi", ObservableKind::Angle, "precession angle φ about k, unwrapped"},
+    Entry{{"phi", ObservableKind::Angle, "precession angle φ about k, unwrapped", "φ", false},
           Needs::Euler,
           [](const Sample& s) { return s.euler.phi; }},
-    Entry{{"psi", ObservableKind::Angle, "proper rotation angle ψ about R3, unwrapped"},
+    Entry{{"psi", ObservableKind::Angle, "proper rotation angle ψ about R3, unwrapped", "ψ", false},
           Needs::Euler,
           [](const Sample& s) { return s.euler.psi; }},
-    Entry{{"theta_dot", ObservableKind::Rate, "nutation rate θ̇"},
+    Entry{{"theta_dot", ObservableKind::Rate, "nutation rate θ̇", "\\dot{θ}", true},
           Needs::Euler,
           [](const Sample& s) { return s.euler.theta_dot; }},
-    Entry{{"phi_dot", ObservableKind::Rate, "precession rate φ̇ about k"},
+    Entry{{"phi_dot", ObservableKind::Rate, "precession rate φ̇ about k", "\\dot{φ}", true},
           Needs::Euler,
           [](const Sample& s) { return s.euler.phi_dot; }},
-    Entry{{"psi_dot", ObservableKind::Rate, "proper rotation rate ψ̇ = Ω3 − φ̇ cosθ"},
-          Needs::Euler,
-          [](const Sample& s) { return s.euler.psi_dot; }},
-    Entry{{"energy", ObservableKind::Energy, "E = ½ ΩᵀIΩ + b (Rᵀk, z(0)) (hb13)"},
+    Entry{
+        {"psi_dot", ObservableKind::Rate, "proper rotation rate ψ̇ = Ω3 − φ̇ cosθ", "\\dot{ψ}", true},
+        Needs::Euler,
+        [](const Sample& s) { return s.euler.psi_dot; }},
+    Entry{{"energy", ObservableKind::Energy, "E = ½ ΩᵀIΩ + b (Rᵀk, z(0)) (hb13)", "E", false},
           Needs::Invariants,
           [](const Sample& s) { return s.invariants.energy; }},
-    Entry{{"energy_error", ObservableKind::Dimensionless, "relative energy error |E − E0|/|E0|"},
+    Entry{{"energy_error", ObservableKind::Dimensionless, "relative energy error |E − E0|/|E0|",
+           "|E − E_{0}|/|E_{0}|", false},
           Needs::Invariants,
           [](const Sample& s) { return s.energy_error; }},
-    Entry{{"k_dot_m", ObservableKind::AngularMomentum, "(k, m) = (Rᵀk, IΩ) (hb13)"},
-          Needs::Invariants,
-          [](const Sample& s) { return s.invariants.k_dot_m; }},
-    Entry{{"R11", ObservableKind::MatrixEntry, "R row 1, column 1"}, Needs::Nothing, r_entry<0, 0>},
-    Entry{{"R12", ObservableKind::MatrixEntry, "R row 1, column 2"}, Needs::Nothing, r_entry<0, 1>},
-    Entry{{"R13", ObservableKind::MatrixEntry, "R row 1, column 3"}, Needs::Nothing, r_entry<0, 2>},
-    Entry{{"R21", ObservableKind::MatrixEntry, "R row 2, column 1"}, Needs::Nothing, r_entry<1, 0>},
-    Entry{{"R22", ObservableKind::MatrixEntry, "R row 2, column 2"}, Needs::Nothing, r_entry<1, 1>},
-    Entry{{"R23", ObservableKind::MatrixEntry, "R row 2, column 3"}, Needs::Nothing, r_entry<1, 2>},
-    Entry{{"R31", ObservableKind::MatrixEntry, "R row 3, column 1"}, Needs::Nothing, r_entry<2, 0>},
-    Entry{{"R32", ObservableKind::MatrixEntry, "R row 3, column 2"}, Needs::Nothing, r_entry<2, 1>},
-    Entry{{"R33", ObservableKind::MatrixEntry, "R row 3, column 3"}, Needs::Nothing, r_entry<2, 2>},
-    Entry{{"Omega1", ObservableKind::Rate, "Ω1, body axes"}, Needs::Nothing, omega_entry<0>},
-    Entry{{"Omega2", ObservableKind::Rate, "Ω2, body axes"}, Needs::Nothing, omega_entry<1>},
-    Entry{{"Omega3", ObservableKind::Rate, "Ω3, body axes"}, Needs::Nothing, omega_entry<2>},
+    Entry{
+        {"k_dot_m", ObservableKind::AngularMomentum, "(k, m) = (Rᵀk, IΩ) (hb13)", "(k, m)", false},
+        Needs::Invariants,
+        [](const Sample& s) { return s.invariants.k_dot_m; }},
+    Entry{{"R11", ObservableKind::MatrixEntry, "R row 1, column 1", "R_{11}", false},
+          Needs::Nothing,
+          r_entry<0, 0>},
+    Entry{{"R12", ObservableKind::MatrixEntry, "R row 1, column 2", "R_{12}", false},
+          Needs::Nothing,
+          r_entry<0, 1>},
+    Entry{{"R13", ObservableKind::MatrixEntry, "R row 1, column 3", "R_{13}", false},
+          Needs::Nothing,
+          r_entry<0, 2>},
+    Entry{{"R21", ObservableKind::MatrixEntry, "R row 2, column 1", "R_{21}", false},
+          Needs::Nothing,
+          r_entry<1, 0>},
+    Entry{{"R22", ObservableKind::MatrixEntry, "R row 2, column 2", "R_{22}", false},
+          Needs::Nothing,
+          r_entry<1, 1>},
+    Entry{{"R23", ObservableKind::MatrixEntry, "R row 2, column 3", "R_{23}", false},
+          Needs::Nothing,
+          r_entry<1, 2>},
+    Entry{{"R31", ObservableKind::MatrixEntry, "R row 3, column 1", "R_{31}", false},
+          Needs::Nothing,
+          r_entry<2, 0>},
+    Entry{{"R32", ObservableKind::MatrixEntry, "R row 3, column 2", "R_{32}", false},
+          Needs::Nothing,
+          r_entry<2, 1>},
+    Entry{{"R33", ObservableKind::MatrixEntry, "R row 3, column 3", "R_{33}", false},
+          Needs::Nothing,
+          r_entry<2, 2>},
+    Entry{{"Omega1", ObservableKind::Rate, "Ω1, body axes", "Ω_{1}", false},
+          Needs::Nothing,
+          omega_entry<0>},
+    Entry{{"Omega2", ObservableKind::Rate, "Ω2, body axes", "Ω_{2}", false},
+          Needs::Nothing,
+          omega_entry<1>},
+    Entry{{"Omega3", ObservableKind::Rate, "Ω3, body axes", "Ω_{3}", false},
+          Needs::Nothing,
+          omega_entry<2>},
 };
 
 constexpr std::array<ObservableSpec, kEntries.size()> kSpecs = [] {
@@ -111,29 +143,154 @@ std::string observable_names() {
   return out;
 }
 
-std::string_view si_unit(ObservableKind kind) {
+const ObservableSpec& observable(std::string_view name) {
+  if (const std::optional<std::size_t> i = find_observable(name)) return kSpecs[*i];
+  throw std::out_of_range("no observable \"" + std::string(name) + "\" in the registry");
+}
+
+namespace {
+
+constexpr std::array kAngleUnits = {UnitChoice{"rad", 1.0, " rad", 4},
+                                    UnitChoice{"deg", kDegPerRad, "°", 2}};
+constexpr std::array kRateUnits = {UnitChoice{"rad/s", 1.0, " rad/s", 3},
+                                   UnitChoice{"rev/s", kRevPerRad, " rev/s", 3},
+                                   UnitChoice{"deg/s", kDegPerRad, " deg/s", 1}};
+constexpr std::array kTimeUnits = {UnitChoice{"s", 1.0, " s", 3}};
+constexpr std::array kEnergyUnits = {UnitChoice{"J", 1.0, " J", 6}};
+constexpr std::array kMomentumUnits = {UnitChoice{"J s", 1.0, " J s", 6}};
+constexpr std::array kNoUnits = {UnitChoice{"", 1.0, "", 6}};
+
+}  // namespace
+
+std::span<const UnitChoice> unit_choices(ObservableKind kind) {
   switch (kind) {
     case ObservableKind::Time:
-      return "s";
+      return kTimeUnits;
     case ObservableKind::Angle:
-      return "rad";
+      return kAngleUnits;
     case ObservableKind::Rate:
-      return "rad/s";
+      return kRateUnits;
     case ObservableKind::Energy:
-      return "J";
+      return kEnergyUnits;
     case ObservableKind::AngularMomentum:
-      return "J s";
+      return kMomentumUnits;
     case ObservableKind::Dimensionless:
     case ObservableKind::MatrixEntry:
       break;
   }
-  return "";
+  return kNoUnits;
+}
+
+std::optional<UnitChoice> find_unit(ObservableKind kind, std::string_view name) {
+  for (const UnitChoice& u : unit_choices(kind))
+    if (u.name == name) return u;
+  return std::nullopt;
+}
+
+std::string unit_names(ObservableKind kind) {
+  std::string out;
+  for (const UnitChoice& u : unit_choices(kind))
+    ((out += out.empty() ? "\"" : ", \"") += u.name) += '"';
+  return out;
+}
+
+UnitChoice plotted_unit(ObservableKind kind) {
+  return kind == ObservableKind::Angle ? kAngleUnits[1] : unit_choices(kind).front();
+}
+
+UnitChoice shown_unit(ObservableKind kind, std::string_view rate_unit) {
+  if (kind == ObservableKind::Rate)
+    if (const std::optional<UnitChoice> u = find_unit(kind, rate_unit)) return *u;
+  return plotted_unit(kind);
+}
+
+std::string axis_label(const ObservableSpec& spec, const UnitChoice& unit) {
+  std::string label(spec.symbol);
+  if (!unit.name.empty()) ((label += " (") += unit.name) += ')';
+  return label;
+}
+
+namespace {
+
+// The Unicode subscript or superscript of one ASCII character, or nothing.
+std::string_view script_character(char c, bool sub) {
+  static constexpr std::array<std::string_view, 10> kSubDigits = {"₀", "₁", "₂", "₃", "₄",
+                                                                  "₅", "₆", "₇", "₈", "₉"};
+  static constexpr std::array<std::string_view, 10> kSupDigits = {"⁰", "¹", "²", "³", "⁴",
+                                                                  "⁵", "⁶", "⁷", "⁸", "⁹"};
+  if (c >= '0' && c <= '9')
+    return (sub ? kSubDigits : kSupDigits)[static_cast<std::size_t>(c - '0')];
+  if (c == '+') return sub ? "₊" : "⁺";
+  if (c == '-') return sub ? "₋" : "⁻";
+  return {};
+}
+
+}  // namespace
+
+std::string plain_symbol(std::string_view markup) {
+  std::string out;
+  std::size_t i = 0;
+  // One group "{...}" or one character after a command or script mark, as the markup reads it.
+  const auto group = [&]() -> std::string_view {
+    if (i < markup.size() && markup[i] == '{') {
+      const std::size_t close = markup.find('}', i);
+      const std::size_t end = close == std::string_view::npos ? markup.size() : close;
+      const std::string_view g = markup.substr(i + 1, end - i - 1);
+      i = std::min(markup.size(), end + 1);
+      return g;
+    }
+    std::size_t n = 1;  // one UTF-8 character
+    while (i + n < markup.size() && (static_cast<unsigned char>(markup[i + n]) & 0xC0) == 0x80) ++n;
+    const std::string_view g = markup.substr(i, std::min(n, markup.size() - i));
+    i += g.size();
+    return g;
+  };
+  while (i < markup.size()) {
+    const char c = markup[i];
+    if (c == '\\' && markup.compare(i, 5, "\\dot{") == 0) {
+      i += 4;
+      (out += plain_symbol(group())) += "\u0307";  // combining dot above
+    } else if (c == '\\' &&
+               (markup.compare(i, 4, "\\it{") == 0 || markup.compare(i, 4, "\\bf{") == 0)) {
+      i += 3;
+      out += plain_symbol(group());
+    } else if (c == '\\' && i + 1 < markup.size()) {
+      out += markup[i + 1];  // \_ \^ \{ \} \\: the character itself
+      i += 2;
+    } else if (c == '_' || c == '^') {
+      ++i;
+      const std::string_view g = group();
+      std::string scripted;
+      bool all = true;
+      for (const char x : g) {
+        const std::string_view u = script_character(x, c == '_');
+        if (u.empty()) all = false;
+        scripted += u;
+      }
+      out += all ? scripted : plain_symbol(g);
+    } else {
+      out += c;
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::string_view si_unit(ObservableKind kind) {
+  return unit_choices(kind).front().name;
 }
 
 ObservableReader::ObservableReader(const Model& model, const State& initial,
-                                   std::vector<std::size_t> columns)
-    : model_(model), frame_t_(frame_along_k(model.k).transpose()), columns_(std::move(columns)) {
+                                   std::vector<std::size_t> columns, const Eigen::Vector3d& axis)
+    : model_(model),
+      frame_t_(frame_along_k(model.k).transpose()),
+      columns_(std::move(columns)),
+      axis_(axis),
+      about_r3_(axis == Eigen::Vector3d::UnitZ()) {
   for (const std::size_t c : columns_) {
+    if (!about_r3_ && kEntries.at(c).needs == Needs::Euler && !kEntries[c].spec.of_axis)
+      throw std::invalid_argument(std::string(kEntries[c].spec.name) +
+                                  " is an Euler angle of R3: it has no reading about another axis");
     needs_euler_ = needs_euler_ || kEntries.at(c).needs == Needs::Euler;
     needs_invariants_ = needs_invariants_ || kEntries.at(c).needs == Needs::Invariants;
   }
@@ -183,6 +340,21 @@ void ObservableReader::update_euler(double t, const State& s) {
   euler_ = e;
 }
 
+void ObservableReader::update_about_axis(const State& s) {
+  const Eigen::Vector3d A = s.R * axis_;
+  const Eigen::Vector3d A_dot = s.R * s.omega.cross(axis_);  // (hb9)
+  EulerReading e;
+  e.theta = nutation_angle(model_, s, axis_);
+  const double phi_dot = azimuth_rate(model_, s, axis_);
+  e.phi_dot = std::isfinite(phi_dot) ? phi_dot : 0;  // asleep at the pole: no azimuth turns
+  e.psi_dot = spin_rate(model_, s, axis_);
+  const double sin_theta = A.cross(model_.k).norm();
+  // θ = acos (A, k): θ̇ = −(Ȧ, k)/sinθ; at the poles the axis leaves them at |Ȧ|.
+  e.theta_dot = sin_theta > 1e-12 ? -A_dot.dot(model_.k) / sin_theta
+                                  : (A.dot(model_.k) > 0 ? 1.0 : -1.0) * A_dot.norm();
+  euler_ = e;
+}
+
 void ObservableReader::read(double t, const State& s, std::vector<double>& out) {
   Sample sample;
   sample.t = t;
@@ -192,7 +364,10 @@ void ObservableReader::read(double t, const State& s, std::vector<double>& out) 
     sample.energy_error = std::abs(sample.invariants.energy - energy0_) / energy_scale_;
   }
   if (needs_euler_) {
-    update_euler(t, s);
+    if (about_r3_)
+      update_euler(t, s);
+    else
+      update_about_axis(s);
     sample.euler = euler_;
   }
   has_previous_ = true;

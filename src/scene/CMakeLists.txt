@@ -15,6 +15,7 @@ add_library(toptrace_scene STATIC
   style_section.cpp
   show_section.cpp
   trace_section.cpp
+  hud_section.cpp
   geometry_section.cpp
   render_section.cpp
   animation_section.cpp

@@ -24,13 +24,13 @@ std::string_view frame_count_key(const TableReader& t) {
 }
 
 // plot = ["theta", "energy_error"]: each name located where it was written.
-std::vector<options::PlotQuantity> read_plot(const TableReader& t) {
+std::vector<std::string> read_plot(const TableReader& t) {
   const toml::node& n = *t.node("plot");
   const toml::array* a = n.as_array();
   if (!a)
     t.fail_found("plot", "an array of names, e.g. [\"theta\", \"energy_error\"], from " +
                              options::quoted_list(options::kPlotNames));
-  std::vector<options::PlotQuantity> strips;
+  std::vector<std::string> strips;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = (*a)[i];
     const std::string path = t.key_path("plot") + "[" + std::to_string(i) + "]";
@@ -40,7 +40,7 @@ std::vector<options::PlotQuantity> read_plot(const TableReader& t) {
                   "found " + describe_node(e) +
                       ", expected one of: " + options::quoted_list(options::kPlotNames));
     if (const options::Problem p = options::check_plot_name(*name)) t.fail_node(e, path, *p);
-    strips.push_back(*options::plot_named(*name));
+    strips.emplace_back(*name);
     if (const options::Problem p = options::check_plot_list(strips)) t.fail_node(e, path, *p);
   }
   return strips;

@@ -9,8 +9,8 @@
 namespace toptrace::scene {
 namespace {
 
-constexpr std::array<std::string_view, 6> kViewKeys = {"camera", "light", "style",
-                                                       "show",   "trace", "geometry"};
+constexpr std::array<std::string_view, 7> kViewKeys = {"camera", "light",    "style", "show",
+                                                       "trace",  "geometry", "hud"};
 // The longer of the cone's height and radius is drawn this long (world units, sphere radius 1),
 // as viz's default cone height: the R3 rod still shows between the base and the sphere.
 constexpr double kConeDrawnSize = 0.8;
@@ -64,6 +64,7 @@ void read_view(const TableReader& root, Scene& scene) {
         "axis",
         "found axis = \"com\" for a body whose centre of mass is the fixed point, "
         "expected \"R1\", \"R2\" or \"R3\" (com = [0, 0, 0] has no direction)");
+  read_part(t, "hud", view.hud, read_view_hud);
   read_part(t, "geometry", view.geometry, read_view_geometry);
 }
 

@@ -14,6 +14,8 @@ void read_view_light(const TableReader& table, options::LightOptions& light);
 void read_view_style(const TableReader& table, options::StyleOptions& style);
 void read_view_show(const TableReader& table, options::ShowOptions& show);
 void read_view_trace(const TableReader& table, options::TraceOptions& trace);
+// units = "rad/s" | "rev/s" | "deg/s": the HUD's and the inset's rates.
+void read_view_hud(const TableReader& table, options::HudOptions& hud);
 void read_view_geometry(const TableReader& table, options::GeometryOptions& geometry);
 
 }  // namespace toptrace::scene

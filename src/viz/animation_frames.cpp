@@ -4,8 +4,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "physics/invariants.hpp"
 #include "physics/nutation_bounds.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/sampling.hpp"
 #include "util/angles.hpp"
 #include "viz/build_frame.hpp"
@@ -93,11 +93,14 @@ FrameScene still_frame(const physics::Trajectory& trajectory, const options::Vie
 }
 
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory) {
-  const physics::InvariantTracker energy(trajectory.model(), trajectory.states().front());
-  std::vector<double> errors;
+  physics::ObservableReader reader(trajectory.model(), trajectory.states().front(),
+                                   {*physics::find_observable("energy_error")});
+  std::vector<double> errors, row;
   errors.reserve(trajectory.states().size());
-  for (const physics::State& s : trajectory.states())
-    errors.push_back(energy.relative_energy_error(s));
+  for (std::size_t i = 0; i < trajectory.states().size(); ++i) {
+    reader.read(trajectory.times()[i], trajectory.states()[i], row);
+    errors.push_back(row[0]);
+  }
   return errors;
 }
 
@@ -124,8 +127,9 @@ AnimationFrames::AnimationFrames(const physics::Trajectory& trajectory,
       bounds_(bound_angles(trajectory, axis_, view.trace)),
       energy_errors_(sample_energy_errors(trajectory)) {
   if (!animation_.plot.empty())
-    inset_ = std::make_unique<InsetChart>(trajectory, axis_, energy_errors_, animation_.plot,
-                                          duration_, image_width, image_height, view_.style);
+    inset_ =
+        std::make_unique<InsetChart>(trajectory, axis_, energy_errors_, animation_.plot, duration_,
+                                     image_width, image_height, view_.style, view_.hud.rate_unit);
 }
 
 AnimationFrames::~AnimationFrames() = default;
@@ -157,11 +161,12 @@ void AnimationFrames::grow_trace_to(std::int64_t k) {
 
 std::string AnimationFrames::hud(std::int64_t k) const {
   const double t = time(k);
-  // |ΔE|/E of the integrator's own states around t, not of the interpolated state drawn: the
-  // interpolation's error in E (~1e-9) would hide the integrator's drift (1e-12 and less).
+  // The energy error of the integrator's own states around t, not of the interpolated state
+  // drawn: the interpolation's error in E (~1e-9) would hide the integrator's drift (1e-12 and
+  // less).
   return hud_text(trajectory_.model(), trajectory_.at(t), t,
                   energy_error_at(trajectory_, energy_errors_, t), axis_.body,
-                  axis_.key == "R3" ? "" : axis_name(axis_));
+                  axis_.key == "R3" ? "" : axis_name(axis_), view_.hud.rate_unit);
 }
 
 double AnimationFrames::spin_sweep(std::int64_t k) const {

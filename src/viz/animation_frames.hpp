@@ -35,7 +35,8 @@ FrameScene still_frame(const physics::Trajectory& trajectory, const options::Vie
 std::vector<double> bound_angles(const physics::Trajectory& trajectory, const TracedAxis& axis,
                                  const options::TraceOptions& trace);
 
-// |ΔE|/E of each of the trajectory's samples: the integrator's own states (not interpolated).
+// The registry's energy_error (|E − E0|/|E0|) of each of the trajectory's samples: the
+// integrator's own states (not interpolated), read by physics::ObservableReader.
 std::vector<double> sample_energy_errors(const physics::Trajectory& trajectory);
 // Those errors at time t: linear in t between the two samples around it.
 double energy_error_at(const physics::Trajectory& trajectory, const std::vector<double>& errors,

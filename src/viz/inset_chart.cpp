@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "physics/observables.hpp"
+#include "options/names.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/sampling.hpp"
-#include "util/angles.hpp"
 #include "util/palette.hpp"
 
 namespace toptrace::viz {
@@ -19,20 +19,6 @@ constexpr double kAxisWidthPt = 1.0;           // one crisp pixel at 720 px
 constexpr double kCurveWidthPt = 1.4;
 constexpr std::size_t kMaxPoints = 1500;  // per curve: ~3 per pixel column
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-const char* label_of(options::PlotQuantity q) {
-  switch (q) {
-    case options::PlotQuantity::Theta:
-      return "θ (deg)";
-    case options::PlotQuantity::PhiDot:
-      return "\\dot{φ} (rev/s)";
-    case options::PlotQuantity::PsiDot:
-      return "\\dot{ψ} (rev/s)";
-    case options::PlotQuantity::EnergyError:
-      return "|ΔE|/E";
-  }
-  return "";
-}
 
 // Fixed limits from all the data, so the axes stay put while the curve grows.
 void set_limits(ChartStrip& strip) {
@@ -59,37 +45,33 @@ void set_limits(ChartStrip& strip) {
   strip.y_max = hi + pad;
 }
 
-// The strip's quantity at the chart's times.
-std::vector<double> values_of(options::PlotQuantity q, const physics::Trajectory& trajectory,
-                              const Eigen::Vector3d& axis, const std::vector<double>& t,
-                              const std::vector<double>& energy_error, double duration) {
-  const physics::Model& model = trajectory.model();
-  const std::vector<double>& times = trajectory.times();
+// The strip's observable at the chart's times, SI, read by the registry's ObservableReader
+// (of the traced axis where the observable is one of an axis). The energy error is an error of
+// the integration: it is read at the integrator's own states (`energy_error`, the reader's values
+// there) and each point shows the largest of its bin, so that a spike between two points is not
+// lost and the interpolation's own error in E does not hide the drift.
+std::vector<double> inset_values(std::string_view name, const physics::Trajectory& trajectory,
+                                 const Eigen::Vector3d& axis, const std::vector<double>& t,
+                                 const std::vector<double>& energy_error, double duration) {
   std::vector<double> y(t.size());
-  std::size_t j = 0;  // first trajectory sample not yet in a bin
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const physics::State s = trajectory.at(t[i]);
-    switch (q) {
-      case options::PlotQuantity::Theta:
-        y[i] = physics::nutation_angle(model, s, axis) * kDegPerRad;
-        break;
-      case options::PlotQuantity::PhiDot:
-        y[i] = physics::azimuth_rate(model, s, axis) * kRevPerRad;
-        break;
-      case options::PlotQuantity::PsiDot:
-        y[i] = physics::spin_rate(model, s, axis) * kRevPerRad;
-        break;
-      case options::PlotQuantity::EnergyError: {
-        // The largest error of the integrator's states in this point's bin: the envelope, so a
-        // spike between two points is not lost.
-        const double end = i + 1 < t.size() ? 0.5 * (t[i] + t[i + 1]) : duration;
-        double worst = kNaN;
-        for (; j < times.size() && times[j] <= end; ++j)
-          worst = std::isnan(worst) ? energy_error[j] : std::max(worst, energy_error[j]);
-        y[i] = worst;
-        break;
-      }
+  if (name == "energy_error") {
+    const std::vector<double>& times = trajectory.times();
+    std::size_t j = 0;  // first trajectory sample not yet in a bin
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double end = i + 1 < t.size() ? 0.5 * (t[i] + t[i + 1]) : duration;
+      double worst = kNaN;
+      for (; j < times.size() && times[j] <= end; ++j)
+        worst = std::isnan(worst) ? energy_error[j] : std::max(worst, energy_error[j]);
+      y[i] = worst;
     }
+    return y;
+  }
+  physics::ObservableReader reader(trajectory.model(), trajectory.states().front(),
+                                   {*physics::find_observable(name)}, axis);
+  std::vector<double> row;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    reader.read(t[i], trajectory.at(t[i]), row);
+    y[i] = row[0];
   }
   return y;
 }
@@ -106,8 +88,9 @@ InsetSize inset_size(std::size_t strips, int image_width, int image_height) {
 
 InsetChart::InsetChart(const physics::Trajectory& trajectory, const TracedAxis& axis,
                        const std::vector<double>& energy_error,
-                       const std::vector<options::PlotQuantity>& strips, double duration,
-                       int image_width, int image_height, const options::StyleOptions& style)
+                       const std::vector<std::string>& strips, double duration, int image_width,
+                       int image_height, const options::StyleOptions& style,
+                       std::string_view rate_unit)
     : margin_px_(style.hud_margin_px) {
   const Eigen::Vector3d a(axis.body.x, axis.body.y, axis.body.z);
   const std::size_t n = std::clamp<std::size_t>(trajectory.times().size(), 2, kMaxPoints);
@@ -117,13 +100,17 @@ InsetChart::InsetChart(const physics::Trajectory& trajectory, const TracedAxis& 
   for (std::size_t i = 0; i < n; ++i) c.times[i] = duration * static_cast<double>(i) / (n - 1);
   c.duration = duration;
   c.time_label = "t (s)";
-  for (const options::PlotQuantity q : strips) {
+  for (const std::string& name : strips) {
+    const physics::ObservableSpec& spec = physics::observable(name);
+    const physics::UnitChoice unit = physics::shown_unit(spec.kind, rate_unit);
     ChartStrip strip;
-    strip.label = label_of(q);
-    strip.log = q == options::PlotQuantity::EnergyError;
-    strip.y = values_of(q, trajectory, a, c.times, energy_error, duration);
+    strip.label = physics::axis_label(spec, unit);
+    strip.log = spec.kind == physics::ObservableKind::Dimensionless;  // a ratio spans decades
+    strip.y = inset_values(name, trajectory, a, c.times, energy_error, duration);
+    for (double& v : strip.y) v *= unit.per_si;
     set_limits(strip);
-    strip.color = rgb(palette_rgb(static_cast<std::size_t>(q)));  // one colour each
+    // One colour each: the palette's at the name's place in [animation].plot's list.
+    strip.color = rgb(palette_rgb(options::plot_index(name).value_or(0)));
     c.strips.push_back(std::move(strip));
   }
   const InsetSize size = inset_size(strips.size(), image_width, image_height);

@@ -1,9 +1,12 @@
 #pragma once
-// The inset strip chart of an animation ([animation].plot): θ(t), φ̇(t), ψ̇(t) about k and
-// |ΔE|/E on a log scale, one strip each, growing with the video with a cursor at the frame's
-// time. Described here once per video (viz::StripChartData: the data, limits, colours, labels);
-// the renderer draws it (render/chart_overlay.hpp).
+// The inset strip chart of an animation ([animation].plot): observables of the registry
+// (physics/observable_registry.hpp: their symbols, units and values), θ(t), φ̇(t), ψ̇(t) of the
+// traced axis about k and the energy error on a log scale, one strip each, growing with the video
+// with a cursor at the frame's time. Described here once per video (viz::StripChartData: the data,
+// limits, colours, labels); the renderer draws it (render/chart_overlay.hpp).
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "options/animation_options.hpp"
@@ -29,11 +32,13 @@ InsetSize inset_size(std::size_t strips, int image_width, int image_height);
 
 class InsetChart {
  public:
-  // `energy_error`: |ΔE|/E at each of the trajectory's samples (the integrator's own states).
+  // `energy_error`: the registry's energy_error at each of the trajectory's samples (the
+  // integrator's own states). `strips`: names of options::kPlotNames. `rate_unit`: the rates'
+  // unit ([view.hud] units, a name of physics::unit_choices(Rate)).
   InsetChart(const physics::Trajectory& trajectory, const TracedAxis& axis,
-             const std::vector<double>& energy_error,
-             const std::vector<options::PlotQuantity>& strips, double duration, int image_width,
-             int image_height, const options::StyleOptions& style);
+             const std::vector<double>& energy_error, const std::vector<std::string>& strips,
+             double duration, int image_width, int image_height, const options::StyleOptions& style,
+             std::string_view rate_unit = "rev/s");
 
   // The chart drawn up to t, in the bottom-right corner; every frame shares data().
   StripChart at(double t) const;

@@ -17,9 +17,11 @@
 
 #include "figures/figure_input.hpp"
 #include "physics/integrator.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/sampling.hpp"
 #include "temp_dir.hpp"
 #include "util/angles.hpp"
+#include "viz/animation_frames.hpp"
 
 namespace toptrace::figures {
 namespace {
@@ -177,6 +179,51 @@ TEST(SeriesFigure, TwoIntegratorsEnergyErrorOnALogAxis) {
   EXPECT_EQ(r.runs[1].integrator, "geometric");
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_NE(r.notes[0].find("2 of its samples are not drawn"), std::string::npos) << r.notes[0];
+}
+
+// One place names an observable: the series' axis labels, the HUD of the same scene's video and
+// its inset strips all write θ̇, φ̇, ψ̇ and energy_error by the registry's symbol (the plot markup
+// in the figure and the inset, its plain Unicode form in the HUD's monospaced text), with the
+// registry's units: the figure in rad/s, the video in [view.hud] units (rev/s by default).
+TEST(SeriesFigure, LabelsAreTheRegistrysAsInTheHudAndTheInset) {
+  const toptrace::testing::TempDir dir("series");
+  const FigureInput in = series_input(
+      dir, std::string(kLetGoTop) +
+               "[simulation]\nduration = 0.5\n[animation]\nplot = [\"theta\", \"phi_dot\", "
+               "\"psi_dot\", \"energy_error\"]\n[figure]\nname = \"fig-s\"\nkind = "
+               "\"series\"\ny = [\"theta_dot\", \"phi_dot\", \"psi_dot\", \"energy_error\"]\n");
+  const plot::Figure figure = series_plot(in);
+  const std::vector<std::string> names = {"theta_dot", "phi_dot", "psi_dot", "energy_error"};
+  ASSERT_EQ(figure.panels.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const physics::ObservableSpec& spec = physics::observable(names[i]);
+    EXPECT_EQ(figure.panels[i].y.label,
+              physics::axis_label(spec, physics::plotted_unit(spec.kind)));
+  }
+  EXPECT_EQ(figure.panels[0].y.label, "\\dot{θ} (rad/s)");
+  EXPECT_EQ(figure.panels[3].y.label, "|E − E_{0}|/|E_{0}|");
+
+  const scene::Scene& s = in.variants.front();
+  const physics::Trajectory trajectory(physics::make_model(s.body, s.gravity), s.initial,
+                                       s.simulation.integrator, 0.5);
+  viz::AnimationFrames frames(trajectory, s.rendering.view, s.rendering.animation, 0.5, 640, 360);
+  const viz::FrameScene f = frames.frame(3);
+  std::string hud;
+  for (const viz::ScreenText& t : f.screen_texts)
+    if (t.text.starts_with("t ")) hud = t.text;
+  ASSERT_EQ(f.charts.size(), 1u);
+  const viz::StripChartData& chart = *f.charts[0].data;
+  ASSERT_EQ(chart.strips.size(), 4u);
+  for (std::size_t i = 1; i < names.size(); ++i) {  // the HUD and the inset show φ̇, ψ̇, error
+    const physics::ObservableSpec& spec = physics::observable(names[i]);
+    EXPECT_NE(hud.find("\n" + physics::plain_symbol(spec.symbol) + " "), std::string::npos)
+        << names[i] << " in\n"
+        << hud;
+    EXPECT_EQ(chart.strips[i].label,
+              physics::axis_label(spec, physics::shown_unit(spec.kind, "rev/s")));
+  }
+  EXPECT_EQ(chart.strips[3].label, figure.panels[3].y.label);  // one symbol, no "|ΔE|/E"
+  EXPECT_EQ(hud.find("ΔE"), std::string::npos) << hud;
 }
 
 }  // namespace

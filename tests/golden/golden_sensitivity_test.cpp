@@ -122,8 +122,8 @@ TEST_P(GoldenSensitivity, FailsForALabelTextChanged) {
   EXPECT_NE(problem.find("recorded \"label e₁\", now \"label x₁\""), std::string::npos) << problem;
 }
 
-// The HUD of an animation frame: a wrong sign of φ̇ or a wrong exponent of |ΔE|/E fails the text
-// check, naming the line; the same text passes.
+// The HUD of an animation frame: a wrong sign of φ̇ or a wrong exponent of |E − E₀|/|E₀| fails the
+// text check, naming the line; the same text passes.
 TEST(GoldenText, FailsForAWrongSignOrExponentInTheHud) {
   SceneFrames frames(
       scene::load_scene(std::filesystem::path(TOPTRACE_SOURCE_DIR) / "scenes/awakened_n10.toml"));
@@ -140,7 +140,7 @@ TEST(GoldenText, FailsForAWrongSignOrExponentInTheHud) {
   ASSERT_NE(e, std::string::npos) << *text;
   std::string exponent = *text;
   exponent[e + 3] = exponent[e + 3] == '9' ? '8' : static_cast<char>(exponent[e + 3] + 1);
-  EXPECT_NE(text_problem(text, exponent).find("|ΔE|/E"), std::string::npos);
+  EXPECT_NE(text_problem(text, exponent).find("|E − E₀|/|E₀|"), std::string::npos);
   EXPECT_NE(text_problem(text, std::nullopt), "");
 }
 

@@ -11,7 +11,10 @@
 #include <string>
 
 #include "physics/euler_angles.hpp"
+#include "physics/integrator.hpp"
 #include "physics/invariants.hpp"
+#include "physics/observables.hpp"
+#include "physics/sampling.hpp"
 #include "physics_test_util.hpp"
 
 namespace toptrace::physics {
@@ -176,6 +179,79 @@ TEST(ObservableRegistry, DefaultColumnsAreTheStateAndItsInvariants) {
   EXPECT_EQ(v[14], inv.k_dot_m);
   EXPECT_EQ(v[15], std::abs(inv.energy - inv0.energy) / std::abs(inv0.energy));
   EXPECT_GT(v[15], 0.0);  // RK4 at 1 ms drifts measurably
+}
+
+// Every observable has its symbol in the plot markup and a unit of its kind; the units and their
+// factors are the ones users read (deg, rev/s = 1/2π rad/s, deg/s = 180/π rad/s), the labels
+// are "symbol (unit)", and the plain form is the Unicode text the HUD and the page draw.
+TEST(ObservableRegistry, EveryObservableHasItsSymbolAndUnits) {
+  for (const ObservableSpec& s : observable_specs()) {
+    EXPECT_FALSE(s.symbol.empty()) << s.name;
+    EXPECT_FALSE(unit_choices(s.kind).empty()) << s.name;
+    EXPECT_EQ(unit_choices(s.kind).front().name, si_unit(s.kind)) << s.name;  // SI first
+    EXPECT_EQ(unit_choices(s.kind).front().per_si, 1.0) << s.name;
+  }
+  EXPECT_EQ(observable("theta").symbol, "θ");
+  EXPECT_EQ(observable("theta_dot").symbol, "\\dot{θ}");
+  EXPECT_EQ(observable("phi_dot").symbol, "\\dot{φ}");
+  EXPECT_EQ(observable("psi_dot").symbol, "\\dot{ψ}");
+  EXPECT_EQ(observable("Omega2").symbol, "Ω_{2}");
+  EXPECT_EQ(observable("energy_error").symbol, "|E − E_{0}|/|E_{0}|");
+  EXPECT_THROW(observable("Theta"), std::out_of_range);
+
+  EXPECT_EQ(unit_names(ObservableKind::Rate), "\"rad/s\", \"rev/s\", \"deg/s\"");
+  EXPECT_EQ(unit_names(ObservableKind::Angle), "\"rad\", \"deg\"");
+  EXPECT_DOUBLE_EQ(find_unit(ObservableKind::Rate, "rev/s")->per_si, 1 / (2 * std::numbers::pi));
+  EXPECT_DOUBLE_EQ(find_unit(ObservableKind::Rate, "deg/s")->per_si, 180 / std::numbers::pi);
+  EXPECT_FALSE(find_unit(ObservableKind::Rate, "rpm").has_value());
+  EXPECT_FALSE(find_unit(ObservableKind::Angle, "rev/s").has_value());
+  EXPECT_EQ(plotted_unit(ObservableKind::Angle).name, "deg");
+  EXPECT_EQ(plotted_unit(ObservableKind::Rate).name, "rad/s");  // figures: SI rates
+  EXPECT_EQ(shown_unit(ObservableKind::Rate, kDefaultHudRateUnit).name, "rev/s");
+  EXPECT_EQ(shown_unit(ObservableKind::Rate, "deg/s").suffix, " deg/s");
+  EXPECT_EQ(shown_unit(ObservableKind::Angle, "deg/s").name, "deg");  // only rates follow it
+
+  EXPECT_EQ(axis_label(observable("theta"), plotted_unit(ObservableKind::Angle)), "θ (deg)");
+  EXPECT_EQ(axis_label(observable("phi_dot"), shown_unit(ObservableKind::Rate, "rev/s")),
+            "\\dot{φ} (rev/s)");
+  EXPECT_EQ(axis_label(observable("energy_error"), plotted_unit(ObservableKind::Dimensionless)),
+            "|E − E_{0}|/|E_{0}|");
+  EXPECT_EQ(plain_symbol("\\dot{φ}"), "φ\u0307");
+  EXPECT_EQ(plain_symbol(observable("energy_error").symbol), "|E − E₀|/|E₀|");
+  EXPECT_EQ(plain_symbol("R_{11}"), "R₁₁");
+  EXPECT_EQ(plain_symbol("x^2"), "x²");
+  EXPECT_EQ(plain_symbol("U_{eff}"), "Ueff");  // no Unicode subscript letters: on the line
+  EXPECT_EQ(plain_symbol("\\bf{a}\\_b"), "a_b");
+}
+
+// About another body axis a, θ, φ̇, ψ̇ and θ̇ are those of observables.hpp for A = R a (θ̇ against
+// a central difference of θ over ±1e-5 s); φ and ψ, R3's Euler angles, are refused there. About
+// e3 the reader is the Euler one, whose values match the axis formulas to round-off.
+TEST(ObservableRegistry, ReadsTheAngleAndRatesOfATracedAxis) {
+  const Model m = testing::cone_model();
+  State s0;
+  s0.R = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 0.3, 0).normalized()).toRotationMatrix();
+  s0.omega = Eigen::Vector3d(1.1, -0.7, 30);
+  const std::vector<std::size_t> cols = columns_of({"theta", "phi_dot", "psi_dot", "theta_dot"});
+  const Eigen::Vector3d a = Eigen::Vector3d(1, 0, 0);
+  auto integrator = make_integrator(m, s0, {Method::Adaptive, 1e-12, 1e-4});
+  const double t = 0.3, h = 1e-5;
+  const std::vector<State> st = sample_at(*integrator, std::vector<double>{t - h, t, t + h});
+  std::vector<double> v, before, after;
+  ObservableReader(m, s0, cols, a).read(t, st[1], v);
+  ObservableReader(m, s0, cols, a).read(t - h, st[0], before);
+  ObservableReader(m, s0, cols, a).read(t + h, st[2], after);
+  EXPECT_DOUBLE_EQ(v[0], nutation_angle(m, st[1], a));
+  EXPECT_DOUBLE_EQ(v[1], azimuth_rate(m, st[1], a));
+  EXPECT_DOUBLE_EQ(v[2], spin_rate(m, st[1], a));
+  EXPECT_NEAR(v[3], (after[0] - before[0]) / (2 * h), 1e-6 * std::max(1.0, std::abs(v[3])));
+  EXPECT_THROW(ObservableReader(m, s0, columns_of({"phi"}), a), std::invalid_argument);
+  EXPECT_THROW(ObservableReader(m, s0, columns_of({"psi"}), a), std::invalid_argument);
+  std::vector<double> r3;
+  ObservableReader(m, s0, cols).read(t, st[1], r3);
+  EXPECT_NEAR(r3[0], nutation_angle(m, st[1]), 1e-14);
+  EXPECT_NEAR(r3[1], azimuth_rate(m, st[1]), 1e-12 * std::abs(r3[1]));
+  EXPECT_NEAR(r3[2], spin_rate(m, st[1]), 1e-12 * std::abs(r3[2]));
 }
 
 }  // namespace

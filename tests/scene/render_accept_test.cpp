@@ -204,6 +204,15 @@ TEST(RenderAccept, Trace) {
             options::TraceColoring::Solid);
 }
 
+// [view.hud] units: the HUD's and the inset's rates, rev/s when not written (as before it).
+TEST(RenderAccept, HudUnits) {
+  EXPECT_EQ(parse_render("").rendering.view.hud.rate_unit, "rev/s");
+  for (const char* unit : {"rad/s", "rev/s", "deg/s"})
+    EXPECT_EQ(parse_render(std::string("[view.hud]\nunits = \"") + unit + "\"\n")
+                  .rendering.view.hud.rate_unit,
+              unit);
+}
+
 TEST(RenderAccept, EveryGeometryKey) {
   const Scene s = parse_render(
       "[view.geometry]\ncone_height = 0.7\ncone_radius = 0.2\nlab_axis_length = 1.1\n"

@@ -33,7 +33,7 @@ std::vector<Refusal> render_refusals() {
       in("root_key_typo", "[[outputs]]\nkind = \"png\"\n", "[[outputs]]", "outputs",
          {"unknown key 'outputs'", "did you mean 'output'?"}),
       in("view_part_typo", "[view.camra]\nazimuth = \"10 deg\"\n", "[view.camra]", "view.camra",
-         {"did you mean 'camera'?", "camera, light, style, show, trace, geometry"}),
+         {"did you mean 'camera'?", "camera, light, style, show, trace, geometry, hud"}),
       // [view.camera]
       in("camera_key_typo", "[view.camera]\nazimut = \"10 deg\"\n", "azimut", "view.camera.azimut",
          {"unknown key 'azimut'", "did you mean 'azimuth'?"}),
@@ -111,6 +111,15 @@ std::vector<Refusal> render_refusals() {
          {"found -1 s, expected 0 <= tail <= 3600 s"}),
       in("fade_alpha_above_one", "[view.trace]\nfade_min_alpha = 2\n", "fade_min_alpha",
          "view.trace.fade_min_alpha", {"expected 0 <= fade_min_alpha <= 1"}),
+      // [view.hud]: the units of the registry's rates
+      in("hud_units_rpm", "[view.hud]\nunits = \"rpm\"\n", "units", "view.hud.units",
+         {"found \"rpm\", expected one of: \"rad/s\", \"rev/s\", \"deg/s\""}),
+      in("hud_units_typo", "[view.hud]\nunits = \"revs\"\n", "units", "view.hud.units",
+         {"found \"revs\"", "did you mean \"rev/s\"?"}),
+      in("hud_units_number", "[view.hud]\nunits = 2\n", "units", "view.hud.units",
+         {"expected one of: \"rad/s\", \"rev/s\", \"deg/s\""}),
+      in("hud_key_typo", "[view.hud]\nunit = \"rad/s\"\n", "unit", "view.hud.unit",
+         {"unknown key 'unit'", "did you mean 'units'?"}),
       // [view.geometry]
       in("cone_height_zero", "[view.geometry]\ncone_height = 0\n", "cone_height",
          "view.geometry.cone_height", {"found 0, expected 0 < cone_height <= 2"}),

@@ -48,7 +48,7 @@ TEST(AnimationFrames, HudShowsTheAwakenedTopsInitialRates) {
   EXPECT_NE(text.find("=   0.00°"), std::string::npos) << text;
   EXPECT_NE(text.find("=   0.625 rev/s"), std::string::npos) << text;
   EXPECT_NE(text.find("=  10.000 rev/s"), std::string::npos) << text;
-  EXPECT_NE(text.find("|ΔE|/E = 0.0e+00"), std::string::npos) << text;
+  EXPECT_NE(text.find("|E − E₀|/|E₀| = 0.0e+00"), std::string::npos) << text;
 }
 
 // [animation].orbit turns an explicit camera position about the camera's up axis too, keeping

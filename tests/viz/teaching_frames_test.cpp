@@ -5,17 +5,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <numbers>
 
 #include "options/checks.hpp"
+#include "options/names.hpp"
 #include "physics/closed_forms.hpp"
 #include "physics/invariants.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/observables.hpp"
 #include "physics/sampling.hpp"
 #include "util/error.hpp"
 #include "viz/animation_frames.hpp"
 #include "viz/build_frame.hpp"
+#include "viz/hud.hpp"
 #include "viz/image_scale.hpp"
 #include "viz/inset_chart.hpp"
 #include "viz/shutter.hpp"
@@ -156,27 +160,31 @@ TEST(TracedAxis, LagrangeTopKeepsR3AndNoCaption) {
   EXPECT_EQ(axis_caption(axis), "");
 }
 
-// The HUD's |ΔE|/E is that of the integrator's states: at a sample time exactly the error of the
-// stored state, between samples between their errors — not the error of the interpolated state.
+// The HUD's energy error is the registry's energy_error, |E − E0|/|E0| (what `simulate` and the
+// figures write), of the integrator's states: at a sample time exactly the error of the stored
+// state, between samples between their errors — not the error of the interpolated state.
 TEST(HudEnergy, IsTheIntegratorsDriftNotTheInterpolations) {
   const Awakened s;
   const std::vector<double> errors = sample_energy_errors(s.trajectory);
-  const physics::InvariantTracker energy(s.model, s.trajectory.states().front());
+  const double e0 = physics::invariants(s.model, s.trajectory.states().front()).energy;
+  const auto relative = [&](const physics::State& st) {
+    return std::abs(physics::invariants(s.model, st).energy - e0) / std::abs(e0);
+  };
   ASSERT_GT(s.trajectory.times().size(), 10u);
   for (std::size_t i : {std::size_t{1}, std::size_t{7}, s.trajectory.times().size() - 1}) {
-    EXPECT_EQ(errors[i], energy.relative_energy_error(s.trajectory.states()[i]));
+    EXPECT_EQ(errors[i], relative(s.trajectory.states()[i]));
     EXPECT_EQ(energy_error_at(s.trajectory, errors, s.trajectory.times()[i]), errors[i]);
   }
   const double t = 0.5 * (s.trajectory.times()[7] + s.trajectory.times()[8]);
   const double e = energy_error_at(s.trajectory, errors, t);
   EXPECT_NEAR(e, 0.5 * (errors[7] + errors[8]), 1e-30);
-  const double interpolated = energy.relative_energy_error(s.trajectory.at(t));
+  const double interpolated = relative(s.trajectory.at(t));
   std::printf("|dE|/E at t = %.6f s: integrator %.3e, interpolated state %.3e\n", t, e,
               interpolated);
   EXPECT_GT(interpolated, e);  // the interpolation would show its own error, not the drift
   // The HUD prints it: frame 0 shows the initial state's error, 0.
   AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 320, 240);
-  EXPECT_NE(frames.hud(0).find("|ΔE|/E = 0.0e+00"), std::string::npos) << frames.hud(0);
+  EXPECT_NE(frames.hud(0).find("|E − E₀|/|E₀| = 0.0e+00"), std::string::npos) << frames.hud(0);
 }
 
 // The inset is data, not pixels (the renderer draws it: tests/render/render_chart_test.cpp):
@@ -185,7 +193,7 @@ TEST(HudEnergy, IsTheIntegratorsDriftNotTheInterpolations) {
 // colours, the labels, one shared description for every frame, bottom right at the HUD's margin.
 TEST(InsetChart, DescribesItsStripsAsDataSharedByEveryFrame) {
   Awakened s;
-  s.animation.plot = {options::PlotQuantity::Theta, options::PlotQuantity::EnergyError};
+  s.animation.plot = {"theta", "energy_error"};
   AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 1280, 720);
   const InsetSize size = inset_size(2, 1280, 720);
   EXPECT_EQ(size.width, 420);
@@ -218,7 +226,7 @@ TEST(InsetChart, DescribesItsStripsAsDataSharedByEveryFrame) {
   const ChartStrip& theta = d.strips[0];
   EXPECT_EQ(theta.label, "θ (deg)");
   EXPECT_FALSE(theta.log);
-  EXPECT_EQ(theta.color, rgb(0x0072B2));  // the palette's first colour: θ is PlotQuantity 0
+  EXPECT_EQ(theta.color, rgb(0x0072B2));  // the palette's first colour: θ is kPlotNames[0]
   ASSERT_EQ(theta.y.size(), d.times.size());
   double lo = 1e300, hi = -1e300;
   for (std::size_t i = 0; i < d.times.size(); i += 37) {
@@ -237,9 +245,9 @@ TEST(InsetChart, DescribesItsStripsAsDataSharedByEveryFrame) {
   EXPECT_NEAR(theta.y_max, hi + 0.08 * (hi - lo), 1e-12);
 
   const ChartStrip& energy = d.strips[1];
-  EXPECT_EQ(energy.label, "|ΔE|/E");
+  EXPECT_EQ(energy.label, "|E − E_{0}|/|E_{0}|");  // the registry's symbol, as figures write it
   EXPECT_TRUE(energy.log);
-  EXPECT_EQ(energy.color, rgb(0xCC79A7));  // the palette's fourth: |ΔE|/E is PlotQuantity 3
+  EXPECT_EQ(energy.color, rgb(0xCC79A7));  // the palette's fourth: energy_error is kPlotNames[3]
   const std::vector<double> errors = sample_energy_errors(s.trajectory);
   double worst = 0, shown = 0;  // over the states shown: the chart ends at 0.7 of the 1 s
   for (std::size_t i = 0; i < errors.size() && s.trajectory.times()[i] <= 0.7; ++i)
@@ -301,6 +309,108 @@ TEST(SideBySide, OneClockTwoTitledHalvesOrARefusal) {
                  "in right, expected the same fps and speed (side by side, both run on one "
                  "clock)");
   }
+}
+
+// The HUD and the inset name, unit and compute their quantities through the registry of
+// observables (physics/observable_registry.hpp), the one place figures read too: every text is
+// the registry's symbol (plain in the HUD, markup in the inset), every unit one of its unit
+// choices, every value the ObservableReader's; [view.hud] units switches the rates of both.
+const std::vector<std::string> kAllStrips = {"theta", "phi_dot", "psi_dot", "energy_error"};
+
+// The HUD's text among a frame's screen texts (the one holding "t      = ").
+std::string hud_of(const FrameScene& f) {
+  for (const ScreenText& t : f.screen_texts)
+    if (t.text.starts_with("t      = ")) return t.text;
+  return "";
+}
+
+std::string plain(std::string_view name) {
+  return physics::plain_symbol(physics::observable(name).symbol);
+}
+
+TEST(ObservableTexts, HudAndInsetUseTheRegistrysSymbolsAndUnits) {
+  Awakened s;
+  s.animation.plot = kAllStrips;
+  AnimationFrames frames(s.trajectory, s.view, s.animation, 0.7, 1280, 720);
+  const FrameScene f = frames.frame(4);
+  const std::string hud = hud_of(f);
+  ASSERT_FALSE(hud.empty());
+  // Each line opens with the registry's symbol as plain text; rates in the default rev/s.
+  EXPECT_EQ(hud.find(plain("t") + "      = "), 0u) << hud;
+  EXPECT_NE(hud.find("\n" + plain("theta") + "      = "), std::string::npos) << hud;
+  EXPECT_NE(hud.find("\n" + plain("phi_dot") + "      = "), std::string::npos) << hud;
+  EXPECT_NE(hud.find("\n" + plain("psi_dot") + "      = "), std::string::npos) << hud;
+  EXPECT_NE(hud.find("\n" + plain("energy_error") + " = "), std::string::npos) << hud;
+  EXPECT_EQ(plain("phi_dot"), "φ̇");
+  EXPECT_EQ(plain("energy_error"), "|E − E₀|/|E₀|");  // as the figures, not "|ΔE|/E"
+  EXPECT_NE(hud.find(" rev/s\n"), std::string::npos) << hud;
+
+  ASSERT_EQ(f.charts.size(), 1u);
+  const StripChartData& d = *f.charts[0].data;
+  ASSERT_EQ(d.strips.size(), 4u);
+  for (std::size_t i = 0; i < d.strips.size(); ++i) {
+    const physics::ObservableSpec& spec = physics::observable(kAllStrips[i]);
+    EXPECT_EQ(d.strips[i].label,
+              physics::axis_label(spec, physics::shown_unit(spec.kind, "rev/s")));
+  }
+  EXPECT_EQ(d.strips[1].label, "\\dot{φ} (rev/s)");
+  EXPECT_EQ(d.strips[3].label, "|E − E_{0}|/|E_{0}|");
+  EXPECT_EQ(d.strips[0].label, "θ (deg)");
+}
+
+// [view.hud] units = "rad/s" or "deg/s": the inset's rates are the rev/s values × 2π or × 360
+// (1e-12 relative: one multiplication's rounding each way), θ and the energy error stay; the
+// HUD writes the same numbers with the new unit, its other lines as they were.
+TEST(ObservableTexts, HudUnitsSwitchTheRatesOfTheHudAndTheInset) {
+  const Awakened s;
+  std::vector<StripChartData> data;
+  std::vector<std::string> huds;
+  for (const char* unit : {"rev/s", "rad/s", "deg/s"}) {
+    Awakened u;
+    u.animation.plot = kAllStrips;
+    u.view.hud.rate_unit = unit;
+    AnimationFrames frames(u.trajectory, u.view, u.animation, 0.7, 1280, 720);
+    const FrameScene f = frames.frame(6);
+    data.push_back(*f.charts.at(0).data);
+    huds.push_back(hud_of(f));
+  }
+  const double factor[] = {1.0, 2 * std::numbers::pi, 360.0};
+  for (std::size_t u = 1; u < 3; ++u) {
+    for (std::size_t strip : {std::size_t{1}, std::size_t{2}}) {  // φ̇, ψ̇
+      const std::vector<double>& rev = data[0].strips[strip].y;
+      const std::vector<double>& other = data[u].strips[strip].y;
+      ASSERT_EQ(rev.size(), other.size());
+      for (std::size_t i = 0; i < rev.size(); ++i)
+        EXPECT_NEAR(other[i], rev[i] * factor[u], 1e-12 * std::abs(rev[i] * factor[u]))
+            << "strip " << strip << " point " << i;
+    }
+    EXPECT_EQ(data[u].strips[0].y, data[0].strips[0].y);  // θ in degrees whatever the rates
+    const std::vector<double>& e = data[u].strips[3].y;   // NaN where a bin holds no state
+    ASSERT_EQ(e.size(), data[0].strips[3].y.size());
+    for (std::size_t i = 0; i < e.size(); ++i)
+      EXPECT_TRUE(e[i] == data[0].strips[3].y[i] ||
+                  (std::isnan(e[i]) && std::isnan(data[0].strips[3].y[i])));
+  }
+  EXPECT_EQ(data[1].strips[1].label, "\\dot{φ} (rad/s)");
+  EXPECT_EQ(data[2].strips[2].label, "\\dot{ψ} (deg/s)");
+  // The HUD: ψ̇ = n = 10 rev/s at the start and about so later; the lines in each unit.
+  const physics::State st = s.trajectory.at(6 * 0.35 / 30);
+  const HudValues v = hud_values(s.model, st);
+  char line[3][64];
+  std::snprintf(line[0], sizeof line[0], "ψ̇      = %7.3f rev/s", v.psi_dot_rev_s);
+  std::snprintf(line[1], sizeof line[1], "ψ̇      = %7.3f rad/s", v.psi_dot_rev_s * factor[1]);
+  std::snprintf(line[2], sizeof line[2], "ψ̇      = %7.1f deg/s", v.psi_dot_rev_s * factor[2]);
+  for (std::size_t u = 0; u < 3; ++u) {
+    EXPECT_NE(huds[u].find(line[u]), std::string::npos) << huds[u] << "\nexpected " << line[u];
+    EXPECT_EQ(huds[u].substr(0, huds[u].find('\n')), huds[0].substr(0, huds[0].find('\n')));
+  }
+}
+
+// Every name the inset accepts is an observable of the registry (options cannot see physics: the
+// list is checked here).
+TEST(ObservableTexts, TheInsetsNamesAreRegistryNames) {
+  for (const std::string_view name : options::kPlotNames)
+    EXPECT_TRUE(physics::find_observable(name).has_value()) << name;
 }
 
 }  // namespace
