@@ -10,6 +10,7 @@
 #include "figures/title_band.hpp"
 #include "media/png.hpp"
 #include "physics/closed_forms.hpp"
+#include "physics/nutation_bounds.hpp"
 #include "physics/sampling.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
@@ -74,6 +75,10 @@ struct Panel {
   RunRecord run;
   viz::TracePoints trace;
   glm::dvec3 k{0.0};
+  // The least and largest angle of the traced axis to k over the trace's span: at its ends and
+  // at every turning point, located on the dense output (physics::axis_angle_range), never the
+  // extremes of the trace's samples. rad.
+  physics::AngleRange trace_range;
 };
 
 std::string panel_tag(const FigureInput& in, std::size_t i) {
@@ -91,6 +96,8 @@ Panel draw_panel(const FigureInput& in, std::size_t i, int width, int height,
   // mass is off R3, or [view.trace].axis), not always R3.
   const viz::TracedAxis axis = viz::traced_axis(trajectory.model(), v.rendering.view.trace.axis);
   p.trace = viz::trace_points(trajectory, 0, t, 0.5, axis.body);
+  p.trace_range =
+      physics::axis_angle_range(trajectory, Eigen::Vector3d(axis.body.x, axis.body.y, axis.body.z));
   p.k = {v.gravity.k.x(), v.gravity.k.y(), v.gravity.k.z()};
 
   options::RenderOptions ro = v.rendering.render;
@@ -181,13 +188,9 @@ FigureRecord make_3d_panels(const FigureInput& in, const std::filesystem::path& 
     if (p.run.duration > 0) r.runs.push_back(p.run);  // a still at t = 0 integrated nothing
     r.marks.push_back({p.run.title, "t_s", p.run.duration});
     if (!p.trace.points.empty()) {
-      double lo = 180, hi = 0;
-      for (const glm::dvec3& x : p.trace.points) {
-        lo = std::min(lo, angle_deg(x, p.k));
-        hi = std::max(hi, angle_deg(x, p.k));
-      }
-      r.marks.push_back({p.run.title, "trace_angle_to_k_min_deg", lo});
-      r.marks.push_back({p.run.title, "trace_angle_to_k_max_deg", hi});
+      // One number per quantity: the turning points of the dense output, as θ1, θ2 of the run.
+      r.marks.push_back({p.run.title, "trace_angle_to_k_min_deg", p.trace_range.min * kDegPerRad});
+      r.marks.push_back({p.run.title, "trace_angle_to_k_max_deg", p.trace_range.max * kDegPerRad});
       r.marks.push_back(
           {p.run.title, "trace_end_angle_to_k_deg", angle_deg(p.trace.points.back(), p.k)});
     }

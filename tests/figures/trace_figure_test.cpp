@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -46,6 +47,19 @@ std::vector<TraceRow> read_trace(const std::filesystem::path& file, std::string&
                     std::stod(f[4]), std::stod(f[5]), f[6]});
   }
   return rows;
+}
+
+double mark_value(const FigureRecord& r, const std::string& name) {
+  for (const Mark& m : r.marks)
+    if (m.name == name) return m.value;
+  ADD_FAILURE() << "no mark " << name;
+  return NAN;
+}
+
+// θ1, θ2 of the figure's (first) Lagrange top: the roots of its cubic, computed here.
+physics::AngleRange cubic_roots(const FigureInput& in) {
+  const physics::Model m = physics::make_model(in.variants[0].body, in.variants[0].gravity);
+  return *physics::lagrange_nutation_bounds(m, in.variants[0].initial);
 }
 
 FigureRecord make(const toptrace::testing::TempDir& dir, const std::string& scene,
@@ -126,19 +140,48 @@ TEST(TraceFigure, LagrangeTopRecordsTheRootsOfTheCubic) {
   EXPECT_EQ(run.traced_axis, "R3");
   EXPECT_TRUE(run.bounds_from_cubic);
   EXPECT_TRUE(run.drift.omega3_invariant);
-  const physics::Model m = physics::make_model(in.variants[0].body, in.variants[0].gravity);
-  const physics::AngleRange roots = *physics::lagrange_nutation_bounds(m, in.variants[0].initial);
+  const physics::AngleRange roots = cubic_roots(in);
   EXPECT_NEAR(run.theta_bounds_deg[0], roots.min * kDeg, 1e-12);
   EXPECT_NEAR(run.theta_bounds_deg[1], roots.max * kDeg, 1e-12);
   EXPECT_NEAR(run.theta_bounds_deg[0], 30.0, 1e-7);  // let go at rest: a cusp at θ0
   double hi = 0;
   for (const TraceRow& row : rows) hi = std::max(hi, row.angle_deg);
   EXPECT_NEAR(hi, run.theta_bounds_deg[1], 0.05);
+  // One number per quantity: the marks are the turning points located on the dense output, the
+  // cubic's roots to the integration's accuracy (1e-7° asked; tolerance 1e-12 gives ~1e-10°),
+  // not the largest of the trace's samples (which fell 1e-4° short at 0.5° spacing).
+  EXPECT_NEAR(mark_value(r, "trace_angle_to_k_min_deg"), roots.min * kDeg, 1e-7);
+  EXPECT_NEAR(mark_value(r, "trace_angle_to_k_max_deg"), roots.max * kDeg, 1e-7);
   const std::string page = figure_set_page({r}, {});
   EXPECT_NE(page.find("(R3, cubic)"), std::string::npos);
   EXPECT_NE(page.find("“cubic”: the roots in [−1, 1] of the cubic in cos θ"), std::string::npos);
   EXPECT_EQ(page.find("“integrated”"), std::string::npos);
   EXPECT_EQ(page.find("not an invariant"), std::string::npos);
+}
+
+// The case: at the default tolerance the largest sample of the trace was 4.7e-4° below
+// the cubic's θ2 while the run beside it gave the root. Now the marks are the event-located
+// turning points of the dense output, the roots to 1e-7° at the default tolerance too, and a
+// figure's numbers agree with its run record.
+TEST(TraceFigure, MarksAreTheTurningPointsOfTheDenseOutputAtTheDefaultTolerance) {
+  const toptrace::testing::TempDir dir("trace-figure");
+  FigureInput in;
+  const FigureRecord r =
+      make(dir,
+           "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n"
+           "[initial]\nmotion = \"euler\"\ntheta = \"30 deg\"\ntheta_dot = 0\nphi_dot = "
+           "\"1 rev/s\"\npsi_dot = \"20 rev/s\"\n[simulation]\nduration = 2.0\n",
+           in);
+  const physics::AngleRange roots = cubic_roots(in);
+  const RunRecord& run = r.runs.front();
+  ASSERT_TRUE(run.bounds_from_cubic);
+  EXPECT_GT(roots.max - roots.min, 1.0 / kDeg);  // a real nutation, several turning points
+  EXPECT_NEAR(mark_value(r, "trace_angle_to_k_min_deg"), roots.min * kDeg, 1e-7);
+  EXPECT_NEAR(mark_value(r, "trace_angle_to_k_max_deg"), roots.max * kDeg, 1e-7);
+  EXPECT_NEAR(mark_value(r, "trace_angle_to_k_max_deg"), run.theta_bounds_deg[1], 1e-7);
+  std::printf("θ1 %.10f° (mark %.10f°), θ2 %.10f° (mark %.10f°)\n", roots.min * kDeg,
+              mark_value(r, "trace_angle_to_k_min_deg"), roots.max * kDeg,
+              mark_value(r, "trace_angle_to_k_max_deg"));
 }
 
 }  // namespace
