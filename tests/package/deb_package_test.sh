@@ -92,7 +92,9 @@ done
 for f in index.html table1.md fig-heavy.png fig-potential.pdf awakened.mp4 equivalence.json; do
   [ -s "paper/$f" ] || fail "the figure set has no $f"
 done
-n_written="$(find paper -type f | wc -l)"
+# The set's records (.toptrace-figures, in paper/ and paper/three/) list its files and are no file of the set.
+n_written="$(find paper -type f ! -name .toptrace-figures | wc -l)"
+[ -s paper/.toptrace-figures ] || fail "the figure set has no record paper/.toptrace-figures"
 [ "$n_written" -eq "$wrote" ] || fail "figures said it wrote $wrote files; paper/ has $n_written"
 
 cd /
