@@ -195,7 +195,13 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
     if (interrupted()) break;
     const auto t0 = Clock::now();
     FigureMakeContext context{.quiet = o.quiet};
-    FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, o.out_dir, context);
+    FigureRecord r;
+    try {
+      r = figure_kind_drawer(in->def().kind).make(*in, o.out_dir, context);
+    } catch (const Interrupted&) {  // inside its integration or drawing: the figure is not kept
+      result.interrupted = true;
+      return result;
+    }
     const bool stopped = context.interrupted;
     r.label = in->caption.label;
     r.caption = in->caption.caption;

@@ -9,6 +9,7 @@
 #include "physics/euler_angles.hpp"
 #include "physics/integrator.hpp"
 #include "physics/sampling.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::physics {
 namespace {
@@ -43,7 +44,13 @@ class EulerRun {
     odeint::integrate_adaptive(
         stepper_,
         [this](const EulerPacked& x, EulerPacked& dx, double) { euler_rhs(top_, form_, x, dx); },
-        y_, t_, t, 1e-4);
+        y_, t_, t, 1e-4,
+        [this](const EulerPacked&, double) {
+          // A fast top takes many steps per sample: the flag is read inside (util/interrupt.hpp).
+          if (++steps_since_poll_ < kInterruptPollSteps) return;
+          steps_since_poll_ = 0;
+          throw_if_interrupted("the Euler-angle comparison was not finished");
+        });
     t_ = t;
     EulerAngles e;
     EulerRates r;
@@ -55,6 +62,7 @@ class EulerRun {
   LagrangeEulerTop top_;
   EulerForm form_;
   double t_;
+  int steps_since_poll_ = 0;
   EulerPacked y_{};
   odeint::bulirsch_stoer<EulerPacked> stepper_;
 };

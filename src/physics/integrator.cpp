@@ -6,6 +6,7 @@
 #include <string>
 
 #include "physics/integrator_impl.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::physics {
 namespace {
@@ -31,6 +32,14 @@ class GuardedIntegrator final : public Integrator {
 
   void step() override {
     const double t0 = inner_->t_end();
+    // A fast top takes billions of steps between two samples: the flag is read here, not only
+    // by the loops that call step() (util/interrupt.hpp).
+    if (++since_poll_ >= kInterruptPollSteps) {
+      since_poll_ = 0;
+      if (interrupted())
+        throw Interrupted(std::string("interrupted by ") + interrupt_signal_name() +
+                          " at t = " + seconds(t0) + " of the integration");
+    }
     if (adaptive_ && max_steps_ > 0 && inner_->steps() >= max_steps_)
       throw IntegrationError(t0, "the adaptive integrator used its budget of " +
                                      std::to_string(max_steps_) + " steps (" +
@@ -59,6 +68,7 @@ class GuardedIntegrator final : public Integrator {
   std::unique_ptr<Integrator> inner_;
   bool adaptive_;
   std::int64_t max_steps_;
+  int since_poll_ = 0;  // steps since the interrupt flag was last read
 };
 
 std::unique_ptr<Integrator> make_unguarded(const Model& model, const State& initial,

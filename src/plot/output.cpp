@@ -10,6 +10,7 @@
 #include "plot/svg_ids.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/interrupt.hpp"
 
 namespace toptrace::plot {
 namespace {
@@ -107,8 +108,10 @@ std::vector<std::filesystem::path> write_figure(const Figure& figure,
   const Layout layout = layout_figure(figure);
   std::vector<std::filesystem::path> written;
   for (Format format : formats) {
-    const std::string bytes = bytes_of(figure, layout, format, options);
     const std::filesystem::path path = stem.string() + extension(format);
+    // Each format takes up to seconds for the largest figures: the flag is read between them.
+    throw_if_interrupted(path.string() + " was not written");
+    const std::string bytes = bytes_of(figure, layout, format, options);
     const auto write = [&](std::ostream& out) { out.write(bytes.data(), bytes.size()); };
     if (options.confined_to.empty())
       write_file_atomically(path, write);

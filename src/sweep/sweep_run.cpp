@@ -116,6 +116,8 @@ std::vector<JobOutcome> run_jobs(const scene::Sweep& sweep, const fs::path& dir,
       write_result(dir, r);
       out.push_back({j, JobOutcome::Status::Done, fmt::format("{} files", r.outputs.size() + 1)});
       say(fmt::format("sweep: job {} ({}) done: {}", j, job.folder, job.variant.describe()));
+    } catch (const Interrupted&) {  // stopped inside its integration: not complete, not failed
+      out.push_back({j, JobOutcome::Status::Interrupted, "interrupted"});
     } catch (const std::exception& e) {
       // The job's error is kept whatever happens to its record: a failed.json that cannot be
       // written (a full disk, a link) adds its own reason and the sweep goes on.

@@ -19,13 +19,13 @@ static_assert(std::atomic<int>::is_always_lock_free,
 
 constexpr int kSignals[2] = {SIGINT, SIGTERM};
 
+// Only an atomic store: the one thing a handler may safely do here. A second signal changes
+// nothing (the flag keeps the first): every long loop polls the flag within a second, and the
+// command then unwinds normally, which removes its temporary files (see the header for why the
+// handler does not terminate the process on a second signal any more).
 extern "C" void on_interrupt(int signal_number) {
   int expected = 0;
-  if (!g_signal.compare_exchange_strong(expected, signal_number)) {
-    // Second signal: the user insists. Default action (terminate), re-raised.
-    ::signal(signal_number, SIG_DFL);
-    ::raise(signal_number);
-  }
+  g_signal.compare_exchange_strong(expected, signal_number);
 }
 
 }  // namespace

@@ -1,7 +1,19 @@
 #pragma once
-// SIGINT/SIGTERM during long renders: the first signal only raises a flag, which the frame
-// loop polls so it can finish the MP4 with the frames so far; a second signal restores the
-// default action and re-raises it (terminates at once, possibly leaving a temporary file).
+// SIGINT/SIGTERM: a signal only raises a flag. Every long loop polls it often enough that any
+// command stops within about a second (the integrators every kInterruptPollSteps steps, the
+// frame loops each frame, the figure set between figures and inside each one's integration and
+// drawing, the sweep between jobs): a plain animation finishes its MP4 with the frames so far,
+// everything else throws Interrupted (exit code 130) and unwinds, and unwinding removes every
+// temporary file (AtomicFile's destructor), so nothing half-written is ever left.
+//
+// A second (third, ...) signal does the same as the first: nothing more. It used to restore the
+// default action and re-raise, which killed the process at once and left `out.csv.tmp-PID-0`
+// behind: a handler cannot remove the temporary files itself, since it may only call
+// async-signal-safe functions (unlink(2) is one, but the list of temporary paths lives in
+// AtomicFile objects that the handler could only read through shared mutable state, racing the
+// thread that creates and renames them). Since every loop now stops within a second, a second
+// signal has nothing left to hurry; a process that is really stuck (blocked in the kernel on a
+// FIFO or a dead NFS server) still stops with SIGKILL or SIGQUIT, whose default actions remain.
 //
 // The flag is the one piece of process-wide mutable state in toptrace: a signal handler
 // cannot reach anything else. It is a lock-free std::atomic<int>, set only by the handler
@@ -32,6 +44,12 @@ class InterruptGuard {
 bool interrupted() noexcept;
 // The signal that set the flag (SIGINT = 2, SIGTERM = 15), 0 if none.
 int interrupt_signal() noexcept;
+
+// How many steps an integrator takes between two looks at the flag (physics/integrator.cpp):
+// one step costs microseconds (a Bulirsch–Stoer step of (hb8, hb9) at most ~100 right-hand
+// sides), so 64 steps are well below a millisecond, and the load of a lock-free atomic is free
+// beside them.
+inline constexpr int kInterruptPollSteps = 64;
 // "SIGINT", "SIGTERM" or "" for messages.
 const char* interrupt_signal_name() noexcept;
 

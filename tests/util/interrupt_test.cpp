@@ -1,12 +1,13 @@
 // InterruptGuard: SIGINT/SIGTERM raised in-process set the flag and nothing else; the previous
 // handlers come back when the guard goes.
-#include "util/error.hpp"
 #include "util/interrupt.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <atomic>
+
+#include "util/error.hpp"
 
 namespace toptrace {
 namespace {
@@ -93,15 +94,19 @@ TEST(InterruptGuard, ANewGuardStartsClear) {
   EXPECT_STREQ(interrupt_signal_name(), "");
 }
 
-TEST(InterruptGuardDeathTest, SecondSignalTerminates) {
+// A second signal (a third, ...) only keeps the flag raised: the process lives on to unwind and
+// remove its temporary files (it used to re-raise with the default action and die at once,
+// leaving out.csv.tmp-PID-0). The first signal is the one named.
+TEST(InterruptGuardDeathTest, SecondAndThirdSignalsOnlyKeepTheFlag) {
   EXPECT_EXIT(
       {
         InterruptGuard guard;
         ::raise(SIGINT);
-        ::raise(SIGINT);  // the user insists
-        std::exit(0);
+        ::raise(SIGTERM);
+        ::raise(SIGINT);
+        std::exit(interrupt_signal() == SIGINT ? 42 : 1);
       },
-      ::testing::KilledBySignal(SIGINT), "");
+      ::testing::ExitedWithCode(42), "");
 }
 
 }  // namespace
