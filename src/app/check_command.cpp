@@ -9,6 +9,7 @@
 #include "figures/figure_input.hpp"
 #include "scene/figure_set_file.hpp"
 #include "scene/scene.hpp"
+#include "scene/work_estimate.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::app {
@@ -32,6 +33,8 @@ int CheckCommand::run(const CheckFlags& options) {
         variants = in.variants.size();
       } else {
         variants = scene::load_figure_variants(s).size();
+        // What `simulate` and `render` would refuse before any work (scene/work_estimate.hpp).
+        scene::check_scene_work(s);
       }
       std::cout << "ok: " << path << " (" << s.title << ", motion " << scene::motion_name(s.motion)
                 << ", " << s.simulation.duration << " s"

@@ -20,6 +20,7 @@
 #include "physics/sampling.hpp"
 #include "scene/edit_distance.hpp"
 #include "scene/scene.hpp"
+#include "scene/work_estimate.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
@@ -113,7 +114,13 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format,
     times.clear();
     for (std::size_t i = begin; i < std::min(n, begin + kChunk); ++i)
       times.push_back(sample_time(i, dt, duration));
-    const std::vector<physics::State> states = physics::sample_at(*integrator, times);
+    std::vector<physics::State> states;
+    try {
+      states = physics::sample_at(*integrator, times);
+    } catch (const Interrupted&) {  // inside the integration: say what was kept
+      throw_if_interrupted(kept);
+      throw;
+    }
     for (std::size_t i = 0; i < states.size(); ++i) {
       tracker.add(states[i]);
       reader.read(times[i], states[i], row);
@@ -132,6 +139,7 @@ int SimulateCommand::run(const SimulateFlags& o) {
   scene::Scene s = scene::load_scene(o.scene);
   double dt = 0;
   apply_overrides(o, s, dt);
+  scene::check_motion_work(s, s.simulation.duration, false);  // before any work (exit code 2)
   const SampleFormat format = o.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
   const std::vector<std::size_t> columns = parse_columns(o);
   try {

@@ -1,5 +1,6 @@
 #include "figures/figure_input.hpp"
 
+#include "scene/work_estimate.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::figures {
@@ -17,6 +18,8 @@ FigureInput read_figure_input(const std::filesystem::path& file, const std::stri
                      "names the figure it makes");
   in.caption = read_scene_caption(file);
   in.variants = scene::load_figure_variants(in.scene);
+  // What it will integrate and draw, before anything is (`check` and `figures` both read here).
+  scene::check_figure_work(in.scene, in.variants);
   in.relative_path = relative;
   return in;
 }

@@ -96,6 +96,33 @@ SpeedBound speed_bound(const Model& model, const State& initial, const Eigen::Ve
   return bound;
 }
 
+double speed_floor(const Model& model, const State& initial) {
+  const double kinetic_min = invariants(model, initial).energy - std::abs(model.b);  // (hb13)
+  double floor = kinetic_min > 0
+                     ? 0.99 * std::sqrt(2 * kinetic_min / model.principal_moments.maxCoeff())
+                     : 0.0;
+  if (is_lagrange_top(model)) floor = std::max(floor, 0.99 * std::abs(initial.omega.z()));
+  return std::min(floor, initial.omega.stableNorm());  // finite for |ω_i| up to DBL_MAX / √3
+}
+
+double integration_steps_bound(const Model& model, const State& initial,
+                               const IntegratorOptions& options, double duration) {
+  if (is_fixed_step(options.method)) return std::ceil(duration / options.step);
+  return std::max(duration / options.max_step,
+                  duration * speed_floor(model, initial) / kMaxAdaptiveStepAngle);
+}
+
+double trajectory_samples_expected(const State& initial, double duration,
+                                   double max_angle_per_sample) {
+  return duration * initial.omega.stableNorm() / max_angle_per_sample;
+}
+
+std::string too_fast_to_draw(double expected, double duration, double max_angle_per_sample) {
+  return "the pictures would need about " + number(expected) + " trajectory samples (one per " +
+         number(max_angle_per_sample) + " rad of rotation over " + number(duration) +
+         " s), more than " + number(static_cast<double>(kMaxTrajectorySamples));
+}
+
 double trajectory_samples_bound(const Model& model, const State& initial, double duration,
                                 double max_angle_per_sample) {
   const double by_angle =
@@ -110,12 +137,9 @@ Trajectory::Trajectory(const Model& model, const State& initial, const Integrato
   if (!(max_angle_per_sample > 0)) throw std::invalid_argument("Trajectory: bad sample angle");
   // One sample per max_angle_per_sample of rotation: refuse at once what cannot fit (|Ω| stays
   // near |Ω(0)| for fast tops), and check as it goes for the rest.
-  const double expected = duration * initial.omega.norm() / max_angle_per_sample;
+  const double expected = trajectory_samples_expected(initial, duration, max_angle_per_sample);
   if (expected > static_cast<double>(kMaxTrajectorySamples))
-    throw IntegrationError(0, "the pictures would need about " + number(expected) +
-                                  " trajectory samples (one per " + number(max_angle_per_sample) +
-                                  " rad of rotation over " + number(duration) + " s), more than " +
-                                  number(static_cast<double>(kMaxTrajectorySamples)) +
+    throw IntegrationError(0, too_fast_to_draw(expected, duration, max_angle_per_sample) +
                                   "; shorten the duration or slow the top");
   // Room for as many samples as the motion can take: no vector ever moves (a move held the old
   // and the new copy at once), and what pipeline/memory_estimate counts is what is used. Pages

@@ -3,6 +3,7 @@
 #include <functional>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "physics/integrator.hpp"
@@ -51,6 +52,35 @@ struct SpeedBound {
   double axis = 0;   // ≥ |Ω(t) × a|, the speed of the body axis a on the unit sphere, rad/s
 };
 SpeedBound speed_bound(const Model& model, const State& initial, const Eigen::Vector3d& axis);
+
+// How slowly a motion from `initial` can ever turn, for a lower bound on its integration work:
+// the potential b (K, z(0)) lies in [−|b|, |b|], so the kinetic energy stays above E − |b|
+// (hb13) and |Ω|² ≥ 2 (E − |b|) / I_max; for a Lagrange top |Ω| ≥ |ω3|, which is constant (the
+// third of (hb8) with I1 = I2). 1% is taken off for integration error. Often 0 (a top that may
+// come to rest), never above |Ω(0)|.
+double speed_floor(const Model& model, const State& initial);
+
+// The most one adaptive step (adaptive, dopri5) turns the body, with margin. Measured on heavy
+// symmetric and asymmetric tops from 1 to 1e6 rad/s over 2000 rad of rotation, tolerances 1e-3
+// (the loosest a scene may give), 1e-6 and 1e-10: Bulirsch–Stoer's longest step turned 7.2 rad
+// (tolerance 1e-3; 1.0 to 2.5 rad at 1e-10), Dormand–Prince's 1.9 rad; on average a
+// Bulirsch–Stoer step at 1e-10 turns ~1.3 rad. tests/physics/work_bound_test.cpp holds the bound.
+inline constexpr double kMaxAdaptiveStepAngle = 20.0;  // rad
+
+// At least how many steps make_integrator(model, initial, options) takes to reach `duration`:
+// duration / step for a fixed-step method; for an adaptive one the larger of duration /
+// max_step and duration × speed_floor / kMaxAdaptiveStepAngle. A lower bound, so that a motion
+// refused for it (scene/work_estimate.hpp) would certainly have run out of its step budget.
+double integration_steps_bound(const Model& model, const State& initial,
+                               const IntegratorOptions& options, double duration);
+
+// About how many samples the pictures' Trajectory of `duration` takes: one per
+// max_angle_per_sample of rotation at |Ω(0)| (|Ω| stays near it for a fast top). The Trajectory
+// refuses a motion for which it is above kMaxTrajectorySamples, and scene/work_estimate.hpp
+// before any work, both in the words of too_fast_to_draw.
+double trajectory_samples_expected(const State& initial, double duration,
+                                   double max_angle_per_sample = 0.02);
+std::string too_fast_to_draw(double expected, double duration, double max_angle_per_sample = 0.02);
 
 // At most how many samples Trajectory(model, initial, ., duration) takes (of kTrajectoryBytes
 // each): one per max_angle_per_sample of rotation at most speed_bound's |Ω|, and at most one

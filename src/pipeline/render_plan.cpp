@@ -11,6 +11,7 @@
 #include "pipeline/memory_estimate.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
+#include "scene/work_estimate.hpp"
 #include "util/error.hpp"
 #include "util/interrupt.hpp"
 
@@ -127,6 +128,10 @@ MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& pla
 }
 
 void check_plan_memory(const scene::Scene& s, const RenderPlan& plan, const scene::Scene* beside) {
+  // A top too fast for its duration first, in the words of every command (exit code 2).
+  scene::check_motion_work(s, plan.t_end, true);
+  if (plan.animation && beside)
+    scene::check_motion_work(*beside, scene::animation_span(*beside), true);
   if (const std::optional<AvailableMemory> limit = memory_limit_of(plan))
     check_memory(s, estimate_plan_memory(s, plan, beside), *limit);
 }

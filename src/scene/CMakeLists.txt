@@ -25,6 +25,7 @@ add_library(toptrace_scene STATIC
   edit_distance.cpp
   output_path.cpp
   scene_motion.cpp
+  work_estimate.cpp
   scene_variant.cpp
   figure_section.cpp
   figure_kinds.cpp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "scene/work_estimate.hpp"
+
 namespace toptrace::scene {
 
 double animation_span(const Scene& scene) {
@@ -18,6 +20,8 @@ double latest_output_time(const Scene& scene) {
 }
 
 physics::Trajectory trajectory_for_pictures(const Scene& scene, double t_end) {
+  // Refused as bad input before any work (a caller that estimated first never gets here).
+  check_motion_work(scene, t_end, true);
   const physics::Model model = physics::make_model(scene.body, scene.gravity);
   return physics::Trajectory(model, scene.initial, scene.simulation.integrator,
                              std::clamp(t_end, 0.0, scene.simulation.duration));

@@ -12,6 +12,7 @@
 #include "scene/scene_variant_impl.hpp"
 #include "scene/toml_reader.hpp"
 #include "scene/value_readers.hpp"
+#include "scene/work_estimate.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::scene {
@@ -126,7 +127,7 @@ Sweep parse_sweep(std::string_view text, const std::filesystem::path& file, std:
     job.variant = SceneVariant(std::make_shared<const SceneVariant::Impl>(std::move(impl)));
     // Every job's scene is read now, so a bad value is refused before anything runs.
     try {
-      load_scene(sweep.scene, job.variant);
+      check_scene_work(load_scene(sweep.scene, job.variant));  // and its work (work_estimate.hpp)
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) +
                        fmt::format(" (job {} of {}: {})", j, picks.size(), job.variant.describe()));

@@ -162,15 +162,18 @@ TEST(Faults, IntegrationThatBlowsUpOrCrawlsIsAnErrorNamingTheTimeReached) {
   TempDir dir("faults_integration");
   const std::string cone = "[body]\ncone = { mass = 0.1, height = 0.12, radius = 0.06 }\n";
   struct Case {
-    std::string name, initial, simulation, says;
+    std::string name, initial, simulation, at, says;
   };
   for (const Case& c : {
-           Case{"blows_up", "omega = [1e160, -1e160, 1e160]", "duration = 1.0",
+           // RK4 at h |Ω| = 1000 grows ~(h |Ω|)^4 / 24 a step. (|Ω| = 1e160 over a second, as
+           // this case was, is refused before any work now: too fast for its duration, exit 2,
+           // bounded_work_test.cpp.)
+           Case{"blows_up", "omega = [300, -200, 1e3]",
+                "duration = 100\ndt = 1\nintegrator = \"rk4\"\nstep = 1.0", "2 s",
                 "the state is not finite any more"},
            Case{"crawls", "omega = [1e9, 3e8, -7e8]",
-                "duration = 1e-4\ndt = 1e-4\ntolerance = 1e-12\nstep = 1e-7",
+                "duration = 1e-4\ndt = 1e-4\ntolerance = 1e-12\nstep = 1e-7", "0 s",
                 "the step size collapsed"},
-           Case{"too_fast_to_draw", "omega = [0, 0, 1e5]", "duration = 3600", "trajectory samples"},
        }) {
     const fs::path scene =
         dir.write(c.name + ".toml",
@@ -178,13 +181,11 @@ TEST(Faults, IntegrationThatBlowsUpOrCrawlsIsAnErrorNamingTheTimeReached) {
     const fs::path csv = dir.path() / (c.name + ".csv"), png = dir.path() / (c.name + ".png");
     for (const std::string& args : {"simulate " + scene.string() + " -o " + csv.string(),
                                     "render " + scene.string() + " --png " + png.string()}) {
-      if (c.name == "too_fast_to_draw" && args.starts_with("simulate")) continue;  // no pictures
       const RunResult r = run_under("", args);
       EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.err;
-      EXPECT_TRUE(contains(r.err, scene.string() + ": integration stopped at t = 0 s")) << r.err;
-      // |Ω| = 1e160 is refused by `render` before integrating: far too fast to draw.
-      const bool drawn = c.name == "blows_up" && args.starts_with("render");
-      EXPECT_TRUE(contains(r.err, drawn ? "trajectory samples" : c.says)) << r.err;
+      EXPECT_TRUE(contains(r.err, scene.string() + ": integration stopped at t = " + c.at))
+          << r.err;
+      EXPECT_TRUE(contains(r.err, c.says)) << r.err;
     }
     EXPECT_FALSE(fs::exists(csv));
     EXPECT_FALSE(fs::exists(png));

@@ -15,4 +15,5 @@ toptrace_add_test(physics_tests
     nutation_bounds_test.cpp
     table1_test.cpp
     robustness_test.cpp
+    work_bound_test.cpp
   LIBS toptrace_physics Boost::headers)
