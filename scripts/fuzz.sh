@@ -6,6 +6,7 @@
 #   scripts/fuzz.sh result      [SECONDS] [libFuzzer flags...]  a sweep job's result.json
 #   scripts/fuzz.sh sweep       [SECONDS] [libFuzzer flags...]  a sweep file and its jobs' scenes
 #   scripts/fuzz.sh segment_tag [SECONDS] [libFuzzer flags...]  a segment MP4's tag
+#   scripts/fuzz.sh plot_ticks  [SECONDS] [libFuzzer flags...]  a plot's axis ranges and ticks
 # SECONDS defaults to 600. The working corpus (build-fuzz/corpus-TARGET/) grows across runs; it is
 # seeded from the shipped scenes (or fuzz/png_seeds/) and tests/fuzz/TARGET/. An input that
 # crashes, hangs (> 10 s), leaks or trips a sanitizer is written to tests/fuzz/TARGET/crashes/:
@@ -46,8 +47,14 @@ case "$target" in
     seeds=("$here/fuzz/segment_tag_seeds")
     limits=(-max_len=256)
     ;;
+  plot_ticks)
+    seeds=()  # tests/fuzz/plot_ticks/corpus/: constant, ulp-wide, huge, denormal data
+    limits=(-max_len=4200)
+    layers="util;plot"
+    ;;
   *)
-    echo "usage: scripts/fuzz.sh scene|png|library|result|sweep|segment_tag [SECONDS] [flags...]" >&2
+    echo "usage: scripts/fuzz.sh scene|png|library|result|sweep|segment_tag|plot_ticks [SECONDS]" \
+      "[flags...]" >&2
     exit 2
     ;;
 esac

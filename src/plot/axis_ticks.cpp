@@ -15,7 +15,7 @@ namespace {
 void record_label(PLINT, PLFLT value, char* label, PLINT length, PLPointer data) {
   auto* values = static_cast<std::vector<double>*>(data);
   try {
-    values->push_back(value);
+    if (values->size() < static_cast<std::size_t>(kMaxTicks)) values->push_back(value);
   } catch (...) {
   }
   if (length > 0) label[0] = '\0';
@@ -50,6 +50,19 @@ double next_nice_step(double step) {
 }
 
 }  // namespace
+
+double bounded_tick_step(const Range& range, double step) {
+  if (!(step > 0)) return 0.0;
+  const double least = range.span() / (kMaxTicks - 1);
+  if (step >= least) return step;
+  // 1, 2 or 5 × 10^e, the first ≥ least (e from least itself: no loop over decades).
+  const double e = std::floor(std::log10(least));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    const double candidate = m * std::pow(10.0, e);
+    if (candidate >= least) return candidate;
+  }
+  return 10.0 * std::pow(10.0, e + 1);
+}
 
 std::vector<double> record_ticks(PlplotSession&, Direction direction, const Range& range, bool log,
                                  double step) {

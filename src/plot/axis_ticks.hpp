@@ -9,8 +9,18 @@
 
 namespace toptrace::plot {
 
+// The most major ticks an axis gets. PLplot's own choice (step 0) gives 3 to 10 on a
+// representable_range; an explicit interval is widened (bounded_tick_step) so that no more fit.
+inline constexpr int kMaxTicks = 50;
+
+// `step` (0: PLplot chooses), or where more than kMaxTicks ticks of it would fit in `range`,
+// the smallest 1, 2 or 5 × 10^n interval that gives at most kMaxTicks.
+double bounded_tick_step(const Range& range, double step);
+
 // The major tick values (axis space) plbox labels on an axis over `range` with interval `step`
-// (0: PLplot chooses). Draws nothing visible.
+// (0: PLplot chooses). Draws nothing visible. `range` must be a representable_range and `step`
+// a bounded_tick_step of it: PLplot's loop then ends after a handful of ticks (at most
+// kMaxTicks), and at most kMaxTicks are recorded in any case.
 std::vector<double> record_ticks(PlplotSession& session, Direction direction, const Range& range,
                                  bool log, double step);
 

@@ -153,7 +153,7 @@ AxisLayout initial_axis(const Panel& panel, Direction d, const std::string& wher
   AxisLayout axis;
   axis.range = axis_range(panel, d, where);
   axis.log = a.log;
-  axis.step = a.log ? 0.0 : a.tick_step;
+  axis.step = a.log ? 0.0 : bounded_tick_step(axis.range, a.tick_step);
   axis.minor = a.minor;
   axis.numbered = a.tick_labels;
   axis.title = to_plplot(a.label, where + ".label");

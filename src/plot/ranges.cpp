@@ -1,7 +1,9 @@
 #include "plot/ranges.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "util/error.hpp"
@@ -42,6 +44,32 @@ Extent data_extent(const Panel& p, Direction d, bool log) {
 
 }  // namespace
 
+Range representable_range(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    throw std::invalid_argument("representable_range: the limits must be finite");
+  if (hi < lo) std::swap(lo, hi);
+  lo = std::clamp(lo, -kMaxAxisMagnitude, kMaxAxisMagnitude);
+  hi = std::clamp(hi, -kMaxAxisMagnitude, kMaxAxisMagnitude);
+  const double magnitude = std::max(std::fabs(lo), std::fabs(hi));
+  // (1 + kMinRelativeSpan): the widened limits' own magnitude is up to least / 2 larger.
+  const double least =
+      std::max(kMinRelativeSpan * (1 + kMinRelativeSpan) * magnitude, kMinAxisSpan);
+  if (hi - lo < least) {
+    // Around the middle (halves first: lo + hi may overflow), then back inside the limits.
+    const double mid = lo / 2 + hi / 2;
+    lo = mid - least / 2;
+    hi = mid + least / 2;
+    if (hi > kMaxAxisMagnitude) {
+      hi = kMaxAxisMagnitude;
+      lo = hi - least;
+    } else if (lo < -kMaxAxisMagnitude) {
+      lo = -kMaxAxisMagnitude;
+      hi = lo + least;
+    }
+  }
+  return {lo, hi};
+}
+
 double to_axis(double value, bool log) {
   if (!log) return value;
   return value > 0 ? std::log10(value) : kNaN;
@@ -50,9 +78,14 @@ double to_axis(double value, bool log) {
 Range axis_range(const Panel& panel, Direction direction, const std::string& where) {
   const Axis& axis = direction == Direction::X ? panel.x : panel.y;
   const bool has_min = axis.min.has_value(), has_max = axis.max.has_value();
-  const double min = has_min ? to_axis(*axis.min, axis.log) : 0.0;
-  const double max = has_max ? to_axis(*axis.max, axis.log) : 0.0;
-  if (has_min && has_max) return {min, max};
+  double min = has_min ? to_axis(*axis.min, axis.log) : 0.0;
+  double max = has_max ? to_axis(*axis.max, axis.log) : 0.0;
+  if (!std::isfinite(min) || !std::isfinite(max))  // plot/validate.cpp refuses these first
+    throw std::invalid_argument(where + ": an explicit axis limit is not finite");
+  // Explicit limits are kept, but not beyond what an axis may span.
+  if (has_min) min = std::clamp(min, -kMaxAxisMagnitude, kMaxAxisMagnitude);
+  if (has_max) max = std::clamp(max, -kMaxAxisMagnitude, kMaxAxisMagnitude);
+  if (has_min && has_max) return representable_range(min, max);
 
   Extent e = data_extent(panel, direction, axis.log);
   if (e.empty()) {
@@ -77,9 +110,13 @@ Range axis_range(const Panel& panel, Direction direction, const std::string& whe
     hi = std::ceil(hi - 1e-9);
     if (hi <= lo) hi = lo + 1.0;
   } else {
+    // In halves where the data may be near ±DBL_MAX: hi − lo and the margins then overflow.
+    lo = std::clamp(lo, -kMaxAxisMagnitude, kMaxAxisMagnitude);
+    hi = std::clamp(hi, -kMaxAxisMagnitude, kMaxAxisMagnitude);
     double span = hi - lo;
     if (span <= 0) {  // one value: a span around it
       span = lo != 0 ? 0.2 * std::fabs(lo) : 2.0;
+      if (!(span > 0)) span = 2.0;  // 0.2 × a denormal can round to 0
       lo -= span / 2;
       hi += span / 2;
     }
@@ -88,7 +125,7 @@ Range axis_range(const Panel& panel, Direction direction, const std::string& whe
   }
   Range r{has_min ? min : lo, has_max ? max : hi};
   if (!(r.min < r.max)) r = has_min ? Range{r.min, r.min + 1.0} : Range{r.max - 1.0, r.max};
-  return r;
+  return representable_range(r.min, r.max);
 }
 
 }  // namespace toptrace::plot

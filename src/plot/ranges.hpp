@@ -13,7 +13,26 @@ struct Range {
 enum class Direction { X, Y };
 
 // Throws InputError naming `where` when a log axis has no positive data and no explicit limits.
+// The range is always representable_range's: finite, min < max, and wide enough for ticks.
 Range axis_range(const Panel& panel, Direction direction, const std::string& where);
+
+// The limits of what an axis may span, so that tick placement (PLplot's, which steps
+// tick = tick + interval until past the end) takes a handful of steps on any finite data:
+// - |limits| ≤ kMaxAxisMagnitude, so the span and its margins stay finite (data beyond lie
+//   outside the panel, clipped at its edge);
+// - span ≥ kMinRelativeSpan × the larger |limit|: far above the limits' ulp (2.2e-16 relative),
+//   so that every tick interval adds to the value, and within what 8 decimals of a tick label
+//   tell apart; a quantity constant to a few ulps gets a span around it;
+// - span ≥ kMinAxisSpan: tick values and their labels' 10^-exponent stay normal doubles
+//   (denormal data, around 5e-324, gets a span around 0 of that size).
+inline constexpr double kMaxAxisMagnitude = 1e300;
+inline constexpr double kMinRelativeSpan = 1e-6;
+inline constexpr double kMinAxisSpan = 1e-290;
+
+// [lo, hi] widened (around its middle) or clipped to the limits above. Both must be finite
+// (NaN and infinities are left out of the data, and refused in explicit limits, before this):
+// std::invalid_argument otherwise.
+Range representable_range(double lo, double hi);
 
 // A data value in axis space: log10 on a log axis (NaN for values ≤ 0), itself otherwise.
 double to_axis(double value, bool log);

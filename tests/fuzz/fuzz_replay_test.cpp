@@ -16,6 +16,7 @@
 #include "media/mp4_segments.hpp"
 #include "media/png.hpp"
 #include "physics/body.hpp"
+#include "plot_ticks_check.hpp"
 #include "regression/hash_library.hpp"
 #include "scene/scene.hpp"
 #include "scene/sweep_file.hpp"
@@ -128,6 +129,16 @@ std::string replay_segment_tag(const fs::path& path) {
              : "accepted a tag toptrace does not write";
 }
 
+// The plot_ticks target's checks (plot_ticks_check.hpp): ranges and ticks of any doubles.
+std::string replay_plot_ticks(const fs::path& path) {
+  const std::string bytes = bytes_of(path);
+  try {
+    return plot_ticks_problem(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  } catch (const std::exception& e) {
+    return std::string("escaped as another exception: ") + e.what();
+  }
+}
+
 std::string replay(const fs::path& path) {
   const std::string target = path.parent_path().parent_path().filename().string();
   if (target == "png") return replay_png(path);
@@ -135,10 +146,12 @@ std::string replay(const fs::path& path) {
   if (target == "result") return replay_result(path);
   if (target == "sweep") return replay_sweep(path);
   if (target == "segment_tag") return replay_segment_tag(path);
+  if (target == "plot_ticks") return replay_plot_ticks(path);
   return replay_scene(path);
 }
 
-const char* const kTargets[] = {"scene", "png", "library", "result", "sweep", "segment_tag"};
+const char* const kTargets[] = {"scene", "png",         "library",   "result",
+                                "sweep", "segment_tag", "plot_ticks"};
 
 // One test per input that ever crashed, named by its file.
 class FuzzCrash : public ::testing::TestWithParam<fs::path> {};
@@ -200,6 +213,12 @@ TEST(FuzzCorpus, SweepFileInputsAreReadOrRefusedCleanly) {
 
 TEST(FuzzCorpus, SegmentTagInputsAreReadOrRefusedCleanly) {
   replay_corpus("segment_tag", 10);
+}
+
+// Constant, ulp-wide (1.0, 1e300, 5e-324), huge (±1e308, DBL_MAX), denormal data, explicit
+// limits an ulp apart, tick steps 1e-300 of the range, log axes: each ends with a few ticks.
+TEST(FuzzCorpus, PlotTicksInputsKeepTheirPromises) {
+  replay_corpus("plot_ticks", 17);
 }
 
 // The replay's two good outcomes: a shipped scene loads; a syntax error is refused by name.

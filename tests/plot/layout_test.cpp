@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "plot/figure_draw.hpp"
 #include "plot/mapping.hpp"
@@ -206,6 +208,70 @@ TEST(Validate, LogAxesRefuseNonPositiveDataWithAMessageSayingSo) {
   f.panels[0].markers.push_back({.x = 1.0, .y = -1.0});
   EXPECT_THROW(validate_figure(f), InputError);
 }
+
+// PLplot's tick placement read back on degenerate data ends with a few ticks, each finite,
+// strictly increasing, inside the range, labelled with a finite number (it used to loop for
+// ever on a quantity constant to a few ulps, 16.8 GB after 10 minutes).
+struct DegenerateData {
+  const char* name;
+  std::vector<double> y;
+  double tick_step = 0;
+};
+
+class DegenerateTicks : public ::testing::TestWithParam<DegenerateData> {};
+
+TEST_P(DegenerateTicks, EndWithFewFiniteIncreasingTicksInsideTheRange) {
+  Figure f;
+  f.width_pt = 300;
+  f.height_pt = 220;
+  Panel p;
+  Curve c;
+  for (std::size_t i = 0; i < GetParam().y.size(); ++i) {
+    c.x.push_back(static_cast<double>(i));
+    c.y.push_back(GetParam().y[i]);
+  }
+  p.curves.push_back(c);
+  p.y.tick_step = GetParam().tick_step;
+  f.panels.push_back(p);
+  const Layout layout = layout_figure(f);
+  const AxisLayout& y = layout.panels.at(0).y;
+  ASSERT_TRUE(std::isfinite(y.range.min) && std::isfinite(y.range.max));
+  ASSERT_LT(y.range.min, y.range.max);
+  ASSERT_GE(y.ticks.size(), 2u);
+  EXPECT_LE(y.ticks.size(), static_cast<std::size_t>(kMaxTicks));
+  for (std::size_t i = 0; i < y.ticks.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(y.ticks[i]));
+    if (i > 0) {
+      EXPECT_GT(y.ticks[i], y.ticks[i - 1]);
+    }
+    // PLplot puts a tick at an end within a rounding error of it.
+    EXPECT_GE(y.ticks[i], y.range.min - 1e-9 * y.range.span());
+    EXPECT_LE(y.ticks[i], y.range.max + 1e-9 * y.range.span());
+  }
+  for (const std::string& label : y.labels) {
+    EXPECT_EQ(label.find("inf"), std::string::npos) << label;
+    EXPECT_EQ(label.find("nan"), std::string::npos) << label;
+  }
+}
+
+std::vector<double> four_ulp_from(double v) {
+  std::vector<double> out{v};
+  for (int i = 0; i < 4; ++i) out.push_back(std::nextafter(out.back(), HUGE_VAL));
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Data, DegenerateTicks,
+    ::testing::Values(DegenerateData{"Constant", {2.5, 2.5, 2.5}},
+                      DegenerateData{"FourUlpOfOne", four_ulp_from(1.0)},
+                      DegenerateData{"FourUlpOf1e300", four_ulp_from(1e300)},
+                      DegenerateData{"FourUlpOfDenormMin", four_ulp_from(5e-324)},
+                      DegenerateData{"NegativeFourUlp", four_ulp_from(-3.0)},
+                      DegenerateData{"HugeBothSigns", {-1e308, 1e308}},
+                      DegenerateData{"DblMax", {1.7976931348623157e308, 1.7976931348623157e308}},
+                      DegenerateData{"TinyStepWideRange", {0.0, 1e300}, 1e-300},
+                      DegenerateData{"TinyStepUnitRange", {0.0, 1.0}, 1e-12}),
+    [](const ::testing::TestParamInfo<DegenerateData>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace toptrace::plot

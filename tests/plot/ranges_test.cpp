@@ -5,7 +5,11 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
+#include "plot/axis_ticks.hpp"
 #include "util/error.hpp"
 
 namespace toptrace::plot {
@@ -75,6 +79,108 @@ TEST(Ranges, ASingleValueGetsASpanAroundIt) {
   const Range y = axis_range(p, Direction::Y, "y");
   EXPECT_DOUBLE_EQ(y.min, 4.5);
   EXPECT_DOUBLE_EQ(y.max, 5.5);
+}
+
+// ------------------------------------------------ degenerate data: a representable span
+
+// `count` doubles from `v` up, one ulp apart.
+std::vector<double> ulp_run(double v, int count) {
+  std::vector<double> out;
+  for (int i = 0; i < count; ++i, v = std::nextafter(v, HUGE_VAL)) out.push_back(v);
+  return out;
+}
+
+Range y_range_of(const std::vector<double>& y, bool log = false) {
+  Panel p = with_curve(std::vector<double>(y.size(), 0.0), y);
+  p.y.log = log;
+  return axis_range(p, Direction::Y, "y");
+}
+
+// What every range must be for PLplot's tick loop to end: finite, min < max, and a span far
+// above the ulp of its limits (kMinRelativeSpan) and of normal size (kMinAxisSpan).
+void expect_representable(const Range& r, const std::vector<double>& data) {
+  ASSERT_TRUE(std::isfinite(r.min) && std::isfinite(r.max)) << r.min << " " << r.max;
+  ASSERT_LT(r.min, r.max);
+  const double magnitude = std::max(std::fabs(r.min), std::fabs(r.max));
+  EXPECT_GE(r.span(), kMinRelativeSpan * magnitude * (1 - 1e-12));
+  EXPECT_GE(r.span(), kMinAxisSpan);
+  EXPECT_LE(magnitude, kMaxAxisMagnitude);
+  for (double v : data)  // data within the limits stays inside the range
+    if (std::fabs(v) <= kMaxAxisMagnitude) {
+      EXPECT_LE(r.min, v);
+      EXPECT_GE(r.max, v);
+    }
+}
+
+TEST(RangesDegenerate, ValuesWithinFourUlpOfOneGetASpanAroundThem) {
+  const std::vector<double> y = ulp_run(1.0, 5);
+  const Range r = y_range_of(y);
+  expect_representable(r, y);
+  EXPECT_NEAR(r.min / 2 + r.max / 2, 1.0, 1e-15);
+}
+
+TEST(RangesDegenerate, ValuesWithinFourUlpOf1e300GetASpanAroundThem) {
+  const std::vector<double> y = ulp_run(1e300, 5);
+  expect_representable(y_range_of(y), y);
+}
+
+TEST(RangesDegenerate, DenormalValuesGetANormalSpanAroundZero) {
+  const std::vector<double> y = ulp_run(std::numeric_limits<double>::denorm_min(), 5);
+  const Range r = y_range_of(y);
+  expect_representable(r, y);
+  EXPECT_DOUBLE_EQ(r.span(), kMinAxisSpan);
+  // One denormal alone (its 0.2 × |v| span rounds to 0) too.
+  expect_representable(y_range_of({5e-324}), {5e-324});
+}
+
+TEST(RangesDegenerate, HugeValuesOfBothSignsStayFinite) {
+  const double big = std::numeric_limits<double>::max();
+  for (const std::vector<double>& y : std::vector<std::vector<double>>{
+           {-1e308, 1e308}, {big, big}, {-big, big}, {-big}, {1e308, 1e308 * 0.999}}) {
+    const Range r = y_range_of(y);
+    expect_representable(r, y);
+    EXPECT_LE(r.max, kMaxAxisMagnitude);
+    EXPECT_GE(r.min, -kMaxAxisMagnitude);
+  }
+}
+
+TEST(RangesDegenerate, ExplicitLimitsAnUlpApartAreWidened) {
+  Panel p = with_curve({0, 1}, {1, 1});
+  p.y.min = 1.0;
+  p.y.max = std::nextafter(1.0, 2.0);
+  expect_representable(axis_range(p, Direction::Y, "y"), {});
+  p.y.log = true;  // log10 of them: 0 and 1e-16 decades
+  expect_representable(axis_range(p, Direction::Y, "y"), {});
+}
+
+TEST(RangesDegenerate, LogAxesOfUlpWideOrHugeDataSpanWholeDecades) {
+  const Range r = y_range_of(ulp_run(1e-300, 5), true);
+  EXPECT_DOUBLE_EQ(r.min, -300.0);
+  EXPECT_DOUBLE_EQ(r.max, -299.0);
+  const Range wide = y_range_of({5e-324, 1e308}, true);
+  EXPECT_DOUBLE_EQ(wide.min, -324.0);
+  EXPECT_DOUBLE_EQ(wide.max, 308.0);
+}
+
+TEST(RangesDegenerate, NonFiniteLimitsNeverReachIt) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(representable_range(nan, 1.0), std::invalid_argument);
+  EXPECT_THROW(representable_range(0.0, HUGE_VAL), std::invalid_argument);
+}
+
+TEST(TickStep, AnIntervalTooFineForTheRangeIsWidenedToAtMostTheCap) {
+  EXPECT_DOUBLE_EQ(bounded_tick_step({0, 10}, 0.0), 0.0);  // automatic stays automatic
+  EXPECT_DOUBLE_EQ(bounded_tick_step({0, 10}, 2.5), 2.5);  // a fitting one is kept
+  for (const auto& [range, step] : std::vector<std::pair<Range, double>>{
+           {{0, 1}, 1e-12}, {{0, 1e300}, 1e-300}, {{-1e300, 1e300}, 5e-324}, {{0, 49}, 0.999}}) {
+    const double s = bounded_tick_step(range, step);
+    EXPECT_LE(range.span() / s, kMaxTicks - 1) << range.max << " " << step;
+    EXPECT_GT(range.span() / s, (kMaxTicks - 1) / 10.0) << "the smallest nice step that fits";
+    const double mantissa = s / std::pow(10.0, std::floor(std::log10(s) + 1e-9));
+    EXPECT_TRUE(std::fabs(mantissa - 1) < 1e-9 || std::fabs(mantissa - 2) < 1e-9 ||
+                std::fabs(mantissa - 5) < 1e-9)
+        << s;
+  }
 }
 
 }  // namespace
