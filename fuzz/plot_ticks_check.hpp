@@ -75,8 +75,9 @@ inline std::string plot_ticks_axis_problem(const plot::AxisLayout& a, const char
     return where + "range not finite with min < max";
   if (a.ticks.size() > static_cast<std::size_t>(plot::kMaxTicks))
     return where + std::to_string(a.ticks.size()) + " ticks";
-  // PLplot places a tick at an end when it lies within a rounding error of it.
-  const double slack = 1e-9 * a.range.span();
+  // plwind makes the window 1e-5 of its span larger on each side "so that the end limits will be
+  // on the graph": a tick there is inside.
+  const double slack = 1.01e-5 * a.range.span();
   for (std::size_t i = 0; i < a.ticks.size(); ++i) {
     const double t = a.ticks[i];
     if (!std::isfinite(t)) return where + "a tick is not finite";

@@ -1,15 +1,55 @@
 #include "plot/placement.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace toptrace::plot {
 namespace {
 
+// The part [t0, t1] of the segment p + t d, t in [0, 1], inside `clip` (Liang–Barsky); false
+// when none is.
+bool clipped_part(const Rect& clip, double x0, double y0, double dx, double dy, double& t0,
+                  double& t1) {
+  t0 = 0.0;
+  t1 = 1.0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0 - clip.x0, clip.x1 - x0, y0 - clip.y0, clip.y1 - y0};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+  }
+  return t0 <= t1;
+}
+
+// Points every `spacing` along the segment, those inside `clip`. Only the inside part is walked:
+// a segment to a point far outside the plot (data beyond explicit limits, up to 1e308) would
+// otherwise take length / spacing steps. The same points as walking the whole segment.
 void add_segment(Obstacles& o, const Rect& clip, double x0, double y0, double x1, double y1,
                  double spacing) {
   const double length = std::hypot(x1 - x0, y1 - y0);
-  const int n = std::max(1, static_cast<int>(std::ceil(length / spacing)));
-  for (int k = 0; k <= n; ++k) {
+  if (!std::isfinite(length)) return;
+  double t0 = 0, t1 = 0;
+  if (!clipped_part(clip, x0, y0, x1 - x0, y1 - y0, t0, t1)) return;
+  const double n = std::max(1.0, std::ceil(length / spacing));
+  if (n > 1e9) {  // far outside: the inside part alone, on a lattice of its own
+    const double ax = x0 + t0 * (x1 - x0), ay = y0 + t0 * (y1 - y0);
+    const double bx = x0 + t1 * (x1 - x0), by = y0 + t1 * (y1 - y0);
+    if (std::hypot(bx - ax, by - ay) <= 1e6 * spacing)
+      add_segment(o, clip, ax, ay, bx, by, spacing);
+    return;
+  }
+  // One step either side of the inside part: rounding decides, as clip.contains does below.
+  const auto first = static_cast<std::int64_t>(std::max(0.0, std::floor(t0 * n) - 1));
+  const auto last = static_cast<std::int64_t>(std::min(n, std::ceil(t1 * n) + 1));
+  for (std::int64_t k = first; k <= last; ++k) {
     const double s = static_cast<double>(k) / n;
     const double x = x0 + s * (x1 - x0), y = y0 + s * (y1 - y0);
     if (clip.contains(x, y)) o.points.emplace_back(x, y);

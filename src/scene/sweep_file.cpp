@@ -125,12 +125,20 @@ Sweep parse_sweep(std::string_view text, const std::filesystem::path& file, std:
       job.values_json.push_back(toml_value_json(value));
     }
     job.variant = SceneVariant(std::make_shared<const SceneVariant::Impl>(std::move(impl)));
-    // Every job's scene is read now, so a bad value is refused before anything runs.
+    // Every job's scene is read now, so a bad value is refused before anything runs; and its
+    // work estimated (work_estimate.hpp), named by the sweep file whose values make it too much.
+    const std::string job_text =
+        fmt::format("job {} of {}: {}", j, picks.size(), job.variant.describe());
+    Scene job_scene;
     try {
-      check_scene_work(load_scene(sweep.scene, job.variant));  // and its work (work_estimate.hpp)
+      job_scene = load_scene(sweep.scene, job.variant);
     } catch (const InputError& e) {
-      throw InputError(std::string(e.what()) +
-                       fmt::format(" (job {} of {}: {})", j, picks.size(), job.variant.describe()));
+      throw InputError(std::string(e.what()) + " (" + job_text + ")");
+    }
+    try {
+      check_scene_work(job_scene);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}: {}", file.string(), job_text, e.what()));
     }
     sweep.jobs.push_back(std::move(job));
   }

@@ -244,9 +244,10 @@ TEST_P(DegenerateTicks, EndWithFewFiniteIncreasingTicksInsideTheRange) {
     if (i > 0) {
       EXPECT_GT(y.ticks[i], y.ticks[i - 1]);
     }
-    // PLplot puts a tick at an end within a rounding error of it.
-    EXPECT_GE(y.ticks[i], y.range.min - 1e-9 * y.range.span());
-    EXPECT_LE(y.ticks[i], y.range.max + 1e-9 * y.range.span());
+    // plwind makes the window 1e-5 of its span larger on each side, so that a tick at an end
+    // is drawn: such a tick is inside.
+    EXPECT_GE(y.ticks[i], y.range.min - 1.01e-5 * y.range.span());
+    EXPECT_LE(y.ticks[i], y.range.max + 1.01e-5 * y.range.span());
   }
   for (const std::string& label : y.labels) {
     EXPECT_EQ(label.find("inf"), std::string::npos) << label;
