@@ -20,13 +20,14 @@ Range axis_range(const Panel& panel, Direction direction, const std::string& whe
 // tick = tick + interval until past the end) takes a handful of steps on any finite data:
 // - |limits| ≤ kMaxAxisMagnitude, so the span and its margins stay finite (data beyond lie
 //   outside the panel, clipped at its edge);
-// - span ≥ kMinRelativeSpan × the larger |limit|: far above the limits' ulp (2.2e-16 relative),
-//   so that every tick interval adds to the value, and within what 8 decimals of a tick label
-//   tell apart; a quantity constant to a few ulps gets a span around it;
+// - span ≥ kMinRelativeSpan × the larger |limit|: 1e7 times the limits' ulp (2.2e-16
+//   relative), so that every tick interval (≥ span / 50) still adds to the value; a quantity
+//   constant to a few ulps gets a span around it. 1e-9, the span below which the video insets
+//   already pad their limits (viz/inset_chart.cpp): data spanning more is drawn as before;
 // - span ≥ kMinAxisSpan: tick values and their labels' 10^-exponent stay normal doubles
 //   (denormal data, around 5e-324, gets a span around 0 of that size).
 inline constexpr double kMaxAxisMagnitude = 1e300;
-inline constexpr double kMinRelativeSpan = 1e-6;
+inline constexpr double kMinRelativeSpan = 1e-9;
 inline constexpr double kMinAxisSpan = 1e-290;
 
 // [lo, hi] widened (around its middle) or clipped to the limits above. Both must be finite
