@@ -107,6 +107,33 @@ TEST(BoundedWork, ATopTooFastToDrawIsRefusedByTheDrawingCommandsAndCheck) {
   EXPECT_FALSE(fs::exists(dir / "set"));
 }
 
+// A series of 1e6 + 1 samples (10 s every 10 µs) would plot more than scene::kMaxFigurePoints:
+// check and figures refuse it before any work (it used to need tens of GB and write a CSV of
+// gigabytes); one sample fewer is accepted by check.
+TEST(BoundedWork, ASeriesOfTooManyPointsIsRefusedByCheckAndFigures) {
+  const TempDir dir("bounded_series_points");
+  fs::create_directories(dir / "scenes");
+  std::string text = spinning_cone("10", "10", "");
+  text.replace(text.find("dt = 1.0"), 8, "dt = 1e-5");
+  const fs::path scene = dir.write("scenes/spin.toml", text);
+  const std::string words = scene.string() +
+                            ": figure 'spin': series would plot 1e+06 points (1 variants of "
+                            "duration / dt + 1 samples, 1 panels), more than 1e+06; make "
+                            "[simulation].dt larger or [simulation].duration shorter";
+  for (const std::string& args :
+       {"check " + shell_quoted(scene), "figures --scenes " + shell_quoted(dir / "scenes") +
+                                            " -o " + shell_quoted(dir / "set") + " -q"}) {
+    const RunResult r = run_toptrace(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, words)) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "set"));
+  text.replace(text.find("duration = 10"), 13, "duration = 9.99999");
+  dir.write("scenes/spin.toml", text);
+  const RunResult r = run_toptrace("check " + shell_quoted(scene));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 struct Stopped {
   std::string code;  // the exit code, "130\n"
   long ms = -1;      // from the first signal to the exit
