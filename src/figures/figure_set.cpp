@@ -178,7 +178,13 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
       if (interrupted()) break;
       const auto t0 = Clock::now();
       FigureMakeContext context{.quiet = o.quiet};
-      FigureRecord r = figure_kind_drawer(in->def().kind).make(*in, stage, context);
+      FigureRecord r;
+      try {
+        r = figure_kind_drawer(in->def().kind).make(*in, stage, context);
+      } catch (const Interrupted&) {  // inside its integration or drawing: the set is not kept
+        result.interrupted = true;
+        return result;
+      }
       const bool stopped = context.interrupted;
       r.label = in->caption.label;
       r.caption = in->caption.caption;
