@@ -18,10 +18,8 @@ int CheckCommand::run(const CheckFlags& options) {
   for (const std::string& path : options.scenes) {
     try {
       if (std::filesystem::path(path).filename() == scene::kFigureSetFileName) {
-        if (!std::filesystem::is_regular_file(path))
-          throw InputError(path + ": cannot open the figure set file");
-        const scene::FigureSetFile set =
-            scene::load_figure_set_file(std::filesystem::path(path).parent_path());
+        // The reader `figures` uses: a folder, FIFO or device refused in the same words.
+        const scene::FigureSetFile set = scene::read_figure_set_file(path);
         std::cout << "ok: " << path << " (figure set \"" << set.title.value_or("") << "\")\n";
         continue;
       }

@@ -15,7 +15,9 @@ struct CheckFlags {
 struct CheckCommand : Command<CheckFlags, RunsIn::Executable> {
   static CommandSpec<Flags> spec() {
     CommandSpec<Flags> c("check", "Validate scene files (nothing is simulated)");
-    c.add("scenes", &Flags::scenes, "Scene files (TOML, see docs/scenes.md)").required();
+    c.add("scenes", &Flags::scenes, "Scene files (TOML, see docs/scenes.md)")
+        .required()
+        .file_path();
     c.footer =
         "Prints 'ok: FILE' for each good file and 'FILE:LINE:COLUMN: key: found ..., expected "
         "...'\nfor each bad one; exits 2 when any file is refused.\n"

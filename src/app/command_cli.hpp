@@ -54,6 +54,12 @@ CLI::App* add_spec_subcommand(CLI::App& root, const CommandSpec<Flags>& spec,
         },
         f.field);
     if (f.is_required) option->required();
+    if (!f.path_kind.empty())  // before ExistingFile, so that "" is said as such
+      option->check(CLI::Validator(
+          [kind = f.path_kind](const std::string& value) {
+            return value.empty() ? "found \"\", expected " + kind : std::string();
+          },
+          "", "non-empty path"));
     if (f.must_be_existing_file) option->check(CLI::ExistingFile);
     if (!f.choices.empty()) option->check(CLI::IsMember(f.choices));
     if (f.int_range) option->check(CLI::Range(f.int_range->first, f.int_range->second));

@@ -51,6 +51,9 @@ struct FlagSpec {
   std::string help;
   bool is_required = false;
   bool must_be_existing_file = false;
+  // What a path's value is ("a file path", "a folder path"; empty: not a path): an empty value
+  // is refused by name, `--png: found "", expected a file path`, never taken for "not given".
+  std::string path_kind;
   std::vector<std::string> choices;              // the value is one of these: {a,b}
   std::optional<std::pair<int, int>> int_range;  // an int in [first, second]
   bool shows_default = false;                    // [default] from the field's initial value
@@ -63,6 +66,18 @@ struct FlagSpec {
   }
   FlagSpec& existing_file() {
     must_be_existing_file = true;
+    return file_path();
+  }
+  FlagSpec& file_path() {
+    path_kind = "a file path";
+    return *this;
+  }
+  FlagSpec& folder_path() {
+    path_kind = "a folder path";
+    return *this;
+  }
+  FlagSpec& file_or_folder_path() {
+    path_kind = "a file or folder path";
     return *this;
   }
   FlagSpec& one_of(std::vector<std::string> values) {

@@ -18,10 +18,13 @@ struct FiguresCommand : Command<FiguresFlags, RunsIn::DrawModule> {
     CommandSpec<Flags> c("figures",
                          "A figure set (the paper's by default): figures, data, "
                          "videos and index.html in one folder");
-    c.add("-o,--output-dir", &Flags::output_dir, "Folder for the figure set").show_default();
+    c.add("-o,--output-dir", &Flags::output_dir, "Folder for the figure set")
+        .show_default()
+        .folder_path();
     c.add("--scenes", &Flags::scenes_dir,
           "Folder of the set's scene files; default: the paper's scenes installed with toptrace "
-          "(PREFIX/share/toptrace/scenes/paper), else scenes/paper");
+          "(PREFIX/share/toptrace/scenes/paper), else scenes/paper")
+        .folder_path();
     c.add("-q,--quiet", &Flags::quiet, "No progress output");
     c.footer =
         "Every scene in the scenes folder names one figure or video ([figure] in docs/scenes.md) "

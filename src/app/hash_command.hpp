@@ -38,7 +38,8 @@ struct HashCommand : Command<HashOptions, RunsIn::DrawModule> {
     CommandSpec<Flags> c("hash",
                          "Exact and perceptual hashes of PNG images; record and "
                          "check a folder's pictures");
-    c.add("images", &Flags::images, "PNG files; with --record or --check the folders to hash");
+    c.add("images", &Flags::images, "PNG files; with --record or --check the folders to hash")
+        .file_or_folder_path();
     c.add("--format", &Flags::format, "Output format").one_of({"text", "json"}).show_default();
     c.add("--compare", &Flags::compare,
           "Compare two images: hash distances and per-pixel differences");
@@ -49,24 +50,28 @@ struct HashCommand : Command<HashOptions, RunsIn::DrawModule> {
         .show_default()
         .record_given(&Flags::threshold_given);
     c.add("--diff", &Flags::diff_png,
-          "With --compare: write a diff PNG (grey, red where over the threshold)");
+          "With --compare: write a diff PNG (grey, red where over the threshold)")
+        .file_path();
     c.add("--record", &Flags::record,
           "Hash every PNG (and the first, middle and last frame of every MP4) under the folders "
           "into the hash library LIB (JSON), thumbnails in LIB.thumbs/")
-        .type_name("LIB");
+        .type_name("LIB")
+        .file_path();
     c.add("--append", &Flags::append,
           "With --record: keep LIB and add pictures unlike every baseline of their entry as "
           "further accepted baselines");
     c.add("--check", &Flags::check,
           "Check the pictures under the folders against the hash library LIB: exit 0 all "
           "match, 1 one differs, is missing or is new, 2 bad input")
-        .type_name("LIB");
+        .type_name("LIB")
+        .file_path();
     c.add("--exact", &Flags::exact,
           "With --check: also require equal pixels (SHA-256) where the entry was recorded in "
           "this environment (toptrace, Mesa, GL renderer, CPU vendor)");
     c.add("--report", &Flags::report,
           "With --check: write an HTML report (baseline, result, diff) into this folder")
-        .type_name("OUT");
+        .type_name("OUT")
+        .folder_path();
     c.footer =
         "sha256 hashes the decoded RGBA8 pixels (rows top-down), not the PNG bytes; phash (DCT)\n"
         "and dhash (gradient) are 64-bit perceptual hashes; see the README for the algorithms.\n"

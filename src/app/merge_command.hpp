@@ -19,7 +19,7 @@ struct MergeCommand : Command<MergeFlags, RunsIn::DrawModule> {
     CommandSpec<Flags> c("merge",
                          "Join the segment MP4s of `render --segment I/N` into "
                          "one MP4 (no re-encode)");
-    c.add("output", &Flags::output, "The joined MP4 (written atomically)").required();
+    c.add("output", &Flags::output, "The joined MP4 (written atomically)").required().file_path();
     c.add("segments", &Flags::segments,
           "Segment MP4s, in any order (each says which segment of which render it is)")
         .required()

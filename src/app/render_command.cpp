@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <memory>
@@ -32,6 +31,7 @@
 #include "util/angles.hpp"
 #include "util/available_memory.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "util/interrupt.hpp"
 #include "util/same_file.hpp"
 
@@ -139,9 +139,7 @@ void apply_overrides(const RenderFlags& f, scene::Scene& s) {
 // Names one render, for the segments' tags: the scene file's bytes, every flag that changes the
 // pictures, and the toptrace version. Segments rendered with different ones are not joined.
 std::string render_id(const RenderFlags& f, const scene::Scene& s) {
-  std::ifstream in(s.source, std::ios::binary);
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  require_input(!in.bad(), s.source.string() + ": cannot read the scene file");
+  std::string text = read_input_file(s.source, kMaxTextInputBytes, "scene file");
   text += fmt::format("\n--size {} --fps {} --duration {} --speed {} --backend {} --msaa {} {}",
                       f.size, f.fps ? fmt::format("{:.17g}", *f.fps) : "", f.duration,
                       f.speed ? fmt::format("{:.17g}", *f.speed) : "", f.backend,

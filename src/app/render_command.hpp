@@ -45,16 +45,20 @@ struct RenderCommand : Command<RenderFlags, RunsIn::DrawModule> {
           "Folder for the scene's [[output]] list (and for --png/--mp4/--frames/--gltf paths, "
           "when given)")
         .show_default()
-        .record_given(&Flags::output_dir_given);
-    c.add("--png", &Flags::png, "Render one still to FILE instead of the scene's outputs");
+        .record_given(&Flags::output_dir_given)
+        .folder_path();
+    c.add("--png", &Flags::png, "Render one still to FILE instead of the scene's outputs")
+        .file_path();
     c.add("--at", &Flags::at,
           "Simulated time of the --png still (s, or with a unit: \"600 ms\"); default: the "
           "scene's duration");
-    c.add("--mp4", &Flags::mp4, "Render the animation to FILE (H.264 MP4)");
-    c.add("--frames", &Flags::frames, "Render the animation as frame_00000.png ... into DIR");
+    c.add("--mp4", &Flags::mp4, "Render the animation to FILE (H.264 MP4)").file_path();
+    c.add("--frames", &Flags::frames, "Render the animation as frame_00000.png ... into DIR")
+        .folder_path();
     c.add("--gltf", &Flags::gltf,
           "Write the motion over the animation's span as binary glTF 2.0 to FILE (.glb): the "
-          "body as drawn, animated by R(t) in simulated seconds");
+          "body as drawn, animated by R(t) in simulated seconds")
+        .file_path();
     c.add("--size", &Flags::size, "Image size WxH (even), e.g. 1920x1080");
     c.add("--fps", &Flags::fps, "Video frames per second");
     c.add("--duration", &Flags::duration, "Simulated seconds to animate (s, or with a unit)");
@@ -65,7 +69,8 @@ struct RenderCommand : Command<RenderFlags, RunsIn::DrawModule> {
     c.add("--plot", &Flags::plot,
           "Inset strip chart: comma-separated theta, phi_dot, psi_dot, energy_error (or none)");
     c.add("--side-by-side", &Flags::side_by_side,
-          "Render the two scenes given side by side, on one clock, into FILE (MP4)");
+          "Render the two scenes given side by side, on one clock, into FILE (MP4)")
+        .file_path();
     c.add("--backend", &Flags::backend, "OpenGL backend: osmesa (default) or egl");
     c.add("--msaa", &Flags::msaa, "Samples per pixel: 1, 2, 4 or 8");
     c.add("--max-memory", &Flags::max_memory,

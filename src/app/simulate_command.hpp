@@ -25,13 +25,14 @@ struct SimulateCommand : Command<SimulateFlags, RunsIn::Executable> {
     CommandSpec<Flags> c("simulate",
                          "Integrate a scene and write samples of R, Omega, energy "
                          "and (k, m)");
-    c.add("scene", &Flags::scene, "Scene file (TOML, see docs/scenes.md)").required();
+    c.add("scene", &Flags::scene, "Scene file (TOML, see docs/scenes.md)").required().file_path();
     c.add("--dt", &Flags::dt, "Sample interval, s (default: the scene's dt, else 0.01)")
         .record_given(&Flags::dt_given);
     c.add("--duration", &Flags::duration, "Simulated time, s (default: the scene's)")
         .record_given(&Flags::duration_given);
     c.add("--format", &Flags::format, "Output format").one_of({"csv", "json"}).show_default();
-    c.add("-o,--output", &Flags::output, "Write to FILE (atomically) instead of stdout");
+    c.add("-o,--output", &Flags::output, "Write to FILE (atomically) instead of stdout")
+        .file_path();
     c.add("--columns", &Flags::columns,
           "Comma-separated columns, in this order (default: the header below): " +
               physics::observable_names())

@@ -27,7 +27,7 @@ struct SweepCommand : Command<SweepFlags, RunsIn::DrawModule> {
     c.add("sweep", &Flags::file, "Sweep file (TOML, see docs/cluster.md)")
         .required()
         .existing_file();
-    c.add("-o,--output-dir", &Flags::output_dir, "Folder of the job folders");
+    c.add("-o,--output-dir", &Flags::output_dir, "Folder of the job folders").folder_path();
     c.add("--list", &Flags::list, "Print the jobs: index, folder, parameters");
     c.add("--shard", &Flags::shard,
           "Run shard I/N of the jobs (round-robin); default: the Slurm array task "

@@ -18,7 +18,7 @@ struct Table1Command : Command<Table1Flags, RunsIn::Executable> {
                          "Recompute the paper's Table 1 from the closed forms and "
                          "by integration");
     c.add("--format", &Flags::format, "Output format").one_of({"md", "csv", "json"}).show_default();
-    c.add("-o,--output", &Flags::output, "Write to FILE instead of standard output");
+    c.add("-o,--output", &Flags::output, "Write to FILE instead of standard output").file_path();
     c.footer =
         "Examples:\n"
         "  toptrace table1\n"

@@ -21,6 +21,7 @@
 #include "util/atomic_file.hpp"
 #include "util/confined_dir.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "util/interrupt.hpp"
 #include "util/json_input.hpp"
 
@@ -137,9 +138,13 @@ std::vector<fs::path> figure_scene_files(const fs::path& scenes_dir,
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(scenes_dir, ec)) {
-    if (e.is_regular_file() && e.path().extension() == ".toml" &&
-        e.path().filename() != scene::kFigureSetFileName)
+    if (e.path().extension() == ".toml" && e.path().filename() != scene::kFigureSetFileName) {
+      // A FIFO, device or folder named like a scene is refused as `check` refuses it, not
+      // skipped; a link to nothing is kept, and its reading says why it cannot be read.
+      require_regular_input_file(e.path(), "scene file");
       files.push_back(e.path());
+      continue;
+    }
     if (in_subfolders && e.is_directory()) {
       std::error_code sub_ec;
       for (const auto& f : fs::recursive_directory_iterator(e.path(), sub_ec))

@@ -3,7 +3,6 @@
 #include <openssl/evp.h>
 
 #include <array>
-#include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +14,7 @@
 #include "scene/scene_motion.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "viz/camera.hpp"
 #include "viz/hud.hpp"
 #include "viz/traced_axis.hpp"
@@ -109,13 +109,13 @@ json view_data(const scene::Scene& s, const physics::Trajectory& trajectory,
 }
 
 std::string read_installed(const char* path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (!in.good() && !in.eof())
-    throw RuntimeError(std::string(path) +
-                       ": cannot read it (the page's 3D view needs three.js: "
-                       "install the Debian package libjs-three)");
-  return text;
+  try {  // an installed file, not the user's: a failure is exit 1
+    return read_input_file(path, std::size_t{64} << 20, "three.js file");
+  } catch (const InputError& e) {
+    throw RuntimeError(std::string(e.what()) +
+                       " (the page's 3D view needs three.js: install the Debian package "
+                       "libjs-three)");
+  }
 }
 
 }  // namespace

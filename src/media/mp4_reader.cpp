@@ -9,6 +9,7 @@
 
 #include "media/libav_raii.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::media {
 namespace {
@@ -56,6 +57,7 @@ class Video {
  public:
   explicit Video(const std::filesystem::path& path) : name_(path.string()) {
     AVFormatContext* raw = nullptr;
+    require_regular_input_file(path, "video");  // libavformat would wait on a FIFO for ever
     if (const int e = avformat_open_input(&raw, name_.c_str(), nullptr, nullptr); e < 0)
       throw InputError(name_ + ": cannot open the video: " + av::error_text(e));
     format_.reset(raw);

@@ -13,6 +13,7 @@
 #include "media/mp4_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "util/interrupt.hpp"
 #include "util/same_file.hpp"
 
@@ -82,6 +83,7 @@ Segment open_segment(const std::filesystem::path& path) {
   Segment s;
   s.path = path;
   AVFormatContext* raw = nullptr;
+  require_regular_input_file(path, "segment");  // libavformat would wait on a FIFO for ever
   if (const int e = avformat_open_input(&raw, name.c_str(), nullptr, nullptr); e < 0)
     throw InputError(name + ": cannot open the segment: " + av::error_text(e));
   s.format.reset(raw);

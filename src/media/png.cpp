@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 #include <memory>
 #include <string>
@@ -18,6 +17,7 @@
 
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::media {
 
@@ -293,12 +293,13 @@ Image decode_png(std::span<const std::uint8_t> bytes, const std::string& name,
 }
 
 Image read_png(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read PNG: cannot open the file");
-  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
-                                        std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(path.string() + ": cannot read PNG: read error");
-  return decode_png(bytes, path.string());
+  // The largest PNG of the pixel limit, stored without compression, is 4 bytes a pixel and a
+  // little: anything larger is not one toptrace reads.
+  constexpr std::size_t kMaxPngFileBytes =
+      std::size_t{4} * static_cast<std::size_t>(kMaxPngPixels) + (std::size_t{16} << 20);
+  const std::string bytes = read_input_file(path, kMaxPngFileBytes, "PNG");
+  return decode_png(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+                    path.string());
 }
 
 std::uint64_t png_memory_bytes(int width, int height) {

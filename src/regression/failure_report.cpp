@@ -7,11 +7,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "util/atomic_file.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::regression {
 namespace {
@@ -21,10 +20,7 @@ void write_failure_file(const std::filesystem::path& path, const std::string& te
 }
 
 std::string read_failure_row(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(path, std::size_t{1} << 20, "failure report row");
 }
 
 // One process at a time may change a failure folder (flock on <folder>/.lock).

@@ -8,6 +8,7 @@
 #include "media/mp4_reader.hpp"
 #include "media/png.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::regression {
 namespace {
@@ -53,7 +54,10 @@ std::vector<PictureFile> find_picture_files(const std::vector<std::filesystem::p
         continue;
       }
       const std::string ext = lower_extension(p);
-      if ((ext != ".png" && ext != ".mp4") || !it->is_regular_file(ec)) continue;
+      if (ext != ".png" && ext != ".mp4") continue;
+      // A FIFO or device named like a picture is refused as `hash FILE` refuses it, not skipped.
+      require_regular_input_file(p, ext == ".mp4" ? "video" : "PNG");
+      if (!it->is_regular_file(ec)) continue;  // a link to nothing, as before
       PictureFile file{p, p.lexically_relative(dir).generic_string(), ext == ".mp4"};
       const auto [at, inserted] = found.emplace(file.relative, file);
       if (!inserted)

@@ -1,22 +1,19 @@
 #include "render/shader_source.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "render/embedded_shaders.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::render {
 
 namespace {
 
 bool read_text(const std::filesystem::path& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream text;
-  text << in.rdbuf();
-  out = text.str();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return false;
+  out = read_input_file(path, std::size_t{1} << 20, "shader");
   return true;
 }
 

@@ -1,11 +1,12 @@
 #include "scene/figure_set_file.hpp"
 
 #include <array>
-#include <fstream>
-#include <sstream>
+#include <string_view>
+#include <unordered_set>
 
 #include "scene/toml_reader.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -39,31 +40,36 @@ FigureSetFile parse_figure_set_file(std::string_view text, std::string_view sour
     if (!list || !list->is_homogeneous(toml::node_type::string))
       root.fail("order", "found " + describe_node(*n) +
                              ", expected a list of figure names (and \"table1\") in page order");
+    // A hash set of views into the document: linear in the names (the list may be long).
+    std::unordered_set<std::string_view> seen;
+    seen.reserve(list->size());
+    f.order.reserve(list->size());
     for (std::size_t i = 0; i < list->size(); ++i) {
       const std::string path = "order[" + std::to_string(i) + "]";
-      const std::string name(*(*list)[i].value<std::string_view>());
-      for (const FigureSetFile::Entry& e : f.order)
-        if (e.name == name)
-          root.fail_node((*list)[i], path,
-                         "found \"" + name +
-                             "\" a second time, expected each "
-                             "figure once");
-      f.order.push_back({name, location(source_name, root.origin_of((*list)[i]).begin, path)});
+      const std::string_view name = *(*list)[i].value<std::string_view>();
+      if (!seen.insert(name).second)
+        root.fail_node((*list)[i], path,
+                       "found \"" + std::string(name) +
+                           "\" a second time, expected each "
+                           "figure once");
+      f.order.push_back(
+          {std::string(name), location(source_name, root.origin_of((*list)[i]).begin, path)});
     }
   }
   return f;
 }
 
+FigureSetFile read_figure_set_file(const std::filesystem::path& file) {
+  return parse_figure_set_file(read_input_file(file, kMaxTextInputBytes, "figure set file"),
+                               file.string());
+}
+
 FigureSetFile load_figure_set_file(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / kFigureSetFileName;
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) return {};
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open the figure set file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(file.string() + ": cannot read the figure set file");
-  return parse_figure_set_file(text.str(), file.string());
+  std::error_code ec;  // absent: no entry at all (a dangling link is one, and refused)
+  if (std::filesystem::symlink_status(file, ec).type() == std::filesystem::file_type::not_found)
+    return {};
+  return read_figure_set_file(file);
 }
 
 }  // namespace toptrace::scene

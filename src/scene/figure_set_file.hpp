@@ -29,9 +29,14 @@ struct FigureSetFile {
   std::vector<Entry> order;
 };
 
-// Reads `dir`/figures.toml, or returns an empty FigureSetFile when there is none. InputError
-// (file:line:column: key) for a syntax error, an unknown key or a value of the wrong type.
+// Reads `dir`/figures.toml, or returns an empty FigureSetFile when there is none (no entry of
+// that name at all). InputError (file:line:column: key) for a syntax error, an unknown key or a
+// value of the wrong type; "FILE: cannot read the figure set file (REASON)" when it is there but
+// not a regular file one can read (a folder, a FIFO, a link to a device or to nothing) or larger
+// than kMaxTextInputBytes (util/input_file.hpp).
 FigureSetFile load_figure_set_file(const std::filesystem::path& dir);
+// Reads `file` (a figures.toml), which must be there: what `toptrace check FILE` reads.
+FigureSetFile read_figure_set_file(const std::filesystem::path& file);
 // The same for text in memory; `source_name` stands for the file in messages.
 FigureSetFile parse_figure_set_file(std::string_view text, std::string_view source_name);
 

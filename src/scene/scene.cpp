@@ -1,13 +1,12 @@
 #include "scene/scene.hpp"
 
 #include <array>
-#include <fstream>
-#include <sstream>
 
 #include "scene/scene_variant_impl.hpp"
 #include "scene/sections.hpp"
 #include "scene/toml_reader.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -48,12 +47,8 @@ Scene parse_scene(std::string_view text, std::string_view source_name,
 }
 
 Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string() + ": cannot read the scene file");
-  return parse_scene(text.str(), path.string(), variant);
+  return parse_scene(read_input_file(path, kMaxTextInputBytes, "scene file"), path.string(),
+                     variant);
 }
 
 std::vector<Scene> load_figure_variants(const Scene& scene) {

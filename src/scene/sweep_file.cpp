@@ -4,15 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "scene/scene.hpp"
 #include "scene/scene_variant_impl.hpp"
 #include "scene/toml_reader.hpp"
 #include "scene/value_readers.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -21,11 +20,7 @@ constexpr std::array<std::string_view, 3> kSweepKeys = {"scene", "combine", "var
 constexpr std::array<std::string_view, 2> kCombineNames = {"product", "zip"};
 
 std::string text_of(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot open the sweep file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_input_file(file, kMaxTextInputBytes, "sweep file");
 }
 
 struct VaryKey {

@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "options/names.hpp"
 #include "physics/drift_json.hpp"
@@ -14,6 +12,7 @@
 #include "util/atomic_file.hpp"
 #include "util/confined_dir.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "util/json_input.hpp"
 #include "util/relative_path.hpp"
 
@@ -23,10 +22,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 std::string slurp(const std::filesystem::path& file) {  // the scene, for the fingerprint
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_input_file(file, kMaxTextInputBytes, "scene file");
 }
 
 // FNV-1a, 64 bits: stable across builds and machines (std::hash is not).

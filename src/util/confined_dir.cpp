@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "util/relative_path.hpp"
 
 namespace toptrace {
@@ -150,23 +151,7 @@ std::string read_confined_file(const std::filesystem::path& root,
                        link_target(at.dir->fd(), at.name) + ") inside " + root.string());
     throw InputError(shown.string() + ": cannot open: " + std::strerror(error));
   }
-  struct stat st {};
-  if (::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode))
-    throw InputError(shown.string() + ": not a regular file");
-  if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
-    throw InputError(shown.string() + ": " + std::to_string(st.st_size) +
-                     " bytes, expected at most " + std::to_string(max_bytes));
-  std::string bytes(static_cast<std::size_t>(st.st_size), '\0');
-  std::size_t got = 0;
-  while (got < bytes.size()) {
-    const ssize_t n = ::read(fd.get(), bytes.data() + got, bytes.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(shown.string() + ": cannot read: " + std::strerror(errno));
-    if (n == 0) break;  // shrank while read
-    got += static_cast<std::size_t>(n);
-  }
-  bytes.resize(got);
-  return bytes;
+  return read_input_fd(fd.get(), max_bytes, shown.string() + ": cannot read the file");
 }
 
 bool confined_file_exists(const std::filesystem::path& root,

@@ -1,16 +1,10 @@
 #include "util/json_input.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "util/confined_dir.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 #include "util/relative_path.hpp"
 
 namespace toptrace {
@@ -28,27 +22,7 @@ JsonInput::JsonInput(std::string_view text, std::string name)
 
 JsonInput JsonInput::read(const std::filesystem::path& file, std::size_t max_bytes,
                           std::string_view what) {
-  const std::string name = file.string();
-  const std::string head = name + ": cannot read the " + std::string(what);
-  const UniqueFd fd(::open(name.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
-  if (fd.get() < 0) throw InputError(head);
-  struct stat st {};
-  if (::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode))
-    throw InputError(head + " (not a regular file)");
-  if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
-    throw InputError(head + ": it holds " + std::to_string(st.st_size) +
-                     " bytes, expected at most " + std::to_string(max_bytes));
-  std::string text(static_cast<std::size_t>(st.st_size), '\0');
-  std::size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd.get(), text.data() + got, text.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(head + ": " + std::strerror(errno));
-    if (n == 0) break;
-    got += static_cast<std::size_t>(n);
-  }
-  text.resize(got);
-  return JsonInput(text, name);
+  return JsonInput(read_input_file(file, max_bytes, what), file.string());
 }
 
 JsonInput::~JsonInput() = default;

@@ -23,6 +23,7 @@ toptrace_add_test(app_tests
     memory_limit_test.cpp
     command_registry_test.cpp
     unreachable_path_test.cpp
+    input_files_test.cpp
     subprocess.cpp
     ${PROJECT_SOURCE_DIR}/tests/testing/headless_chromium.cpp
   LIBS toptrace_app toptrace_golden toptrace_util toptrace_media_testing Eigen3::Eigen

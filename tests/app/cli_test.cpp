@@ -190,7 +190,7 @@ TEST(Cli, CheckReportsEachBadFileWithLocationAndExits2) {
   EXPECT_NE(r.out.find("ok: " + good), std::string::npos) << r.out;
   EXPECT_NE(r.err.find(bad + ":4:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("initial.omega[1]: found the string \"fast\""), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("missing.toml: cannot open the scene file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing.toml: cannot read the scene file (No such file or directory)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("2 of 3 scene files refused"), std::string::npos) << r.err;
 }
 

@@ -166,7 +166,7 @@ TEST(HashLibraryFile, RefusesBadFilesNamingTheFileAndTheKey) {
         << library_error_of(dir / "bad.json");
   }
   EXPECT_EQ(library_error_of(dir / "absent.json"),
-            (dir / "absent.json").string() + ": cannot read the hash library");
+            (dir / "absent.json").string() + ": cannot read the hash library (No such file or directory)");
 }
 
 TEST(HashLibraryFile, ThumbnailsLieBesideTheLibraryNamedByTheirPixels) {

@@ -13,4 +13,5 @@ toptrace_add_test(scene_tests
     sweep_file_test.cpp
     scene_physics_limits_test.cpp
     euler_start_test.cpp
+    figure_set_file_test.cpp
   LIBS toptrace_scene)

@@ -206,7 +206,7 @@ TEST(SceneAccept, LoadSceneReadsFileAndNamesItInErrors) {
     load_scene(dir / "missing.toml");
     ADD_FAILURE() << "no error for a missing file";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.toml: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("missing.toml: cannot read the scene file (No such file or directory)"), std::string::npos);
   }
   std::filesystem::remove_all(dir);
 }

@@ -91,7 +91,7 @@ TEST(JsonInput, AFileLargerThanItsLimitIsRefusedBeforeItIsParsed) {
             f.string() + ": cannot read the result: it holds 5009 bytes, expected at most 1000");
   EXPECT_EQ(JsonInput::read(f, 10000, "result").root().size(), 1u);
   EXPECT_EQ(refusal([&] { JsonInput::read(dir / "none.json", 1000, "result"); }),
-            (dir / "none.json").string() + ": cannot read the result");
+            (dir / "none.json").string() + ": cannot read the result (No such file or directory)");
 }
 
 TEST(FileRecord, RemovesOnlyTheFilesItRecordsAndNeverThroughALink) {

@@ -1,0 +1,172 @@
+// Inputs through the binary: every path flag of every command refuses an empty value by name
+// (it was taken for "not given": `render --png ""` wrote the scene's default outputs instead), and
+// a figures.toml or scene that is not a regular file is refused by `check` and `figures` in the
+// same words, without blocking, before anything is written.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "subprocess.hpp"
+
+namespace toptrace::app {
+namespace {
+
+namespace fs = std::filesystem;
+using toptrace::testing::kSourceDir;
+using toptrace::testing::shell_quoted;
+
+template <class M>
+struct FlagMemberType;
+template <class T, class C>
+struct FlagMemberType<T C::*> {
+  using type = T;
+};
+
+// "COMMAND NAMES" of every flag whose value is text and that is not marked a path
+// (FlagSpec::file_path and the like), and the same of those that are.
+struct TextFlags {
+  std::set<std::string> paths, others;
+};
+template <class... Cmd>
+TextFlags text_flags_of(CommandList<Cmd...>) {
+  TextFlags out;
+  const auto add = [&out](const auto& spec) {
+    for (const auto& flag : spec.flags) {
+      const bool text = std::visit(
+          [](auto field) {
+            using T = typename FlagMemberType<decltype(field)>::type;
+            return std::is_same_v<T, std::string> || std::is_same_v<T, std::vector<std::string>> ||
+                   std::is_same_v<T, std::optional<std::string>>;
+          },
+          flag.field);
+      if (text)
+        (flag.path_kind.empty() ? out.others : out.paths).insert(spec.name + " " + flag.names);
+    }
+  };
+  (add(Cmd::spec()), ...);
+  return out;
+}
+
+// A new flag whose value is text is a path (and then refuses "") or is listed here as not one.
+TEST(EmptyPaths, EveryTextFlagIsAPathOrNamedHereAsNotOne) {
+  const TextFlags flags = text_flags_of(Commands{});
+  const std::set<std::string> not_paths = {
+      "simulate --format", "simulate --columns",  "table1 --format",  "render --at",
+      "render --size",     "render --duration",   "render --shutter", "render --plot",
+      "render --backend",  "render --max-memory", "render --segment", "sweep --shard",
+      "sweep --jobs",      "hash --format"};
+  EXPECT_EQ(flags.others, not_paths);
+  EXPECT_EQ(flags.paths.size(), 22u);  // each one a case of the next test
+}
+
+TEST(EmptyPaths, EveryPathFlagOfEveryCommandRefusesAnEmptyValueByName) {
+  const TempDir dir("empty-paths");
+  const std::string good = shell_quoted(kSourceDir / "scenes/sleeping.toml");
+  const std::string sweep =
+      shell_quoted(dir.write("sweep.toml", "scene = " + std::string("\"") +
+                                               (kSourceDir / "scenes/sleeping.toml").string() +
+                                               "\"\n[vary]\n\"initial.omega3\" = [\"1 rev/s\"]\n"));
+  const std::string png = shell_quoted(dir.write("a.png", "x"));
+  const std::string q = shell_quoted(dir.path());
+  struct Case {
+    std::string args;
+    std::string flag;
+    std::string kind;
+  };
+  const std::vector<Case> cases = {
+      {"check ''", "scenes", "a file path"},
+      {"simulate ''", "scene", "a file path"},
+      {"simulate " + good + " -o ''", "--output", "a file path"},
+      {"table1 -o ''", "--output", "a file path"},
+      {"render ''", "scenes", "a file path"},
+      {"render " + good + " -o ''", "--output-dir", "a folder path"},
+      {"render " + good + " --png ''", "--png", "a file path"},
+      {"render " + good + " --mp4 ''", "--mp4", "a file path"},
+      {"render " + good + " --frames ''", "--frames", "a folder path"},
+      {"render " + good + " --gltf ''", "--gltf", "a file path"},
+      {"render " + good + " " + good + " --side-by-side ''", "--side-by-side", "a file path"},
+      {"figures -o ''", "--output-dir", "a folder path"},
+      {"figures --scenes '' -o " + q + "/f", "--scenes", "a folder path"},
+      {"sweep ''", "sweep", "a file path"},
+      {"sweep " + sweep + " -o ''", "--output-dir", "a folder path"},
+      {"merge '' " + png, "output", "a file path"},
+      {"merge " + q + "/j.mp4 ''", "segments", "a file path"},
+      {"hash ''", "images", "a file or folder path"},
+      {"hash --compare " + png + " ''", "images", "a file or folder path"},
+      {"hash --compare " + png + " " + png + " --diff ''", "--diff", "a file path"},
+      {"hash --record '' " + q, "--record", "a file path"},
+      {"hash --check '' " + q, "--check", "a file path"},
+      {"hash --check " + q + "/lib.json " + q + " --report ''", "--report", "a folder path"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const RunResult r = run_toptrace(c.args + " -q 2>&1 </dev/null");
+    EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+    EXPECT_NE((r.out + r.err).find(c.flag + ": found \"\", expected " + c.kind), std::string::npos)
+        << r.out << r.err;
+  }
+  // Nothing written: not the scene's default outputs, not a folder.
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir.path())) left.push_back(e.path().filename());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"a.png", "sweep.toml"}));
+}
+
+TEST(InputFiles, CheckAndFiguresRefuseAFigureSetFileOrSceneThatIsNotARegularFileAlike) {
+  const TempDir dir("input-files");
+  const fs::path scenes = dir.path() / "set";
+  fs::create_directories(scenes);
+  fs::copy_file(kSourceDir / "scenes/paper/fig-awakened.toml", scenes / "fig-awakened.toml");
+  const fs::path set_file = scenes / "figures.toml";
+  const std::string out = (dir.path() / "out").string();
+  struct Kind {
+    std::string what;
+    void (*make)(const fs::path&);
+  };
+  const std::vector<Kind> kinds = {
+      {"a FIFO", [](const fs::path& p) { ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0); }},
+      {"a folder", [](const fs::path& p) { fs::create_directories(p); }},
+      {"a character device", [](const fs::path& p) { fs::create_symlink("/dev/zero", p); }},
+  };
+  for (const Kind& k : kinds) {
+    SCOPED_TRACE(k.what);
+    k.make(set_file);
+    const std::string want = set_file.string() +
+                             ": cannot read the figure set file (not a regular file: " + k.what +
+                             ")";
+    const RunResult check = run_toptrace("check " + shell_quoted(set_file) + " </dev/null");
+    EXPECT_EQ(check.exit_code, 2) << check.err;
+    EXPECT_NE(check.err.find(want), std::string::npos) << check.err;
+    const RunResult figures = run_toptrace("figures --scenes " + shell_quoted(scenes) + " -o " +
+                                           shell_quoted(out) + " -q </dev/null");
+    EXPECT_EQ(figures.exit_code, 2) << figures.err;
+    EXPECT_NE(figures.err.find(want), std::string::npos) << figures.err;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove(set_file);
+  }
+  // A scene: `check` of a FIFO returned only when something wrote to it; in the set's folder, a
+  // FIFO named like a scene was skipped while `check` refused it.
+  const fs::path fifo = scenes / "fig-fifo.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string want =
+      fifo.string() + ": cannot read the scene file (not a regular file: a FIFO)";
+  const RunResult check = run_toptrace("check " + shell_quoted(fifo) + " </dev/null");
+  EXPECT_EQ(check.exit_code, 2) << check.err;
+  EXPECT_NE(check.err.find(want), std::string::npos) << check.err;
+  const RunResult figures = run_toptrace("figures --scenes " + shell_quoted(scenes) + " -o " +
+                                         shell_quoted(out) + " -q </dev/null");
+  EXPECT_EQ(figures.exit_code, 2) << figures.err;
+  EXPECT_NE(figures.err.find(want), std::string::npos) << figures.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace toptrace::app
