@@ -149,7 +149,17 @@ struct PanelData {
   Plotted x, y;
   std::vector<plot::Curve> curves;
   std::size_t left_out = 0;
+  // No sample is drawn: every value of a log axis is 0 (|E − E0|/|E0| of a motion that keeps
+  // its energy to the last bit, a body at rest in equilibrium). Not the scene's fault, and no
+  // test short of integrating tells it, so the panel is drawn empty over kEmptyLogDecades.
+  bool nothing_drawn() const {
+    return std::all_of(curves.begin(), curves.end(),
+                       [](const plot::Curve& c) { return c.x.empty(); });
+  }
 };
+
+// The decades of an empty log axis: around the rounding of a double (2.2e-16).
+constexpr double kEmptyLogMin = 1e-17, kEmptyLogMax = 1e-14;
 
 // The panels of a series (one per y, x = t) or of a phase portrait (one: y against x).
 std::vector<PanelData> panel_data(const FigureInput& in) {
@@ -215,6 +225,12 @@ plot::Figure observable_plot(const std::vector<PanelData>& data, const FigureInp
       if (p.markers.size() > 0 && p.legend.place == plot::LegendPlace::None)
         p.legend.place = plot::LegendPlace::Best;
     }
+    if (data[i].nothing_drawn())
+      for (plot::Axis* a : {&p.x, &p.y})
+        if (a->log && !a->min && !a->max) {
+          a->min = kEmptyLogMin;
+          a->max = kEmptyLogMax;
+        }
     f.panels.push_back(std::move(p));
   }
   return f;
@@ -239,7 +255,12 @@ FigureRecord make_observable_figure(const FigureInput& in, const fs::path& dir) 
   r.files.push_back(csv);
   for (const PanelData& d : data) {
     r.axes.push_back({d.name, d.x.name, d.x.unit, d.y.name, d.y.unit, d.x.log, d.y.log});
-    if (d.left_out > 0)
+    if (d.left_out > 0 && d.nothing_drawn())
+      r.notes.push_back(fmt::format(
+          "{}: every sample is 0 (the energy is kept to the last bit: a body at rest in "
+          "equilibrium stays as it is), so the log axis is drawn empty, over {:g} … {:g}.",
+          d.name, kEmptyLogMin, kEmptyLogMax));
+    else if (d.left_out > 0)
       r.notes.push_back(fmt::format(
           "{}: the log axis shows values > 0 only; {} of its samples are not drawn (|E − E0|/|E0| "
           "is 0 at t = 0 by definition), nor written to {}.",

@@ -9,7 +9,7 @@
 namespace toptrace::plot {
 namespace {
 
-constexpr std::size_t kMaxTextBytes = 300;     // PLplot's cairo driver takes < 500 characters
+constexpr std::size_t kMaxTextBytes = kMaxMarkupTextBytes;  // util/markup.hpp
 constexpr std::size_t kMaxLegendEntries = 40;  // each needs its colours at once (ColorTable)
 
 std::string num(double v) {

@@ -42,12 +42,12 @@ constexpr std::array<FigureKindSpec, kFigureKindCount> kSpecs = {{
     {FigureKind::BodyDiagram, "body-diagram", kStillKeys, FigurePanels::PerVariant, nullptr},
     {FigureKind::TracePanels, "trace-panels", kStillKeys, FigurePanels::PerVariant, nullptr},
     {FigureKind::Potential, "potential", kCurveKeys, FigurePanels::One, require_awakened},
-    {FigureKind::Frequency, "frequency", kCasePanelKeys, FigurePanels::PerVariant,
-     require_inclined},
+    {FigureKind::Frequency, "frequency", kCasePanelKeys, FigurePanels::PerVariant, require_inclined,
+     true},
     {FigureKind::Video, "video", kNoKeys, FigurePanels::One, nullptr},
     {FigureKind::Equivalence, "equivalence", kNoKeys, FigurePanels::One, nullptr},
-    {FigureKind::Series, "series", kSeriesKeys, FigurePanels::PerObservable, nullptr},
-    {FigureKind::Phase, "phase", kPhaseKeys, FigurePanels::One, nullptr},
+    {FigureKind::Series, "series", kSeriesKeys, FigurePanels::PerObservable, nullptr, true},
+    {FigureKind::Phase, "phase", kPhaseKeys, FigurePanels::One, nullptr, true},
 }};
 
 constexpr bool specs_follow_the_enum() {

@@ -38,6 +38,9 @@ struct FigureKindSpec {
   // Refuses (InputError naming the file and figure) variants the kind cannot draw, e.g. a
   // potential of a top that is not awakened; nullptr: it draws any.
   void (*check_variants)(const Scene& scene, const std::vector<Scene>& variants);
+  // Its titles and curve labels are drawn by the plot layer, in its markup (util/markup.hpp): the
+  // scene's check parses them as the plot will. Otherwise (3D panels) they are plain text.
+  bool texts_are_markup = false;
 };
 
 // The files a figure set writes besides its figures' (and the folder's figures.toml): no figure

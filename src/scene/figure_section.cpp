@@ -11,6 +11,7 @@
 #include "scene/scene_variant_impl.hpp"
 #include "scene/sections.hpp"
 #include "scene/value_readers.hpp"
+#include "util/markup.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -73,6 +74,43 @@ std::vector<std::string> string_list(const TableReader& t, std::string_view key,
   std::vector<std::string> out;
   for (const toml::node& s : *list) out.emplace_back(*s.value<std::string_view>());
   return out;
+}
+
+// Each entry of `key` (read by string_list) as the drawer will take it: at most
+// kMaxMarkupTextBytes, and valid plot markup when the kind draws it through the plot layer.
+// Refused at the entry, file:line:column, with what to write instead.
+void check_figure_texts(const TableReader& t, std::string_view key, bool markup) {
+  const toml::array& list = *t.node(key)->as_array();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string_view text = *list[i].value<std::string_view>();
+    const std::string path = t.key_path(key) + "[" + std::to_string(i) + "]";
+    if (text.size() > kMaxMarkupTextBytes)
+      t.fail_node(list[i], path,
+                  "found a text of " + std::to_string(text.size()) + " bytes, expected at most " +
+                      std::to_string(kMaxMarkupTextBytes) +
+                      " (one line of the figure; say more in the caption's # Shows: lines)");
+    if (markup)
+      if (const std::optional<std::string> problem = markup_problem(text))
+        t.fail_node(list[i], path,
+                    "found text that is not plot markup: " + *problem +
+                        "; expected x_{sub}, x^{sup}, \\it{…}, \\bf{…}, \\dot{…}, and \\_ \\^ "
+                        "\\{ \\} \\\\ for those characters themselves");
+  }
+}
+
+// The legend a curve gets without `labels`: its variant's values, as the drawer writes them.
+void check_variant_legends(const TableReader& t, const std::vector<SceneVariant>& variants) {
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const std::string legend = variants[i].values();
+    std::optional<std::string> problem = markup_problem(legend);
+    if (!problem && legend.size() > kMaxMarkupTextBytes)
+      problem = std::to_string(legend.size()) + " bytes, more than " +
+                std::to_string(kMaxMarkupTextBytes);
+    if (problem)
+      t.fail("vary", "curve " + std::to_string(i) + "'s legend would be its values, \"" +
+                         legend.substr(0, 60) + "\", which the plot cannot draw (" + *problem +
+                         "); expected labels = [...] naming each curve");
+  }
 }
 
 std::vector<std::string> observables(const TableReader& t, std::string_view key) {
@@ -188,13 +226,19 @@ void read_figure(const TableReader& root, Scene& scene) {
     f.x = one_observable(*t, "x", "theta");
     f.y = {one_observable(*t, "y", "theta_dot")};
   }
-  if (t->has("labels"))
+  if (t->has("labels")) {
     f.labels = string_list(*t, "labels", kMaxVariants, curves, "one label per curve (variant)");
+    check_figure_texts(*t, "labels", spec.texts_are_markup);
+  } else if (spec.texts_are_markup &&
+             (spec.kind == FigureKind::Series || spec.kind == FigureKind::Phase)) {
+    check_variant_legends(*t, f.variants);  // the curves' legends without labels
+  }
   if (t->has("titles")) {
     const std::size_t panels = spec.panels == FigurePanels::PerVariant      ? curves
                                : spec.panels == FigurePanels::PerObservable ? f.y.size()
                                                                             : 1;
     f.titles = string_list(*t, "titles", panels, panels, "one title per panel");
+    check_figure_texts(*t, "titles", spec.texts_are_markup);
   }
   scene.figure = std::move(f);
 }

@@ -28,5 +28,5 @@ add_dependencies(figure_set_tests toptrace)
 toptrace_add_test(figures_tests
   SOURCES scene_caption_test.cpp image_sheet_test.cpp figure_input_test.cpp trace_figure_test.cpp
           observable_figure_test.cpp figure_kinds_test.cpp title_band_test.cpp
-          textbook_set_test.cpp
+          textbook_set_test.cpp figure_texts_test.cpp
   LIBS toptrace_figures nlohmann_json::nlohmann_json)
