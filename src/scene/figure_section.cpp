@@ -102,10 +102,11 @@ void check_figure_texts(const TableReader& t, std::string_view key, bool markup)
 void check_variant_legends(const TableReader& t, const std::vector<SceneVariant>& variants) {
   for (std::size_t i = 0; i < variants.size(); ++i) {
     const std::string legend = variants[i].values();
-    std::optional<std::string> problem = markup_problem(legend);
-    if (!problem && legend.size() > kMaxMarkupTextBytes)
-      problem = std::to_string(legend.size()) + " bytes, more than " +
-                std::to_string(kMaxMarkupTextBytes);
+    // The length first: the markup parser recurses once per group, so it sees bounded texts only.
+    const std::optional<std::string> problem =
+        legend.size() > kMaxMarkupTextBytes ? std::to_string(legend.size()) + " bytes, more than " +
+                                                  std::to_string(kMaxMarkupTextBytes)
+                                            : markup_problem(legend);
     if (problem)
       t.fail("vary", "curve " + std::to_string(i) + "'s legend would be its values, \"" +
                          legend.substr(0, 60) + "\", which the plot cannot draw (" + *problem +

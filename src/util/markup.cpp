@@ -14,6 +14,8 @@ struct MarkupProblem {
   std::string what;
 };
 
+constexpr int kMaxMarkupDepth = 32;
+
 struct Style {
   int level = 0;
   bool bold = false;
@@ -76,6 +78,13 @@ class MarkupParser {
 
   // One character, group, script or command.
   void parse_item(const Style& style) {
+    // Each group, script and command recurses once: bounded, whatever the text's length.
+    if (++depth_ > kMaxMarkupDepth) fail("groups and scripts nested deeper than 32");
+    parse_one_item(style);
+    --depth_;
+  }
+
+  void parse_one_item(const Style& style) {
     const char c = text_[pos_];
     if (c == '{') {
       ++pos_;
@@ -123,6 +132,7 @@ class MarkupParser {
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
   std::vector<TextRun> runs_;
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -166,6 +167,58 @@ TEST(InputFiles, CheckAndFiguresRefuseAFigureSetFileOrSceneThatIsNotARegularFile
   EXPECT_EQ(figures.exit_code, 2) << figures.err;
   EXPECT_NE(figures.err.find(want), std::string::npos) << figures.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// What the plot would refuse while drawing (markup, a text too long) was refused by `figures` only
+// then, without file:line:column, after the other figures were rewritten; `check` passed it. Now
+// both refuse it in the same words, `figures` before it writes anything. And a log axis of values
+// that are all 0 (energy_error of a body at rest), refused while drawing with advice no scene key
+// could follow, is drawn: an empty panel, said in a note.
+TEST(InputFiles, CheckRefusesWhatFiguresWouldAndFiguresRefusesItBeforeWriting) {
+  const TempDir dir("one-validation-path");
+  const fs::path scenes = dir.path() / "set";
+  fs::create_directories(scenes);
+  fs::copy_file(kSourceDir / "scenes/paper/fig-awakened.toml", scenes / "fig-awakened.toml");
+  std::string angles = read_file(kSourceDir / "scenes/textbook/fig-angles.toml");
+  const std::string y = "y = [\"theta\", \"phi_dot\", \"psi_dot\"]";
+  ASSERT_NE(angles.find(y), std::string::npos);
+  angles.replace(angles.find(y), y.size(), "y = [\"theta\"]\ntitles = [\"a^\"]");
+  const fs::path bad = dir.write("set/fig-bad.toml", angles);
+  const std::string out = (dir.path() / "out").string();
+  const auto line = 1 + std::count(angles.begin(), angles.begin() + angles.find("titles"), '\n');
+  const std::string title_refusal = bad.string() + ":" + std::to_string(line) +
+                                    ":11: figure.titles[0]: found text that is not plot markup: "
+                                    "nothing after '^' in \"a^\"";
+  const RunResult check = run_toptrace("check " + shell_quoted(bad));
+  EXPECT_EQ(check.exit_code, 2) << check.err;
+  EXPECT_NE(check.err.find(title_refusal), std::string::npos) << check.err;
+  const RunResult figures =
+      run_toptrace("figures --scenes " + shell_quoted(scenes) + " -o " + shell_quoted(out) + " -q");
+  EXPECT_EQ(figures.exit_code, 2) << figures.err;
+  EXPECT_NE(figures.err.find(title_refusal), std::string::npos) << figures.err;
+  EXPECT_FALSE(fs::exists(out));  // nothing written, not even the folder
+
+  // energy_error of a body at rest upright: every sample 0 on a log axis.
+  std::string rest = read_file(kSourceDir / "scenes/textbook/fig-angles.toml");
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{y, "y = [\"energy_error\"]"},
+                                                        {"theta = \"30 deg\"", "theta = 0"},
+                                                        {"psi_dot = \"10 rev/s\"", "psi_dot = 0"},
+                                                        {"duration = 1.0", "duration = 0.1"}}) {
+    ASSERT_NE(rest.find(from), std::string::npos) << from;
+    rest.replace(rest.find(from), from.size(), to);
+  }
+  fs::remove(bad);
+  fs::remove(scenes / "fig-awakened.toml");
+  dir.write("set/fig-rest.toml", rest);
+  EXPECT_EQ(run_toptrace("check " + shell_quoted(scenes / "fig-rest.toml")).exit_code, 0);
+  const RunResult drawn =
+      run_toptrace("figures --scenes " + shell_quoted(scenes) + " -o " + shell_quoted(out) + " -q");
+  EXPECT_EQ(drawn.exit_code, 0) << drawn.err;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "fig-angles.png"));
+  EXPECT_NE(read_file(fs::path(out) / "figures.json")
+                .find("energy_error: every sample is 0 (the energy is kept to the last bit"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -64,6 +64,22 @@ TEST(Markup, MalformedTextIsRefusedWithWhereAndWhat) {
   EXPECT_NE(message("bad \xFF byte").find("invalid UTF-8"), std::string::npos);
 }
 
+// The parser recurses once per group or script: nesting is bounded, so no text (the scene's
+// checks parse texts of any length) can exhaust the stack; markup_problem says what parse_markup
+// would, without the place.
+TEST(Markup, NestingIsBoundedAndTheProblemIsSaidAlike) {
+  const std::string deep(31, '{'), deeper(32, '{');  // x is the 32nd level, or the 33rd
+  EXPECT_EQ(markup_problem(deep + "x" + std::string(31, '}')), std::nullopt);
+  EXPECT_EQ(markup_problem(deeper + "x" + std::string(32, '}')),
+            "groups and scripts nested deeper than 32 in \"" + deeper + "x" + std::string(32, '}') +
+                "\"");
+  const std::string million(1000000, '^');
+  EXPECT_EQ(markup_problem(million).value_or("").substr(0, 41),
+            "groups and scripts nested deeper than 32 ");
+  EXPECT_EQ(markup_problem("x_"), "nothing after '_' in \"x_\"");
+  EXPECT_EQ(markup_problem("U_{eff}(θ)"), std::nullopt);
+}
+
 TEST(Markup, ScriptScaleShrinksByThreeQuartersPerLevel) {
   EXPECT_DOUBLE_EQ(script_scale(0), 1.0);
   EXPECT_DOUBLE_EQ(script_scale(-1), 0.75);
