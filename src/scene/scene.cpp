@@ -52,9 +52,16 @@ Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant)
 }
 
 std::vector<Scene> load_figure_variants(const Scene& scene) {
+  if (!scene.figure || scene.figure->variants.empty()) return parse_figure_variants(scene, "");
+  return parse_figure_variants(scene,
+                               read_input_file(scene.source, kMaxTextInputBytes, "scene file"));
+}
+
+std::vector<Scene> parse_figure_variants(const Scene& scene, std::string_view text) {
   if (!scene.figure) return {scene};
   std::vector<Scene> out;
-  for (const SceneVariant& v : scene.figure->variants) out.push_back(load_scene(scene.source, v));
+  for (const SceneVariant& v : scene.figure->variants)
+    out.push_back(parse_scene(text, scene.source.string(), v));
   if (out.empty()) out.push_back(scene);
   if (const auto check = figure_kind_spec(scene.figure->kind).check_variants) check(scene, out);
   return out;

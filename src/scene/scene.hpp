@@ -101,5 +101,7 @@ Scene parse_scene(std::string_view text, std::string_view source_name,
 // none): what a figure draws, every panel validated like a scene of its own, then the lot by
 // its kind (FigureKindSpec::check_variants).
 std::vector<Scene> load_figure_variants(const Scene& scene);
+// The same from the scene's text in memory (what parse_scene read it from).
+std::vector<Scene> parse_figure_variants(const Scene& scene, std::string_view text);
 
 }  // namespace toptrace::scene
