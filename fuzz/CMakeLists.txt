@@ -24,6 +24,15 @@ if(TARGET toptrace_scene)
   toptrace_fuzz_target(result_fuzz result_fuzz.cpp ${PROJECT_SOURCE_DIR}/src/sweep/job_result.cpp)
   target_link_libraries(result_fuzz PRIVATE toptrace_scene toptrace_physics toptrace_util fmt::fmt
                         nlohmann_json::nlohmann_json toptrace_warnings)
+  # figures.toml, and one scene of a figure set read as `check` and `figures` read it: the figures
+  # layer's reader of it alone (figure_input.cpp, scene_caption.cpp; the layer's drawers need GL).
+  toptrace_fuzz_target(figures_toml_fuzz figures_toml_fuzz.cpp)
+  target_link_libraries(figures_toml_fuzz PRIVATE toptrace_scene toptrace_warnings)
+  toptrace_fuzz_target(figure_scene_fuzz figure_scene_fuzz.cpp
+                       ${PROJECT_SOURCE_DIR}/src/figures/figure_input.cpp
+                       ${PROJECT_SOURCE_DIR}/src/figures/scene_caption.cpp)
+  target_link_libraries(figure_scene_fuzz PRIVATE toptrace_scene toptrace_physics toptrace_util
+                        toptrace_warnings)
 endif()
 if(TARGET toptrace_media)
   toptrace_fuzz_target(png_fuzz png_fuzz.cpp)

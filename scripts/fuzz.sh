@@ -6,6 +6,9 @@
 #   scripts/fuzz.sh result      [SECONDS] [libFuzzer flags...]  a sweep job's result.json
 #   scripts/fuzz.sh sweep       [SECONDS] [libFuzzer flags...]  a sweep file and its jobs' scenes
 #   scripts/fuzz.sh segment_tag [SECONDS] [libFuzzer flags...]  a segment MP4's tag
+#   scripts/fuzz.sh figures_toml [SECONDS] [libFuzzer flags...] a figure set's figures.toml
+#   scripts/fuzz.sh figure_scene [SECONDS] [libFuzzer flags...] a figure set's scene: caption,
+#                                                               [figure], markup, variants
 # SECONDS defaults to 600. The working corpus (build-fuzz/corpus-TARGET/) grows across runs; it is
 # seeded from the shipped scenes (or fuzz/png_seeds/) and tests/fuzz/TARGET/. An input that
 # crashes, hangs (> 10 s), leaks or trips a sanitizer is written to tests/fuzz/TARGET/crashes/:
@@ -46,8 +49,17 @@ case "$target" in
     seeds=("$here/fuzz/segment_tag_seeds")
     limits=(-max_len=256)
     ;;
+  figures_toml)
+    seeds=("$here/fuzz/figures_toml_seeds")  # the shipped sets' and some of each key
+    limits=(-max_len=4096)
+    ;;
+  figure_scene)
+    # The shipped figure scenes, and scenes with markup in labels and titles.
+    seeds=("$here/scenes/paper" "$here/scenes/textbook" "$here/fuzz/figure_scene_seeds")
+    limits=(-max_len=8192)
+    ;;
   *)
-    echo "usage: scripts/fuzz.sh scene|png|library|result|sweep|segment_tag [SECONDS] [flags...]" >&2
+    echo "usage: scripts/fuzz.sh scene|png|library|result|sweep|segment_tag|figures_toml|figure_scene [SECONDS] [flags...]" >&2
     exit 2
     ;;
 esac

@@ -13,14 +13,18 @@
 #include <string>
 #include <vector>
 
+#include "figures/figure_input.hpp"
 #include "media/mp4_segments.hpp"
 #include "media/png.hpp"
 #include "physics/body.hpp"
 #include "regression/hash_library.hpp"
+#include "scene/figure_kinds.hpp"
+#include "scene/figure_set_file.hpp"
 #include "scene/scene.hpp"
 #include "scene/sweep_file.hpp"
 #include "sweep/job_result.hpp"
 #include "util/error.hpp"
+#include "util/markup.hpp"
 #include "util/relative_path.hpp"
 
 namespace toptrace::fuzz {
@@ -128,6 +132,46 @@ std::string replay_segment_tag(const fs::path& path) {
              : "accepted a tag toptrace does not write";
 }
 
+std::string replay_figures_toml(const fs::path& path) {
+  return replay_reader(path, "figures.toml", scene::parse_figure_set_file,
+                       [](const scene::FigureSetFile& f) {
+                         std::vector<std::string> names;
+                         for (const auto& e : f.order) names.push_back(e.name);
+                         std::sort(names.begin(), names.end());
+                         for (const auto* text : {&f.title, &f.source, &f.intro})
+                           if (*text && ((*text)->empty() || (*text)->size() > 4000)) return false;
+                         return std::adjacent_find(names.begin(), names.end()) == names.end();
+                       });
+}
+
+bool replayed_text_drawable(const std::string& text) {
+  return text.size() <= kMaxMarkupTextBytes && !markup_problem(text);
+}
+
+std::string replay_figure_scene(const fs::path& path) {
+  return replay_reader(
+      path, "fuzz.toml",
+      [](const std::string& text, const std::string& name) {
+        return figures::parse_figure_input(text, name, name);
+      },
+      [](const figures::FigureInput& in) {  // what fuzz/figure_scene_fuzz.cpp checks
+        if (in.variants.empty() || in.variants.size() > 16 || in.caption.caption.empty() ||
+            in.caption.shows.empty())
+          return false;
+        const scene::FigureDef& def = in.def();
+        if (!scene::figure_kind_spec(def.kind).texts_are_markup) return true;
+        for (const auto* list : {&def.labels, &def.titles})
+          for (const std::string& t : *list)
+            if (!replayed_text_drawable(t)) return false;
+        if (def.labels.empty())
+          for (const scene::SceneVariant& v : def.variants)
+            if ((def.kind == scene::FigureKind::Series || def.kind == scene::FigureKind::Phase) &&
+                !replayed_text_drawable(v.values()))
+              return false;
+        return true;
+      });
+}
+
 std::string replay(const fs::path& path) {
   const std::string target = path.parent_path().parent_path().filename().string();
   if (target == "png") return replay_png(path);
@@ -135,10 +179,13 @@ std::string replay(const fs::path& path) {
   if (target == "result") return replay_result(path);
   if (target == "sweep") return replay_sweep(path);
   if (target == "segment_tag") return replay_segment_tag(path);
+  if (target == "figures_toml") return replay_figures_toml(path);
+  if (target == "figure_scene") return replay_figure_scene(path);
   return replay_scene(path);
 }
 
-const char* const kTargets[] = {"scene", "png", "library", "result", "sweep", "segment_tag"};
+const char* const kTargets[] = {"scene", "png",         "library",      "result",
+                                "sweep", "segment_tag", "figures_toml", "figure_scene"};
 
 // One test per input that ever crashed, named by its file.
 class FuzzCrash : public ::testing::TestWithParam<fs::path> {};
@@ -209,6 +256,14 @@ TEST(FuzzCorpus, ReplayAcceptsALoadedSceneAndANamedRefusal) {
   std::ofstream(temp) << "[body\n";
   EXPECT_EQ(replay_scene(temp), "");  // refused with file:line:column: fine
   fs::remove(temp);
+}
+
+TEST(FuzzCorpus, FiguresTomlInputsAreReadOrRefusedCleanly) {
+  replay_corpus("figures_toml", 10);
+}
+
+TEST(FuzzCorpus, FigureSceneInputsAreReadOrRefusedCleanly) {
+  replay_corpus("figure_scene", 10);
 }
 
 }  // namespace
