@@ -221,5 +221,34 @@ TEST(InputFiles, CheckRefusesWhatFiguresWouldAndFiguresRefusesItBeforeWriting) {
             std::string::npos);
 }
 
+// A FIFO where a picture, a video segment or a sweep file is read: refused by name at once (the
+// PNG reader, libavformat and the folder walk of `hash --record` would have waited for a writer).
+TEST(InputFiles, APictureSegmentOrSweepFileThatIsAFifoIsRefusedNotWaitedOn) {
+  const TempDir dir("input-fifos");
+  const fs::path figs = dir.path() / "figs";
+  fs::create_directories(figs);
+  const fs::path png = figs / "still.png", mp4 = dir.path() / "seg.mp4",
+                 sweep = dir.path() / "sweep.toml";
+  for (const fs::path& p : {png, mp4, sweep}) ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+  const std::string fifo = " (not a regular file: a FIFO)";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"hash " + shell_quoted(png), png.string() + ": cannot read the PNG" + fifo},
+      {"hash --record " + shell_quoted(dir.path() / "lib.json") + " " + shell_quoted(figs),
+       png.string() + ": cannot read the PNG" + fifo},
+      {"merge " + shell_quoted(dir.path() / "joined.mp4") + " " + shell_quoted(mp4),
+       mp4.string() + ": cannot read the segment" + fifo},
+      {"sweep " + shell_quoted(sweep) + " --list",
+       sweep.string() + ": cannot read the sweep file" + fifo},
+  };
+  for (const auto& [args, want] : cases) {
+    SCOPED_TRACE(args);
+    const RunResult r = run_toptrace(args + " </dev/null");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(want), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "lib.json"));
+  EXPECT_FALSE(fs::exists(dir.path() / "joined.mp4"));
+}
+
 }  // namespace
 }  // namespace toptrace::app
