@@ -250,5 +250,26 @@ TEST(InputFiles, APictureSegmentOrSweepFileThatIsAFifoIsRefusedNotWaitedOn) {
   EXPECT_FALSE(fs::exists(dir.path() / "joined.mp4"));
 }
 
+// A 30 000-character caption line killed `check` and `figures` with SIGSEGV (std::regex_match
+// recursed once per character); now both refuse it by line, exit 2, and figures writes nothing.
+TEST(InputFiles, AHugeCaptionLineIsRefusedByCheckAndFiguresNotACrash) {
+  const TempDir dir("input-caption");
+  fs::create_directories(dir.path() / "set");
+  std::string scene = read_file(kSourceDir / "scenes/textbook/fig-angles.toml");
+  scene =
+      "# Fig. \"A\": \"" + std::string(30000, 'x') + "\"\n" + scene.substr(scene.find('\n') + 1);
+  const fs::path file = dir.write("set/fig-caption.toml", scene);
+  const std::string want =
+      file.string() + ":1:1: the caption line is 30014 bytes long, expected at most 2000";
+  const RunResult check = run_toptrace("check " + shell_quoted(file));
+  EXPECT_EQ(check.exit_code, 2) << check.err.substr(0, 300);
+  EXPECT_NE(check.err.find(want), std::string::npos) << check.err.substr(0, 300);
+  const RunResult figures = run_toptrace("figures --scenes " + shell_quoted(dir.path() / "set") +
+                                         " -o " + shell_quoted(dir.path() / "out") + " -q");
+  EXPECT_EQ(figures.exit_code, 2) << figures.err.substr(0, 300);
+  EXPECT_NE(figures.err.find(want), std::string::npos) << figures.err.substr(0, 300);
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
 }  // namespace
 }  // namespace toptrace::app
