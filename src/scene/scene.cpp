@@ -1,13 +1,12 @@
 #include "scene/scene.hpp"
 
 #include <array>
-#include <fstream>
-#include <sstream>
 
 #include "scene/scene_variant_impl.hpp"
 #include "scene/sections.hpp"
 #include "scene/toml_reader.hpp"
 #include "util/error.hpp"
+#include "util/input_file.hpp"
 
 namespace toptrace::scene {
 namespace {
@@ -48,18 +47,21 @@ Scene parse_scene(std::string_view text, std::string_view source_name,
 }
 
 Scene load_scene(const std::filesystem::path& path, const SceneVariant& variant) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string() + ": cannot read the scene file");
-  return parse_scene(text.str(), path.string(), variant);
+  return parse_scene(read_input_file(path, kMaxTextInputBytes, "scene file"), path.string(),
+                     variant);
 }
 
 std::vector<Scene> load_figure_variants(const Scene& scene) {
+  if (!scene.figure || scene.figure->variants.empty()) return parse_figure_variants(scene, "");
+  return parse_figure_variants(scene,
+                               read_input_file(scene.source, kMaxTextInputBytes, "scene file"));
+}
+
+std::vector<Scene> parse_figure_variants(const Scene& scene, std::string_view text) {
   if (!scene.figure) return {scene};
   std::vector<Scene> out;
-  for (const SceneVariant& v : scene.figure->variants) out.push_back(load_scene(scene.source, v));
+  for (const SceneVariant& v : scene.figure->variants)
+    out.push_back(parse_scene(text, scene.source.string(), v));
   if (out.empty()) out.push_back(scene);
   if (const auto check = figure_kind_spec(scene.figure->kind).check_variants) check(scene, out);
   return out;
