@@ -13,6 +13,7 @@ endif()
 option(TOPTRACE_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(TOPTRACE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TOPTRACE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TOPTRACE_BUILD_PYTHON "Build the Python package toptrace (pybind11; python/, docs/python.md)" OFF)
 option(TOPTRACE_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 # Every target of ours links this for one set of warnings.
@@ -48,6 +49,9 @@ foreach(layer IN LISTS TOPTRACE_LAYERS)
 endforeach()
 unset(CMAKE_POSITION_INDEPENDENT_CODE)
 set_property(DIRECTORY PROPERTY COMPILE_OPTIONS "")
+if(TOPTRACE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(TOPTRACE_BUILD_TESTS)
   enable_testing()

@@ -58,6 +58,10 @@ clusters, and records and checks hash libraries of pictures.")
 # three.js, which `toptrace figures` copies beside the page for its 3D views.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, plplot-driver-cairo, libjs-three")
+# The Python package (python/CMakeLists.txt), where it is built: its Python and NumPy.
+if(TOPTRACE_BUILD_PYTHON)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", ${TOPTRACE_PYTHON_DEPENDS}")
+endif()
 # --backend egl: Mesa's EGL vendor library and its software drivers, loaded by libglvnd.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0, libgl1-mesa-dri")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)

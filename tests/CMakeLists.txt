@@ -58,8 +58,10 @@ set(_needs_fuzz util options physics viz scene render media regression gltf pipe
 set(_needs_valgrind util options physics viz scene render media regression plot gltf pipeline figures sweep app)
 # the install tree, the man page, the completion and the .deb (cmake/install.cmake, package.cmake)
 set(_needs_package util options physics viz scene render media regression plot gltf pipeline figures sweep app)
+# the Python package (python/), through pytest
+set(_needs_python ${_needs_app})
 foreach(folder util options physics viz scene render media regression plot gltf figures golden pipeline
-               sweep app architecture fuzz valgrind package)
+               sweep app architecture fuzz valgrind package python)
   set(_have TRUE)
   foreach(_need IN LISTS _needs_${folder})
     if(NOT _need IN_LIST TOPTRACE_LAYERS)

@@ -254,4 +254,12 @@ std::string figure_set_page(const std::vector<FigureRecord>& figures,
                    kVersion, html_escape(info.scenes_dir), about, nav, body, scripts)});
 }
 
+std::string motion_viewer_markup(const std::string& name) {
+  return fmt::format(kViewer, html_escape(name));
+}
+
+std::string_view figure_page_style() {
+  return kStyle;
+}
+
 }  // namespace toptrace::figures

@@ -4,6 +4,7 @@
 // invariant drift, the equivalence of the Euler-angle forms, the videos embedded. Relative links
 // only, so the page works opened from its folder and from any copy of it.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "figures/figure_record.hpp"
@@ -25,5 +26,10 @@ struct PageInfo {
 std::string figure_set_page(const std::vector<FigureRecord>& figures,
                             const std::vector<physics::Table1Row>& table1,
                             const PageInfo& info = {});
+
+// One video's 3D view as the page has it (viewer.js fills it from window.toptraceModels[name]),
+// and the page's style: for a page of a single view (the Python package's Scene.view()).
+std::string motion_viewer_markup(const std::string& name);
+std::string_view figure_page_style();
 
 }  // namespace toptrace::figures

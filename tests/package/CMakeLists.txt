@@ -15,7 +15,8 @@ set(tests Install.TreeRunsFromAnywhere Install.ManPageHasEveryCommandAndFlag
 # A sanitized build makes no package of its own: the test runs in the normal build (CI's first pass).
 if(NOT TOPTRACE_SANITIZE)
   add_test(NAME Package.DebInstallsRunsAndRemoves
-    COMMAND bash ${dir}/deb_package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+    COMMAND bash ${dir}/deb_package_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION}
+            $<BOOL:${TOPTRACE_BUILD_PYTHON}>)
   set_tests_properties(Package.DebInstallsRunsAndRemoves PROPERTIES TIMEOUT 1800)
   list(APPEND tests Package.DebInstallsRunsAndRemoves)
 endif()

@@ -5,10 +5,13 @@
 # writes the paper's figure set into -o DIR; `apt-get purge` removes it again. Needs root and apt;
 # skips, saying so, without them or when a toptrace package is installed already (not ours to
 # replace). With lintian: no error in the package (warnings are printed).
-#   deb_package_test.sh BUILD VERSION
+# Where the build has the Python package (PYTHON = 1, -DTOPTRACE_BUILD_PYTHON=ON): the .deb ships
+# it in /usr/lib/python3/dist-packages/toptrace/, and Debian's python3, run outside the
+# repository with no PYTHONPATH, imports it, prints the program's version and draws a still.
+#   deb_package_test.sh BUILD VERSION [PYTHON]
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/testing.sh"
-build="$1" version="$2"
+build="$1" version="$2" python="${3:-0}"
 [ "$(id -u)" -eq 0 ] || skip "installing a .deb needs root (CI runs this test as root)"
 command -v apt-get >/dev/null && command -v dpkg-deb >/dev/null || skip "no apt-get or dpkg-deb"
 command -v cpack >/dev/null || skip "no cpack"
@@ -46,6 +49,15 @@ for f in ./usr/bin/toptrace ./usr/share/man/man1/toptrace.1.gz \
   ./usr/share/doc/toptrace/copyright ./usr/share/doc/toptrace/changelog.gz /toptrace-draw.so; do
   expect_contains "$listing" "$f" "the .deb's files"
 done
+if [ "$python" = 1 ]; then
+  for f in ./usr/lib/python3/dist-packages/toptrace/__init__.py \
+    ./usr/lib/python3/dist-packages/toptrace/pytest_plugin.py \
+    "./usr/lib/python3/dist-packages/toptrace/_toptrace.cpython-" \
+    ./usr/lib/python3/dist-packages/toptrace-${version}.dist-info/entry_points.txt; do
+    expect_contains "$listing" "$f" "the .deb's files (the Python package)"
+  done
+  expect_contains "$depends" "python3-numpy" "Depends of the .deb"
+fi
 if command -v lintian >/dev/null; then
   # Not 0: an error in the package (--fail-on error), or lintian could not run.
   status=0
@@ -75,6 +87,16 @@ if command -v man >/dev/null; then
   [ "$(man -w toptrace)" = /usr/share/man/man1/toptrace.1.gz ] || fail "man -w toptrace: $(man -w toptrace)"
 fi
 
+if [ "$python" = 1 ]; then
+  py="$(env -u PYTHONPATH /usr/bin/python3 -c '
+import toptrace
+s = toptrace.load("/usr/share/toptrace/scenes/textbook_top.toml")
+print(toptrace.__file__)
+print(toptrace.__version__, s.still(size="160x90", quiet=True).shape)' 2>&1)" ||
+    fail "import toptrace (from the .deb): $py"
+  expect_contains "$py" "/usr/lib/python3/dist-packages/toptrace/__init__.py" "import toptrace"
+  expect_contains "$py" "$version (90, 160, 3)" "import toptrace"
+fi
 toptrace figures -o paper --quiet 2>"$tmp/figures.err" || fail "toptrace figures -o paper: $(cat "$tmp/figures.err")"
 wrote="$(sed -n 's/^figures: wrote \([0-9]*\) files into paper .*/\1/p' "$tmp/figures.err")"
 [ -n "$wrote" ] || fail "figures said: $(cat "$tmp/figures.err")"
