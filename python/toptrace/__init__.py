@@ -20,8 +20,11 @@ import base64
 import html
 import os
 import pathlib
+import re
 import shutil
+import sys
 import tempfile
+import threading
 
 import numpy as np
 
@@ -56,6 +59,65 @@ def _size_text(size):
     return "%dx%d" % (int(width), int(height))
 
 
+def _in_notebook():
+    shell = sys.modules.get("IPython")
+    shell = shell.get_ipython() if shell is not None and hasattr(shell, "get_ipython") else None
+    return shell is not None and type(shell).__name__ == "ZMQInteractiveShell"
+
+
+_PROGRESS_LINE = re.compile(r"^(\S+)\s+(?:\d+%|done|stopped)\s+(\d+)/(\d+)")
+
+
+class _NotebookProgress:
+    """In a notebook, the program's progress lines (stderr, off a terminal: one every 10 % or
+    5 s, src/util/progress.hpp) drawn as a progress bar under the cell: fd 2 goes into a pipe
+    for the call, a thread reads it, draws the lines of progress and passes every other line on
+    to the notebook's stderr. Elsewhere (a terminal, a script) it does nothing: the program
+    draws its own bar there, or its lines."""
+
+    def __init__(self, quiet):
+        self.active = not quiet and _in_notebook()
+
+    def __enter__(self):
+        if not self.active:
+            return self
+        from IPython.display import HTML, display
+        self._html = HTML
+        self._handle = display(HTML(self._bar("", 0, 0)), display_id=True)
+        sys.stderr.flush()
+        self._saved = os.dup(2)
+        read, write = os.pipe()
+        os.dup2(write, 2)
+        os.close(write)
+        self._thread = threading.Thread(target=self._pump, args=(read,), daemon=True)
+        self._thread.start()
+        return self
+
+    @staticmethod
+    def _bar(label, done, total):
+        value = ' value="%d" max="%d"' % (done, total) if total else ""
+        text = "%s %d/%d" % (label, done, total) if total else "starting"
+        return ('<div class="toptrace-progress"><progress%s style="width: 24em"></progress> '
+                '<code>%s</code></div>' % (value, html.escape(text)))
+
+    def _pump(self, read):
+        with os.fdopen(read, "r", errors="replace") as lines:
+            for line in lines:
+                m = _PROGRESS_LINE.match(line)
+                if m:
+                    self._handle.update(self._html(self._bar(m.group(1), int(m.group(2)),
+                                                             int(m.group(3)))))
+                else:
+                    sys.stderr.write(line)
+
+    def __exit__(self, *exc):
+        if self.active:
+            os.dup2(self._saved, 2)  # closes the pipe's last write end: the thread ends
+            os.close(self._saved)
+            self._thread.join(timeout=10)
+        return False
+
+
 class Scene:
     """A scene read and validated as the program reads it (toptrace.load, toptrace.loads)."""
 
@@ -86,9 +148,10 @@ class Scene:
             f.write(self._text)
         return target
 
-    def _run(self, work):
+    def _run(self, work, quiet=True):
         with tempfile.TemporaryDirectory(prefix="toptrace-scene-") as scratch:
-            return work(self._file(scratch))
+            with _NotebookProgress(quiet):
+                return work(self._file(scratch))
 
     def simulate(self, columns=None, dt=None, duration=None, quiet=False):
         """`toptrace simulate --columns --dt --duration` as a NumPy structured array: one field
@@ -124,7 +187,7 @@ class Scene:
         self._run(lambda f: _toptrace.animation(
             f, path, None if fps is None else float(fps),
             None if speed is None else float(speed), _time_text(duration), _size_text(size),
-            bool(quiet)))
+            bool(quiet)), quiet)
         return Video(path)
 
     def gltf(self, path, quiet=False):
@@ -237,7 +300,8 @@ def figures(scenes, out, quiet=False):
     written (pathlib.Path, inside `out`)."""
     out = os.fspath(out)
     if isinstance(scenes, (str, os.PathLike)):
-        files = _toptrace.figure_set(os.fspath(scenes), out, bool(quiet))
+        with _NotebookProgress(quiet):
+            files = _toptrace.figure_set(os.fspath(scenes), out, bool(quiet))
     else:
         with tempfile.TemporaryDirectory(prefix="toptrace-figures-") as folder:
             for s in scenes:
@@ -246,5 +310,6 @@ def figures(scenes, out, quiet=False):
                     shutil.copyfile(s.path, os.path.join(folder, s.path.name))
                 else:
                     s._file(folder)
-            files = _toptrace.figure_set(folder, out, bool(quiet))
+            with _NotebookProgress(quiet):
+                files = _toptrace.figure_set(folder, out, bool(quiet))
     return [pathlib.Path(out) / f for f in files]

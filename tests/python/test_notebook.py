@@ -3,6 +3,7 @@ outputs checked: the samples printed, the plot (where matplotlib is installed), 
 video and the 3D view inline."""
 import importlib.util
 import os
+import re
 import pathlib
 import shutil
 
@@ -51,8 +52,12 @@ def test_the_example_notebook_runs_headless_and_shows_everything_inline(tmp_path
     else:
         assert "matplotlib is not installed" in text(code[2])
     assert "(270, 480, 3) uint8" in text(code[3]) and data(code[3], "image/png")
-    video = data(code[4], "text/html")
-    assert video and video[0].startswith("<video ") and "data:video/mp4;base64," in video[0]
+    video = [h for h in data(code[4], "text/html") if h.startswith("<video ")]
+    assert video and "data:video/mp4;base64," in video[0]
     assert (tmp_path / "textbook_top.mp4").read_bytes()[4:8] == b"ftyp"
+    # the progress bar drawn from the program's progress lines, at its end: every frame
+    bars = [h for h in data(code[4], "text/html") if "toptrace-progress" in h]
+    assert bars and re.search(r'<progress value="(\d+)" max="\1"', bars[0]), bars
+    assert re.search(r"render (\d+)/\1<", bars[0]), bars
     view = data(code[5], "text/html")
     assert view and view[0].startswith("<iframe srcdoc=") and "motion-viewer" in view[0]
