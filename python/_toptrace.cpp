@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -68,24 +69,29 @@ class StreamCapture {
   std::streambuf* old_;
 };
 
-// Runs a command's work without the GIL, under an InterruptGuard; an exit code of 130 or a
-// signal seen becomes StoppedBySignal (KeyboardInterrupt in Python).
+// Runs a command's work without the GIL, under an InterruptGuard; an exit code of 130, a signal
+// seen or Interrupted becomes StoppedBySignal (KeyboardInterrupt in Python), saying what was
+// kept: `kept`, or else the command's own words.
 template <class Work>
-int run_command(const char* what, Work&& work) {
+int run_command(const char* what, Work&& work, const char* kept = nullptr) {
   int code = 0;
-  bool stopped = false;
-  std::string signal;
+  std::optional<std::string> stopped;
   {
     const py::gil_scoped_release release;
     const InterruptGuard guard;
-    code = work();
-    stopped = interrupted() || code == app::kExitInterrupted;
-    signal = interrupt_signal_name();
+    const std::string prefix = std::string(what) + ": ";
+    try {
+      code = work();
+    } catch (const Interrupted& e) {
+      stopped =
+          prefix + (kept ? std::string("interrupted by ") + interrupt_signal_name() + "; " + kept
+                         : std::string(e.what()));
+    }
+    if (!stopped && (interrupted() || code == app::kExitInterrupted))
+      stopped = prefix + "interrupted by " + interrupt_signal_name() + "; " +
+                (kept ? kept : "every file written is complete");
   }
-  if (stopped)
-    throw StoppedBySignal{std::string(what) + ": interrupted" +
-                          (signal.empty() ? "" : " by " + signal) +
-                          "; every file written is complete"};
+  if (stopped) throw StoppedBySignal{*stopped};
   return code;
 }
 
@@ -127,12 +133,52 @@ void check_text(const std::string& text, const std::string& name) {
   (void)scene::parse_scene(text, name);
 }
 
-// `toptrace simulate SCENE --columns .. --dt .. --duration .. -o CSV`, the CSV parsed back:
-// (the column names, the values row by row). strtod of %.17g gives each double back exactly.
-std::pair<std::vector<std::string>, py::array_t<double>> simulate(
-    const std::string& scene, const std::optional<std::string>& columns,
-    const std::optional<double>& dt, const std::optional<double>& duration, bool quiet) {
-  ScratchDir scratch;
+// The CSV `toptrace simulate` writes to stdout, read as it is written: the header's names, then
+// each value (strtod of %.17g gives each double back exactly), with no text kept but one field.
+class CsvReadingBuffer : public std::streambuf {
+ public:
+  std::vector<std::string> names;
+  std::vector<double> values;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c != traits_type::eof()) take(static_cast<char>(c));
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* text, std::streamsize n) override {
+    for (std::streamsize i = 0; i < n; ++i) take(text[i]);
+    return n;
+  }
+
+ private:
+  void take(char c) {
+    if (c != ',' && c != '\n') {
+      field_.push_back(c);
+      return;
+    }
+    if (!header_done_) {
+      names.push_back(field_);
+      header_done_ = c == '\n';
+    } else {
+      char* end = nullptr;
+      values.push_back(std::strtod(field_.c_str(), &end));
+      if (field_.empty() || *end != '\0')
+        throw RuntimeError("simulate's CSV: \"" + field_ + "\" is not a number");
+    }
+    field_.clear();
+  }
+  std::string field_;
+  bool header_done_ = false;
+};
+
+// `toptrace simulate SCENE --columns .. --dt .. --duration`, its CSV on stdout read back as it
+// is written: (the column names, the values, one row per sample). The array owns the values
+// without a copy.
+std::pair<std::vector<std::string>, py::array> simulate(const std::string& scene,
+                                                        const std::optional<std::string>& columns,
+                                                        const std::optional<double>& dt,
+                                                        const std::optional<double>& duration,
+                                                        bool quiet) {
   app::SimulateFlags f;
   f.scene = scene;
   if (columns) {
@@ -147,36 +193,35 @@ std::pair<std::vector<std::string>, py::array_t<double>> simulate(
     f.duration = *duration;
     f.duration_given = true;
   }
-  f.output = (scratch.path() / "samples.csv").string();
-  run_command("simulate", [&] {
-    const StreamCapture drift(std::cerr, quiet);
-    return app::SimulateCommand::run(f);
+  auto csv = std::make_unique<CsvReadingBuffer>();
+  run_command(
+      "simulate",
+      [&] {
+        const StreamCapture drift(std::cerr, quiet);
+        std::streambuf* const old = std::cout.rdbuf(csv.get());
+        try {
+          const int code = app::SimulateCommand::run(f);
+          std::cout.rdbuf(old);
+          return code;
+        } catch (...) {
+          std::cout.rdbuf(old);
+          std::cout.clear();
+          throw;
+        }
+      },
+      "no samples were returned");
+  const std::size_t n_columns = csv->names.size();
+  if (n_columns == 0 || csv->values.size() % n_columns != 0)
+    throw RuntimeError("simulate's CSV: a short row");
+  const std::vector<std::string> names = csv->names;
+  auto values = std::make_unique<std::vector<double>>(std::move(csv->values));
+  const auto rows = static_cast<py::ssize_t>(values->size() / n_columns);
+  const double* data = values->data();
+  const py::capsule owner(values.get(), [](void* v) {
+    const std::unique_ptr<std::vector<double>> freed(static_cast<std::vector<double>*>(v));
   });
-  const std::string csv = read_text(f.output);
-  const std::size_t header_end = csv.find('\n');
-  if (header_end == std::string::npos) throw RuntimeError("simulate wrote no header");
-  std::vector<std::string> names;
-  for (std::size_t from = 0; from <= header_end;) {
-    const std::size_t comma = std::min(csv.find(',', from), header_end);
-    names.push_back(csv.substr(from, comma - from));
-    from = comma + 1;
-  }
-  std::vector<double> values;
-  const char* p = csv.c_str() + header_end + 1;
-  const char* const end = csv.c_str() + csv.size();
-  while (p < end) {
-    char* next = nullptr;
-    values.push_back(std::strtod(p, &next));
-    if (next == p) throw RuntimeError("simulate's CSV: a value that is not a number");
-    p = next;
-    if (p < end && (*p == ',' || *p == '\n')) ++p;
-  }
-  const std::size_t n_columns = names.size();
-  if (values.size() % n_columns != 0) throw RuntimeError("simulate's CSV: a short row");
-  py::array_t<double> rows(
-      {static_cast<py::ssize_t>(values.size() / n_columns), static_cast<py::ssize_t>(n_columns)});
-  std::copy(values.begin(), values.end(), rows.mutable_data());
-  return {names, rows};
+  values.release();  // the capsule owns it now
+  return {names, py::array_t<double>({rows, static_cast<py::ssize_t>(n_columns)}, data, owner)};
 }
 
 // `toptrace render SCENE --png STILL --at T --size WxH`, the PNG decoded: (H, W, 3) uint8.
