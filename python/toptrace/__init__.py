@@ -59,6 +59,12 @@ def _size_text(size):
     return "%dx%d" % (int(width), int(height))
 
 
+# One call at a time: each runs under the program's InterruptGuard, which installs the process's
+# SIGINT/SIGTERM handlers and is not for several threads at once (src/util/interrupt.hpp). A
+# second thread waits here (without the GIL) until the first call is done.
+_one_call = threading.Lock()
+
+
 def _in_notebook():
     shell = sys.modules.get("IPython")
     shell = shell.get_ipython() if shell is not None and hasattr(shell, "get_ipython") else None
@@ -149,7 +155,7 @@ class Scene:
         return target
 
     def _run(self, work, quiet=True):
-        with tempfile.TemporaryDirectory(prefix="toptrace-scene-") as scratch:
+        with _one_call, tempfile.TemporaryDirectory(prefix="toptrace-scene-") as scratch:
             with _NotebookProgress(quiet):
                 return work(self._file(scratch))
 
@@ -300,7 +306,7 @@ def figures(scenes, out, quiet=False):
     written (pathlib.Path, inside `out`)."""
     out = os.fspath(out)
     if isinstance(scenes, (str, os.PathLike)):
-        with _NotebookProgress(quiet):
+        with _one_call, _NotebookProgress(quiet):
             files = _toptrace.figure_set(os.fspath(scenes), out, bool(quiet))
     else:
         with tempfile.TemporaryDirectory(prefix="toptrace-figures-") as folder:
@@ -310,6 +316,6 @@ def figures(scenes, out, quiet=False):
                     shutil.copyfile(s.path, os.path.join(folder, s.path.name))
                 else:
                     s._file(folder)
-            with _NotebookProgress(quiet):
+            with _one_call, _NotebookProgress(quiet):
                 files = _toptrace.figure_set(folder, out, bool(quiet))
     return [pathlib.Path(out) / f for f in files]

@@ -187,3 +187,19 @@ def test_keyboard_interrupt_stops_a_long_call_and_leaves_no_partial_file(tmp_pat
     assert p.returncode == 3, (out, err)
     assert out.startswith("KeyboardInterrupt: ") and "interrupted by SIGINT" in out
     assert os.listdir(work) == [] and os.listdir(scratch) == []  # nothing left anywhere
+
+
+def test_calls_from_two_threads_give_the_same_pixels(textbook_top):
+    import threading
+    top = toptrace.load(textbook_top)
+    results = {}
+
+    def work(key):
+        results[key] = top.still(at=0.3, size="160x90", quiet=True)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert set(results) == {0, 1} and np.array_equal(results[0], results[1])
