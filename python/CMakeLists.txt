@@ -17,7 +17,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/toptrace)
-pybind11_add_module(toptrace_python MODULE _toptrace.cpp)
+# NO_EXTRAS: no LTO of the one file (its link stays quick and quiet); cpack strips the module.
+pybind11_add_module(toptrace_python MODULE NO_EXTRAS _toptrace.cpp)
 target_link_libraries(toptrace_python PRIVATE toptrace_app toptrace_warnings)
 # The layers' symbols stay inside the module (as in toptrace-draw.so).
 target_link_options(toptrace_python PRIVATE -Wl,--exclude-libs,ALL)
