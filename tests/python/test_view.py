@@ -94,3 +94,36 @@ def test_view_draws_in_headless_chromium_without_the_network(view, tmp_path):
         canvas = pixels[40:380, 20:700]  # where the view draws (the page's margin above it)
         colours = np.unique(canvas.reshape(-1, 3), axis=0)
         assert len(colours) > 50, (name, len(colours))  # a shaded cone, not a blank canvas
+
+
+PROBE = """<script>
+// The test's probe: once the view has loaded, the slider to t = 1 s, as a user drags it.
+(function wait() {
+  var message = document.querySelector('.mv-message');
+  if (!message || message.textContent !== '') return setTimeout(wait, 100);
+  var slider = document.querySelector('.mv-time');
+  slider.value = '1';
+  slider.dispatchEvent(new Event('input'));
+  document.body.setAttribute('data-probe', 'done');
+})();
+</script>
+"""
+
+
+@pytest.mark.skipif(chromium() is None, reason="Chromium is not installed (apt-get install "
+                                               "chromium; scripts/install-deps.sh test)")
+def test_view_shows_at_a_slider_time_the_numbers_simulate_gives(view, tmp_path):
+    page = tmp_path / "probe.html"
+    page.write_text(view.html.replace("</body>", PROBE + "</body>"), encoding="utf-8")
+    dom = run_browser(browser_args(tmp_path / "profile") + ["--dump-dom", page.as_uri()])
+    assert dom.returncode == 0, dom.stderr
+    assert 'data-probe="done"' in dom.stdout, dom.stdout[-2000:]
+    hud = dict(re.findall(r'data-hud="(\w+)">([^<]*)<', dom.stdout))
+    assert hud["t"] == "1.000", hud
+    top = toptrace.load(pathlib.Path(os.environ.get("TOPTRACE_SOURCE_DIR", ".")) /
+                        "scenes" / "textbook_top.toml")
+    s = top.simulate(columns="t,theta,phi_dot,psi_dot", dt=0.25, duration=1, quiet=True)
+    assert s["t"][-1] == 1.0
+    assert hud["theta"] == "%.2f" % np.degrees(s["theta"][-1])
+    assert hud["phi_dot"] == "%.3f" % (s["phi_dot"][-1] / (2 * np.pi))
+    assert hud["psi_dot"] == "%.3f" % (s["psi_dot"][-1] / (2 * np.pi))
