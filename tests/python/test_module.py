@@ -203,3 +203,39 @@ def test_calls_from_two_threads_give_the_same_pixels(textbook_top):
     for t in threads:
         t.join(timeout=120)
     assert set(results) == {0, 1} and np.array_equal(results[0], results[1])
+
+
+def test_keyboard_interrupt_of_an_animation_keeps_a_whole_mp4(tmp_path, textbook_top):
+    script = textwrap.dedent("""\
+        import sys, toptrace
+        top = toptrace.load(sys.argv[1])
+        print("started", flush=True)
+        try:
+            top.animation("long.mp4", duration=3, fps=240, speed=0.05, size="320x180",
+                          quiet=True)
+        except KeyboardInterrupt as e:
+            print("KeyboardInterrupt:", e, flush=True)
+            sys.exit(3)
+        print("not interrupted", flush=True)
+        """)
+    p = subprocess.Popen([sys.executable, "-c", script, str(textbook_top)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         cwd=tmp_path)
+    assert p.stdout.readline().strip() == "started"
+    import time
+    deadline = time.monotonic() + 60
+    while not list(tmp_path.glob("long.mp4*")) and time.monotonic() < deadline:
+        time.sleep(0.1)  # the render has begun writing
+    time.sleep(1)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 3, (out, err)
+    assert "interrupted by SIGINT" in out
+    # the program's promise: a plain animation keeps its MP4, whole, with the frames so far
+    assert sorted(os.listdir(tmp_path)) == ["long.mp4"]
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "long.mp4").write_bytes((tmp_path / "long.mp4").read_bytes())
+    code, out = _toptrace.hash("record", str(tmp_path / "lib.json"), [str(frames)], "", False,
+                               None)
+    assert code == 0 and "long.mp4#frame0" in (tmp_path / "lib.json").read_text()
