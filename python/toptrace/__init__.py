@@ -296,7 +296,7 @@ class View:
         return path
 
     def _repr_html_(self):
-        return ('<iframe srcdoc="%s" style="width: 100%%; max-width: 720px; height: 520px; '
+        return ('<iframe srcdoc="%s" style="width: 100%%; max-width: 720px; height: 600px; '
                 'border: 0"></iframe>' % html.escape(self.html, quote=True))
 
 
