@@ -246,16 +246,19 @@ py::array_t<std::uint8_t> still(const std::string& scene, const std::optional<st
   return rgb;
 }
 
-// `toptrace render SCENE --mp4 PATH [--fps F] [--speed X] [--duration S] [--size WxH]`.
+// `toptrace render SCENE --mp4 PATH [--fps F] [--speed X] [--duration S] [--length S]
+// [--size WxH]`.
 void animation(const std::string& scene, const std::string& path, std::optional<double> fps,
                std::optional<double> speed, const std::optional<std::string>& duration,
-               const std::optional<std::string>& size, bool quiet) {
+               const std::optional<std::string>& length, const std::optional<std::string>& size,
+               bool quiet) {
   app::RenderFlags f;
   f.scenes = {scene};
   f.mp4 = path;
   f.fps = fps;
   f.speed = speed;
   if (duration) f.duration = *duration;
+  if (length) f.length = *length;
   if (size) f.size = *size;
   f.quiet = quiet;
   run_command("animation", [&] {
@@ -387,7 +390,8 @@ PYBIND11_MODULE(_toptrace, m) {
         py::arg("duration"), py::arg("quiet"));
   m.def("still", &still, py::arg("scene"), py::arg("at"), py::arg("size"), py::arg("quiet"));
   m.def("animation", &animation, py::arg("scene"), py::arg("path"), py::arg("fps"),
-        py::arg("speed"), py::arg("duration"), py::arg("size"), py::arg("quiet"));
+        py::arg("speed"), py::arg("duration"), py::arg("length"), py::arg("size"),
+        py::arg("quiet"));
   m.def("gltf", &gltf, py::arg("scene"), py::arg("path"), py::arg("quiet"));
   m.def("view", &view, py::arg("scene"), py::arg("name"));
   m.def("figure_set", &figure_set, py::arg("scenes_dir"), py::arg("out"), py::arg("quiet"));

@@ -186,14 +186,16 @@ class Scene:
         return self._run(lambda f: _toptrace.still(f, _time_text(at), _size_text(size),
                                                    bool(quiet)))
 
-    def animation(self, path, fps=None, speed=None, duration=None, size=None, quiet=False):
-        """`toptrace render SCENE --mp4 PATH [--fps] [--speed] [--duration] [--size]`: writes the
-        MP4 as the CLI does and returns a Video, which a notebook plays inline."""
+    def animation(self, path, fps=None, speed=None, duration=None, size=None, quiet=False,
+                  length=None):
+        """`toptrace render SCENE --mp4 PATH [--fps] [--speed] [--duration] [--size]
+        [--length]`: writes the MP4 as the CLI does and returns a Video, which a notebook plays
+        inline. `length`: the video's length (seconds, or "6 s")."""
         path = os.fspath(path)
         self._run(lambda f: _toptrace.animation(
             f, path, None if fps is None else float(fps),
-            None if speed is None else float(speed), _time_text(duration), _size_text(size),
-            bool(quiet)), quiet)
+            None if speed is None else float(speed), _time_text(duration), _time_text(length),
+            _size_text(size), bool(quiet)), quiet)
         return Video(path)
 
     def gltf(self, path, quiet=False):

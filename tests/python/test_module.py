@@ -147,6 +147,14 @@ def test_animation_writes_the_clis_mp4_and_plays_inline(tmp_path, textbook_top):
     assert len(html) > len(data)
 
 
+def test_animation_length_is_the_clis(tmp_path, textbook_top):
+    toptrace.load(textbook_top).animation(tmp_path / "py.mp4", fps=10, duration=0.5, length="1.1 s",
+                                          size="160x90", quiet=True)
+    run_cli("render", textbook_top, "--mp4", tmp_path / "cli.mp4", "--fps", "10", "--duration",
+            "0.5", "--length", "1.1 s", "--size", "160x90", "--quiet")
+    assert (tmp_path / "py.mp4").read_bytes() == (tmp_path / "cli.mp4").read_bytes()
+
+
 def test_gltf_is_the_clis(tmp_path, textbook_top):
     path = toptrace.load(textbook_top).gltf(tmp_path / "py.glb", quiet=True)
     run_cli("render", textbook_top, "--gltf", tmp_path / "cli.glb", "--quiet")
