@@ -291,7 +291,9 @@ py::dict view(const std::string& scene, const std::string& name) {
     const pipeline::SceneRenderer renderer(s, scene::animation_span(s));
     std::string summary;
     files = figures::write_motion_view(renderer, name, scratch.path(), summary);
-    for (std::string& f : figures::write_viewer_scripts(scratch.path())) files.push_back(f);
+    for (std::string& f : figures::write_viewer_scripts(
+             scratch.path(), scratch.path() / figures::kViewerLibraryFolder))
+      files.push_back(f);
     return 0;
   });
   py::dict scripts;

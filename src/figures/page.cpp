@@ -272,7 +272,7 @@ std::string figure_set_page(const std::vector<FigureRecord>& figures,
 }
 
 std::string motion_viewer_markup(const std::string& name) {
-  return fmt::format(kViewer, html_escape(name));
+  return fmt::format(kViewer, html_escape(name), viewer_hud_rows());
 }
 
 std::string_view figure_page_style() {
