@@ -17,10 +17,12 @@ def test_figures_writes_the_clis_set_and_returns_its_files(tmp_path):
     files = toptrace.figures(scenes, tmp_path / "py", quiet=True)
     run_cli("figures", "--scenes", scenes, "-o", tmp_path / "cli", "--quiet")
     written = sorted(str(p.relative_to(tmp_path / "py")) for p in files)
+    # The set's record (.toptrace-figures: what a later set may replace) is no file of the set.
     on_disk = sorted(str(p.relative_to(tmp_path / "py")) for p in (tmp_path / "py").rglob("*")
-                     if p.is_file())
+                     if p.is_file() and p.name != ".toptrace-figures")
     cli = sorted(str(p.relative_to(tmp_path / "cli")) for p in (tmp_path / "cli").rglob("*")
-                 if p.is_file())
+                 if p.is_file() and p.name != ".toptrace-figures")
+    assert (tmp_path / "py" / ".toptrace-figures").is_file()
     assert written == on_disk == cli
     assert {"fig-angles.png", "fig-angles.csv", "fig-energy.png", "index.html",
             "figures.json"} <= set(written)
