@@ -7,6 +7,7 @@
 
 #include "app/exit_codes.hpp"
 #include "figures/figure_input.hpp"
+#include "figures/figure_set_input.hpp"
 #include "scene/figure_set_file.hpp"
 #include "scene/scene.hpp"
 #include "scene/work_estimate.hpp"
@@ -21,7 +22,13 @@ int CheckCommand::run(const CheckFlags& options) {
       if (std::filesystem::path(path).filename() == scene::kFigureSetFileName) {
         // The reader `figures` uses: a folder, FIFO or device refused in the same words.
         const scene::FigureSetFile set = scene::read_figure_set_file(path);
-        std::cout << "ok: " << path << " (figure set \"" << set.title.value_or("") << "\")\n";
+        // And what concerns several files at once (two scenes of one name, an `order` entry no
+        // scene makes), as `figures` refuses it before any work.
+        std::filesystem::path folder = std::filesystem::path(path).parent_path();
+        if (folder.empty()) folder = ".";
+        const std::size_t count = figures::check_figure_set(folder);
+        std::cout << "ok: " << path << " (figure set \"" << set.title.value_or("") << "\", "
+                  << count << " figures)\n";
         continue;
       }
       const scene::Scene s = scene::load_scene(path);

@@ -8,7 +8,8 @@ find_package(OpenSSL REQUIRED)  # base64 of the page's 3D models
 # What the `toptrace` executable needs of the figure set without linking anything that draws:
 # Table 1 as text, and a figure scene read and validated as `figures` reads it (its caption, its
 # variants, its kind's checks), so that `toptrace check` refuses what `figures` refuses.
-add_library(toptrace_figures_text STATIC table1_text.cpp scene_caption.cpp figure_input.cpp)
+add_library(toptrace_figures_text STATIC table1_text.cpp scene_caption.cpp figure_input.cpp
+  figure_set_input.cpp)
 target_link_libraries(toptrace_figures_text
   PUBLIC toptrace_scene toptrace_physics toptrace_util
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json toptrace_warnings)

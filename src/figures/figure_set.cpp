@@ -12,6 +12,7 @@
 
 #include "figures/figure_input.hpp"
 #include "figures/figure_kinds.hpp"
+#include "figures/figure_set_input.hpp"
 #include "figures/motion_viewer.hpp"
 #include "figures/page.hpp"
 #include "figures/set_folder.hpp"
@@ -29,41 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-// Reads every scene; refuses the lot, naming each bad file, if any is bad or two share a name.
-std::vector<FigureInput> read_all(const fs::path& scenes_dir, const scene::FigureSetFile& set,
-                                  const std::vector<fs::path>& files) {
-  std::vector<FigureInput> inputs;
-  std::vector<std::string> errors;
-  std::set<std::string> names;
-  for (const fs::path& file : files) {
-    try {
-      FigureInput in = read_figure_input(file, file.lexically_normal().generic_string());
-      if (!names.insert(in.def().name).second)
-        throw InputError(file.string() + ": figure.name: found \"" + in.def().name +
-                         "\", which another scene in " + scenes_dir.string() +
-                         " names too, expected a name of its own");
-      inputs.push_back(std::move(in));
-    } catch (const InputError& e) {
-      errors.push_back(e.what());
-    }
-  }
-  for (const scene::FigureSetFile::Entry& e : set.order)
-    if (e.name == "table1" ? !set.table1 : !names.count(e.name))
-      errors.push_back(e.where + ": found \"" + e.name + "\", " +
-                       (e.name == "table1"
-                            ? std::string("but table1 = false")
-                            : "which no scene in " + scenes_dir.string() + " names") +
-                       ", expected the name of a figure of the set");
-  if (!errors.empty()) {
-    std::string message;
-    for (const std::string& e : errors) message += e + "\n";
-    message += fmt::format("{} of {} scene files in {} refused; nothing was written", errors.size(),
-                           files.size(), scenes_dir.string());
-    throw InputError(message);
-  }
-  return inputs;
-}
 
 nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures,
                                 const std::vector<std::string>& files) {
@@ -104,35 +70,6 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures,
 
 }  // namespace
 
-std::vector<fs::path> figure_scene_files(const fs::path& scenes_dir,
-                                         std::vector<fs::path>* in_subfolders) {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(scenes_dir, ec)) {
-    if (e.path().extension() == ".toml" && e.path().filename() != scene::kFigureSetFileName) {
-      // A FIFO, device or folder named like a scene is refused as `check` refuses it, not
-      // skipped; a link to nothing is kept, and its reading says why it cannot be read.
-      require_regular_input_file(e.path(), "scene file");
-      files.push_back(e.path());
-      continue;
-    }
-    if (in_subfolders && e.is_directory()) {
-      std::error_code sub_ec;
-      for (const auto& f : fs::recursive_directory_iterator(e.path(), sub_ec))
-        if (f.is_regular_file() && f.path().extension() == ".toml" &&
-            f.path().filename() != scene::kFigureSetFileName)
-          in_subfolders->push_back(f.path());
-    }
-  }
-  if (ec)
-    throw InputError(scenes_dir.string() + ": cannot read the scenes folder (" + ec.message() +
-                     ")");
-  if (files.empty()) throw InputError(scenes_dir.string() + ": no scene files (*.toml) in it");
-  std::sort(files.begin(), files.end());
-  if (in_subfolders) std::sort(in_subfolders->begin(), in_subfolders->end());
-  return files;
-}
-
 // "scenes/paper" as the user named it, without a trailing '/'.
 std::string folder_text(const fs::path& dir) {
   std::string text = dir.generic_string();
@@ -149,7 +86,7 @@ FigureSetResult make_figure_set(const FigureSetOptions& o) {
               << " and not part of this set (a folder is a set of its own: --scenes "
               << file.parent_path().string() << ")\n";
   const scene::FigureSetFile set = scene::load_figure_set_file(o.scenes_dir);
-  const std::vector<FigureInput> inputs = read_all(o.scenes_dir, set, files);
+  const std::vector<FigureInput> inputs = read_figure_set_inputs(o.scenes_dir, set, files);
   const bool videos = std::any_of(inputs.begin(), inputs.end(), [](const FigureInput& in) {
     return figure_kind_drawer(in.def().kind).role == PageRole::Video;
   });

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "figures/figure_record.hpp"
+#include "figures/figure_set_input.hpp"
 
 namespace toptrace::figures {
 
@@ -28,11 +29,5 @@ struct FigureSetResult {
 // (InputError naming each) and the folder proved writable before any work (set_folder.hpp). The
 // set goes into place whole: a set that fails or is interrupted leaves out_dir as it was.
 FigureSetResult make_figure_set(const FigureSetOptions& options);
-
-// The scene files of the set (every *.toml but figures.toml), sorted; InputError when the folder
-// has none. `in_subfolders`: the scene files found below it, which are not part of the set.
-std::vector<std::filesystem::path> figure_scene_files(
-    const std::filesystem::path& scenes_dir,
-    std::vector<std::filesystem::path>* in_subfolders = nullptr);
 
 }  // namespace toptrace::figures

@@ -221,6 +221,42 @@ TEST(InputFiles, CheckRefusesWhatFiguresWouldAndFiguresRefusesItBeforeWriting) {
             std::string::npos);
 }
 
+// `check DIR/figures.toml` refuses what concerns several scenes at once, as `figures` does
+// before any work: two scenes naming one figure, an `order` entry no scene makes. The whole list
+// of refusals is bounded (a million bad names: 50 named, then how many more).
+TEST(InputFiles, CheckOfAFigureSetFileRefusesWhatTheWholeSetWould) {
+  const TempDir dir("check-the-set");
+  const fs::path scenes = dir.path() / "set";
+  fs::create_directories(scenes);
+  fs::copy_file(kSourceDir / "scenes/textbook/fig-angles.toml", scenes / "fig-angles.toml");
+  fs::copy_file(kSourceDir / "scenes/textbook/fig-angles.toml", scenes / "fig-twice.toml");
+  std::string order = "title = \"A set\"\norder = [";
+  for (int i = 0; i < 60; ++i)
+    order += (i ? ", " : "") + std::string("\"missing-") + std::to_string(i) + "\"";
+  order += "]\n";
+  const fs::path set_file = dir.write("set/figures.toml", order);
+  const RunResult check = run_toptrace("check " + shell_quoted(set_file));
+  EXPECT_EQ(check.exit_code, 2) << check.err;
+  EXPECT_NE(check.err.find("figure.name: found \"fig-angles\", which another scene in"),
+            std::string::npos)
+      << check.err;
+  EXPECT_NE(check.err.find("found \"missing-0\", which no scene in"), std::string::npos)
+      << check.err;
+  EXPECT_NE(check.err.find("... and 11 more"), std::string::npos) << check.err;  // 61 refusals
+  EXPECT_EQ(check.err.find("missing-59"), std::string::npos) << check.err;
+  const std::string out = (dir.path() / "out").string();
+  const RunResult figures =
+      run_toptrace("figures --scenes " + shell_quoted(scenes) + " -o " + shell_quoted(out) + " -q");
+  EXPECT_EQ(figures.exit_code, 2) << figures.err;
+  EXPECT_NE(figures.err.find("... and 11 more"), std::string::npos) << figures.err;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(scenes / "fig-twice.toml");
+  dir.write("set/figures.toml", "title = \"A set\"\norder = [\"fig-angles\"]\n");
+  const RunResult fine = run_toptrace("check " + shell_quoted(set_file));
+  EXPECT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_NE(fine.out.find("1 figures"), std::string::npos) << fine.out;
+}
+
 // A FIFO where a picture, a video segment or a sweep file is read: refused by name at once (the
 // PNG reader, libavformat and the folder walk of `hash --record` would have waited for a writer).
 TEST(InputFiles, APictureSegmentOrSweepFileThatIsAFifoIsRefusedNotWaitedOn) {
