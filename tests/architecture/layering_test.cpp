@@ -215,12 +215,14 @@ std::vector<std::string> sources_of(const std::string& cmake, const std::string&
 }
 
 // What the executable may include, besides app headers: the layers that draw nothing, and the
-// figures' files of toptrace_figures_text (Table 1's text; a figure scene read and validated).
+// figures' files of toptrace_figures_text (Table 1's text; a figure scene, and a whole set's
+// inputs, read and validated).
 bool core_may_include(const std::string& header) {
   const std::string top = header.substr(0, header.find('/'));
   return top == "app" || top == "util" || top == "toptrace" || top == "options" ||
          top == "physics" || top == "scene" || header == "figures/table1_text.hpp" ||
-         header == "figures/figure_input.hpp" || header == "figures/scene_caption.hpp";
+         header == "figures/figure_input.hpp" || header == "figures/scene_caption.hpp" ||
+         header == "figures/figure_set_input.hpp";
 }
 
 TEST(Layering, TheExecutableIncludesNothingThatDraws) {
