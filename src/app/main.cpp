@@ -9,6 +9,8 @@
 #include "app/command_cli.hpp"
 #include "app/commands.hpp"
 #include "app/draw_module.hpp"
+#include "app/exit_codes.hpp"
+#include "util/interrupt.hpp"
 
 int main(int argc, char** argv) {
   using namespace toptrace;
@@ -18,5 +20,9 @@ int main(int argc, char** argv) {
   app::add_commands(root, app::Commands{}, [argc, argv](std::string_view command) {
     return app::run_in_draw_module(command, argc, argv);
   });
-  return app::run_cli(root, argc, argv);
+  const int code = app::run_cli(root, argc, argv);
+  // Interrupted: a second signal arriving while the process exits (the guard gone) is ignored, so
+  // that the exit code stays 130 (every file is whole already).
+  if (code == app::kExitInterrupted) ignore_interrupts_until_exit();
+  return code;
 }

@@ -60,6 +60,13 @@ InterruptGuard::~InterruptGuard() {
   if (saved_->previous[0].sa_handler != on_interrupt) g_signal.store(0);
 }
 
+void ignore_interrupts_until_exit() noexcept {
+  struct sigaction action {};
+  action.sa_handler = SIG_IGN;
+  sigemptyset(&action.sa_mask);
+  for (const int signal_number : kSignals) ::sigaction(signal_number, &action, nullptr);
+}
+
 bool interrupted() noexcept {
   return g_signal.load() != 0;
 }

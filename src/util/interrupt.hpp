@@ -53,6 +53,11 @@ inline constexpr int kInterruptPollSteps = 64;
 // "SIGINT", "SIGTERM" or "" for messages.
 const char* interrupt_signal_name() noexcept;
 
+// SIGINT and SIGTERM ignored from now on: for a process that was interrupted and is on its way
+// out (exit 130), so that a signal sent after the guard is gone, while the process exits, does
+// not turn the exit 130 into a death by that signal.
+void ignore_interrupts_until_exit() noexcept;
+
 // Throws Interrupted("interrupted by SIGTERM; " + what) once a signal arrived: for the loops of
 // commands whose result is whole or absent (a library, a report, a segment, a joined video).
 // `what` says what was kept, e.g. "nothing was written to lib.json".

@@ -109,5 +109,27 @@ TEST(InterruptGuardDeathTest, SecondAndThirdSignalsOnlyKeepTheFlag) {
       ::testing::ExitedWithCode(42), "");
 }
 
+// A process interrupted and on its way out ignores a late signal: after its guard is gone, a
+// SIGTERM would otherwise end it by that signal (exit 143 in a shell) instead of exit 130.
+TEST(InterruptGuardDeathTest, ALateSignalAfterTheGuardIsIgnoredOnTheWayOut) {
+  EXPECT_EXIT(
+      {
+        { InterruptGuard guard; }
+        ignore_interrupts_until_exit();
+        ::raise(SIGTERM);
+        ::raise(SIGINT);
+        std::exit(130);
+      },
+      ::testing::ExitedWithCode(130), "");
+  // Without it the late signal kills (the test that the one above can fail).
+  EXPECT_EXIT(
+      {
+        { InterruptGuard guard; }
+        ::raise(SIGTERM);
+        std::exit(130);
+      },
+      ::testing::KilledBySignal(SIGTERM), "");
+}
+
 }  // namespace
 }  // namespace toptrace
