@@ -23,6 +23,7 @@
 #include "physics/integrator.hpp"
 #include "pipeline/memory_estimate.hpp"
 #include "pipeline/render_plan.hpp"
+#include "scene/output_kinds.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_motion.hpp"
@@ -174,15 +175,15 @@ std::filesystem::path flag_path(const RenderFlags& f, const std::string& p, cons
 // Before any work: no output of the plan is one of the scene files it reads.
 void refuse_outputs_among_inputs(const pipeline::RenderPlan& plan,
                                  const std::vector<std::filesystem::path>& inputs) {
-  for (const pipeline::StillJob& still : plan.stills)
-    refuse_output_among_inputs(still.path, inputs, "render");
-  if (plan.animation) {
-    if (!plan.animation->mp4.empty())
-      refuse_output_among_inputs(plan.animation->mp4, inputs, "render");
-    if (!plan.animation->frames_dir.empty())
-      refuse_output_among_inputs(plan.animation->frames_dir, inputs, "render");
-  }
-  if (plan.gltf) refuse_output_among_inputs(plan.gltf->path, inputs, "render");
+  for (const pipeline::PlannedOutput* o : plan.in_writing_order())
+    refuse_output_among_inputs(o->path, inputs, "render");
+}
+
+// "--gltf: found \"m.gltf\", expected a file name ending in .glb (binary glTF 2.0)": the rule of
+// [[output]] paths (scene::output_path_problem), for a flag.
+void refuse_flag_path(const char* flag, const std::string& path, scene::OutputDef::Kind kind) {
+  if (const std::optional<std::string> problem = scene::output_path_problem(kind, path))
+    throw InputError(fmt::format("{}: found \"{}\", {}", flag, path, *problem));
 }
 
 // --max-memory, when given.
@@ -213,24 +214,21 @@ pipeline::RenderPlan make_plan(const RenderFlags& f, const scene::Scene& s) {
     plan.add_still(s, f.at.empty() ? s.simulation.duration : parse_time(f.at, "--at"),
                    path(f.png, "--png"), 0, 0);
     // A still is an instant unless --shutter asks for an exposure.
-    if (!f.shutter.empty()) plan.stills.back().shutter_deg = s.rendering.animation.shutter_deg;
+    if (!f.shutter.empty()) plan.outputs.back().shutter_deg = s.rendering.animation.shutter_deg;
   }
   if (!f.gltf.empty()) {
-    require_input(std::filesystem::path(f.gltf).extension() == ".glb",
-                  fmt::format("--gltf: found \"{}\", expected a file name ending in .glb (binary "
-                              "glTF 2.0)",
-                              f.gltf));
-    plan.gltf_job(s, path(f.gltf, "--gltf"));
+    refuse_flag_path("--gltf", f.gltf, scene::OutputDef::Kind::Gltf);
+    plan.add(s, scene::OutputDef::Kind::Gltf, path(f.gltf, "--gltf"));
   }
-  if (!f.mp4.empty()) plan.animation_job(s, f.quiet).mp4 = path(f.mp4, "--mp4");
+  plan.animation.quiet = f.quiet;
+  if (!f.mp4.empty()) plan.add(s, scene::OutputDef::Kind::Mp4, path(f.mp4, "--mp4"));
   if (!f.segment.empty()) {
     require_input(!f.mp4.empty() && f.frames.empty() && f.png.empty() && f.gltf.empty(),
                   "--segment: only with --mp4 (and without --png, --frames or --gltf)");
-    pipeline::AnimationJob& job = plan.animation_job(s, f.quiet);
-    job.segment = options::parse_part(f.segment, "--segment");
-    job.render = render_id(f, s);
+    plan.animation.segment = options::parse_part(f.segment, "--segment");
+    plan.animation.render = render_id(f, s);
   }
-  if (!f.frames.empty()) plan.animation_job(s, f.quiet).frames_dir = path(f.frames, "--frames");
+  if (!f.frames.empty()) plan.add(s, scene::OutputDef::Kind::Frames, path(f.frames, "--frames"));
   if (inside) plan.confine_to(f.output_dir);
   return plan;
 }
@@ -285,7 +283,7 @@ int run_one(const RenderFlags& f, const std::string& file) {
   apply_overrides(f, s);
   const pipeline::RenderPlan plan = make_plan(f, s);
   std::optional<scene::Scene> right;
-  if (plan.animation && !s.rendering.animation.beside.empty())
+  if (plan.animates() && !s.rendering.animation.beside.empty())
     right = load_right(f, s.rendering.animation.beside, s);
   if (f.estimate_memory) return print_estimate(s, plan, right ? &*right : nullptr);
   std::vector<std::filesystem::path> inputs = {s.source};
@@ -302,9 +300,7 @@ int run_side_by_side(const RenderFlags& f) {
                             f.scenes.size(), f.scenes.size() == 1 ? "" : "s"));
   require_input(f.png.empty() && f.mp4.empty() && f.gltf.empty(),
                 "--side-by-side: expected no --png, --mp4 or --gltf with it (it is the video)");
-  require_input(std::filesystem::path(f.side_by_side).extension() == ".mp4",
-                fmt::format("--side-by-side: found \"{}\", expected a file name ending in .mp4",
-                            f.side_by_side));
+  refuse_flag_path("--side-by-side", f.side_by_side, scene::OutputDef::Kind::Mp4);
   scene::Scene left = scene::load_scene(f.scenes[0]);
   apply_overrides(f, left);
   left.rendering.animation.beside.clear();
@@ -312,9 +308,9 @@ int run_side_by_side(const RenderFlags& f) {
   auto path = [&](const std::string& p, const char* flag) { return flag_path(f, p, flag); };
   pipeline::RenderPlan plan;
   plan.memory_limit = memory_limit(f);
-  pipeline::AnimationJob& job = plan.animation_job(left, f.quiet);
-  job.mp4 = path(f.side_by_side, "--side-by-side");
-  if (!f.frames.empty()) job.frames_dir = path(f.frames, "--frames");
+  plan.animation.quiet = f.quiet;
+  plan.add(left, scene::OutputDef::Kind::Mp4, path(f.side_by_side, "--side-by-side"));
+  if (!f.frames.empty()) plan.add(left, scene::OutputDef::Kind::Frames, path(f.frames, "--frames"));
   if (f.output_dir_given) plan.confine_to(f.output_dir);
   if (f.estimate_memory) return print_estimate(left, plan, &right);
   refuse_outputs_among_inputs(plan, {left.source, right.source});

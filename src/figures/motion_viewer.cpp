@@ -137,10 +137,17 @@ std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& render
                                            const std::string& name, const fs::path& dir,
                                            std::string& summary) {
   const std::vector<std::string> files = motion_view_files(name);
-  const std::string &glb_file = files[0], &script_file = files[1];
-  const gltf::Glb glb = renderer.gltf({dir / glb_file, dir});
+  const gltf::Glb glb = renderer.gltf({dir / files[0], dir});
   summary = gltf::describe(glb.stats);
-  const json data = view_data(renderer.scene(), renderer.trajectory(), glb.bytes);
+  write_viewer_data(renderer, name, dir, glb.bytes);
+  return files;
+}
+
+void write_viewer_data(const pipeline::SceneRenderer& renderer, const std::string& name,
+                       const fs::path& dir, const std::vector<std::uint8_t>& glb) {
+  const std::vector<std::string> files = motion_view_files(name);
+  const std::string &glb_file = files[0], &script_file = files[1];
+  const json data = view_data(renderer.scene(), renderer.trajectory(), glb);
   write_bytes_atomically(dir / script_file,
                          "// The 3D view of " + name + " (toptrace figures): " + glb_file +
                              " in base64 and the numbers the page shows.\n"
@@ -148,7 +155,6 @@ std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& render
                              "window.toptraceModels[" +
                              json(name).dump() + "] = " + data.dump() + ";\n",
                          dir);
-  return files;
 }
 
 void check_viewer_library() {

@@ -3,6 +3,7 @@
 // NAME.viewer.js, a classic script holding the same file in base64 and the numbers the view
 // shows (a page opened from file:// may run a <script> but not fetch() a file); and the scripts
 // every view shares: three.js r111 from Debian's libjs-three with its licence, and viewer.js.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +22,11 @@ std::vector<std::string> motion_view_files(const std::string& name);
 std::vector<std::string> write_motion_view(const pipeline::SceneRenderer& renderer,
                                            const std::string& name,
                                            const std::filesystem::path& dir, std::string& summary);
+
+// Writes NAME.viewer.js into `dir` (whole or not at all): `glb`, the bytes of the NAME.glb the
+// renderer wrote beside it, and the numbers the view shows.
+void write_viewer_data(const pipeline::SceneRenderer& renderer, const std::string& name,
+                       const std::filesystem::path& dir, const std::vector<std::uint8_t>& glb);
 
 // RuntimeError naming the file and the Debian package (libjs-three) when a three.js file the
 // view needs is not installed. Checked before a figure set does any work.

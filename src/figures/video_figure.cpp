@@ -4,6 +4,7 @@
 
 #include "figures/motion_viewer.hpp"
 #include "figures/run_record.hpp"
+#include "gltf/motion_glb.hpp"
 #include "pipeline/render_job.hpp"
 #include "pipeline/render_plan.hpp"
 #include "scene/scene_motion.hpp"
@@ -16,22 +17,30 @@ FigureRecord make_video(const FigureInput& in, const std::filesystem::path& dir,
   const double span = scene::animation_span(s);
   FigureRecord r;
   r.name = in.def().name;
+  // One path from plan to pixels, as `toptrace render` draws the scene: the video (whole or
+  // absent, not cut by an interrupt), the scene beside it when [animation].beside names one, and
+  // the glTF file of the page's 3D view, whose bytes the viewer's data holds.
   pipeline::RenderPlan plan;
-  pipeline::AnimationJob& job = plan.animation_job(s, quiet);
-  job.mp4 = dir / (r.name + ".mp4");
-  job.confined_to = dir;
-  job.whole_or_nothing = true;  // a set's video is whole or absent, not cut by an interrupt
-  plan.gltf_job(s, dir / (r.name + ".glb"));  // for the page's 3D view
-  pipeline::check_plan_memory(s, plan);       // a figure set from --scenes is anyone's
-  const pipeline::SceneRenderer renderer(s, span);
+  plan.animation.quiet = quiet;
+  plan.animation.whole_or_nothing = true;
+  plan.add(s, scene::OutputDef::Kind::Mp4, dir / (r.name + ".mp4"));
+  plan.add(s, scene::OutputDef::Kind::Gltf, dir / motion_view_files(r.name)[0]);
+  plan.confine_to(dir);
   std::string glb_summary;
-  const std::vector<std::string> view = write_motion_view(renderer, r.name, dir, glb_summary);
-  const pipeline::AnimationResult result = renderer.animate(job);
+  const auto viewer = [&](const pipeline::SceneRenderer& renderer, const pipeline::PlannedOutput&,
+                          const gltf::Glb* glb) {
+    if (!glb) return;
+    glb_summary = gltf::describe(glb->stats);
+    write_viewer_data(renderer, r.name, dir, glb->bytes);
+    r.runs.push_back(make_run_record(s.title, s, renderer.trajectory(), span));
+  };
+  // The memory checked before the simulation (a figure set from --scenes is anyone's).
+  const pipeline::AnimationResult result = pipeline::run_plan(
+      s, plan, [](const std::string&) {}, nullptr, viewer);
   interrupted = result.interrupted;
   r.files = {r.name + ".mp4"};
-  r.files.insert(r.files.end(), view.begin(), view.end());
+  for (std::string& file : motion_view_files(r.name)) r.files.push_back(std::move(file));
 
-  r.runs.push_back(make_run_record(s.title, s, renderer.trajectory(), span));
   const options::AnimationOptions& a = s.rendering.animation;
   r.marks.push_back({"", "frames", static_cast<double>(result.frames)});
   r.marks.push_back({"", "fps", a.fps});

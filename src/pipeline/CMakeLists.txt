@@ -3,6 +3,7 @@
 # sweeps all run.
 find_package(fmt REQUIRED)
 add_library(toptrace_pipeline STATIC render_job.cpp gltf_job.cpp render_plan.cpp memory_estimate.cpp
+                                     output_writers.cpp
                                      scene_axis.cpp)
 target_link_libraries(toptrace_pipeline
   PUBLIC toptrace_scene toptrace_render toptrace_media toptrace_gltf toptrace_viz toptrace_options toptrace_physics toptrace_util

@@ -4,15 +4,11 @@
 
 #include <algorithm>
 
-#include "gltf/motion_glb.hpp"
-#include "gltf/rotation_keys.hpp"
-#include "media/frame_sink.hpp"
-#include "media/png.hpp"
-#include "media/x264_tuning.hpp"
 #include "options/animation_options.hpp"
 #include "options/byte_size.hpp"
 #include "physics/body.hpp"
 #include "physics/sampling.hpp"
+#include "pipeline/output_writers.hpp"
 #include "pipeline/render_job.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_motion.hpp"
@@ -27,13 +23,7 @@ std::uint64_t bytes(double x) {
   return static_cast<std::uint64_t>(std::max(x, 0.0));
 }
 
-// One scene's motion: how many trajectory samples it may take and how fast its traced axis
-// may move (physics::speed_bound).
-struct MotionBound {
-  double samples = 0;
-  double axis_speed = 0;  // rad/s
-  double omega = 0;       // rad/s: how fast the body may turn
-};
+}  // namespace
 
 // A trajectory never holds more than kMaxTrajectorySamples (it refuses a motion that would,
 // naming the sample count), so neither does the estimate.
@@ -58,8 +48,6 @@ double trace_bytes(const MotionBound& m, double seconds, std::int64_t frames) {
   return (trace_points(m, seconds) + static_cast<double>(frames)) * viz::kTracePointBytes;
 }
 
-}  // namespace
-
 std::uint64_t MemoryEstimate::total() const {
   std::uint64_t sum = 0;
   for (const MemoryPart& p : parts) sum += p.bytes;
@@ -82,46 +70,38 @@ MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,
   const MotionBound motion = motion_bound(s, plan.t_end);
   double samples = motion.samples;
   std::optional<MotionBound> right;
-  if (plan.animation && beside) {
+  if (plan.animates() && beside) {
     right = motion_bound(*beside, scene::animation_span(*beside));
     samples += right->samples;
   }
   e.parts.push_back({fmt::format("trajectory ({:.2g} samples)", samples),
                      bytes(samples * physics::kTrajectorySampleBytes)});
 
-  // The largest job: the stills are drawn one after the other, then the animation.
+  // The largest job: the stills are drawn one after the other, then the files of the whole
+  // motion, then the animation, whose frames are drawn once for all of its outputs.
   MemoryPart job{"", 0};
-  for (const StillJob& still : plan.stills) {
-    const options::RenderOptions o = sized_render_options(s, still.width, still.height);
-    const std::uint64_t b = render::renderer_memory_bytes(o) +
-                            media::png_memory_bytes(o.width, o.height) +
-                            bytes(trace_bytes(motion, still.t, 0));
-    if (b > job.bytes) job = {fmt::format("{}x{} still", o.width, o.height), b};
+  const OutputMemoryContext context{s, motion, {}, cores};
+  for (const PlannedOutput* o : plan.in_writing_order()) {
+    if (scene::output_kind_spec(o->kind).shows == scene::OutputShows::Frames) continue;
+    const MemoryPart part = output_writer(o->kind).memory(context, *o);
+    if (part.bytes > job.bytes) job = part;
   }
-  if (plan.gltf) {  // the whole trace and the rotation keys, and the file's bytes
-    const double span = scene::animation_span(s);
-    const std::uint64_t b = bytes(gltf::glb_memory_bytes(
-        gltf::rotation_keys_bound(span, motion.omega), trace_points(motion, span)));
-    if (b > job.bytes) job = {"glTF file", b};
-  }
-  if (plan.animation) {
-    const AnimationJob& a = *plan.animation;
-    const options::RenderOptions o = sized_render_options(s, a.width, a.height);
+  if (plan.animates()) {
+    const AnimationJob a = plan.animation_job();
+    const OutputMemoryContext frames{s, motion, sized_render_options(s, a.width, a.height), cores};
     const options::AnimationOptions& anim = s.rendering.animation;
     const double span = scene::animation_span(s);
-    const std::int64_t frames = options::frame_count(span, anim.fps, anim.speed);
-    double b =
-        static_cast<double>(render::renderer_memory_bytes(o)) + trace_bytes(motion, span, frames);
-    if (right) b += trace_bytes(*right, scene::animation_span(*beside), frames);
-    std::string what = fmt::format("{}x{} animation", o.width, o.height);
-    if (!a.mp4.empty()) {
-      b += static_cast<double>(media::x264_memory_bytes(o.width, o.height, anim.preset, cores));
-      what += ", MP4 preset " + anim.preset;
-    }
-    if (!a.frames_dir.empty()) {
-      b += static_cast<double>(
-          media::png_sequence_memory_bytes(o.width, o.height, media::PngSequenceOptions{}, cores));
-      what += ", PNG frames";
+    const std::int64_t count = options::frame_count(span, anim.fps, anim.speed);
+    double b = static_cast<double>(render::renderer_memory_bytes(frames.frames_size)) +
+               trace_bytes(motion, span, count);
+    if (right) b += trace_bytes(*right, scene::animation_span(*beside), count);
+    std::string what =
+        fmt::format("{}x{} animation", frames.frames_size.width, frames.frames_size.height);
+    for (const PlannedOutput* o : plan.in_writing_order()) {
+      if (scene::output_kind_spec(o->kind).shows != scene::OutputShows::Frames) continue;
+      const MemoryPart part = output_writer(o->kind).memory(frames, *o);
+      b += static_cast<double>(part.bytes);
+      what += ", " + part.what;
     }
     if (b > static_cast<double>(job.bytes)) job = {what, bytes(b)};
   }

@@ -3,7 +3,8 @@
 // than the machine has is refused with a message instead of being killed half way (exit 2,
 // nothing written). The peak is the program, the trajectory (kept for the whole render) and the
 // largest of the jobs (a still, the glTF file, or the animation): its image buffers, encoder and
-// trace. Each part is an upper bound measured on the component that holds it (docs/scenes.md).
+// trace, each output's part from its kind's writer (pipeline/output_writers.hpp). Each part is an
+// upper bound measured on the component that holds it (docs/scenes.md).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,6 +30,19 @@ struct MemoryEstimate {
 // that glibc's heap took while the drawing commands ran on huge pages (it grew in 2 MiB steps; that
 // restart was dropped in issue 21), kept as margin.
 inline constexpr std::uint64_t kProgramBytes = 133'000'000;
+
+// One scene's motion, to `t_end`: how many trajectory samples it may take and how fast its traced
+// axis and its body may move (physics::speed_bound).
+struct MotionBound {
+  double samples = 0;
+  double axis_speed = 0;  // rad/s
+  double omega = 0;       // rad/s: how fast the body may turn
+};
+MotionBound motion_bound(const scene::Scene& s, double t_end);
+// The points of the trace over `seconds` of the motion, and their bytes with one more point a
+// frame.
+double trace_points(const MotionBound& m, double seconds);
+double trace_bytes(const MotionBound& m, double seconds, std::int64_t frames);
 
 // The peak of run_plan(s, plan, ., beside) on a machine with `cores` cores.
 MemoryEstimate estimate_memory(const scene::Scene& s, const RenderPlan& plan,

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "options/checks.hpp"
 #include "physics/integrator.hpp"
 #include "pipeline/memory_estimate.hpp"
+#include "pipeline/output_writers.hpp"
 #include "scene/output_path.hpp"
 #include "scene/scene_motion.hpp"
 #include "scene/work_estimate.hpp"
@@ -17,39 +19,65 @@
 
 namespace toptrace::pipeline {
 
-void RenderPlan::add_still(const scene::Scene& s, double t, std::filesystem::path path, int w,
-                           int h) {
+PlannedOutput& RenderPlan::add(const scene::Scene& s, scene::OutputDef::Kind kind,
+                               std::filesystem::path path, int w, int h) {
+  const scene::OutputKindSpec& spec = scene::output_kind_spec(kind);
+  if (!spec.at_most_one.empty())
+    for (const PlannedOutput& o : outputs)
+      require_input(o.kind != kind, fmt::format("{}: found a second output of kind = \"{}\", {}",
+                                                s.source.string(), spec.name, spec.at_most_one));
+  PlannedOutput o{kind, std::move(path), w, h, s.simulation.duration, 0};
+  if (spec.shows != scene::OutputShows::Instant) t_end = std::max(t_end, scene::animation_span(s));
+  outputs.push_back(std::move(o));
+  return outputs.back();
+}
+
+PlannedOutput& RenderPlan::add_still(const scene::Scene& s, double t, std::filesystem::path path,
+                                     int w, int h) {
   const double end = s.simulation.duration;
   require_input(
       t >= 0 && t <= end,
       fmt::format("still at t = {} s: expected 0 <= t <= the scene's duration ({} s)", t, end));
-  stills.push_back({t, std::move(path), w, h, 0, {}});
+  PlannedOutput& o = add(s, scene::OutputDef::Kind::Png, std::move(path), w, h);
+  o.t = t;
   t_end = std::max(t_end, t);
+  return o;
 }
 
-AnimationJob& RenderPlan::animation_job(const scene::Scene& s, bool quiet) {
-  if (!animation) animation = AnimationJob{};
-  animation->quiet = quiet;
-  t_end = std::max(t_end, scene::animation_span(s));
-  return *animation;
+bool RenderPlan::animates() const {
+  return std::any_of(outputs.begin(), outputs.end(), [](const PlannedOutput& o) {
+    return scene::output_kind_spec(o.kind).shows == scene::OutputShows::Frames;
+  });
 }
 
-GltfJob& RenderPlan::gltf_job(const scene::Scene& s, std::filesystem::path path) {
-  require_input(!gltf, "expected at most one glTF file per scene");
-  gltf = GltfJob{std::move(path), {}};
-  t_end = std::max(t_end, scene::animation_span(s));
-  return *gltf;
+std::vector<const PlannedOutput*> RenderPlan::in_writing_order() const {
+  std::vector<const PlannedOutput*> order;
+  for (const PlannedOutput& o : outputs) order.push_back(&o);
+  std::stable_sort(order.begin(), order.end(), [](const PlannedOutput* a, const PlannedOutput* b) {
+    const auto rank = [](const PlannedOutput* o) {
+      return std::pair(scene::output_kind_spec(o->kind).shows, o->kind);
+    };
+    return rank(a) < rank(b);
+  });
+  return order;
 }
 
-void RenderPlan::confine_to(const std::filesystem::path& root) {
-  for (StillJob& still : stills) still.confined_to = root;
-  if (gltf) gltf->confined_to = root;
-  if (animation) animation->confined_to = root;
+AnimationJob RenderPlan::animation_job() const {
+  AnimationJob job;
+  for (const PlannedOutput* o : in_writing_order())
+    if (const auto into = output_writer(o->kind).into_animation) into(job, *o);
+  job.quiet = animation.quiet;
+  job.confined_to = confined_to;
+  job.segment = animation.segment;
+  job.render = animation.render;
+  job.whole_or_nothing = animation.whole_or_nothing;
+  return job;
 }
 
 RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path& dir,
                               bool keep_sizes, bool quiet) {
   RenderPlan plan;  // the folders are made by the writer, when a file is whole
+  plan.animation.quiet = quiet;
   const std::string where = s.source.string() + ": output";
   if (s.rendering.outputs.empty()) {
     plan.add_still(s, s.simulation.duration, dir / (s.source.stem().string() + ".png"), 0, 0);
@@ -59,34 +87,9 @@ RenderPlan plan_scene_outputs(const scene::Scene& s, const std::filesystem::path
   for (const scene::OutputDef& o : s.rendering.outputs) {
     const std::filesystem::path path = scene::resolve_output_path(dir, o.path.string(), where);
     const int w = keep_sizes ? o.width.value_or(0) : 0, h = keep_sizes ? o.height.value_or(0) : 0;
-    switch (o.kind) {
-      case scene::OutputDef::Kind::Png:
-        plan.add_still(s, o.at, path, w, h);
-        plan.stills.back().shutter_deg = o.shutter_deg;
-        break;
-      case scene::OutputDef::Kind::Mp4: {
-        AnimationJob& job = plan.animation_job(s, quiet);
-        require_input(job.mp4.empty(), where + ": expected at most one mp4 output per scene");
-        job.mp4 = path;
-        job.width = w;
-        job.height = h;
-        break;
-      }
-      case scene::OutputDef::Kind::Gltf:
-        plan.gltf_job(s, path);
-        break;
-      case scene::OutputDef::Kind::Frames: {
-        AnimationJob& job = plan.animation_job(s, quiet);
-        require_input(job.frames_dir.empty(),
-                      where + ": expected at most one frames output per scene");
-        job.frames_dir = path;
-        if (job.mp4.empty()) {
-          job.width = w;
-          job.height = h;
-        }
-        break;
-      }
-    }
+    PlannedOutput& out = plan.add(s, o.kind, path, w, h);
+    out.t = o.at;
+    out.shutter_deg = o.shutter_deg;
   }
   plan.t_end = scene::latest_output_time(s);  // the rule the golden tests simulate by, too
   plan.confine_to(dir);
@@ -112,7 +115,7 @@ SceneRenderer simulated_renderer(const scene::Scene& s, double t_end) {
 // `loaded` and checked), else none; none without an animation.
 const scene::Scene* beside_of(const scene::Scene& s, const RenderPlan& plan,
                               const scene::Scene* given, std::optional<scene::Scene>& loaded) {
-  if (!plan.animation) return nullptr;
+  if (!plan.animates()) return nullptr;
   if (given || s.rendering.animation.beside.empty()) return given;
   loaded = scene::load_scene(s.rendering.animation.beside);
   check_beside(s, *loaded);
@@ -130,7 +133,7 @@ MemoryEstimate estimate_plan_memory(const scene::Scene& s, const RenderPlan& pla
 void check_plan_memory(const scene::Scene& s, const RenderPlan& plan, const scene::Scene* beside) {
   // A top too fast for its duration first, in the words of every command (exit code 2).
   scene::check_motion_work(s, plan.t_end, true);
-  if (plan.animation && beside)
+  if (plan.animates() && beside)
     scene::check_motion_work(*beside, scene::animation_span(*beside), true);
   if (const std::optional<AvailableMemory> limit = memory_limit_of(plan))
     check_memory(s, estimate_plan_memory(s, plan, beside), *limit);
@@ -153,32 +156,41 @@ void check_beside(const scene::Scene& left, const scene::Scene& right) {
 
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
                          const std::function<void(const std::string&)>& say,
-                         const scene::Scene* beside) {
+                         const scene::Scene* beside, const OutputWritten& written) {
   std::optional<scene::Scene> loaded;
   beside = beside_of(s, plan, beside, loaded);
   check_plan_memory(s, plan, beside);
   const SceneRenderer renderer = simulated_renderer(s, plan.t_end);
-  std::size_t stills = 0;
-  for (const StillJob& job : plan.stills) {
-    if (interrupted()) {  // what is written stays whole; the rest is not begun
+  // The stills, then the files of the whole motion, each through its kind's writer.
+  const std::vector<const PlannedOutput*> order = plan.in_writing_order();
+  const auto stills = static_cast<std::size_t>(
+      std::count_if(order.begin(), order.end(), [](const PlannedOutput* o) {
+        return scene::output_kind_spec(o->kind).shows == scene::OutputShows::Instant;
+      }));
+  std::size_t written_stills = 0;
+  for (const PlannedOutput* o : order) {
+    const OutputWriter& writer = output_writer(o->kind);
+    if (!writer.write) continue;  // a part of the animation, below
+    const bool instant = scene::output_kind_spec(o->kind).shows == scene::OutputShows::Instant;
+    if (instant && interrupted()) {  // what is written stays whole; the rest is not begun
       AnimationResult r;
       r.interrupted = true;
-      r.summary = fmt::format("the {} of {} stills written before it", stills, plan.stills.size());
+      r.summary = fmt::format("the {} of {} stills written before it", written_stills, stills);
       return r;
     }
-    say(renderer.still(job));
-    ++stills;
+    std::optional<gltf::Glb> glb;
+    say(writer.write(renderer, *o, plan.confined_to, glb));
+    if (written) written(renderer, *o, glb ? &*glb : nullptr);
+    if (instant) ++written_stills;
   }
-  if (plan.gltf)
-    say("wrote " + plan.gltf->path.string() + ": " +
-        gltf::describe(renderer.gltf(*plan.gltf).stats));
-  if (!plan.animation) return {};
+  if (!plan.animates()) return {};
+  const AnimationJob job = plan.animation_job();
   AnimationResult r;
   if (beside) {
     const SceneRenderer right = simulated_renderer(*beside, scene::animation_span(*beside));
-    r = renderer.animate_beside(right, *plan.animation);
+    r = renderer.animate_beside(right, job);
   } else {
-    r = renderer.animate(*plan.animation);
+    r = renderer.animate(job);
   }
   if (!r.interrupted) say("wrote " + r.summary);
   return r;

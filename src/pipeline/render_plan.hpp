@@ -1,37 +1,74 @@
 #pragma once
 // What a render writes and how far it simulates: the scene's [[output]] list in a folder (what
-// `toptrace render SCENE -o DIR` and each job of `toptrace sweep` write), or any stills and
-// animation given directly; and running such a plan.
+// `toptrace render SCENE -o DIR` and each job of `toptrace sweep` write), or any outputs given
+// directly (render's flags, a figure set's video); and running such a plan. A plan is one list of
+// outputs, each of a kind of scene/output_kinds.hpp written by its row of
+// pipeline/output_writers.hpp: confinement, the check that no output is an input, the memory
+// estimate, running and the sweep's listing all walk that list.
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "gltf/motion_glb.hpp"
+#include "options/part.hpp"
 #include "pipeline/render_job.hpp"
+#include "scene/output_kinds.hpp"
 #include "scene/scene.hpp"
 #include "util/available_memory.hpp"
 
 namespace toptrace::pipeline {
 
+// One file (or folder) a plan writes.
+struct PlannedOutput {
+  scene::OutputDef::Kind kind = scene::OutputDef::Kind::Png;
+  std::filesystem::path path;
+  int width = 0;  // px (0: the scene's [render].size); Frames kinds: the animation's size
+  int height = 0;
+  double t = 0;            // Instant kinds: the simulated time shown, s
+  double shutter_deg = 0;  // Instant kinds: exposure as an angle of [animation]'s frame interval
+};
+
+// How the scene's one animation (the outputs of the Frames kinds) is made.
+struct AnimationSettings {
+  bool quiet = false;  // no progress on stderr
+  // Only this segment of the MP4's frames (media/mp4_segments.hpp), tagged with `render`.
+  std::optional<options::Part> segment;
+  std::string render;
+  // Whole or absent under SIGINT/SIGTERM (AnimationJob::whole_or_nothing).
+  bool whole_or_nothing = false;
+};
+
 struct RenderPlan {
-  std::vector<StillJob> stills;
-  std::optional<GltfJob> gltf;
-  std::optional<AnimationJob> animation;
+  // What the plan writes, in the order it was asked for.
+  std::vector<PlannedOutput> outputs;
   double t_end = 0;  // s: how far the scene is simulated
   // The memory the render may use (--max-memory); none: what the machine has left
   // (available_memory()). run_plan refuses, before simulating, a plan estimated to need more.
   std::optional<AvailableMemory> memory_limit;
+  // The folder every output must stay inside: no symbolic link inside it is followed
+  // (AtomicFile); empty: none.
+  std::filesystem::path confined_to;
+  AnimationSettings animation;
 
-  // A still at t (InputError unless 0 ≤ t ≤ the scene's duration); the animation job, made on
-  // first use (the plan then simulates to the animation's span).
-  void add_still(const scene::Scene& s, double t, std::filesystem::path path, int w, int h);
-  AnimationJob& animation_job(const scene::Scene& s, bool quiet);
-  // The glTF file of the motion (the plan then simulates to the animation's span); InputError
-  // when the plan has one already.
-  GltfJob& gltf_job(const scene::Scene& s, std::filesystem::path path);
-  // Every job's files stay inside `root`: no symbolic link inside it is followed (AtomicFile).
-  void confine_to(const std::filesystem::path& root);
+  // An output of `kind` at `path`: of a Motion or Frames kind, the plan then simulates to the
+  // animation's span (an instant's time is add_still's, or plan_scene_outputs'); InputError for a
+  // second one of a kind a scene has at most one of.
+  PlannedOutput& add(const scene::Scene& s, scene::OutputDef::Kind kind, std::filesystem::path path,
+                     int w = 0, int h = 0);
+  // A still at t (InputError unless 0 ≤ t ≤ the scene's duration).
+  PlannedOutput& add_still(const scene::Scene& s, double t, std::filesystem::path path, int w,
+                           int h);
+  // Every output stays inside `root`.
+  void confine_to(const std::filesystem::path& root) { confined_to = root; }
+  // Whether an output is of a Frames kind: the plan draws the scene's animation.
+  bool animates() const;
+  // The outputs in the order run_plan writes them (scene::OutputShows, then the kinds' order,
+  // then as asked): the stills, the files of the whole motion, the animation's.
+  std::vector<const PlannedOutput*> in_writing_order() const;
+  // The animation's job: the Frames outputs' paths and size, the settings, the confinement.
+  AnimationJob animation_job() const;
 };
 
 // The scene's [[output]] list, paths inside `dir` (made by the writer when a file is whole;
@@ -61,14 +98,20 @@ std::optional<AvailableMemory> memory_limit_of(const RenderPlan& plan);
 void check_plan_memory(const scene::Scene& s, const RenderPlan& plan,
                        const scene::Scene* beside = nullptr);
 
-// Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, the glTF
-// file, then the animation; SIGINT/SIGTERM (with an InterruptGuard installed) stops it between
-// stills or frames, with the result interrupted. `say` gets a line per file
-// written; returns the animation's result (frames 0 when there is none). The animation shows
-// `beside` to the right of `s` when given, else the scene `s`'s [animation].beside names (loaded
-// and checked by check_beside), else `s` alone.
+// Told, by run_plan, of each output of an Instant or Motion kind once it is written, with the
+// renderer holding the simulated motion and, for a glTF file, its bytes and numbers (else null):
+// what a figure set's video writes beside its files (the page's viewer data, its record).
+using OutputWritten =
+    std::function<void(const SceneRenderer&, const PlannedOutput&, const gltf::Glb*)>;
+
+// Runs a plan: its memory checked (memory_estimate.hpp), one simulation, the stills, the files
+// of the whole motion (glTF), then the animation; SIGINT/SIGTERM (with an InterruptGuard
+// installed) stops it between stills or frames, with the result interrupted. `say` gets a line
+// per file written; returns the animation's result (frames 0 when there is none). The animation
+// shows `beside` to the right of `s` when given, else the scene `s`'s [animation].beside names
+// (loaded and checked by check_beside), else `s` alone.
 AnimationResult run_plan(const scene::Scene& s, const RenderPlan& plan,
                          const std::function<void(const std::string&)>& say,
-                         const scene::Scene* beside = nullptr);
+                         const scene::Scene* beside = nullptr, const OutputWritten& written = {});
 
 }  // namespace toptrace::pipeline

@@ -20,6 +20,7 @@ add_library(toptrace_scene STATIC
   render_section.cpp
   animation_section.cpp
   output_section.cpp
+  output_kinds.cpp
   value_readers.cpp
   toml_reader.cpp
   units.cpp

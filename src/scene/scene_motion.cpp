@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "scene/output_kinds.hpp"
 #include "scene/work_estimate.hpp"
 
 namespace toptrace::scene {
@@ -14,8 +15,7 @@ double latest_output_time(const Scene& scene) {
   const std::vector<OutputDef>& outputs = scene.rendering.outputs;
   if (outputs.empty()) return scene.simulation.duration;
   double t = 0;
-  for (const OutputDef& o : outputs)
-    t = std::max(t, o.kind == OutputDef::Kind::Png ? o.at : animation_span(scene));
+  for (const OutputDef& o : outputs) t = std::max(t, output_end_time(scene, o));
   return t;
 }
 

@@ -28,23 +28,16 @@ JobResult run_one(const scene::Sweep& sweep, const fs::path& dir, const scene::S
   if (!s.rendering.outputs.empty() || still)
     plan = pipeline::plan_scene_outputs(s, folder, true, quiet);
   plan.confine_to(dir);
-  if (plan.animation) plan.animation->whole_or_nothing = true;
+  plan.animation.whole_or_nothing = true;
   JobResult r;
-  if (!plan.stills.empty() || plan.animation || plan.gltf) {
+  if (!plan.outputs.empty()) {
     const pipeline::AnimationResult a = pipeline::run_plan(s, plan, [&](const std::string& line) {
       if (!quiet) std::fputs((line + "\n").c_str(), stderr);
     });
     interrupted = a.interrupted;
   }
-  for (const pipeline::StillJob& still : plan.stills)
-    r.outputs.push_back(still.path.lexically_relative(folder).generic_string());
-  if (plan.gltf) r.outputs.push_back(plan.gltf->path.lexically_relative(folder).generic_string());
-  if (plan.animation) {
-    if (!plan.animation->mp4.empty())
-      r.outputs.push_back(plan.animation->mp4.lexically_relative(folder).generic_string());
-    if (!plan.animation->frames_dir.empty())
-      r.outputs.push_back(plan.animation->frames_dir.lexically_relative(folder).generic_string());
-  }
+  for (const pipeline::PlannedOutput* o : plan.in_writing_order())
+    r.outputs.push_back(o->path.lexically_relative(folder).generic_string());
   // The numbers: what `toptrace simulate` reports, and the first maximum of θ.
   r.dt = s.simulation.dt.value_or(options::kDefaultSampleInterval);
   r.duration = s.simulation.duration;

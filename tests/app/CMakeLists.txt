@@ -19,6 +19,7 @@ toptrace_add_test(app_tests
     faults_test.cpp
     segment_command_test.cpp
     output_confinement_test.cpp
+    output_kinds_test.cpp
     write_faults_test.cpp
     read_back_test.cpp
     memory_limit_test.cpp
