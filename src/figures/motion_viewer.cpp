@@ -9,6 +9,7 @@
 #include "figures/viewer_script.hpp"
 #include "gltf/motion_glb.hpp"
 #include "options/animation_options.hpp"
+#include "physics/observable_registry.hpp"
 #include "physics/sampling.hpp"
 #include "pipeline/render_job.hpp"
 #include "scene/scene_motion.hpp"
@@ -61,13 +62,18 @@ std::string hex(const Color& c) {
 }
 
 // θ, φ̇, ψ̇ of the traced axis ([view.trace].axis) at each frame of the scene's video, as its HUD
-// shows them.
+// shows them: φ̇ and ψ̇ in [view.hud] units (phi_dot, psi_dot, rate_unit, rate_decimals) and, as
+// every version wrote them, in rev/s (phi_dot_rev_s, psi_dot_rev_s).
 json hud_samples(const scene::Scene& s, const physics::Trajectory& trajectory,
                  const viz::TracedAxis& traced) {
   const options::AnimationOptions& a = s.rendering.animation;
   const double span = scene::animation_span(s);
   const glm::dvec3 axis = traced.body;
-  json t = json::array(), theta = t, phi_dot = t, psi_dot = t;
+  const physics::ObservableKind rate = physics::observable("phi_dot").kind;
+  const physics::UnitChoice unit = physics::shown_unit(rate, s.rendering.view.hud.rate_unit);
+  const double per_rev_s =
+      unit.per_si / physics::find_unit(rate, physics::kDefaultHudRateUnit)->per_si;
+  json t = json::array(), theta = t, phi_dot = t, psi_dot = t, phi_dot_shown = t, psi_dot_shown = t;
   const std::int64_t frames = options::frame_count(span, a.fps, a.speed);
   for (std::int64_t k = 0; k < frames; ++k) {
     const double time = options::frame_time(k, span, a.fps, a.speed);
@@ -76,13 +82,19 @@ json hud_samples(const scene::Scene& s, const physics::Trajectory& trajectory,
     theta.push_back(v.theta_deg);
     phi_dot.push_back(v.phi_dot_rev_s);
     psi_dot.push_back(v.psi_dot_rev_s);
+    phi_dot_shown.push_back(v.phi_dot_rev_s * per_rev_s);
+    psi_dot_shown.push_back(v.psi_dot_rev_s * per_rev_s);
   }
   return {{"axis", traced.key},
           {"theta_symbol", viz::theta_symbol(traced)},
           {"t", t},
           {"theta_deg", theta},
           {"phi_dot_rev_s", phi_dot},
-          {"psi_dot_rev_s", psi_dot}};
+          {"psi_dot_rev_s", psi_dot},
+          {"rate_unit", std::string(unit.name)},
+          {"rate_decimals", unit.decimals},
+          {"phi_dot", phi_dot_shown},
+          {"psi_dot", psi_dot_shown}};
 }
 
 json view_data(const scene::Scene& s, const physics::Trajectory& trajectory,

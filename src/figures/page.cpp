@@ -64,8 +64,8 @@ numbers at the time shown. {0}.glb opens in Blender and any glTF viewer.</figcap
 )";
 
 // The rows of the 3D view's HUD (viewer.js fills each data-hud cell from NAME.viewer.js): t, θ,
-// φ̇, ψ̇ by their registry names, symbols and units (the HUD's default units, as the viewer's
-// data: motion_viewer.cpp).
+// φ̇, ψ̇ by their registry names, symbols and units (the HUD's default units; viewer.js writes the
+// scene's [view.hud] units, the data's rate_unit, into the rates' unit cells: motion_viewer.cpp).
 std::string viewer_hud_rows() {
   std::string rows;
   for (const std::string_view name : {"t", "theta", "phi_dot", "psi_dot"}) {

@@ -17,7 +17,7 @@ struct State;
 namespace toptrace::viz {
 
 // The HUD's quantities of the traced body axis `axis` (body axes, unit) at a state, in the HUD's
-// default units (the page's 3D viewer shows these).
+// default units (the page's 3D viewer keeps these as phi_dot_rev_s, psi_dot_rev_s).
 struct HudValues {
   double theta_deg = 0;      // θ, the angle between the axis and k
   double phi_dot_rev_s = 0;  // φ̇ about k (0 for a top asleep at the pole, where it is undefined)
