@@ -30,6 +30,7 @@ add_library(toptrace_figures STATIC
   figure_picture.cpp
   figure_kinds.cpp
   observable_figure.cpp
+  plot_keys.cpp
 )
 target_link_libraries(toptrace_figures
   PUBLIC toptrace_figures_text toptrace_pipeline toptrace_plot toptrace_scene toptrace_render toptrace_media toptrace_viz

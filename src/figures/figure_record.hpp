@@ -2,6 +2,7 @@
 // What the figure set made of one scene in scenes/paper/: its files, the runs behind it and the
 // numbers it marks. The page (index.html) and the manifest (figures.json) are written from these.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct PlotAxes {
   std::string x, x_unit;  // "t", "s"
   std::string y, y_unit;  // "theta", "deg"
   bool x_log = false, y_log = false;
+  // What was drawn (plot::drawn_panels): the plot area, left, top, right, bottom in pixels of
+  // the PNG (origin top left); the limits drawn in the plotted units; the legend's box in the
+  // same pixels, or none.
+  std::array<double, 4> plot_area_px{};
+  std::array<double, 2> x_range{}, y_range{};
+  std::optional<std::array<double, 4>> legend_px{};
 };
 
 struct FigureRecord {

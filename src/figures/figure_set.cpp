@@ -94,7 +94,12 @@ nlohmann::ordered_json manifest(const std::vector<FigureRecord>& figures,
                         {"x_log", a.x_log},
                         {"y", a.y},
                         {"y_unit", a.y_unit},
-                        {"y_log", a.y_log}});
+                        {"y_log", a.y_log},
+                        {"plot_area_px", a.plot_area_px},
+                        {"x_range", a.x_range},
+                        {"y_range", a.y_range},
+                        {"legend_px", a.legend_px ? nlohmann::ordered_json(*a.legend_px)
+                                                  : nlohmann::ordered_json(nullptr)}});
       entry["axes"] = axes;
     }
     all.push_back(std::move(entry));

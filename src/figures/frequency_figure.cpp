@@ -57,7 +57,7 @@ plot::Panel panel_of(const Case& c, const std::string& title) {
   p.title = title;
   p.x = {.label = "γ (rad/s)", .min = 0.0, .max = c.gamma_hi, .margin = 0.0};
   p.y.label = "α (rad/s)";
-  p.legend.place = plot::LegendPlace::Best;
+  p.legend.place = plot::LegendPlace::Free;
   const std::optional<double>& gc = c.analysis.gamma_crit;
   // The y range shows the curve from γ_hi / 6 on (nearer 0, α runs off as A/γ) and α = 0.
   double lo = 0, hi = 0;
@@ -133,14 +133,16 @@ plot::Figure frequency_plot(const FigureInput& in) {
     }
     f.panels.push_back(std::move(p));
   }
+  apply_plot_keys(in.def(), f);
   return f;
 }
 
 FigureRecord make_frequency(const FigureInput& in, const std::filesystem::path& dir) {
   FigureRecord r;
   r.name = in.def().name;
-  for (const auto& path :
-       plot::write_figure(frequency_plot(in), dir / r.name, kPlotFormats, {.confined_to = dir}))
+  const plot::Figure figure = frequency_plot(in);
+  const plot::WriteOptions options = plot_write_options(in.def(), dir);
+  for (const auto& path : plot::write_figure(figure, dir / r.name, kPlotFormats, options))
     r.files.push_back(path.filename().string());
   const bool one = in.variants.size() == 1;
   const std::string csv = r.name + ".csv";
@@ -157,6 +159,7 @@ FigureRecord make_frequency(const FigureInput& in, const std::filesystem::path& 
   for (std::size_t i = 0; i < in.variants.size(); ++i) {
     const Case c = case_of(in, i);
     const std::string panel(1, c.analysis.case_letter);
+    r.axes.push_back({panel, "gamma", "rad/s", "alpha", "rad/s"});
     r.marks.push_back({panel, "k3", c.top.k3});
     r.marks.push_back({panel, "C (an33)", c.top.C()});
     if (c.analysis.gamma_crit) {
@@ -168,6 +171,7 @@ FigureRecord make_frequency(const FigureInput& in, const std::filesystem::path& 
       r.marks.push_back({panel, "alpha_crit_rad_s (C1-C3)", *c.analysis.alpha_crit});
     r.notes.push_back(case_title(in, i, c) + ".");
   }
+  record_drawn(figure, options, r.axes);
   return r;
 }
 

@@ -175,7 +175,7 @@ plot::Panel observable_panel(const PanelData& d, const FigureInput& in, std::siz
   p.grid = true;
   p.curves = d.curves;
   p.legend.place =
-      in.variants.size() > 1 && i == 0 ? plot::LegendPlace::Best : plot::LegendPlace::None;
+      in.variants.size() > 1 && i == 0 ? plot::LegendPlace::Free : plot::LegendPlace::None;
   return p;
 }
 
@@ -189,7 +189,8 @@ plot::Figure observable_plot(const std::vector<PanelData>& data, const FigureInp
     if (in.def().kind == scene::FigureKind::Series) {  // the time axis, shared
       p.x.min = 0.0;
       p.x.max = in.scene.simulation.duration;
-    } else {  // where each curve starts
+    } else {  // where each curve starts; a margin on both axes, so no orbit meets the frame
+      p.x.margin = p.y.margin;
       for (std::size_t c = 0; c < data[i].curves.size(); ++c)
         if (!data[i].curves[c].x.empty())
           p.markers.push_back({.x = data[i].curves[c].x.front(),
@@ -198,7 +199,7 @@ plot::Figure observable_plot(const std::vector<PanelData>& data, const FigureInp
                                .size_pt = 4.0,
                                .legend = c == 0 ? "t = 0" : ""});
       if (p.markers.size() > 0 && p.legend.place == plot::LegendPlace::None)
-        p.legend.place = plot::LegendPlace::Best;
+        p.legend.place = plot::LegendPlace::Free;
     }
     if (data[i].nothing_drawn())
       for (plot::Axis* a : {&p.x, &p.y})
@@ -208,6 +209,7 @@ plot::Figure observable_plot(const std::vector<PanelData>& data, const FigureInp
         }
     f.panels.push_back(std::move(p));
   }
+  apply_plot_keys(in.def(), f);
   return f;
 }
 
@@ -215,8 +217,9 @@ FigureRecord make_observable_figure(const FigureInput& in, const fs::path& dir) 
   FigureRecord r;
   r.name = in.def().name;
   const std::vector<PanelData> data = panel_data(in);
-  for (const auto& path : plot::write_figure(observable_plot(data, in), dir / r.name, kPlotFormats,
-                                             {.confined_to = dir}))
+  const plot::Figure figure = observable_plot(data, in);
+  const plot::WriteOptions options = plot_write_options(in.def(), dir);
+  for (const auto& path : plot::write_figure(figure, dir / r.name, kPlotFormats, options))
     r.files.push_back(path.filename().string());
   const std::string csv = r.name + ".csv";
   write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
@@ -241,6 +244,7 @@ FigureRecord make_observable_figure(const FigureInput& in, const fs::path& dir) 
           "is 0 at t = 0 by definition), nor written to {}.",
           d.name, d.left_out, csv));
   }
+  record_drawn(figure, options, r.axes);
   for (std::size_t v = 0; v < in.variants.size(); ++v) {
     const scene::Scene& s = in.variants[v];
     const physics::Trajectory trajectory = scene::trajectory_for_pictures(s, s.simulation.duration);

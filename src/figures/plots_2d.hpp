@@ -20,6 +20,21 @@ namespace toptrace::figures {
 inline const std::vector<plot::Format> kPlotFormats = {plot::Format::Png, plot::Format::Pdf,
                                                        plot::Format::Svg};
 
+// [figure]'s plot keys applied to a kind's figure: `legend` on each panel that shows a legend
+// ("auto": plot::LegendPlace::Free; "outside": beside, or below on a wide figure), xlim and ylim
+// (one pair for every panel, or one per panel), the print width (the height in proportion, the
+// font as it is: text keeps its size in points) and font_size.
+void apply_plot_keys(const scene::FigureDef& def, plot::Figure& figure);
+
+// How the figure's files are written: [figure] dpi (else 300), confined to `dir`.
+plot::WriteOptions plot_write_options(const scene::FigureDef& def,
+                                      const std::filesystem::path& dir);
+
+// `axes` (one per panel, in the figure's order) completed with what was drawn: the plot areas,
+// the limits and the legends, in pixels of the PNG written with `options`.
+void record_drawn(const plot::Figure& figure, const plot::WriteOptions& options,
+                  std::vector<PlotAxes>& axes);
+
 plot::Figure potential_plot(const FigureInput& in);
 FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& dir);
 

@@ -91,16 +91,20 @@ plot::Figure potential_plot(const FigureInput& in) {
   const double pad = 0.1 * (hi - lo);
   panel.y.min = lo - pad;
   panel.y.max = hi + pad;
-  return plot::Figure{.width_pt = 430, .height_pt = 260, .panels = {std::move(panel)}};
+  plot::Figure figure{.width_pt = 430, .height_pt = 260, .panels = {std::move(panel)}};
+  apply_plot_keys(in.def(), figure);
+  return figure;
 }
 
 FigureRecord make_potential(const FigureInput& in, const std::filesystem::path& dir) {
   FigureRecord r;
   r.name = in.def().name;
   const plot::Figure figure = potential_plot(in);
-  for (const auto& path :
-       plot::write_figure(figure, dir / r.name, kPlotFormats, {.confined_to = dir}))
+  const plot::WriteOptions options = plot_write_options(in.def(), dir);
+  for (const auto& path : plot::write_figure(figure, dir / r.name, kPlotFormats, options))
     r.files.push_back(path.filename().string());
+  r.axes.push_back({"U_eff(theta)", "theta", "deg", "U_eff", "J"});
+  record_drawn(figure, options, r.axes);
   const std::string csv = r.name + ".csv";
   write_file_atomically(dir / csv, dir, [&](std::ostream& out) {
     out << "n,theta_deg,U_eff_J\n";

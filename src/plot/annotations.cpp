@@ -163,45 +163,64 @@ void place_texts(const Panel& panel, const Fonts& fonts, const Color& foreground
   }
 }
 
-void place_legend(const Panel& panel, const Fonts& fonts, PanelLayout& layout,
+bool place_legend(const Panel& panel, const Fonts& fonts, bool wide, PanelLayout& layout,
                   const Obstacles& obstacles) {
   LegendLayout& legend = layout.legend;
-  if (!legend.shown) return;
+  if (!legend.shown) return true;
   const Rect& p = layout.map.plot;
   const double w = legend.width_pt, h = legend.height_pt, inset = 0.4 * fonts.legend;
   const double left = p.x0 + inset, right = p.x1 - inset - w;
   const double top = p.y0 + inset, bottom = p.y1 - inset - h;
   const double mid_x = 0.5 * (p.x0 + p.x1 - w), mid_y = 0.5 * (p.y0 + p.y1 - h);
   auto at = [&](double x, double y) { return Rect{x, y, x + w, y + h}; };
+  if (legend.outside == LegendPlace::OutsideRight) {
+    legend.rect = at(p.x1 + 0.8 * fonts.legend, p.y0);
+    return true;
+  }
+  if (legend.outside == LegendPlace::OutsideBelow) {
+    legend.rect = at(p.x0, legend.below_y);
+    return true;
+  }
   switch (panel.legend.place) {
     case LegendPlace::None:
       legend.shown = false;
-      return;
+      return true;
     case LegendPlace::TopRight:
       legend.rect = at(right, top);
-      return;
+      return true;
     case LegendPlace::TopLeft:
       legend.rect = at(left, top);
-      return;
+      return true;
     case LegendPlace::BottomRight:
       legend.rect = at(right, bottom);
-      return;
+      return true;
     case LegendPlace::BottomLeft:
       legend.rect = at(left, bottom);
-      return;
+      return true;
     case LegendPlace::OutsideRight:
-      legend.rect = at(p.x1 + 0.8 * fonts.legend, p.y0);
-      return;
+    case LegendPlace::OutsideBelow:  // legend.outside says so (compute_layout)
     case LegendPlace::Best:
+    case LegendPlace::Free:
       break;
   }
   const Rect candidates[] = {at(right, top), at(left, top),     at(right, bottom), at(left, bottom),
                              at(mid_x, top), at(mid_x, bottom), at(right, mid_y),  at(left, mid_y)};
+  const double clearance = 0.25 * fonts.legend;
+  if (panel.legend.place == LegendPlace::Free) {
+    for (const Rect& r : candidates)
+      if (r.inside(p) && !covers_anything(r.grown(clearance), obstacles)) {
+        legend.rect = r;
+        return true;
+      }
+    legend.outside = wide ? LegendPlace::OutsideBelow : LegendPlace::OutsideRight;
+    return false;
+  }
   double best = std::numeric_limits<double>::infinity();
   for (const Rect& r : candidates) {
-    const double cost = coverage_cost(r.grown(0.25 * fonts.legend), obstacles);
+    const double cost = coverage_cost(r.grown(clearance), obstacles);
     if (cost < best) best = cost, legend.rect = r;
   }
+  return true;
 }
 
 }  // namespace toptrace::plot

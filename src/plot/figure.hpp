@@ -109,6 +109,13 @@ enum class LegendPlace {
   BottomRight,
   BottomLeft,
   OutsideRight,  // beside the panel, top-aligned; the panel is narrowed to make room
+  // The first inside corner or edge middle (upper right, upper left, lower right, lower left,
+  // top, bottom, right, left) where the legend covers nothing drawn: no curve (every segment
+  // between its samples, not only the samples), reference line, marker or label comes within
+  // a quarter of the legend's font of it. Where none is free, outside: OutsideBelow on a wide
+  // figure (wider than twice its height), OutsideRight otherwise.
+  Free,
+  OutsideBelow,  // under the panel's x label, left-aligned; the panel is shortened to make room
 };
 
 struct Legend {

@@ -38,6 +38,7 @@ struct PanelTexts {
 struct Margins {
   double left = 0, right = 0, top = 0, bottom = 0;
   double xlabel_centre = 0, ylabel_centre = 0, title_centre = 0;
+  double legend_top = 0;  // an OutsideBelow legend's top, below the plot's bottom edge
 };
 
 Margins margins_of(const Panel& panel, const PanelLayout& pl, const PanelTexts& t,
@@ -86,8 +87,12 @@ Margins margins_of(const Panel& panel, const PanelLayout& pl, const PanelTexts& 
     m.top = m.title_centre + std::max(t.title.above, t.tag.above);
   }
   m.top += pad;
-  if (pl.legend.shown && panel.legend.place == LegendPlace::OutsideRight)
+  if (pl.legend.shown && pl.legend.outside == LegendPlace::OutsideRight)
     m.right = std::max(m.right, kLegendGap * fonts.legend + pl.legend.width_pt + pad);
+  if (pl.legend.shown && pl.legend.outside == LegendPlace::OutsideBelow) {
+    m.legend_top = m.bottom - pad + kLegendGap * fonts.legend;
+    m.bottom = m.legend_top + pl.legend.height_pt + pad;
+  }
   return m;
 }
 
@@ -206,6 +211,8 @@ Layout compute_layout(const Figure& figure, PlplotSession& session, const PixelG
     pl.legend.entries = legend_entries(p);
     pl.legend.shown = p.legend.place != LegendPlace::None && !pl.legend.entries.empty();
     pl.legend.frame = p.legend.frame;
+    if (p.legend.place == LegendPlace::OutsideRight || p.legend.place == LegendPlace::OutsideBelow)
+      pl.legend.outside = p.legend.place;
     pl.legend.background =
         p.legend.background.value_or(figure.background.a < 1.0 ? kWhite : figure.background);
     if (pl.legend.shown)
@@ -217,46 +224,60 @@ Layout compute_layout(const Figure& figure, PlplotSession& session, const PixelG
   }
 
   // Margins depend on the plot size (labels reaching past its ends) and the tick labels on the
-  // margins (crowded ones are thinned): iterate until nothing changes.
+  // margins (crowded ones are thinned): iterate until nothing changes. Then the texts and
+  // legends are placed; a Free legend that finds no free place inside goes outside, and the
+  // grid is made again with the room for it (a legend outside stays there).
+  const bool wide = figure.width_pt > 2.0 * figure.height_pt;
   std::vector<Margins> margins(figure.panels.size());
   double plot_w = 0.6 * layout.width_pt / figure.cols,
          plot_h = 0.6 * layout.height_pt / figure.rows;
-  for (int pass = 0; pass < kMaxLayoutPasses; ++pass) {
+  // Each arrangement but the last moves at least one legend outside for good: at most
+  // panels + 1 of them.
+  for (std::size_t arrangement = 0; arrangement <= figure.panels.size(); ++arrangement) {
+    for (int pass = 0; pass < kMaxLayoutPasses; ++pass) {
+      for (std::size_t i = 0; i < figure.panels.size(); ++i)
+        margins[i] =
+            margins_of(figure.panels[i], layout.panels[i], texts[i], fonts, plot_w, plot_h);
+      place_grid(figure, margins, pixels, layout);
+      plot_w = layout.panels[0].map.plot.width();
+      plot_h = layout.panels[0].map.plot.height();
+      bool thinned = false;
+      for (PanelLayout& pl : layout.panels) {
+        if (crowded(pl.x, plot_w, 0.8 * fonts.tick, true) && thin_ticks(pl.x)) {
+          fill_tick_labels(session, Direction::X, measure, fonts.tick, pl.x);
+          thinned = true;
+        }
+        if (crowded(pl.y, plot_h, 0.4 * fonts.tick, false) && thin_ticks(pl.y)) {
+          fill_tick_labels(session, Direction::Y, measure, fonts.tick, pl.y);
+          thinned = true;
+        }
+      }
+      if (!thinned && pass > 0) break;
+    }
+    // The margins of the final tick labels.
     for (std::size_t i = 0; i < figure.panels.size(); ++i)
       margins[i] = margins_of(figure.panels[i], layout.panels[i], texts[i], fonts, plot_w, plot_h);
     place_grid(figure, margins, pixels, layout);
-    plot_w = layout.panels[0].map.plot.width();
-    plot_h = layout.panels[0].map.plot.height();
-    bool thinned = false;
-    for (PanelLayout& pl : layout.panels) {
-      if (crowded(pl.x, plot_w, 0.8 * fonts.tick, true) && thin_ticks(pl.x)) {
-        fill_tick_labels(session, Direction::X, measure, fonts.tick, pl.x);
-        thinned = true;
-      }
-      if (crowded(pl.y, plot_h, 0.4 * fonts.tick, false) && thin_ticks(pl.y)) {
-        fill_tick_labels(session, Direction::Y, measure, fonts.tick, pl.y);
-        thinned = true;
-      }
-    }
-    if (!thinned && pass > 0) break;
-  }
-  // The margins of the final tick labels.
-  for (std::size_t i = 0; i < figure.panels.size(); ++i)
-    margins[i] = margins_of(figure.panels[i], layout.panels[i], texts[i], fonts, plot_w, plot_h);
-  place_grid(figure, margins, pixels, layout);
 
-  const double label_chr = char_height_pt(fonts.label);
-  for (std::size_t i = 0; i < figure.panels.size(); ++i) {
-    const Panel& p = figure.panels[i];
-    PanelLayout& pl = layout.panels[i];
-    pl.x.title_disp = margins[i].xlabel_centre / label_chr;
-    pl.y.title_disp = margins[i].ylabel_centre / label_chr;
-    pl.title_disp = margins[i].title_centre / label_chr;
-    pl.tag_pos = (pl.cell.x0 + kPad * fonts.label - pl.map.plot.x0) / pl.map.plot.width();
-    place_title(p, texts[i], fonts, margins[i], pl);
-    Obstacles obstacles = data_obstacles(p, pl.map, 1.5);
-    place_texts(p, fonts, figure.foreground, measure, pl, obstacles);
-    place_legend(p, fonts, pl, obstacles);
+    const double label_chr = char_height_pt(fonts.label);
+    bool all_placed = true;
+    for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+      const Panel& p = figure.panels[i];
+      PanelLayout& pl = layout.panels[i];
+      pl.x.title_disp = margins[i].xlabel_centre / label_chr;
+      pl.y.title_disp = margins[i].ylabel_centre / label_chr;
+      pl.title_disp = margins[i].title_centre / label_chr;
+      pl.tag_pos = (pl.cell.x0 + kPad * fonts.label - pl.map.plot.x0) / pl.map.plot.width();
+      pl.title_box = pl.tag_box = Rect{};
+      pl.title_scale = 1.0;
+      place_title(p, texts[i], fonts, margins[i], pl);
+      pl.texts.clear();
+      pl.legend.below_y = pl.map.plot.y1 + margins[i].legend_top;
+      Obstacles obstacles = data_obstacles(p, pl.map, 1.5);
+      place_texts(p, fonts, figure.foreground, measure, pl, obstacles);
+      if (!place_legend(p, fonts, wide, pl, obstacles)) all_placed = false;
+    }
+    if (all_placed) break;
   }
   return layout;
 }

@@ -80,6 +80,10 @@ struct LegendLayout {
   Rect rect;                               // where it goes
   Color background = kWhite;
   bool frame = true;
+  // OutsideRight or OutsideBelow where it is drawn outside the plot (asked for, or a Free legend
+  // that found no free place inside); None inside.
+  LegendPlace outside = LegendPlace::None;
+  double below_y = 0.0;  // OutsideBelow: the top of the legend, page points
 };
 
 struct PanelLayout {

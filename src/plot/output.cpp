@@ -127,6 +127,33 @@ std::string render_bytes(const Figure& figure, Format format, const WriteOptions
   return bytes_of(figure, layout_figure(figure), format, options);
 }
 
+std::vector<DrawnPanel> drawn_panels(const Figure& figure, double dpi) {
+  check_options({.dpi = dpi});
+  const Layout layout = layout_figure(figure);
+  // The PNG's scale, as png_bytes makes it: whole pixels over whole points.
+  const double sx =
+      std::lround(layout.width_pt * dpi / 72.0) / static_cast<double>(layout.width_pt);
+  const double sy =
+      std::lround(layout.height_pt * dpi / 72.0) / static_cast<double>(layout.height_pt);
+  const auto from_axis = [](double a, bool log) { return log ? std::pow(10.0, a) : a; };
+  std::vector<DrawnPanel> out;
+  for (const PanelLayout& pl : layout.panels) {
+    DrawnPanel d;
+    const Rect& p = pl.map.plot;
+    d.left_px = p.x0 * sx, d.top_px = p.y0 * sy, d.right_px = p.x1 * sx, d.bottom_px = p.y1 * sy;
+    d.x_min = from_axis(pl.x.range.min, pl.x.log), d.x_max = from_axis(pl.x.range.max, pl.x.log);
+    d.y_min = from_axis(pl.y.range.min, pl.y.log), d.y_max = from_axis(pl.y.range.max, pl.y.log);
+    d.legend_shown = pl.legend.shown;
+    if (d.legend_shown) {
+      const Rect& l = pl.legend.rect;
+      d.legend_left_px = l.x0 * sx, d.legend_top_px = l.y0 * sy;
+      d.legend_right_px = l.x1 * sx, d.legend_bottom_px = l.y1 * sy;
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
 Image render_rgba(const Figure& figure, int width_px, int height_px, const Color& background) {
   const Figure fitted = fitted_figure(figure, width_px, height_px, background);
   const Layout layout = fitted_layout(fitted, width_px, height_px);

@@ -45,6 +45,17 @@ std::vector<std::filesystem::path> write_figure(
 Image render_rgba(const Figure& figure, int width_px, int height_px,
                   const Color& background = kWhite);
 
+// Where a figure written by write_figure put each panel, in pixels of its PNG at `dpi` (origin
+// at the top-left corner, y down; the PDF and SVG have the same geometry in points, × 72 / dpi):
+// what a test needs to map the figure's data onto the picture.
+struct DrawnPanel {
+  double left_px = 0, top_px = 0, right_px = 0, bottom_px = 0;  // the plot area (the frame)
+  double x_min = 0, x_max = 1, y_min = 0, y_max = 1;            // the limits drawn, in data units
+  bool legend_shown = false;
+  double legend_left_px = 0, legend_top_px = 0, legend_right_px = 0, legend_bottom_px = 0;
+};
+std::vector<DrawnPanel> drawn_panels(const Figure& figure, double dpi = 300.0);
+
 // The same figure as bytes of one format (what write_figure writes), for tests and pipes.
 std::string render_bytes(const Figure& figure, Format format, const WriteOptions& options = {});
 

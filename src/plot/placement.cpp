@@ -38,12 +38,16 @@ void add_segment(Obstacles& o, const Rect& clip, double x0, double y0, double x1
   if (!std::isfinite(length)) return;
   double t0 = 0, t1 = 0;
   if (!clipped_part(clip, x0, y0, x1 - x0, y1 - y0, t0, t1)) return;
+  o.segments.push_back(
+      {x0 + t0 * (x1 - x0), y0 + t0 * (y1 - y0), x0 + t1 * (x1 - x0), y0 + t1 * (y1 - y0)});
   const double n = std::max(1.0, std::ceil(length / spacing));
   if (n > 1e9) {  // far outside: the inside part alone, on a lattice of its own
     const double ax = x0 + t0 * (x1 - x0), ay = y0 + t0 * (y1 - y0);
     const double bx = x0 + t1 * (x1 - x0), by = y0 + t1 * (y1 - y0);
-    if (std::hypot(bx - ax, by - ay) <= 1e6 * spacing)
+    if (std::hypot(bx - ax, by - ay) <= 1e6 * spacing) {
+      o.segments.pop_back();  // the inside part records itself
       add_segment(o, clip, ax, ay, bx, by, spacing);
+    }
     return;
   }
   // One step either side of the inside part: rounding decides, as clip.contains does below.
@@ -96,6 +100,18 @@ Obstacles data_obstacles(const Panel& panel, const PageMap& map, double spacing_
   }
   for (const Marker& m : panel.markers) o.boxes.push_back(marker_box(m, map, xlog, ylog));
   return o;
+}
+
+bool covers_anything(const Rect& r, const Obstacles& o) {
+  for (const auto& [x, y] : o.points)
+    if (r.contains(x, y)) return true;
+  for (const Rect& b : o.boxes)
+    if (r.overlaps(b)) return true;
+  for (const Segment& s : o.segments) {
+    double t0 = 0, t1 = 0;
+    if (clipped_part(r, s.x0, s.y0, s.x1 - s.x0, s.y1 - s.y0, t0, t1)) return true;
+  }
+  return false;
 }
 
 double coverage_cost(const Rect& r, const Obstacles& o) {

@@ -12,11 +12,16 @@ namespace {
 
 // The [figure] keys each kind takes (name and kind are every kind's).
 constexpr std::array<std::string_view, 4> kStillKeys = {"at", "columns", "titles", "vary"};
-constexpr std::array<std::string_view, 1> kCurveKeys = {"vary"};
-constexpr std::array<std::string_view, 2> kCasePanelKeys = {"titles", "vary"};
+// The 2D kinds also take the plot's keys: legend, xlim, ylim, width, dpi, font_size.
+constexpr std::array<std::string_view, 7> kCurveKeys = {"vary",  "legend", "xlim",     "ylim",
+                                                        "width", "dpi",    "font_size"};
+constexpr std::array<std::string_view, 8> kCasePanelKeys = {
+    "titles", "vary", "legend", "xlim", "ylim", "width", "dpi", "font_size"};
 constexpr std::array<std::string_view, 0> kNoKeys = {};
-constexpr std::array<std::string_view, 4> kSeriesKeys = {"y", "labels", "titles", "vary"};
-constexpr std::array<std::string_view, 5> kPhaseKeys = {"x", "y", "labels", "titles", "vary"};
+constexpr std::array<std::string_view, 10> kSeriesKeys = {
+    "y", "labels", "titles", "vary", "legend", "xlim", "ylim", "width", "dpi", "font_size"};
+constexpr std::array<std::string_view, 11> kPhaseKeys = {
+    "x", "y", "labels", "titles", "vary", "legend", "xlim", "ylim", "width", "dpi", "font_size"};
 
 // Every variant must be the preset motion T names (its closed form is what the kind draws).
 template <class ClosedFormT>

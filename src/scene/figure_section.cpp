@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <memory>
 
 #include "options/names.hpp"
@@ -147,6 +149,131 @@ void refuse_set_file_stem(const TableReader& t, const std::string& name) {
                      " (the set writes " + all + "), expected another name");
 }
 
+// [figure] legend, in the order of FigureLegend.
+constexpr std::array<std::string_view, 7> kFigureLegendNames = {
+    "auto", "outside", "none", "upper left", "upper right", "lower left", "lower right"};
+
+// A print length, "8.6 cm" (cm, mm, in, pt), in points; refused outside [lo_pt, hi_pt].
+std::optional<double> print_length_pt(const TableReader& t, std::string_view key, double lo_pt,
+                                      double hi_pt, std::string_view example) {
+  const toml::node* n = t.node(key);
+  if (!n) return std::nullopt;
+  const std::string expected =
+      "a length with its unit (cm, mm, in or pt), e.g. \"" + std::string(example) + "\"";
+  const std::optional<std::string_view> text = n->value<std::string_view>();
+  if (!text) t.fail(key, "found " + describe_node(*n) + ", expected " + expected);
+  const std::string_view s = *text;
+  const std::size_t unit_at = s.find_first_of("abcdefghijklmnopqrstuvwxyz");
+  std::string_view number = s.substr(0, unit_at), unit;
+  if (unit_at != std::string_view::npos) unit = s.substr(unit_at);
+  while (!number.empty() && number.back() == ' ') number.remove_suffix(1);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), value);
+  double per_unit = 0;
+  if (unit == "cm") per_unit = 72 / 2.54;
+  if (unit == "mm") per_unit = 72 / 25.4;
+  if (unit == "in") per_unit = 72;
+  if (unit == "pt") per_unit = 1;
+  if (number.empty() || ec != std::errc() || end != number.data() + number.size() ||
+      per_unit == 0 || !std::isfinite(value))
+    t.fail(key, "found \"" + std::string(s.substr(0, 40)) + "\", expected " + expected);
+  const double pt = value * per_unit;
+  if (!(pt >= lo_pt && pt <= hi_pt))
+    t.fail(key, "found \"" + std::string(s) + "\" (" + format_number(pt) + " pt), expected " +
+                    format_number(lo_pt) + " pt to " + format_number(hi_pt) + " pt (" +
+                    format_number(lo_pt / 72) + " in to " + format_number(hi_pt / 72) + " in)");
+  return pt;
+}
+
+// A number in [lo, hi], plain (no unit).
+std::optional<double> plain_number_in(const TableReader& t, std::string_view key, double lo,
+                                      double hi, std::string_view what) {
+  const toml::node* n = t.node(key);
+  if (!n) return std::nullopt;
+  const std::optional<double> v = n->is_number() ? n->value<double>() : std::nullopt;
+  if (!v || !(*v >= lo && *v <= hi))
+    t.fail(key, "found " + describe_node(*n) + ", expected " + std::string(what) + " from " +
+                    format_number(lo) + " to " + format_number(hi));
+  return v;
+}
+
+// One [lo, hi] of `list` (its entry `path`), in the plotted units; on a log axis lo > 0.
+AxisLimits limits_at(const TableReader& t, const toml::node& n, const std::string& path, bool log) {
+  const toml::array* pair = n.as_array();
+  const bool numbers =
+      pair && pair->size() == 2 && (*pair)[0].is_number() && (*pair)[1].is_number();
+  if (!numbers)
+    t.fail_node(n, path,
+                "found " + describe_node(n) +
+                    ", expected [lo, hi]: two numbers in the plotted units (deg, rad/s, s, J)");
+  const AxisLimits l{*(*pair)[0].value<double>(), *(*pair)[1].value<double>()};
+  if (!(std::isfinite(l.lo) && std::isfinite(l.hi) && l.lo < l.hi))
+    t.fail_node(n, path,
+                "found [" + format_number(l.lo) + ", " + format_number(l.hi) +
+                    "], expected finite limits with lo < hi");
+  if (log && !(l.lo > 0))
+    t.fail_node(n, path,
+                "found [" + format_number(l.lo) + ", " + format_number(l.hi) +
+                    "] on a log axis, expected 0 < lo < hi (a log axis shows values > 0 only)");
+  if (!(std::max(std::fabs(l.lo), std::fabs(l.hi)) <= 1e300))
+    t.fail_node(n, path, "found a limit beyond ±1e300, expected limits of at most 1e300");
+  return l;
+}
+
+// xlim / ylim: [lo, hi] for every panel, or one pair per panel; `log(i)`: panel i's axis is log.
+std::vector<AxisLimits> axis_limits(const TableReader& t, std::string_view key, std::size_t panels,
+                                    const std::vector<bool>& log) {
+  const toml::node* n = t.node(key);
+  if (!n) return {};
+  const toml::array* list = n->as_array();
+  const bool per_panel = list && !list->empty() && (*list)[0].is_array();
+  const std::string path = t.key_path(key);
+  if (!per_panel)
+    return {limits_at(t, *n, path, std::find(log.begin(), log.end(), true) != log.end())};
+  if (list->size() != panels)
+    t.fail(key, "found " + std::to_string(list->size()) + " pairs, expected [lo, hi] for every " +
+                    "panel, or " + std::to_string(panels) + (panels == 1 ? " pair" : " pairs") +
+                    ", one per panel");
+  std::vector<AxisLimits> out;
+  for (std::size_t i = 0; i < list->size(); ++i)
+    out.push_back(limits_at(t, (*list)[i], path + "[" + std::to_string(i) + "]", log[i]));
+  return out;
+}
+
+bool plotted_on_log_axis(const std::string& observable) {
+  return physics::observable(observable).kind == physics::ObservableKind::Dimensionless;
+}
+
+// The plot's keys of the 2D kinds: legend, xlim, ylim, width, dpi, font_size.
+void read_plot_keys(const TableReader& t, const FigureKindSpec& spec, std::size_t panels,
+                    FigureDef& f) {
+  if (t.has("legend"))
+    f.legend = static_cast<FigureLegend>(*optional_choice(t, "legend", kFigureLegendNames));
+  std::vector<bool> x_log(panels, false), y_log(panels, false);
+  for (std::size_t i = 0; i < panels; ++i) {
+    if (spec.kind == FigureKind::Series) y_log[i] = plotted_on_log_axis(f.y[i]);
+    if (spec.kind == FigureKind::Phase) {
+      x_log[i] = plotted_on_log_axis(f.x);
+      y_log[i] = plotted_on_log_axis(f.y[0]);
+    }
+  }
+  f.xlim = axis_limits(t, "xlim", panels, x_log);
+  f.ylim = axis_limits(t, "ylim", panels, y_log);
+  f.width_pt = print_length_pt(t, "width", kMinFigureWidthPt, kMaxFigureWidthPt, "8.6 cm");
+  f.font_pt = print_length_pt(t, "font_size", kMinFigureFontPt, kMaxFigureFontPt, "8 pt");
+  f.dpi = plain_number_in(t, "dpi", kMinFigureDpi, kMaxFigureDpi, "pixels per inch");
+  // The kind's own width where none is given (figures/: frequency 300 pt, or 180 pt a panel;
+  // the others 430 pt): the PNG stays a picture a viewer opens.
+  const double width = f.width_pt.value_or(spec.kind != FigureKind::Frequency ? 430.0
+                                           : panels == 1                      ? 300.0
+                                                                              : 180.0 * panels);
+  if (f.dpi && width * *f.dpi / 72 > kMaxFigurePixels)
+    t.fail("dpi", "found " + format_number(*f.dpi) + ", which makes the PNG " +
+                      format_number(std::round(width * *f.dpi / 72)) +
+                      " pixels wide; expected at most " + format_number(kMaxFigurePixels) +
+                      " (a lower dpi, or a smaller width)");
+}
+
 std::vector<SceneVariant> read_vary(const TableReader& vary) {
   std::size_t count = 0;
   std::string first_key;
@@ -240,6 +367,12 @@ void read_figure(const TableReader& root, Scene& scene) {
                                                                             : 1;
     f.titles = string_list(*t, "titles", panels, panels, "one title per panel");
     check_figure_texts(*t, "titles", spec.texts_are_markup);
+  }
+  if (spec.texts_are_markup || spec.kind == FigureKind::Potential) {  // the 2D kinds
+    const std::size_t panels = spec.panels == FigurePanels::PerVariant      ? curves
+                               : spec.panels == FigurePanels::PerObservable ? f.y.size()
+                                                                            : 1;
+    read_plot_keys(*t, spec, panels, f);
   }
   scene.figure = std::move(f);
 }

@@ -52,6 +52,23 @@ inline constexpr double kUnitTolerance = 1e-6;
 
 // [figure]: what the figure set (`toptrace figures`) makes of this scene. The keys a kind takes
 // are its FigureKindSpec's (scene/figure_kinds.hpp); the others stay empty.
+// [figure] legend: where a 2D figure puts the legend of a panel that has one.
+enum class FigureLegend {
+  Auto,     // an inside corner or edge middle that covers no data; outside where none is free
+  Outside,  // beside the plot (below it on a wide figure)
+  None,     // no legend
+  UpperLeft,
+  UpperRight,
+  LowerLeft,
+  LowerRight,
+};
+
+// An axis' limits as [figure] xlim / ylim give them, in the plotted units (deg, rad/s, s, J).
+struct AxisLimits {
+  double lo = 0;
+  double hi = 1;
+};
+
 struct FigureDef {
   using Kind = FigureKind;
   Kind kind = Kind::TracePanels;
@@ -65,7 +82,18 @@ struct FigureDef {
   std::vector<std::string> y;          // series: observables, one panel each; phase: one
   std::string x;                       // phase: the observable along x
   std::vector<std::string> labels;     // one per curve (variant), or empty: the varied values
+  // 2D kinds (series, phase, potential, frequency) only:
+  std::optional<FigureLegend> legend;  // none: the kind's own place (Auto, potential: Outside)
+  std::vector<AxisLimits> xlim, ylim;  // empty: from the data; one: every panel; else per panel
+  std::optional<double> width_pt;      // print width, points (the PDF page); none: the kind's
+  std::optional<double> dpi;           // the PNG's pixels per inch; none: 300
+  std::optional<double> font_pt;       // axis labels, points (ticks, legend 0.9 of it); none: 9
 };
+// The limits of [figure] width (1 to 20 in), dpi and font_size, and the PNG's widest side.
+inline constexpr double kMinFigureWidthPt = 72, kMaxFigureWidthPt = 1440;
+inline constexpr double kMinFigureDpi = 72, kMaxFigureDpi = 1200;
+inline constexpr double kMinFigureFontPt = 4, kMaxFigureFontPt = 24;
+inline constexpr double kMaxFigurePixels = 12000;
 // The longest figure name: its files (<name>.png, .csv, ..., with a temporary suffix while
 // written) stay far inside a file system's 255 bytes.
 inline constexpr std::size_t kMaxFigureName = 100;

@@ -14,7 +14,7 @@ target_link_libraries(plot_demo PRIVATE toptrace_plot_samples PkgConfig::CAIRO t
 toptrace_add_test(plot_tests
   SOURCES markup_test.cpp tick_format_test.cpp ranges_test.cpp render_pixels_test.cpp
           layout_test.cpp reveal_test.cpp output_files_test.cpp reproducible_test.cpp
-          readme_example_test.cpp
+          readme_example_test.cpp legend_free_test.cpp
   LIBS toptrace_plot_samples PkgConfig::CAIRO Threads::Threads)
 # Runs plot_demo twice: the bytes must not depend on the process.
 target_compile_definitions(plot_tests PRIVATE TOPTRACE_PLOT_DEMO="$<TARGET_FILE:plot_demo>")
