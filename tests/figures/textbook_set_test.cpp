@@ -62,6 +62,24 @@ TEST(TextbookSet, RendersEveryFigureWithAPageOfItsOwn) {
   EXPECT_EQ(axes[1].at("y_unit"), "rad/s");
   EXPECT_EQ(axes[2].at("x_unit"), "s");
   EXPECT_TRUE(by_name.at("fig-energy").at("axes")[0].at("y_log").get<bool>());
+  // What was drawn: the plot area in pixels of the PNG (three stacked panels: 430 × 390 pt, 1792 ×
+  // 1625 at 300 dpi), the limits (the series' time axis is the run), the legend's box or null (one
+  // curve: no legend).
+  for (const nlohmann::json& a : axes) {
+    ASSERT_EQ(a.at("plot_area_px").size(), 4u);
+    EXPECT_LT(a.at("plot_area_px")[0].get<double>(), a.at("plot_area_px")[2].get<double>());
+    EXPECT_LT(a.at("plot_area_px")[1].get<double>(), a.at("plot_area_px")[3].get<double>());
+    EXPECT_LE(a.at("plot_area_px")[2].get<double>(), 1792);
+    EXPECT_LE(a.at("plot_area_px")[3].get<double>(), 1625);
+    EXPECT_EQ(a.at("x_range"), nlohmann::json::array({0.0, 1.0}));
+    EXPECT_TRUE(a.at("legend_px").is_null());
+  }
+  const nlohmann::json& phase = by_name.at("fig-phase").at("axes")[0];
+  ASSERT_EQ(phase.at("legend_px").size(), 4u);  // three curves and t = 0: a legend, inside
+  EXPECT_GT(phase.at("legend_px")[0].get<double>(), phase.at("plot_area_px")[0].get<double>());
+  EXPECT_LT(phase.at("legend_px")[2].get<double>(), phase.at("plot_area_px")[2].get<double>());
+  // The orbit starts at θ = 30°, with a margin to the left frame.
+  EXPECT_LT(phase.at("x_range")[0].get<double>(), 30 - 1);
   // Two integrators on one plot: RK4's energy drifts, the geometric method's stays smaller.
   const nlohmann::json& runs = by_name.at("fig-energy").at("runs");
   ASSERT_EQ(runs.size(), 2u);
