@@ -93,7 +93,8 @@ struct Note {
 struct Axis {
   std::string label{};
   std::optional<double> min{}, max{};  // unset: from the data (curves, markers, ref lines, notes)
-  double margin = 0.05;     // automatic limits: this fraction of the span added each side
+  double margin = 0.05;     // automatic limits: this fraction of the span added each side,
+                            // then rounded out to a round number (plot/ranges.hpp nice_range)
   bool log = false;         // log10 axis; automatic limits snap out to whole decades
                             // (no margin)
   double tick_step = 0.0;   // major tick interval; 0: PLplot chooses (log: every decade)

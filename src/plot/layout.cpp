@@ -157,6 +157,8 @@ AxisLayout initial_axis(const Panel& panel, Direction d, const std::string& wher
   const Axis& a = d == Direction::X ? panel.x : panel.y;
   AxisLayout axis;
   axis.range = axis_range(panel, d, where);
+  // Automatic limits with a margin frame the data on round numbers.
+  if (!a.log && !a.min && !a.max && a.margin > 0) axis.range = nice_range(axis.range);
   axis.log = a.log;
   axis.step = a.log ? 0.0 : bounded_tick_step(axis.range, a.tick_step);
   axis.minor = a.minor;

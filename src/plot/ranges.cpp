@@ -70,6 +70,27 @@ Range representable_range(double lo, double hi) {
   return {lo, hi};
 }
 
+Range nice_range(const Range& r) {
+  const double span = r.span();
+  if (!(span > 0) || !std::isfinite(span)) return r;
+  const double raw = span / 40, decade = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / decade;
+  const double digit = m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10;
+  // Below 1, steps of digit / 10^k: k × digit / 10^k is the nearest double to the round number
+  // (14.2, not 71 × 0.2 = 14.200000000000001).
+  const double per = decade < 1 ? std::round(1 / decade) : 1.0;
+  const double step = decade < 1 ? digit / per : digit * decade;
+  const double lo =
+      decade < 1 ? std::floor(r.min * per / digit) * digit / per : std::floor(r.min / step) * step;
+  const double hi =
+      decade < 1 ? std::ceil(r.max * per / digit) * digit / per : std::ceil(r.max / step) * step;
+  // Rounding that is not a small widening (steps beyond a double's resolution of the limits):
+  // the limits as they are.
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > r.min || hi < r.max || hi - lo > 1.5 * span)
+    return r;
+  return representable_range(lo, hi);
+}
+
 double to_axis(double value, bool log) {
   if (!log) return value;
   return value > 0 ? std::log10(value) : kNaN;

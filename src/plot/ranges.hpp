@@ -35,6 +35,12 @@ inline constexpr double kMinAxisSpan = 1e-290;
 // std::invalid_argument otherwise.
 Range representable_range(double lo, double hi);
 
+// Automatic linear limits (the data and its margin) rounded out to a multiple of a 1-2-5 step
+// of about a fortieth of the span, so the frame lands on a round number: [23.76, 161.04] becomes
+// [20, 165]. Never narrower than `r`; representable_range's, as axis_range's are. `r` itself where
+// rounding would not be exact (a span below the limits' resolution).
+Range nice_range(const Range& r);
+
 // A data value in axis space: log10 on a log axis (NaN for values ≤ 0), itself otherwise.
 double to_axis(double value, bool log);
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -180,6 +181,32 @@ TEST(TickStep, AnIntervalTooFineForTheRangeIsWidenedToAtMostTheCap) {
     EXPECT_TRUE(std::fabs(mantissa - 1) < 1e-9 || std::fabs(mantissa - 2) < 1e-9 ||
                 std::fabs(mantissa - 5) < 1e-9)
         << s;
+  }
+}
+
+}  // namespace
+}  // namespace toptrace::plot
+
+namespace toptrace::plot {
+namespace {
+
+// Automatic limits land on round numbers, never narrower than the data and its margin, and stay
+// representable (finite, min < max) on data at the ends of what an axis may span.
+TEST(NiceRange, RoundsOutToAOneTwoFiveStep) {
+  const Range a = nice_range({23.76, 161.04});  // a phase portrait's θ with its 5 % margin
+  EXPECT_EQ(a.min, 20);
+  EXPECT_EQ(a.max, 165);
+  const Range b = nice_range({-16.16, 16.16});
+  EXPECT_EQ(b.min, -17);
+  EXPECT_EQ(b.max, 17);
+  for (const Range r : {Range{1.0, 1.0 + 4e-9}, Range{-1e300, 1e300}, Range{1e-300, 2e-300},
+                        Range{-3.3e-7, 8.1e-7}}) {
+    const Range n = nice_range(r);
+    EXPECT_LE(n.min, r.min);
+    EXPECT_GE(n.max, r.max);
+    EXPECT_TRUE(std::isfinite(n.min) && std::isfinite(n.max) && n.min < n.max);
+    // At most 1.5 × wider, or as wide as representable_range makes it (1e-290 at least).
+    EXPECT_LE(n.span(), std::max(1.5 * r.span(), representable_range(r.min, r.max).span()));
   }
 }
 
