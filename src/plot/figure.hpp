@@ -93,7 +93,8 @@ struct Note {
 struct Axis {
   std::string label{};
   std::optional<double> min{}, max{};  // unset: from the data (curves, markers, ref lines, notes)
-  double margin = 0.05;     // automatic limits: this fraction of the span added each side
+  double margin = 0.05;     // automatic limits: this fraction of the span added each side,
+                            // then rounded out to a round number (plot/ranges.hpp nice_range)
   bool log = false;         // log10 axis; automatic limits snap out to whole decades
                             // (no margin)
   double tick_step = 0.0;   // major tick interval; 0: PLplot chooses (log: every decade)
@@ -109,6 +110,13 @@ enum class LegendPlace {
   BottomRight,
   BottomLeft,
   OutsideRight,  // beside the panel, top-aligned; the panel is narrowed to make room
+  // The first inside corner or edge middle (upper right, upper left, lower right, lower left,
+  // top, bottom, right, left) where the legend covers nothing drawn: no curve (every segment
+  // between its samples, not only the samples), reference line, marker or label comes within
+  // a quarter of the legend's font of it. Where none is free, outside: OutsideBelow on a wide
+  // figure (wider than twice its height), OutsideRight otherwise.
+  Free,
+  OutsideBelow,  // under the panel's x label, left-aligned; the panel is shortened to make room
 };
 
 struct Legend {
