@@ -52,7 +52,8 @@ FigureRecord make_video_figure(const FigureInput& in, const fs::path& dir,
 
 // The files of each kind, as its make() names them: NAME and the extensions.
 std::vector<std::string> panels_files(const FigureInput& in) {
-  return {in.def().name + ".png", in.def().name + ".csv"};
+  const std::string& name = in.def().name;
+  return {name + ".png", name + ".pdf", name + ".svg", name + ".csv"};
 }
 
 std::vector<std::string> plot_files(const FigureInput& in) {

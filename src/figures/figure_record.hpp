@@ -13,6 +13,7 @@ namespace toptrace::figures {
 // One simulated motion behind a figure (a panel, a video).
 struct RunRecord {
   std::string title;                         // "n = 10 rev/s"
+  bool title_is_markup = false;              // title is markup ([figure].titles of a 3D figure)
   std::string integrator;                    // "adaptive", …
   double duration = 0;                       // simulated, s
   physics::InvariantDrift drift;             // over the samples drawn

@@ -11,6 +11,7 @@
 #include "toptrace/version.hpp"
 #include "util/html.hpp"
 #include "util/html_page.hpp"
+#include "util/markup_html.hpp"
 
 namespace toptrace::figures {
 namespace {
@@ -142,9 +143,9 @@ std::string drift_table(const std::vector<RunRecord>& runs) {
     out += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.1e}</td><td>{:.1e}</td><td>{:.1e}</td>"
         "<td>{:.1e}</td>{}{}</tr>\n",
-        html_escape(r.title), html_escape(r.integrator), r.duration, r.drift.energy_rel,
-        r.drift.k_dot_m_abs, r.drift.K_norm_abs, r.drift.orthogonality, omega3_cell(r.drift),
-        bounds_cell(r));
+        r.title_is_markup ? markup_to_html(r.title) : html_escape(r.title),
+        html_escape(r.integrator), r.duration, r.drift.energy_rel, r.drift.k_dot_m_abs,
+        r.drift.K_norm_abs, r.drift.orthogonality, omega3_cell(r.drift), bounds_cell(r));
   return out + "</tbody></table>\n" + bounds_note(runs);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "plot/text_measure.hpp"
+#include "util/markup.hpp"
 
 namespace toptrace::figures {
 namespace {
@@ -16,7 +17,7 @@ constexpr double kLineOfSize = 1.2;     // line pitch, × font size
 
 double width_of(const plot::TextMeasurer& m, const std::string& text, double size_px) {
   if (text.empty()) return 0;
-  return m.measure(std::vector<plot::TextRun>{{text}}, size_px).width;
+  return m.measure(text, size_px).width;  // the title is markup (util/markup.hpp)
 }
 
 struct Split {
@@ -33,6 +34,7 @@ Split best_lines(const plot::TextMeasurer& m, const std::string& title, double s
   Split best = one, best_comma = one;
   for (std::size_t at = title.find(' '); at != std::string::npos; at = title.find(' ', at + 1)) {
     const std::string a = title.substr(0, at), b = title.substr(at + 1);
+    if (markup_problem(a) || markup_problem(b)) continue;  // not inside a group: x_{a b}
     const double widest = std::max(width_of(m, a, size_px), width_of(m, b, size_px));
     if (widest < best.widest) best = {{a, b}, widest};
     if (a.ends_with(',') && widest <= room && widest < best_comma.widest)

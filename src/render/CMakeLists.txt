@@ -21,6 +21,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(toptrace_render STATIC
+  vector_page.cpp
   gl_api.cpp
   osmesa_context.cpp
   egl_context.cpp

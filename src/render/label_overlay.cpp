@@ -103,10 +103,10 @@ void LabelOverlay::draw_screen_texts(Image& image, const viz::FrameScene& scene)
   reach.fill(-1);
   for (std::size_t i = 0; i < scene.screen_texts.size(); ++i) {
     const viz::ScreenText& t = scene.screen_texts[i];
-    auto key = std::make_tuple(t.text, t.size_px, t.padding_px, t.font_family);
+    auto key = std::make_tuple(t.text, t.size_px, t.padding_px, t.font_family, t.markup);
     CachedPanel& cached = panels_[i];
     if (cached.key != key || cached.panel.width == 0) {
-      cached.panel = rasterise_text_panel(t.text, t.size_px, t.padding_px, t.font_family);
+      cached.panel = rasterise_text_panel(t.text, t.size_px, t.padding_px, t.font_family, t.markup);
       cached.key = std::move(key);
     }
     const TextPanel& p = cached.panel;

@@ -39,7 +39,7 @@ class LabelOverlay {
   // The last panel of each screen text by its index: a HUD's text changes each frame, so a
   // cache by text would only grow.
   struct CachedPanel {
-    std::tuple<std::string, float, float, std::string> key;
+    std::tuple<std::string, float, float, std::string, bool> key;
     TextPanel panel;
   };
   std::vector<CachedPanel> panels_;

@@ -125,4 +125,16 @@ bool RenderTargets::read_back(Image& image) const {
   return pack_invert_;
 }
 
+void RenderTargets::read_depth(std::vector<float>& depth) const {
+  const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
+  std::vector<float> rows(w * h);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, single_fbo_.get());
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl_.ReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, rows.data());
+  depth.resize(w * h);
+  for (std::size_t y = 0; y < h; ++y)  // GL's rows are bottom-up
+    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * w), w,
+                depth.begin() + static_cast<std::ptrdiff_t>(y * w));
+}
+
 }  // namespace toptrace::render

@@ -5,6 +5,7 @@
 // blit. The multisampled buffer is only as large as a batch of tiles needs, at most 1024² (a
 // full-size one is ~66 MB at 1080p 4×, which llvmpipe fills at allocation).
 #include <cstdint>
+#include <vector>
 
 #include "render/gl_objects.hpp"
 #include "render/screen_rects.hpp"
@@ -35,6 +36,8 @@ class RenderTargets {
   // them), else bottom-up as GL gives them. Returns whether they are top-down; if not, the caller
   // flips them.
   bool read_back(Image& image) const;
+  // Reads the single-sample depth into `depth` (resized): window depths, rows top-down.
+  void read_depth(std::vector<float>& depth) const;
 
  private:
   const GlApi& gl_;

@@ -479,6 +479,13 @@ void Renderer::render_into(const viz::FrameScene& scene, Image& image) {
   impl_->render_into(scene, image);
 }
 
+std::vector<float> Renderer::last_depth() const {
+  impl_->context->make_current();
+  std::vector<float> depth;
+  impl_->targets->read_depth(depth);
+  return depth;
+}
+
 const options::RenderOptions& Renderer::options() const {
   return impl_->options;
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "options/render_options.hpp"
 #include "util/image.hpp"
@@ -42,6 +43,11 @@ class Renderer {
   Image render(const viz::FrameScene& scene);
   // The same into `image` (resized if needed), so an animation reuses one allocation.
   void render_into(const viz::FrameScene& scene, Image& image);
+
+  // The depth buffer of the last frame: width × height window depths in [0, 1], rows top-down,
+  // of its opaque meshes (lines, labels and translucent meshes write none), the depth its lines
+  // were tested against (GL_LEQUAL). For vector pages (vector_page.hpp).
+  std::vector<float> last_depth() const;
 
   const options::RenderOptions& options() const;
   const FrameTimings& last_timings() const;

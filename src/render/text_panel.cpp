@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "plot/markup.hpp"
+#include "plot/text_measure.hpp"
 #include "render/cairo_text.hpp"
 
 namespace toptrace::render {
@@ -87,58 +89,134 @@ LaidOutLine lay_out(cairo_scaled_font_t* font, float size_px, const std::string&
   return out;
 }
 
+// One run of `line`'s markup (or the whole line) laid out from x = `x0` on the baseline y = 0.
+GlyphRun lay_out_run(cairo_t* measure, const std::string& family, float size_px, const TextRun& run,
+                     double& x) {
+  GlyphRun out;
+  out.size_px = static_cast<float>(size_px * plot::script_scale(run.level));
+  out.bold = run.bold;
+  out.italic = run.italic;
+  select_run_font(measure, family, out);
+  LaidOutLine laid = lay_out(cairo_get_scaled_font(measure), out.size_px, run.text);
+  const double rise = plot::script_rise_pt(run.level, size_px);
+  for (cairo_glyph_t g : laid.glyphs) {
+    g.x += x;
+    g.y -= rise;
+    out.glyphs.push_back(g);
+  }
+  x += laid.advance;
+  return out;
+}
+
 }  // namespace
 
-TextPanel rasterise_text_panel(const std::string& text, float size_px, float padding_px,
-                               const std::string& family) {
-  TextPanel panel;
-  if (text.empty() || !(size_px > 0)) return panel;
+void select_run_font(cairo_t* cr, const std::string& family, const GlyphRun& run) {
+  if (!run.bold && !run.italic) return set_font(cr, family, run.size_px);
+  cairo_select_font_face(cr, family.c_str(),
+                         run.italic ? CAIRO_FONT_SLANT_ITALIC : CAIRO_FONT_SLANT_NORMAL,
+                         run.bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, run.size_px);
+  plot::set_unhinted_font_options(cr, CAIRO_ANTIALIAS_GRAY);
+}
+
+TextPanelGlyphs lay_out_text_panel(const std::string& text, float size_px, float padding_px,
+                                   const std::string& family, bool markup) {
+  TextPanelGlyphs out;
+  if (text.empty() || !(size_px > 0)) return out;
   CairoCanvas measure = make_a8_canvas(1, 1, "screen text");
   set_font(measure.cr.get(), family, size_px);
   cairo_scaled_font_t* font = cairo_get_scaled_font(measure.cr.get());
   cairo_font_extents_t fe;
   cairo_scaled_font_extents(font, &fe);
   const double line_height = fe.ascent + fe.descent;
+  const double pad = std::max(0.0f, padding_px);
 
   const std::vector<std::string> lines = split_lines(text);
-  std::vector<LaidOutLine> laid_out;
+  // Markup: room for a raised or lowered run's ink beyond the font's line (a subscript's
+  // descender below the descent), above the first line and below the last.
+  double above = 0, below = 0;
+  std::vector<std::vector<TextRun>> parsed;
+  if (markup)
+    for (const std::string& line : lines) {
+      parsed.push_back(parse_markup(line, "text"));
+      for (const TextRun& run : parsed.back()) {
+        const double rise = plot::script_rise_pt(run.level, size_px);
+        const double scale = plot::script_scale(run.level);
+        above = std::max(above, rise + fe.ascent * scale - fe.ascent);
+        below = std::max(below, -rise + fe.descent * scale - fe.descent);
+      }
+    }
   double width = 0;
-  for (const auto& line : lines) {
-    laid_out.push_back(lay_out(font, size_px, line));
-    width = std::max(width, laid_out.back().advance);
-  }
-  const double pad = std::max(0.0f, padding_px);
-  panel.width = static_cast<int>(std::ceil(width + 2 * pad));
-  panel.height =
-      static_cast<int>(std::ceil(line_height * static_cast<double>(lines.size()) + 2 * pad));
-
-  CairoCanvas canvas = make_a8_canvas(panel.width, panel.height, "screen text");
-  cairo_t* cr = canvas.cr.get();
-  set_font(cr, family, size_px);
-  std::vector<cairo_glyph_t> all;
-  for (std::size_t i = 0; i < laid_out.size(); ++i) {
-    const double baseline = pad + fe.ascent + line_height * static_cast<double>(i);
-    for (cairo_glyph_t g : laid_out[i].glyphs) {
-      g.x += pad;
-      g.y += baseline;
-      all.push_back(g);
+  GlyphRun plain{size_px, false, false, {}};
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const double baseline = pad + above + fe.ascent + line_height * static_cast<double>(i);
+    std::vector<GlyphRun> runs;
+    double advance = 0;
+    if (markup) {
+      for (const TextRun& run : parsed[i])
+        runs.push_back(lay_out_run(measure.cr.get(), family, size_px, run, advance));
+      set_font(measure.cr.get(), family, size_px);
+    } else {
+      const LaidOutLine laid = lay_out(font, size_px, lines[i]);
+      runs.push_back({size_px, false, false, laid.glyphs});
+      advance = laid.advance;
+    }
+    width = std::max(width, advance);
+    for (GlyphRun& run : runs) {
+      for (cairo_glyph_t& g : run.glyphs) {
+        g.x += pad;
+        g.y += baseline;
+      }
+      if (!markup) {  // the plain text's glyphs as one run: one draw call, as before
+        plain.glyphs.insert(plain.glyphs.end(), run.glyphs.begin(), run.glyphs.end());
+        continue;
+      }
+      if (!run.glyphs.empty()) out.runs.push_back(std::move(run));
     }
   }
-  cairo_show_glyphs(cr, all.data(), static_cast<int>(all.size()));
-  panel.text = coverage_of(canvas.surface.get(), panel.width, panel.height);
+  if (!markup) out.runs.push_back(std::move(plain));
+  out.width = static_cast<int>(std::ceil(width + 2 * pad));
+  out.height = static_cast<int>(
+      std::ceil(line_height * static_cast<double>(lines.size()) + 2 * pad + above + below));
+  out.radius = std::min({0.6 * pad, 0.5 * out.width, 0.5 * out.height});
+  return out;
+}
 
-  // The panel: a rectangle with rounded corners, drawn on a cleared canvas.
-  cairo_set_operator(cr, CAIRO_OPERATOR_CLEAR);
-  cairo_paint(cr);
-  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
-  const double r = std::min({0.6 * pad, 0.5 * panel.width, 0.5 * panel.height});
-  const double w = panel.width, h = panel.height, half_pi = 0.5 * std::numbers::pi;
+void show_glyph_runs(cairo_t* cr, const std::string& family, const TextPanelGlyphs& laid) {
+  for (const GlyphRun& run : laid.runs) {
+    select_run_font(cr, family, run);
+    cairo_show_glyphs(cr, run.glyphs.data(), static_cast<int>(run.glyphs.size()));
+  }
+}
+
+void rounded_panel_path(cairo_t* cr, double w, double h, double r) {
+  const double half_pi = 0.5 * std::numbers::pi;
   cairo_new_path(cr);
   cairo_arc(cr, w - r, r, r, -half_pi, 0);
   cairo_arc(cr, w - r, h - r, r, 0, half_pi);
   cairo_arc(cr, r, h - r, r, half_pi, 2 * half_pi);
   cairo_arc(cr, r, r, r, 2 * half_pi, 3 * half_pi);
   cairo_close_path(cr);
+}
+
+TextPanel rasterise_text_panel(const std::string& text, float size_px, float padding_px,
+                               const std::string& family, bool markup) {
+  TextPanel panel;
+  const TextPanelGlyphs laid = lay_out_text_panel(text, size_px, padding_px, family, markup);
+  if (laid.width == 0) return panel;
+  panel.width = laid.width;
+  panel.height = laid.height;
+
+  CairoCanvas canvas = make_a8_canvas(panel.width, panel.height, "screen text");
+  cairo_t* cr = canvas.cr.get();
+  show_glyph_runs(cr, family, laid);
+  panel.text = coverage_of(canvas.surface.get(), panel.width, panel.height);
+
+  // The panel: a rectangle with rounded corners, drawn on a cleared canvas.
+  cairo_set_operator(cr, CAIRO_OPERATOR_CLEAR);
+  cairo_paint(cr);
+  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+  rounded_panel_path(cr, panel.width, panel.height, laid.radius);
   cairo_fill(cr);
   panel.box = coverage_of(canvas.surface.get(), panel.width, panel.height);
   return panel;

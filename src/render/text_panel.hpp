@@ -20,8 +20,10 @@ struct TextPanel {
 // Lines separated by '\n', each laid out glyph by glyph at the font's advances; a combining
 // mark (U+0300–U+036F, U+20D0–U+20FF: the dots of φ̇, ψ̇) is centred over the glyph before it
 // instead of taking a cell of its own (Cairo's toy text API does no shaping).
+// With `markup`, each line is the markup of util/markup.hpp: sub- and superscripts smaller and
+// lowered or raised as in the 2D plots, bold and italic runs in their faces.
 TextPanel rasterise_text_panel(const std::string& text, float size_px, float padding_px,
-                               const std::string& family);
+                               const std::string& family, bool markup = false);
 
 // The image pixel of a panel's top-left corner whose corner `anchor` sits `position_px` inward
 // from the image's (viz::ScreenText's rule, which charts follow too).

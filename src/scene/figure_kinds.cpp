@@ -39,8 +39,8 @@ void require_inclined(const Scene& scene, const std::vector<Scene>& variants) {
 }
 
 constexpr std::array<FigureKindSpec, kFigureKindCount> kSpecs = {{
-    {FigureKind::BodyDiagram, "body-diagram", kStillKeys, FigurePanels::PerVariant, nullptr},
-    {FigureKind::TracePanels, "trace-panels", kStillKeys, FigurePanels::PerVariant, nullptr},
+    {FigureKind::BodyDiagram, "body-diagram", kStillKeys, FigurePanels::PerVariant, nullptr, true},
+    {FigureKind::TracePanels, "trace-panels", kStillKeys, FigurePanels::PerVariant, nullptr, true},
     {FigureKind::Potential, "potential", kCurveKeys, FigurePanels::One, require_awakened},
     {FigureKind::Frequency, "frequency", kCasePanelKeys, FigurePanels::PerVariant, require_inclined,
      true},

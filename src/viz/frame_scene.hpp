@@ -89,6 +89,7 @@ struct ScreenText {
   // (x still applies); with no such panel, at position_px. The renderer, which knows how high
   // that panel came out, places it.
   std::optional<float> stack_gap_px;
+  bool markup = false;  // each line is markup (util/markup.hpp: x_{sub}, x^{sup}, …), not text
 };
 
 // One strip of a StripChart: a curve over the chart's time samples on fixed y limits.

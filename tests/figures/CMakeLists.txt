@@ -30,4 +30,5 @@ toptrace_add_test(figures_tests
   SOURCES scene_caption_test.cpp image_sheet_test.cpp figure_input_test.cpp trace_figure_test.cpp
           observable_figure_test.cpp figure_kinds_test.cpp title_band_test.cpp
           textbook_set_test.cpp motion_viewer_test.cpp set_folder_test.cpp figure_texts_test.cpp
+          vector_3d_test.cpp
   LIBS toptrace_figures nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF Eigen3::Eigen)

@@ -39,6 +39,8 @@ std::string slurp(const fs::path& file) {
 
 TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
   const std::set<std::string> named = {"fig-heavy.png",
+                                       "fig-heavy.pdf",
+                                       "fig-heavy.svg",
                                        "fig-potential.png",
                                        "fig-potential.pdf",
                                        "fig-potential.svg",
@@ -47,8 +49,14 @@ TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
                                        "table1.csv",
                                        "table1.json",
                                        "fig-awakened.png",
+                                       "fig-awakened.pdf",
+                                       "fig-awakened.svg",
                                        "fig-horizontal.png",
+                                       "fig-horizontal.pdf",
+                                       "fig-horizontal.svg",
                                        "fig-inclined.png",
+                                       "fig-inclined.pdf",
+                                       "fig-inclined.svg",
                                        "fig-frequency-a.png",
                                        "fig-frequency-a.pdf",
                                        "fig-frequency-a.svg",

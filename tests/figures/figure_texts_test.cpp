@@ -122,9 +122,9 @@ TEST(FigureTexts, WhatThePlotWouldRefuseTheCheckRefusesFirstAtTheEntry) {
             "line of the figure; say more in the caption's # Shows: lines)");
 }
 
-// A 3D panel's title is plain text (figures/title_band.hpp), not markup: "a_" is its own title,
-// but its length is bounded as a plot's is.
-TEST(FigureTexts, ThreeDimensionalPanelTitlesArePlainTextOfBoundedLength) {
+// A 3D panel's title is markup, as a 2D plot's (issue 31: one markup for all text): "a_ {" is
+// refused by `check` at its entry, "a\\_ \\{" draws those characters; its length is bounded.
+TEST(FigureTexts, ThreeDimensionalPanelTitlesAreMarkupOfBoundedLength) {
   const toptrace::testing::TempDir dir("figure-texts");
   const auto read = [&](const std::string& title) {
     return read_figure_input(
@@ -133,7 +133,16 @@ TEST(FigureTexts, ThreeDimensionalPanelTitlesArePlainTextOfBoundedLength) {
                                 toml_quoted(title) + "]\n"),
         "k.toml");
   };
-  EXPECT_EQ(read("a_ {").def().titles[0], "a_ {");
+  EXPECT_EQ(read("a\\_ \\{").def().titles[0], "a\\_ \\{");
+  try {
+    read("a_ {");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "k.toml:17:11: figure.titles[0]: found text that is not plot markup"),
+              std::string::npos)
+        << e.what();
+  }
   try {
     read(std::string(301, 'x'));
     ADD_FAILURE() << "accepted";
