@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -106,6 +108,45 @@ TEST(FigureSet, WritesExactlyTheNamedFilesAndTheirData) {
   EXPECT_EQ(slurp(set_dir() / "three" / "three.min.js"),
             slurp("/usr/share/javascript/three/three.min.js"));
   EXPECT_NE(slurp(set_dir() / "three" / "LICENSE").find("MIT"), std::string::npos);
+}
+
+// The shipped 3D figures as vector pages (issue 31): each PDF's page is its PNG at 0.75 pt a
+// pixel, its panel tags are text, and its SVG's lines are paths over one raster.
+std::string tool_output(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  pclose(pipe);
+  return out;
+}
+
+TEST(FigureSet, ThreeDFiguresHaveVectorPagesOfTheirPngsSize) {
+  for (const std::string name : {"fig-heavy", "fig-awakened", "fig-horizontal", "fig-inclined"}) {
+    const std::string png = slurp(set_dir() / (name + ".png"));
+    ASSERT_GT(png.size(), 24u) << name;
+    const auto be32 = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+      return v;
+    };
+    const std::string pdf = (set_dir() / (name + ".pdf")).string();
+    const std::string info = tool_output("pdfinfo '" + pdf + "'");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(info, m, std::regex("Page size: +([0-9.]+) x ([0-9.]+) pts")))
+        << name << ": " << info;
+    EXPECT_NEAR(std::stod(m[1]), 0.75 * be32(16), 0.01) << name;
+    EXPECT_NEAR(std::stod(m[2]), 0.75 * be32(20), 0.01) << name;
+    const std::string text = tool_output("pdftotext '" + pdf + "' -");
+    EXPECT_NE(text.find("k"), std::string::npos) << name << ": " << text;  // the arrow's label
+    if (name == "fig-heavy" || name == "fig-awakened") {
+      EXPECT_NE(text.find("(a)"), std::string::npos) << name << ": " << text;
+    }
+    const std::string svg = slurp(set_dir() / (name + ".svg"));
+    EXPECT_NE(svg.find("<image"), std::string::npos) << name;
+    EXPECT_GT(std::count(svg.begin(), svg.end(), 'L'), 100) << name;
+  }
 }
 
 // What the set planned before drawing is what it wrote (make_figure_set refuses a set whose
