@@ -20,6 +20,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -224,6 +225,57 @@ std::pair<std::vector<std::string>, py::array> simulate(const std::string& scene
   return {names, py::array_t<double>({rows, static_cast<py::ssize_t>(n_columns)}, data, owner)};
 }
 
+// `toptrace simulate SCENE --events LIST --duration`, its CSV (t,event,observable,value) read
+// back: one (t, event, observable, value) per event, in time order.
+std::vector<std::tuple<double, std::string, std::string, double>> events(
+    const std::string& scene, const std::string& list, const std::optional<double>& duration,
+    bool quiet) {
+  app::SimulateFlags f;
+  f.scene = scene;
+  f.events = list;
+  f.events_given = true;
+  if (duration) {
+    f.duration = *duration;
+    f.duration_given = true;
+  }
+  std::ostringstream csv;
+  run_command(
+      "events",
+      [&] {
+        const StreamCapture said(std::cerr, quiet);
+        std::streambuf* const old = std::cout.rdbuf(csv.rdbuf());
+        try {
+          const int code = app::SimulateCommand::run(f);
+          std::cout.rdbuf(old);
+          return code;
+        } catch (...) {
+          std::cout.rdbuf(old);
+          std::cout.clear();
+          throw;
+        }
+      },
+      "no events were returned");
+  std::vector<std::tuple<double, std::string, std::string, double>> out;
+  std::istringstream in(csv.str());
+  std::string line;
+  if (!std::getline(in, line) || line != app::kEventColumns)
+    throw RuntimeError("simulate --events: not its header: \"" + line + "\"");
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    if (c == std::string::npos) throw RuntimeError("simulate --events: a short row: " + line);
+    const auto number = [&](const std::string& field) {
+      char* end = nullptr;
+      const double x = std::strtod(field.c_str(), &end);
+      if (field.empty() || *end != '\0')
+        throw RuntimeError("simulate --events: \"" + field + "\" is not a number");
+      return x;
+    };
+    out.emplace_back(number(line.substr(0, a)), line.substr(a + 1, b - a - 1),
+                     line.substr(b + 1, c - b - 1), number(line.substr(c + 1)));
+  }
+  return out;
+}
+
 // `toptrace render SCENE --png STILL --at T --size WxH`, the PNG decoded: (H, W, 3) uint8.
 py::array_t<std::uint8_t> still(const std::string& scene, const std::optional<std::string>& at,
                                 const std::optional<std::string>& size, bool quiet) {
@@ -390,6 +442,8 @@ PYBIND11_MODULE(_toptrace, m) {
   m.def("check_text", &check_text, py::arg("text"), py::arg("name"));
   m.def("simulate", &simulate, py::arg("scene"), py::arg("columns"), py::arg("dt"),
         py::arg("duration"), py::arg("quiet"));
+  m.def("events", &events, py::arg("scene"), py::arg("rules"), py::arg("duration"),
+        py::arg("quiet"));
   m.def("still", &still, py::arg("scene"), py::arg("at"), py::arg("size"), py::arg("quiet"));
   m.def("animation", &animation, py::arg("scene"), py::arg("path"), py::arg("fps"),
         py::arg("speed"), py::arg("duration"), py::arg("length"), py::arg("size"),

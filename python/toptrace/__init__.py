@@ -172,12 +172,18 @@ class Scene:
         dtype = np.dtype([(n, np.float64) for n in names])
         return np.ascontiguousarray(rows).view(dtype).reshape(-1)
 
-    def events(self, kinds):
-        """Not yet: toptrace has no events (crossings, turning points) to report; the program
-        will have them with its issue 32, and this method then returns them."""
-        raise NotImplementedError(
-            "Scene.events: toptrace has no events yet (issue 32 adds them to the program; "
-            "this method will return the same ones)")
+    def events(self, kinds, duration=None, quiet=False):
+        """`toptrace simulate --events LIST [--duration]` as a NumPy structured array, one row
+        per event in time order: fields t (s), event ("max", "min", "crossing"), observable (its
+        name) and value (simulate's units: rad, rad/s), the CLI's doubles bit for bit. `kinds`:
+        rules such as ["turning:theta", "crossing:Omega2"], or one string "turning:theta,..."."""
+        if not isinstance(kinds, str):
+            kinds = ",".join(kinds)
+        rows = self._run(lambda f: _toptrace.events(
+            f, kinds, None if duration is None else float(duration), bool(quiet)))
+        dtype = np.dtype([("t", np.float64), ("event", "U8"), ("observable", "U16"),
+                          ("value", np.float64)])
+        return np.array(rows, dtype=dtype).reshape(-1)
 
     def still(self, at=None, size=None, quiet=False):
         """`toptrace render SCENE --png --at AT --size WxH` as an (H, W, 3) uint8 array, the

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "physics/body.hpp"
 #include "physics/integrator.hpp"
 #include "physics/invariants.hpp"
+#include "physics/observable_events.hpp"
 #include "physics/observable_registry.hpp"
 #include "physics/sampling.hpp"
 #include "scene/edit_distance.hpp"
@@ -133,6 +136,84 @@ void simulate(const scene::Scene& s, double dt, SampleFormat format,
   if (!tracker.summary().empty() && tracker.summary().back() != '\n') std::cerr << "\n";
 }
 
+// The requests of --events LIST (comma-separated turning:NAME / crossing:NAME, each once).
+std::vector<physics::EventRequest> parse_events(const SimulateFlags& o) {
+  std::vector<physics::EventRequest> requests;
+  const std::string_view list = o.events;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string_view item = list.substr(start, comma - start);
+    start = comma + 1;
+    std::string problem;
+    const std::optional<physics::EventRequest> r = physics::parse_event_request(item, problem);
+    if (!r) throw InputError("--events: " + problem);
+    for (const physics::EventRequest& seen : requests)
+      if (seen.rule == r->rule && seen.observable == r->observable)
+        throw InputError(fmt::format("--events: found '{}' twice, expected each rule once",
+                                     std::string_view(item)));
+    requests.push_back(*r);
+  }
+  return requests;
+}
+
+std::string_view rule_name(physics::EventRule rule) {
+  return rule == physics::EventRule::Turning ? "turning" : "crossing";
+}
+
+// `simulate --events`: the events of the run on the dense output, in time order. CSV: the
+// header t,event,observable,value, then one line per event (%.17g); JSON: the run's record and
+// "events": [{"t", "event", "observable", "value"}, ...].
+void simulate_events(const scene::Scene& s, SampleFormat format,
+                     const std::vector<physics::EventRequest>& requests, std::ostream& out,
+                     const std::string& kept) {
+  const physics::Model model = physics::make_model(s.body, s.gravity);
+  const std::unique_ptr<physics::Integrator> integrator =
+      physics::make_integrator(model, s.initial, s.simulation.integrator);
+  throw_if_interrupted(kept);
+  std::vector<physics::FoundEvent> events;
+  try {
+    events = physics::find_events(*integrator, model, s.initial, requests, s.simulation.duration);
+  } catch (const Interrupted&) {  // inside the integration: say what was kept
+    throw_if_interrupted(kept);
+    throw;
+  }
+  const auto name_of = [&](const physics::FoundEvent& e) {
+    return physics::observable_specs()[requests[e.request].observable].name;
+  };
+  if (format == SampleFormat::Csv) {
+    std::string text = std::string(kEventColumns) + "\n";
+    for (const physics::FoundEvent& e : events)
+      fmt::format_to(std::back_inserter(text), "{:.17g},{},{},{:.17g}\n", e.t,
+                     physics::event_type_name(e.type), name_of(e), e.value);
+    out << text;
+  } else {
+    using Json = nlohmann::ordered_json;
+    Json rules = Json::array();
+    for (const physics::EventRequest& r : requests)
+      rules.push_back(
+          fmt::format("{}:{}", rule_name(r.rule), physics::observable_specs()[r.observable].name));
+    Json list = Json::array();
+    for (const physics::FoundEvent& e : events)
+      list.push_back({{"t", e.t},
+                      {"event", std::string(physics::event_type_name(e.type))},
+                      {"observable", std::string(name_of(e))},
+                      {"value", e.value}});
+    const Json doc = {
+        {"scene", s.source.string()},
+        {"title", s.title},
+        {"motion", std::string(scene::motion_name(s.motion))},
+        {"integrator", std::string(physics::method_name(s.simulation.integrator.method))},
+        {"duration", s.simulation.duration},
+        {"rules", rules},
+        {"columns", Json::array({"t", "event", "observable", "value"})},
+        {"events", list}};
+    out << doc.dump(2) << "\n";
+  }
+  out.flush();
+  std::cerr << fmt::format("{} events over {:g} s ({})\n", events.size(), s.simulation.duration,
+                           physics::method_name(s.simulation.integrator.method));
+}
+
 }  // namespace
 
 int SimulateCommand::run(const SimulateFlags& o) {
@@ -141,19 +222,31 @@ int SimulateCommand::run(const SimulateFlags& o) {
   apply_overrides(o, s, dt);
   scene::check_motion_work(s, s.simulation.duration, false);  // before any work (exit code 2)
   const SampleFormat format = o.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
-  const std::vector<std::size_t> columns = parse_columns(o);
+  if (o.events_given) {
+    if (o.columns_given)
+      throw InputError("--events writes events, not samples: --columns does not go with it");
+    if (o.dt_given)
+      throw InputError("--events writes events, not samples: --dt does not go with it");
+  }
+  const std::vector<std::size_t> columns =
+      o.events_given ? std::vector<std::size_t>{} : parse_columns(o);
+  const std::vector<physics::EventRequest> requests =
+      o.events_given ? parse_events(o) : std::vector<physics::EventRequest>{};
+  const auto write = [&](std::ostream& out, const std::string& kept) {
+    if (o.events_given)
+      simulate_events(s, format, requests, out, kept);
+    else
+      simulate(s, dt, format, columns, out, kept);
+  };
   try {
     if (o.output.empty()) {
-      simulate(s, dt, format, columns, std::cout, "the samples so far went to stdout");
+      write(std::cout, "the samples so far went to stdout");
       if (!std::cout) throw RuntimeError("cannot write the samples to stdout");
       return kExitSuccess;
     }
     refuse_output_among_inputs(o.output, {o.scene}, "-o");
     write_file_atomically(
-        o.output,
-        [&](std::ostream& out) {
-          simulate(s, dt, format, columns, out, "nothing was written to " + o.output);
-        },
+        o.output, [&](std::ostream& out) { write(out, "nothing was written to " + o.output); },
         "-o");
   } catch (const physics::IntegrationError& e) {  // -o leaves nothing; stdout has what came
     throw RuntimeError(o.scene + ": " + e.what() +

@@ -8,6 +8,9 @@
 
 namespace toptrace::app {
 
+// The CSV header of `simulate --events`, exactly.
+inline constexpr const char* kEventColumns = "t,event,observable,value";
+
 struct SimulateFlags {
   std::string scene;
   double dt = 0;  // s; used when --dt was given
@@ -18,6 +21,8 @@ struct SimulateFlags {
   std::string output;   // empty: stdout
   std::string columns;  // --columns LIST; the default columns unless given
   bool columns_given = false;
+  std::string events;  // --events LIST: events instead of samples
+  bool events_given = false;
 };
 
 struct SimulateCommand : Command<SimulateFlags, RunsIn::Executable> {
@@ -37,6 +42,10 @@ struct SimulateCommand : Command<SimulateFlags, RunsIn::Executable> {
           "Comma-separated columns, in this order (default: the header below): " +
               physics::observable_names())
         .record_given(&Flags::columns_given);
+    c.add("--events", &Flags::events,
+          "Write events instead of samples: comma-separated turning:NAME (maxima, minima) and "
+          "crossing:NAME (sign changes) of the columns' names")
+        .record_given(&Flags::events_given);
     c.footer =
         "Samples at t = 0, dt, 2dt, ... <= duration from the integrator's dense output. CSV "
         "header:\n"
@@ -44,11 +53,14 @@ struct SimulateCommand : Command<SimulateFlags, RunsIn::Executable> {
         "--columns picks others: theta, phi, psi are the z-x-z Euler angles of the body about k\n"
         "(rad; phi and psi unwrapped), theta_dot, phi_dot, psi_dot their rates (rad/s),\n"
         "energy_error = |E - E0|/|E0|.\n"
+        "--events writes t,event,observable,value instead: each maximum and minimum (turning:) or\n"
+        "sign change (crossing:) of an observable, located to 1e-13 s on the dense output.\n"
         "The drift of the invariants (energy, (k, m), |K|, R^T R - 1, Omega3) goes to stderr.\n"
         "Examples:\n"
         "  toptrace simulate scenes/sleeping.toml --dt 0.1 --duration 2\n"
         "  toptrace simulate scenes/awakened_n10.toml --format json -o awakened_n10.json\n"
-        "  toptrace simulate scenes/textbook_top.toml --columns t,theta,phi_dot,psi_dot\n";
+        "  toptrace simulate scenes/textbook_top.toml --columns t,theta,phi_dot,psi_dot\n"
+        "  toptrace simulate scenes/tumbling_free.toml --events crossing:Omega2,turning:theta\n";
     return c;
   }
 

@@ -18,6 +18,7 @@ add_library(toptrace_physics STATIC
   crossing.cpp
   observable_registry.cpp
   nutation_bounds.cpp
+  observable_events.cpp
 )
 # nlohmann/json for the drift's one JSON form (drift_json.hpp forward-declares it only).
 find_package(nlohmann_json 3 REQUIRED)

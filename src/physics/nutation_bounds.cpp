@@ -8,6 +8,7 @@
 
 #include "physics/crossing.hpp"
 #include "physics/invariants.hpp"
+#include "physics/observable_events.hpp"
 #include "physics/observables.hpp"
 #include "physics/sampling.hpp"
 
@@ -97,41 +98,12 @@ std::optional<AngleRange> lagrange_nutation_bounds(const Model& model, const Sta
 
 AngleScan scan_axis_angle(Integrator& integrator, const Model& model, const State& initial,
                           const Eigen::Vector3d& axis, double t_end) {
+  // The summaries' own code (observable_events.hpp): θ at both ends and at every turning point.
+  const RunSummaries s = summarize_run(integrator, model, initial, t_end, axis);
   AngleScan scan;
-  scan.range.min = scan.range.max = nutation_angle(model, initial, axis);
-  const auto include = [&](double theta) {
-    scan.range.min = std::min(scan.range.min, theta);
-    scan.range.max = std::max(scan.range.max, theta);
-  };
-  // Turning points of the angle are half a nutation period apart or more, ≥ π/(2|Ω|) (the
-  // nutation frequency I3 Ω3/I2 ≤ 2|Ω| as I3 ≤ I1 + I2): pieces of 0.5/|Ω|max never hold two.
-  const double omega_max = speed_bound(model, initial, axis).omega;
-  const double piece = omega_max > 0 ? 0.5 / omega_max : std::numeric_limits<double>::infinity();
-  double t_prev = 0;
-  double g_prev = axis_height_rate(model, initial, axis);
-  while (t_prev < t_end) {
-    while (integrator.t_end() <= t_prev) integrator.step();
-    const double t_hi = std::min(integrator.t_end(), t_end);
-    const double t_lo = t_prev;
-    const auto n = static_cast<long>(std::max(1.0, std::ceil((t_hi - t_lo) / piece)));
-    for (long i = 1; i <= n; ++i) {
-      const double t = i == n ? t_hi : t_lo + (t_hi - t_lo) * static_cast<double>(i) / n;
-      const double g = axis_height_rate(model, integrator.state_at(t), axis);
-      const bool rising = g_prev < 0 && g >= 0, falling = g_prev > 0 && g <= 0;
-      if (rising || falling) {
-        const auto f = [&](double x) {
-          return axis_height_rate(model, integrator.state_at(x), axis);
-        };
-        const double t_turn = locate_crossing(f, t_prev, t, g_prev, g);
-        const double theta = nutation_angle(model, integrator.state_at(t_turn), axis);
-        include(theta);
-        if (rising && !scan.first_maximum) scan.first_maximum = AngleScan::Maximum{t_turn, theta};
-      }
-      g_prev = g;
-      t_prev = t;
-    }
-  }
-  if (t_end > 0) include(nutation_angle(model, integrator.state_at(t_end), axis));
+  scan.range = {s.theta_min, s.theta_max};
+  if (s.first_maximum)
+    scan.first_maximum = AngleScan::Maximum{s.first_maximum->t, s.first_maximum->theta};
   return scan;
 }
 

@@ -276,6 +276,39 @@ std::string plain_symbol(std::string_view markup) {
   return out;
 }
 
+namespace {
+
+constexpr std::array kSummaryTable = {
+    SummarySpec{SummaryId::ThetaMax, "theta_max", ObservableKind::Angle,
+                "the largest θ of the traced axis over the run", "θ_{max}"},
+    SummarySpec{SummaryId::ThetaMin, "theta_min", ObservableKind::Angle,
+                "the least θ of the traced axis over the run", "θ_{min}"},
+    SummarySpec{SummaryId::NutationPeriod, "nutation_period", ObservableKind::Time,
+                "mean time between successive minima of θ", "T_{nut}"},
+    SummarySpec{SummaryId::PrecessionRateMean, "precession_rate_mean", ObservableKind::Rate,
+                "φ advance over whole nutation periods (first to last minimum of θ), per second",
+                "⟨\\dot{φ}⟩"},
+    SummarySpec{SummaryId::EnergyErrorMax, "energy_error_max", ObservableKind::Dimensionless,
+                "the largest |E − E0|/|E0| over the run", "max |E − E_{0}|/|E_{0}|"},
+    SummarySpec{SummaryId::FirstZero, "first_zero", ObservableKind::Time,
+                "first_zero(NAME): the first time the observable NAME changes sign", "t_{0}"},
+};
+
+}  // namespace
+
+std::span<const SummarySpec> summary_specs() {
+  return kSummaryTable;
+}
+
+std::string summary_names() {
+  std::string out;
+  for (const SummarySpec& s : kSummaryTable) {
+    (out += out.empty() ? "" : ", ") += s.name;
+    if (s.id == SummaryId::FirstZero) out += "(NAME)";
+  }
+  return out;
+}
+
 std::string_view si_unit(ObservableKind kind) {
   return unit_choices(kind).front().name;
 }

@@ -95,6 +95,27 @@ std::string axis_label(const ObservableSpec& spec, const UnitChoice& unit);
 // Unicode form keeps its characters on the line.
 std::string plain_symbol(std::string_view markup);
 
+// The summaries of a run, registered beside the observables: what one number says of a whole
+// run, computed from the dense output with events (observable_events.hpp: summarize_run).
+enum class SummaryId {
+  ThetaMax,            // theta_max: the largest θ of the traced axis, rad
+  ThetaMin,            // theta_min: the least θ, rad
+  NutationPeriod,      // nutation_period: mean time between successive minima of θ, s
+  PrecessionRateMean,  // precession_rate_mean: ∫φ̇ dt over whole nutation periods / their time
+  EnergyErrorMax,      // energy_error_max: the largest |E − E0|/|E0|
+  FirstZero,           // first_zero(NAME): the first time NAME changes sign, s
+};
+struct SummarySpec {
+  SummaryId id;
+  std::string_view name;     // "theta_max", "first_zero" (written first_zero(NAME))
+  ObservableKind kind;       // its unit
+  std::string_view meaning;  // one line for help and documentation
+  std::string_view symbol;   // plot markup: "θ_{max}"
+};
+std::span<const SummarySpec> summary_specs();
+// "theta_max, theta_min, ..., first_zero(NAME)": for messages.
+std::string summary_names();
+
 // The default columns of `toptrace simulate` (its CSV header since the first version).
 inline constexpr std::string_view kDefaultSampleColumns =
     "t,R11,R12,R13,R21,R22,R23,R31,R32,R33,Omega1,Omega2,Omega3,energy,k_dot_m";

@@ -201,5 +201,83 @@ TEST_F(SimulateOutput, DriftSaysWhenOmega3IsNoInvariant) {
   EXPECT_TRUE(nlohmann::json::parse(top.out).at("drift").at("omega3_invariant").get<bool>());
 }
 
+// --events: the header exactly, events in time order, the same in JSON; refused with samples'
+// flags and unknown rules (exit 2, naming the flag).
+TEST_F(SimulateOutput, EventsHaveTheirHeaderAndTheirJson) {
+  const RunResult r =
+      run_toptrace("simulate " + scene + " --events turning:theta,crossing:Omega2 --duration 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t newline = r.out.find('\n');
+  ASSERT_NE(newline, std::string::npos);
+  EXPECT_EQ(r.out.substr(0, newline), "t,event,observable,value");
+  std::vector<std::string> lines;
+  for (std::size_t at = newline + 1; at < r.out.size();) {
+    const std::size_t end = r.out.find('\n', at);
+    lines.push_back(r.out.substr(at, end - at));
+    at = end + 1;
+  }
+  ASSERT_GE(lines.size(), 4u);
+  double t_prev = 0;
+  bool max = false, min = false, crossing = false;
+  for (const std::string& line : lines) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    ASSERT_NE(c, std::string::npos) << line;
+    const double t = std::stod(line.substr(0, a));
+    const std::string event = line.substr(a + 1, b - a - 1), name = line.substr(b + 1, c - b - 1);
+    EXPECT_GT(t, t_prev) << line;
+    EXPECT_LE(t, 2.0) << line;
+    t_prev = t;
+    if (name == "theta") {
+      EXPECT_TRUE(event == "max" || event == "min") << line;
+      max = max || event == "max";
+      min = min || event == "min";
+    } else {
+      EXPECT_EQ(name, "Omega2") << line;
+      EXPECT_EQ(event, "crossing") << line;
+      EXPECT_LT(std::abs(std::stod(line.substr(c + 1))), 1e-9) << line;
+      crossing = true;
+    }
+  }
+  EXPECT_TRUE(max && min && crossing);
+  EXPECT_NE(r.err.find(std::to_string(lines.size()) + " events over 2 s"), std::string::npos)
+      << r.err;
+
+  const RunResult j = run_toptrace(
+      "simulate " + scene + " --events turning:theta,crossing:Omega2 --duration 2 --format json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const nlohmann::json doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["columns"], nlohmann::json::parse(R"(["t","event","observable","value"])"));
+  EXPECT_EQ(doc["rules"], nlohmann::json::parse(R"(["turning:theta","crossing:Omega2"])"));
+  ASSERT_EQ(doc["events"].size(), lines.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    EXPECT_EQ(doc["events"][i]["t"].get<double>(), std::stod(line.substr(0, a))) << line;
+    EXPECT_EQ(doc["events"][i]["event"], line.substr(a + 1, b - a - 1)) << line;
+    EXPECT_EQ(doc["events"][i]["observable"], line.substr(b + 1, c - b - 1)) << line;
+  }
+}
+
+TEST_F(SimulateOutput, EventsRefuseWhatIsNotOne) {
+  const RunResult unknown = run_toptrace("simulate " + scene + " --events peak:theta");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(
+      unknown.err.find("--events: found 'peak:theta', expected turning:NAME or crossing:NAME"),
+      std::string::npos)
+      << unknown.err;
+  const RunResult no_rate = run_toptrace("simulate " + scene + " --events turning:energy");
+  EXPECT_EQ(no_rate.exit_code, 2);
+  EXPECT_NE(no_rate.err.find("no exact rate of energy"), std::string::npos) << no_rate.err;
+  const RunResult twice =
+      run_toptrace("simulate " + scene + " --events crossing:Omega1,crossing:Omega1");
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("found 'crossing:Omega1' twice"), std::string::npos) << twice.err;
+  const RunResult columns =
+      run_toptrace("simulate " + scene + " --events crossing:Omega1 --columns t,theta");
+  EXPECT_EQ(columns.exit_code, 2);
+  EXPECT_NE(columns.err.find("--columns does not go with it"), std::string::npos) << columns.err;
+  EXPECT_TRUE(columns.out.empty());
+}
+
 }  // namespace
 }  // namespace toptrace::app

@@ -13,6 +13,7 @@ toptrace_add_test(physics_tests
     observables_test.cpp
     observable_registry_test.cpp
     nutation_bounds_test.cpp
+    observable_events_test.cpp
     table1_test.cpp
     robustness_test.cpp
     work_bound_test.cpp

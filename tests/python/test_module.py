@@ -162,11 +162,6 @@ def test_gltf_is_the_clis(tmp_path, textbook_top):
     assert path.read_bytes() == (tmp_path / "cli.glb").read_bytes()
 
 
-def test_events_say_they_do_not_exist_yet(textbook_top):
-    with pytest.raises(NotImplementedError, match="issue 32"):
-        toptrace.load(textbook_top).events(["crossing:Omega2"])
-
-
 def test_keyboard_interrupt_stops_a_long_call_and_leaves_no_partial_file(tmp_path, textbook_top):
     script = textwrap.dedent("""\
         import sys, toptrace
