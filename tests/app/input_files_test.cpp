@@ -60,10 +60,10 @@ TextFlags text_flags_of(CommandList<Cmd...>) {
 TEST(EmptyPaths, EveryTextFlagIsAPathOrNamedHereAsNotOne) {
   const TextFlags flags = text_flags_of(Commands{});
   const std::set<std::string> not_paths = {
-      "simulate --format", "simulate --columns", "table1 --format",     "render --at",
-      "render --size",     "render --duration",  "render --length",     "render --shutter",
-      "render --plot",     "render --backend",   "render --max-memory", "render --segment",
-      "sweep --shard",     "sweep --jobs",       "hash --format"};
+      "simulate --format", "simulate --columns", "simulate --events", "table1 --format",
+      "render --at",       "render --size",      "render --duration", "render --length",
+      "render --shutter",  "render --plot",      "render --backend",  "render --max-memory",
+      "render --segment",  "sweep --shard",      "sweep --jobs",      "hash --format"};
   EXPECT_EQ(flags.others, not_paths);
   EXPECT_EQ(flags.paths.size(), 22u);  // each one a case of the next test
 }
