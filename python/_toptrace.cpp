@@ -70,6 +70,22 @@ class StreamCapture {
   std::streambuf* old_;
 };
 
+// `toptrace simulate` with the flags given, its standard output into `sink` (the stream restored
+// and cleared however the command ends), its stderr kept from the notebook when `quiet`.
+int simulate_into(const app::SimulateFlags& f, std::streambuf* sink, bool quiet) {
+  const StreamCapture said(std::cerr, quiet);
+  std::streambuf* const old = std::cout.rdbuf(sink);
+  try {
+    const int code = app::SimulateCommand::run(f);
+    std::cout.rdbuf(old);
+    return code;
+  } catch (...) {
+    std::cout.rdbuf(old);
+    std::cout.clear();
+    throw;
+  }
+}
+
 // Runs a command's work without the GIL, under an InterruptGuard; an exit code of 130, a signal
 // seen or Interrupted becomes StoppedBySignal (KeyboardInterrupt in Python), saying what was
 // kept: `kept`, or else the command's own words.
@@ -196,21 +212,7 @@ std::pair<std::vector<std::string>, py::array> simulate(const std::string& scene
   }
   auto csv = std::make_unique<CsvReadingBuffer>();
   run_command(
-      "simulate",
-      [&] {
-        const StreamCapture drift(std::cerr, quiet);
-        std::streambuf* const old = std::cout.rdbuf(csv.get());
-        try {
-          const int code = app::SimulateCommand::run(f);
-          std::cout.rdbuf(old);
-          return code;
-        } catch (...) {
-          std::cout.rdbuf(old);
-          std::cout.clear();
-          throw;
-        }
-      },
-      "no samples were returned");
+      "simulate", [&] { return simulate_into(f, csv.get(), quiet); }, "no samples were returned");
   const std::size_t n_columns = csv->names.size();
   if (n_columns == 0 || csv->values.size() % n_columns != 0)
     throw RuntimeError("simulate's CSV: a short row");
@@ -240,21 +242,7 @@ std::vector<std::tuple<double, std::string, std::string, double>> events(
   }
   std::ostringstream csv;
   run_command(
-      "events",
-      [&] {
-        const StreamCapture said(std::cerr, quiet);
-        std::streambuf* const old = std::cout.rdbuf(csv.rdbuf());
-        try {
-          const int code = app::SimulateCommand::run(f);
-          std::cout.rdbuf(old);
-          return code;
-        } catch (...) {
-          std::cout.rdbuf(old);
-          std::cout.clear();
-          throw;
-        }
-      },
-      "no events were returned");
+      "events", [&] { return simulate_into(f, csv.rdbuf(), quiet); }, "no events were returned");
   std::vector<std::tuple<double, std::string, std::string, double>> out;
   std::istringstream in(csv.str());
   std::string line;
