@@ -94,14 +94,22 @@ TEST(VectorFigure, SvgTraceIsOnePathOfTheTracesPointsInsideThePanel) {
   const toptrace::testing::TempDir dir("vector-3d-svg");
   make_vector_figure(dir, kBare, "");
   const std::string svg = read_all(dir / "fig-v.svg");
-  // The trace's colour, #1a3f8f, as cairo writes a stroke.
-  const std::regex path_re(
-      "<path[^>]*stroke:rgb\\(10\\.19[0-9]*%,24\\.70[0-9]*%,56\\.07[0-9]*%\\)"
-      "[^>]*d=\"([^\"]*)\"");
+  // The trace's colour, #1a3f8f, as cairo writes a stroke. Each <path ...> element is cut out
+  // by hand: std::regex recurses per character and overflows the stack on a long path (ASan).
   std::vector<std::string> paths;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path_re);
-       it != std::sregex_iterator(); ++it)
-    paths.push_back((*it)[1]);
+  for (std::size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at)) {
+    const std::size_t end = svg.find('>', at);
+    ASSERT_NE(end, std::string::npos);
+    const std::string element = svg.substr(at, end - at);
+    at = end;
+    if (element.find("stroke:rgb(10.19") == std::string::npos ||
+        element.find("%,24.70") == std::string::npos ||
+        element.find("%,56.07") == std::string::npos)
+      continue;
+    const std::size_t d = element.find(" d=\"");
+    ASSERT_NE(d, std::string::npos) << element.substr(0, 200);
+    paths.push_back(element.substr(d + 4, element.find('"', d + 4) - (d + 4)));
+  }
   ASSERT_EQ(paths.size(), 1u) << "the trace is one path";
   const Image png = media::read_png(dir / "fig-v.png");
   std::stringstream d(paths.front());
