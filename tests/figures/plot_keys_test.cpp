@@ -18,6 +18,7 @@
 #include "figures/figure_set.hpp"
 #include "figures/observable_figure.hpp"
 #include "figures/plots_2d.hpp"
+#include "segment_box.hpp"
 #include "temp_dir.hpp"
 #include "util/error.hpp"
 
@@ -80,24 +81,9 @@ struct Box {
   double x0, y0, x1, y1;
 };
 
-// Whether the segment a → b passes through `box` (Liang–Barsky; touching counts).
+// Whether the segment a → b passes through `box` (touching counts).
 bool segment_meets(const Box& box, double ax, double ay, double bx, double by) {
-  double t0 = 0, t1 = 1;
-  const double dx = bx - ax, dy = by - ay;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {ax - box.x0, box.x1 - ax, ay - box.y0, box.y1 - ay};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-  }
-  return t0 <= t1;
+  return toptrace::testing::segment_meets_box(box.x0, box.y0, box.x1, box.y1, ax, ay, bx, by);
 }
 
 // The segment a → b clipped to `box`; false when none of it is inside.

@@ -8,30 +8,12 @@
 #include <cmath>
 
 #include "plot/output.hpp"
+#include "segment_box.hpp"
 
 namespace toptrace::plot {
 namespace {
 
-// Whether segment a → b passes through [x0, x1] × [y0, y1] (Liang–Barsky; touching counts).
-bool segment_meets_box(double x0, double y0, double x1, double y1, double ax, double ay, double bx,
-                       double by) {
-  double t0 = 0, t1 = 1;
-  const double dx = bx - ax, dy = by - ay;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {ax - x0, x1 - ax, ay - y0, y1 - ay};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-  }
-  return t0 <= t1;
-}
+using toptrace::testing::segment_meets_box;
 
 // The number of curve segments of panel 0 that pass under its legend (linear axes).
 int segments_under_legend(const Figure& f) {
