@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "small_figure_set.hpp"
 #include "subprocess.hpp"
 
 namespace toptrace::app {
@@ -38,19 +39,8 @@ std::map<std::string, std::string> folder_listing(const fs::path& dir) {
 // A set of one plot figure and one tiny video (so it has a three/ folder too): 0.4 s at 10 fps,
 // 64x48, well under a second to make.
 fs::path small_set_with_a_video(const TempDir& dir, bool video = true) {
-  const fs::path scenes = dir / "scenes";
-  fs::remove_all(scenes);
-  fs::create_directories(scenes);
-  fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml", scenes / "fig-frequency-a.toml");
-  if (video) {
-    std::string text = read_file(kSourceDir / "scenes/paper/video-sleeping.toml");
-    for (const auto& [from, to] :
-         {std::pair{"duration = 10.0", "duration = 0.4"},
-          std::pair{"size = \"1280x720\"", "size = \"64x48\""}, std::pair{"fps = 60", "fps = 10"}})
-      text.replace(text.find(from), std::string(from).size(), to);
-    std::ofstream(scenes / "video-sleeping.toml") << text;
-  }
-  return scenes;
+  fs::remove_all(dir / "scenes");
+  return toptrace::testing::write_small_figure_set(dir / "scenes", video);
 }
 
 RunResult figures_into(const fs::path& scenes, const fs::path& out) {

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "small_figure_set.hpp"
 #include "subprocess.hpp"
 #include "temp_dir.hpp"
 
@@ -354,18 +355,7 @@ std::vector<std::string> entries_under(const fs::path& dir) {
 // A figure set of one plot figure and, with `video`, a tiny video (0.4 s at 10 fps, 64x48: its
 // MP4, glTF, NAME.viewer.js, viewer.js and three/) in `dir`/NAME.
 fs::path figure_set_scenes(const TempDir& dir, const std::string& name, bool video) {
-  const fs::path scenes = dir / name;
-  fs::create_directories(scenes);
-  fs::copy_file(kSourceDir / "scenes/paper/fig-frequency-a.toml", scenes / "fig-frequency-a.toml");
-  if (video) {
-    std::string text = read_file(kSourceDir / "scenes/paper/video-sleeping.toml");
-    for (const auto& [from, to] :
-         {std::pair{"duration = 10.0", "duration = 0.4"},
-          std::pair{"size = \"1280x720\"", "size = \"64x48\""}, std::pair{"fps = 60", "fps = 10"}})
-      text.replace(text.find(from), std::string(from).size(), to);
-    std::ofstream(scenes / "video-sleeping.toml") << text;
-  }
-  return scenes;
+  return toptrace::testing::write_small_figure_set(dir / name, video);
 }
 
 bool is_record(const std::string& path) {
